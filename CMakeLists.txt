@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.20)
+project(actmap VERSION 0.1.0 LANGUAGES CXX)
+
+# Options: the C++ core always builds; Python bindings, tests and tools are optional so that
+# an embedded C++ user can build just the library (cmake -DACTMAP_PYTHON=OFF).
+option(ACTMAP_PYTHON "Build the pybind11 module actmap._core" ON)
+option(ACTMAP_TESTS "Build the GoogleTest suite (ctest)" ON)
+option(ACTMAP_TOOLS "Build the command-line tools (actmap-plan)" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+add_subdirectory(cpp)
+
+if(ACTMAP_PYTHON)
+  add_subdirectory(bindings)
+endif()
+
+if(ACTMAP_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests/cpp)
+endif()

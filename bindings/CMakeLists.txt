@@ -1,0 +1,20 @@
+# The pybind11 module actmap._core: conversion only, no logic; links the core, compiles none of it.
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+pybind11_add_module(_core MODULE
+  module.cpp
+  bind_grid.cpp
+  bind_actuation.cpp
+  bind_planning.cpp)
+target_link_libraries(_core PRIVATE actmap::core)
+target_compile_definitions(_core PRIVATE ACTMAP_VERSION="${PROJECT_VERSION}")
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(_core PRIVATE -Wall -Wextra)
+endif()
+
+install(TARGETS _core LIBRARY DESTINATION actmap COMPONENT python)
+if(ACTMAP_TOOLS)
+  # The wheel carries the C++ planner; the `actmap-plan` console script execs it.
+  install(TARGETS actmap-plan RUNTIME DESTINATION actmap/bin COMPONENT python)
+endif()

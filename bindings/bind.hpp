@@ -1,0 +1,34 @@
+#pragma once
+// Shared helpers of the binding files: one bind_<topic>.cpp per topic registers its classes and
+// functions on the module; module.cpp calls them in order.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <memory>
+#include <vector>
+
+namespace actmap::bindings {
+
+namespace py = pybind11;
+
+void bind_grid(py::module_& m);
+void bind_actuation(py::module_& m);
+void bind_planning(py::module_& m);
+
+/// A numpy array that views `data` without copying; `owner` keeps the memory alive.
+template <typename T>
+py::array_t<T> view_array(const std::vector<ssize_t>& shape, const T* data, py::handle owner) {
+    return py::array_t<T>(shape, data, owner);
+}
+
+/// Moves a std::vector into a numpy array of the given shape without copying its buffer: the
+/// vector is moved onto the heap and owned by a capsule that frees it with the array.
+template <typename T>
+py::array_t<T> to_numpy(std::vector<T>&& values, const std::vector<ssize_t>& shape) {
+    auto* heap = new std::vector<T>(std::move(values));
+    py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+    return py::array_t<T>(shape, heap->data(), owner);
+}
+
+} // namespace actmap::bindings

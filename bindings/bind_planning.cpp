@@ -1,0 +1,7 @@
+#include "bind.hpp"
+
+namespace actmap::bindings {
+
+void bind_planning(py::module_& /*m*/) {}
+
+} // namespace actmap::bindings

@@ -1,0 +1,21 @@
+# GoogleTest suites of the core, one executable per part; data paths come in as definitions.
+include(GoogleTest)
+
+set(ACTMAP_TEST_DEFINITIONS
+  ACTMAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  ACTMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+function(actmap_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE actmap::core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${ACTMAP_TEST_DEFINITIONS})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+actmap_add_test(test_core version_test.cpp)
+add_subdirectory(grid)
+add_subdirectory(actuation)
+add_subdirectory(planning)

@@ -1,0 +1,1 @@
+# Tests of the actuation part: actmap_add_test(test_actuation <sources>)
