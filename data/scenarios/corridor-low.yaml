@@ -1,0 +1,23 @@
+# Corridor, waypoint density L (s_r = 15 px), from the paper's scenario table
+# (../../../shared/reference/map_transform/README.md): robot radii equal actuation radii.
+name: corridor-low
+map: ../maps/longCorridor.png
+resolution: 0.1
+waypoint_spacing: 15
+robots:
+  - name: robot1
+    radius: 0.6
+    actuation_radius: 0.6
+    start: [10.0, 15.0]
+  - name: robot2
+    radius: 1.5
+    actuation_radius: 1.5
+    start: [5.0, 5.0]
+  - name: robot3
+    radius: 2.0
+    actuation_radius: 2.0
+    start: [5.0, 15.0]
+  - name: robot4
+    radius: 2.5
+    actuation_radius: 2.5
+    start: [10.0, 10.0]

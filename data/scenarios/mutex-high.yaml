@@ -1,0 +1,19 @@
+# MutEx (mutually exclusive), waypoint density H (s_r = 10 px), from the paper's scenario table
+# (../../../shared/reference/map_transform/README.md): robot radii equal actuation radii.
+name: mutex-high
+map: ../maps/mutually_exclusive.png
+resolution: 0.1
+waypoint_spacing: 10
+robots:
+  - name: robot1
+    radius: 1.5
+    actuation_radius: 1.5
+    start: [4.6, 4.4]
+  - name: robot2
+    radius: 1.5
+    actuation_radius: 1.5
+    start: [4.6, 11.0]
+  - name: robot3
+    radius: 1.5
+    actuation_radius: 1.5
+    start: [4.6, 17.6]
