@@ -18,3 +18,6 @@ if(ACTMAP_TOOLS)
   # The wheel carries the C++ planner; the `actmap-plan` console script execs it.
   install(TARGETS actmap-plan RUNTIME DESTINATION actmap/bin COMPONENT python)
 endif()
+
+# Domains, scenarios and maps travel with the package (actmap/data), found at run time.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION actmap/data COMPONENT python)

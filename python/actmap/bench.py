@@ -1,0 +1,152 @@
+"""``actmap bench``: the paper's configurations on a set of scenarios, and its Tables I-IV.
+
+Each run is a separate ``actmap run`` process with a wall-clock limit (native searches release
+the GIL and cannot be interrupted from Python, so a process is the unit that can be stopped).
+Tables come out as Markdown (``tables.md``), CSV (``runs.csv``) and JSON (``runs.json``).
+
+Columns follow the paper: GA includes the pre-processing (map, actuation maps, waypoint grid,
+PDDL generation) and the assignment; Planning is the per-robot (or centralized) search including
+its parsing and grounding; Parallel is the parallelisation. Validation and merge are reported
+in their own columns (the paper folds VAL into its totals).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+__all__ = ["CONFIGS", "run_one", "run_bench", "tables_markdown"]
+
+# name -> arguments of `actmap run`. The first five are the paper's; the h_add ones are ours.
+CONFIGS: dict[str, list[str]] = {
+    "LB-EC": ["--strategy", "lb", "--costs", "am"],
+    "BC-EC": ["--strategy", "bc", "--costs", "am"],
+    "LB": ["--strategy", "lb", "--costs", "relaxed"],
+    "BC": ["--strategy", "bc", "--costs", "relaxed"],
+    "centralized": ["--centralized"],
+    "LB-hadd": ["--strategy", "lb", "--costs", "hadd"],
+    "BC-hadd": ["--strategy", "bc", "--costs", "hadd"],
+}
+PAPER_CONFIGS = ("LB-EC", "BC-EC", "LB", "BC", "centralized")
+
+_GA_KEYS = ("map_load", "actuation_maps", "waypoint_grid", "task_generation", "assignment")
+
+
+def run_one(scenario: str | Path, config: str, time_limit: float, workdir: Path) -> dict[str, Any]:
+    """One ``actmap run`` in its own process; returns a row of the tables."""
+    out = workdir / f"{Path(scenario).stem}-{config}"
+    cmd = [sys.executable, "-m", "actmap", "run", str(scenario), *CONFIGS[config],
+           "--time-limit", str(time_limit), "--out", str(out), "--quiet"]
+    t0 = time.perf_counter()
+    row: dict[str, Any] = {"scenario": Path(scenario).stem, "config": config}
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=time_limit + 30)
+    except subprocess.TimeoutExpired:
+        return row | {"status": "timeout", "wall": time.perf_counter() - t0}
+    row["wall"] = time.perf_counter() - t0
+    report_path = out / "report.json"
+    if not report_path.is_file():
+        message = proc.stderr.strip().splitlines()[-1:] or [f"exit {proc.returncode}"]
+        return row | {"status": "error", "error": message[0]}
+    report = json.loads(report_path.read_text())
+    times = report["times"]
+    failures = report.get("failures") or []
+    status = "solved" if report["valid"] else (failures[0]["status"] if failures else "invalid")
+    return row | {
+        "status": status,
+        "total": times["total"],
+        "ga": sum(times.get(k, 0.0) for k in _GA_KEYS),
+        "planning": times.get("planning", 0.0),
+        "merge": times.get("merge", 0.0),
+        "validation": times.get("validation", 0.0),
+        "parallel": times.get("parallelisation", 0.0),
+        "plan_length": report["plan_length"],
+        "makespan": report["makespan"],
+        "goals": report["goals"],
+        "out": str(out),
+    }
+
+
+def _fmt(row: dict[str, Any] | None, key: str) -> str:
+    if row is None:
+        return ""
+    if row.get("status") != "solved":
+        return row.get("status", "")
+    value = row.get(key)
+    return f"{value:.2f}" if isinstance(value, float) else str(value)
+
+
+def tables_markdown(rows: Sequence[dict[str, Any]], configs: Sequence[str]) -> str:
+    """The paper's Tables I-IV (those whose configurations were run) as Markdown."""
+    by = {(r["scenario"], r["config"]): r for r in rows}
+    scenarios = list(dict.fromkeys(r["scenario"] for r in rows))
+    out = io.StringIO()
+    for number, config in (("I", "LB-EC"), ("II", "LB")):
+        if config not in configs:
+            continue
+        out.write(f"### Table {number}: MAPM-{config}, time per phase (s)\n\n")
+        out.write("| scenario | TOTAL | GA | Planning | Merge | Validation | Parallel |\n")
+        out.write("|---|---:|---:|---:|---:|---:|---:|\n")
+        for s in scenarios:
+            r = by.get((s, config))
+            cells = [_fmt(r, k) for k in ("total", "ga", "planning", "merge", "validation",
+                                          "parallel")]
+            out.write(f"| {s} | " + " | ".join(cells) + " |\n")
+        out.write("\n")
+    out.write("### Table III: total time (s)\n\n")
+    out.write("| scenario | " + " | ".join(configs) + " |\n")
+    out.write("|---|" + "---:|" * len(configs) + "\n")
+    for s in scenarios:
+        out.write(f"| {s} | " + " | ".join(_fmt(by.get((s, c)), "total") for c in configs)
+                  + " |\n")
+    out.write("\n### Table IV: plan length and makespan\n\n")
+    out.write("| scenario | " + " | ".join(f"length {c}" for c in configs) + " | "
+              + " | ".join(f"makespan {c}" for c in configs) + " |\n")
+    out.write("|---|" + "---:|" * (2 * len(configs)) + "\n")
+    for s in scenarios:
+        lengths = [_fmt(by.get((s, c)), "plan_length") for c in configs]
+        spans = [_fmt(by.get((s, c)), "makespan") for c in configs]
+        out.write(f"| {s} | " + " | ".join(lengths + spans) + " |\n")
+    return out.getvalue()
+
+
+def run_bench(
+    scenarios: Sequence[str | Path],
+    configs: Sequence[str],
+    *,
+    out_dir: Path,
+    time_limit: float = 300.0,
+    progress: Callable[[str, str], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Runs every scenario x configuration; writes tables.md, runs.csv and runs.json."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = []
+    with tempfile.TemporaryDirectory(dir=out_dir, prefix=".runs.") as tmp:
+        for scenario in scenarios:
+            for config in configs:
+                if progress:
+                    progress("bench", f"{Path(scenario).stem} {config}")
+                row = run_one(scenario, config, time_limit, Path(tmp))
+                row.pop("out", None)
+                rows.append(row)
+                if progress:
+                    progress("bench", f"  {row['status']} total {row.get('total', 0):.2f} s, "
+                             f"length {row.get('plan_length', '-')}, "
+                             f"makespan {row.get('makespan', '-')}")
+    (out_dir / "runs.json").write_text(json.dumps(rows, indent=2) + "\n")
+    fields = ["scenario", "config", "status", "total", "ga", "planning", "merge", "validation",
+              "parallel", "plan_length", "makespan", "goals", "wall", "error"]
+    with (out_dir / "runs.csv").open("w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
+    (out_dir / "tables.md").write_text(tables_markdown(rows, configs))
+    return rows

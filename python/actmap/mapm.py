@@ -1,0 +1,428 @@
+"""MAPM end to end (the paper's Figure 2): a scenario in, a validated parallel plan out.
+
+::
+
+    map + robots ─▶ actuation maps ─▶ waypoint grid (EC table, unfeasible goals, per-robot graph)
+                 ─▶ goal assignment (LB | BC over am | relaxed | hadd costs)        line 1
+                 ─▶ per-robot planning (native GBFS, robots in parallel threads)     line 2
+                 ─▶ merge (concatenation)                                            line 3
+                 ─▶ validation (independent Python validator, full MAP task)         line 4
+                 ─▶ parallelisation (partial order, earliest steps)                  line 5
+
+Every stage is timed; ``plan_scenario`` returns a ``MapmResult`` holding the plans, the
+metrics and the assignment, and can write the run's folder (PDDL, plans, report.json, map.png).
+The PDDL files written are exactly the text the planner parsed, so outside tools (VAL, Fast
+Downward) can check and re-solve the same tasks.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import platform
+import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import coverage, planning, validation
+from ._core import __version__
+from ._errors import InputError
+from .actuation import RobotModel, actuation_maps
+from .assignment import STRATEGIES, Assignment, assign_goals
+from .output_dir import StagedOutput
+from .parallel_plan import ParallelPlan, parallelise
+from .render import RobotLayer, render_map
+from .scenario import PixelRobot, Scenario, load_scenario
+from .waypoints import waypoint_grid
+
+__all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_PATH",
+           "write_actuation_summary"]
+
+COST_SOURCES = ("am", "relaxed", "hadd")
+DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
+
+Progress = Callable[[str, str], None]
+
+
+def _silent(stage: str, detail: str = "") -> None:
+    del stage, detail
+
+
+@dataclass(frozen=True)
+class MapmConfig:
+    """How to run MAPM. ``time_limit`` (seconds) and ``max_expansions`` bound each search."""
+
+    strategy: str = "lb"
+    costs: str = "am"
+    centralized: bool = False
+    time_limit: float | None = None
+    max_expansions: int | None = None
+
+    def checked(self) -> MapmConfig:
+        strategy, costs = self.strategy.lower(), self.costs.lower()
+        if strategy not in STRATEGIES:
+            raise InputError(f"config: unknown strategy {self.strategy!r} (expected lb or bc)")
+        if costs not in COST_SOURCES:
+            raise InputError(f"config: unknown cost source {self.costs!r} "
+                             f"(expected one of {', '.join(COST_SOURCES)})")
+        if self.time_limit is not None and not self.time_limit > 0:
+            raise InputError(f"config: time_limit must be > 0 seconds, got {self.time_limit}")
+        return MapmConfig(strategy, costs, self.centralized, self.time_limit, self.max_expansions)
+
+
+@dataclass
+class MapmResult:
+    """Everything a run produced. ``report`` is the content of report.json."""
+
+    scenario: Scenario
+    config: MapmConfig
+    report: dict[str, Any]
+    plan: list[str]
+    parallel_plan: ParallelPlan | None
+    agent_plans: dict[str, list[str]]
+    domain: str
+    problem: str
+    agent_problems: dict[str, str]
+    assignment: Assignment | None
+    grid: Any = field(repr=False)
+    maps: list[Any] = field(repr=False)
+    occupancy: Any = field(repr=False)
+    robots: list[PixelRobot] = field(repr=False)
+
+    @property
+    def valid(self) -> bool:
+        return bool(self.report["valid"])
+
+    @property
+    def plan_length(self) -> int:
+        return int(self.report["plan_length"])
+
+    @property
+    def makespan(self) -> int:
+        return int(self.report["makespan"])
+
+    def parallel_plan_lines(self) -> list[str]:
+        """``step: (action ...)`` lines, steps from 0 (empty for an invalid plan)."""
+        return self.parallel_plan.lines(self.plan) if self.parallel_plan else []
+
+    def write(self, out_dir: str | Path) -> Path:
+        """Writes the run's folder atomically (see ``output_dir``)."""
+        with StagedOutput(out_dir) as out:
+            self._write_into(out.path)
+            return out.commit()
+
+    def _write_into(self, folder: Path) -> None:
+        (folder / "domain.pddl").write_text(self.domain)
+        (folder / "problem.pddl").write_text(self.problem)
+        agents = folder / "agents"
+        agents.mkdir()
+        for name, text in self.agent_problems.items():
+            (agents / f"{name}.pddl").write_text(text)
+        if self.valid:
+            (folder / "plan.txt").write_text(_ipc_plan(self.plan))
+            (folder / "parallel_plan.txt").write_text(
+                "".join(line + "\n" for line in self.parallel_plan_lines()))
+        (folder / "report.json").write_text(json.dumps(self.report, indent=2) + "\n")
+        render_map(folder / "map.png", self.occupancy.occupied, self._layers(),
+                   [tuple(p) for p in self._unfeasible_pixels()])
+
+    def _unfeasible_pixels(self) -> list[list[int]]:
+        return [self.report["waypoints"][name] for name in self.report["unfeasible_goals"]]
+
+    def _layers(self) -> list[RobotLayer]:
+        layers = []
+        for robot, amap in zip(self.robots, self.maps):
+            path = [robot.start]
+            for action in self.agent_plans.get(robot.name, []):
+                parts = action.strip("()").split()
+                if parts[0] == "navigate":
+                    path.append(_cell_centre(self.grid, self.occupancy.occupied.shape,
+                                             parts[3]))
+            layers.append(RobotLayer(amap.actuation, robot.start, path))
+        return layers
+
+
+def _ipc_plan(plan: list[str]) -> str:
+    return "".join(a + "\n" for a in plan) + f"; cost = {len(plan)} (unit cost)\n"
+
+
+def _cell_centre(grid: Any, shape: tuple[int, int], name: str) -> tuple[int, int]:
+    """Centre pixel of waypoint ``wp_<row>_<col>`` (the grid's cell convention)."""
+    _, i, j = name.split("_")
+    s = grid.spacing
+    r0, c0 = int(i) * s, int(j) * s
+    r1, c1 = min(r0 + s, shape[0]), min(c0 + s, shape[1])
+    return (r0 + r1 - 1) // 2, (c0 + c1 - 1) // 2
+
+
+def _versions() -> dict[str, str]:
+    return {"actmap": __version__, "python": platform.python_version(),
+            "numpy": np.__version__, "platform": platform.platform()}
+
+
+def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str],
+                feasible_goals: np.ndarray) -> np.ndarray:
+    """costs[robot, goal] from the configured source (-1: the robot cannot achieve it)."""
+    if config.costs == "am":
+        return np.stack([np.asarray(r.estimated_cost, dtype=np.int64) for r in grid.robots])
+    # Without EC (the paper's baseline): each robot gets every goal some robot can achieve and
+    # the planner's relaxed exploration finds which it can reach, at what cost.
+    facts = [f"(actuated {goal_names[g]})" for g in feasible_goals]
+
+    def one(index: int) -> np.ndarray:
+        text = coverage.agent_problem(grid, index, feasible_goals, require_feasible=False)
+        task = planning.Task.from_pddl(domain, text)
+        if config.costs == "relaxed":
+            values = planning.relaxed_plan_costs(task, facts)
+        else:
+            values = planning.relaxed_costs(task, kind="hadd", facts=facts)
+        row = np.full(len(goal_names), -1, dtype=np.int64)
+        row[feasible_goals] = np.asarray(values, dtype=np.int64)
+        return row
+
+    with ThreadPoolExecutor(max_workers=max(1, len(grid.robots))) as pool:
+        return np.stack(list(pool.map(one, range(len(grid.robots)))))
+
+
+def plan_scenario(
+    scenario: Scenario | str | Path,
+    strategy: str | None = None,
+    costs: str | None = None,
+    *,
+    config: MapmConfig | None = None,
+    centralized: bool | None = None,
+    time_limit: float | None = None,
+    progress: Progress | None = None,
+    out_dir: str | Path | None = None,
+) -> MapmResult:
+    """Runs MAPM on ``scenario`` (a Scenario or a scenario file).
+
+    Keyword arguments override ``config``. With ``out_dir`` the run's folder is written
+    atomically (checked writable before any work). An invalid merged plan is never reported as a
+    solution: ``report["valid"]`` is False, and plan files are not written.
+    """
+    t_start = time.perf_counter()
+    base = config or MapmConfig()
+    config = MapmConfig(
+        strategy=strategy or base.strategy,
+        costs=costs or base.costs,
+        centralized=base.centralized if centralized is None else centralized,
+        time_limit=base.time_limit if time_limit is None else time_limit,
+        max_expansions=base.max_expansions,
+    ).checked()
+    say = progress or _silent
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    with contextlib.ExitStack() as stack:
+        # Made first, so that an unwritable destination fails before any work.
+        staged = stack.enter_context(StagedOutput(out_dir)) if out_dir is not None else None
+        result = _run(scenario, config, say, t_start)
+        if staged is not None:
+            say("writing", str(staged.target))
+            result._write_into(staged.path)
+            staged.commit()
+    say("done", f"valid={result.valid} plan length {result.plan_length} "
+        f"makespan {result.makespan} in {result.report['times']['total']:.2f} s")
+    return result
+
+
+def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) -> MapmResult:
+    times: dict[str, float] = {}
+    tick = time.perf_counter()
+
+    def lap(key: str) -> None:
+        nonlocal tick
+        now = time.perf_counter()
+        times[key] = times.get(key, 0.0) + now - tick
+        tick = now
+
+    say("loading", str(scenario.map_path))
+    occupancy = scenario.load_map()
+    robots = scenario.robot_pixels(occupancy)
+    lap("map_load")
+
+    say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
+        f"{occupancy.occupied.shape[0]} px")
+    models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
+    maps = actuation_maps(occupancy.occupied, models)
+    lap("actuation_maps")
+    grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
+                         names=[r.name for r in robots])
+    lap("waypoint_grid")
+
+    goal_ids = np.asarray(grid.goals)
+    goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
+    unfeasible_mask = np.asarray(grid.unfeasible, dtype=bool)
+    feasible_goals = np.flatnonzero(~unfeasible_mask)
+    domain = DOMAIN_PATH.read_text()
+    problem = coverage.full_problem(grid, name=scenario.name)
+    lap("task_generation")
+    say("waypoint grid", f"{len(goal_names)} goal waypoints, {len(feasible_goals)} feasible, "
+        f"spacing {scenario.waypoint_spacing} px")
+
+    assignment: Assignment | None = None
+    agent_problems: dict[str, str] = {}
+    agent_plans: dict[str, list[str]] = {}
+    robot_reports: dict[str, dict[str, Any]] = {}
+    failures: list[dict[str, Any]] = []
+    limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
+
+    if config.centralized:
+        say("planning", "centralized: one search over the full task")
+        task = planning.Task.from_pddl(domain, problem)
+        result = planning.solve(task, **limits)
+        lap("planning")
+        plan = [str(a) for a in result.plan] if result.status == "solved" else []
+        if result.status != "solved":
+            failures.append({"robot": None, "status": result.status})
+        robot_reports["centralized"] = _search_report(result)
+        for robot in robots:
+            agent_plans[robot.name] = [a for a in plan if a.split()[1] == robot.name.lower()]
+        assigned = _actuated_by(plan, robots)
+        lap("merge")
+    else:
+        say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
+        costs = _cost_table(config, grid, domain, goal_names, feasible_goals)
+        assignment = assign_goals(costs, config.strategy)
+        lap("assignment")
+        planners = list(assignment.planning_robots)
+        for r in planners:
+            agent_problems[robots[r].name] = coverage.agent_problem(
+                grid, r, np.asarray(assignment.goals_of[r]))
+        lap("task_generation")
+        say("planning", f"{len(planners)} robots in parallel")
+        tasks = [planning.Task.from_pddl(domain, agent_problems[robots[r].name])
+                 for r in planners]
+        results = planning.solve_many(tasks, **limits)
+        lap("planning")
+        for r, res in zip(planners, results):
+            name = robots[r].name
+            robot_reports[name] = _search_report(res) | {"goals": len(assignment.goals_of[r])}
+            if res.status == "solved":
+                agent_plans[name] = [str(a) for a in res.plan]
+            else:
+                failures.append({"robot": name, "status": res.status})
+                say("planning", f"robot {name}: {res.status}")
+        # Merge (MAPM line 3): concatenation in robot order.
+        plan = [a for r in planners for a in agent_plans.get(robots[r].name, [])]
+        assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
+                    for r in range(len(robots))}
+        lap("merge")
+
+    valid, reason = False, "planning failed: " + ", ".join(
+        f"{f['robot'] or 'centralized'}: {f['status']}" for f in failures)
+    schedule: ParallelPlan | None = None
+    if not failures:
+        say("validation", f"{len(plan)} actions against the full task")
+        verdict = validation.validate(domain, problem, plan)
+        valid, reason = bool(verdict.valid), verdict.reason
+        lap("validation")
+        if valid:
+            say("parallelisation", "")
+            schedule = parallelise(validation.ground_effects(domain, problem, plan))
+            lap("parallelisation")
+        else:
+            say("validation", f"INVALID: {reason}")
+    for key in ("assignment", "validation", "parallelisation", "merge"):
+        times.setdefault(key, 0.0)
+    times["total"] = time.perf_counter() - t_start
+
+    report = {
+        "name": scenario.name,
+        "valid": valid,
+        "reason": "" if valid else reason,
+        "plan_length": len(plan) if valid else 0,
+        "makespan": schedule.makespan if schedule else 0,
+        "goals": int(len(feasible_goals)),
+        "waypoints": {n: [int(v) for v in p] for n, p in zip(goal_names, grid.goal_pixels)},
+        "unfeasible_goals": [goal_names[g] for g in np.flatnonzero(unfeasible_mask)],
+        "assignment": assigned,
+        "times": times,
+        "config": asdict(config) | {
+            "scenario": str(scenario.source or scenario.name),
+            "map": str(scenario.map_path),
+            "waypoint_spacing": scenario.waypoint_spacing,
+            "robots": [asdict(r) for r in robots],
+        },
+        "robots": robot_reports,
+        "failures": failures,
+        "versions": _versions(),
+    }
+    return MapmResult(scenario, config, report, plan if valid else [], schedule, agent_plans,
+                      domain, problem, agent_problems, assignment, grid, maps, occupancy, robots)
+
+
+def _search_report(result: Any) -> dict[str, Any]:
+    stats = result.stats
+    keys = ("expansions", "evaluations", "generated", "search_time", "grounding_time",
+            "parse_time", "peak_memory_kb", "plan_length")
+    out: dict[str, Any] = {"status": result.status}
+    for key in keys:
+        value = stats[key] if isinstance(stats, dict) else getattr(stats, key, None)
+        if value is not None:
+            out[key] = value
+    return out
+
+
+def _actuated_by(plan: list[str], robots: list[PixelRobot]) -> dict[str, list[str]]:
+    """For a centralized plan: the goals each robot actuated (the implied assignment)."""
+    by_lower = {r.name.lower(): r.name for r in robots}
+    out: dict[str, list[str]] = {r.name: [] for r in robots}
+    for action in plan:
+        parts = action.strip("()").split()
+        if parts[0] == "actuate":
+            out[by_lower[parts[1]]].append(parts[3])
+    return {k: sorted(set(v)) for k, v in out.items()}
+
+
+def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path) -> dict:
+    """The actuation-map stage alone: writes ``map.png`` and ``summary.json`` into out_dir."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    with StagedOutput(out_dir) as out:
+        t0 = time.perf_counter()
+        occupancy = scenario.load_map()
+        robots = scenario.robot_pixels(occupancy)
+        models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
+        maps = actuation_maps(occupancy.occupied, models)
+        t1 = time.perf_counter()
+        grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
+                             names=[r.name for r in robots])
+        t2 = time.perf_counter()
+        names = [grid.waypoint_name(int(c)) for c in grid.goals]
+        unfeasible = np.asarray(grid.unfeasible, dtype=bool)
+        summary = {
+            "name": scenario.name,
+            "map": str(scenario.map_path),
+            "shape": list(occupancy.occupied.shape),
+            "resolution": occupancy.resolution,
+            "waypoint_spacing": scenario.waypoint_spacing,
+            "goals": int((~unfeasible).sum()),
+            "waypoints": {n: [int(v) for v in p] for n, p in zip(names, grid.goal_pixels)},
+            "unfeasible_goals": [names[g] for g in np.flatnonzero(unfeasible)],
+            "robots": {
+                r.name: {
+                    "radius_px": r.radius, "actuation_radius_px": r.actuation_radius,
+                    "start_px": list(r.start),
+                    "navigable_px": int(np.count_nonzero(m.navigable)),
+                    "actuation_px": int(np.count_nonzero(m.actuation)),
+                    "feasible_goals": int(np.count_nonzero(np.asarray(g.estimated_cost) >= 0)),
+                    "estimated_cost": {n: int(c) for n, c in zip(names, g.estimated_cost)
+                                       if c >= 0},
+                }
+                for r, m, g in zip(robots, maps, grid.robots)
+            },
+            "times": {"actuation_maps": t1 - t0, "waypoint_grid": t2 - t1},
+            "versions": _versions(),
+        }
+        (out.path / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        render_map(out.path / "map.png", occupancy.occupied,
+                   [RobotLayer(m.actuation, r.start) for r, m in zip(robots, maps)],
+                   [tuple(summary["waypoints"][n]) for n in summary["unfeasible_goals"]])
+        out.commit()
+    return summary
