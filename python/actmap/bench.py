@@ -17,7 +17,6 @@ import io
 import json
 import subprocess
 import sys
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -126,24 +125,25 @@ def run_bench(
     time_limit: float = 300.0,
     progress: Callable[[str, str], None] | None = None,
 ) -> list[dict[str, Any]]:
-    """Runs every scenario x configuration; writes tables.md, runs.csv and runs.json."""
+    """Runs every scenario x configuration; writes tables.md, runs.csv and runs.json, and keeps
+    each run's folder under ``out_dir/runs/<scenario>-<config>``."""
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = []
-    with tempfile.TemporaryDirectory(dir=out_dir, prefix=".runs.") as tmp:
-        for scenario in scenarios:
-            for config in configs:
-                if progress:
-                    progress("bench", f"{Path(scenario).stem} {config}")
-                row = run_one(scenario, config, time_limit, Path(tmp))
-                row.pop("out", None)
-                rows.append(row)
-                if progress:
-                    progress("bench", f"  {row['status']} total {row.get('total', 0):.2f} s, "
-                             f"length {row.get('plan_length', '-')}, "
-                             f"makespan {row.get('makespan', '-')}")
+    runs = out_dir / "runs"
+    runs.mkdir(exist_ok=True)
+    for scenario in scenarios:
+        for config in configs:
+            if progress:
+                progress("bench", f"{Path(scenario).stem} {config}")
+            row = run_one(scenario, config, time_limit, runs)
+            rows.append(row)
+            if progress:
+                progress("bench", f"  {row['status']} total {row.get('total', 0):.2f} s, "
+                         f"length {row.get('plan_length', '-')}, "
+                         f"makespan {row.get('makespan', '-')}")
     (out_dir / "runs.json").write_text(json.dumps(rows, indent=2) + "\n")
     fields = ["scenario", "config", "status", "total", "ga", "planning", "merge", "validation",
-              "parallel", "plan_length", "makespan", "goals", "wall", "error"]
+              "parallel", "plan_length", "makespan", "goals", "wall", "error", "out"]
     with (out_dir / "runs.csv").open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()
