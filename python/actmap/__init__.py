@@ -3,8 +3,10 @@
 The compiled core lives in the private module ``actmap._core``; this package is its typed face.
 """
 
+from . import validation
 from ._core import __version__
 from ._errors import GridError, InputError, MapError, PddlError, PlanningError, RobotError
+from .validation import ValidationResult, validate
 
 __all__ = [
     "__version__",
@@ -14,4 +16,7 @@ __all__ = [
     "GridError",
     "PddlError",
     "PlanningError",
+    "validation",
+    "validate",
+    "ValidationResult",
 ]
