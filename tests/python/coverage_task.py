@@ -2,7 +2,7 @@
 
 One robot on a W x H waypoint grid (4-connected), actuating from each waypoint itself and its 8
 neighbours, every waypoint a goal; the plan walks the grid in boustrophedon order, actuating
-each waypoint it stands on. A 72 x 72 grid gives about 1.6 MB of PDDL and a 10,367-step plan.
+each waypoint it stands on. A 72 x 72 grid gives 2.6 MB of PDDL and a 10,367-step plan.
 
 Run ``python tests/python/coverage_task.py [W H]`` to print parse and validate times.
 """

@@ -27,10 +27,10 @@ from coverage_task import coverage_problem_text, snake_plan
 from val_runner import val_accepts, val_unusable_reason
 
 ROOT = Path(__file__).resolve().parents[2]
-IPC = Path("/work/shared/benchmarks/ipc")
 COVERAGE = ROOT / "data" / "domains" / "coverage.pddl"
 FIXTURES = Path(__file__).parent / "fixtures"
 
+IPC = FIXTURES / "ipc"  # copies of the shared IPC files, so a clean clone runs the suite
 GRIPPER = (IPC / "gripper" / "domain.pddl", IPC / "gripper" / "prob01.pddl")
 BLOCKS = (IPC / "blocks" / "domain.pddl", IPC / "blocks" / "probBLOCKS-4-0.pddl")
 TINY = (COVERAGE, FIXTURES / "coverage_tiny.pddl")
@@ -120,6 +120,9 @@ CASES = [
     Case("coverage-wrong-type", TINY, _replaced(TINY_PLAN, 1, "(navigate w0 w0 w1)"), False, 1,
          "type mismatch: argument 1 'w0' is of type waypoint, but ?r wants robot"),
     Case("typed-wrong-subtype", TYPED, _replaced(TYPED_PLAN, 0, "(load c1)"), False, 0,
+         "type mismatch: argument 1 'c1' is of type car, but ?t wants truck"),
+    # c1 stands at the depot, so only the type (car, not truck) makes this load wrong
+    Case("typed-only-the-type-is-wrong", TYPED, ["(drive c1 a depot)", "(load c1)"], False, 1,
          "type mismatch: argument 1 'c1' is of type car, but ?t wants truck"),
     Case("typed-constant-not-a-vehicle", TYPED, _replaced(TYPED_PLAN, 3, "(reset depot b)"),
          False, 3, "type mismatch: argument 1 'depot' is of type place"),
@@ -289,7 +292,7 @@ def test_cli_exit_codes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
 
 @pytest.mark.slow
 def test_large_coverage_task_is_fast() -> None:
-    """A generated 72x72 grid (5184 waypoints, ~1.6 MB of PDDL) and a 10,367-step plan: the
+    """A generated 72x72 grid (5184 waypoints, 2.6 MB of PDDL) and a 10,367-step plan: the
     brief asks for well under a second each; the bound here is loose for slow CI machines."""
     text = coverage_problem_text(72, 72)
     assert len(text) > 1_000_000

@@ -99,12 +99,15 @@ def test_action_costs_are_tolerated() -> None:
     assert problem.init == frozenset({("at", "r1", "home")})
 
 
-@pytest.mark.parametrize(
-    "folder",
-    sorted(p.name for p in IPC.iterdir()) if IPC.is_dir() else [],
-)
+IPC_FOLDERS = ["blocks", "depot", "driverlog", "gripper", "logistics00", "miconic", "rovers",
+               "satellite", "visitall-sat11-strips", "zenotravel"]
+
+
+@pytest.mark.parametrize("folder", IPC_FOLDERS)
 def test_every_ipc_problem_parses(folder: str) -> None:
-    """Every shipped IPC problem reads against its folder's domain (each has one domain.pddl)."""
+    """Every shared IPC problem reads against its folder's domain (each has one domain.pddl)."""
+    if not (IPC / folder).is_dir():
+        pytest.skip(f"the shared IPC benchmarks are not on this machine ({IPC / folder})")
     domain = parse_domain(IPC / folder / "domain.pddl")
     problems = [p for p in sorted((IPC / folder).glob("*.pddl")) if p.name != "domain.pddl"]
     assert problems

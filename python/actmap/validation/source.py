@@ -2,8 +2,9 @@
 
 The validator accepts either, so every reader first turns its argument into ``(text, name)``;
 the name is what error messages print before ``:line`` (the path, or ``<domain>`` for text).
-A string is taken as text when it holds a parenthesis or a line break (no sane path does, and
-every PDDL or plan text with content does), otherwise as a path.
+A string naming an existing file is a path; otherwise it is taken as text when it holds a
+parenthesis or a line break (every PDDL or plan text with content does), and as a path (that
+will then be reported missing) when it does not.
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ Source = Union[str, "os.PathLike[str]"]
 def is_inline_text(source: Source) -> bool:
     """Whether ``source`` is the text itself rather than the path of a file holding it."""
     if not isinstance(source, str):
+        return False
+    if "\n" not in source and len(source) < 4096 and os.path.isfile(source):
         return False
     return "(" in source or "\n" in source or not source.strip()
 
