@@ -25,7 +25,7 @@ from pathlib import Path
 
 from actmap import validation
 from actmap.bench import PAPER_CONFIGS, run_bench, tables_markdown
-from actmap.parallel_plan import parallelise
+from actmap.parallel_plan import parallelise, plan_effects
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -134,8 +134,7 @@ def main() -> int:
             verdict = validation.validate(run / "domain.pddl", run / "problem.pddl", fd["plan"])
             fd["valid"] = bool(verdict.valid)
             if verdict.valid:
-                effects = validation.ground_effects(run / "domain.pddl", run / "problem.pddl",
-                                                    fd["plan"])
+                effects = plan_effects(validation.parse_domain(run / "domain.pddl"), fd["plan"])
                 fd["makespan"] = parallelise(effects).makespan
         fd.pop("plan", None)
         fd_rows[row["scenario"]] = fd

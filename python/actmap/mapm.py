@@ -35,7 +35,7 @@ from ._errors import InputError
 from .actuation import RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .output_dir import StagedOutput
-from .parallel_plan import ParallelPlan, parallelise
+from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
 from .scenario import PixelRobot, Scenario, load_scenario
 from .waypoints import waypoint_grid
@@ -319,12 +319,13 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     schedule: ParallelPlan | None = None
     if not failures:
         say("validation", f"{len(plan)} actions against the full task")
-        verdict = validation.validate(domain, problem, plan)
+        domain_model = validation.parse_domain(domain)
+        verdict = validation.validate(domain_model, problem, plan)
         valid, reason = bool(verdict.valid), verdict.reason
         lap("validation")
         if valid:
             say("parallelisation", "")
-            schedule = parallelise(validation.ground_effects(domain, problem, plan))
+            schedule = parallelise(plan_effects(domain_model, plan))
             lap("parallelisation")
         else:
             say("validation", f"INVALID: {reason}")

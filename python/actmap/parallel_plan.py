@@ -22,8 +22,15 @@ from __future__ import annotations
 
 from collections.abc import Hashable, Iterable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-__all__ = ["GroundEffects", "ParallelPlan", "parallelise"]
+from ._errors import InputError
+
+if TYPE_CHECKING:
+    from .validation import Domain
+    from .validation.plan import PlanLike
+
+__all__ = ["GroundEffects", "ParallelPlan", "parallelise", "plan_effects"]
 
 Atom = Hashable
 
@@ -96,3 +103,45 @@ def parallelise(plan: Iterable[GroundEffects]) -> ParallelPlan:
             if max_add.get(p, -1) < earliest:
                 max_add[p] = earliest
     return ParallelPlan(tuple(step_of))
+
+
+def plan_effects(domain: Domain, plan: PlanLike) -> list[GroundEffects]:
+    """Grounds each step of ``plan`` on ``domain`` (the validator's model) into its effects.
+
+    Only the action schemas are needed: a step's atoms are the schema's with parameters replaced
+    by the step's arguments (domain constants stand for themselves). Run it on a validated plan;
+    an unknown action or a wrong arity raises InputError.
+    """
+    from .validation import as_plan_steps
+
+    cache: dict[str, tuple] = {}
+    out: list[GroundEffects] = []
+    for step in as_plan_steps(plan):
+        schema = cache.get(step.name)
+        if schema is None:
+            action = domain.actions.get(step.name)
+            if action is None:
+                raise InputError(f"plan_effects: unknown action '{step.name}'")
+            slots = {p.name: k for k, p in enumerate(action.parameters)}
+
+            def compile_atoms(atoms: tuple, slots: dict = slots) -> tuple:
+                return tuple((a[0], tuple(slots.get(t, t) for t in a[1:])) for a in atoms)
+
+            schema = (len(action.parameters), compile_atoms(action.positive_preconditions),
+                      compile_atoms(action.negative_preconditions),
+                      compile_atoms(action.add_effects), compile_atoms(action.delete_effects))
+            cache[step.name] = schema
+        arity, pos, neg, add, delete = schema
+        args = step.args
+        if len(args) != arity:
+            raise InputError(f"plan_effects: {step}: action '{step.name}' takes {arity} "
+                             f"arguments, got {len(args)}")
+
+        def ground(atoms: tuple, args: Sequence[str] = args) -> frozenset:
+            return frozenset(
+                (name, *(args[t] if isinstance(t, int) else t for t in terms))
+                for name, terms in atoms
+            )
+
+        out.append(GroundEffects(ground(pos), ground(add), ground(delete), ground(neg)))
+    return out

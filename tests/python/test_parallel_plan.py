@@ -79,3 +79,18 @@ def test_schedules_of_valid_plans_are_valid_and_reach_the_same_state(init, candi
     schedule = parallelise(plan)
     assert len(schedule.step_of) == len(plan)
     assert _apply_steps(init, plan, schedule) == state
+
+
+def test_plan_effects_ground_the_domain_schemas():
+    from pathlib import Path
+
+    from actmap.parallel_plan import plan_effects
+    from actmap.validation import parse_domain
+
+    domain = parse_domain(Path(__file__).resolve().parents[2] / "data/domains/coverage.pddl")
+    plan = ["(actuate r1 a a)", "(actuate r1 a b)", "(navigate r1 a b)", "(actuate r1 b c)"]
+    effects = plan_effects(domain, plan)
+    assert effects[2] == GroundEffects(frozenset({("at", "r1", "a"), ("connected", "r1", "a", "b")}),
+                                       frozenset({("at", "r1", "b")}),
+                                       frozenset({("at", "r1", "a")}))
+    assert parallelise(effects).step_of == (0, 0, 1, 2)

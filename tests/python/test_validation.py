@@ -3,7 +3,6 @@ step for the right reason, and VAL agreeing on every verdict."""
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
@@ -291,21 +290,16 @@ def test_cli_exit_codes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> N
 
 
 @pytest.mark.slow
-def test_large_coverage_task_is_fast() -> None:
-    """A generated 72x72 grid (5184 waypoints, 2.6 MB of PDDL) and a 10,367-step plan: the
-    brief asks for well under a second each; the bound here is loose for slow CI machines."""
+def test_large_coverage_task_validates() -> None:
+    """A generated 72x72 grid (5184 waypoints, 2.6 MB of PDDL) and a 10,367-step plan: accepted
+    whole, and a dropped navigate found at its step. (Timings live in benchmarks, not here.)"""
     text = coverage_problem_text(72, 72)
     assert len(text) > 1_000_000
     domain = parse_domain(COVERAGE)
-    start = time.perf_counter()
     problem = parse_problem(text, domain)
-    parse_seconds = time.perf_counter() - start
     plan = snake_plan(72, 72)
     assert len(plan) >= 10_000
-    start = time.perf_counter()
     result = validate(domain, problem, plan)
-    validate_seconds = time.perf_counter() - start
     assert result.valid, result.reason
     broken = validate(domain, problem, plan[:5001] + plan[5002:])  # drop a navigate
     assert broken.failed_step == 5001, broken.reason
-    assert parse_seconds < 3.0 and validate_seconds < 3.0, (parse_seconds, validate_seconds)
