@@ -1,1 +1,2 @@
-# Tests of the actuation part: actmap_add_test(test_actuation <sources>)
+# Tests of the actuation part.
+actmap_add_test(test_actuation morphology_test.cpp actuation_map_test.cpp waypoint_grid_test.cpp)

@@ -1,0 +1,96 @@
+#pragma once
+/// \file
+/// The downsampled waypoint grid G' (Sec. II-D), the estimated costs EC (eq. 9) and each
+/// robot's cell graph, from which the coverage task is generated.
+///
+/// Cells. With spacing s (the paper's s_r; 10 for "H", 15 for "L"), cell (i, j) covers pixel
+/// rows [i*s, min((i+1)*s, H)) and columns [j*s, min((j+1)*s, W)); there are ceil(H/s) x
+/// ceil(W/s) cells, cell id = i * cell_cols + j, the centre pixel is
+/// ((r0 + r1 - 1) / 2, (c0 + c1 - 1) / 2) (integer division). Goal waypoints are the cells whose
+/// centre pixel is free in the occupancy map, in ascending id order.
+///
+/// Per robot (navigable set L, actuation radius a, connectivity k of its ActuationMap):
+/// - it can stand on a cell holding any pixel of L;
+/// - two k-neighbouring cells are connected when a pixel of L in one is a k-neighbour of a
+///   pixel of L in the other;
+/// - from a cell it reaches (can actuate) every goal whose centre pixel lies within a of one of
+///   that cell's pixels of L;
+/// - its start cell holds its start pixel;
+/// - estimated_cost[g] = ceil(AM(centre(g)) / s) (eq. 9), -1 when the centre lies outside A;
+/// - task_cost[g] = 1 + the fewest cell-graph steps from the start cell to a cell that reaches
+///   g: the exact optimum of the generated task for g alone, -1 when no cell reaches g.
+///
+/// Equivalence (the design): estimated_cost[g] >= 0 <=> task_cost[g] >= 0. Indeed the centre
+/// is in A iff some pixel of L lies within a of it iff the cell holding that pixel reaches g;
+/// and every cell holding a pixel of L is connected to the start cell, because L is
+/// k-connected and k-neighbouring pixels lie in equal or k-neighbouring cells. So EC never
+/// calls a goal feasible that the generated task cannot achieve, nor the other way round.
+
+#include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/robot_cells.hpp"
+#include "actmap/grid/occupancy_view.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace actmap::actuation {
+
+/// Waypoint cells, goal waypoints and per-robot cell graphs over one occupancy map.
+class WaypointGrid {
+  public:
+    /// Assembles a grid; build_waypoint_grid() is the way to make a correct one.
+    WaypointGrid(int spacing, int rows, int cols, std::vector<std::int32_t> goals,
+                 std::vector<std::int32_t> goal_pixels, std::vector<std::uint8_t> unfeasible,
+                 std::vector<RobotCells> robots);
+
+    /// Spacing s_r in pixels.
+    int spacing() const { return spacing_; }
+    /// Pixel rows of the map.
+    int rows() const { return rows_; }
+    /// Pixel columns of the map.
+    int cols() const { return cols_; }
+    /// ceil(rows / spacing).
+    int cell_rows() const { return cell_rows_; }
+    /// ceil(cols / spacing).
+    int cell_cols() const { return cell_cols_; }
+    /// Goal cell ids, ascending.
+    const std::vector<std::int32_t>& goals() const { return goals_; }
+    /// Flattened (row, col) centre pixels of the goals, goal order.
+    const std::vector<std::int32_t>& goal_pixels() const { return goal_pixels_; }
+    /// Per goal: feasible for no robot.
+    const std::vector<std::uint8_t>& unfeasible() const { return unfeasible_; }
+    /// Per-robot facts, in the order of the maps given.
+    const std::vector<RobotCells>& robots() const { return robots_; }
+
+    /// Pixel bounds {r0, r1, c0, c1} (half-open) of a cell.
+    std::array<int, 4> cell_bounds(std::int32_t cell) const;
+    /// Centre pixel {row, col} of a cell.
+    std::array<int, 2> centre_pixel(std::int32_t cell) const;
+    /// The cell holding pixel (row, col), which must lie in the map.
+    std::int32_t cell_of_pixel(int row, int col) const;
+    /// "wp_<cell row>_<cell col>"; throws GridError for an id outside the grid.
+    std::string waypoint_name(std::int32_t cell) const;
+
+  private:
+    int spacing_;
+    int rows_;
+    int cols_;
+    int cell_rows_;
+    int cell_cols_;
+    std::vector<std::int32_t> goals_;
+    std::vector<std::int32_t> goal_pixels_;
+    std::vector<std::uint8_t> unfeasible_;
+    std::vector<RobotCells> robots_;
+};
+
+/// Builds the grid for robots' actuation maps over `map` (all of the map's shape), one thread
+/// per robot. `names`, when not empty, renames the robots (one name per map). Throws GridError
+/// when spacing < 1 or the name count is wrong, MapError on a shape mismatch, RobotError on
+/// duplicate names.
+WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
+                                 const std::vector<const ActuationMap*>& maps, int spacing,
+                                 const std::vector<std::string>& names = {});
+
+} // namespace actmap::actuation

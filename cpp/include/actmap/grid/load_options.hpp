@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// Options of `load_occupancy_map`.
+
+#include <optional>
+
+namespace actmap::grid {
+
+/// What the caller may override when loading a map file.
+struct LoadOptions {
+    /// Metres per pixel. Images and Moving AI maps: 1.0 when not given. ROS yaml: the file's
+    /// `resolution` unless given here.
+    std::optional<double> resolution;
+    /// Occupancy threshold in [0, 1]: a pixel is an obstacle when its occupancy p is above it.
+    /// Images: 0.5 when not given. ROS yaml: overrides the file's `occupied_thresh`. Moving AI
+    /// maps have no grey levels: giving a threshold for them is a MapError.
+    std::optional<double> threshold;
+};
+
+} // namespace actmap::grid

@@ -1,0 +1,200 @@
+#include "actmap/actuation/actuation_map.hpp"
+
+#include "actmap/actuation/morphology.hpp"
+#include "actmap/errors.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <memory>
+#include <set>
+#include <thread>
+
+namespace actmap::actuation {
+
+ActuationMap::ActuationMap(RobotModel robot, int connectivity, int rows, int cols,
+                           std::vector<std::uint8_t> free, std::vector<std::uint8_t> navigable,
+                           std::vector<std::uint8_t> actuation, std::vector<std::int32_t> distance,
+                           std::vector<std::int32_t> cost)
+    : robot_(std::move(robot)), connectivity_(connectivity), rows_(rows), cols_(cols),
+      free_(std::move(free)), navigable_(std::move(navigable)), actuation_(std::move(actuation)),
+      distance_(std::move(distance)), cost_(std::move(cost)) {
+    const std::size_t size = static_cast<std::size_t>(rows_) * cols_;
+    if (free_.size() != size || navigable_.size() != size || actuation_.size() != size ||
+        distance_.size() != size || cost_.size() != size) {
+        throw MapError("robot '" + robot_.name + "': actuation map arrays do not match the " +
+                       std::to_string(rows_) + " x " + std::to_string(cols_) + " map");
+    }
+}
+
+std::size_t ActuationMap::navigable_count() const {
+    return static_cast<std::size_t>(std::count(navigable_.begin(), navigable_.end(), 1));
+}
+
+std::size_t ActuationMap::actuation_count() const {
+    return static_cast<std::size_t>(std::count(actuation_.begin(), actuation_.end(), 1));
+}
+
+namespace {
+
+std::string who(const RobotModel& robot) { return "robot '" + robot.name + "'"; }
+
+void validate(const grid::OccupancyView& map, const RobotModel& robot, int connectivity) {
+    if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
+        throw MapError(who(robot) + ": the occupancy grid is empty");
+    }
+    if (connectivity != 4 && connectivity != 8) {
+        throw RobotError(who(robot) + ": connectivity must be 4 or 8, got " +
+                         std::to_string(connectivity));
+    }
+    if (robot.radius < 0) {
+        throw RobotError(who(robot) + ": radius must be >= 0 px, got " +
+                         std::to_string(robot.radius));
+    }
+    if (robot.actuation_radius < -1) {
+        throw RobotError(who(robot) + ": actuation radius must be >= 0 px, got " +
+                         std::to_string(robot.actuation_radius));
+    }
+    // A free pixel needs radius + 1 pixels to every image edge, so a disk of 2r + 1 pixels must
+    // fit in the smaller side; this is exactly "C_free of an empty map is not empty".
+    if (2LL * robot.radius + 1 > std::min(map.rows, map.cols)) {
+        throw RobotError(who(robot) + ": radius " + std::to_string(robot.radius) +
+                         " px is larger than the " + std::to_string(map.rows) + " x " +
+                         std::to_string(map.cols) + " map (2r + 1 must be <= min(H, W))");
+    }
+    const std::string start =
+        "start (" + std::to_string(robot.start_row) + ", " + std::to_string(robot.start_col) + ")";
+    if (!map.contains(robot.start_row, robot.start_col)) {
+        throw RobotError(who(robot) + ": " + start + " lies outside the " +
+                         std::to_string(map.rows) + " x " + std::to_string(map.cols) + " image");
+    }
+    if (map.occupied(robot.start_row, robot.start_col)) {
+        throw RobotError(who(robot) + ": " + start + " is an obstacle pixel");
+    }
+}
+
+} // namespace
+
+ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
+                                   int connectivity) {
+    validate(map, robot, connectivity);
+    const int rows = map.rows;
+    const int cols = map.cols;
+    const std::size_t size = map.size();
+
+    // Eq. 1-2: C_free by the exact squared EDT.
+    std::vector<std::uint8_t> free = free_configuration_space(map, robot.radius);
+    const std::size_t start = static_cast<std::size_t>(robot.start_row) * cols + robot.start_col;
+    if (free[start] == 0) {
+        throw RobotError(who(robot) + ": start (" + std::to_string(robot.start_row) + ", " +
+                         std::to_string(robot.start_col) + ") is outside C_free (an obstacle " +
+                         "or the image edge lies within radius " + std::to_string(robot.radius) +
+                         " px)");
+    }
+
+    // Eq. 3 and 5 in one BFS. The state lives on a grid padded by one blocked pixel on each
+    // side, so neighbour lookups need no bounds checks: -2 blocked, -1 free and unvisited,
+    // >= 0 the BFS distance.
+    const int pcols = cols + 2;
+    std::vector<std::int32_t> state(static_cast<std::size_t>(rows + 2) * pcols, -2);
+    for (int r = 0; r < rows; ++r) {
+        const std::uint8_t* f = free.data() + static_cast<std::size_t>(r) * cols;
+        std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
+        for (int c = 0; c < cols; ++c) {
+            s[c] = f[c] != 0 ? -1 : -2;
+        }
+    }
+    const std::ptrdiff_t p = pcols;
+    const std::ptrdiff_t offsets8[] = {-p - 1, -p, -p + 1, -1, 1, p - 1, p, p + 1};
+    const std::ptrdiff_t offsets4[] = {-p, -1, 1, p};
+    const std::ptrdiff_t* offsets = connectivity == 8 ? offsets8 : offsets4;
+    const int n_offsets = connectivity;
+    std::vector<std::uint32_t> queue;
+    const auto pstart = static_cast<std::uint32_t>((robot.start_row + 1) * p + robot.start_col + 1);
+    state[pstart] = 0;
+    queue.push_back(pstart);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t u = queue[head];
+        const std::int32_t next = state[u] + 1;
+        for (int k = 0; k < n_offsets; ++k) {
+            const auto v = static_cast<std::uint32_t>(u + offsets[k]);
+            if (state[v] == -1) {
+                state[v] = next;
+                queue.push_back(v);
+            }
+        }
+    }
+    std::vector<std::uint32_t>().swap(queue);
+
+    std::vector<std::int32_t> distance(size);
+    std::vector<std::uint8_t> navigable(size);
+    for (int r = 0; r < rows; ++r) {
+        const std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
+        std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+        std::uint8_t* n = navigable.data() + static_cast<std::size_t>(r) * cols;
+        for (int c = 0; c < cols; ++c) {
+            d[c] = s[c] >= 0 ? s[c] : -1;
+            n[c] = s[c] >= 0 ? 1 : 0;
+        }
+    }
+    std::vector<std::int32_t>().swap(state);
+
+    // Eq. 4, 7, 8: the actuation space is where the disk min-filter of distance is defined.
+    std::vector<std::int32_t> cost =
+        disk_min_filter(distance.data(), rows, cols, robot.effective_actuation_radius());
+    std::vector<std::uint8_t> actuation(size);
+    for (std::size_t i = 0; i < size; ++i) {
+        actuation[i] = cost[i] >= 0 ? 1 : 0;
+        cost[i] = cost[i] >= 0 ? cost[i] + 1 : -1;
+    }
+    return ActuationMap(robot, connectivity, rows, cols, std::move(free), std::move(navigable),
+                        std::move(actuation), std::move(distance), std::move(cost));
+}
+
+std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
+                                                 const std::vector<RobotModel>& robots,
+                                                 int connectivity) {
+    std::set<std::string> names;
+    for (const auto& robot : robots) {
+        if (!names.insert(robot.name).second) {
+            throw RobotError(who(robot) + ": duplicate robot name");
+        }
+    }
+    const std::size_t n = robots.size();
+    std::vector<std::unique_ptr<ActuationMap>> results(n);
+    std::vector<std::exception_ptr> errors(n);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&]() {
+        for (std::size_t i = next++; i < n; i = next++) {
+            try {
+                results[i] = std::make_unique<ActuationMap>(
+                    compute_actuation_map(map, robots[i], connectivity));
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        }
+    };
+    const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
+    const std::size_t n_threads = std::min(n, hw);
+    std::vector<std::thread> threads;
+    for (std::size_t t = 1; t < n_threads; ++t) {
+        threads.emplace_back(worker);
+    }
+    worker(); // the calling thread works too
+    for (auto& t : threads) {
+        t.join();
+    }
+    for (const auto& e : errors) {
+        if (e) {
+            std::rethrow_exception(e);
+        }
+    }
+    std::vector<ActuationMap> out;
+    out.reserve(n);
+    for (auto& r : results) {
+        out.push_back(std::move(*r));
+    }
+    return out;
+}
+
+} // namespace actmap::actuation

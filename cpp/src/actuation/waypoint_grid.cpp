@@ -1,0 +1,363 @@
+#include "actmap/actuation/waypoint_grid.hpp"
+
+#include "actmap/actuation/morphology.hpp"
+#include "actmap/errors.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <limits>
+#include <set>
+#include <thread>
+
+namespace actmap::actuation {
+
+WaypointGrid::WaypointGrid(int spacing, int rows, int cols, std::vector<std::int32_t> goals,
+                           std::vector<std::int32_t> goal_pixels,
+                           std::vector<std::uint8_t> unfeasible, std::vector<RobotCells> robots)
+    : spacing_(spacing), rows_(rows), cols_(cols), cell_rows_(0), cell_cols_(0),
+      goals_(std::move(goals)), goal_pixels_(std::move(goal_pixels)),
+      unfeasible_(std::move(unfeasible)), robots_(std::move(robots)) {
+    if (spacing_ < 1) {
+        throw GridError("waypoint spacing must be >= 1 px, got " + std::to_string(spacing_));
+    }
+    if (rows_ <= 0 || cols_ <= 0) {
+        throw MapError("waypoint grid over an empty map");
+    }
+    cell_rows_ = (rows_ + spacing_ - 1) / spacing_;
+    cell_cols_ = (cols_ + spacing_ - 1) / spacing_;
+}
+
+std::array<int, 4> WaypointGrid::cell_bounds(std::int32_t cell) const {
+    const int i = cell / cell_cols_;
+    const int j = cell % cell_cols_;
+    return {i * spacing_, std::min((i + 1) * spacing_, rows_), j * spacing_,
+            std::min((j + 1) * spacing_, cols_)};
+}
+
+std::array<int, 2> WaypointGrid::centre_pixel(std::int32_t cell) const {
+    const auto b = cell_bounds(cell);
+    return {(b[0] + b[1] - 1) / 2, (b[2] + b[3] - 1) / 2};
+}
+
+std::int32_t WaypointGrid::cell_of_pixel(int row, int col) const {
+    return (row / spacing_) * cell_cols_ + col / spacing_;
+}
+
+std::string WaypointGrid::waypoint_name(std::int32_t cell) const {
+    if (cell < 0 || cell >= cell_rows_ * cell_cols_) {
+        throw GridError("cell id " + std::to_string(cell) + " outside the " +
+                        std::to_string(cell_rows_) + " x " + std::to_string(cell_cols_) +
+                        " waypoint grid");
+    }
+    return "wp_" + std::to_string(cell / cell_cols_) + "_" + std::to_string(cell % cell_cols_);
+}
+
+namespace {
+
+// The geometry shared by all robots: cell of every pixel row / column, and the goals.
+struct Layout {
+    int spacing;
+    int rows;
+    int cols;
+    int cell_rows;
+    int cell_cols;
+    std::vector<std::int32_t> cell_row_of; // pixel row -> cell row
+    std::vector<std::int32_t> cell_col_of; // pixel col -> cell col
+    std::vector<std::int32_t> goals;       // goal cell ids, ascending
+    std::vector<std::int32_t> goal_pixels; // flattened centre pixels
+    std::vector<std::int32_t> goal_index;  // cell id -> goal index or -1
+};
+
+RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::string& name) {
+    RobotCells out;
+    out.name = name;
+    const int rows = g.rows;
+    const int cols = g.cols;
+    const std::int32_t cc = g.cell_cols;
+    const std::size_t n_cells = static_cast<std::size_t>(g.cell_rows) * g.cell_cols;
+    const std::uint8_t* nav = map.navigable().data();
+    auto cell_of = [&](int r, int c) { return g.cell_row_of[r] * cc + g.cell_col_of[c]; };
+
+    // Cells the robot can stand on, and pixel-adjacency between cells.
+    std::vector<std::uint8_t> stand(n_cells, 0);
+    std::vector<std::uint64_t> keys;
+    const bool eight = map.connectivity() == 8;
+    auto add_edge = [&](std::int32_t a, std::int32_t b) {
+        if (a == b) {
+            return;
+        }
+        const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+        const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+        const std::uint64_t key = (lo << 32) | hi;
+        if (keys.empty() || keys.back() != key) {
+            keys.push_back(key);
+        }
+    };
+    for (int r = 0; r < rows; ++r) {
+        const std::uint8_t* row = nav + static_cast<std::size_t>(r) * cols;
+        const std::uint8_t* below = r + 1 < rows ? row + cols : nullptr;
+        for (int c = 0; c < cols; ++c) {
+            if (row[c] == 0) {
+                continue;
+            }
+            const std::int32_t a = cell_of(r, c);
+            stand[a] = 1;
+            // Forward neighbours only (E, S, and SE, SW with 8): each pixel pair once.
+            if (c + 1 < cols && row[c + 1] != 0) {
+                add_edge(a, cell_of(r, c + 1));
+            }
+            if (below != nullptr) {
+                if (below[c] != 0) {
+                    add_edge(a, cell_of(r + 1, c));
+                }
+                if (eight && c + 1 < cols && below[c + 1] != 0) {
+                    add_edge(a, cell_of(r + 1, c + 1));
+                }
+                if (eight && c > 0 && below[c - 1] != 0) {
+                    add_edge(a, cell_of(r + 1, c - 1));
+                }
+            }
+        }
+    }
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    out.edges.reserve(keys.size() * 2);
+    for (const auto key : keys) {
+        out.edges.push_back(static_cast<std::int32_t>(key >> 32));
+        out.edges.push_back(static_cast<std::int32_t>(key & 0xffffffffu));
+    }
+    for (std::size_t id = 0; id < n_cells; ++id) {
+        if (stand[id] != 0) {
+            out.cells.push_back(static_cast<std::int32_t>(id));
+        }
+    }
+    const auto& robot = map.robot();
+    out.start = cell_of(robot.start_row, robot.start_col);
+
+    // Reach: per-row prefix counts of L make "any pixel of L in this row segment" O(1).
+    const std::size_t pc = static_cast<std::size_t>(cols) + 1;
+    std::vector<std::int32_t> prefix(static_cast<std::size_t>(rows) * pc);
+    for (int r = 0; r < rows; ++r) {
+        const std::uint8_t* row = nav + static_cast<std::size_t>(r) * cols;
+        std::int32_t* p = prefix.data() + r * pc;
+        p[0] = 0;
+        for (int c = 0; c < cols; ++c) {
+            p[c + 1] = p[c] + row[c];
+        }
+    }
+    const int R = std::min(robot.effective_actuation_radius(), rows + cols);
+    std::vector<int> half(R + 1);
+    for (int d = 0; d <= R; ++d) {
+        half[d] = disk_half_width(R, d);
+    }
+    const std::size_t n_goals = g.goals.size();
+    std::vector<std::uint64_t> pairs;
+    std::vector<std::int32_t> from;
+    for (std::size_t k = 0; k < n_goals; ++k) {
+        const int gr = g.goal_pixels[2 * k];
+        const int gc = g.goal_pixels[2 * k + 1];
+        from.clear();
+        for (int dy = -R; dy <= R; ++dy) {
+            const int r = gr + dy;
+            if (r < 0 || r >= rows) {
+                continue;
+            }
+            const int w = half[dy < 0 ? -dy : dy];
+            const int lo = std::max(0, gc - w);
+            const int hi = std::min(cols - 1, gc + w);
+            const std::int32_t* p = prefix.data() + r * pc;
+            if (p[hi + 1] == p[lo]) {
+                continue;
+            }
+            for (int j = g.cell_col_of[lo]; j <= g.cell_col_of[hi]; ++j) {
+                const int a = std::max(lo, j * g.spacing);
+                const int b = std::min(hi, (j + 1) * g.spacing - 1);
+                if (p[b + 1] > p[a]) {
+                    from.push_back(g.cell_row_of[r] * cc + j);
+                }
+            }
+        }
+        std::sort(from.begin(), from.end());
+        from.erase(std::unique(from.begin(), from.end()), from.end());
+        for (const auto f : from) {
+            pairs.push_back((static_cast<std::uint64_t>(f) << 32) |
+                            static_cast<std::uint32_t>(g.goals[k]));
+        }
+    }
+    std::vector<std::int32_t>().swap(prefix);
+    std::sort(pairs.begin(), pairs.end());
+    out.reach.reserve(pairs.size() * 2);
+    for (const auto key : pairs) {
+        out.reach.push_back(static_cast<std::int32_t>(key >> 32));
+        out.reach.push_back(static_cast<std::int32_t>(key & 0xffffffffu));
+    }
+
+    // Eq. 9.
+    const std::int32_t* cost = map.cost().data();
+    out.estimated_cost.resize(n_goals);
+    out.feasible.resize(n_goals);
+    for (std::size_t k = 0; k < n_goals; ++k) {
+        const std::size_t px = static_cast<std::size_t>(g.goal_pixels[2 * k]) * cols +
+                               g.goal_pixels[2 * k + 1];
+        const std::int32_t am = cost[px];
+        out.estimated_cost[k] = am < 0 ? -1 : (am + g.spacing - 1) / g.spacing;
+        out.feasible[k] = am >= 0 ? 1 : 0;
+    }
+
+    // task_cost: BFS over the cell graph (CSR adjacency) from the start cell.
+    std::vector<std::int32_t> offset(n_cells + 1, 0);
+    const std::size_t n_edges = out.edges.size() / 2;
+    for (std::size_t e = 0; e < n_edges; ++e) {
+        ++offset[out.edges[2 * e] + 1];
+        ++offset[out.edges[2 * e + 1] + 1];
+    }
+    for (std::size_t i = 0; i < n_cells; ++i) {
+        offset[i + 1] += offset[i];
+    }
+    std::vector<std::int32_t> adjacent(offset[n_cells]);
+    std::vector<std::int32_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t e = 0; e < n_edges; ++e) {
+        const auto a = out.edges[2 * e];
+        const auto b = out.edges[2 * e + 1];
+        adjacent[fill[a]++] = b;
+        adjacent[fill[b]++] = a;
+    }
+    std::vector<std::int32_t> steps(n_cells, -1);
+    std::vector<std::int32_t> queue{out.start};
+    steps[out.start] = 0;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const auto u = queue[head];
+        for (auto i = offset[u]; i < offset[u + 1]; ++i) {
+            const auto v = adjacent[i];
+            if (steps[v] < 0) {
+                steps[v] = steps[u] + 1;
+                queue.push_back(v);
+            }
+        }
+    }
+    out.task_cost.assign(n_goals, -1);
+    for (std::size_t i = 0; i + 1 < out.reach.size(); i += 2) {
+        const auto s = steps[out.reach[i]];
+        const auto k = g.goal_index[out.reach[i + 1]];
+        if (s >= 0 && (out.task_cost[k] < 0 || s + 1 < out.task_cost[k])) {
+            out.task_cost[k] = s + 1;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
+                                 const std::vector<const ActuationMap*>& maps, int spacing,
+                                 const std::vector<std::string>& names) {
+    if (spacing < 1) {
+        throw GridError("waypoint spacing must be >= 1 px, got " + std::to_string(spacing));
+    }
+    if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
+        throw MapError("waypoint grid over an empty occupancy grid");
+    }
+    if (!names.empty() && names.size() != maps.size()) {
+        throw GridError(std::to_string(names.size()) + " names given for " +
+                        std::to_string(maps.size()) + " actuation maps");
+    }
+    std::vector<std::string> robot_names;
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < maps.size(); ++i) {
+        if (maps[i] == nullptr) {
+            throw GridError("actuation map " + std::to_string(i) + " is missing");
+        }
+        const std::string& name = names.empty() ? maps[i]->robot().name : names[i];
+        if (maps[i]->rows() != map.rows || maps[i]->cols() != map.cols) {
+            throw MapError("robot '" + name + "': actuation map is " +
+                           std::to_string(maps[i]->rows()) + " x " +
+                           std::to_string(maps[i]->cols()) + " px but the occupancy grid is " +
+                           std::to_string(map.rows) + " x " + std::to_string(map.cols));
+        }
+        if (!seen.insert(name).second) {
+            throw RobotError("robot '" + name + "': duplicate robot name");
+        }
+        robot_names.push_back(name);
+    }
+    if ((static_cast<long long>(map.rows) + spacing - 1) / spacing *
+            ((static_cast<long long>(map.cols) + spacing - 1) / spacing) >
+        std::numeric_limits<std::int32_t>::max()) {
+        throw GridError("waypoint grid too large for 32-bit cell ids");
+    }
+
+    Layout g;
+    g.spacing = spacing;
+    g.rows = map.rows;
+    g.cols = map.cols;
+    g.cell_rows = (map.rows + spacing - 1) / spacing;
+    g.cell_cols = (map.cols + spacing - 1) / spacing;
+    g.cell_row_of.resize(map.rows);
+    g.cell_col_of.resize(map.cols);
+    for (int r = 0; r < map.rows; ++r) {
+        g.cell_row_of[r] = r / spacing;
+    }
+    for (int c = 0; c < map.cols; ++c) {
+        g.cell_col_of[c] = c / spacing;
+    }
+    const std::size_t n_cells = static_cast<std::size_t>(g.cell_rows) * g.cell_cols;
+    g.goal_index.assign(n_cells, -1);
+    for (int i = 0; i < g.cell_rows; ++i) {
+        const int r0 = i * spacing;
+        const int r1 = std::min((i + 1) * spacing, map.rows);
+        const int cr = (r0 + r1 - 1) / 2;
+        for (int j = 0; j < g.cell_cols; ++j) {
+            const int c0 = j * spacing;
+            const int c1 = std::min((j + 1) * spacing, map.cols);
+            const int ccol = (c0 + c1 - 1) / 2;
+            if (!map.occupied(cr, ccol)) {
+                const std::int32_t id = i * g.cell_cols + j;
+                g.goal_index[id] = static_cast<std::int32_t>(g.goals.size());
+                g.goals.push_back(id);
+                g.goal_pixels.push_back(cr);
+                g.goal_pixels.push_back(ccol);
+            }
+        }
+    }
+
+    const std::size_t n = maps.size();
+    std::vector<RobotCells> robots(n);
+    std::vector<std::exception_ptr> errors(n);
+    std::atomic<std::size_t> next{0};
+    auto worker = [&]() {
+        for (std::size_t i = next++; i < n; i = next++) {
+            try {
+                robots[i] = robot_cells(g, *maps[i], robot_names[i]);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
+        }
+    };
+    const std::size_t n_threads =
+        std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<std::thread> threads;
+    for (std::size_t t = 1; t < n_threads; ++t) {
+        threads.emplace_back(worker);
+    }
+    worker();
+    for (auto& t : threads) {
+        t.join();
+    }
+    for (const auto& e : errors) {
+        if (e) {
+            std::rethrow_exception(e);
+        }
+    }
+    std::vector<std::uint8_t> unfeasible(g.goals.size(), 1);
+    for (const auto& robot : robots) {
+        for (std::size_t k = 0; k < g.goals.size(); ++k) {
+            if (robot.feasible[k] != 0) {
+                unfeasible[k] = 0;
+            }
+        }
+    }
+    return WaypointGrid(spacing, map.rows, map.cols, std::move(g.goals), std::move(g.goal_pixels),
+                        std::move(unfeasible), std::move(robots));
+}
+
+} // namespace actmap::actuation
