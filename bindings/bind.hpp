@@ -5,7 +5,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "actmap/grid/occupancy_view.hpp"
+
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace actmap::bindings {
@@ -22,6 +25,16 @@ py::array_t<T> view_array(const std::vector<ssize_t>& shape, const T* data, py::
     return py::array_t<T>(shape, data, owner);
 }
 
+/// A read-only numpy view of C++-owned memory: `owner` (the Python object wrapping the C++
+/// result) keeps it alive. Writes would silently change the C++ result, hence read-only.
+template <typename T>
+py::array readonly_view(const py::dtype& dtype, const std::vector<ssize_t>& shape, const T* data,
+                        py::handle owner) {
+    py::array out(dtype, shape, data, owner);
+    out.attr("setflags")(py::arg("write") = false);
+    return out;
+}
+
 /// Moves a std::vector into a numpy array of the given shape without copying its buffer: the
 /// vector is moved onto the heap and owned by a capsule that frees it with the array.
 template <typename T>
@@ -30,5 +43,16 @@ py::array_t<T> to_numpy(std::vector<T>&& values, const std::vector<ssize_t>& sha
     py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
     return py::array_t<T>(shape, heap->data(), owner);
 }
+
+/// A checked, C-contiguous numpy bool matrix and the view of it; `array` keeps the buffer alive
+/// (it is the caller's array itself when that is already contiguous: no copy).
+struct BoolGrid {
+    py::array array;
+    grid::OccupancyView view;
+};
+
+/// Validates `occupied` (numpy ndarray, dtype bool, 2-D, non-empty) under the GIL; throws
+/// MapError naming `what` otherwise.
+BoolGrid checked_bool_grid(py::handle occupied, const std::string& what);
 
 } // namespace actmap::bindings

@@ -1,7 +1,298 @@
+// Bindings of actmap::actuation: actuation maps (eq. 1-8) and the waypoint grid (eq. 9).
+// Conversion only: arguments are checked under the GIL, the work runs without it, and results
+// are returned as read-only numpy views of the C++ objects' own buffers (no copies).
+
 #include "bind.hpp"
+
+#include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/waypoint_grid.hpp"
+#include "actmap/errors.hpp"
+
+#include <pybind11/stl.h>
+
+#include <optional>
+#include <tuple>
 
 namespace actmap::bindings {
 
-void bind_actuation(py::module_& /*m*/) {}
+namespace {
+
+using actuation::ActuationMap;
+using actuation::RobotCells;
+using actuation::RobotModel;
+using actuation::WaypointGrid;
+
+RobotModel make_robot(const std::string& name, int radius, std::pair<int, int> start,
+                      std::optional<int> actuation_radius) {
+    RobotModel robot;
+    robot.name = name;
+    robot.radius = radius;
+    robot.start_row = start.first;
+    robot.start_col = start.second;
+    if (actuation_radius) {
+        if (*actuation_radius < 0) {
+            throw RobotError("robot '" + name + "': actuation radius must be >= 0 px, got " +
+                             std::to_string(*actuation_radius));
+        }
+        robot.actuation_radius = *actuation_radius;
+    }
+    return robot;
+}
+
+template <typename Owner, typename T>
+py::array grid_view(py::object self, const std::vector<T>& values, int rows, int cols,
+                    const py::dtype& dtype) {
+    (void)sizeof(Owner);
+    return readonly_view(dtype, {rows, cols}, values.data(), self);
+}
+
+py::array pairs_view(py::object self, const std::vector<std::int32_t>& flat) {
+    return readonly_view(py::dtype::of<std::int32_t>(),
+                         {static_cast<ssize_t>(flat.size() / 2), ssize_t{2}}, flat.data(), self);
+}
+
+py::array vector_view(py::object self, const std::vector<std::int32_t>& values) {
+    return readonly_view(py::dtype::of<std::int32_t>(), {static_cast<ssize_t>(values.size())},
+                         values.data(), self);
+}
+
+py::array bool_vector_view(py::object self, const std::vector<std::uint8_t>& values) {
+    return readonly_view(py::dtype::of<bool>(), {static_cast<ssize_t>(values.size())},
+                         values.data(), self);
+}
+
+} // namespace
+
+void bind_actuation(py::module_& m) {
+    const auto b = py::dtype::of<bool>();
+    const auto i32 = py::dtype::of<std::int32_t>();
+
+    py::class_<ActuationMap>(m, "ActuationMap",
+                             "Eq. 1-8 for one robot: free (C_free), navigable (L), actuation (A) "
+                             "as bool arrays; distance (BFS steps in L) and cost (AM, eq. 8) as "
+                             "int32 arrays, -1 where undefined. Arrays are read-only views.")
+        .def_property_readonly(
+            "free",
+            [b](py::object self) {
+                const auto& a = self.cast<const ActuationMap&>();
+                return grid_view<ActuationMap>(self, a.free(), a.rows(), a.cols(), b);
+            },
+            "C_free (eq. 2): pixels whose body disk holds no obstacle.")
+        .def_property_readonly(
+            "navigable",
+            [b](py::object self) {
+                const auto& a = self.cast<const ActuationMap&>();
+                return grid_view<ActuationMap>(self, a.navigable(), a.rows(), a.cols(), b);
+            },
+            "L (eq. 3): the component of C_free holding the start.")
+        .def_property_readonly(
+            "actuation",
+            [b](py::object self) {
+                const auto& a = self.cast<const ActuationMap&>();
+                return grid_view<ActuationMap>(self, a.actuation(), a.rows(), a.cols(), b);
+            },
+            "A (eq. 4): L dilated by the actuation disk.")
+        .def_property_readonly(
+            "distance",
+            [i32](py::object self) {
+                const auto& a = self.cast<const ActuationMap&>();
+                return grid_view<ActuationMap>(self, a.distance(), a.rows(), a.cols(), i32);
+            },
+            "BFS steps from the start inside L (eq. 5), -1 outside L.")
+        .def_property_readonly(
+            "cost",
+            [i32](py::object self) {
+                const auto& a = self.cast<const ActuationMap&>();
+                return grid_view<ActuationMap>(self, a.cost(), a.rows(), a.cols(), i32);
+            },
+            "AM (eq. 8): 1 + min distance over L within the actuation radius, -1 outside A.")
+        .def_property_readonly("name", [](const ActuationMap& a) { return a.robot().name; })
+        .def_property_readonly("radius", [](const ActuationMap& a) { return a.robot().radius; })
+        .def_property_readonly(
+            "actuation_radius",
+            [](const ActuationMap& a) { return a.robot().effective_actuation_radius(); })
+        .def_property_readonly("start",
+                               [](const ActuationMap& a) {
+                                   return py::make_tuple(a.robot().start_row,
+                                                         a.robot().start_col);
+                               })
+        .def_property_readonly("connectivity", &ActuationMap::connectivity)
+        .def_property_readonly("shape",
+                               [](const ActuationMap& a) {
+                                   return py::make_tuple(a.rows(), a.cols());
+                               })
+        .def_property_readonly("navigable_count", &ActuationMap::navigable_count)
+        .def_property_readonly("actuation_count", &ActuationMap::actuation_count)
+        .def("__repr__", [](const ActuationMap& a) {
+            return "ActuationMap(name='" + a.robot().name +
+                   "', radius=" + std::to_string(a.robot().radius) +
+                   ", actuation_radius=" + std::to_string(a.robot().effective_actuation_radius()) +
+                   ", navigable=" + std::to_string(a.navigable_count()) +
+                   ", actuation=" + std::to_string(a.actuation_count()) + ")";
+        });
+
+    m.def(
+        "actuation_map",
+        [](py::handle occupied, int radius, std::pair<int, int> start,
+           std::optional<int> actuation_radius, int connectivity, const std::string& name) {
+            const BoolGrid g = checked_bool_grid(occupied, "robot '" + name + "': occupied");
+            const RobotModel robot = make_robot(name, radius, start, actuation_radius);
+            py::gil_scoped_release release;
+            return actuation::compute_actuation_map(g.view, robot, connectivity);
+        },
+        py::arg("occupied"), py::arg("radius"), py::arg("start"),
+        py::arg("actuation_radius") = py::none(), py::arg("connectivity") = 8,
+        py::arg("name") = "robot");
+
+    m.def(
+        "actuation_maps",
+        [](py::handle occupied,
+           const std::vector<std::tuple<std::string, int, std::pair<int, int>, std::optional<int>>>&
+               robots,
+           int connectivity) {
+            const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
+            std::vector<RobotModel> models;
+            for (const auto& [name, radius, start, act] : robots) {
+                models.push_back(make_robot(name, radius, start, act));
+            }
+            py::gil_scoped_release release;
+            return actuation::compute_actuation_maps(g.view, models, connectivity);
+        },
+        py::arg("occupied"), py::arg("robots"), py::arg("connectivity") = 8);
+
+    py::class_<RobotCells>(m, "RobotCells",
+                           "One robot's facts on a WaypointGrid: cells it stands on, edges of "
+                           "its cell graph, reach pairs (from cell id, goal cell id), and per-goal "
+                           "estimated_cost (eq. 9), task_cost and feasible.")
+        .def_readonly("name", &RobotCells::name)
+        .def_readonly("start", &RobotCells::start, "Start cell id.")
+        .def_property_readonly("cells",
+                               [](py::object self) {
+                                   return vector_view(self, self.cast<const RobotCells&>().cells);
+                               })
+        .def_property_readonly("edges",
+                               [](py::object self) {
+                                   return pairs_view(self, self.cast<const RobotCells&>().edges);
+                               })
+        .def_property_readonly("reach",
+                               [](py::object self) {
+                                   return pairs_view(self, self.cast<const RobotCells&>().reach);
+                               })
+        .def_property_readonly(
+            "estimated_cost",
+            [](py::object self) {
+                return vector_view(self, self.cast<const RobotCells&>().estimated_cost);
+            })
+        .def_property_readonly("task_cost",
+                               [](py::object self) {
+                                   return vector_view(self,
+                                                      self.cast<const RobotCells&>().task_cost);
+                               })
+        .def_property_readonly("feasible",
+                               [](py::object self) {
+                                   return bool_vector_view(
+                                       self, self.cast<const RobotCells&>().feasible);
+                               })
+        .def("__repr__", [](const RobotCells& r) {
+            return "RobotCells(name='" + r.name + "', start=" + std::to_string(r.start) +
+                   ", cells=" + std::to_string(r.cells.size()) +
+                   ", edges=" + std::to_string(r.edges.size() / 2) +
+                   ", reach=" + std::to_string(r.reach.size() / 2) + ")";
+        });
+
+    py::class_<WaypointGrid>(m, "WaypointGrid",
+                             "The downsampled waypoint grid (Sec. II-D): cells, goal waypoints "
+                             "and per-robot cell graphs; see actmap.waypoint_grid.")
+        .def_property_readonly("spacing", &WaypointGrid::spacing)
+        .def_property_readonly("cell_rows", &WaypointGrid::cell_rows)
+        .def_property_readonly("cell_cols", &WaypointGrid::cell_cols)
+        .def_property_readonly("shape",
+                               [](const WaypointGrid& w) {
+                                   return py::make_tuple(w.rows(), w.cols());
+                               })
+        .def_property_readonly("goals",
+                               [](py::object self) {
+                                   return vector_view(self,
+                                                      self.cast<const WaypointGrid&>().goals());
+                               })
+        .def_property_readonly(
+            "goal_pixels",
+            [](py::object self) {
+                return pairs_view(self, self.cast<const WaypointGrid&>().goal_pixels());
+            })
+        .def_property_readonly(
+            "unfeasible",
+            [](py::object self) {
+                return bool_vector_view(self, self.cast<const WaypointGrid&>().unfeasible());
+            })
+        .def_property_readonly("robots",
+                               [](py::object self) {
+                                   const auto& w = self.cast<const WaypointGrid&>();
+                                   py::list out;
+                                   for (const auto& r : w.robots()) {
+                                       out.append(py::cast(&r, py::return_value_policy::reference_internal,
+                                                           self));
+                                   }
+                                   return out;
+                               })
+        .def("waypoint_name", &WaypointGrid::waypoint_name, py::arg("cell"),
+             "'wp_<cell row>_<cell col>'.")
+        .def(
+            "cell_bounds",
+            [](const WaypointGrid& w, std::int32_t cell) {
+                if (cell < 0 || cell >= w.cell_rows() * w.cell_cols()) {
+                    throw GridError("cell id " + std::to_string(cell) + " outside the grid");
+                }
+                const auto b = w.cell_bounds(cell);
+                return py::make_tuple(b[0], b[1], b[2], b[3]);
+            },
+            py::arg("cell"), "(r0, r1, c0, c1), half-open pixel bounds of a cell.")
+        .def(
+            "centre_pixel",
+            [](const WaypointGrid& w, std::int32_t cell) {
+                if (cell < 0 || cell >= w.cell_rows() * w.cell_cols()) {
+                    throw GridError("cell id " + std::to_string(cell) + " outside the grid");
+                }
+                const auto c = w.centre_pixel(cell);
+                return py::make_tuple(c[0], c[1]);
+            },
+            py::arg("cell"))
+        .def(
+            "cell_of_pixel",
+            [](const WaypointGrid& w, int row, int col) {
+                if (row < 0 || row >= w.rows() || col < 0 || col >= w.cols()) {
+                    throw GridError("pixel (" + std::to_string(row) + ", " + std::to_string(col) +
+                                    ") outside the map");
+                }
+                return w.cell_of_pixel(row, col);
+            },
+            py::arg("row"), py::arg("col"))
+        .def("__repr__", [](const WaypointGrid& w) {
+            return "WaypointGrid(spacing=" + std::to_string(w.spacing()) +
+                   ", cells=" + std::to_string(w.cell_rows()) + "x" +
+                   std::to_string(w.cell_cols()) + ", goals=" + std::to_string(w.goals().size()) +
+                   ", robots=" + std::to_string(w.robots().size()) + ")";
+        });
+
+    m.def(
+        "waypoint_grid",
+        [](py::handle occupied, const std::vector<const ActuationMap*>& maps, int spacing,
+           std::optional<std::vector<std::string>> names) {
+            const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid: occupied");
+            for (const auto* map : maps) {
+                if (map == nullptr) {
+                    throw GridError("waypoint_grid: maps must be ActuationMap objects, got None");
+                }
+            }
+            const std::vector<std::string> renamed = names.value_or(std::vector<std::string>{});
+            if (names && names->size() != maps.size()) {
+                throw GridError("waypoint_grid: " + std::to_string(names->size()) +
+                                " names for " + std::to_string(maps.size()) + " maps");
+            }
+            py::gil_scoped_release release;
+            return actuation::build_waypoint_grid(g.view, maps, spacing, renamed);
+        },
+        py::arg("occupied"), py::arg("maps"), py::arg("spacing"), py::arg("names") = py::none());
+}
 
 } // namespace actmap::bindings

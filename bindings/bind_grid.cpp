@@ -1,7 +1,120 @@
+// Bindings of actmap::grid: OccupancyMap and map loading. Conversion only.
+
 #include "bind.hpp"
+
+#include "actmap/errors.hpp"
+#include "actmap/grid/map_loader.hpp"
+#include "actmap/grid/occupancy_map.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cstring>
+#include <optional>
 
 namespace actmap::bindings {
 
-void bind_grid(py::module_& /*m*/) {}
+BoolGrid checked_bool_grid(py::handle occupied, const std::string& what) {
+    if (!py::isinstance<py::array>(occupied)) {
+        throw MapError(what + ": expected a numpy bool array, got " +
+                       std::string(py::str(py::type::of(occupied).attr("__name__"))));
+    }
+    auto array = py::reinterpret_borrow<py::array>(occupied);
+    if (!array.dtype().is(py::dtype::of<bool>())) {
+        throw MapError(what + ": expected dtype bool, got " + std::string(py::str(array.dtype())));
+    }
+    if (array.ndim() != 2) {
+        throw MapError(what + ": expected a 2-D array, got " + std::to_string(array.ndim()) +
+                       " dimension(s)");
+    }
+    if (array.shape(0) == 0 || array.shape(1) == 0) {
+        throw MapError(what + ": empty array of shape (" + std::to_string(array.shape(0)) + ", " +
+                       std::to_string(array.shape(1)) + ")");
+    }
+    if (array.shape(0) > (1 << 30) || array.shape(1) > (1 << 30) ||
+        array.shape(0) * array.shape(1) > (1LL << 31)) {
+        throw MapError(what + ": array too large (more than 2^31 pixels)");
+    }
+    if (!(array.flags() & py::array::c_style)) {
+        array = py::array::ensure(array, py::array::c_style);
+    }
+    BoolGrid out{array, {}};
+    out.view.data = static_cast<const std::uint8_t*>(out.array.data());
+    out.view.rows = static_cast<int>(out.array.shape(0));
+    out.view.cols = static_cast<int>(out.array.shape(1));
+    return out;
+}
+
+void bind_grid(py::module_& m) {
+    using grid::OccupancyMap;
+    py::class_<OccupancyMap>(m, "OccupancyMap",
+                             "A boolean obstacle grid with resolution (m/px) and origin (x, y of "
+                             "the lower-left corner); rows are image rows.")
+        .def_static(
+            "from_array",
+            [](py::handle occupied, double resolution, std::pair<double, double> origin) {
+                const BoolGrid g = checked_bool_grid(occupied, "OccupancyMap.from_array");
+                std::vector<std::uint8_t> cells(g.view.size());
+                std::memcpy(cells.data(), g.view.data, cells.size());
+                return OccupancyMap(g.view.rows, g.view.cols, std::move(cells), resolution,
+                                    origin.first, origin.second, "array");
+            },
+            py::arg("occupied"), py::arg("resolution") = 1.0,
+            py::arg("origin") = std::make_pair(0.0, 0.0),
+            "An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle).")
+        .def_property_readonly(
+            "occupied",
+            [](py::object self) {
+                const auto& map = self.cast<const OccupancyMap&>();
+                return readonly_view(py::dtype::of<bool>(), {map.rows(), map.cols()},
+                                     map.occupied().data(), self);
+            },
+            "2-D bool array, True = obstacle (a read-only view, no copy).")
+        .def_property_readonly("resolution", &OccupancyMap::resolution, "Metres per pixel.")
+        .def_property_readonly(
+            "origin",
+            [](const OccupancyMap& map) { return py::make_tuple(map.origin_x(), map.origin_y()); },
+            "World (x, y) of the lower-left corner of the lower-left pixel.")
+        .def_property_readonly(
+            "shape", [](const OccupancyMap& map) { return py::make_tuple(map.rows(), map.cols()); },
+            "(rows, cols).")
+        .def_property_readonly("source", &OccupancyMap::source, "File path, or 'array'.")
+        .def(
+            "world_to_pixel",
+            [](const OccupancyMap& map, double x, double y) {
+                const auto [row, col] = map.world_to_pixel(x, y);
+                return py::make_tuple(row, col);
+            },
+            py::arg("x"), py::arg("y"),
+            "(row, col) of the pixel holding world point (x, y): col = floor((x - ox) / res), "
+            "row = H - 1 - floor((y - oy) / res). May lie outside the map.")
+        .def(
+            "pixel_to_world",
+            [](const OccupancyMap& map, long long row, long long col) {
+                const auto [x, y] = map.pixel_to_world(row, col);
+                return py::make_tuple(x, y);
+            },
+            py::arg("row"), py::arg("col"), "World (x, y) of the centre of pixel (row, col).")
+        .def("__repr__", [](const OccupancyMap& map) {
+            return "OccupancyMap(shape=(" + std::to_string(map.rows()) + ", " +
+                   std::to_string(map.cols()) + "), resolution=" +
+                   std::string(py::str(py::float_(map.resolution()))) + ", origin=(" +
+                   std::string(py::str(py::float_(map.origin_x()))) + ", " +
+                   std::string(py::str(py::float_(map.origin_y()))) + "), source='" +
+                   map.source() + "')";
+        });
+
+    m.def(
+        "load_map",
+        [](const std::string& path, std::optional<double> resolution,
+           std::optional<double> threshold) {
+            grid::LoadOptions options;
+            options.resolution = resolution;
+            options.threshold = threshold;
+            py::gil_scoped_release release;
+            return grid::load_occupancy_map(path, options);
+        },
+        py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
+        "Loads an image, ROS map_server yaml or Moving AI .map file.");
+}
 
 } // namespace actmap::bindings

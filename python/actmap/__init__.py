@@ -5,6 +5,10 @@ The compiled core lives in the private module ``actmap._core``; this package is 
 
 from ._core import __version__
 from ._errors import GridError, InputError, MapError, PddlError, PlanningError, RobotError
+from .actuation import ActuationMap, RobotModel, actuation_map, actuation_maps
+from .coverage import coverage_problem, single_robot_problem
+from .occupancy import OccupancyMap, load_map
+from .waypoints import RobotCells, WaypointGrid, waypoint_grid
 
 __all__ = [
     "__version__",
@@ -14,4 +18,15 @@ __all__ = [
     "GridError",
     "PddlError",
     "PlanningError",
+    "OccupancyMap",
+    "load_map",
+    "ActuationMap",
+    "RobotModel",
+    "actuation_map",
+    "actuation_maps",
+    "RobotCells",
+    "WaypointGrid",
+    "waypoint_grid",
+    "coverage_problem",
+    "single_robot_problem",
 ]

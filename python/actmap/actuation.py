@@ -1,0 +1,126 @@
+"""Actuation spaces and actuation maps of robots (eq. 1-8 of the paper).
+
+Conventions (pinned by tests): radii are in pixels; the disk of radius r is
+``{(dy, dx): dy**2 + dx**2 <= r**2}``; pixels outside the image count as obstacles;
+
+- ``free`` (C_free, eq. 2): pixels whose body disk holds no obstacle (exact EDT test
+  ``squared distance to the nearest obstacle > r**2``);
+- ``navigable`` (L, eq. 3): the 4- or 8-connected component of C_free holding the start;
+- ``distance`` (eq. 5): BFS steps from the start inside L (unit cost, diagonals too with 8);
+- ``actuation`` (A, eq. 4): L dilated by the actuation disk;
+- ``cost`` (AM, eq. 8): ``1 + min{distance(p): p in L, |p - g| <= actuation_radius}``.
+
+``distance`` and ``cost`` are int32 with -1 where undefined. All arrays are read-only views of
+buffers owned by the returned C++ object (no copies); computing releases the GIL.
+"""
+
+from __future__ import annotations
+
+import operator
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from ._core import ActuationMap
+from ._core import actuation_map as _actuation_map
+from ._core import actuation_maps as _actuation_maps
+from ._errors import RobotError
+from .occupancy import OccupancyMap
+
+__all__ = ["ActuationMap", "RobotModel", "actuation_map", "actuation_maps"]
+
+
+def _as_int(value: Any, what: str, who: str) -> int:
+    if isinstance(value, bool):
+        raise RobotError(f"robot '{who}': {what} must be an integer, got {value!r}")
+    try:
+        return operator.index(value)
+    except TypeError:
+        raise RobotError(f"robot '{who}': {what} must be an integer, got {value!r}") from None
+
+
+def _as_start(value: Any, who: str) -> tuple[int, int]:
+    try:
+        row, col = value
+    except (TypeError, ValueError):
+        raise RobotError(f"robot '{who}': start must be a (row, col) pair, got {value!r}") from None
+    return _as_int(row, "start row", who), _as_int(col, "start column", who)
+
+
+def _grid(occupied: Any) -> Any:
+    return occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
+
+
+@dataclass(frozen=True)
+class RobotModel:
+    """A robot in pixels: ``radius`` (body), ``start`` ``(row, col)`` and ``actuation_radius``
+    (reach; ``None`` means equal to ``radius``, the paper's case)."""
+
+    name: str
+    radius: int
+    start: tuple[int, int]
+    actuation_radius: int | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.name, str) or not self.name:
+            raise RobotError(f"robot name must be a non-empty string, got {self.name!r}")
+        object.__setattr__(self, "radius", _as_int(self.radius, "radius", self.name))
+        object.__setattr__(self, "start", _as_start(self.start, self.name))
+        if self.actuation_radius is not None:
+            object.__setattr__(
+                self,
+                "actuation_radius",
+                _as_int(self.actuation_radius, "actuation radius", self.name),
+            )
+
+
+def actuation_map(
+    occupied: Any,
+    radius: int,
+    start: Sequence[int],
+    *,
+    actuation_radius: int | None = None,
+    connectivity: int = 8,
+    name: str = "robot",
+) -> ActuationMap:
+    """Compute the actuation map of one robot on ``occupied`` (2-D numpy bool, True = obstacle,
+    or an :class:`OccupancyMap`), ``radius``/``actuation_radius`` in pixels, ``start`` a
+    ``(row, col)`` pair. Returns an :class:`ActuationMap` with ``free, navigable, actuation``
+    (bool) and ``distance, cost`` (int32, -1 where undefined).
+
+    Raises:
+        MapError: ``occupied`` is not a non-empty 2-D numpy bool array.
+        RobotError: radius < 0 or larger than the map, start outside the image, on an obstacle
+            or outside C_free, connectivity not 4 or 8 (the message names the robot).
+    """
+    robot = RobotModel(name, radius, tuple(start), actuation_radius)  # type: ignore[arg-type]
+    return _actuation_map(
+        _grid(occupied),
+        robot.radius,
+        robot.start,
+        robot.actuation_radius,
+        _as_int(connectivity, "connectivity", name),
+        robot.name,
+    )
+
+
+def actuation_maps(
+    occupied: Any, robots: Sequence[RobotModel], *, connectivity: int = 8
+) -> list[ActuationMap]:
+    """Compute several robots' actuation maps in parallel native threads; the result follows
+    the order of ``robots``. Duplicate names are a :class:`RobotError`; the first failing
+    robot's error is raised after all threads finished."""
+    models = list(robots)
+    for robot in models:
+        if not isinstance(robot, RobotModel):
+            raise RobotError(f"robots must be actmap.RobotModel objects, got {robot!r}")
+    seen: set[str] = set()
+    for robot in models:
+        if robot.name in seen:
+            raise RobotError(f"robot '{robot.name}': duplicate robot name")
+        seen.add(robot.name)
+    return _actuation_maps(
+        _grid(occupied),
+        [(r.name, r.radius, r.start, r.actuation_radius) for r in models],
+        _as_int(connectivity, "connectivity", "*"),
+    )

@@ -1,0 +1,159 @@
+"""PDDL coverage problems generated from a :class:`WaypointGrid`.
+
+The domain is ``data/domains/coverage.pddl``: ``(at ?r ?w)``, ``(connected ?r ?from ?to)``,
+``(reachable ?r ?from ?to)``, ``(actuated ?w)``; actions ``navigate`` and ``actuate``. A robot's
+facts are exactly its cell graph on the grid: ``(at r start)``, ``(connected r a b)`` in both
+directions for every edge, ``(reachable r from goal)`` for every reach pair. Because EC and the
+grid come from the same rules, a goal is reachable in these facts iff its estimated cost is
+>= 0 (see :mod:`actmap.waypoints`).
+
+Output is deterministic: waypoints are named ``wp_<cell row>_<cell col>`` and listed by cell
+id, robots in the given order, facts sorted; the same inputs give byte-identical text.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+
+from ._errors import GridError, RobotError
+from .waypoints import RobotCells, WaypointGrid
+
+__all__ = ["coverage_problem", "single_robot_problem"]
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*\Z")
+_WAYPOINT = re.compile(r"wp_[0-9]+_[0-9]+\Z")
+_PER_LINE = 12
+
+
+def _check_robot_names(robots: Sequence[RobotCells]) -> None:
+    seen: set[str] = set()
+    for r in robots:
+        if not _NAME.match(r.name):
+            raise RobotError(
+                f"robot '{r.name}': not a PDDL name (a letter, then letters, digits, '_' or '-')"
+            )
+        if _WAYPOINT.match(r.name):
+            raise RobotError(f"robot '{r.name}': clashes with the waypoint naming scheme")
+        if r.name.lower() in seen:
+            raise RobotError(f"robot '{r.name}': duplicate robot name (PDDL is case-insensitive)")
+        seen.add(r.name.lower())
+
+
+def _names(grid: WaypointGrid) -> list[str]:
+    return [f"wp_{i}_{j}" for i in range(grid.cell_rows) for j in range(grid.cell_cols)]
+
+
+def _robot_facts(r: RobotCells, names: list[str], lines: list[str], used: np.ndarray) -> None:
+    n = r.name
+    lines.append(f"    (at {n} {names[r.start]})")
+    used[r.start] = True
+    edges = r.edges
+    if len(edges):
+        used[edges.ravel()] = True
+        for a, b in edges.tolist():
+            na, nb = names[a], names[b]
+            lines.append(f"    (connected {n} {na} {nb})")
+            lines.append(f"    (connected {n} {nb} {na})")
+    reach = r.reach
+    if len(reach):
+        used[reach.ravel()] = True
+        lines.extend([f"    (reachable {n} {names[a]} {names[b]})" for a, b in reach.tolist()])
+
+
+def _problem(
+    name: str,
+    robots: Sequence[RobotCells],
+    goals: np.ndarray,
+    grid: WaypointGrid,
+) -> str:
+    if not _NAME.match(name):
+        raise GridError(f"problem name '{name}' is not a PDDL name")
+    names = _names(grid)
+    used = np.zeros(grid.cell_rows * grid.cell_cols, dtype=bool)
+    init: list[str] = []
+    for r in robots:
+        _robot_facts(r, names, init, used)
+    used[goals] = True
+    waypoints = [names[i] for i in np.flatnonzero(used).tolist()]
+    object_lines = [
+        "    " + " ".join(waypoints[i : i + _PER_LINE]) for i in range(0, len(waypoints), _PER_LINE)
+    ]
+    robot_line = "    " + " ".join(r.name for r in robots) + " - robot"
+    goal_lines = [f"    (actuated {names[g]})" for g in goals.tolist()]
+    parts = [
+        f"(define (problem {name})",
+        "  (:domain coverage)",
+        "  (:objects",
+        robot_line,
+        *object_lines,
+        "    - waypoint)",
+        "  (:init",
+        *init,
+        "  )",
+        "  (:goal (and",
+        *goal_lines,
+        "  ))",
+        ")",
+        "",
+    ]
+    return "\n".join(parts)
+
+
+def coverage_problem(grid: WaypointGrid, *, name: str = "coverage") -> str:
+    """The full multi-robot coverage problem: all robots' facts, goal = every goal waypoint
+    feasible for at least one robot (the ``unfeasible`` ones are left out, so the task is
+    solvable). Objects: the robots, and the waypoints the facts or goals mention."""
+    robots = list(grid.robots)
+    _check_robot_names(robots)
+    goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible)]
+    return _problem(name, robots, goals, grid)
+
+
+def single_robot_problem(
+    grid: WaypointGrid,
+    robot: str | int,
+    goals: Iterable[int] | None = None,
+    *,
+    name: str | None = None,
+) -> str:
+    """The single-agent problem of one robot (given by name or index) for a subset of goals
+    (goal cell ids; default: every goal feasible for it). Only that robot's facts appear.
+
+    Raises:
+        RobotError: unknown robot, or a goal not feasible for this robot.
+        GridError: a goal id that is not a goal waypoint of the grid.
+    """
+    robots = list(grid.robots)
+    if isinstance(robot, str):
+        matches = [r for r in robots if r.name == robot]
+        if not matches:
+            raise RobotError(f"robot '{robot}': not in this waypoint grid")
+        cells = matches[0]
+    else:
+        if not 0 <= robot < len(robots):
+            raise RobotError(f"robot index {robot} outside 0..{len(robots) - 1}")
+        cells = robots[robot]
+    _check_robot_names([cells])
+    all_goals = np.asarray(grid.goals)
+    feasible = np.asarray(cells.feasible)
+    if goals is None:
+        chosen = all_goals[feasible]
+    else:
+        chosen = np.unique(np.asarray(list(goals), dtype=np.int64))
+        index = np.searchsorted(all_goals, chosen)
+        index = np.minimum(index, max(len(all_goals) - 1, 0))
+        if len(chosen) and (len(all_goals) == 0 or np.any(all_goals[index] != chosen)):
+            bad = chosen if len(all_goals) == 0 else chosen[all_goals[index] != chosen]
+            raise GridError(f"cell ids {bad.tolist()[:10]} are not goal waypoints of the grid")
+        if len(chosen) and not np.all(feasible[index]):
+            bad = chosen[~feasible[index]]
+            shown = ", ".join(grid.waypoint_name(int(c)) for c in bad.tolist()[:10])
+            raise RobotError(
+                f"robot '{cells.name}': goals not feasible for it: {shown}"
+                + (" ..." if len(bad) > 10 else "")
+            )
+        chosen = chosen.astype(np.int32)
+    return _problem(name or f"coverage-{cells.name}", [cells], chosen, grid)

@@ -1,0 +1,67 @@
+"""The downsampled waypoint grid, estimated costs (eq. 9) and per-robot cell graphs.
+
+Cells: with spacing ``s`` (the paper's s_r: 10 for "H", 15 for "L"), cell ``(i, j)`` covers pixel
+rows ``[i*s, min((i+1)*s, H))`` and columns ``[j*s, min((j+1)*s, W))``; there are
+``ceil(H/s) x ceil(W/s)`` cells; id ``i * cell_cols + j``; centre pixel
+``((r0 + r1 - 1) // 2, (c0 + c1 - 1) // 2)``. Goals are the cells whose centre pixel is free.
+
+Per robot (its navigable set L, actuation radius a, connectivity k):
+
+- it stands on every cell holding a pixel of L (``cells``);
+- two k-neighbouring cells are connected (``edges``, pairs ``a < b``) when a pixel of L in one
+  is a k-neighbour of a pixel of L in the other;
+- ``reach`` holds pairs ``(from cell id, goal cell id)``: the goal's centre lies within ``a`` of
+  a pixel of L in the cell;
+- ``estimated_cost[g] = ceil(AM(centre(g)) / s)`` (eq. 9), -1 when outside A;
+- ``task_cost[g]`` = 1 + cell-graph steps from the start cell to the nearest cell reaching g:
+  the exact optimum for g alone in the generated task, -1 when unfeasible.
+
+The design rule, tested: ``estimated_cost[g] >= 0`` iff ``task_cost[g] >= 0`` iff g is
+reachable in the generated PDDL facts. The centre is in A iff some pixel of L lies within a of it
+iff that pixel's cell reaches g; and all cells holding pixels of L are connected to the start
+cell, since L is k-connected and k-neighbouring pixels lie in equal or k-neighbouring cells.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from ._core import ActuationMap, RobotCells, WaypointGrid
+from ._core import waypoint_grid as _waypoint_grid
+from ._errors import GridError
+from .occupancy import OccupancyMap
+
+__all__ = ["RobotCells", "WaypointGrid", "waypoint_grid"]
+
+
+def waypoint_grid(
+    occupied: Any,
+    maps: Sequence[Any],
+    spacing: int,
+    *,
+    names: Sequence[str] | None = None,
+) -> WaypointGrid:
+    """Build the waypoint grid over ``occupied`` (2-D numpy bool or :class:`OccupancyMap`) for
+    the robots' :class:`ActuationMap` objects ``maps`` (one native thread per robot, GIL
+    released). ``names`` renames the robots (default: the maps' names).
+
+    Returns a :class:`WaypointGrid` with ``spacing, cell_rows, cell_cols, goals`` (int32 cell
+    ids, ascending), ``goal_pixels`` (int32 (G, 2)), ``unfeasible`` (bool (G,)), ``robots``
+    (:class:`RobotCells` in map order) and ``waypoint_name(cell) -> "wp_<row>_<col>"``.
+
+    Raises:
+        GridError: spacing < 1, wrong number of names, maps that are not ActuationMap objects.
+        MapError: a map's shape differs from ``occupied``.
+        RobotError: duplicate robot names.
+    """
+    if isinstance(spacing, bool) or not isinstance(spacing, int):
+        raise GridError(f"waypoint spacing must be an integer, got {spacing!r}")
+    if spacing < 1:
+        raise GridError(f"waypoint spacing must be >= 1 px, got {spacing}")
+    grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
+    maps = list(maps)
+    for m in maps:
+        if not isinstance(m, ActuationMap):
+            raise GridError(f"waypoint_grid: maps must be ActuationMap objects, got {m!r}")
+    return _waypoint_grid(grid, maps, spacing, None if names is None else list(names))
