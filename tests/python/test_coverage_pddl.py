@@ -1,0 +1,189 @@
+"""PDDL generation: the generated facts agree with EC (checked by parsing the text and a plain
+BFS written here), determinism, the single-robot rules, errors and speed."""
+
+from __future__ import annotations
+
+import re
+import time
+from collections import defaultdict, deque
+
+import numpy as np
+import pytest
+from conftest import DATA, PAPER, building
+
+import actmap
+
+FACT = re.compile(r"^\s*\((at|connected|reachable) (\S+) (\S+)(?: (\S+))?\)$", re.MULTILINE)
+GOAL = re.compile(r"\(actuated (\S+)\)")
+
+
+def parse(text: str) -> dict:
+    """Facts of a generated problem, read from the text only."""
+    init = text[text.index("(:init") : text.index("(:goal")]
+    at: dict[str, str] = {}
+    connected: dict[str, dict[str, set[str]]] = defaultdict(lambda: defaultdict(set))
+    reachable: dict[str, dict[str, set[str]]] = defaultdict(lambda: defaultdict(set))
+    for kind, robot, a, b in FACT.findall(init):
+        if kind == "at":
+            at[robot] = a
+        elif kind == "connected":
+            connected[robot][a].add(b)
+        else:
+            reachable[robot][b].add(a)
+    objects = text[text.index("(:objects") : text.index("(:init")]
+    robots = objects.split("\n")[1].split(" - robot")[0].split()
+    waypoints = set(objects.split(" - robot")[1].replace("- waypoint)", "").split())
+    goals = GOAL.findall(text[text.index("(:goal") :])
+    return {
+        "at": at,
+        "connected": connected,
+        "reachable": reachable,
+        "robots": robots,
+        "waypoints": waypoints,
+        "goals": goals,
+    }
+
+
+def achievable(facts: dict, robot: str) -> set[str]:
+    """Goals the robot can actuate: BFS over `connected` from `at`, then `reachable`."""
+    seen = {facts["at"][robot]}
+    queue = deque(seen)
+    while queue:
+        u = queue.popleft()
+        for v in facts["connected"][robot][u]:
+            if v not in seen:
+                seen.add(v)
+                queue.append(v)
+    return {g for g, sources in facts["reachable"][robot].items() if sources & seen}
+
+
+@pytest.fixture(scope="module")
+def corridor() -> actmap.WaypointGrid:
+    m = actmap.load_map(DATA / "maps" / "longCorridor.png", resolution=0.1)
+    radii, starts = PAPER["longCorridor"]
+    robots = [
+        actmap.RobotModel(f"robot{i}", r, m.world_to_pixel(*xy))
+        for i, (r, xy) in enumerate(zip(radii, starts))
+    ]
+    return actmap.waypoint_grid(m, actmap.actuation_maps(m, robots), 10)
+
+
+def test_full_problem_agrees_with_estimated_costs(corridor: actmap.WaypointGrid) -> None:
+    text = actmap.coverage_problem(corridor)
+    facts = parse(text)
+    assert facts["robots"] == [r.name for r in corridor.robots]
+    names = [corridor.waypoint_name(int(g)) for g in corridor.goals]
+    for r in corridor.robots:
+        reach = achievable(facts, r.name)
+        for name, ec in zip(names, r.estimated_cost.tolist()):
+            assert (ec >= 0) == (name in reach), (r.name, name, ec)
+    # Goal = all goals feasible for some robot, in cell id order.
+    expected = [n for n, u in zip(names, corridor.unfeasible.tolist()) if not u]
+    assert facts["goals"] == expected
+    # Every mentioned waypoint is declared, every declared one is mentioned.
+    mentioned = set(facts["goals"]) | set(facts["at"].values())
+    for robot in facts["robots"]:
+        mentioned |= set(facts["connected"][robot])
+        for g, sources in facts["reachable"][robot].items():
+            mentioned |= sources | {g}
+    assert mentioned == facts["waypoints"]
+    # connected is symmetric
+    for robot in facts["robots"]:
+        for a, targets in facts["connected"][robot].items():
+            for b in targets:
+                assert a in facts["connected"][robot][b]
+
+
+def test_random_maps_agree() -> None:
+    rng = np.random.default_rng(1)
+    for trial in range(12):
+        occ = rng.random((40, 50)) < 0.12
+        occ[18:22, :] = False
+        robots = [
+            actmap.RobotModel("a", 0, (20, 5 + trial), 2),
+            actmap.RobotModel("b", 1, (20, 30), 3),
+        ]
+        maps = actmap.actuation_maps(occ, robots, connectivity=4 if trial % 2 else 8)
+        grid = actmap.waypoint_grid(occ, maps, 1 + trial % 5)
+        facts = parse(actmap.coverage_problem(grid))
+        for r in grid.robots:
+            reach = achievable(facts, r.name)
+            for g, ec in zip(grid.goals.tolist(), r.estimated_cost.tolist()):
+                assert (ec >= 0) == (grid.waypoint_name(g) in reach)
+
+
+def test_byte_identical(corridor: actmap.WaypointGrid) -> None:
+    first = actmap.coverage_problem(corridor)
+    assert first == actmap.coverage_problem(corridor)
+    # A grid rebuilt from scratch gives the same bytes.
+    m = actmap.load_map(DATA / "maps" / "longCorridor.png", resolution=0.1)
+    radii, starts = PAPER["longCorridor"]
+    robots = [
+        actmap.RobotModel(f"robot{i}", r, m.world_to_pixel(*xy))
+        for i, (r, xy) in enumerate(zip(radii, starts))
+    ]
+    again = actmap.waypoint_grid(m, actmap.actuation_maps(m, robots), 10)
+    assert actmap.coverage_problem(again).encode() == first.encode()
+    one = actmap.single_robot_problem(corridor, "robot1")
+    assert one == actmap.single_robot_problem(again, 1)
+
+
+def test_single_robot_problem(corridor: actmap.WaypointGrid) -> None:
+    robot = corridor.robots[2]
+    feasible = corridor.goals[robot.feasible]
+    subset = feasible[::7].tolist()
+    text = actmap.single_robot_problem(corridor, robot.name, reversed(subset))
+    facts = parse(text)
+    assert facts["robots"] == [robot.name]
+    assert set(facts["at"]) == {robot.name}
+    assert set(facts["connected"]) <= {robot.name}
+    assert facts["goals"] == [corridor.waypoint_name(g) for g in sorted(subset)]
+    assert set(facts["goals"]) <= achievable(facts, robot.name)
+    assert "(problem coverage-robot2)" in text
+    # Objects: the robot's cells, the waypoints its reach mentions, the goals.
+    expected = {corridor.waypoint_name(c) for c in robot.edges.ravel().tolist()}
+    expected |= {corridor.waypoint_name(c) for c in robot.reach.ravel().tolist()}
+    expected |= {corridor.waypoint_name(robot.start)}
+    assert facts["waypoints"] == expected
+    default = parse(actmap.single_robot_problem(corridor, 2))
+    assert len(default["goals"]) == int(robot.feasible.sum())
+
+
+def test_single_robot_errors(corridor: actmap.WaypointGrid) -> None:
+    biggest = corridor.robots[3]
+    infeasible = corridor.goals[~biggest.feasible]
+    assert len(infeasible) > 0
+    with pytest.raises(actmap.RobotError, match="robot 'robot3'.*not feasible.*wp_"):
+        actmap.single_robot_problem(corridor, "robot3", [int(infeasible[0])])
+    with pytest.raises(actmap.RobotError, match="robot 'nobody'"):
+        actmap.single_robot_problem(corridor, "nobody")
+    with pytest.raises(actmap.RobotError, match="index 9"):
+        actmap.single_robot_problem(corridor, 9)
+    non_goal = sorted(set(range(corridor.cell_rows * corridor.cell_cols)) - set(corridor.goals))
+    if non_goal:
+        with pytest.raises(actmap.GridError, match="not goal waypoints"):
+            actmap.single_robot_problem(corridor, 0, [non_goal[0]])
+    with pytest.raises(actmap.GridError, match="not goal waypoints"):
+        actmap.single_robot_problem(corridor, 0, [10**6])
+
+
+def test_robot_names_must_be_pddl_names() -> None:
+    occ = np.zeros((9, 9), dtype=bool)
+    for bad in ["has space", "9lives", "wp_1_2"]:
+        grid = actmap.waypoint_grid(occ, [actmap.actuation_map(occ, 1, (4, 4), name=bad)], 3)
+        with pytest.raises(actmap.RobotError, match="robot"):
+            actmap.coverage_problem(grid)
+
+
+def test_generation_is_fast() -> None:
+    occ = building(1000, 1700, 100, seed=3)
+    starts = [(50, 50), (150, 250), (450, 850), (950, 1650)]
+    robots = [actmap.RobotModel(f"r{i}", 4 + 3 * i, s) for i, s in enumerate(starts)]
+    maps = actmap.actuation_maps(occ, robots)
+    grid = actmap.waypoint_grid(occ, maps, 15)
+    assert len(grid.goals) >= 6000
+    t0 = time.perf_counter()
+    text = actmap.coverage_problem(grid)
+    elapsed = time.perf_counter() - t0
+    assert text.count("(actuated ") >= 5000
+    assert elapsed < 2.0, f"generation took {elapsed:.2f} s"
