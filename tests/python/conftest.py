@@ -86,7 +86,9 @@ def read_pgm(path: Path) -> np.ndarray:
 
 def disk_offsets(r: int) -> list[tuple[int, int]]:
     """All (dy, dx) with dy^2 + dx^2 <= r^2."""
-    return [(dy, dx) for dy in range(-r, r + 1) for dx in range(-r, r + 1) if dy * dy + dx * dx <= r * r]
+    return [
+        (dy, dx) for dy in range(-r, r + 1) for dx in range(-r, r + 1) if dy * dy + dx * dx <= r * r
+    ]
 
 
 def bfs(mask: np.ndarray, start: tuple[int, int], connectivity: int) -> np.ndarray:

@@ -3,14 +3,13 @@ tests, the paper's maps and every bad input."""
 
 from __future__ import annotations
 
+import actmap
 import numpy as np
 import pytest
 import scipy.ndimage as ndi
 from conftest import PAPER, bfs, disk_offsets
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import actmap
 
 
 def reference_free(occupied: np.ndarray, radius: int) -> np.ndarray:

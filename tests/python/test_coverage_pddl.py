@@ -7,11 +7,10 @@ import re
 import time
 from collections import defaultdict, deque
 
+import actmap
 import numpy as np
 import pytest
 from conftest import DATA, PAPER, building
-
-import actmap
 
 FACT = re.compile(r"^\s*\((at|connected|reachable) (\S+) (\S+)(?: (\S+))?\)$", re.MULTILINE)
 GOAL = re.compile(r"\(actuated (\S+)\)")

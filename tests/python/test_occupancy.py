@@ -5,13 +5,12 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import actmap
 import numpy as np
 import pytest
 from conftest import DATA, SHARED, read_pgm, write_pgm, write_png
 from hypothesis import given
 from hypothesis import strategies as st
-
-import actmap
 
 GREYS = np.array([[0, 100, 127, 128], [200, 254, 255, 60]], dtype=np.uint8)
 # p = (255 - g) / 255 > 0.5  <=>  g < 127.5
@@ -57,7 +56,9 @@ def test_image_kinds(tmp_path: Path, kind: str) -> None:
         path = write_png(tmp_path / "a.png", np.dstack([GREYS, GREYS, GREYS, alpha]))
     elif kind == "rgba16":
         g16 = GREYS.astype(np.uint16) * 257
-        path = write_png(tmp_path / "a.png", np.dstack([g16, g16, g16, alpha.astype(np.uint16) * 257]))
+        path = write_png(
+            tmp_path / "a.png", np.dstack([g16, g16, g16, alpha.astype(np.uint16) * 257])
+        )
     else:
         path = write_pgm(tmp_path / "a.pgm", GREYS)
     m = actmap.load_map(path)
@@ -192,7 +193,9 @@ def test_from_array() -> None:
 def test_world_pixel_round_trip(
     rows: int, cols: int, res: float, ox: float, oy: float, data: st.DataObject
 ) -> None:
-    m = actmap.OccupancyMap.from_array(np.zeros((rows, cols), bool), resolution=res, origin=(ox, oy))
+    m = actmap.OccupancyMap.from_array(
+        np.zeros((rows, cols), bool), resolution=res, origin=(ox, oy)
+    )
     row = data.draw(st.integers(0, rows - 1))
     col = data.draw(st.integers(0, cols - 1))
     x, y = m.pixel_to_world(row, col)

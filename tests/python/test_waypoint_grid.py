@@ -6,13 +6,12 @@ from __future__ import annotations
 import math
 from collections import deque
 
+import actmap
 import numpy as np
 import pytest
 from conftest import PAPER
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-import actmap
 
 
 def reference_grid(occupied: np.ndarray, am: actmap.ActuationMap, s: int) -> dict:
