@@ -26,6 +26,31 @@ int disk_half_width(int r, int dy) {
 
 namespace {
 
+// The two inner loops of the disk min-filter are plain elementwise minima that the compiler
+// vectorises; with GCC on x86-64 they are also built for AVX2 and picked at load time (ifunc),
+// which has native 8-lane 32-bit min (SSE2, the baseline, has no pminsd).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define ACTMAP_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ACTMAP_VECTOR_CLONES
+#endif
+
+// b[c] = min(a[c-1], a[c], a[c+1]) for c in [lo, hi]: grows a sliding minimum by one pixel.
+ACTMAP_VECTOR_CLONES
+void grow_min(const std::int32_t* __restrict a, std::int32_t* __restrict b, int lo, int hi) {
+    for (int c = lo; c <= hi; ++c) {
+        b[c] = std::min(std::min(a[c - 1], a[c]), a[c + 1]);
+    }
+}
+
+// o[c] = min(o[c], a[c]) for c in [lo, hi].
+ACTMAP_VECTOR_CLONES
+void fold_min(std::int32_t* __restrict o, const std::int32_t* __restrict a, int lo, int hi) {
+    for (int c = lo; c <= hi; ++c) {
+        o[c] = std::min(o[c], a[c]);
+    }
+}
+
 void check_view(const grid::OccupancyView& map) {
     if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
         throw MapError("occupancy grid is empty (" + std::to_string(map.rows) + " x " +
@@ -179,11 +204,7 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
         // (half-width R): half-widths only grow, one 3-pixel minimum per unit of growth.
         for (int d = R; d >= 0; --d) {
             while (width < half_width[d]) {
-                const std::int32_t* __restrict a = cur;
-                std::int32_t* __restrict b = nxt;
-                for (int c = span_lo; c <= span_hi; ++c) {
-                    b[c] = std::min(std::min(a[c - 1], a[c]), a[c + 1]);
-                }
+                grow_min(cur, nxt, span_lo, span_hi);
                 std::swap(cur, nxt);
                 ++width;
             }
@@ -192,11 +213,8 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
                 if (target < 0 || target >= rows) {
                     continue;
                 }
-                std::int32_t* __restrict o = out.data() + static_cast<std::size_t>(target) * cols;
-                const std::int32_t* __restrict a = cur;
-                for (int c = span_lo; c <= span_hi; ++c) {
-                    o[c] = std::min(o[c], a[c]);
-                }
+                fold_min(out.data() + static_cast<std::size_t>(target) * cols, cur, span_lo,
+                         span_hi);
                 if (d == 0) {
                     break;
                 }

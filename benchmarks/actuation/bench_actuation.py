@@ -1,0 +1,281 @@
+"""Benchmark: one robot's actuation map (eq. 1-8) on synthetic building maps.
+
+Compares actmap.actuation_map with a straightforward numpy/scipy implementation
+(scipy.ndimage.distance_transform_edt, scipy.ndimage.label, a vectorised frontier BFS, and
+scipy.ndimage.minimum_filter with a disk footprint) on the same map in the same run, checks that
+both agree exactly, and measures time and peak memory (max RSS of a fresh subprocess per size)
+up to 8000 x 8000 px. Writes the table into benchmarks/README.md between the markers
+<!-- actuation:begin --> and <!-- actuation:end -->.
+
+Usage: python benchmarks/actuation/bench_actuation.py [--sizes 1000 2000 4000 8000]
+       [--radius 25] [--repeat 7] [--no-write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "benchmarks" / "README.md"
+BEGIN, END = "<!-- actuation:begin -->", "<!-- actuation:end -->"
+
+
+def building(rows: int, cols: int, room: int = 100, seed: int = 7) -> np.ndarray:
+    """Deterministic building-like map: outer wall, a lattice of rooms with 2 px walls, one door
+    per wall segment (random width and position), and square pillars."""
+    rng = np.random.default_rng(seed)
+    occ = np.zeros((rows, cols), dtype=bool)
+    occ[:2, :] = occ[-2:, :] = True
+    occ[:, :2] = occ[:, -2:] = True
+    for r0 in range(room, rows - 2, room):
+        occ[r0 : r0 + 2, :] = True
+    for c0 in range(room, cols - 2, room):
+        occ[:, c0 : c0 + 2] = True
+    for r0 in range(room, rows - 2, room):
+        for c in range(0, cols, room):
+            width = int(rng.integers(room * 6 // 10, room * 9 // 10))
+            start = c + 2 + int(rng.integers(0, max(1, room - width - 4)))
+            occ[r0 : r0 + 2, start : min(start + width, cols - 2)] = False
+    for c0 in range(room, cols - 2, room):
+        for r in range(0, rows, room):
+            width = int(rng.integers(room * 6 // 10, room * 9 // 10))
+            start = r + 2 + int(rng.integers(0, max(1, room - width - 4)))
+            occ[start : min(start + width, rows - 2), c0 : c0 + 2] = False
+    for _ in range(rows * cols // (room * room)):
+        r, c = int(rng.integers(2, rows - 8)), int(rng.integers(2, cols - 8))
+        occ[r : r + 6, c : c + 6] = True
+    return occ
+
+
+def start_pixel(occ: np.ndarray, radius: int) -> tuple[int, int]:
+    """The first pixel of the centre room where the robot fits."""
+    import scipy.ndimage as ndi
+
+    d = ndi.distance_transform_edt(np.pad(~occ, 1, constant_values=False))[1:-1, 1:-1]
+    rows, cols = occ.shape
+    fits = np.argwhere(d > radius)
+    centre = np.array([rows // 2, cols // 2])
+    best = fits[np.argmin(np.abs(fits - centre).sum(axis=1))]
+    return int(best[0]), int(best[1])
+
+
+def scipy_actuation(occ: np.ndarray, radius: int, start: tuple[int, int]) -> dict:
+    """The straightforward implementation: EDT, label, frontier BFS, disk minimum filter."""
+    import scipy.ndimage as ndi
+
+    rows, cols = occ.shape
+    # Outside the image counts as obstacle: pad with obstacles before the EDT.
+    d = ndi.distance_transform_edt(np.pad(~occ, 1, constant_values=False))[1:-1, 1:-1]
+    free = d > radius
+    labels, _ = ndi.label(free, structure=np.ones((3, 3), dtype=bool))
+    navigable = labels == labels[start]
+    # Frontier BFS on flat indices, 8 neighbours.
+    dist = np.full(rows * cols, -1, dtype=np.int32)
+    nav_pad = np.pad(navigable, 1).ravel()
+    pc = cols + 2
+    offsets = np.array([-pc - 1, -pc, -pc + 1, -1, 1, pc - 1, pc, pc + 1])
+    seen = np.zeros(nav_pad.size, dtype=bool)
+    frontier = np.array([(start[0] + 1) * pc + start[1] + 1])
+    seen[frontier] = True
+    step = 0
+    dist_pad = np.full(nav_pad.size, -1, dtype=np.int32)
+    while frontier.size:
+        dist_pad[frontier] = step
+        nxt = (frontier[:, None] + offsets[None, :]).ravel()
+        nxt = nxt[nav_pad[nxt] & ~seen[nxt]]
+        nxt = np.unique(nxt)
+        seen[nxt] = True
+        frontier = nxt
+        step += 1
+    dist = dist_pad.reshape(rows + 2, cols + 2)[1:-1, 1:-1]
+    big = np.iinfo(np.int32).max
+    y, x = np.mgrid[-radius : radius + 1, -radius : radius + 1]
+    footprint = y * y + x * x <= radius * radius
+    best = ndi.minimum_filter(
+        np.where(dist >= 0, dist, big), footprint=footprint, mode="constant", cval=big
+    )
+    cost = np.where(best < big, best + 1, -1).astype(np.int32)
+    return {"free": free, "navigable": navigable, "distance": dist, "cost": cost}
+
+
+def status_kib(key: str) -> int:
+    for line in Path("/proc/self/status").read_text().splitlines():
+        if line.startswith(key + ":"):
+            return int(line.split()[1])
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+
+
+def reset_peak() -> None:
+    """Give freed heap pages back to the OS, then reset the peak RSS counter."""
+    import ctypes
+    import gc
+
+    gc.collect()
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
+    try:
+        Path("/proc/self/clear_refs").write_text("5")
+    except OSError:
+        pass
+
+
+def timed(fn, repeat: int) -> tuple[float, object]:
+    times, out = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times)), out
+
+
+def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
+    """One size, in this process (run it in a fresh subprocess for a clean max RSS)."""
+    import actmap
+
+    t0 = time.perf_counter()
+    occ = building(size, size)
+    gen = time.perf_counter() - t0
+    start = start_pixel(occ, radius)
+    # Peak memory of one call: reset the kernel's high-water mark (Linux clear_refs "5"), then
+    # compare VmHWM after the call with VmRSS before it.
+    reset_peak()
+    rss_before = status_kib("VmRSS") * 1024
+    am = actmap.actuation_map(occ, radius, start)
+    rss_after = status_kib("VmHWM") * 1024
+    del am
+    ours, am = timed(lambda: actmap.actuation_map(occ, radius, start), repeat)
+    row = {
+        "size": size,
+        "radius": radius,
+        "pixels": size * size,
+        "navigable": int(am.navigable_count),
+        "actmap_s": ours,
+        "generate_s": gen,
+        "rss_before": rss_before,
+        "rss_peak": rss_after,
+    }
+    if compare:
+        theirs, ref = timed(lambda: scipy_actuation(occ, radius, start), max(1, repeat // 3))
+        for key, value in ref.items():
+            if not np.array_equal(getattr(am, key), value):
+                raise SystemExit(f"mismatch with the scipy reference in '{key}' at {size} px")
+        row["scipy_s"] = theirs
+    return row
+
+
+def machine() -> str:
+    model = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model}, nproc {os.cpu_count()}, {platform.system()} {platform.machine()}"
+
+
+def table(rows: list[dict], command: str) -> str:
+    lines = [
+        "## Actuation map (one robot)",
+        "",
+        f"Machine: {machine()}. Command: `{command}`.",
+        "Synthetic building map (100 px rooms, 2 px walls, doors, pillars; seed 7), one robot of",
+        f"radius {rows[0]['radius']} px (actuation radius equal) started near the centre;",
+        "median wall time of `actmap.actuation_map` (EDT + BFS + disk min-filter, one thread).",
+        "The scipy column is the straightforward implementation (distance_transform_edt, label,",
+        "frontier BFS, minimum_filter with a disk footprint) on the same map in the same run;",
+        "both outputs are checked equal. Memory: peak RSS of a fresh process during the call",
+        "minus RSS before it (five output arrays, 11 bytes/px, plus temporaries).",
+        "",
+        "| map (px) | navigable px | actmap | scipy | speed-up | extra peak RSS | bytes/px |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        scipy_s = r.get("scipy_s")
+        extra = max(0, r["rss_peak"] - r["rss_before"])
+        lines.append(
+            f"| {r['size']} x {r['size']} | {r['navigable']:,} | {r['actmap_s'] * 1e3:.1f} ms | "
+            + (
+                f"{scipy_s * 1e3:.0f} ms | {scipy_s / r['actmap_s']:.0f}x | "
+                if scipy_s
+                else "- | - | "
+            )
+            + f"{extra / 2**20:.0f} MiB | {extra / r['pixels']:.1f} |"
+        )
+    return "\n".join(lines)
+
+
+def write_readme(section: str) -> None:
+    text = README.read_text() if README.exists() else "# actmap benchmarks\n"
+    block = f"{BEGIN}\n{section}\n{END}"
+    if BEGIN in text and END in text:
+        text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, text, flags=re.S)
+    else:
+        text = text.rstrip("\n") + "\n\n" + block + "\n"
+    README.write_text(text)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 2000, 4000, 8000])
+    parser.add_argument("--radius", type=int, default=25)
+    parser.add_argument("--repeat", type=int, default=7)
+    parser.add_argument("--compare-up-to", type=int, default=2000)
+    parser.add_argument("--no-write", action="store_true")
+    parser.add_argument("--child", type=int, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        row = measure(args.child, args.radius, args.repeat, args.child <= args.compare_up_to)
+        print(json.dumps(row))
+        return
+    rows = []
+    for size in args.sizes:
+        repeat = args.repeat if size <= 2000 else 3
+        out = subprocess.run(
+            [
+                sys.executable,
+                __file__,
+                "--child",
+                str(size),
+                "--radius",
+                str(args.radius),
+                "--repeat",
+                str(repeat),
+                "--compare-up-to",
+                str(args.compare_up_to),
+            ],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
+        row = json.loads(out.stdout.strip().splitlines()[-1])
+        rows.append(row)
+        print(
+            f"{size} x {size}: actmap {row['actmap_s'] * 1e3:.1f} ms"
+            + (f", scipy {row['scipy_s'] * 1e3:.0f} ms" if "scipy_s" in row else "")
+            + f", extra peak RSS {(row['rss_peak'] - row['rss_before']) / 2**20:.0f} MiB",
+            flush=True,
+        )
+    command = "python benchmarks/actuation/bench_actuation.py " + " ".join(sys.argv[1:])
+    section = table(rows, command.strip())
+    print(section)
+    if not args.no_write:
+        write_readme(section)
+
+
+if __name__ == "__main__":
+    main()
