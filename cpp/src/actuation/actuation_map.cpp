@@ -43,6 +43,11 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
     if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
         throw MapError(who(robot) + ": the occupancy grid is empty");
     }
+    // The BFS addresses the padded grid with 32-bit indices.
+    if ((static_cast<long long>(map.rows) + 2) * (static_cast<long long>(map.cols) + 2) >=
+        (1LL << 32)) {
+        throw MapError(who(robot) + ": the occupancy grid is too large (2^32 pixels or more)");
+    }
     if (connectivity != 4 && connectivity != 8) {
         throw RobotError(who(robot) + ": connectivity must be 4 or 8, got " +
                          std::to_string(connectivity));

@@ -203,6 +203,9 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
         // Rows of the disk from the widest offset d = R (half-width 0) inwards to d = 0
         // (half-width R): half-widths only grow, one 3-pixel minimum per unit of growth.
         for (int d = R; d >= 0; --d) {
+            if (r - d < 0 && r + d >= rows) {
+                continue; // both target rows lie outside the image (a disk taller than it)
+            }
             while (width < half_width[d]) {
                 grow_min(cur, nxt, span_lo, span_hi);
                 std::swap(cur, nxt);
