@@ -238,3 +238,33 @@ def test_actuation_maps_errors_name_the_robot() -> None:
         actmap.actuation_maps(ROOM, [("a", 1, (4, 4))])  # type: ignore[list-item]
     with pytest.raises(actmap.RobotError, match="non-empty"):
         actmap.RobotModel("", 1, (4, 4))
+
+
+def test_gil_is_released_while_computing() -> None:
+    """While a native call runs in a worker thread, the main thread keeps running: the longest
+    pause it sees is far shorter than the call (it would be the whole call under the GIL)."""
+    import threading
+    import time
+
+    occ = np.zeros((3000, 3000), dtype=bool)
+    occ[1500, 100:2900] = True
+    done = threading.Event()
+    duration = []
+
+    def work() -> None:
+        t0 = time.perf_counter()
+        actmap.actuation_map(occ, 25, (100, 100))
+        duration.append(time.perf_counter() - t0)
+        done.set()
+
+    worker = threading.Thread(target=work)
+    last = time.perf_counter()
+    longest = 0.0
+    worker.start()
+    while not done.is_set():
+        now = time.perf_counter()
+        longest = max(longest, now - last)
+        last = now
+    worker.join()
+    assert duration[0] > 0.05
+    assert longest < 0.5 * duration[0], (longest, duration[0])
