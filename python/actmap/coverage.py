@@ -118,12 +118,18 @@ def single_robot_problem(
     goals: Iterable[int] | None = None,
     *,
     name: str | None = None,
+    require_feasible: bool = True,
 ) -> str:
     """The single-agent problem of one robot (given by name or index) for a subset of goals
     (goal cell ids; default: every goal feasible for it). Only that robot's facts appear.
 
+    With ``require_feasible=False`` goals the robot cannot achieve are allowed (the task is then
+    unsolvable): the paper's configuration without EC hands every goal to every robot and lets
+    the planner's relaxed exploration find which it can reach.
+
     Raises:
-        RobotError: unknown robot, or a goal not feasible for this robot.
+        RobotError: unknown robot, or (unless ``require_feasible`` is False) a goal not feasible
+            for this robot.
         GridError: a goal id that is not a goal waypoint of the grid.
     """
     robots = list(grid.robots)
@@ -148,7 +154,7 @@ def single_robot_problem(
         if len(chosen) and (len(all_goals) == 0 or np.any(all_goals[index] != chosen)):
             bad = chosen if len(all_goals) == 0 else chosen[all_goals[index] != chosen]
             raise GridError(f"cell ids {bad.tolist()[:10]} are not goal waypoints of the grid")
-        if len(chosen) and not np.all(feasible[index]):
+        if require_feasible and len(chosen) and not np.all(feasible[index]):
             bad = chosen[~feasible[index]]
             shown = ", ".join(grid.waypoint_name(int(c)) for c in bad.tolist()[:10])
             raise RobotError(

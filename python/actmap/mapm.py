@@ -29,10 +29,11 @@ from typing import Any
 
 import numpy as np
 
-from . import coverage, planning, validation
+from . import planning, validation
 from ._core import __version__
 from ._errors import InputError
 from .actuation import RobotModel, actuation_maps
+from .coverage import coverage_problem, single_robot_problem
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
@@ -141,8 +142,7 @@ class MapmResult:
             for action in self.agent_plans.get(robot.name, []):
                 parts = action.strip("()").split()
                 if parts[0] == "navigate":
-                    path.append(_cell_centre(self.grid, self.occupancy.occupied.shape,
-                                             parts[3]))
+                    path.append(_cell_centre(self.grid, parts[3]))
             layers.append(RobotLayer(amap.actuation, robot.start, path))
         return layers
 
@@ -151,13 +151,11 @@ def _ipc_plan(plan: list[str]) -> str:
     return "".join(a + "\n" for a in plan) + f"; cost = {len(plan)} (unit cost)\n"
 
 
-def _cell_centre(grid: Any, shape: tuple[int, int], name: str) -> tuple[int, int]:
-    """Centre pixel of waypoint ``wp_<row>_<col>`` (the grid's cell convention)."""
+def _cell_centre(grid: Any, name: str) -> tuple[int, int]:
+    """Centre pixel of waypoint ``wp_<row>_<col>``."""
     _, i, j = name.split("_")
-    s = grid.spacing
-    r0, c0 = int(i) * s, int(j) * s
-    r1, c1 = min(r0 + s, shape[0]), min(c0 + s, shape[1])
-    return (r0 + r1 - 1) // 2, (c0 + c1 - 1) // 2
+    row, col = grid.centre_pixel(int(i) * grid.cell_cols + int(j))
+    return int(row), int(col)
 
 
 def _versions() -> dict[str, str]:
@@ -174,8 +172,10 @@ def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str
     # the planner's relaxed exploration finds which it can reach, at what cost.
     facts = [f"(actuated {goal_names[g]})" for g in feasible_goals]
 
+    goal_cells = np.asarray(grid.goals)[feasible_goals]
+
     def one(index: int) -> np.ndarray:
-        text = coverage.agent_problem(grid, index, feasible_goals, require_feasible=False)
+        text = single_robot_problem(grid, index, goal_cells, require_feasible=False)
         task = planning.Task.from_pddl(domain, text)
         if config.costs == "relaxed":
             values = planning.relaxed_plan_costs(task, facts)
@@ -260,7 +260,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     unfeasible_mask = np.asarray(grid.unfeasible, dtype=bool)
     feasible_goals = np.flatnonzero(~unfeasible_mask)
     domain = DOMAIN_PATH.read_text()
-    problem = coverage.full_problem(grid, name=scenario.name)
+    problem = coverage_problem(grid, name=scenario.name)
     lap("task_generation")
     say("waypoint grid", f"{len(goal_names)} goal waypoints, {len(feasible_goals)} feasible, "
         f"spacing {scenario.waypoint_spacing} px")
@@ -292,8 +292,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         lap("assignment")
         planners = list(assignment.planning_robots)
         for r in planners:
-            agent_problems[robots[r].name] = coverage.agent_problem(
-                grid, r, np.asarray(assignment.goals_of[r]))
+            agent_problems[robots[r].name] = single_robot_problem(
+                grid, r, goal_ids[list(assignment.goals_of[r])])
         lap("task_generation")
         say("planning", f"{len(planners)} robots in parallel")
         tasks = [planning.Task.from_pddl(domain, agent_problems[robots[r].name])
