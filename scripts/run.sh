@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
-exec .venv/bin/actmap actuation data/scenarios/corridor-high.yaml --out out/corridor-high "$@"
+exec .venv/bin/actmap run data/scenarios/corridor-high.yaml --out out/corridor-high "$@"
