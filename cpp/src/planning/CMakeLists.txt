@@ -1,2 +1,18 @@
 # Sources of the planning part of actmap_core (listed explicitly).
-target_sources(actmap_core PRIVATE)
+target_sources(actmap_core PRIVATE
+  task/strips_task.cpp
+  task/task_builder.cpp
+  pddl/sexpr.cpp
+  pddl/pddl_parser.cpp
+  pddl/grounder.cpp
+  pddl/pddl_source.cpp
+  pddl/read_task.cpp
+  heuristics/relaxed_exploration.cpp
+  heuristics/ff_heuristic.cpp
+  heuristics/relaxed_costs.cpp
+  search/search_result.cpp
+  search/state_registry.cpp
+  search/successor_generator.cpp
+  search/alternation_open_list.cpp
+  search/lazy_greedy_search.cpp
+  search/solve.cpp)

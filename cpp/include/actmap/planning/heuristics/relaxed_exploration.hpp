@@ -1,0 +1,65 @@
+#pragma once
+/// \file
+/// Delete-relaxation exploration: h_add or h_max costs of all facts from a state, with best
+/// supporters, and FF relaxed-plan extraction from them.
+///
+/// One exploration is a Dijkstra-like pass over flat arrays: each operator keeps a counter of
+/// unsatisfied preconditions and an accumulated precondition cost (sum for h_add, max for
+/// h_max); when the counter reaches zero its add effects are relaxed at that cost + 1 (unit
+/// cost). Negative preconditions count as satisfiable. Cost is O(facts + operators + their
+/// precondition lists) per exploration, times a log factor for the heap.
+
+#include "actmap/planning/task/state_view.hpp"
+#include "actmap/planning/task/strips_task.hpp"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace actmap::planning {
+
+/// Which relaxed cost an exploration computes.
+enum class RelaxedCostKind { add, max };
+
+/// Reusable h_add / h_max exploration over one task.
+class RelaxedExploration {
+  public:
+    /// Cost of facts not reached by the exploration.
+    static constexpr int unreachable = -1;
+
+    /// Prepares the arrays for `task` (which must outlive this object).
+    explicit RelaxedExploration(const StripsTask& task);
+
+    /// Explores from the facts true in `state`. With `targets`, stops as soon as every target
+    /// fact has its final cost (costs of facts not yet settled then stay unreachable or
+    /// provisional); without, explores everything.
+    void explore(StateView state, RelaxedCostKind kind, const std::vector<int>* targets);
+    /// Same, from an explicit list of true facts.
+    void explore(const std::vector<int>& true_facts, RelaxedCostKind kind,
+                 const std::vector<int>* targets);
+    /// Cost of a fact after explore(), or `unreachable`.
+    int cost(int fact) const;
+    /// The operator that reached `fact` at its cost (-1 for facts true in the start state).
+    int supporter(int fact) const { return supporter_[fact]; }
+    /// Extracts the FF relaxed plan for `goals` from the best supporters (every goal must be
+    /// reachable); appends its operators to `plan` (if given) and returns their number.
+    int relaxed_plan(const int* goals, int num_goals, std::vector<int>* plan);
+
+  private:
+    void start(RelaxedCostKind kind, const std::vector<int>* targets);
+    void seed(int fact);
+    void run(RelaxedCostKind kind);
+    void relax(int op, std::int64_t cost);
+
+    const StripsTask& task_;
+    std::vector<int> num_pre_, no_pre_ops_;
+    std::vector<std::int64_t> fact_cost_, op_cost_;
+    std::vector<int> supporter_, op_unsat_;
+    std::vector<std::uint32_t> done_, target_, fact_mark_, op_mark_;
+    std::uint32_t stamp_ = 0, mark_stamp_ = 0;
+    int targets_left_ = 0;
+    std::vector<std::pair<std::int64_t, int>> heap_;
+    std::vector<int> stack_;
+};
+
+} // namespace actmap::planning

@@ -1,0 +1,66 @@
+#pragma once
+/// \file
+/// Lazy greedy best-first search, the search of LAMA's first iteration ("lama-first"):
+/// successors enter the open list with their parent's h and are evaluated only when taken out;
+/// preferred successors also enter a second queue that alternates with the main one and is
+/// boosted on progress; unit costs; no reopening; duplicates are dropped when taken out.
+
+#include "actmap/planning/heuristics/heuristic.hpp"
+#include "actmap/planning/search/alternation_open_list.hpp"
+#include "actmap/planning/search/search_limits.hpp"
+#include "actmap/planning/search/search_result.hpp"
+#include "actmap/planning/search/state_registry.hpp"
+#include "actmap/planning/search/successor_generator.hpp"
+#include "actmap/planning/task/strips_task.hpp"
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+namespace actmap::planning {
+
+/// Options of the lazy greedy search.
+struct LazySearchOptions {
+    bool use_preferred = true; ///< use the preferred-operator queue
+    int boost = 1000;          ///< preferred-queue boost on progress (LAMA: 1000)
+};
+
+/// Lazy GBFS over a task with one heuristic; run it with step() or search().
+class LazyGreedySearch {
+  public:
+    /// Binds task and heuristic (both must outlive the search).
+    LazyGreedySearch(const StripsTask& task, Heuristic& heuristic, SearchLimits limits,
+                     LazySearchOptions options = {});
+    /// Does one unit of work (take one entry, evaluate and expand if new); returns the final
+    /// result once the search is over, nothing while it goes on.
+    std::optional<SearchStatus> step();
+    /// Runs step() until the search ends and returns the result.
+    SearchResult search();
+    /// Statistics so far.
+    const SearchStats& stats() const { return stats_; }
+
+  private:
+    std::optional<SearchStatus> check_limits();
+    std::vector<int> extract_plan(int state) const;
+    SearchResult finish(SearchStatus status, int goal_state);
+
+    const StripsTask& task_;
+    Heuristic& heuristic_;
+    SearchLimits limits_;
+    LazySearchOptions options_;
+    SuccessorGenerator successors_;
+    StateRegistry registry_;
+    AlternationOpenList open_;
+    std::vector<int> parent_, parent_op_; // by state id
+    std::vector<std::uint64_t> scratch_;
+    std::vector<int> applicable_;
+    std::vector<char> is_preferred_;
+    std::vector<int> goal_, negative_goal_;
+    int best_h_ = Heuristic::dead_end;
+    bool started_ = false;
+    int goal_state_ = -1;
+    SearchStats stats_;
+    std::chrono::steady_clock::time_point start_time_;
+};
+
+} // namespace actmap::planning

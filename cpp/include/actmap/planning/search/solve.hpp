@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// One-call planning: FF heuristic + lazy greedy search (lama-first, unit cost) on a task, and
+/// the same on several tasks in parallel threads.
+
+#include "actmap/planning/search/lazy_greedy_search.hpp"
+#include "actmap/planning/search/search_limits.hpp"
+#include "actmap/planning/search/search_result.hpp"
+#include "actmap/planning/task/strips_task.hpp"
+
+#include <vector>
+
+namespace actmap::planning {
+
+/// Options of solve().
+struct SolveOptions {
+    SearchLimits limits;       ///< time, expansion and memory limits
+    LazySearchOptions search;  ///< preferred operators and boost
+};
+
+/// Solves `task` with lazy GBFS and the FF heuristic under the given limits.
+SearchResult solve(const StripsTask& task, const SolveOptions& options = {});
+
+/// Solves every task in its own thread (at most hardware_concurrency at once, at least one).
+/// An exception thrown for one task is rethrown here after every thread has joined.
+std::vector<SearchResult> solve_many(const std::vector<const StripsTask*>& tasks,
+                                     const SolveOptions& options = {});
+
+} // namespace actmap::planning

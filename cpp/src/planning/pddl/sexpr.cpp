@@ -1,0 +1,97 @@
+#include "planning/pddl/sexpr.hpp"
+
+#include "actmap/errors.hpp"
+
+#include <cctype>
+
+namespace actmap::planning::pddl {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& name, int line, int col, const std::string& msg) {
+    throw PddlError(name + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + msg);
+}
+
+} // namespace
+
+SExpr read_sexpr(const std::string& text, const std::string& name) {
+    // Iterative reader (no recursion: deep nesting cannot overflow the stack).
+    std::vector<SExpr> stack;
+    SExpr root;
+    bool have_root = false;
+    int line = 1, col = 1;
+    const size_t n = text.size();
+    size_t i = 0;
+    auto advance = [&](char c) {
+        if (c == '\n') {
+            ++line;
+            col = 1;
+        } else {
+            ++col;
+        }
+    };
+    while (i < n) {
+        const char c = text[i];
+        if (c == ';') {
+            while (i < n && text[i] != '\n') {
+                ++i;
+                ++col;
+            }
+            continue;
+        }
+        if (std::isspace(static_cast<unsigned char>(c))) {
+            advance(c);
+            ++i;
+            continue;
+        }
+        if (c == '(') {
+            if (have_root && stack.empty())
+                fail(name, line, col, "unexpected text after the closing ')' of the definition");
+            SExpr list;
+            list.is_list = true;
+            list.line = line;
+            list.col = col;
+            stack.push_back(std::move(list));
+            advance(c);
+            ++i;
+            continue;
+        }
+        if (c == ')') {
+            if (stack.empty())
+                fail(name, line, col, "unbalanced parentheses: ')' without a matching '('");
+            SExpr done = std::move(stack.back());
+            stack.pop_back();
+            if (stack.empty()) {
+                root = std::move(done);
+                have_root = true;
+            } else {
+                stack.back().items.push_back(std::move(done));
+            }
+            advance(c);
+            ++i;
+            continue;
+        }
+        SExpr atom;
+        atom.line = line;
+        atom.col = col;
+        while (i < n && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
+               !std::isspace(static_cast<unsigned char>(text[i]))) {
+            atom.atom.push_back(
+                static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
+            ++i;
+            ++col;
+        }
+        if (stack.empty())
+            fail(name, atom.line, atom.col,
+                 "expected '(' but found '" + atom.atom + "' outside any list");
+        stack.back().items.push_back(std::move(atom));
+    }
+    if (!stack.empty())
+        fail(name, stack.back().line, stack.back().col,
+             "unbalanced parentheses: '(' opened here is never closed");
+    if (!have_root)
+        fail(name, line, col, "empty input: expected (define ...)");
+    return root;
+}
+
+} // namespace actmap::planning::pddl
