@@ -9,6 +9,7 @@ namespace actmap::planning {
 namespace {
 constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
 constexpr std::int64_t kCap = std::numeric_limits<int>::max() / 2; // h_add sums saturate here
+constexpr std::int64_t kMaxBucket = 1 << 16; // larger costs go to a heap
 } // namespace
 
 RelaxedExploration::RelaxedExploration(const StripsTask& task) : task_(task) {
@@ -35,6 +36,12 @@ void RelaxedExploration::start(RelaxedCostKind, const std::vector<int>* targets)
     std::copy(num_pre_.begin(), num_pre_.end(), op_unsat_.begin());
     std::fill(op_cost_.begin(), op_cost_.end(), 0);
     heap_.clear();
+    for (std::size_t b = 0; b < buckets_.size() && queued_ > 0; ++b) {
+        queued_ -= static_cast<long long>(buckets_[b].size());
+        buckets_[b].clear();
+    }
+    queued_ = 0;
+    bucket_ = 0;
     if (++stamp_ == 0) { // wrapped: reset the stamped arrays
         std::fill(done_.begin(), done_.end(), 0);
         std::fill(target_.begin(), target_.end(), 0);
@@ -51,10 +58,43 @@ void RelaxedExploration::start(RelaxedCostKind, const std::vector<int>* targets)
     }
 }
 
+void RelaxedExploration::push(std::int64_t cost, int fact) {
+    if (cost < kMaxBucket) {
+        if (static_cast<std::size_t>(cost) >= buckets_.size())
+            buckets_.resize(static_cast<std::size_t>(cost) * 2 + 1);
+        buckets_[cost].push_back(fact);
+        ++queued_;
+    } else {
+        heap_.push_back({cost, fact});
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    }
+}
+
+bool RelaxedExploration::pop(std::int64_t& cost, int& fact) {
+    // Same-cost facts come out last-in first-out, as in Fast Downward's bucket queue: the
+    // tie-breaking decides best supporters, and so the relaxed plans, on plateaus.
+    if (queued_ > 0) {
+        while (buckets_[bucket_].empty())
+            ++bucket_;
+        fact = buckets_[bucket_].back();
+        buckets_[bucket_].pop_back();
+        cost = static_cast<std::int64_t>(bucket_);
+        --queued_;
+        return true;
+    }
+    if (heap_.empty())
+        return false;
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    cost = heap_.back().first;
+    fact = heap_.back().second;
+    heap_.pop_back();
+    return true;
+}
+
 void RelaxedExploration::seed(int fact) {
     if (fact_cost_[fact] != 0) {
         fact_cost_[fact] = 0;
-        heap_.push_back({0, fact});
+        push(0, fact);
     }
 }
 
@@ -63,23 +103,20 @@ void RelaxedExploration::relax(int op, std::int64_t cost) {
         if (cost < fact_cost_[f]) {
             fact_cost_[f] = cost;
             supporter_[f] = op;
-            heap_.push_back({cost, f});
-            std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+            push(cost, f);
         }
     }
 }
 
 void RelaxedExploration::run(RelaxedCostKind kind) {
-    std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
     for (int op : no_pre_ops_)
         relax(op, 1);
     if (targets_left_ == 0)
         return;
     const bool add = kind == RelaxedCostKind::add;
-    while (!heap_.empty()) {
-        std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-        auto [c, f] = heap_.back();
-        heap_.pop_back();
+    std::int64_t c = 0;
+    int f = 0;
+    while (pop(c, f)) {
         if (done_[f] == stamp_ || c > fact_cost_[f])
             continue;
         done_[f] = stamp_;

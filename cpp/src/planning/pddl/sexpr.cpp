@@ -74,8 +74,11 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
         SExpr atom;
         atom.line = line;
         atom.col = col;
+        // A '?' inside a token starts a new one, as in Fast Downward's reader: some IPC
+        // files write "(aircraft?a)".
         while (i < n && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
-               !std::isspace(static_cast<unsigned char>(text[i]))) {
+               !std::isspace(static_cast<unsigned char>(text[i])) &&
+               !(text[i] == '?' && !atom.atom.empty())) {
             atom.atom.push_back(
                 static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
             ++i;

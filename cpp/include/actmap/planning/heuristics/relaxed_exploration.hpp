@@ -7,7 +7,7 @@
 /// unsatisfied preconditions and an accumulated precondition cost (sum for h_add, max for
 /// h_max); when the counter reaches zero its add effects are relaxed at that cost + 1 (unit
 /// cost). Negative preconditions count as satisfiable. Cost is O(facts + operators + their
-/// precondition lists) per exploration, times a log factor for the heap.
+/// precondition lists) per exploration (a bucket queue; a heap only for very large costs).
 
 #include "actmap/planning/task/state_view.hpp"
 #include "actmap/planning/task/strips_task.hpp"
@@ -50,6 +50,8 @@ class RelaxedExploration {
     void seed(int fact);
     void run(RelaxedCostKind kind);
     void relax(int op, std::int64_t cost);
+    void push(std::int64_t cost, int fact);
+    bool pop(std::int64_t& cost, int& fact);
 
     const StripsTask& task_;
     std::vector<int> num_pre_, no_pre_ops_;
@@ -58,7 +60,10 @@ class RelaxedExploration {
     std::vector<std::uint32_t> done_, target_, fact_mark_, op_mark_;
     std::uint32_t stamp_ = 0, mark_stamp_ = 0;
     int targets_left_ = 0;
-    std::vector<std::pair<std::int64_t, int>> heap_;
+    std::vector<std::vector<int>> buckets_; // bucket queue for small costs
+    std::size_t bucket_ = 0;
+    long long queued_ = 0;
+    std::vector<std::pair<std::int64_t, int>> heap_; // costs beyond the buckets
     std::vector<int> stack_;
 };
 
