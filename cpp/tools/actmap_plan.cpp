@@ -27,7 +27,7 @@ constexpr int exit_limit = 11;
 
 const char* usage =
     "usage: actmap-plan DOMAIN PROBLEM [--plan-file F] [--time-limit S] [--max-expansions N]\n"
-    "                   [--memory-limit-mb M] [--no-preferred]\n"
+    "                   [--memory-limit-mb M] [--no-preferred] [--ff-only]\n"
     "\n"
     "Native lama-first planner (lazy greedy best-first search, FF heuristic, preferred\n"
     "operators, unit cost) for STRIPS PDDL with typing, negative preconditions and equality.\n"
@@ -37,6 +37,7 @@ const char* usage =
     "  --max-expansions N   stop after N expanded states\n"
     "  --memory-limit-mb M  stop when the search's own data exceed M MiB\n"
     "  --no-preferred       do not use preferred operators\n"
+    "  --ff-only            FF alone (default: FF + goal-landmark count, as lama-first)\n"
     "  --help               show this text\n"
     "\n"
     "Statistics go to stderr. Exit codes: 0 solved, 10 unsolvable, 11 limit reached,\n"
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
             } else if (arg == "--memory-limit-mb") {
                 options.limits.memory_limit_mb =
                     static_cast<std::size_t>(parse_number(arg, value()));
+            } else if (arg == "--ff-only") {
+                options.goal_landmarks = false;
             } else if (arg == "--no-preferred") {
                 options.search.use_preferred = false;
             } else if (!arg.empty() && arg[0] == '-') {

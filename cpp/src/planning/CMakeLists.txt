@@ -10,6 +10,7 @@ target_sources(actmap_core PRIVATE
   heuristics/relaxed_exploration.cpp
   heuristics/ff_heuristic.cpp
   heuristics/relaxed_costs.cpp
+  heuristics/goal_count_heuristic.cpp
   search/search_result.cpp
   search/state_registry.cpp
   search/successor_generator.cpp

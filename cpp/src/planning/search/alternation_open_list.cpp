@@ -2,19 +2,31 @@
 
 namespace actmap::planning {
 
-void AlternationOpenList::insert(int h, OpenEntry entry, bool preferred) {
-    queues_[0][h].push_back(entry);
-    ++size_[0];
-    if (preferred) {
-        queues_[1][h].push_back(entry);
-        ++size_[1];
+AlternationOpenList::AlternationOpenList(int num_heuristics, bool use_preferred, int boost)
+    : num_heuristics_(num_heuristics), boost_(boost),
+      queues_(num_heuristics * (use_preferred ? 2 : 1)), size_(queues_.size(), 0),
+      priority_(queues_.size(), 0) {}
+
+void AlternationOpenList::insert(const int* keys, OpenEntry entry, bool preferred) {
+    const int n = preferred ? static_cast<int>(queues_.size()) : num_heuristics_;
+    for (int q = 0; q < n; ++q) {
+        queues_[q][keys[q % num_heuristics_]].push_back(entry);
+        ++size_[q];
+        ++total_;
     }
 }
 
+bool AlternationOpenList::empty() const { return total_ == 0; }
+
+void AlternationOpenList::boost_preferred() {
+    for (std::size_t q = num_heuristics_; q < queues_.size(); ++q)
+        priority_[q] -= boost_;
+}
+
 OpenEntry AlternationOpenList::pop() {
-    // The non-empty queue with the lowest priority counter goes; ties go to the main queue.
+    // The non-empty queue with the lowest priority counter goes; ties go to the lower index.
     int q = -1;
-    for (int i = 0; i < 2; ++i)
+    for (int i = 0; i < static_cast<int>(queues_.size()); ++i)
         if (size_[i] > 0 && (q < 0 || priority_[i] < priority_[q]))
             q = i;
     ++priority_[q];
@@ -24,6 +36,7 @@ OpenEntry AlternationOpenList::pop() {
     if (it->second.empty())
         queues_[q].erase(it);
     --size_[q];
+    --total_;
     return entry;
 }
 

@@ -1,6 +1,7 @@
 #include "actmap/planning/search/lazy_greedy_search.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #if defined(__unix__) || defined(__APPLE__)
 #include <sys/resource.h>
@@ -25,12 +26,17 @@ long long peak_memory_kb() {
 
 } // namespace
 
-LazyGreedySearch::LazyGreedySearch(const StripsTask& task, Heuristic& heuristic,
+LazyGreedySearch::LazyGreedySearch(const StripsTask& task, std::vector<Heuristic*> heuristics,
                                    SearchLimits limits, LazySearchOptions options)
-    : task_(task), heuristic_(heuristic), limits_(limits), options_(options), successors_(task),
-      registry_(task.num_facts()), open_(options.boost), scratch_(registry_.words(), 0),
-      is_preferred_(task.num_operators(), 0), goal_(task.goal()),
-      negative_goal_(task.negative_goal()) {}
+    : task_(task), heuristics_(std::move(heuristics)), limits_(limits), options_(options),
+      successors_(task), registry_(task.num_facts()),
+      open_(static_cast<int>(heuristics_.size()), options.use_preferred, options.boost),
+      scratch_(registry_.words(), 0), is_preferred_(task.num_operators(), 0),
+      goal_(task.goal()), negative_goal_(task.negative_goal()), h_(heuristics_.size(), 0),
+      best_h_(heuristics_.size(), Heuristic::dead_end) {
+    if (heuristics_.empty())
+        throw std::invalid_argument("LazyGreedySearch: at least one heuristic is needed");
+}
 
 std::optional<SearchStatus> LazyGreedySearch::check_limits() {
     if (limits_.max_expansions > 0 && stats_.expansions >= limits_.max_expansions) {
@@ -90,15 +96,19 @@ std::optional<SearchStatus> LazyGreedySearch::step() {
 
     const StateView state = registry_.state(id);
     ++stats_.evaluations;
-    const int h = heuristic_.compute(state);
-    if (h == Heuristic::dead_end)
-        return std::nullopt;
-    // Progress (the first value counts too, as in Fast Downward) boosts preferred successors.
-    if (best_h_ == Heuristic::dead_end || h < best_h_) {
-        best_h_ = h;
-        if (options_.use_preferred)
-            open_.boost_preferred();
+    bool progress = false;
+    for (std::size_t i = 0; i < heuristics_.size(); ++i) {
+        h_[i] = heuristics_[i]->compute(state);
+        if (h_[i] == Heuristic::dead_end)
+            return std::nullopt; // every heuristic here is safe: a dead end is one
+        // Progress (first values count too, as in Fast Downward) boosts preferred successors.
+        if (best_h_[i] == Heuristic::dead_end || h_[i] < best_h_[i]) {
+            best_h_[i] = h_[i];
+            progress = true;
+        }
     }
+    if (progress && options_.use_preferred)
+        open_.boost_preferred();
     bool is_goal = true;
     for (int g : goal_)
         if (!state.has(g)) {
@@ -114,16 +124,17 @@ std::optional<SearchStatus> LazyGreedySearch::step() {
     }
     ++stats_.expansions;
     successors_.applicable(state, applicable_);
-    const std::vector<int>& preferred = heuristic_.preferred_operators();
     if (options_.use_preferred)
-        for (int op : preferred)
-            is_preferred_[op] = 1;
+        for (Heuristic* h : heuristics_)
+            for (int op : h->preferred_operators())
+                is_preferred_[op] = 1;
     for (int op : applicable_) {
         ++stats_.generated;
-        open_.insert(h, OpenEntry{id, op}, is_preferred_[op] != 0);
+        open_.insert(h_.data(), OpenEntry{id, op}, is_preferred_[op] != 0);
     }
-    for (int op : preferred)
-        is_preferred_[op] = 0;
+    for (Heuristic* h : heuristics_)
+        for (int op : h->preferred_operators())
+            is_preferred_[op] = 0;
     return std::nullopt;
 }
 

@@ -1,6 +1,7 @@
 #include "actmap/planning/search/solve.hpp"
 
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
+#include "actmap/planning/heuristics/goal_count_heuristic.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,8 +11,12 @@
 namespace actmap::planning {
 
 SearchResult solve(const StripsTask& task, const SolveOptions& options) {
-    FFHeuristic heuristic(task);
-    LazyGreedySearch search(task, heuristic, options.limits, options.search);
+    FFHeuristic ff(task);
+    GoalCountHeuristic goal_count(task);
+    std::vector<Heuristic*> heuristics{&ff};
+    if (options.goal_landmarks)
+        heuristics.push_back(&goal_count);
+    LazyGreedySearch search(task, heuristics, options.limits, options.search);
     return search.search();
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 /// \file
-/// LAMA's open list for lazy search: a main queue of all successors and a queue of successors
-/// reached by preferred operators, each ordered by h with FIFO tie-breaking, taken in turns by
-/// priority counters; progress boosts the preferred queue (Fast Downward's AlternationOpenList).
+/// LAMA's open list for lazy search: per heuristic, a queue of all successors and a queue of
+/// successors reached by preferred operators, each ordered by that heuristic's h with FIFO
+/// tie-breaking, taken in turns by priority counters; progress boosts the preferred queues
+/// (Fast Downward's AlternationOpenList).
 
 #include <deque>
 #include <map>
+#include <vector>
 
 namespace actmap::planning {
 
@@ -15,27 +17,30 @@ struct OpenEntry {
     int op = -1;     ///< operator id
 };
 
-/// Two h-ordered FIFO queues (0: all, 1: preferred) taken in alternation.
+/// 2 x num_heuristics h-ordered FIFO queues taken in alternation: queue i holds all entries
+/// keyed by heuristic i, queue num_heuristics + i the preferred ones (when `use_preferred`).
 class AlternationOpenList {
   public:
-    /// `boost`: priority bonus of the preferred queue on each progress (LAMA: 1000).
-    explicit AlternationOpenList(int boost) : boost_(boost) {}
-    /// Adds an entry with key h; preferred entries go into both queues.
-    void insert(int h, OpenEntry entry, bool preferred);
-    /// True when both queues are empty.
-    bool empty() const { return size_[0] == 0 && size_[1] == 0; }
+    /// `boost`: priority bonus of the preferred queues on each progress (LAMA: 1000).
+    AlternationOpenList(int num_heuristics, bool use_preferred, int boost);
+    /// Adds an entry with one key per heuristic; preferred entries also enter the preferred
+    /// queues.
+    void insert(const int* keys, OpenEntry entry, bool preferred);
+    /// True when every queue is empty.
+    bool empty() const;
     /// Removes and returns the next entry (the list must not be empty).
     OpenEntry pop();
-    /// Rewards progress: the preferred queue gets priority for `boost` more turns.
-    void boost_preferred() { priority_[1] -= boost_; }
-    /// Entries held (both queues).
-    long long size() const { return size_[0] + size_[1]; }
+    /// Rewards progress: the preferred queues get priority for `boost` more turns.
+    void boost_preferred();
+    /// Entries held (all queues).
+    long long size() const { return total_; }
 
   private:
+    int num_heuristics_;
     int boost_;
-    std::map<int, std::deque<OpenEntry>> queues_[2];
-    long long size_[2] = {0, 0};
-    long long priority_[2] = {0, 0};
+    std::vector<std::map<int, std::deque<OpenEntry>>> queues_;
+    std::vector<long long> size_, priority_;
+    long long total_ = 0;
 };
 
 } // namespace actmap::planning

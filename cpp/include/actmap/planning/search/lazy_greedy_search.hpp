@@ -25,12 +25,14 @@ struct LazySearchOptions {
     int boost = 1000;          ///< preferred-queue boost on progress (LAMA: 1000)
 };
 
-/// Lazy GBFS over a task with one heuristic; run it with step() or search().
+/// Lazy GBFS over a task with one or more heuristics (LAMA: FF and landmark count), each with
+/// its own pair of queues; run it with step() or search().
 class LazyGreedySearch {
   public:
-    /// Binds task and heuristic (both must outlive the search).
-    LazyGreedySearch(const StripsTask& task, Heuristic& heuristic, SearchLimits limits,
-                     LazySearchOptions options = {});
+    /// Binds task and heuristics (all must outlive the search; at least one). Preferred
+    /// operators are the union of the heuristics' preferred operators.
+    LazyGreedySearch(const StripsTask& task, std::vector<Heuristic*> heuristics,
+                     SearchLimits limits, LazySearchOptions options = {});
     /// Does one unit of work (take one entry, evaluate and expand if new); returns the final
     /// result once the search is over, nothing while it goes on.
     std::optional<SearchStatus> step();
@@ -45,7 +47,7 @@ class LazyGreedySearch {
     SearchResult finish(SearchStatus status, int goal_state);
 
     const StripsTask& task_;
-    Heuristic& heuristic_;
+    std::vector<Heuristic*> heuristics_;
     SearchLimits limits_;
     LazySearchOptions options_;
     SuccessorGenerator successors_;
@@ -56,7 +58,7 @@ class LazyGreedySearch {
     std::vector<int> applicable_;
     std::vector<char> is_preferred_;
     std::vector<int> goal_, negative_goal_;
-    int best_h_ = Heuristic::dead_end;
+    std::vector<int> h_, best_h_;
     bool started_ = false;
     int goal_state_ = -1;
     SearchStats stats_;

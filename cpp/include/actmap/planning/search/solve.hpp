@@ -16,9 +16,12 @@ namespace actmap::planning {
 struct SolveOptions {
     SearchLimits limits;       ///< time, expansion and memory limits
     LazySearchOptions search;  ///< preferred operators and boost
+    /// Add LAMA's second heuristic, landmark count, restricted to goal landmarks (the
+    /// goal-count heuristic), with its own queues; false: FF alone.
+    bool goal_landmarks = true;
 };
 
-/// Solves `task` with lazy GBFS and the FF heuristic under the given limits.
+/// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits.
 SearchResult solve(const StripsTask& task, const SolveOptions& options = {});
 
 /// Solves every task in its own thread (at most hardware_concurrency at once, at least one).
