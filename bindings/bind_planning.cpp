@@ -1,7 +1,172 @@
+// Bindings of the planner: StripsTask (read-only), TaskBuilder-based construction, solve,
+// solve_many and relaxed costs. Arguments are checked with the GIL held; every long call runs
+// under gil_scoped_release and touches no Python object.
+
 #include "bind.hpp"
+
+#include "actmap/errors.hpp"
+#include "actmap/planning/heuristics/relaxed_costs.hpp"
+#include "actmap/planning/pddl/read_task.hpp"
+#include "actmap/planning/search/solve.hpp"
+#include "actmap/planning/task/task_builder.hpp"
+
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <tuple>
 
 namespace actmap::bindings {
 
-void bind_planning(py::module_& /*m*/) {}
+using namespace actmap::planning;
+
+namespace {
+
+// Held non-const (pybind11 holders cannot be shared_ptr<const T>); only const methods bound.
+using TaskPtr = std::shared_ptr<StripsTask>;
+using OperatorSpec = std::tuple<std::string, std::vector<int>, std::vector<int>, std::vector<int>>;
+
+std::vector<int> ids(IdRange r) { return std::vector<int>(r.begin(), r.end()); }
+
+SolveOptions make_options(double time_limit, long long max_expansions, std::size_t memory_mb,
+                          bool preferred, bool goal_landmarks) {
+    SolveOptions o;
+    o.limits.time_limit = time_limit;
+    o.limits.max_expansions = max_expansions;
+    o.limits.memory_limit_mb = memory_mb;
+    o.search.use_preferred = preferred;
+    o.goal_landmarks = goal_landmarks;
+    return o;
+}
+
+} // namespace
+
+void bind_planning(py::module_& m) {
+    py::class_<StripsTask, TaskPtr>(m, "StripsTask", "A grounded STRIPS task (immutable).")
+        .def_property_readonly("num_facts", &StripsTask::num_facts)
+        .def_property_readonly("num_operators", &StripsTask::num_operators)
+        .def("fact_name", &StripsTask::fact_name, py::arg("fact"))
+        .def("operator_name", &StripsTask::operator_name, py::arg("op"))
+        .def("fact_index", &StripsTask::fact_index, py::arg("name"))
+        .def_property_readonly("fact_names", &StripsTask::fact_names)
+        .def_property_readonly("operator_names", &StripsTask::operator_names)
+        .def_property_readonly("init", &StripsTask::init)
+        .def_property_readonly("goal", &StripsTask::goal)
+        .def_property_readonly("negative_goal", &StripsTask::negative_goal)
+        .def("preconditions", [](const StripsTask& t, int op) { return ids(t.preconditions(op)); })
+        .def("negative_preconditions",
+             [](const StripsTask& t, int op) { return ids(t.negative_preconditions(op)); })
+        .def("add_effects", [](const StripsTask& t, int op) { return ids(t.add_effects(op)); })
+        .def("delete_effects",
+             [](const StripsTask& t, int op) { return ids(t.delete_effects(op)); })
+        .def_property_readonly("warnings", &StripsTask::warnings)
+        .def_property_readonly("parse_time", &StripsTask::parse_time)
+        .def_property_readonly("grounding_time", &StripsTask::grounding_time);
+
+    m.def(
+        "read_task",
+        [](const std::string& domain, const std::string& domain_name, const std::string& problem,
+           const std::string& problem_name) {
+            PddlSource d = PddlSource::from_text(domain, domain_name);
+            PddlSource p = PddlSource::from_text(problem, problem_name);
+            py::gil_scoped_release release;
+            return std::make_shared<StripsTask>(read_task(d, p));
+        },
+        py::arg("domain"), py::arg("domain_name"), py::arg("problem"), py::arg("problem_name"),
+        "Parses and grounds PDDL texts (names are used in error messages).");
+
+    m.def(
+        "build_task",
+        [](const std::vector<std::string>& facts, const std::vector<int>& init,
+           const std::vector<int>& goal, const std::vector<OperatorSpec>& operators,
+           const std::vector<int>& negative_goal) {
+            py::gil_scoped_release release;
+            TaskBuilder b;
+            for (const std::string& f : facts)
+                b.add_fact(f);
+            for (const auto& [name, pre, add, del] : operators)
+                b.add_operator(name, pre, add, del);
+            b.set_init(init);
+            b.set_goal(goal, negative_goal);
+            return std::make_shared<StripsTask>(b.build());
+        },
+        py::arg("facts"), py::arg("init"), py::arg("goal"), py::arg("operators"),
+        py::arg("negative_goal") = std::vector<int>{});
+
+    py::class_<SearchStats>(m, "SearchStats")
+        .def_readonly("expansions", &SearchStats::expansions)
+        .def_readonly("evaluations", &SearchStats::evaluations)
+        .def_readonly("generated", &SearchStats::generated)
+        .def_readonly("search_time", &SearchStats::search_time)
+        .def_readonly("parse_time", &SearchStats::parse_time)
+        .def_readonly("grounding_time", &SearchStats::grounding_time)
+        .def_readonly("peak_memory_kb", &SearchStats::peak_memory_kb)
+        .def_readonly("plan_length", &SearchStats::plan_length)
+        .def_readonly("limit", &SearchStats::limit)
+        .def_readonly("warnings", &SearchStats::warnings);
+    py::class_<SearchResult>(m, "SearchResult")
+        .def_property_readonly("status",
+                               [](const SearchResult& r) { return std::string(to_string(r.status)); })
+        .def_readonly("plan", &SearchResult::plan)
+        .def_readonly("stats", &SearchResult::stats);
+
+    m.def(
+        "solve",
+        [](const TaskPtr& task, double time_limit, long long max_expansions,
+           std::size_t memory_mb, bool preferred, bool goal_landmarks) {
+            SolveOptions o =
+                make_options(time_limit, max_expansions, memory_mb, preferred, goal_landmarks);
+            py::gil_scoped_release release;
+            return solve(*task, o);
+        },
+        py::arg("task"), py::arg("time_limit"), py::arg("max_expansions"),
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("goal_landmarks"));
+    m.def(
+        "solve_many",
+        [](const std::vector<TaskPtr>& tasks, double time_limit, long long max_expansions,
+           std::size_t memory_mb, bool preferred, bool goal_landmarks) {
+            SolveOptions o =
+                make_options(time_limit, max_expansions, memory_mb, preferred, goal_landmarks);
+            std::vector<const StripsTask*> raw;
+            for (const TaskPtr& t : tasks)
+                raw.push_back(t.get());
+            py::gil_scoped_release release;
+            return solve_many(raw, o);
+        },
+        py::arg("tasks"), py::arg("time_limit"), py::arg("max_expansions"),
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("goal_landmarks"));
+
+    m.def(
+        "relaxed_plan_costs",
+        [](const TaskPtr& task, const std::vector<int>& facts) {
+            std::vector<int> out;
+            {
+                py::gil_scoped_release release;
+                out = relaxed_plan_costs(*task, facts);
+            }
+            const ssize_t n = static_cast<ssize_t>(out.size());
+            return to_numpy(std::move(out), {n});
+        },
+        py::arg("task"), py::arg("facts"));
+    m.def(
+        "relaxed_costs",
+        [](const TaskPtr& task, const std::string& kind, const std::vector<int>& facts) {
+            RelaxedCostKind k;
+            if (kind == "hadd")
+                k = RelaxedCostKind::add;
+            else if (kind == "hmax")
+                k = RelaxedCostKind::max;
+            else
+                throw InputError("relaxed_costs: kind must be 'hadd' or 'hmax', got '" + kind +
+                                 "'");
+            std::vector<int> out;
+            {
+                py::gil_scoped_release release;
+                out = relaxed_costs(*task, k, facts);
+            }
+            const ssize_t n = static_cast<ssize_t>(out.size());
+            return to_numpy(std::move(out), {n});
+        },
+        py::arg("task"), py::arg("kind"), py::arg("facts"));
+}
 
 } // namespace actmap::bindings

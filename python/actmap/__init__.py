@@ -5,6 +5,7 @@ The compiled core lives in the private module ``actmap._core``; this package is 
 
 from ._core import __version__
 from ._errors import GridError, InputError, MapError, PddlError, PlanningError, RobotError
+from . import planning
 
 __all__ = [
     "__version__",
@@ -14,4 +15,5 @@ __all__ = [
     "GridError",
     "PddlError",
     "PlanningError",
+    "planning",
 ]
