@@ -1,1 +1,7 @@
-# Tests of the planning part: actmap_add_test(test_planning <sources>)
+# Tests of the planning part: reader errors, grounding counts, heuristics, search and limits.
+actmap_add_test(test_planning
+  pddl_reader_test.cpp
+  grounder_test.cpp
+  task_builder_test.cpp
+  relaxed_costs_test.cpp
+  search_test.cpp)

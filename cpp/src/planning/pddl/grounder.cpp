@@ -15,6 +15,7 @@
 
 #include "actmap/planning/task/task_builder.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <unordered_map>
 #include <unordered_set>
@@ -355,7 +356,10 @@ StripsTask Grounder::run() {
         if (never)
             continue;
         std::vector<int> p = to_facts(pre[i]), ad = to_facts(add[i]), de = to_facts(del[i]);
-        std::unordered_set<int> pset(p.begin(), p.end());
+        std::unordered_set<int> pset(p.begin(), p.end()), aset(ad.begin(), ad.end());
+        // Deletes apply before adds: a fact both deleted and added stays true.
+        de.erase(std::remove_if(de.begin(), de.end(), [&](int f) { return aset.count(f) > 0; }),
+                 de.end());
         bool changes = !de.empty();
         for (int f : ad)
             changes |= !pset.count(f);

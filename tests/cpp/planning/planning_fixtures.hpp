@@ -1,0 +1,52 @@
+#pragma once
+// Small PDDL texts shared by the planning tests.
+
+#include "actmap/planning/pddl/read_task.hpp"
+
+#include <string>
+
+namespace actmap::planning::testing {
+
+inline const char* gripper_domain = R"((define (domain gripper-strips)
+   (:predicates (room ?r) (ball ?b) (gripper ?g) (at-robby ?r) (at ?b ?r) (free ?g)
+                (carry ?o ?g))
+   (:action move :parameters (?from ?to)
+       :precondition (and (room ?from) (room ?to) (at-robby ?from))
+       :effect (and (at-robby ?to) (not (at-robby ?from))))
+   (:action pick :parameters (?obj ?room ?gripper)
+       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper)
+                          (at ?obj ?room) (at-robby ?room) (free ?gripper))
+       :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+   (:action drop :parameters (?obj ?room ?gripper)
+       :precondition (and (ball ?obj) (room ?room) (gripper ?gripper)
+                          (carry ?obj ?gripper) (at-robby ?room))
+       :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
+)";
+
+inline const char* gripper2_problem = R"((define (problem gripper-2) (:domain gripper-strips)
+  (:objects rooma roomb ball1 ball2 left right)
+  (:init (room rooma) (room roomb) (ball ball1) (ball ball2) (gripper left) (gripper right)
+         (at-robby rooma) (free left) (free right) (at ball1 rooma) (at ball2 rooma))
+  (:goal (and (at ball1 roomb) (at ball2 roomb))))
+)";
+
+/// A line of three waypoints w0 - w1 - w2 for one robot standing on w0.
+inline std::string coverage3_problem(const std::string& extra_goal = "") {
+    return R"((define (problem cov3) (:domain coverage)
+  (:objects r1 - robot w0 w1 w2 w3 - waypoint)
+  (:init (at r1 w0)
+    (connected r1 w0 w1) (connected r1 w1 w0) (connected r1 w1 w2) (connected r1 w2 w1)
+    (reachable r1 w0 w0) (reachable r1 w0 w1) (reachable r1 w1 w1) (reachable r1 w2 w2))
+  (:goal (and (actuated w0) (actuated w1) (actuated w2) )" +
+           extra_goal + R"()))
+)";
+}
+
+inline std::string data_file(const std::string& rel) { return std::string(ACTMAP_DATA_DIR) + "/" + rel; }
+
+inline StripsTask read_texts(const std::string& domain, const std::string& problem) {
+    return read_task(PddlSource::from_text(domain, "<domain>"),
+                     PddlSource::from_text(problem, "<problem>"));
+}
+
+} // namespace actmap::planning::testing

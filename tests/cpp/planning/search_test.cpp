@@ -1,0 +1,180 @@
+// Search outcomes: solved plans that reach the goal, unsolvable tasks, limits.
+
+#include "planning_fixtures.hpp"
+
+#include "actmap/planning/heuristics/ff_heuristic.hpp"
+#include "actmap/planning/search/solve.hpp"
+#include "actmap/planning/task/task_builder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+using namespace actmap::planning;
+using namespace actmap::planning::testing;
+
+namespace {
+
+std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// Applies the plan from the initial state, checking every precondition; true if the goal holds.
+bool plan_reaches_goal(const StripsTask& task, const std::vector<int>& plan) {
+    std::set<int> state(task.init().begin(), task.init().end());
+    for (int op : plan) {
+        for (int f : task.preconditions(op))
+            if (!state.count(f))
+                return false;
+        for (int f : task.negative_preconditions(op))
+            if (state.count(f))
+                return false;
+        for (int f : task.delete_effects(op))
+            state.erase(f);
+        for (int f : task.add_effects(op))
+            state.insert(f);
+    }
+    for (int g : task.goal())
+        if (!state.count(g))
+            return false;
+    for (int g : task.negative_goal())
+        if (state.count(g))
+            return false;
+    return true;
+}
+
+StripsTask ipc(const std::string& domain, const std::string& problem) {
+    const std::string dir = std::string(ACTMAP_SHARED_DIR) + "/benchmarks/ipc/" + domain + "/";
+    return read_task(PddlSource::from_file(dir + "domain.pddl"),
+                     PddlSource::from_file(dir + problem));
+}
+
+} // namespace
+
+TEST(Search, GripperTwoBalls) {
+    StripsTask task = read_texts(gripper_domain, gripper2_problem);
+    SearchResult r = solve(task);
+    ASSERT_EQ(r.status, SearchStatus::solved);
+    EXPECT_TRUE(plan_reaches_goal(task, r.plan));
+    EXPECT_EQ(r.stats.plan_length, static_cast<int>(r.plan.size()));
+    EXPECT_EQ(r.plan.size(), 5u); // pick, pick, move, drop, drop: the optimum
+    EXPECT_GT(r.stats.expansions, 0);
+}
+
+TEST(Search, CoverageThreeWaypointsOptimal) {
+    StripsTask task =
+        read_texts(read_file(data_file("domains/coverage.pddl")), coverage3_problem());
+    for (bool goal_landmarks : {true, false}) {
+        SolveOptions o;
+        o.goal_landmarks = goal_landmarks;
+        SearchResult r = solve(task, o);
+        ASSERT_EQ(r.status, SearchStatus::solved);
+        EXPECT_TRUE(plan_reaches_goal(task, r.plan));
+        // actuate w0 w0, actuate w0 w1, navigate w0 w1, navigate w1 w2, actuate w2 w2.
+        EXPECT_EQ(r.plan.size(), 5u);
+    }
+}
+
+TEST(Search, NegativePreconditionsAreRespected) {
+    // a light that must be off to press go; switching it on is tempting (adds nothing useful).
+    TaskBuilder b;
+    const int light = b.add_fact("light"), done = b.add_fact("done"), s = b.add_fact("s");
+    b.add_operator("go", {s}, {done}, {}, {light});
+    b.add_operator("off", {light}, {}, {light});
+    b.set_init({light, s});
+    b.set_goal({done});
+    StripsTask task = b.build();
+    SearchResult r = solve(task);
+    ASSERT_EQ(r.status, SearchStatus::solved);
+    ASSERT_EQ(r.plan.size(), 2u);
+    EXPECT_EQ(task.operator_name(r.plan[0]), "off");
+    EXPECT_TRUE(plan_reaches_goal(task, r.plan));
+}
+
+TEST(Search, UnreachableGoalIsUnsolvable) {
+    StripsTask task = read_texts(read_file(data_file("domains/coverage.pddl")),
+                                 coverage3_problem("(actuated w3)"));
+    SearchResult r = solve(task);
+    EXPECT_EQ(r.status, SearchStatus::unsolvable);
+    EXPECT_TRUE(r.plan.empty());
+}
+
+TEST(Search, ExhaustedSearchSpaceIsUnsolvable) {
+    // Relaxed-reachable but not reachable: x and y each need the token, which both consume.
+    TaskBuilder b;
+    const int token = b.add_fact("token"), x = b.add_fact("x"), y = b.add_fact("y");
+    b.add_operator("take-x", {token}, {x}, {token});
+    b.add_operator("take-y", {token}, {y}, {token});
+    b.set_init({token});
+    b.set_goal({x, y});
+    StripsTask task = b.build();
+    SearchResult r = solve(task);
+    EXPECT_EQ(r.status, SearchStatus::unsolvable);
+    // Both successors of the initial state are dead ends (the other fact is out of reach).
+    EXPECT_EQ(r.stats.expansions, 1);
+    EXPECT_EQ(r.stats.evaluations, 3);
+}
+
+TEST(Search, MaxExpansionsLimit) {
+    StripsTask task = ipc("gripper", "prob05.pddl");
+    SolveOptions o;
+    o.limits.max_expansions = 1;
+    SearchResult r = solve(task, o);
+    EXPECT_EQ(r.status, SearchStatus::limit_reached);
+    EXPECT_EQ(r.stats.limit, "expansions");
+    EXPECT_EQ(r.stats.expansions, 1);
+}
+
+TEST(Search, TimeLimit) {
+    StripsTask task = ipc("gripper", "prob05.pddl");
+    SolveOptions o;
+    o.limits.time_limit = 1e-9;
+    SearchResult r = solve(task, o);
+    EXPECT_EQ(r.status, SearchStatus::limit_reached);
+    EXPECT_EQ(r.stats.limit, "time");
+}
+
+TEST(Search, MemoryLimit) {
+    // depot p05 expands ~30k states (~1 KiB each with open entries): far more than 1 MiB.
+    const std::string dir = std::string(ACTMAP_SHARED_DIR) + "/benchmarks/ipc/";
+    StripsTask task = read_task(PddlSource::from_file(dir + "depot/domain.pddl"),
+                                PddlSource::from_file(dir + "depot/p05.pddl"));
+    SolveOptions o;
+    o.limits.memory_limit_mb = 1;
+    SearchResult r = solve(task, o);
+    EXPECT_EQ(r.status, SearchStatus::limit_reached);
+    EXPECT_EQ(r.stats.limit, "memory");
+}
+
+TEST(Search, StepLoopEndsWithTheSameResult) {
+    StripsTask task = ipc("blocks", "probBLOCKS-5-0.pddl");
+    FFHeuristic h(task);
+    LazyGreedySearch search(task, {&h}, SearchLimits{});
+    std::optional<SearchStatus> status;
+    long steps = 0;
+    while (!(status = search.step()))
+        ++steps;
+    EXPECT_EQ(*status, SearchStatus::solved);
+    EXPECT_GE(steps, search.stats().expansions - 1);
+}
+
+TEST(Search, SolveManyMatchesSolve) {
+    std::vector<StripsTask> tasks;
+    for (const char* p : {"prob01.pddl", "prob02.pddl", "prob03.pddl"})
+        tasks.push_back(ipc("gripper", p));
+    std::vector<const StripsTask*> ptrs;
+    for (const StripsTask& t : tasks)
+        ptrs.push_back(&t);
+    std::vector<SearchResult> many = solve_many(ptrs);
+    ASSERT_EQ(many.size(), 3u);
+    for (size_t i = 0; i < tasks.size(); ++i) {
+        SearchResult one = solve(tasks[i]);
+        EXPECT_EQ(many[i].status, SearchStatus::solved);
+        EXPECT_EQ(many[i].plan, one.plan); // deterministic, thread-independent
+    }
+}
