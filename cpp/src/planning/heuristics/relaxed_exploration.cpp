@@ -7,39 +7,53 @@
 namespace actmap::planning {
 
 namespace {
-constexpr std::int64_t kInf = std::numeric_limits<std::int64_t>::max() / 4;
-constexpr std::int64_t kCap = std::numeric_limits<int>::max() / 2; // h_add sums saturate here
-constexpr std::int64_t kMaxBucket = 1 << 16; // larger costs go to a heap
+constexpr int kInf = std::numeric_limits<int>::max();
+constexpr int kCap = 1 << 29;         // h_add sums saturate here (no overflow when adding)
+constexpr int kMaxBucket = 1 << 16;   // larger costs go to a heap
 } // namespace
 
-RelaxedExploration::RelaxedExploration(const StripsTask& task) : task_(task) {
+RelaxedExploration::RelaxedExploration(const StripsTask& task)
+    : task_(task), num_facts_(task.num_facts()) {
     const int n = task.num_facts(), m = task.num_operators();
-    num_pre_.resize(m);
+    pre_of_begin_.reserve(n + 1);
+    pre_of_begin_.push_back(0);
+    for (int f = 0; f < n; ++f) {
+        IdRange ops = task.operators_with_precondition(f);
+        pre_of_.insert(pre_of_.end(), ops.begin(), ops.end());
+        pre_of_begin_.push_back(static_cast<int>(pre_of_.size()));
+    }
+    add_begin_.reserve(m + 1);
+    add_begin_.push_back(0);
+    pre_begin_.reserve(m + 1);
+    pre_begin_.push_back(0);
+    initial_ops_.resize(m);
     for (int op = 0; op < m; ++op) {
-        num_pre_[op] = task.preconditions(op).size();
-        if (num_pre_[op] == 0)
+        IdRange add = task.add_effects(op), pre = task.preconditions(op);
+        add_.insert(add_.end(), add.begin(), add.end());
+        add_begin_.push_back(static_cast<int>(add_.size()));
+        pre_.insert(pre_.end(), pre.begin(), pre.end());
+        pre_begin_.push_back(static_cast<int>(pre_.size()));
+        initial_ops_[op] = OpState{pre.size(), 0};
+        if (pre.empty())
             no_pre_ops_.push_back(op);
     }
+    ops_ = initial_ops_;
     fact_cost_.assign(n, kInf);
-    op_cost_.assign(m, 0);
     supporter_.assign(n, -1);
-    op_unsat_.assign(m, 0);
     done_.assign(n, 0);
     target_.assign(n, 0);
     fact_mark_.assign(n, 0);
     op_mark_.assign(m, 0);
 }
 
-void RelaxedExploration::start(RelaxedCostKind, const std::vector<int>* targets) {
+void RelaxedExploration::start(const std::vector<int>* targets) {
     std::fill(fact_cost_.begin(), fact_cost_.end(), kInf);
     std::fill(supporter_.begin(), supporter_.end(), -1);
-    std::copy(num_pre_.begin(), num_pre_.end(), op_unsat_.begin());
-    std::fill(op_cost_.begin(), op_cost_.end(), 0);
+    std::copy(initial_ops_.begin(), initial_ops_.end(), ops_.begin());
     heap_.clear();
-    for (std::size_t b = 0; b < buckets_.size() && queued_ > 0; ++b) {
-        queued_ -= static_cast<long long>(buckets_[b].size());
-        buckets_[b].clear();
-    }
+    if (queued_ > 0)
+        for (auto& b : buckets_)
+            b.clear();
     queued_ = 0;
     bucket_ = 0;
     if (++stamp_ == 0) { // wrapped: reset the stamped arrays
@@ -58,7 +72,7 @@ void RelaxedExploration::start(RelaxedCostKind, const std::vector<int>* targets)
     }
 }
 
-void RelaxedExploration::push(std::int64_t cost, int fact) {
+void RelaxedExploration::push(int cost, int fact) {
     if (cost < kMaxBucket) {
         if (static_cast<std::size_t>(cost) >= buckets_.size())
             buckets_.resize(static_cast<std::size_t>(cost) * 2 + 1);
@@ -70,7 +84,7 @@ void RelaxedExploration::push(std::int64_t cost, int fact) {
     }
 }
 
-bool RelaxedExploration::pop(std::int64_t& cost, int& fact) {
+bool RelaxedExploration::pop(int& cost, int& fact) {
     // Same-cost facts come out last-in first-out, as in Fast Downward's bucket queue: the
     // tie-breaking decides best supporters, and so the relaxed plans, on plateaus.
     if (queued_ > 0) {
@@ -78,7 +92,7 @@ bool RelaxedExploration::pop(std::int64_t& cost, int& fact) {
             ++bucket_;
         fact = buckets_[bucket_].back();
         buckets_[bucket_].pop_back();
-        cost = static_cast<std::int64_t>(bucket_);
+        cost = bucket_;
         --queued_;
         return true;
     }
@@ -98,8 +112,11 @@ void RelaxedExploration::seed(int fact) {
     }
 }
 
-void RelaxedExploration::relax(int op, std::int64_t cost) {
-    for (int f : task_.add_effects(op)) {
+inline void RelaxedExploration::relax(int op, int cost) {
+    const int* a = add_.data() + add_begin_[op];
+    const int* end = add_.data() + add_begin_[op + 1];
+    for (; a != end; ++a) {
+        const int f = *a;
         if (cost < fact_cost_[f]) {
             fact_cost_[f] = cost;
             supporter_[f] = op;
@@ -114,27 +131,30 @@ void RelaxedExploration::run(RelaxedCostKind kind) {
     if (targets_left_ == 0)
         return;
     const bool add = kind == RelaxedCostKind::add;
-    std::int64_t c = 0;
-    int f = 0;
+    const int* pre_of = pre_of_.data();
+    const int* pre_of_begin = pre_of_begin_.data();
+    OpState* ops = ops_.data();
+    int c = 0, f = 0;
     while (pop(c, f)) {
         if (done_[f] == stamp_ || c > fact_cost_[f])
             continue;
         done_[f] = stamp_;
         if (target_[f] == stamp_ && --targets_left_ == 0)
             return;
-        for (int op : task_.operators_with_precondition(f)) {
-            std::int64_t& oc = op_cost_[op];
-            oc = add ? std::min(oc + c, kCap) : std::max(oc, c);
-            if (--op_unsat_[op] == 0)
-                relax(op, oc + 1);
+        for (int i = pre_of_begin[f], e = pre_of_begin[f + 1]; i < e; ++i) {
+            const int op = pre_of[i];
+            OpState& s = ops[op];
+            s.cost = add ? std::min(s.cost + c, kCap) : std::max(s.cost, c);
+            if (--s.unsat == 0)
+                relax(op, s.cost + 1);
         }
     }
 }
 
 void RelaxedExploration::explore(StateView state, RelaxedCostKind kind,
                                  const std::vector<int>* targets) {
-    start(kind, targets);
-    const int words = state_words(task_.num_facts());
+    start(targets);
+    const int words = state_words(num_facts_);
     for (int w = 0; w < words; ++w) {
         for (std::uint64_t bits = state.words[w]; bits; bits &= bits - 1)
             seed(w * 64 + __builtin_ctzll(bits));
@@ -144,14 +164,14 @@ void RelaxedExploration::explore(StateView state, RelaxedCostKind kind,
 
 void RelaxedExploration::explore(const std::vector<int>& true_facts, RelaxedCostKind kind,
                                  const std::vector<int>* targets) {
-    start(kind, targets);
+    start(targets);
     for (int f : true_facts)
         seed(f);
     run(kind);
 }
 
 int RelaxedExploration::cost(int fact) const {
-    return fact_cost_[fact] >= kInf ? unreachable : static_cast<int>(fact_cost_[fact]);
+    return fact_cost_[fact] == kInf ? unreachable : fact_cost_[fact];
 }
 
 int RelaxedExploration::relaxed_plan(const int* goals, int num_goals, std::vector<int>* plan) {
@@ -175,9 +195,11 @@ int RelaxedExploration::relaxed_plan(const int* goals, int num_goals, std::vecto
         ++count;
         if (plan)
             plan->push_back(op);
-        for (int p : task_.preconditions(op))
+        for (int i = pre_begin_[op]; i < pre_begin_[op + 1]; ++i) {
+            const int p = pre_[i];
             if (fact_mark_[p] != mark_stamp_ && supporter_[p] >= 0)
                 stack_.push_back(p);
+        }
     }
     return count;
 }

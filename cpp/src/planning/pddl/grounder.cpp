@@ -349,7 +349,21 @@ StripsTask Grounder::run() {
                 out.push_back(fact(a));
         return out;
     };
+    // Operators in name order (as Fast Downward's translator emits them), so that operator ids,
+    // and with them every tie-break, do not depend on the order of the grounding fixpoint.
+    std::vector<std::string> names(num_inst);
     for (int i = 0; i < num_inst; ++i) {
+        std::string& name = names[i];
+        name = "(" + t_.schemas[inst_schema_[i]].name;
+        for (int k = inst_begin_[i]; k < inst_begin_[i + 1]; ++k)
+            name += " " + t_.object_names[inst_args_[k]];
+        name += ")";
+    }
+    std::vector<int> order(num_inst);
+    for (int i = 0; i < num_inst; ++i)
+        order[i] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return names[a] < names[b]; });
+    for (int i : order) {
         bool never = false;
         for (int n : neg[i])
             never |= always_true(n);
@@ -365,11 +379,7 @@ StripsTask Grounder::run() {
             changes |= !pset.count(f);
         if (!changes)
             continue; // adds only what it requires and deletes nothing: a no-op
-        std::string name = "(" + t_.schemas[inst_schema_[i]].name;
-        for (int k = inst_begin_[i]; k < inst_begin_[i + 1]; ++k)
-            name += " " + t_.object_names[inst_args_[k]];
-        name += ")";
-        builder.add_operator(std::move(name), std::move(p), std::move(ad), std::move(de),
+        builder.add_operator(std::move(names[i]), std::move(p), std::move(ad), std::move(de),
                              to_facts(neg[i]));
     }
     std::vector<int> init;

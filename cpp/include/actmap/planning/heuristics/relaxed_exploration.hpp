@@ -46,24 +46,33 @@ class RelaxedExploration {
     int relaxed_plan(const int* goals, int num_goals, std::vector<int>* plan);
 
   private:
-    void start(RelaxedCostKind kind, const std::vector<int>* targets);
+    /// Per-operator counters, side by side so that one cache line serves both.
+    struct OpState {
+        int unsat; // preconditions not yet reached
+        int cost;  // sum (h_add) or max (h_max) of the reached preconditions' costs
+    };
+
+    void start(const std::vector<int>* targets);
     void seed(int fact);
     void run(RelaxedCostKind kind);
-    void relax(int op, std::int64_t cost);
-    void push(std::int64_t cost, int fact);
-    bool pop(std::int64_t& cost, int& fact);
+    void relax(int op, int cost);
+    void push(int cost, int fact);
+    bool pop(int& cost, int& fact);
 
     const StripsTask& task_;
-    std::vector<int> num_pre_, no_pre_ops_;
-    std::vector<std::int64_t> fact_cost_, op_cost_;
-    std::vector<int> supporter_, op_unsat_;
+    int num_facts_;
+    // Flat copies of the task's lists the exploration walks (fewer indirections).
+    std::vector<int> pre_of_begin_, pre_of_, add_begin_, add_, pre_begin_, pre_;
+    std::vector<OpState> initial_ops_, ops_;
+    std::vector<int> no_pre_ops_;
+    std::vector<int> fact_cost_, supporter_;
     std::vector<std::uint32_t> done_, target_, fact_mark_, op_mark_;
     std::uint32_t stamp_ = 0, mark_stamp_ = 0;
     int targets_left_ = 0;
     std::vector<std::vector<int>> buckets_; // bucket queue for small costs
-    std::size_t bucket_ = 0;
+    int bucket_ = 0;
     long long queued_ = 0;
-    std::vector<std::pair<std::int64_t, int>> heap_; // costs beyond the buckets
+    std::vector<std::pair<int, int>> heap_; // costs beyond the buckets
     std::vector<int> stack_;
 };
 
