@@ -78,18 +78,25 @@ void bind_planning(py::module_& m) {
         "build_task",
         [](const std::vector<std::string>& facts, const std::vector<int>& init,
            const std::vector<int>& goal, const std::vector<OperatorSpec>& operators,
+           const std::vector<std::vector<int>>& negative_pre,
            const std::vector<int>& negative_goal) {
+            if (!negative_pre.empty() && negative_pre.size() != operators.size())
+                throw InputError("build_task: one negative-precondition list per operator");
             py::gil_scoped_release release;
             TaskBuilder b;
             for (const std::string& f : facts)
                 b.add_fact(f);
-            for (const auto& [name, pre, add, del] : operators)
-                b.add_operator(name, pre, add, del);
+            for (std::size_t i = 0; i < operators.size(); ++i) {
+                const auto& [name, pre, add, del] = operators[i];
+                b.add_operator(name, pre, add, del,
+                               negative_pre.empty() ? std::vector<int>{} : negative_pre[i]);
+            }
             b.set_init(init);
             b.set_goal(goal, negative_goal);
             return std::make_shared<StripsTask>(b.build());
         },
         py::arg("facts"), py::arg("init"), py::arg("goal"), py::arg("operators"),
+        py::arg("negative_preconditions") = std::vector<std::vector<int>>{},
         py::arg("negative_goal") = std::vector<int>{});
 
     py::class_<SearchStats>(m, "SearchStats")

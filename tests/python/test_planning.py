@@ -132,6 +132,28 @@ def test_from_strips_builds_and_checks() -> None:
         Task.from_strips(["a"], [0], [5], [])
 
 
+def test_from_strips_negative_preconditions_and_goals() -> None:
+    # go needs the light off; the light is on at first.
+    task = Task.from_strips(
+        ["light", "done", "s"],
+        init=[0, 2],
+        goal=[1],
+        operators=[("(go)", [2], [1], [], [0]), ("(off)", [0], [], [0])],
+    )
+    assert [str(a) for a in solve(task).plan] == ["(off)", "(go)"]
+    # the light must end off although the goal fact is already true
+    task = Task.from_strips(
+        ["light", "done"],
+        init=[0, 1],
+        goal=[1],
+        operators=[("(off)", [0], [], [0])],
+        negative_goal=[0],
+    )
+    assert [str(a) for a in solve(task).plan] == ["(off)"]
+    with pytest.raises(ValueError, match="expected"):
+        Task.from_strips(["a"], [0], [0], [("(x)", [0])])
+
+
 def test_relaxed_costs_hand_checked() -> None:
     # s -> {a, b} by one operator; {a, b} -> g; e has no achiever.
     task = Task.from_strips(

@@ -51,9 +51,16 @@ def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
         if path.is_file():
             return path.read_text(), str(path)
         raise PddlError(f"{value}: no such PDDL file (and not PDDL text: no '(')")
-    if "\n" not in value and len(value) < 4096 and Path(value).is_file():
+    if "\n" not in value and _is_file(value):
         return Path(value).read_text(), value
     return value, f"<{what}>"
+
+
+def _is_file(value: str) -> bool:
+    try:
+        return Path(value).is_file()
+    except (OSError, ValueError):  # e.g. a one-line PDDL text longer than a file name may be
+        return False
 
 
 @dataclass(frozen=True)
@@ -124,12 +131,25 @@ class Task:
         facts: Sequence[str],
         init: Iterable[int],
         goal: Iterable[int],
-        operators: Iterable[tuple[str, Iterable[int], Iterable[int], Iterable[int]]],
+        operators: Iterable[Sequence[object]],
+        negative_goal: Iterable[int] = (),
     ) -> Task:
         """Builds a task from fact names, initial/goal fact ids and operators
-        ``(name, preconditions, add effects, delete effects)``; raises ValueError on bad ids."""
-        ops = [(str(n), list(p), list(a), list(d)) for n, p, a, d in operators]
-        return cls(_core.build_task(list(facts), list(init), list(goal), ops))
+        ``(name, preconditions, add effects, delete effects[, negative preconditions])``
+        (fact ids; unit cost). Raises ValueError on bad ids or duplicate fact names."""
+        ops: list[tuple[str, list[int], list[int], list[int]]] = []
+        negative: list[list[int]] = []
+        for spec in operators:
+            if len(spec) not in (4, 5):
+                raise InputError(f"operator {spec!r}: expected (name, pre, add, del[, neg])")
+            name, pre, add, dele = spec[0], spec[1], spec[2], spec[3]
+            ops.append((str(name), _ints(pre), _ints(add), _ints(dele)))
+            negative.append(_ints(spec[4]) if len(spec) == 5 else [])
+        return cls(
+            _core.build_task(
+                list(facts), list(init), list(goal), ops, negative, list(negative_goal)
+            )
+        )
 
     @property
     def num_facts(self) -> int:
@@ -203,6 +223,12 @@ class Task:
 
     def __repr__(self) -> str:
         return f"Task(num_facts={self.num_facts}, num_operators={self.num_operators})"
+
+
+def _ints(values: object) -> list[int]:
+    if not isinstance(values, Iterable):
+        raise InputError(f"expected a list of fact ids, got {values!r}")
+    return [int(v) for v in values]
 
 
 def _limits(

@@ -37,3 +37,39 @@ TEST(RelaxedCosts, RejectsBadFact) {
     StripsTask t = diamond();
     EXPECT_THROW(relaxed_plan_costs(t, {99}), std::invalid_argument);
 }
+
+TEST(RelaxedCosts, OneExplorationEqualsOneFFRunPerGoal) {
+    // A 6x6 grid where every cell must be visited: many ties between supporters.
+    TaskBuilder b;
+    const int n = 6;
+    auto at = [&](int i, int j) { return i * n + j; };
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            b.add_fact("at " + std::to_string(i) + " " + std::to_string(j));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            b.add_fact("seen " + std::to_string(i) + " " + std::to_string(j));
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+            for (auto [di, dj] : {std::pair{0, 1}, {1, 0}, {0, -1}, {-1, 0}}) {
+                const int a = i + di, c = j + dj;
+                if (a < 0 || c < 0 || a >= n || c >= n)
+                    continue;
+                b.add_operator("move", {at(i, j)}, {at(a, c), n * n + at(a, c)}, {at(i, j)});
+            }
+    b.set_init({at(0, 0)});
+    std::vector<int> goals;
+    for (int k = 0; k < n * n; ++k)
+        goals.push_back(n * n + k);
+    b.set_goal(goals);
+    StripsTask t = b.build();
+    const std::vector<int> all = relaxed_plan_costs(t, goals);
+    RelaxedExploration single(t);
+    for (size_t k = 0; k < goals.size(); ++k) {
+        const std::vector<int> one = {goals[k]};
+        single.explore(t.init(), RelaxedCostKind::add, &one);
+        ASSERT_NE(single.cost(goals[k]), RelaxedExploration::unreachable);
+        EXPECT_EQ(single.relaxed_plan(one.data(), 1, nullptr), all[k]) << k;
+    }
+    EXPECT_EQ(all[n * n - 1], 2 * (n - 1)); // the far corner: Manhattan distance
+}

@@ -15,29 +15,40 @@ constexpr int kMaxBucket = 1 << 16;   // larger costs go to a heap
 RelaxedExploration::RelaxedExploration(const StripsTask& task)
     : task_(task), num_facts_(task.num_facts()) {
     const int n = task.num_facts(), m = task.num_operators();
-    pre_of_begin_.reserve(n + 1);
-    pre_of_begin_.push_back(0);
-    for (int f = 0; f < n; ++f) {
-        IdRange ops = task.operators_with_precondition(f);
-        pre_of_.insert(pre_of_.end(), ops.begin(), ops.end());
-        pre_of_begin_.push_back(static_cast<int>(pre_of_.size()));
-    }
     add_begin_.reserve(m + 1);
     add_begin_.push_back(0);
     pre_begin_.reserve(m + 1);
     pre_begin_.push_back(0);
-    initial_ops_.resize(m);
+    ops_.resize(m);
     for (int op = 0; op < m; ++op) {
         IdRange add = task.add_effects(op), pre = task.preconditions(op);
         add_.insert(add_.end(), add.begin(), add.end());
         add_begin_.push_back(static_cast<int>(add_.size()));
         pre_.insert(pre_.end(), pre.begin(), pre.end());
         pre_begin_.push_back(static_cast<int>(pre_.size()));
-        initial_ops_[op] = OpState{pre.size(), 0};
-        if (pre.empty())
+        ops_[op] = OpState{pre.size(), 0};
+        if (pre.size() > 1 && !add.empty()) {
+            multi_pre_ops_.push_back(op);
+            multi_pre_count_.push_back(pre.size());
+        }
+        if (pre.empty() && !add.empty())
             no_pre_ops_.push_back(op);
     }
-    ops_ = initial_ops_;
+    // Triggers in operator order per fact (the order decides ties, so it stays the task's).
+    trigger_begin_.reserve(n + 1);
+    trigger_begin_.push_back(0);
+    for (int f = 0; f < n; ++f) {
+        for (int op : task.operators_with_precondition(f)) {
+            const int num_add = add_begin_[op + 1] - add_begin_[op];
+            if (num_add == 0)
+                continue;
+            const int num_pre = pre_begin_[op + 1] - pre_begin_[op];
+            const int kind =
+                num_pre > 1 ? kMultiPre : (num_add == 1 ? add_[add_begin_[op]] : kSinglePre);
+            triggers_.push_back(Trigger{op, kind});
+        }
+        trigger_begin_.push_back(static_cast<int>(triggers_.size()));
+    }
     fact_cost_.assign(n, kInf);
     supporter_.assign(n, -1);
     done_.assign(n, 0);
@@ -49,7 +60,8 @@ RelaxedExploration::RelaxedExploration(const StripsTask& task)
 void RelaxedExploration::start(const std::vector<int>* targets) {
     std::fill(fact_cost_.begin(), fact_cost_.end(), kInf);
     std::fill(supporter_.begin(), supporter_.end(), -1);
-    std::copy(initial_ops_.begin(), initial_ops_.end(), ops_.begin());
+    for (std::size_t i = 0; i < multi_pre_ops_.size(); ++i)
+        ops_[multi_pre_ops_[i]] = OpState{multi_pre_count_[i], 0};
     heap_.clear();
     if (queued_ > 0)
         for (auto& b : buckets_)
@@ -131,22 +143,34 @@ void RelaxedExploration::run(RelaxedCostKind kind) {
     if (targets_left_ == 0)
         return;
     const bool add = kind == RelaxedCostKind::add;
-    const int* pre_of = pre_of_.data();
-    const int* pre_of_begin = pre_of_begin_.data();
+    const Trigger* triggers = triggers_.data();
+    const int* trigger_begin = trigger_begin_.data();
     OpState* ops = ops_.data();
+    int* fact_cost = fact_cost_.data();
     int c = 0, f = 0;
     while (pop(c, f)) {
-        if (done_[f] == stamp_ || c > fact_cost_[f])
+        if (done_[f] == stamp_ || c > fact_cost[f])
             continue;
         done_[f] = stamp_;
         if (target_[f] == stamp_ && --targets_left_ == 0)
             return;
-        for (int i = pre_of_begin[f], e = pre_of_begin[f + 1]; i < e; ++i) {
-            const int op = pre_of[i];
-            OpState& s = ops[op];
-            s.cost = add ? std::min(s.cost + c, kCap) : std::max(s.cost, c);
-            if (--s.unsat == 0)
-                relax(op, s.cost + 1);
+        const int next = c + 1; // unit cost; a single precondition's cost is the sum and max
+        for (int i = trigger_begin[f], e = trigger_begin[f + 1]; i < e; ++i) {
+            const Trigger t = triggers[i];
+            if (t.add >= 0) {
+                if (next < fact_cost[t.add]) {
+                    fact_cost[t.add] = next;
+                    supporter_[t.add] = t.op;
+                    push(next, t.add);
+                }
+            } else if (t.add == kSinglePre) {
+                relax(t.op, next);
+            } else {
+                OpState& s = ops[t.op];
+                s.cost = add ? std::min(s.cost + c, kCap) : std::max(s.cost, c);
+                if (--s.unsat == 0)
+                    relax(t.op, s.cost + 1);
+            }
         }
     }
 }

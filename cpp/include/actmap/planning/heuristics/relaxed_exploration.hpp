@@ -59,11 +59,25 @@ class RelaxedExploration {
     void push(int cost, int fact);
     bool pop(int& cost, int& fact);
 
+    /// One operator in a fact's precondition-of list. Most operators of grounded tasks have
+    /// one precondition and one add effect (navigation, actuation): for them the entry holds
+    /// the add effect itself and the exploration touches nothing else.
+    struct Trigger {
+        int op;
+        int add; // the single add effect, or kSinglePre / kMultiPre
+    };
+    static constexpr int kSinglePre = -1; // one precondition, several add effects
+    static constexpr int kMultiPre = -2;  // several preconditions: counted in ops_
+
     const StripsTask& task_;
     int num_facts_;
-    // Flat copies of the task's lists the exploration walks (fewer indirections).
-    std::vector<int> pre_of_begin_, pre_of_, add_begin_, add_, pre_begin_, pre_;
-    std::vector<OpState> initial_ops_, ops_;
+    // Flat copies of the task's lists the exploration walks (fewer indirections); operators
+    // without add effects are left out (they never help in the relaxation).
+    std::vector<int> trigger_begin_;
+    std::vector<Trigger> triggers_;
+    std::vector<int> add_begin_, add_, pre_begin_, pre_;
+    std::vector<OpState> ops_;
+    std::vector<int> multi_pre_ops_, multi_pre_count_; // only these use (and reset) ops_
     std::vector<int> no_pre_ops_;
     std::vector<int> fact_cost_, supporter_;
     std::vector<std::uint32_t> done_, target_, fact_mark_, op_mark_;

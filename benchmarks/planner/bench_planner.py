@@ -1,0 +1,244 @@
+"""actmap-plan against Fast Downward's lama-first on the same PDDL files.
+
+Both planners run as subprocesses on the same domain/problem files; wall time is end to end
+(parsing, translation/grounding and search). Results: a Markdown table written into
+benchmarks/README.md between ``<!-- planner:begin -->`` and ``<!-- planner:end -->``.
+
+Fast Downward comes from the optional ``peers`` extra (``pip install up-fast-downward``);
+without it only actmap-plan runs.
+
+    python benchmarks/planner/bench_planner.py [--per-domain 5] [--time-limit 60]
+        [--coverage 20x20r2,40x40r3,60x60r3] [--no-fd] [--no-readme]
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
+COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
+README = ROOT / "benchmarks" / "README.md"
+BEGIN, END = "<!-- planner:begin -->", "<!-- planner:end -->"
+
+
+@dataclass
+class Run:
+    """One planner run: solved?, wall seconds, plan length and expansions (None if unknown)."""
+
+    solved: bool
+    wall: float
+    length: int | None
+    expansions: int | None
+
+
+def actmap_plan_binary() -> Path:
+    """The installed actmap-plan (inside the package), else the CMake build's."""
+    spec = importlib.util.find_spec("actmap")
+    if spec and spec.origin:
+        binary = Path(spec.origin).parent / "bin" / "actmap-plan"
+        if binary.exists():
+            return binary
+    return ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
+
+
+def fd_driver() -> Path | None:
+    """fast-downward.py of the up-fast-downward wheel, if installed."""
+    spec = importlib.util.find_spec("up_fast_downward")
+    if not spec or not spec.origin:
+        return None
+    driver = Path(spec.origin).parent / "downward" / "fast-downward.py"
+    return driver if driver.exists() else None
+
+
+def _plan_length(plan: Path) -> int | None:
+    if not plan.exists():
+        return None
+    return sum(1 for line in plan.read_text().splitlines() if line.startswith("("))
+
+
+def run_actmap(domain: Path, problem: Path, time_limit: float) -> Run:
+    with tempfile.TemporaryDirectory() as tmp:
+        plan = Path(tmp) / "plan"
+        start = time.perf_counter()
+        proc = subprocess.run(
+            [
+                str(actmap_plan_binary()),
+                str(domain),
+                str(problem),
+                "--plan-file",
+                str(plan),
+                "--time-limit",
+                str(time_limit),
+            ],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        wall = time.perf_counter() - start
+        m = re.search(r"^expansions: (\d+)", proc.stderr, re.M)
+        return Run(proc.returncode == 0, wall, _plan_length(plan), int(m.group(1)) if m else None)
+
+
+def run_fd(driver: Path, domain: Path, problem: Path, time_limit: float) -> Run:
+    with tempfile.TemporaryDirectory() as tmp:
+        plan = Path(tmp) / "plan"
+        start = time.perf_counter()
+        proc = subprocess.run(
+            [
+                sys.executable,
+                str(driver),
+                "--alias",
+                "lama-first",
+                "--overall-time-limit",
+                f"{int(time_limit)}s",
+                "--plan-file",
+                str(plan),
+                str(domain),
+                str(problem),
+            ],
+            capture_output=True,
+            text=True,
+            check=False,
+            cwd=tmp,
+        )
+        wall = time.perf_counter() - start
+        m = re.search(r"Expanded (\d+) state", proc.stdout)
+        return Run(proc.returncode == 0, wall, _plan_length(plan), int(m.group(1)) if m else None)
+
+
+def coverage_problem(rows: int, cols: int, radius: int) -> str:
+    """One robot on a rows x cols waypoint grid with walls (every 10 rows and columns, with
+    2-waypoint doors); 8-connected navigation between free waypoints; a waypoint actuates the
+    free waypoints within `radius` (Euclidean, in waypoints); every free waypoint is a goal."""
+
+    def free(i: int, j: int) -> bool:
+        wall_row = i % 10 == 9 and j % 10 not in (4, 5)
+        wall_col = j % 10 == 9 and i % 10 not in (4, 5)
+        return not (wall_row or wall_col)
+
+    cells = [(i, j) for i in range(rows) for j in range(cols) if free(i, j)]
+    name = {c: f"wp_{c[0]}_{c[1]}" for c in cells}
+    lines = [
+        "(define (problem coverage-grid) (:domain coverage)",
+        "(:objects r1 - robot " + " ".join(name.values()) + " - waypoint)",
+        f"(:init (at r1 {name[cells[0]]})",
+    ]
+    cellset = set(cells)
+    for i, j in cells:
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                n = (i + di, j + dj)
+                if (di or dj) and n in cellset:
+                    lines.append(f"(connected r1 {name[(i, j)]} {name[n]})")
+        for a in range(i - radius, i + radius + 1):
+            for b in range(j - radius, j + radius + 1):
+                if (a, b) in cellset and (a - i) ** 2 + (b - j) ** 2 <= radius * radius:
+                    lines.append(f"(reachable r1 {name[(i, j)]} {name[(a, b)]})")
+    lines.append(")")
+    lines.append("(:goal (and " + " ".join(f"(actuated {name[c]})" for c in cells) + ")))")
+    return "\n".join(lines)
+
+
+def _natural(p: Path) -> list[object]:
+    return [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", p.name)]
+
+
+def ipc_cases(per_domain: int) -> list[tuple[str, Path, Path]]:
+    cases = []
+    for d in sorted(IPC.iterdir()):
+        problems = sorted((p for p in d.glob("*.pddl") if "domain" not in p.name), key=_natural)
+        for p in problems[:per_domain]:
+            domain = next(
+                c
+                for c in (d / f"domain_{p.name}", d / f"{p.stem}-domain.pddl", d / "domain.pddl")
+                if c.exists()
+            )
+            cases.append((f"{d.name}/{p.stem}", domain, p))
+    return cases
+
+
+def _fmt(run: Run | None) -> tuple[str, str, str]:
+    if run is None:
+        return ("-", "-", "-")
+    if not run.solved:
+        return (f"{run.wall:.2f} (unsolved)", "-", "-")
+    return (f"{run.wall:.3f}", str(run.length), str(run.expansions))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--per-domain", type=int, default=5)
+    parser.add_argument("--time-limit", type=float, default=60.0)
+    parser.add_argument("--coverage", default="20x20r2,40x40r3,50x50r4")
+    parser.add_argument("--no-fd", action="store_true")
+    parser.add_argument("--no-readme", action="store_true")
+    args = parser.parse_args()
+    driver = None if args.no_fd else fd_driver()
+
+    rows: list[tuple[str, Run, Run | None]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        cases = ipc_cases(args.per_domain)
+        for spec in filter(None, args.coverage.split(",")):
+            r, c, k = map(int, re.fullmatch(r"(\d+)x(\d+)r(\d+)", spec).groups())
+            path = Path(tmp) / f"coverage-{spec}.pddl"
+            path.write_text(coverage_problem(r, c, k))
+            cases.append((f"coverage/{spec}", COVERAGE_DOMAIN, path))
+        for name, domain, problem in cases:
+            ours = run_actmap(domain, problem, args.time_limit)
+            fd = run_fd(driver, domain, problem, args.time_limit) if driver else None
+            rows.append((name, ours, fd))
+            print(name, _fmt(ours), _fmt(fd), flush=True)
+
+    table = [
+        "| task | actmap-plan s | length | expansions | FD lama-first s | length | "
+        "expansions | speed-up | length ratio |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for name, ours, fd in rows:
+        speed = ratio = "-"
+        if fd and fd.solved and ours.solved:
+            speed = f"{fd.wall / ours.wall:.1f}x"
+            if fd.length:
+                ratio = f"{(ours.length or 0) / fd.length:.2f}"
+        table.append(f"| {name} | " + " | ".join((*_fmt(ours), *_fmt(fd), speed, ratio)) + " |")
+
+    def solved(coverage_tasks: bool) -> str:
+        sel = [(o, f) for n, o, f in rows if n.startswith("coverage/") == coverage_tasks]
+        ours = sum(o.solved for o, _ in sel)
+        fds = sum(bool(f and f.solved) for _, f in sel)
+        return f"{ours}/{len(sel)} (FD: {fds if driver else '-'}/{len(sel)})"
+
+    summary = [
+        "",
+        f"Solved: IPC {solved(False)}, coverage tasks {solved(True)}.",
+        f"Wall time end to end (parse, ground/translate, search), time limit {args.time_limit:g} s,"
+        f" first {args.per_domain} problems per IPC domain; "
+        "coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
+        "(bench_planner.py `coverage_problem`). Speed-up = FD wall / actmap-plan wall; "
+        "length ratio = actmap-plan length / FD length.",
+        "Command: `python benchmarks/planner/bench_planner.py " + " ".join(sys.argv[1:]) + "`",
+    ]
+    text = "\n".join(["### Planner: actmap-plan vs Fast Downward lama-first", "", *table, *summary])
+    print(text)
+    if not args.no_readme:
+        README.parent.mkdir(parents=True, exist_ok=True)
+        old = README.read_text() if README.exists() else "# Benchmarks\n"
+        block = f"{BEGIN}\n{text}\n{END}"
+        if BEGIN in old and END in old:
+            new = old[: old.index(BEGIN)] + block + old[old.index(END) + len(END) :]
+        else:
+            new = old.rstrip("\n") + "\n\n" + block + "\n"
+        README.write_text(new)
+
+
+if __name__ == "__main__":
+    main()
