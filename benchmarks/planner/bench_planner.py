@@ -26,6 +26,21 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
 COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
+PAPER = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
+# The paper's coverage domain under the authors' names, to read their problem files as they are.
+AUTHORS_DOMAIN = """(define (domain robot-building)
+  (:requirements :strips :typing)
+  (:types robot waypoint)
+  (:predicates (at ?r - robot ?w - waypoint) (available ?r - robot)
+    (connected ?r - robot ?from ?to - waypoint) (visible ?r - robot ?from ?to - waypoint)
+    (visited ?w - waypoint))
+  (:action navigate :parameters (?r - robot ?from ?to - waypoint)
+    :precondition (and (available ?r) (at ?r ?from) (connected ?r ?from ?to))
+    :effect (and (not (at ?r ?from)) (at ?r ?to)))
+  (:action look-at-point :parameters (?r - robot ?at ?w - waypoint)
+    :precondition (and (available ?r) (at ?r ?at) (visible ?r ?at ?w))
+    :effect (visited ?w)))
+"""
 README = ROOT / "benchmarks" / "README.md"
 BEGIN, END = "<!-- planner:begin -->", "<!-- planner:end -->"
 
@@ -148,6 +163,46 @@ def coverage_problem(rows: int, cols: int, radius: int) -> str:
     return "\n".join(lines)
 
 
+def paper_cases(tmp: Path, per_robot: bool) -> list[tuple[str, Path, Path]]:
+    """The paper's scenarios (authors' problem files): the full multi-robot task restricted to
+    its achievable goals (as shipped, unreachable goals make it unsolvable), and, with
+    `per_robot`, each robot's own task (the others unavailable, its achievable goals)."""
+    from actmap.planning import Task, relaxed_costs
+
+    domain = tmp / "robot-building.pddl"
+    domain.write_text(AUTHORS_DOMAIN)
+    cases = []
+    for scenario in sorted(PAPER.iterdir()) if PAPER.is_dir() else []:
+        text = (scenario / "problem.pddl").read_text()
+        # Known defect (reference README): robot2 starts on an undeclared waypoint.
+        text = text.replace("waypoint3729_0", "waypoint3_7")
+        head = text[: text.index("(:goal")]
+        robots = re.findall(r"\(available (\S+)\)", head)
+        variants = [("all", head)]
+        if per_robot:
+            for r in robots:
+                others = [o for o in robots if o != r]
+                variants.append(
+                    (
+                        r,
+                        re.sub(
+                            r"\(available (\S+)\)",
+                            lambda m, others=others: "" if m.group(1) in others else m.group(0),
+                            head,
+                        ),
+                    )
+                )
+        for name, init in variants:
+            goals = re.findall(r"\(visited \S+\)", text[text.index("(:goal") :])
+            probe = Task.from_pddl(domain, init + "(:goal (and " + " ".join(goals) + ")))")
+            hmax = relaxed_costs(probe, "hmax")
+            ok = [n for n, c in zip(probe.goal_names, hmax) if c >= 0]
+            path = tmp / f"{scenario.name}-{name}.pddl"
+            path.write_text(init + "(:goal (and " + " ".join(ok) + ")))")
+            cases.append((f"paper/{scenario.name}/{name}", domain, path))
+    return cases
+
+
 def _natural(p: Path) -> list[object]:
     return [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", p.name)]
 
@@ -179,6 +234,7 @@ def main() -> None:
     parser.add_argument("--per-domain", type=int, default=5)
     parser.add_argument("--time-limit", type=float, default=60.0)
     parser.add_argument("--coverage", default="20x20r2,40x40r3,50x50r4")
+    parser.add_argument("--paper", choices=("none", "full", "per-robot"), default="per-robot")
     parser.add_argument("--no-fd", action="store_true")
     parser.add_argument("--no-readme", action="store_true")
     args = parser.parse_args()
@@ -192,6 +248,8 @@ def main() -> None:
             path = Path(tmp) / f"coverage-{spec}.pddl"
             path.write_text(coverage_problem(r, c, k))
             cases.append((f"coverage/{spec}", COVERAGE_DOMAIN, path))
+        if args.paper != "none":
+            cases.extend(paper_cases(Path(tmp), per_robot=args.paper == "per-robot"))
         for name, domain, problem in cases:
             ours = run_actmap(domain, problem, args.time_limit)
             fd = run_fd(driver, domain, problem, args.time_limit) if driver else None
@@ -212,19 +270,23 @@ def main() -> None:
         table.append(f"| {name} | " + " | ".join((*_fmt(ours), *_fmt(fd), speed, ratio)) + " |")
 
     def solved(coverage_tasks: bool) -> str:
-        sel = [(o, f) for n, o, f in rows if n.startswith("coverage/") == coverage_tasks]
+        sel = [
+            (o, f) for n, o, f in rows if n.startswith(("coverage/", "paper/")) == coverage_tasks
+        ]
         ours = sum(o.solved for o, _ in sel)
         fds = sum(bool(f and f.solved) for _, f in sel)
         return f"{ours}/{len(sel)} (FD: {fds if driver else '-'}/{len(sel)})"
 
     summary = [
         "",
-        f"Solved: IPC {solved(False)}, coverage tasks {solved(True)}.",
+        f"Solved: IPC {solved(False)}, coverage tasks (grids and paper) {solved(True)}.",
         f"Wall time end to end (parse, ground/translate, search), time limit {args.time_limit:g} s,"
         f" first {args.per_domain} problems per IPC domain; "
         "coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
-        "(bench_planner.py `coverage_problem`). Speed-up = FD wall / actmap-plan wall; "
-        "length ratio = actmap-plan length / FD length.",
+        "(bench_planner.py `coverage_problem`); `paper/S/all` = the authors' multi-robot "
+        "problem of scenario S restricted to its achievable goals, `paper/S/robotK` = robot K "
+        "alone with its achievable goals (domain: the paper's, under the authors' names). "
+        "Speed-up = FD wall / actmap-plan wall; length ratio = actmap-plan length / FD length.",
         "Command: `python benchmarks/planner/bench_planner.py " + " ".join(sys.argv[1:]) + "`",
     ]
     text = "\n".join(["### Planner: actmap-plan vs Fast Downward lama-first", "", *table, *summary])

@@ -103,10 +103,14 @@ int main(int argc, char** argv) {
 
     StripsTask task;
     try {
-        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem));
+        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem),
+                         time_limit);
     } catch (const actmap::PddlError& e) {
         std::cerr << "actmap-plan: error: " << e.what() << "\n";
         return exit_bad_input;
+    } catch (const GroundingTimeout& e) {
+        std::cerr << "actmap-plan: " << e.what() << "\nstatus: limit_reached\nlimit: time\n";
+        return exit_limit;
     }
     for (const std::string& w : task.warnings())
         std::cerr << "actmap-plan: warning: " << w << "\n";

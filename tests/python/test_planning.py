@@ -232,5 +232,19 @@ def test_cli_exit_codes(tmp_path: Path) -> None:
     proc = run_cli(str(bad), str(unsolvable))
     assert proc.returncode == 2
     assert f"{bad}:1:1: unbalanced parentheses" in proc.stderr
+    big = tmp_path / "big.pddl"  # grounding blows up: the time limit covers grounding too
+    big.write_text(
+        "(define (domain big) (:predicates (p ?a ?b ?c ?d ?e ?f))"
+        " (:action make :parameters (?a ?b ?c ?d ?e ?f) :effect (p ?a ?b ?c ?d ?e ?f)))"
+    )
+    big_problem = tmp_path / "big1.pddl"
+    objects = " ".join(f"o{i}" for i in range(40))
+    big_problem.write_text(
+        f"(define (problem b) (:domain big) (:objects {objects}) (:init)"
+        " (:goal (p o1 o1 o1 o1 o1 o2)))"
+    )
+    stopped = run_cli(str(big), str(big_problem), "--time-limit", "0.2")
+    assert stopped.returncode == 11, stopped.stderr
+    assert "time limit" in stopped.stderr
     assert run_cli("--bogus").returncode == 2
     assert run_cli("--help").returncode == 0

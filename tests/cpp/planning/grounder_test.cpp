@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
 #include <sstream>
 
@@ -113,4 +114,22 @@ TEST(Grounder, UnreachableGoalBecomesFactWithoutAchiever) {
     for (int op = 0; op < task.num_operators(); ++op)
         for (int f : task.add_effects(op))
             EXPECT_NE(f, g);
+}
+
+TEST(Grounder, TimeLimitStopsAGroundingBlowUp) {
+    // Six free parameters over 40 objects: 4 billion ground actions.
+    const std::string d = "(define (domain big) (:predicates (p ?a ?b ?c ?d ?e ?f))\n"
+                          "  (:action make :parameters (?a ?b ?c ?d ?e ?f)\n"
+                          "   :effect (p ?a ?b ?c ?d ?e ?f)))";
+    std::string p = "(define (problem big1) (:domain big) (:objects";
+    for (int i = 0; i < 40; ++i)
+        p += " o" + std::to_string(i);
+    p += ") (:init) (:goal (p o1 o2 o3 o4 o5 o6)))";
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_THROW(read_task(PddlSource::from_text(d, "<domain>"),
+                           PddlSource::from_text(p, "<problem>"), 0.05),
+                 GroundingTimeout);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(elapsed, 2.0);
 }

@@ -13,6 +13,7 @@
 
 #include "planning/pddl/grounder.hpp"
 
+#include "actmap/planning/pddl/read_task.hpp"
 #include "actmap/planning/task/task_builder.hpp"
 
 #include <algorithm>
@@ -26,10 +27,19 @@ namespace {
 
 class Grounder {
   public:
-    explicit Grounder(const LiftedTask& t) : t_(t) {}
+    using Deadline = std::optional<std::chrono::steady_clock::time_point>;
+    Grounder(const LiftedTask& t, Deadline deadline) : t_(t), deadline_(deadline) {}
     StripsTask run();
 
   private:
+    // Checks the clock every 1024 calls (cheap enough for the fixpoint's inner steps).
+    void check_deadline() {
+        if (deadline_ && (++ticks_ & 1023) == 0 &&
+            std::chrono::steady_clock::now() > *deadline_)
+            throw GroundingTimeout("grounding stopped: time limit reached after " +
+                                   std::to_string(inst_schema_.size()) + " ground actions");
+    }
+
     // ---- atoms ----
     std::string key(int pred, const int* args, int arity) const {
         std::string k(sizeof(int) * (1 + arity), '\0');
@@ -77,6 +87,8 @@ class Grounder {
                       std::vector<int>& out, bool create);
 
     const LiftedTask& t_;
+    Deadline deadline_;
+    unsigned ticks_ = 0;
     std::unordered_map<std::string, int> atom_ids_;
     std::vector<int> atom_pred_, atom_args_begin_, atom_args_;
     size_t processed_ = 0;
@@ -178,6 +190,7 @@ void Grounder::bind_free(int schema, std::vector<int>& binding, size_t param) {
 }
 
 void Grounder::emit(int schema, const std::vector<int>& binding) {
+    check_deadline();
     const Schema& s = t_.schemas[schema];
     for (auto& [a, b] : s.eq)
         if (value(a, binding) != value(b, binding))
@@ -211,6 +224,7 @@ void Grounder::emit(int schema, const std::vector<int>& binding) {
 }
 
 void Grounder::process(int atom) {
+    check_deadline();
     const int pred = atom_pred_[atom];
     const int* a = args_of(atom);
     for (int i = 0; i < arity(pred); ++i)
@@ -431,6 +445,9 @@ StripsTask Grounder::run() {
 
 } // namespace
 
-StripsTask ground(const LiftedTask& task) { return Grounder(task).run(); }
+StripsTask ground(const LiftedTask& task,
+                  std::optional<std::chrono::steady_clock::time_point> deadline) {
+    return Grounder(task, deadline).run();
+}
 
 } // namespace actmap::planning::pddl

@@ -11,12 +11,22 @@
 /// Grounding is a relaxed-reachability fixpoint (only actions whose preconditions can become
 /// true when deletes are ignored); static facts are folded away. Output order is deterministic.
 
+#include "actmap/errors.hpp"
 #include "actmap/planning/pddl/pddl_source.hpp"
 #include "actmap/planning/task/strips_task.hpp"
 
 namespace actmap::planning {
 
-/// Parses and grounds a PDDL domain and problem; times are recorded in the task.
-StripsTask read_task(const PddlSource& domain, const PddlSource& problem);
+/// Thrown by read_task when grounding passes its time limit (the task is then not built).
+class GroundingTimeout : public actmap::PlanningError {
+  public:
+    using actmap::PlanningError::PlanningError;
+};
+
+/// Parses and grounds a PDDL domain and problem; times are recorded in the task. With a
+/// positive `time_limit` (seconds, parsing included), grounding checks the clock as it goes
+/// and throws GroundingTimeout once the limit has passed.
+StripsTask read_task(const PddlSource& domain, const PddlSource& problem,
+                     double time_limit = 0.0);
 
 } // namespace actmap::planning
