@@ -22,7 +22,7 @@ struct SearchStats {
     double search_time = 0.0;  ///< wall time of the search
     double parse_time = 0.0;   ///< wall time of PDDL parsing (0 for built tasks)
     double grounding_time = 0.0; ///< wall time of grounding (0 for built tasks)
-    long long peak_memory_kb = 0; ///< peak resident memory of the process (Linux: VmHWM)
+    long long peak_memory_kb = 0; ///< peak resident memory of the whole process (ru_maxrss)
     int plan_length = 0;          ///< number of operators in the plan (unit cost)
     std::string limit;            ///< the limit that stopped the search: "time", "expansions",
                                   ///< "memory", or empty
