@@ -28,13 +28,20 @@ using OperatorSpec = std::tuple<std::string, std::vector<int>, std::vector<int>,
 std::vector<int> ids(IdRange r) { return std::vector<int>(r.begin(), r.end()); }
 
 SolveOptions make_options(double time_limit, long long max_expansions, std::size_t memory_mb,
-                          bool preferred, bool goal_landmarks) {
+                          bool preferred, const std::string& landmarks) {
     SolveOptions o;
     o.limits.time_limit = time_limit;
     o.limits.max_expansions = max_expansions;
     o.limits.memory_limit_mb = memory_mb;
     o.search.use_preferred = preferred;
-    o.goal_landmarks = goal_landmarks;
+    if (landmarks == "full")
+        o.landmarks = Landmarks::full;
+    else if (landmarks == "goals")
+        o.landmarks = Landmarks::goals;
+    else if (landmarks == "none")
+        o.landmarks = Landmarks::none;
+    else
+        throw InputError("landmarks must be 'full', 'goals' or 'none', got '" + landmarks + "'");
     return o;
 }
 
@@ -119,20 +126,20 @@ void bind_planning(py::module_& m) {
     m.def(
         "solve",
         [](const TaskPtr& task, double time_limit, long long max_expansions,
-           std::size_t memory_mb, bool preferred, bool goal_landmarks) {
+           std::size_t memory_mb, bool preferred, const std::string& landmarks) {
             SolveOptions o =
-                make_options(time_limit, max_expansions, memory_mb, preferred, goal_landmarks);
+                make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
             py::gil_scoped_release release;
             return solve(*task, o);
         },
         py::arg("task"), py::arg("time_limit"), py::arg("max_expansions"),
-        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("goal_landmarks"));
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"));
     m.def(
         "solve_many",
         [](const std::vector<TaskPtr>& tasks, double time_limit, long long max_expansions,
-           std::size_t memory_mb, bool preferred, bool goal_landmarks) {
+           std::size_t memory_mb, bool preferred, const std::string& landmarks) {
             SolveOptions o =
-                make_options(time_limit, max_expansions, memory_mb, preferred, goal_landmarks);
+                make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
             std::vector<const StripsTask*> raw;
             for (const TaskPtr& t : tasks)
                 raw.push_back(t.get());
@@ -140,7 +147,7 @@ void bind_planning(py::module_& m) {
             return solve_many(raw, o);
         },
         py::arg("tasks"), py::arg("time_limit"), py::arg("max_expansions"),
-        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("goal_landmarks"));
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"));
 
     m.def(
         "relaxed_plan_costs",

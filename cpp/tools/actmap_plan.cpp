@@ -27,7 +27,7 @@ constexpr int exit_limit = 11;
 
 const char* usage =
     "usage: actmap-plan DOMAIN PROBLEM [--plan-file F] [--time-limit S] [--max-expansions N]\n"
-    "                   [--memory-limit-mb M] [--no-preferred] [--ff-only]\n"
+    "                   [--memory-limit-mb M] [--no-preferred] [--landmarks L]\n"
     "\n"
     "Native lama-first planner (lazy greedy best-first search, FF heuristic, preferred\n"
     "operators, unit cost) for STRIPS PDDL with typing, negative preconditions and equality.\n"
@@ -37,7 +37,8 @@ const char* usage =
     "  --max-expansions N   stop after N expanded states\n"
     "  --memory-limit-mb M  stop when the search's own data exceed M MiB\n"
     "  --no-preferred       do not use preferred operators\n"
-    "  --ff-only            FF alone (default: FF + goal-landmark count, as lama-first)\n"
+    "  --landmarks L        second heuristic: full (landmark count, default, as\n"
+    "                       lama-first), goals (goal count), none (FF alone)\n"
     "  --help               show this text\n"
     "\n"
     "Statistics go to stderr. Exit codes: 0 solved, 10 unsolvable, 11 limit reached,\n"
@@ -80,8 +81,16 @@ int main(int argc, char** argv) {
             } else if (arg == "--memory-limit-mb") {
                 options.limits.memory_limit_mb =
                     static_cast<std::size_t>(parse_number(arg, value()));
-            } else if (arg == "--ff-only") {
-                options.goal_landmarks = false;
+            } else if (arg == "--landmarks") {
+                const std::string v = value();
+                if (v == "none")
+                    options.landmarks = Landmarks::none;
+                else if (v == "goals")
+                    options.landmarks = Landmarks::goals;
+                else if (v == "full")
+                    options.landmarks = Landmarks::full;
+                else
+                    throw std::invalid_argument("--landmarks: expected none, goals or full");
             } else if (arg == "--no-preferred") {
                 options.search.use_preferred = false;
             } else if (!arg.empty() && arg[0] == '-') {

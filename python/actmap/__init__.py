@@ -3,9 +3,9 @@
 The compiled core lives in the private module ``actmap._core``; this package is its typed face.
 """
 
+from . import planning
 from ._core import __version__
 from ._errors import GridError, InputError, MapError, PddlError, PlanningError, RobotError
-from . import planning
 
 __all__ = [
     "__version__",

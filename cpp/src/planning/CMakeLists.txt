@@ -11,6 +11,8 @@ target_sources(actmap_core PRIVATE
   heuristics/ff_heuristic.cpp
   heuristics/relaxed_costs.cpp
   heuristics/goal_count_heuristic.cpp
+  heuristics/landmark_graph.cpp
+  heuristics/landmark_count_heuristic.cpp
   search/search_result.cpp
   search/state_registry.cpp
   search/successor_generator.cpp

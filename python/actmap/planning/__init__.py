@@ -2,7 +2,7 @@
 
 ``Task.from_pddl(domain, problem)`` parses and grounds PDDL (paths or text);
 ``Task.from_strips(...)`` builds a grounded task directly (e.g. a coverage task from a grid).
-``solve`` runs lazy greedy best-first search with FF and goal-landmark count under limits and
+``solve`` runs lazy greedy best-first search with FF and landmark count under limits and
 returns a :class:`SearchResult`; ``solve_many`` solves several tasks in parallel threads.
 ``relaxed_plan_costs`` and ``relaxed_costs`` give per-fact relaxed costs from the initial state.
 All long calls release the GIL; a search stops on its own limits (Ctrl-C cannot reach it).
@@ -270,15 +270,17 @@ def solve(
     max_expansions: int | None = None,
     memory_limit_mb: int | None = None,
     preferred_operators: bool = True,
-    goal_landmarks: bool = True,
+    landmarks: Literal["full", "goals", "none"] = "full",
 ) -> SearchResult:
-    """Solves ``task`` (lazy GBFS, FF + goal-landmark count, preferred operators, unit cost).
+    """Solves ``task`` (lazy GBFS, FF + landmark count, preferred operators, unit cost).
 
-    Limits: wall seconds of search, expanded states, MiB of search data. Returns a
-    :class:`SearchResult` whose status is "solved", "unsolvable" or "limit_reached".
+    Limits: wall seconds of search, expanded states, MiB of search data. ``landmarks``: the
+    landmark-count heuristic's landmarks ("full": backchained fact and disjunctive landmarks,
+    "goals": goal facts only, "none": FF alone). Returns a :class:`SearchResult` whose status
+    is "solved", "unsolvable" or "limit_reached".
     """
     t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
-    raw = _core.solve(task._core_task, t, e, m, preferred_operators, goal_landmarks)
+    raw = _core.solve(task._core_task, t, e, m, preferred_operators, landmarks)
     return _result(task, raw)
 
 
@@ -289,13 +291,13 @@ def solve_many(
     max_expansions: int | None = None,
     memory_limit_mb: int | None = None,
     preferred_operators: bool = True,
-    goal_landmarks: bool = True,
+    landmarks: Literal["full", "goals", "none"] = "full",
 ) -> list[SearchResult]:
     """Solves every task in parallel native threads (limits apply to each); results in order."""
     t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
     tasks = list(tasks)
     raws = _core.solve_many(
-        [task._core_task for task in tasks], t, e, m, preferred_operators, goal_landmarks
+        [task._core_task for task in tasks], t, e, m, preferred_operators, landmarks
     )
     return [_result(task, raw) for task, raw in zip(tasks, raws)]
 

@@ -4,4 +4,5 @@ actmap_add_test(test_planning
   grounder_test.cpp
   task_builder_test.cpp
   relaxed_costs_test.cpp
+  landmark_test.cpp
   search_test.cpp)

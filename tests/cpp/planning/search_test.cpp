@@ -62,16 +62,23 @@ TEST(Search, GripperTwoBalls) {
     ASSERT_EQ(r.status, SearchStatus::solved);
     EXPECT_TRUE(plan_reaches_goal(task, r.plan));
     EXPECT_EQ(r.stats.plan_length, static_cast<int>(r.plan.size()));
-    EXPECT_EQ(r.plan.size(), 5u); // pick, pick, move, drop, drop: the optimum
+    // 5 (pick, pick, move, drop, drop) is the optimum; full landmarks take one ball at a time.
+    EXPECT_EQ(r.plan.size(), 7u);
     EXPECT_GT(r.stats.expansions, 0);
+    SolveOptions goals;
+    goals.landmarks = Landmarks::goals;
+    SearchResult g = solve(task, goals);
+    ASSERT_EQ(g.status, SearchStatus::solved);
+    EXPECT_TRUE(plan_reaches_goal(task, g.plan));
+    EXPECT_EQ(g.plan.size(), 5u);
 }
 
 TEST(Search, CoverageThreeWaypointsOptimal) {
     StripsTask task =
         read_texts(read_file(data_file("domains/coverage.pddl")), coverage3_problem());
-    for (bool goal_landmarks : {true, false}) {
+    for (Landmarks landmarks : {Landmarks::full, Landmarks::goals, Landmarks::none}) {
         SolveOptions o;
-        o.goal_landmarks = goal_landmarks;
+        o.landmarks = landmarks;
         SearchResult r = solve(task, o);
         ASSERT_EQ(r.status, SearchStatus::solved);
         EXPECT_TRUE(plan_reaches_goal(task, r.plan));

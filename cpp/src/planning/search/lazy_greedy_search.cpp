@@ -98,6 +98,7 @@ std::optional<SearchStatus> LazyGreedySearch::step() {
     ++stats_.evaluations;
     bool progress = false;
     for (std::size_t i = 0; i < heuristics_.size(); ++i) {
+        heuristics_[i]->notify_state(id, parent_[id], state);
         h_[i] = heuristics_[i]->compute(state);
         if (h_[i] == Heuristic::dead_end)
             return std::nullopt; // every heuristic here is safe: a dead end is one

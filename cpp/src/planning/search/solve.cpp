@@ -2,20 +2,26 @@
 
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
 #include "actmap/planning/heuristics/goal_count_heuristic.hpp"
+#include "actmap/planning/heuristics/landmark_count_heuristic.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <thread>
 
 namespace actmap::planning {
 
 SearchResult solve(const StripsTask& task, const SolveOptions& options) {
     FFHeuristic ff(task);
-    GoalCountHeuristic goal_count(task);
     std::vector<Heuristic*> heuristics{&ff};
-    if (options.goal_landmarks)
-        heuristics.push_back(&goal_count);
+    std::unique_ptr<Heuristic> landmarks;
+    if (options.landmarks == Landmarks::goals)
+        landmarks = std::make_unique<GoalCountHeuristic>(task);
+    else if (options.landmarks == Landmarks::full)
+        landmarks = std::make_unique<LandmarkCountHeuristic>(task);
+    if (landmarks)
+        heuristics.push_back(landmarks.get());
     LazyGreedySearch search(task, heuristics, options.limits, options.search);
     return search.search();
 }

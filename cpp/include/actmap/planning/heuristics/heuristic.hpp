@@ -17,6 +17,9 @@ class Heuristic {
     static constexpr int dead_end = std::numeric_limits<int>::max();
 
     virtual ~Heuristic() = default;
+    /// Tells a path-dependent heuristic that a new state was reached from `parent_id` (-1: the
+    /// initial state); called once per state, before compute() on it. Others ignore it.
+    virtual void notify_state(int /*state_id*/, int /*parent_id*/, StateView /*state*/) {}
     /// Computes h(state) (dead_end when the goal is unreachable) and the preferred operators.
     virtual int compute(StateView state) = 0;
     /// Operators the last compute() considers promising (sorted by id; may be empty).

@@ -12,13 +12,16 @@
 
 namespace actmap::planning {
 
+/// Which landmarks the landmark-count heuristic uses.
+enum class Landmarks { none, goals, full };
+
 /// Options of solve().
 struct SolveOptions {
     SearchLimits limits;       ///< time, expansion and memory limits
     LazySearchOptions search;  ///< preferred operators and boost
-    /// Add LAMA's second heuristic, landmark count, restricted to goal landmarks (the
-    /// goal-count heuristic), with its own queues; false: FF alone.
-    bool goal_landmarks = true;
+    /// LAMA's second heuristic, with its own queues: landmark count over the landmark graph
+    /// (`full`), over the goal facts only (`goals`, the goal-count heuristic), or none (FF alone).
+    Landmarks landmarks = Landmarks::full;
 };
 
 /// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits.
