@@ -19,9 +19,10 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from ._errors import GridError, RobotError
+from .validation.model import Literal, Problem
 from .waypoints import RobotCells, WaypointGrid
 
-__all__ = ["coverage_problem", "single_robot_problem"]
+__all__ = ["coverage_problem", "coverage_task", "single_robot_problem"]
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*\Z")
 _WAYPOINT = re.compile(r"wp_[0-9]+_[0-9]+\Z")
@@ -46,70 +47,102 @@ def _names(grid: WaypointGrid) -> list[str]:
     return [f"wp_{i}_{j}" for i in range(grid.cell_rows) for j in range(grid.cell_cols)]
 
 
-def _robot_facts(r: RobotCells, names: list[str], lines: list[str], used: np.ndarray) -> None:
+def _robot_facts(r: RobotCells, names: list[str], atoms: list[tuple[str, ...]],
+                 used: np.ndarray) -> None:
     n = r.name
-    lines.append(f"    (at {n} {names[r.start]})")
+    atoms.append(("at", n, names[r.start]))
     used[r.start] = True
     edges = r.edges
     if len(edges):
         used[edges.ravel()] = True
         for a, b in edges.tolist():
             na, nb = names[a], names[b]
-            lines.append(f"    (connected {n} {na} {nb})")
-            lines.append(f"    (connected {n} {nb} {na})")
+            atoms.append(("connected", n, na, nb))
+            atoms.append(("connected", n, nb, na))
     reach = r.reach
     if len(reach):
         used[reach.ravel()] = True
-        lines.extend([f"    (reachable {n} {names[a]} {names[b]})" for a, b in reach.tolist()])
+        atoms.extend([("reachable", n, names[a], names[b]) for a, b in reach.tolist()])
 
 
-def _problem(
-    name: str,
-    robots: Sequence[RobotCells],
-    goals: np.ndarray,
-    grid: WaypointGrid,
-) -> str:
-    if not _NAME.match(name):
-        raise GridError(f"problem name '{name}' is not a PDDL name")
-    names = _names(grid)
-    used = np.zeros(grid.cell_rows * grid.cell_cols, dtype=bool)
-    init: list[str] = []
-    for r in robots:
-        _robot_facts(r, names, init, used)
-    used[goals] = True
-    waypoints = [names[i] for i in np.flatnonzero(used).tolist()]
-    object_lines = [
-        "    " + " ".join(waypoints[i : i + _PER_LINE]) for i in range(0, len(waypoints), _PER_LINE)
-    ]
-    robot_line = "    " + " ".join(r.name for r in robots) + " - robot"
-    goal_lines = [f"    (actuated {names[g]})" for g in goals.tolist()]
-    parts = [
-        f"(define (problem {name})",
-        "  (:domain coverage)",
-        "  (:objects",
-        robot_line,
-        *object_lines,
-        "    - waypoint)",
-        "  (:init",
-        *init,
-        "  )",
-        "  (:goal (and",
-        *goal_lines,
-        "  ))",
-        ")",
-        "",
-    ]
-    return "\n".join(parts)
+class _Facts:
+    """The facts of one coverage problem, computed once: rendered as PDDL text and as the
+    validator's model from the same tuples, so the two cannot drift apart."""
+
+    def __init__(self, name: str, robots: Sequence[RobotCells], goals: np.ndarray,
+                 grid: WaypointGrid) -> None:
+        if not _NAME.match(name):
+            raise GridError(f"problem name '{name}' is not a PDDL name")
+        names = _names(grid)
+        used = np.zeros(grid.cell_rows * grid.cell_cols, dtype=bool)
+        self.init: list[tuple[str, ...]] = []
+        for r in robots:
+            _robot_facts(r, names, self.init, used)
+        used[goals] = True
+        self.name = name
+        self.robots = [r.name for r in robots]
+        self.waypoints = [names[i] for i in np.flatnonzero(used).tolist()]
+        self.goals = [names[g] for g in goals.tolist()]
+
+    def text(self) -> str:
+        w = self.waypoints
+        object_lines = ["    " + " ".join(w[i : i + _PER_LINE]) for i in range(0, len(w), _PER_LINE)]
+        parts = [
+            f"(define (problem {self.name})",
+            "  (:domain coverage)",
+            "  (:objects",
+            "    " + " ".join(self.robots) + " - robot",
+            *object_lines,
+            "    - waypoint)",
+            "  (:init",
+            *["    (" + " ".join(atom) + ")" for atom in self.init],
+            "  )",
+            "  (:goal (and",
+            *[f"    (actuated {g})" for g in self.goals],
+            "  ))",
+            ")",
+            "",
+        ]
+        return "\n".join(parts)
+
+    def model(self) -> Problem:
+        # PDDL names are case-insensitive and the validator's reader lower-cases them.
+        objects = {r.lower(): ("robot",) for r in self.robots}
+        objects.update((w, ("waypoint",)) for w in self.waypoints)
+        # Every atom names its robot second; waypoint names are lower case already.
+        lower = {r: r.lower() for r in self.robots}
+        if all(k == v for k, v in lower.items()):
+            init = frozenset(self.init)
+        else:
+            init = frozenset((a[0], lower[a[1]], *a[2:]) for a in self.init)
+        goal = tuple(Literal(("actuated", g)) for g in self.goals)
+        return Problem(self.name.lower(), "coverage", objects, init, goal)
+
+
+def _problem(name: str, robots: Sequence[RobotCells], goals: np.ndarray,
+             grid: WaypointGrid) -> str:
+    return _Facts(name, robots, goals, grid).text()
+
+
+def _full_facts(grid: WaypointGrid, name: str) -> _Facts:
+    robots = list(grid.robots)
+    _check_robot_names(robots)
+    goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible)]
+    return _Facts(name, robots, goals, grid)
+
+
+def coverage_task(grid: WaypointGrid, *, name: str = "coverage") -> tuple[str, Problem]:
+    """The full problem of :func:`coverage_problem` both as PDDL text and as the validator's
+    :class:`~actmap.validation.Problem` model, built from the same facts (no text round trip)."""
+    facts = _full_facts(grid, name)
+    return facts.text(), facts.model()
 
 
 def coverage_problem(grid: WaypointGrid, *, name: str = "coverage") -> str:
     """The full multi-robot coverage problem: all robots' facts, goal = every goal waypoint
     feasible for at least one robot (the ``unfeasible`` ones are left out, so the task is
     solvable). Objects: the robots, and the waypoints the facts or goals mention."""
-    robots = list(grid.robots)
-    _check_robot_names(robots)
-    goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible)]
-    return _problem(name, robots, goals, grid)
+    return _full_facts(grid, name).text()
 
 
 def single_robot_problem(

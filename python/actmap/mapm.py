@@ -33,7 +33,7 @@ from . import planning, validation
 from ._core import __version__
 from ._errors import InputError
 from .actuation import RobotModel, actuation_maps
-from .coverage import coverage_problem, single_robot_problem
+from .coverage import coverage_task, single_robot_problem
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
@@ -260,7 +260,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     unfeasible_mask = np.asarray(grid.unfeasible, dtype=bool)
     feasible_goals = np.flatnonzero(~unfeasible_mask)
     domain = DOMAIN_PATH.read_text()
-    problem = coverage_problem(grid, name=scenario.name)
+    problem, problem_model = coverage_task(grid, name=scenario.name)
     lap("task_generation")
     say("waypoint grid", f"{len(goal_names)} goal waypoints, {len(feasible_goals)} feasible, "
         f"spacing {scenario.waypoint_spacing} px")
@@ -320,7 +320,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     if not failures:
         say("validation", f"{len(plan)} actions against the full task")
         domain_model = validation.parse_domain(domain)
-        verdict = validation.validate(domain_model, problem, plan)
+        # The model holds the same facts as the text (coverage_task), without parsing them.
+        verdict = validation.validate(domain_model, problem_model, plan)
         valid, reason = bool(verdict.valid), verdict.reason
         lap("validation")
         if valid:

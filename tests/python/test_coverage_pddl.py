@@ -4,6 +4,7 @@ BFS written here), determinism, the single-robot rules, errors and speed."""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 from collections import defaultdict, deque
 
 import actmap
@@ -184,3 +185,19 @@ def test_generation_scales_to_a_warehouse_map() -> None:
     assert len(grid.goals) >= 6000
     text = actmap.coverage_problem(grid)
     assert text.count("(actuated ") == int((~np.asarray(grid.unfeasible)).sum()) >= 5000
+
+
+def test_model_is_the_text_parsed(corridor: actmap.WaypointGrid) -> None:
+    """coverage_task's model (used to validate without a text round trip) holds exactly what its
+    text says, read by the validator's own PDDL reader."""
+    from actmap.coverage import coverage_task
+    from actmap.validation import parse_domain, parse_problem
+
+    text, model = coverage_task(corridor, name="Corridor-Test")
+    assert text == actmap.coverage_problem(corridor, name="Corridor-Test")
+    domain = Path(__file__).resolve().parents[2] / "data" / "domains" / "coverage.pddl"
+    parsed = parse_problem(text, parse_domain(domain))
+    assert parsed.init == model.init and len(model.init) > 1000
+    assert parsed.goal == model.goal
+    assert parsed.objects == model.objects
+    assert parsed.name == model.name
