@@ -167,6 +167,11 @@ class Task:
         return list(self._core_task.goal)
 
     @property
+    def negative_goal(self) -> list[int]:
+        """Fact ids that must be false in a goal state."""
+        return list(self._core_task.negative_goal)
+
+    @property
     def goal_names(self) -> list[str]:
         """Goal fact names."""
         return [self.fact_name(f) for f in self.goal]
