@@ -16,10 +16,7 @@ import argparse
 import json
 import os
 import platform
-import re
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -27,48 +24,15 @@ from actmap import validation
 from actmap.bench import PAPER_CONFIGS, run_bench, tables_markdown
 from actmap.parallel_plan import parallelise, plan_effects
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from peers import fd_driver, run_fast_downward  # noqa: E402
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 SCENARIOS = [f"{s}-{d}" for s in ("corridor", "extremities", "mutex") for d in ("high", "low")]
 PAPER_NAMES = {"corridor-high": "CorridorH", "corridor-low": "CorridorL",
                "extremities-high": "ExtremH", "extremities-low": "ExtremL",
                "mutex-high": "MutExH", "mutex-low": "MutExL"}
-
-
-def fast_downward_driver() -> Path | None:
-    """The fast-downward.py driver shipped by the PyPI package up-fast-downward, if installed."""
-    try:
-        import up_fast_downward  # type: ignore[import-not-found]
-    except ImportError:
-        return None
-    driver = Path(up_fast_downward.__file__).parent / "downward" / "fast-downward.py"
-    return driver if driver.is_file() else None
-
-
-def run_fast_downward(driver: Path, domain: Path, problem: Path, time_limit: float) -> dict:
-    """lama-first end to end (translation, preprocessing, search): wall time, plan, expansions."""
-    with tempfile.TemporaryDirectory() as tmp:
-        plan_file = Path(tmp) / "plan"
-        cmd = [sys.executable, str(driver), "--alias", "lama-first", "--plan-file",
-               str(plan_file), str(domain), str(problem)]
-        t0 = time.perf_counter()
-        try:
-            proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp,
-                                  timeout=time_limit)
-        except subprocess.TimeoutExpired:
-            return {"status": "timeout", "wall": time_limit}
-        wall = time.perf_counter() - t0
-        if not plan_file.is_file():
-            return {"status": f"no plan (exit {proc.returncode})", "wall": wall}
-        plan = [ln.strip() for ln in plan_file.read_text().splitlines()
-                if ln.strip() and not ln.startswith(";")]
-    expanded = re.findall(r"Expanded (\d+) state", proc.stdout)
-    landmarks = re.findall(r"Landmark graph generation time: ([\d.]+)s", proc.stdout)
-    translate = re.findall(r"translator time: ([\d.]+)s", proc.stdout, flags=re.I)
-    return {"status": "solved", "wall": wall, "plan": plan, "plan_length": len(plan),
-            "expansions": int(expanded[-1]) if expanded else None,
-            "landmark_time": float(landmarks[-1]) if landmarks else None,
-            "translate_time": float(translate[-1]) if translate else None}
 
 
 def machine() -> str:
@@ -123,26 +87,30 @@ def main() -> int:
         (results / name).write_text((out / name).read_text())
 
     fd_rows = {}
-    driver = None if args.no_fd else fast_downward_driver()
+    driver = None if args.no_fd else fd_driver()
     for row in rows:
         if row["config"] != "LB-EC" or "out" not in row or driver is None:
             continue
         run = Path(row["out"])
         print(f"fast downward: {row['scenario']}", flush=True)
-        fd = run_fast_downward(driver, run / "domain.pddl", run / "problem.pddl", args.time_limit)
-        if fd["status"] == "solved":
-            verdict = validation.validate(run / "domain.pddl", run / "problem.pddl", fd["plan"])
+        peer = run_fast_downward(driver, run / "domain.pddl", run / "problem.pddl",
+                                 args.time_limit)
+        fd = {"status": peer.status, "wall": peer.wall, "expansions": peer.expansions,
+              "landmark_time": peer.landmark_time}
+        if peer.solved:
+            fd["plan_length"] = len(peer.plan)
+            verdict = validation.validate(run / "domain.pddl", run / "problem.pddl", peer.plan)
             fd["valid"] = bool(verdict.valid)
             if verdict.valid:
-                effects = plan_effects(validation.parse_domain(run / "domain.pddl"), fd["plan"])
+                effects = plan_effects(validation.parse_domain(run / "domain.pddl"), peer.plan)
                 fd["makespan"] = parallelise(effects).makespan
-        fd.pop("plan", None)
         fd_rows[row["scenario"]] = fd
     (results / "fd.json").write_text(json.dumps(fd_rows, indent=2) + "\n")
 
     by = {(r["scenario"], r["config"]): r for r in rows}
     fd_lines = ["| problem | MAPM-LB-EC total (s) | FD lama-first, same full task (s) | speed-up "
-                "| FD plan length | FD makespan | FD expansions |", "|---|---:|---:|---:|---:|---:|---:|"]
+                "| FD plan length | FD makespan | FD expansions |",
+                "|---|---:|---:|---:|---:|---:|---:|"]
     sum_ours = sum_fd = 0.0
     for s in SCENARIOS:
         ours = by.get((s, "LB-EC"), {})

@@ -24,6 +24,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from peers import fd_driver, run_fast_downward  # noqa: E402
+
 IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
 COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
 PAPER = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
@@ -65,15 +68,6 @@ def actmap_plan_binary() -> Path:
     return ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
 
 
-def fd_driver() -> Path | None:
-    """fast-downward.py of the up-fast-downward wheel, if installed."""
-    spec = importlib.util.find_spec("up_fast_downward")
-    if not spec or not spec.origin:
-        return None
-    driver = Path(spec.origin).parent / "downward" / "fast-downward.py"
-    return driver if driver.exists() else None
-
-
 def _plan_length(plan: Path) -> int | None:
     if not plan.exists():
         return None
@@ -104,30 +98,8 @@ def run_actmap(domain: Path, problem: Path, time_limit: float) -> Run:
 
 
 def run_fd(driver: Path, domain: Path, problem: Path, time_limit: float) -> Run:
-    with tempfile.TemporaryDirectory() as tmp:
-        plan = Path(tmp) / "plan"
-        start = time.perf_counter()
-        proc = subprocess.run(
-            [
-                sys.executable,
-                str(driver),
-                "--alias",
-                "lama-first",
-                "--overall-time-limit",
-                f"{int(time_limit)}s",
-                "--plan-file",
-                str(plan),
-                str(domain),
-                str(problem),
-            ],
-            capture_output=True,
-            text=True,
-            check=False,
-            cwd=tmp,
-        )
-        wall = time.perf_counter() - start
-        m = re.search(r"Expanded (\d+) state", proc.stdout)
-        return Run(proc.returncode == 0, wall, _plan_length(plan), int(m.group(1)) if m else None)
+    peer = run_fast_downward(driver, domain, problem, time_limit)
+    return Run(peer.solved, peer.wall, len(peer.plan) if peer.solved else None, peer.expansions)
 
 
 def coverage_problem(rows: int, cols: int, radius: int) -> str:

@@ -10,7 +10,9 @@ from pathlib import Path
 def _binary(name: str) -> Path:
     path = Path(__file__).resolve().parent / "bin" / name
     if not path.exists():
-        raise FileNotFoundError(f"{name}: not found at {path} (was actmap built with ACTMAP_TOOLS=ON?)")
+        raise FileNotFoundError(
+            f"{name}: not found at {path} (was actmap built with ACTMAP_TOOLS=ON?)"
+        )
     return path
 
 

@@ -21,8 +21,8 @@ without goals do not plan.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import numpy as np
 
@@ -63,7 +63,8 @@ class Assignment:
 def _check_costs(costs: np.ndarray) -> np.ndarray:
     table = np.asarray(costs)
     if table.ndim != 2:
-        raise InputError(f"assignment: cost table must be 2-D (robots x goals), got shape {table.shape}")
+        raise InputError(
+            f"assignment: cost table must be 2-D (robots x goals), got shape {table.shape}")
     if not np.issubdtype(table.dtype, np.integer):
         raise InputError(f"assignment: cost table must hold integers, got dtype {table.dtype}")
     if table.shape[0] == 0:
@@ -78,7 +79,8 @@ def assign_goals(costs: np.ndarray, strategy: str = "lb") -> Assignment:
     table = _check_costs(costs)
     strategy = strategy.lower()
     if strategy not in STRATEGIES:
-        raise InputError(f"assignment: unknown strategy {strategy!r} (expected one of {STRATEGIES})")
+        raise InputError(
+            f"assignment: unknown strategy {strategy!r} (expected one of {STRATEGIES})")
     n_robots, n_goals = table.shape
     feasible = table >= 0
     # Unachievable pairs sort last; argmin keeps the first robot on ties (deterministic).

@@ -24,7 +24,7 @@ from typing import Any
 
 __all__ = ["CONFIGS", "run_one", "run_bench", "tables_markdown"]
 
-# name -> arguments of `actmap run`. The first five are the paper's; the h_add ones are ours.
+# name -> arguments of `actmap run`. The first five are the paper's; the others are ours.
 CONFIGS: dict[str, list[str]] = {
     "LB-EC": ["--strategy", "lb", "--costs", "am"],
     "BC-EC": ["--strategy", "bc", "--costs", "am"],
@@ -33,6 +33,8 @@ CONFIGS: dict[str, list[str]] = {
     "centralized": ["--centralized"],
     "LB-hadd": ["--strategy", "lb", "--costs", "hadd"],
     "BC-hadd": ["--strategy", "bc", "--costs", "hadd"],
+    "LB-task": ["--strategy", "lb", "--costs", "task"],
+    "BC-task": ["--strategy", "bc", "--costs", "task"],
 }
 PAPER_CONFIGS = ("LB-EC", "BC-EC", "LB", "BC", "centralized")
 

@@ -88,9 +88,10 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("scenario", help="scenario YAML file")
     run.add_argument("--strategy", choices=["lb", "bc"], default="lb",
                      help="goal assignment: Load-Balance (default) or Best-Cost")
-    run.add_argument("--costs", choices=["am", "relaxed", "hadd"], default="am",
-                     help="cost source: actuation-map estimates (default, the paper's EC), a "
-                     "relaxed plan per robot-goal pair (the paper without EC), or h_add")
+    run.add_argument("--costs", choices=["am", "task", "relaxed", "hadd"], default="am",
+                     help="cost source: actuation-map estimates (default, the paper's EC), the "
+                     "exact cell-graph cost of each goal (task), a relaxed plan per robot-goal "
+                     "pair (the paper without EC), or h_add")
     run.add_argument("--centralized", action="store_true",
                      help="plan the full task with one search instead (the paper's LAMA column)")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",

@@ -86,7 +86,9 @@ class _Facts:
 
     def text(self) -> str:
         w = self.waypoints
-        object_lines = ["    " + " ".join(w[i : i + _PER_LINE]) for i in range(0, len(w), _PER_LINE)]
+        object_lines = [
+            "    " + " ".join(w[i : i + _PER_LINE]) for i in range(0, len(w), _PER_LINE)
+        ]
         parts = [
             f"(define (problem {self.name})",
             "  (:domain coverage)",

@@ -33,8 +33,8 @@ from . import planning, validation
 from ._core import __version__
 from ._errors import InputError
 from .actuation import RobotModel, actuation_maps
-from .coverage import coverage_task, single_robot_problem
 from .assignment import STRATEGIES, Assignment, assign_goals
+from .coverage import coverage_task, single_robot_problem
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
@@ -44,7 +44,7 @@ from .waypoints import waypoint_grid
 __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_PATH",
            "write_actuation_summary"]
 
-COST_SOURCES = ("am", "relaxed", "hadd")
+COST_SOURCES = ("am", "task", "relaxed", "hadd")
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 
 Progress = Callable[[str, str], None]
@@ -168,6 +168,10 @@ def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str
     """costs[robot, goal] from the configured source (-1: the robot cannot achieve it)."""
     if config.costs == "am":
         return np.stack([np.asarray(r.estimated_cost, dtype=np.int64) for r in grid.robots])
+    if config.costs == "task":
+        # Beyond the paper: the exact single-goal cost in the generated task (BFS on the robot's
+        # cell graph + 1), as cheap as EC and free of its discretisation error.
+        return np.stack([np.asarray(r.task_cost, dtype=np.int64) for r in grid.robots])
     # Without EC (the paper's baseline): each robot gets every goal some robot can achieve and
     # the planner's relaxed exploration finds which it can reach, at what cost.
     facts = [f"(actuated {goal_names[g]})" for g in feasible_goals]

@@ -3,7 +3,7 @@
 The format (pinned: outside tools write such files; further keys are allowed and ignored)::
 
     name: corridor-high
-    map: ../maps/longCorridor.png   # image, ROS map_server .yaml, or Moving AI .map; relative to this file
+    map: ../maps/longCorridor.png   # image, ROS map_server .yaml or Moving AI .map (relative)
     resolution: 0.1                 # m/px; required for images, read from a ROS .yaml otherwise
     waypoint_spacing: 10            # s_r in pixels
     robots:
@@ -34,7 +34,8 @@ import yaml
 
 from ._errors import InputError
 
-__all__ = ["ScenarioError", "RobotSpec", "PixelRobot", "Scenario", "load_scenario", "metres_to_pixels"]
+__all__ = ["ScenarioError", "RobotSpec", "PixelRobot", "Scenario", "load_scenario",
+           "metres_to_pixels"]
 
 
 class ScenarioError(InputError):
@@ -176,7 +177,8 @@ def load_scenario(path: str | Path) -> Scenario:
     except yaml.YAMLError as err:
         raise ScenarioError(f"{where}: not valid YAML: {err}") from err
     if not isinstance(data, dict):
-        raise ScenarioError(f"{where}: expected a mapping with keys name, map, waypoint_spacing, robots")
+        raise ScenarioError(
+            f"{where}: expected a mapping with keys name, map, waypoint_spacing, robots")
     for required in ("map", "waypoint_spacing", "robots"):
         if required not in data:
             raise ScenarioError(f"{where}: key '{required}' is missing")

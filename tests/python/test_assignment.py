@@ -6,12 +6,11 @@ import math
 
 import numpy as np
 import pytest
+from actmap import InputError
+from actmap.assignment import assign_goals
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
-
-from actmap import InputError
-from actmap.assignment import assign_goals
 
 cost_tables = st.integers(1, 5).flatmap(
     lambda r: st.integers(0, 40).flatmap(
@@ -53,7 +52,7 @@ def test_load_balance_respects_its_cap(costs):
     capable_robots = int((costs >= 0).any(axis=1).sum())
     cap = math.ceil(feasible.sum() / max(capable_robots, 1))
     assert a.cap == cap
-    for r, goals in enumerate(a.goals_of):
+    for goals in a.goals_of:
         in_cap = [g for g in goals if g not in a.over_cap]
         assert len(in_cap) <= cap
     # Past the cap only when forced: the goal has a single capable robot, or all are full.

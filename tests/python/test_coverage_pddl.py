@@ -4,8 +4,8 @@ BFS written here), determinism, the single-robot rules, errors and speed."""
 from __future__ import annotations
 
 import re
-from pathlib import Path
 from collections import defaultdict, deque
+from pathlib import Path
 
 import actmap
 import numpy as np

@@ -9,10 +9,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import actmap
 import numpy as np
 import pytest
-
-import actmap
 from actmap.mapm import MapmConfig, plan_scenario
 from actmap.parallel_plan import plan_effects
 from actmap.scenario import ScenarioError, load_scenario
@@ -153,7 +152,7 @@ def test_runs_are_deterministic(tmp_path):
         assert (tmp_path / "a" / f).read_bytes() == (tmp_path / "b" / f).read_bytes(), f
 
 
-@pytest.mark.parametrize("costs", ["relaxed", "hadd"])
+@pytest.mark.parametrize("costs", ["relaxed", "hadd", "task"])
 def test_costs_without_ec_agree_with_ec_on_feasibility(costs):
     """The planner's relaxed exploration and the actuation maps agree exactly on which robot can
     achieve which goal: the estimated costs and the planning task describe the same thing."""

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import itertools
 
+from actmap.parallel_plan import GroundEffects, parallelise
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-from actmap.parallel_plan import GroundEffects, parallelise
 
 
 def nav(robot, a, b):
@@ -90,7 +89,7 @@ def test_plan_effects_ground_the_domain_schemas():
     domain = parse_domain(Path(__file__).resolve().parents[2] / "data/domains/coverage.pddl")
     plan = ["(actuate r1 a a)", "(actuate r1 a b)", "(navigate r1 a b)", "(actuate r1 b c)"]
     effects = plan_effects(domain, plan)
-    assert effects[2] == GroundEffects(frozenset({("at", "r1", "a"), ("connected", "r1", "a", "b")}),
-                                       frozenset({("at", "r1", "b")}),
-                                       frozenset({("at", "r1", "a")}))
+    at_a, at_b = ("at", "r1", "a"), ("at", "r1", "b")
+    assert effects[2] == GroundEffects(frozenset({at_a, ("connected", "r1", "a", "b")}),
+                                       frozenset({at_b}), frozenset({at_a}))
     assert parallelise(effects).step_of == (0, 0, 1, 2)

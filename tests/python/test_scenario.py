@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
 from actmap import InputError
 from actmap.scenario import ScenarioError, load_scenario, metres_to_pixels
 
