@@ -8,6 +8,7 @@ target_sources(actmap_core PRIVATE src/version.cpp)
 add_subdirectory(src/grid)
 add_subdirectory(src/actuation)
 add_subdirectory(src/planning)
+add_subdirectory(src/coverage)
 
 target_include_directories(actmap_core
   PUBLIC

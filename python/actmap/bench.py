@@ -6,7 +6,8 @@ Tables come out as Markdown (``tables.md``), CSV (``runs.csv``) and JSON (``runs
 
 Columns follow the paper: GA includes the pre-processing (map, actuation maps, waypoint grid,
 PDDL generation) and the assignment; Planning is the per-robot (or centralized) search including
-its parsing and grounding; Parallel is the parallelisation. Validation and merge are reported
+its parsing and grounding, plus the plan improvement when on; Parallel is the parallelisation.
+The ``-search`` configurations keep the search's plans as found (the paper's pipeline). Validation and merge are reported
 in their own columns (the paper folds VAL into its totals).
 """
 
@@ -33,6 +34,8 @@ CONFIGS: dict[str, list[str]] = {
     "centralized": ["--centralized"],
     "LB-hadd": ["--strategy", "lb", "--costs", "hadd"],
     "BC-hadd": ["--strategy", "bc", "--costs", "hadd"],
+    "LB-EC-search": ["--strategy", "lb", "--costs", "am", "--no-improve"],
+    "BC-EC-search": ["--strategy", "bc", "--costs", "am", "--no-improve"],
     "LB-task": ["--strategy", "lb", "--costs", "task"],
     "BC-task": ["--strategy", "bc", "--costs", "task"],
 }
@@ -65,7 +68,7 @@ def run_one(scenario: str | Path, config: str, time_limit: float, workdir: Path)
         "status": status,
         "total": times["total"],
         "ga": sum(times.get(k, 0.0) for k in _GA_KEYS),
-        "planning": times.get("planning", 0.0),
+        "planning": times.get("planning", 0.0) + times.get("improvement", 0.0),
         "merge": times.get("merge", 0.0),
         "validation": times.get("validation", 0.0),
         "parallel": times.get("parallelisation", 0.0),

@@ -40,7 +40,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario)
     out = Path(args.out) if args.out else Path("out") / scenario.name
     config = MapmConfig(strategy=args.strategy, costs=args.costs, centralized=args.centralized,
-                        time_limit=args.time_limit)
+                        time_limit=args.time_limit, improve=not args.no_improve)
     result = plan_scenario(scenario, config=config, progress=progress, out_dir=out)
     summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals")}
     summary["total_time_s"] = round(result.report["times"]["total"], 3)
@@ -94,6 +94,9 @@ def _parser() -> argparse.ArgumentParser:
                      "pair (the paper without EC), or h_add")
     run.add_argument("--centralized", action="store_true",
                      help="plan the full task with one search instead (the paper's LAMA column)")
+    run.add_argument("--no-improve", action="store_true",
+                     help="keep each robot's search plan as found (the paper's pipeline), "
+                     "without re-ordering its stops on the cell graph")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",
                      help="wall-clock limit in seconds for each search")
     run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>)")

@@ -39,6 +39,7 @@ from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
 from .scenario import PixelRobot, Scenario, load_scenario
+from .tour import improve_plan
 from .waypoints import waypoint_grid
 
 __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_PATH",
@@ -56,13 +57,15 @@ def _silent(stage: str, detail: str = "") -> None:
 
 @dataclass(frozen=True)
 class MapmConfig:
-    """How to run MAPM. ``time_limit`` (seconds) and ``max_expansions`` bound each search."""
+    """How to run MAPM. ``time_limit`` (seconds) and ``max_expansions`` bound each search;
+    ``improve`` post-optimises each robot's plan on its cell graph (see ``actmap.tour``)."""
 
     strategy: str = "lb"
     costs: str = "am"
     centralized: bool = False
     time_limit: float | None = None
     max_expansions: int | None = None
+    improve: bool = True
 
     def checked(self) -> MapmConfig:
         strategy, costs = self.strategy.lower(), self.costs.lower()
@@ -73,7 +76,8 @@ class MapmConfig:
                              f"(expected one of {', '.join(COST_SOURCES)})")
         if self.time_limit is not None and not self.time_limit > 0:
             raise InputError(f"config: time_limit must be > 0 seconds, got {self.time_limit}")
-        return MapmConfig(strategy, costs, self.centralized, self.time_limit, self.max_expansions)
+        return MapmConfig(strategy, costs, self.centralized, self.time_limit, self.max_expansions,
+                          self.improve)
 
 
 @dataclass
@@ -201,6 +205,7 @@ def plan_scenario(
     config: MapmConfig | None = None,
     centralized: bool | None = None,
     time_limit: float | None = None,
+    improve: bool | None = None,
     progress: Progress | None = None,
     out_dir: str | Path | None = None,
 ) -> MapmResult:
@@ -218,6 +223,7 @@ def plan_scenario(
         centralized=base.centralized if centralized is None else centralized,
         time_limit=base.time_limit if time_limit is None else time_limit,
         max_expansions=base.max_expansions,
+        improve=base.improve if improve is None else improve,
     ).checked()
     say = progress or _silent
     if not isinstance(scenario, Scenario):
@@ -312,6 +318,16 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
             else:
                 failures.append({"robot": name, "status": res.status})
                 say("planning", f"robot {name}: {res.status}")
+        if config.improve and not failures:
+            say("improvement", "re-ordering each robot's stops on its cell graph")
+            for r in planners:
+                name = robots[r].name
+                better = improve_plan(grid, grid.robots[r], agent_plans[name])
+                agent_plans[name] = better.plan
+                robot_reports[name]["improvement"] = {
+                    "length_before": better.length_before, "length_after": better.length_after,
+                    "stops_before": better.stops_before, "stops_after": better.stops_after}
+            lap("improvement")
         # Merge (MAPM line 3): concatenation in robot order.
         plan = [a for r in planners for a in agent_plans.get(robots[r].name, [])]
         assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
@@ -334,7 +350,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
             lap("parallelisation")
         else:
             say("validation", f"INVALID: {reason}")
-    for key in ("assignment", "validation", "parallelisation", "merge"):
+    for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
 

@@ -279,3 +279,17 @@ def test_actuation_verb_writes_picture_and_summary(tmp_path):
     assert summary["goals"] > 0 and set(summary["robots"]) == {"robot1", "robot2", "robot3",
                                                               "robot4"}
     assert (tmp_path / "a" / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plan_improvement_keeps_plans_valid_and_never_longer(tmp_path):
+    """The stop re-ordering pass (on by default) against the search's own plans."""
+    raw = plan_scenario(SCENARIOS / "corridor-low.yaml", improve=False)
+    better = plan_scenario(SCENARIOS / "corridor-low.yaml")
+    assert raw.valid and better.valid
+    assert better.plan_length <= raw.plan_length and better.makespan <= raw.makespan
+    for name, plan in better.agent_plans.items():
+        assert actmap.validate(better.domain, better.agent_problems[name], plan).valid
+        info = better.report["robots"][name]["improvement"]
+        assert info["length_after"] == len(plan) <= info["length_before"]
+        assert len(raw.agent_plans[name]) == info["length_before"]
+    assert "improvement" in better.report["times"] and raw.config.improve is False

@@ -1,0 +1,1 @@
+actmap_add_test(test_coverage tour_improvement_test.cpp)
