@@ -7,8 +7,8 @@ Tables come out as Markdown (``tables.md``), CSV (``runs.csv``) and JSON (``runs
 Columns follow the paper: GA includes the pre-processing (map, actuation maps, waypoint grid,
 PDDL generation) and the assignment; Planning is the per-robot (or centralized) search including
 its parsing and grounding, plus the plan improvement when on; Parallel is the parallelisation.
-The ``-search`` configurations keep the search's plans as found (the paper's pipeline). Validation and merge are reported
-in their own columns (the paper folds VAL into its totals).
+The ``-search`` configurations keep the search's plans as found (the paper's pipeline).
+Validation and merge are reported in their own columns (the paper folds VAL into its totals).
 """
 
 from __future__ import annotations
