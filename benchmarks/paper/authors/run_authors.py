@@ -1,0 +1,676 @@
+#!/usr/bin/env python3
+"""The paper's MAPM on the authors' own generated tasks, next to the paper's Table IV.
+
+    .venv/bin/python benchmarks/paper/authors/run_authors.py [--time-limit S]
+        [--central-time-limit S] [--fd] [--fd-time-limit S] [--only NAME ...]
+
+Our scenario files produce different tasks from the paper's (starts, goal counts, cell
+semantics), so our plan lengths cannot be set beside Table IV directly. The authors' generated
+PDDL files (tiagoraulp/map_transform, copied to ``<repo>/../shared/reference/map_transform``)
+can: this script reads them, repairs their documented defects (each repair is printed and kept
+in results.json), restricts the goals to the union of the GAP lists, builds the EC table from
+Heur.pddl, assigns goals (LB and BC), plans one single-robot task per robot in parallel with the
+native planner, merges by concatenation, validates the merged plan against the full restricted
+task, parallelises it, and also runs the native planner centrally on the full restricted task
+(the paper's LAMA column). With ``--fd`` Fast Downward lama-first (PyPI ``up-fast-downward``)
+runs on the same per-robot and full tasks, for comparison.
+
+Writes ``results.md`` and ``results.json`` next to this file; the repaired PDDL files go to
+``<repo>/out/authors/<problem>/``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib.util
+import json
+import os
+import platform
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from actmap.assignment import assign_goals
+from actmap.parallel_plan import parallelise, plan_effects
+from actmap.planning import Task, solve, solve_many
+from actmap.validation import parse_domain, parse_problem, validate
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[2]
+REFERENCE = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
+DOMAIN_FILE = HERE / "domain.pddl"
+PAPER_TABLES = ROOT / "benchmarks" / "paper" / "paper_tables.json"
+
+# Authors' directory -> key of paper_tables.json, display name.
+PROBLEMS: dict[str, tuple[str, str]] = {
+    "corridor_low": ("corridor-low", "CorridorL"),
+    "corridor_high": ("corridor-high", "CorridorH"),
+    "extremities_low": ("extremities-low", "ExtremL"),
+    "mutually_exclusive_low": ("mutex-low", "MutExL"),
+    "mutually_exclusive_high": ("mutex-high", "MutExH"),
+}
+# The README's documented replacement for the undeclared start object of robot2 in
+# mutually_exclusive_low; the script checks it against the data before using it.
+START_REPAIRS: dict[tuple[str, str], str] = {("mutually_exclusive_low", "robot2"): "waypoint3_7"}
+CONFIGS = ("LB-EC", "BC-EC", "centralized")
+
+
+# ----------------------------------------------------------------------------------------------
+# Reading the authors' files
+
+
+@dataclass
+class AuthorsTask:
+    """The facts of one authors' problem.pddl, as plain Python data (robot order as declared)."""
+
+    name: str
+    domain_name: str
+    robots: list[str]
+    waypoints: list[str]
+    connected: dict[str, list[tuple[str, str]]]
+    visible: dict[str, list[tuple[str, str]]]
+    at: dict[str, str]
+    available: list[str]
+    goals: list[str]
+    repairs: list[str] = field(default_factory=list)
+
+
+def _section(text: str, keyword: str) -> str:
+    """Text of the top-level section ``(keyword ...)``, by parenthesis counting: the files are
+    too large for a general s-expression reader to be worth it here, and flat enough for this."""
+    start = text.find("(" + keyword)
+    if start < 0:
+        raise ValueError(f"no ({keyword} ...) section")
+    depth = 0
+    for i in range(start, len(text)):
+        c = text[i]
+        if c == "(":
+            depth += 1
+        elif c == ")":
+            depth -= 1
+            if depth == 0:
+                return text[start + len(keyword) + 1 : i]
+    raise ValueError(f"unbalanced ({keyword} ...) section")
+
+
+_ATOM = re.compile(r"\(([\w-]+)((?:\s+[\w-]+)*)\s*\)")
+
+
+def read_authors_problem(path: Path) -> AuthorsTask:
+    """A small reader for the authors' generator output (a fixed, flat layout: typed objects,
+    ground atoms, a conjunction of ``visited`` goals). It rejects anything else, so no fact is
+    dropped silently; the repaired text is then read again by the validator's own reader."""
+    text = path.read_text()
+    name = re.search(r"\(problem\s+([\w-]+)\)", text).group(1)  # type: ignore[union-attr]
+    domain_name = re.search(r"\(:domain\s+([\w-]+)\)", text).group(1)  # type: ignore[union-attr]
+    tokens = _section(text, ":objects").split()
+    robots: list[str] = []
+    waypoints: list[str] = []
+    pending: list[str] = []
+    k = 0
+    while k < len(tokens):
+        if tokens[k] == "-":
+            kind = tokens[k + 1]
+            {"robot": robots, "waypoint": waypoints}[kind].extend(pending)
+            pending = []
+            k += 2
+        else:
+            pending.append(tokens[k])
+            k += 1
+    if pending:
+        raise ValueError(f"{path}: untyped objects {pending[:3]}")
+    init = _section(text, ":init")
+    connected: dict[str, list[tuple[str, str]]] = {r: [] for r in robots}
+    visible: dict[str, list[tuple[str, str]]] = {r: [] for r in robots}
+    at: dict[str, str] = {}
+    available: list[str] = []
+    atoms = _ATOM.findall(init)
+    if len(atoms) != init.count("("):
+        raise ValueError(f"{path}: :init holds something other than flat ground atoms")
+    for predicate, rest in atoms:
+        args = rest.split()
+        if predicate == "connected":
+            connected[args[0]].append((args[1], args[2]))
+        elif predicate == "visible":
+            visible[args[0]].append((args[1], args[2]))
+        elif predicate == "at":
+            at[args[0]] = args[1]
+        elif predicate == "available":
+            available.append(args[0])
+        else:
+            raise ValueError(f"{path}: unexpected init predicate {predicate!r}")
+    goal = _section(text, ":goal")
+    goals = re.findall(r"\(visited\s+([\w-]+)\)", goal)
+    if len(goals) + 1 != goal.count("("):  # + 1: the (and ...)
+        raise ValueError(f"{path}: the goal holds something other than visited atoms")
+    return AuthorsTask(name, domain_name, robots, waypoints, connected, visible, at, available,
+                       goals)
+
+
+def read_robot_lists(path: Path, item: str, repairs: list[str]) -> dict[str, list[str]]:
+    """One list per robot from GA.pddl / GAP.pddl (item = goal) or Heur.pddl (item = cost).
+
+    Layout: ``(`` / one ``(#robotN (visited wp) ...)`` line per robot / ``)``. Every line but
+    the last ends in ``);;``: a reader anchored on ``)`` at line end would read no goals for
+    every robot but the last, so the trailing ``;;`` (a Lisp comment) is cut off first.
+    """
+    pattern = re.compile(r"\(visited\s+([\w-]+)\)" if item == "goal" else r"\((-?\d+)\)")
+    out: dict[str, list[str]] = {}
+    cut = 0
+    for line in path.read_text().splitlines():
+        body = line.strip()
+        if body.endswith(";;"):
+            body = body[:-2].rstrip()
+            cut += 1
+        m = re.match(r"\(#([\w-]+)\s(.*)\)$", body)
+        if not m:
+            if body not in ("(", ")", ""):
+                raise ValueError(f"{path}: unexpected line {line[:60]!r}")
+            continue
+        items = pattern.findall(m.group(2))
+        if len(items) != m.group(2).count("("):
+            raise ValueError(f"{path}: robot {m.group(1)}: entries not of the expected form")
+        out[m.group(1)] = items
+    if cut:
+        repairs.append(f"{path.name}: {cut} of {len(out)} robot lines end in ');;': cut the "
+                       "';;' comment before reading (otherwise those robots read no entries)")
+    return out
+
+
+# ----------------------------------------------------------------------------------------------
+# Repairs and the EC table
+
+
+def reachable_sets(task: AuthorsTask, robot: str) -> list[tuple[set[str], set[str]]]:
+    """(component waypoints, waypoints actuable from it) per connected component of the robot's
+    navigation graph: a start anywhere in a component reaches that component's set."""
+    adjacency: dict[str, list[str]] = {}
+    for a, b in task.connected[robot]:
+        adjacency.setdefault(a, []).append(b)
+        adjacency.setdefault(b, [])
+    sees: dict[str, set[str]] = {}
+    for a, b in task.visible[robot]:
+        sees.setdefault(a, set()).add(b)
+        adjacency.setdefault(a, [])
+    seen: set[str] = set()
+    out = []
+    for s in adjacency:
+        if s in seen:
+            continue
+        component = {s}
+        queue = deque([s])
+        seen.add(s)
+        while queue:
+            u = queue.popleft()
+            for v in adjacency[u]:
+                if v not in seen:
+                    seen.add(v)
+                    component.add(v)
+                    queue.append(v)
+        out.append((component, set().union(*(sees.get(w, set()) for w in component))))
+    return out
+
+
+def hop_distances(task: AuthorsTask, robot: str, start: str, goals: list[str]) -> list[int]:
+    """Navigations from ``start`` to the nearest waypoint that sees each goal (-1: none). Used
+    only to check how Heur.pddl aligns with the goals; the planner never sees it."""
+    adjacency: dict[str, list[str]] = {}
+    for a, b in task.connected[robot]:
+        adjacency.setdefault(a, []).append(b)
+    dist = {start: 0}
+    queue = deque([start])
+    while queue:
+        u = queue.popleft()
+        for v in adjacency.get(u, []):
+            if v not in dist:
+                dist[v] = dist[u] + 1
+                queue.append(v)
+    best: dict[str, int] = {}
+    for a, b in task.visible[robot]:
+        if a in dist and (b not in best or dist[a] < best[b]):
+            best[b] = dist[a]
+    return [best.get(g, -1) for g in goals]
+
+
+def repair_starts(key: str, task: AuthorsTask, gap: dict[str, list[str]]) -> None:
+    """Replaces a start on an undeclared object by the documented waypoint, after checking that
+    the waypoint's reachable set equals the robot's GAP list (the only evidence in the files)."""
+    declared = set(task.waypoints)
+    for robot, start in task.at.items():
+        if start in declared:
+            continue
+        fix = START_REPAIRS.get((key, robot))
+        if fix is None:
+            raise ValueError(f"{key}: {robot} starts on undeclared '{start}' and no repair is "
+                             "documented")
+        wanted = set(gap[robot])
+        matches = [c for c, r in reachable_sets(task, robot) if r == wanted]
+        candidates = set().union(*matches) if matches else set()
+        if fix not in candidates:
+            raise ValueError(f"{key}: {robot}: '{fix}' does not reach exactly the GAP list")
+        task.at[robot] = fix
+        task.repairs.append(
+            f"problem.pddl: (at {robot} {start}) names an undeclared object; replaced by {fix} "
+            f"(the README's choice; its reachable set equals {robot}'s GAP list of {len(wanted)} "
+            f"goals, as for all {len(candidates)} waypoints of its component, so the files alone "
+            "do not single it out; it is the scenario table's start (4.6, 11) m at jump 15)")
+
+
+def heur_alignment(task: AuthorsTask, gap: dict[str, list[str]],
+                   heur: dict[str, list[str]]) -> dict[str, dict[str, int]]:
+    """Checks that Heur.pddl lists one cost per GAP goal, in GAP order (which is problem goal
+    order), by comparing each cost with the navigations needed to see that goal. Returns the
+    histogram of (cost - navigations) per robot: almost all 0 or -1 when aligned."""
+    out = {}
+    for robot in task.robots:
+        if len(heur[robot]) != len(gap[robot]):
+            raise ValueError(f"{task.name}: {robot}: {len(heur[robot])} Heur entries for "
+                             f"{len(gap[robot])} GAP goals: alignment unknown")
+        hops = hop_distances(task, robot, task.at[robot], gap[robot])
+        diffs: dict[str, int] = {}
+        for h, d in zip(heur[robot], hops):
+            k = str(int(h) - d)
+            diffs[k] = diffs.get(k, 0) + 1
+        out[robot] = dict(sorted(diffs.items(), key=lambda kv: int(kv[0])))
+    return out
+
+
+def ec_table(task: AuthorsTask, goals: list[str], ga: dict[str, list[str]],
+             gap: dict[str, list[str]], heur: dict[str, list[str]]) -> np.ndarray:
+    """EC[robot, goal] = Heur value where the goal is in the robot's GAP list, -1 where it is in
+    its GA list; every goal must be in exactly one of the two."""
+    table = np.full((len(task.robots), len(goals)), -1, dtype=np.int64)
+    for r, robot in enumerate(task.robots):
+        cost = dict(zip(gap[robot], (int(h) for h in heur[robot])))
+        unfeasible = set(ga[robot])
+        for g, goal in enumerate(goals):
+            if goal in cost:
+                if goal in unfeasible:
+                    raise ValueError(f"{task.name}: {goal} is in both GA and GAP of {robot}")
+                table[r, g] = cost[goal]
+            elif goal not in unfeasible:
+                raise ValueError(f"{task.name}: {goal} is in neither GA nor GAP of {robot}")
+    return table
+
+
+# ----------------------------------------------------------------------------------------------
+# Writing PDDL
+
+
+def problem_text(task: AuthorsTask, robots: list[str], goals: list[str]) -> str:
+    """A problem of the equivalent domain holding only ``robots``' facts and ``goals``; the
+    objects are the waypoints those facts and goals mention, in declaration order."""
+    used: set[str] = set(goals)
+    for r in robots:
+        used.add(task.at[r])
+        for a, b in task.connected[r]:
+            used.add(a)
+            used.add(b)
+        for a, b in task.visible[r]:
+            used.add(a)
+            used.add(b)
+    waypoints = [w for w in task.waypoints if w in used]
+    lines = [f"(define (problem {task.name}) (:domain {task.domain_name})", "(:objects",
+             "\t" + " ".join(robots) + " - robot", "\t" + " ".join(waypoints) + " - waypoint",
+             ")", "(:init"]
+    for r in robots:
+        lines += [f"\t(connected {r} {a} {b})" for a, b in task.connected[r]]
+        lines += [f"\t(visible {r} {a} {b})" for a, b in task.visible[r]]
+    lines += [f"\t(at {r} {task.at[r]})" for r in robots]
+    lines += [f"\t(available {r})" for r in robots if r in task.available]
+    lines += [")", "(:goal (and"] + [f"\t(visited {g})" for g in goals] + ["))", ")", ""]
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------------------------------------
+# Fast Downward (optional)
+
+
+def fast_downward_driver() -> Path | None:
+    """The fast-downward.py driver shipped by the PyPI package up-fast-downward, if installed.
+
+    Located without importing the package: its ``__init__`` imports unified_planning, which the
+    driver itself does not need."""
+    spec = importlib.util.find_spec("up_fast_downward")
+    if spec is None or not spec.submodule_search_locations:
+        return None
+    for location in spec.submodule_search_locations:
+        driver = Path(location) / "downward" / "fast-downward.py"
+        if driver.is_file():
+            return driver
+    return None
+
+
+def run_fast_downward(driver: Path, domain: Path, problem: Path, time_limit: float) -> dict:
+    """lama-first end to end (translate + search) in a subprocess: wall time and plan."""
+    with tempfile.TemporaryDirectory() as tmp:
+        plan_file = Path(tmp) / "plan"
+        cmd = [sys.executable, str(driver), "--alias", "lama-first", "--plan-file",
+               str(plan_file), str(domain), str(problem)]
+        t0 = time.perf_counter()
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp,
+                                  timeout=time_limit)
+        except subprocess.TimeoutExpired:
+            return {"status": "timeout", "wall": time_limit}
+        wall = time.perf_counter() - t0
+        if not plan_file.is_file():
+            return {"status": f"no plan (exit {proc.returncode})", "wall": wall}
+        plan = [ln.strip() for ln in plan_file.read_text().splitlines()
+                if ln.strip() and not ln.startswith(";")]
+    return {"status": "solved", "wall": wall, "plan": plan}
+
+
+# ----------------------------------------------------------------------------------------------
+# The runs
+
+
+def schedule(domain_model: object, problem_model: object, plan: list) -> dict:
+    """Validates ``plan`` on the full restricted task, then parallelises it (timed apart)."""
+    t0 = time.perf_counter()
+    verdict = validate(domain_model, problem_model, plan)  # type: ignore[arg-type]
+    t1 = time.perf_counter()
+    out: dict = {"valid": bool(verdict.valid), "validate_s": t1 - t0,
+                 "plan_length": len(plan)}
+    if not verdict.valid:
+        out["invalid_reason"] = verdict.reason or (
+            f"{len(verdict.unsatisfied_goals)} goals unreached")
+        return out
+    effects = plan_effects(domain_model, plan)  # type: ignore[arg-type]
+    out["makespan"] = parallelise(effects).makespan
+    out["parallel_s"] = time.perf_counter() - t1
+    return out
+
+
+def run_problem(key: str, domain_text: str, out_dir: Path, args: argparse.Namespace,
+                driver: Path | None) -> dict:
+    """All configurations on one authors' problem; returns its results.json entry."""
+    src = REFERENCE / key
+    log = f"[{key}]"
+    t0 = time.perf_counter()
+    task = read_authors_problem(src / "problem.pddl")
+    ga = read_robot_lists(src / "GA.pddl", "goal", task.repairs)
+    gap = read_robot_lists(src / "GAP.pddl", "goal", task.repairs)
+    heur = read_robot_lists(src / "Heur.pddl", "cost", task.repairs)
+    for robot in task.robots:
+        if robot not in gap or robot not in ga or robot not in heur:
+            raise ValueError(f"{key}: {robot} missing from GA/GAP/Heur")
+    repair_starts(key, task, gap)
+    if len(set(task.at.values())) == 1 and len(task.robots) > 1:
+        task.repairs.append(f"problem.pddl: all {len(task.robots)} robots start on "
+                            f"{task.at[task.robots[0]]} (kept as generated; the scenario table "
+                            "has distinct starts)")
+    feasible = set().union(*(set(gap[r]) for r in task.robots))
+    goals = [g for g in task.goals if g in feasible]
+    task.repairs.append(f"problem.pddl: {len(task.goals)} goals (every waypoint) restricted to "
+                        f"the union of the GAP lists, {len(goals)} goals (as shipped the task "
+                        "is unsolvable)")
+    if (src / "unfeasible.lisp").is_file():
+        listed = set(re.findall(r"\(visited\s+([\w-]+)\)",
+                                (src / "unfeasible.lisp").read_text()))
+        agree = listed == set(task.goals) - feasible
+        task.repairs.append(f"unfeasible.lisp: {len(listed)} goals; equals all goals minus the "
+                            f"GAP union: {agree}")
+    alignment = heur_alignment(task, gap, heur)
+    costs = ec_table(task, goals, ga, gap, heur)
+    read_s = time.perf_counter() - t0
+    for line in task.repairs:
+        print(f"{log} repair: {line}", flush=True)
+    print(f"{log} Heur (cost - navigations to see the goal) per robot: {alignment}", flush=True)
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    full_text = problem_text(task, task.robots, goals)
+    full_path = out_dir / "problem_restricted.pddl"
+    full_path.write_text(full_text)
+    t1 = time.perf_counter()
+    domain_model = parse_domain(domain_text)
+    problem_model = parse_problem(full_text, domain_model)  # the validator's reader checks it
+    model_s = time.perf_counter() - t1
+
+    entry: dict = {
+        "problem": key, "paper_key": PROBLEMS[key][0], "robots": task.robots,
+        "starts": task.at, "waypoints": len(task.waypoints), "goals_all": len(task.goals),
+        "goals": len(goals), "gap_sizes": {r: len(gap[r]) for r in task.robots},
+        "repairs": task.repairs, "heur_alignment": alignment, "read_s": read_s,
+        "validator_parse_s": model_s, "configs": {},
+    }
+
+    for config, strategy in (("LB-EC", "lb"), ("BC-EC", "bc")):
+        t_a = time.perf_counter()
+        assignment = assign_goals(costs, strategy)
+        t_b = time.perf_counter()
+        robots = [task.robots[r] for r in assignment.planning_robots]
+        texts = []
+        for r in assignment.planning_robots:
+            robot = task.robots[r]
+            text = problem_text(task, [robot], [goals[g] for g in assignment.goals_of[r]])
+            (out_dir / f"{config}_{robot}.pddl").write_text(text)
+            texts.append(text)
+        t_c = time.perf_counter()
+        tasks = [Task.from_pddl(domain_text, text) for text in texts]
+        t_d = time.perf_counter()
+        results = solve_many(tasks, time_limit=args.time_limit)
+        t_e = time.perf_counter()
+        row: dict = {
+            "assigned": {robot: len(assignment.goals_of[r])
+                         for r, robot in enumerate(task.robots)},
+            "ec_sum": assignment.total_cost(costs), "cap": assignment.cap,
+            "assign_s": t_b - t_a, "write_s": t_c - t_b, "ground_s": t_d - t_c,
+            "plan_s": t_e - t_d,
+            "per_robot": {robot: {"status": res.status, "length": len(res.plan),
+                                  "search_s": res.stats.search_time,
+                                  "expansions": res.stats.expansions}
+                          for robot, res in zip(robots, results)},
+        }
+        failed = [robot for robot, res in zip(robots, results) if res.status != "solved"]
+        if failed:
+            row["status"] = "failed: " + ", ".join(
+                f"{robot} {res.status}" for robot, res in zip(robots, results)
+                if res.status != "solved")
+        else:
+            plan = [step for res in results for step in res.plan]
+            (out_dir / f"{config}.plan").write_text("\n".join(map(str, plan)) + "\n")
+            row.update(schedule(domain_model, problem_model, plan))
+            row["status"] = "solved" if row["valid"] else "invalid plan"
+            row["total_s"] = (row["assign_s"] + row["write_s"] + row["ground_s"]
+                              + row["plan_s"] + row.get("parallel_s", 0.0))
+        if driver is not None:
+            fd_runs = [run_fast_downward(driver, DOMAIN_FILE, out_dir / f"{config}_{robot}.pddl",
+                                         args.fd_time_limit) for robot in robots]
+            fd: dict = {"per_robot_wall": {robot: run["wall"]
+                                           for robot, run in zip(robots, fd_runs)},
+                        "status": "solved" if all(run["status"] == "solved" for run in fd_runs)
+                        else "; ".join(f"{robot} {run['status']}"
+                                       for robot, run in zip(robots, fd_runs)
+                                       if run["status"] != "solved")}
+            fd["sum_wall"] = sum(run["wall"] for run in fd_runs)
+            fd["max_wall"] = max(run["wall"] for run in fd_runs)
+            if fd["status"] == "solved":
+                fd.update(schedule(domain_model, problem_model,
+                                   [s for run in fd_runs for s in run["plan"]]))
+            row["fd"] = fd
+        entry["configs"][config] = row
+        print(f"{log} {config}: {_summary(row)}", flush=True)
+
+    t_a = time.perf_counter()
+    central = Task.from_pddl(domain_text, full_text)
+    t_b = time.perf_counter()
+    result = solve(central, time_limit=args.central_time_limit)
+    t_c = time.perf_counter()
+    row = {"ground_s": t_b - t_a, "plan_s": t_c - t_b, "status": result.status,
+           "expansions": result.stats.expansions, "time_limit": args.central_time_limit}
+    if result.status == "solved":
+        (out_dir / "centralized.plan").write_text("\n".join(map(str, result.plan)) + "\n")
+        row.update(schedule(domain_model, problem_model, result.plan))
+        if not row["valid"]:
+            row["status"] = "invalid plan"
+        row["total_s"] = row["ground_s"] + row["plan_s"] + row.get("parallel_s", 0.0)
+    if driver is not None:
+        fd = run_fast_downward(driver, DOMAIN_FILE, full_path, args.fd_time_limit)
+        if fd["status"] == "solved":
+            fd.update(schedule(domain_model, problem_model, fd.pop("plan")))
+        row["fd"] = fd
+    entry["configs"]["centralized"] = row
+    print(f"{log} centralized: {_summary(row)}", flush=True)
+    return entry
+
+
+def _summary(row: dict) -> str:
+    if row.get("status") != "solved":
+        return str(row.get("status"))
+    text = (f"length {row['plan_length']}, makespan {row.get('makespan')}, "
+            f"valid {row['valid']}, plan {row['plan_s']:.2f} s")
+    if "fd" in row:
+        text += f", FD {row['fd']['status']}"
+    return text
+
+
+# ----------------------------------------------------------------------------------------------
+# Report
+
+
+def machine() -> str:
+    """CPU model, cores, OS and Python, for the report header."""
+    cpu = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return (f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.machine()}, "
+            f"Python {platform.python_version()}")
+
+
+def _num(value: object, digits: int = 2) -> str:
+    if value is None:
+        return "-"
+    if isinstance(value, float):
+        return f"{value:.{digits}f}"
+    return str(value)
+
+
+def results_markdown(entries: list[dict], paper: dict, header: list[str]) -> str:
+    """The comparison table (ours beside Table IV) plus per-phase times and the FD columns."""
+    paper_col = {"LB-EC": "LB-EC", "BC-EC": "BC-EC", "centralized": "LAMA"}
+    lines = [*header, "",
+             "| problem | config | goals | length | paper length | makespan | paper makespan "
+             "| total s | paper total s | valid | status |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    for e in entries:
+        key, name = PROBLEMS[e["problem"]]
+        for config in CONFIGS:
+            row = e["configs"].get(config, {})
+            pc = paper_col[config]
+            lines.append(
+                f"| {name} | {config} | {e['goals']} | {_num(row.get('plan_length'))} "
+                f"| {_num(paper['table_IV_plan_length'][key].get(pc))} "
+                f"| {_num(row.get('makespan'))} "
+                f"| {_num(paper['table_IV_makespan'][key].get(pc))} "
+                f"| {_num(row.get('total_s'))} "
+                f"| {_num(paper['table_III_total'][key].get(pc))} "
+                f"| {_num(row.get('valid'))} | {row.get('status', '-')} |")
+    lines += ["", "Per-phase wall times (s). assign = LB/BC on the EC table (the paper's GA time "
+              "also computes the actuation maps; here the costs come from Heur.pddl), write = "
+              "per-robot PDDL text, ground = parse + ground (native), plan = parallel search "
+              "(solve_many, one thread per robot), parallel = parallelisation; validate is not "
+              "in the total.", "",
+              "| problem | config | assigned per robot | EC sum | assign | write | ground | plan "
+              "| validate | parallel |",
+              "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for e in entries:
+        name = PROBLEMS[e["problem"]][1]
+        for config in CONFIGS:
+            row = e["configs"].get(config, {})
+            assigned = "/".join(str(v) for v in row.get("assigned", {}).values()) or "-"
+            lines.append(
+                f"| {name} | {config} | {assigned} | {_num(row.get('ec_sum'))} "
+                f"| {_num(row.get('assign_s'), 3)} | {_num(row.get('write_s'), 3)} "
+                f"| {_num(row.get('ground_s'), 3)} | {_num(row.get('plan_s'), 3)} "
+                f"| {_num(row.get('validate_s'), 3)} | {_num(row.get('parallel_s'), 3)} |")
+    if any("fd" in row for e in entries for row in e["configs"].values()):
+        lines += ["", "Fast Downward lama-first (up-fast-downward, one subprocess per task, run "
+                  "one after the other; translate + search wall time) on the same tasks:", "",
+                  "| problem | config | FD status | FD length | FD makespan | FD sum s "
+                  "| FD max s | ours plan s |",
+                  "|---|---|---|---:|---:|---:|---:|---:|"]
+        for e in entries:
+            name = PROBLEMS[e["problem"]][1]
+            for config in CONFIGS:
+                row = e["configs"].get(config, {})
+                fd = row.get("fd")
+                if fd is None:
+                    continue
+                total = fd.get("sum_wall", fd.get("wall"))
+                longest = fd.get("max_wall", fd.get("wall"))
+                lines.append(f"| {name} | {config} | {fd['status']} "
+                             f"| {_num(fd.get('plan_length'))} | {_num(fd.get('makespan'))} "
+                             f"| {_num(total)} | {_num(longest)} | {_num(row.get('plan_s'))} |")
+    lines += ["", "Repairs and checks, per problem:", ""]
+    for e in entries:
+        lines.append(f"- {PROBLEMS[e['problem']][1]} ({e['problem']}): starts {e['starts']}")
+        lines += [f"  - {r}" for r in e["repairs"]]
+        lines.append("  - Heur.pddl: one cost per GAP goal in GAP order; histogram of "
+                     f"(cost - navigations to see the goal): {e['heur_alignment']}")
+    for e in entries:
+        if "error" in e:
+            lines.append(f"- {e['problem']}: NOT RUN: {e['error']}")
+    return "\n".join(lines) + "\n"
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--time-limit", type=float, default=120.0,
+                        help="search seconds per single-robot task (default 120)")
+    parser.add_argument("--central-time-limit", type=float, default=300.0,
+                        help="search seconds for the centralized task (default 300)")
+    parser.add_argument("--fd", action="store_true",
+                        help="also time Fast Downward lama-first (needs up-fast-downward)")
+    parser.add_argument("--fd-time-limit", type=float, default=300.0)
+    parser.add_argument("--only", nargs="*", choices=list(PROBLEMS), default=list(PROBLEMS))
+    args = parser.parse_args()
+
+    if not REFERENCE.is_dir():
+        print(f"run_authors: {REFERENCE} not found (expected <repo>/../shared)", file=sys.stderr)
+        return 2
+    driver = fast_downward_driver() if args.fd else None
+    if args.fd and driver is None:
+        print("run_authors: --fd given but up-fast-downward is not installed", file=sys.stderr)
+    domain_text = DOMAIN_FILE.read_text()
+    paper = json.loads(PAPER_TABLES.read_text())
+    entries = []
+    t0 = time.perf_counter()
+    for key in args.only:
+        try:
+            entries.append(run_problem(key, domain_text, ROOT / "out" / "authors" / key, args,
+                                       driver))
+        except (ValueError, KeyError) as exc:  # a problem we cannot repair: say so, go on
+            print(f"[{key}] NOT RUN: {exc}", flush=True)
+            entries.append({"problem": key, "error": str(exc), "goals": "-", "configs": {},
+                            "repairs": [], "starts": {}, "heur_alignment": {}})
+    command = ".venv/bin/python benchmarks/paper/authors/run_authors.py " + " ".join(
+        sys.argv[1:])
+    header = ["# MAPM on the authors' generated tasks vs the paper's Table IV", "",
+              f"Machine: {machine()}. Command: `{command.strip()}`. Whole run: "
+              f"{time.perf_counter() - t0:.0f} s.",
+              f"Per-robot time limit {args.time_limit:g} s, centralized "
+              f"{args.central_time_limit:g} s. Native planner: lazy GBFS, FF + landmark count, "
+              "preferred operators (lama-first, unit cost). Paper columns: Table IV "
+              "(LB-EC, BC-EC, LAMA) and Table III totals; the paper ran on other hardware."]
+    (HERE / "results.md").write_text(results_markdown(entries, paper, header))
+    (HERE / "results.json").write_text(json.dumps(
+        {"machine": machine(), "command": command.strip(), "args": vars(args),
+         "problems": entries}, indent=1) + "\n")
+    print(f"wrote {HERE / 'results.md'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
