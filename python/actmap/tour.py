@@ -10,7 +10,7 @@ single-robot task, never longer than the search's; the merged plan is validated 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +19,7 @@ from . import _core
 from ._errors import InputError
 from .waypoints import RobotCells, WaypointGrid
 
-__all__ = ["TourImprovement", "improve_plan"]
+__all__ = ["TourImprovement", "improve_named_plan", "improve_plan"]
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,25 @@ class TourImprovement:
     seconds: float
 
 
+def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: int,
+                 steps: Sequence[tuple[int, int, int]], time_limit: float,
+                 render: Callable[[int, int, int], str]) -> TourImprovement:
+    """The native pass on integer ids; ``steps`` are (kind, a, b), kind 0 = navigate."""
+    kinds, a, b = (np.asarray(column, dtype=np.int32).reshape(-1)
+                   for column in (zip(*steps) if steps else ((), (), ())))
+    out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
+        num_cells, edges, reach, start, kinds, a, b, time_limit)
+    improved = [render(k, x, y)
+                for k, x, y in zip(out_kinds.tolist(), out_a.tolist(), out_b.tolist())]
+    return TourImprovement(improved, int(info["stops_before"]), int(info["stops_after"]),
+                           int(info["length_before"]), int(info["length_after"]),
+                           float(info["seconds"]))
+
+
+def _split(action: object) -> list[str]:
+    return str(action).strip().strip("()").lower().split()
+
+
 def _cell(grid: WaypointGrid, name: str) -> int:
     try:
         prefix, i, j = name.split("_")
@@ -44,27 +63,57 @@ def _cell(grid: WaypointGrid, name: str) -> int:
         raise InputError(f"improve_plan: {name!r} is not a waypoint name wp_<row>_<col>") from err
 
 
-def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[str], *,
+def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], *,
                  time_limit: float = 5.0) -> TourImprovement:
     """Improves ``plan`` (IPC action strings of one robot of ``grid``) on its cell graph."""
-    n = len(plan)
-    kinds = np.empty(n, dtype=np.int32)
-    a = np.empty(n, dtype=np.int32)
-    b = np.empty(n, dtype=np.int32)
     name = robot.name.lower()
-    for k, action in enumerate(plan):
-        parts = action.strip("()").split()
+    steps = []
+    for action in plan:
+        parts = _split(action)
         if len(parts) != 4 or parts[0] not in ("navigate", "actuate") or parts[1] != name:
             raise InputError(f"improve_plan: {action!r} is not a coverage action of '{robot.name}'")
-        kinds[k] = 0 if parts[0] == "navigate" else 1
-        a[k], b[k] = _cell(grid, parts[2]), _cell(grid, parts[3])
-    out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
-        grid.cell_rows * grid.cell_cols, robot.edges, robot.reach, robot.start, kinds, a, b,
-        time_limit)
+        steps.append((0 if parts[0] == "navigate" else 1, _cell(grid, parts[2]),
+                      _cell(grid, parts[3])))
+    names = [grid.waypoint_name(c) for c in range(grid.cell_rows * grid.cell_cols)]
     verbs = ("navigate", "actuate")
-    names = [grid.waypoint_name(int(c)) for c in range(grid.cell_rows * grid.cell_cols)]
-    improved = [f"({verbs[k]} {robot.name.lower()} {names[x]} {names[y]})"
-                for k, x, y in zip(out_kinds.tolist(), out_a.tolist(), out_b.tolist())]
-    return TourImprovement(improved, int(info["stops_before"]), int(info["stops_after"]),
-                           int(info["length_before"]), int(info["length_after"]),
-                           float(info["seconds"]))
+    return _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach, robot.start,
+                        steps, time_limit,
+                        lambda k, x, y: f"({verbs[k]} {name} {names[x]} {names[y]})")
+
+
+def improve_named_plan(
+    robot: str,
+    start: str,
+    connected: Iterable[tuple[str, str]],
+    reachable: Iterable[tuple[str, str]],
+    plan: Sequence[object],
+    *,
+    verbs: tuple[str, str] = ("navigate", "actuate"),
+    time_limit: float = 5.0,
+) -> TourImprovement:
+    """The same pass for any coverage-like task given by waypoint names: ``connected`` pairs
+    (only those present in both directions are used), ``reachable`` (standing, goal) pairs and
+    a plan of ``(navigate robot from to)`` / ``(actuate robot at goal)`` actions (``verbs``
+    renames them, e.g. the authors' ``look-at-point``)."""
+    ids: dict[str, int] = {}
+
+    def id_of(name: str) -> int:
+        return ids.setdefault(name.lower(), len(ids))
+
+    start_id = id_of(start)
+    directed = {(id_of(a), id_of(b)) for a, b in connected}
+    edges = np.array(sorted((a, b) for a, b in directed if a < b and (b, a) in directed),
+                     dtype=np.int32).reshape(-1, 2)
+    reach = np.array(sorted({(id_of(a), id_of(b)) for a, b in reachable}),
+                     dtype=np.int32).reshape(-1, 2)
+    robot_l = robot.lower()
+    verb_of = {verbs[0].lower(): 0, verbs[1].lower(): 1}
+    steps = []
+    for action in plan:
+        parts = _split(action)
+        if len(parts) != 4 or parts[0] not in verb_of or parts[1] != robot_l:
+            raise InputError(f"improve_named_plan: {action!r} is not an action of '{robot}'")
+        steps.append((verb_of[parts[0]], id_of(parts[2]), id_of(parts[3])))
+    names = list(ids)
+    return _improve_ids(len(names), edges, reach, start_id, steps, time_limit,
+                        lambda k, x, y: f"({verbs[k]} {robot_l} {names[x]} {names[y]})")

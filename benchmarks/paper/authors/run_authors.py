@@ -22,14 +22,11 @@ Writes ``results.md`` and ``results.json`` next to this file; the repaired PDDL 
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 import os
 import platform
 import re
-import subprocess
 import sys
-import tempfile
 import time
 from collections import deque
 from dataclasses import dataclass, field
@@ -39,7 +36,11 @@ import numpy as np
 from actmap.assignment import assign_goals
 from actmap.parallel_plan import parallelise, plan_effects
 from actmap.planning import Task, solve, solve_many
+from actmap.tour import improve_named_plan
 from actmap.validation import parse_domain, parse_problem, validate
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+import peers  # noqa: E402  (benchmarks/peers.py: the Fast Downward runner)
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
@@ -58,7 +59,8 @@ PROBLEMS: dict[str, tuple[str, str]] = {
 # The README's documented replacement for the undeclared start object of robot2 in
 # mutually_exclusive_low; the script checks it against the data before using it.
 START_REPAIRS: dict[tuple[str, str], str] = {("mutually_exclusive_low", "robot2"): "waypoint3_7"}
-CONFIGS = ("LB-EC", "BC-EC", "centralized")
+# "+tour": the same per-robot plans after actmap's stop re-ordering (actmap.tour), beyond the paper.
+CONFIGS = ("LB-EC", "LB-EC+tour", "BC-EC", "BC-EC+tour", "centralized")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -332,39 +334,13 @@ def problem_text(task: AuthorsTask, robots: list[str], goals: list[str]) -> str:
 # Fast Downward (optional)
 
 
-def fast_downward_driver() -> Path | None:
-    """The fast-downward.py driver shipped by the PyPI package up-fast-downward, if installed.
-
-    Located without importing the package: its ``__init__`` imports unified_planning, which the
-    driver itself does not need."""
-    spec = importlib.util.find_spec("up_fast_downward")
-    if spec is None or not spec.submodule_search_locations:
-        return None
-    for location in spec.submodule_search_locations:
-        driver = Path(location) / "downward" / "fast-downward.py"
-        if driver.is_file():
-            return driver
-    return None
-
-
 def run_fast_downward(driver: Path, domain: Path, problem: Path, time_limit: float) -> dict:
-    """lama-first end to end (translate + search) in a subprocess: wall time and plan."""
-    with tempfile.TemporaryDirectory() as tmp:
-        plan_file = Path(tmp) / "plan"
-        cmd = [sys.executable, str(driver), "--alias", "lama-first", "--plan-file",
-               str(plan_file), str(domain), str(problem)]
-        t0 = time.perf_counter()
-        try:
-            proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp,
-                                  timeout=time_limit)
-        except subprocess.TimeoutExpired:
-            return {"status": "timeout", "wall": time_limit}
-        wall = time.perf_counter() - t0
-        if not plan_file.is_file():
-            return {"status": f"no plan (exit {proc.returncode})", "wall": wall}
-        plan = [ln.strip() for ln in plan_file.read_text().splitlines()
-                if ln.strip() and not ln.startswith(";")]
-    return {"status": "solved", "wall": wall, "plan": plan}
+    """lama-first end to end (benchmarks/peers.py) as this script's dict: status, wall, plan."""
+    run = peers.run_fast_downward(driver, domain, problem, time_limit)
+    out: dict = {"status": run.status, "wall": run.wall}
+    if run.solved:
+        out["plan"] = run.plan
+    return out
 
 
 # ----------------------------------------------------------------------------------------------
@@ -480,6 +456,18 @@ def run_problem(key: str, domain_text: str, out_dir: Path, args: argparse.Namesp
             row["status"] = "solved" if row["valid"] else "invalid plan"
             row["total_s"] = (row["assign_s"] + row["write_s"] + row["ground_s"]
                               + row["plan_s"] + row.get("parallel_s", 0.0))
+            t_f = time.perf_counter()
+            improved = []
+            for robot, res in zip(robots, results):
+                improved += improve_named_plan(
+                    robot, task.at[robot], task.connected[robot], task.visible[robot], res.plan,
+                    verbs=("navigate", "look-at-point")).plan
+            tour = {"tour_s": time.perf_counter() - t_f, "assigned": row["assigned"],
+                    "ec_sum": row["ec_sum"]}
+            tour.update(schedule(domain_model, problem_model, improved))
+            tour["status"] = "solved" if tour["valid"] else "invalid plan"
+            tour["total_s"] = row["total_s"] + tour["tour_s"]
+            entry["configs"][f"{config}+tour"] = tour
         if driver is not None:
             fd_runs = [run_fast_downward(driver, DOMAIN_FILE, out_dir / f"{config}_{robot}.pddl",
                                          args.fd_time_limit) for robot in robots]
@@ -559,7 +547,8 @@ def _num(value: object, digits: int = 2) -> str:
 
 def results_markdown(entries: list[dict], paper: dict, header: list[str]) -> str:
     """The comparison table (ours beside Table IV) plus per-phase times and the FD columns."""
-    paper_col = {"LB-EC": "LB-EC", "BC-EC": "BC-EC", "centralized": "LAMA"}
+    paper_col = {"LB-EC": "LB-EC", "BC-EC": "BC-EC", "centralized": "LAMA",
+                 "LB-EC+tour": "LB-EC", "BC-EC+tour": "BC-EC"}
     lines = [*header, "",
              "| problem | config | goals | length | paper length | makespan | paper makespan "
              "| total s | paper total s | valid | status |",
@@ -640,7 +629,7 @@ def main() -> int:
     if not REFERENCE.is_dir():
         print(f"run_authors: {REFERENCE} not found (expected <repo>/../shared)", file=sys.stderr)
         return 2
-    driver = fast_downward_driver() if args.fd else None
+    driver = peers.fd_driver() if args.fd else None
     if args.fd and driver is None:
         print("run_authors: --fd given but up-fast-downward is not installed", file=sys.stderr)
     domain_text = DOMAIN_FILE.read_text()
