@@ -14,8 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -25,6 +23,7 @@ from actmap.bench import PAPER_CONFIGS, run_bench, tables_markdown
 from actmap.parallel_plan import parallelise, plan_effects
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from machine import machine  # noqa: E402
 from peers import fd_driver, run_fast_downward  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -33,18 +32,6 @@ SCENARIOS = [f"{s}-{d}" for s in ("corridor", "extremities", "mutex") for d in (
 PAPER_NAMES = {"corridor-high": "CorridorH", "corridor-low": "CorridorL",
                "extremities-high": "ExtremH", "extremities-low": "ExtremL",
                "mutex-high": "MutExH", "mutex-low": "MutExL"}
-
-
-def machine() -> str:
-    cpu = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
 
 
 def paper_tables() -> str:

@@ -23,8 +23,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import re
 import sys
 import time
@@ -41,6 +39,7 @@ from actmap.validation import parse_domain, parse_problem, validate
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 import peers  # noqa: E402  (benchmarks/peers.py: the Fast Downward runner)
+from machine import machine  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
@@ -521,20 +520,6 @@ def _summary(row: dict) -> str:
 
 # ----------------------------------------------------------------------------------------------
 # Report
-
-
-def machine() -> str:
-    """CPU model, cores, OS and Python, for the report header."""
-    cpu = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return (f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.machine()}, "
-            f"Python {platform.python_version()}")
 
 
 def _num(value: object, digits: int = 2) -> str:
