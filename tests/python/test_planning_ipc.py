@@ -1,5 +1,6 @@
 """End to end on the IPC suite: the first problems of each domain must be solved, and every
-plan must pass an independent simulator (tests/python/pddl_plan_checker.py, no C++ parser)."""
+plan must pass the independent validator (actmap.validation: its own PDDL reader, no C++) and
+VAL, a validator nobody here wrote."""
 
 from __future__ import annotations
 
@@ -8,7 +9,8 @@ from pathlib import Path
 
 import pytest
 from actmap.planning import Task, solve
-from pddl_plan_checker import PlanChecker
+from actmap.validation import format_plan, validate
+from val_runner import val_accepts, val_unusable_reason
 
 IPC = Path(__file__).resolve().parents[2].parent / "shared" / "benchmarks" / "ipc"
 PER_DOMAIN = 5
@@ -46,24 +48,13 @@ def test_suite_present() -> None:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("problem", CASES, ids=[f"{p.parent.name}/{p.stem}" for p in CASES])
-def test_ipc_plan_validates(problem: Path) -> None:
+def test_ipc_plan_validates(problem: Path, tmp_path: Path) -> None:
     domain = _domain_for(problem)
     task = Task.from_pddl(domain, problem)
     result = solve(task, time_limit=60)
     assert result.status == "solved", result.stats
-    error = PlanChecker.from_files(domain, problem).check([str(a) for a in result.plan])
-    assert error is None, error
-
-
-def test_checker_rejects_a_broken_plan() -> None:
-    gripper = IPC / "gripper"
-    checker = PlanChecker.from_files(gripper / "domain.pddl", gripper / "prob01.pddl")
-    task = Task.from_pddl(gripper / "domain.pddl", gripper / "prob01.pddl")
-    plan = [str(a) for a in solve(task).plan]
-    assert checker.check(plan) is None
-    assert checker.check(plan[:-1]) == "the goal does not hold at the end of the plan"
-    assert checker.check(plan[1:]) is not None  # drops an early step: a precondition fails
-    assert (checker.check(["(teleport ball1)"]) or "").startswith("step 0: unknown action")
-    rovers = PlanChecker.from_files(IPC / "rovers" / "domain.pddl", IPC / "rovers" / "p01.pddl")
-    typed = rovers.check(["(navigate waypoint0 waypoint1 waypoint2)"])
-    assert typed is not None and "not of type" in typed
+    plan = [str(a) for a in result.plan]
+    verdict = validate(domain, problem, plan)
+    assert verdict.valid, verdict.reason
+    if val_unusable_reason() is None:
+        assert val_accepts(domain, problem, format_plan(plan), workdir=tmp_path)
