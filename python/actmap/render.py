@@ -44,17 +44,71 @@ class RobotLayer:
     path: Sequence[tuple[int, int]] = field(default_factory=list)
 
 
-def _line(a: tuple[int, int], b: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
-    """Pixels of the segment a-b (inclusive), sampled densely enough to leave no gaps."""
-    n = max(abs(b[0] - a[0]), abs(b[1] - a[1])) + 1
-    rows = np.rint(np.linspace(a[0], b[0], n)).astype(np.intp)
-    cols = np.rint(np.linspace(a[1], b[1], n)).astype(np.intp)
-    return rows, cols
+def _polyline(points: Sequence[tuple[int, int]]) -> tuple[np.ndarray, np.ndarray]:
+    """Pixels of the segments between consecutive ``points`` (each inclusive), sampled densely
+    enough to leave no gaps: segment a-b has ``n = max(|drow|, |dcol|) + 1`` samples
+    ``rint(a + i * (b - a) / (n - 1))`` (the last one exactly b), as ``np.linspace`` gives, but
+    for all segments in one vectorised pass."""
+    pts = np.asarray(points, dtype=np.int64).reshape(-1, 2)
+    if len(pts) < 2:
+        return np.empty(0, dtype=np.intp), np.empty(0, dtype=np.intp)
+    a, b = pts[:-1], pts[1:]
+    delta = (b - a).astype(np.float64)
+    n = np.abs(b - a).max(axis=1) + 1
+    first = np.repeat(np.cumsum(n) - n, n)
+    i = np.arange(int(n.sum()), dtype=np.int64) - first  # index within its segment
+    seg = np.repeat(np.arange(len(n)), n)
+    div = np.maximum(n - 1, 1).astype(np.float64)
+    step = delta / div[:, None]
+    values = i[:, None] * step[seg] + a[seg]
+    last = i == n[seg] - 1
+    values[last] = b[seg[last]]
+    out = np.rint(values).astype(np.intp)
+    return out[:, 0], out[:, 1]
 
 
-def _disk(shape: tuple[int, int], centre: tuple[int, int], radius: int) -> np.ndarray:
-    rr, cc = np.ogrid[: shape[0], : shape[1]]
-    return (rr - centre[0]) ** 2 + (cc - centre[1]) ** 2 <= radius * radius
+def _fill_disk(image: np.ndarray, centre: tuple[int, int], radius: int,
+               colour: np.ndarray) -> None:
+    """Paints the disk of ``radius`` around ``centre`` (clipped to the image) in ``colour``."""
+    h, w = image.shape[:2]
+    r0, r1 = max(0, centre[0] - radius), min(h, centre[0] + radius + 1)
+    c0, c1 = max(0, centre[1] - radius), min(w, centre[1] + radius + 1)
+    if r0 >= r1 or c0 >= c1:
+        return
+    rr, cc = np.ogrid[r0:r1, c0:c1]
+    inside = (rr - centre[0]) ** 2 + (cc - centre[1]) ** 2 <= radius * radius
+    image[r0:r1, c0:c1][inside] = colour
+
+
+def _as_uint8(colour: np.ndarray | Sequence[float]) -> np.ndarray:
+    """A float colour as the picture stores it (clipped to 0..255, truncated)."""
+    return np.clip(np.asarray(colour, dtype=np.float64), 0, 255).astype(np.uint8)
+
+
+def _blended(occ: np.ndarray, masks: Sequence[np.ndarray]) -> np.ndarray:
+    """The map with every robot's actuation space blended in, as uint8 RGB.
+
+    Pixel = grey (40 obstacle, 255 free), then for each robot in order whose mask holds it
+    ``0.55 * pixel + 0.45 * colour``. A pixel's colour depends only on its obstacle bit and the
+    set of masks holding it, so each distinct combination is blended once (same float
+    operations, same result) and the picture is one table look-up."""
+    code = occ.astype(np.int64)
+    for i, mask in enumerate(masks):
+        code |= np.asarray(mask, dtype=bool).astype(np.int64) << (i + 1)
+    if len(masks) <= 16:  # the codes index the table directly (at most 2^17 rows)
+        present = np.flatnonzero(np.bincount(code.ravel()))
+        rows, index = present, code
+    else:
+        present, inverse = np.unique(code, return_inverse=True)
+        rows, index = np.arange(len(present)), inverse.reshape(occ.shape)
+    table = np.zeros((int(rows[-1]) + 1, 3), dtype=np.float64)
+    for row, c in zip(rows.tolist(), present.tolist()):
+        pixel = np.full(3, 40.0 if c & 1 else 255.0)
+        for i in range(len(masks)):
+            if c >> (i + 1) & 1:
+                pixel = 0.55 * pixel + 0.45 * _PALETTE[i % len(_PALETTE)]
+        table[row] = pixel
+    return _as_uint8(table)[index]
 
 
 def render_map(
@@ -63,29 +117,31 @@ def render_map(
     robots: Sequence[RobotLayer],
     unfeasible: Sequence[tuple[int, int]] = (),
 ) -> np.ndarray:
-    """Draws the picture, writes it to ``path`` as PNG (unless None) and returns it."""
+    """Draws the picture, writes it to ``path`` as PNG (unless None) and returns it.
+
+    The actuation spaces are blended through a table of the pixel classes (see ``_blended``),
+    disks are drawn in their bounding box and each robot's path in one vectorised pass, so a
+    warehouse-size map (1700 x 1000 px, 4 robots, thousands of path segments) takes a few
+    tens of milliseconds.
+    """
     occ = np.asarray(occupied, dtype=bool)
     h, w = occ.shape
-    image = np.where(occ[..., None], 40.0, 255.0) * np.ones(3)
+    image = _blended(occ, [layer.actuation for layer in robots])
     for i, layer in enumerate(robots):
-        # Later (usually bigger) robots over earlier ones, each translucent.
-        mask = np.asarray(layer.actuation, dtype=bool)
-        image[mask] = 0.55 * image[mask] + 0.45 * _PALETTE[i % len(_PALETTE)]
-    for i, layer in enumerate(robots):
-        dark = _PALETTE[i % len(_PALETTE)] * 0.6
-        points = [tuple(map(int, p)) for p in layer.path]
-        for a, b in zip(points, points[1:]):
-            rows, cols = _line(a, b)
-            image[rows, cols] = dark
+        colour = _PALETTE[i % len(_PALETTE)]
+        rows, cols = _polyline([tuple(map(int, p)) for p in layer.path])
+        image[rows, cols] = _as_uint8(colour * 0.6)
         radius = max(2, min(h, w) // 100)
-        image[_disk((h, w), layer.start, radius + 1)] = (0, 0, 0)
-        image[_disk((h, w), layer.start, radius)] = _PALETTE[i % len(_PALETTE)]
-    for row, col in unfeasible:
-        for d in range(-2, 3):
-            for r, c in ((row + d, col + d), (row + d, col - d)):
-                if 0 <= r < h and 0 <= c < w:
-                    image[r, c] = (150, 0, 0)
-    rgb = np.clip(image, 0, 255).astype(np.uint8)
+        start = (int(layer.start[0]), int(layer.start[1]))
+        _fill_disk(image, start, radius + 1, _as_uint8((0, 0, 0)))
+        _fill_disk(image, start, radius, _as_uint8(colour))
+    if len(unfeasible):
+        centres = np.asarray(unfeasible, dtype=np.int64).reshape(-1, 1, 2)
+        d = np.arange(-2, 3)
+        offsets = np.concatenate([np.stack([d, d], 1), np.stack([d, -d], 1)])
+        cross = (centres + offsets[None]).reshape(-1, 2)
+        keep = (cross[:, 0] >= 0) & (cross[:, 0] < h) & (cross[:, 1] >= 0) & (cross[:, 1] < w)
+        image[cross[keep, 0], cross[keep, 1]] = _as_uint8((150, 0, 0))
     if path is not None:
-        write_png(path, rgb)
-    return rgb
+        write_png(path, image)
+    return image
