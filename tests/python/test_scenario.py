@@ -52,7 +52,11 @@ def test_pinned_format_reads_with_defaults(tmp_path):
 def test_shipped_scenarios_load(name):
     s = load_scenario(SCENARIOS / name)
     assert s.name == name.removesuffix(".yaml")
-    assert s.waypoint_spacing in (10, 15) and s.robots
+    assert s.robots and s.waypoint_spacing > 0
+    if name.split("-")[0] in ("corridor", "extremities", "mutex", "lab"):
+        assert s.waypoint_spacing in (10, 15)  # the paper's densities H and L
+    else:  # the real-map scenarios: every start on a free pixel of its map
+        assert len(s.robot_pixels(s.load_map())) == len(s.robots)
 
 
 def test_the_paper_scenarios_are_all_shipped():
