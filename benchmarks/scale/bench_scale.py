@@ -1,0 +1,293 @@
+"""Benchmark: MAPM end to end at warehouse size, plus one run of every shipped real-map and
+paper scenario, per phase.
+
+The warehouse is synthetic and deterministic (seed 11): 1000 x 1700 px at 0.05 m/px (50 m x
+85 m) with an outer wall, an office wing of rooms with 1 m doors, a storage hall of shelf rows
+with 2 m main aisles and 1.2 m side aisles, a loading dock with square pillars, and a few
+pallets dropped at random. Four robots of radius 0.15, 0.3, 0.5 and 0.8 m share it (the large
+ones fit neither the narrow aisles nor the doors). It is written as a PNG with
+``actmap.png.write_png`` into a temporary folder together with its scenario; each run is a
+separate ``actmap run`` process whose wall time and peak RSS (``os.wait4``) are measured, and
+whose report.json gives the per-phase times, plan length, makespan and goal count.
+
+Writes the table into benchmarks/README.md between ``<!-- scale:begin -->`` and
+``<!-- scale:end -->`` (appending the section if it is missing).
+
+Usage: python benchmarks/scale/bench_scale.py [--spacing 12] [--configs LB-EC BC-EC]
+       [--no-scenarios] [--keep DIR] [--no-write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import actmap
+import numpy as np
+import yaml
+from actmap.png import write_png
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "benchmarks" / "README.md"
+SCENARIOS = ROOT / "data" / "scenarios"
+BEGIN, END = "<!-- scale:begin -->", "<!-- scale:end -->"
+
+ROWS, COLS = 1000, 1700
+RESOLUTION = 0.05
+SEED = 11
+# name, radius (m), actuation radius (m), preferred start pixel (row, col)
+ROBOTS = (
+    ("small", 0.15, 0.30, (150, 150)),
+    ("medium", 0.30, 0.45, (880, 300)),
+    ("large", 0.50, 0.60, (500, 1560)),
+    ("xlarge", 0.80, 0.80, (880, 1560)),
+)
+CONFIGS = {"LB-EC": ["--strategy", "lb", "--costs", "am"],
+           "BC-EC": ["--strategy", "bc", "--costs", "am"]}
+REAL = ("turtlebot3-world", "depot", "room-64", "maze-128")
+PAPER = tuple(f"{m}-{d}" for m in ("corridor", "extremities", "mutex") for d in ("high", "low"))
+PHASES = ("map_load", "actuation_maps", "waypoint_grid", "task_generation", "assignment",
+          "planning", "merge", "validation", "parallelisation")
+
+
+def warehouse(rows: int = ROWS, cols: int = COLS, seed: int = SEED) -> np.ndarray:
+    """The synthetic warehouse as a bool array (True = obstacle), deterministic in ``seed``.
+
+    Office wing (columns < 364): a 60 px corridor with four rooms on each side (3 px walls,
+    20 px = 1 m doors, so robots of radius > 9 px stay out). Storage hall (columns 424-1440):
+    shelf blocks 16 px deep and 180-220 px long, 40 px apart, in back-to-back pairs with 40 px
+    (2 m) aisles between pairs, every third pair split by a 20 px (1 m) aisle, and a 60 px
+    cross aisle. Loading dock (columns > 1440): 12 px pillars every 120 px. Then 25 random
+    pallets of 20-30 px.
+    """
+    rng = np.random.default_rng(seed)
+    occ = np.zeros((rows, cols), dtype=bool)
+    wall, thin, door = 4, 3, 20
+    occ[:wall, :] = occ[-wall:, :] = True
+    occ[:, :wall] = occ[:, -wall:] = True
+
+    wing = 360
+    mid = rows // 2
+    top, bottom = mid - 30, mid + 30  # the wing's corridor is rows [top, bottom)
+    occ[:, wing : wing + wall] = True
+    occ[top:bottom, wing : wing + wall] = False  # corridor opens onto the hall
+    occ[rows - 150 : rows - 150 + door, wing : wing + wall] = False  # a side door
+    occ[top - thin : top, :wing] = True
+    occ[bottom : bottom + thin, :wing] = True
+    split = wing // 2
+    occ[:top, split : split + thin] = True
+    occ[bottom:, split : split + thin] = True
+    upper, lower = (wall + top) // 2, (bottom + rows) // 2
+    occ[upper : upper + thin, :wing] = True
+    occ[lower : lower + thin, :wing] = True
+    for c in (60, 240):  # doors: corridor -> near rooms, near rooms -> far rooms
+        occ[top - thin : top, c : c + door] = False
+        occ[bottom : bottom + thin, c + 40 : c + 40 + door] = False
+        occ[upper : upper + thin, c + 80 : c + 80 + door] = False
+        occ[lower : lower + thin, c - 20 : c - 20 + door] = False
+
+    hall0, hall1 = wing + 64, 1440
+    r, pair = 60, 0
+    while r + 52 < rows - 60:
+        gap = door if pair % 3 == 2 else 0
+        for c0 in range(hall0, hall1 - 220 + 1, 260):
+            length = 220 - 20 * int(rng.integers(0, 3))
+            occ[r : r + 16, c0 : c0 + length] = True
+            occ[r + 16 + gap : r + 32 + gap, c0 : c0 + length] = True
+        r += 32 + gap + 40
+        pair += 1
+    occ[mid - 30 : mid + 30, hall0:hall1] = False  # cross aisle
+
+    for pr in range(100, rows - 60, 120):
+        for pc in range(1500, cols - 60, 120):
+            occ[pr : pr + 12, pc : pc + 12] = True
+    for _ in range(25):
+        size = int(rng.integers(20, 31))
+        pr = int(rng.integers(80, rows - 80 - size))
+        pc = int(rng.integers(hall0 + 20, cols - 80 - size))
+        occ[pr : pr + size, pc : pc + size] = True
+    return occ
+
+
+def write_warehouse(folder: Path, spacing: int) -> Path:
+    """Writes warehouse.png and warehouse.yaml (the scenario) into ``folder``; returns the
+    scenario path. Starts are the preferred pixels moved to the nearest pixel where the robot
+    fits, converted to metres with ``OccupancyMap.pixel_to_world``."""
+    occ = warehouse()
+    grey = np.where(occ, 0, 255).astype(np.uint8)
+    write_png(folder / "warehouse.png", np.repeat(grey[..., None], 3, axis=2))
+    occupancy = actmap.load_map(folder / "warehouse.png", resolution=RESOLUTION)
+    if not np.array_equal(np.asarray(occupancy.occupied, dtype=bool), occ):
+        raise RuntimeError("warehouse.png does not load back as the generated map")
+    robots = []
+    for name, radius, act, (row, col) in ROBOTS:
+        px = actmap.scenario.metres_to_pixels(radius, RESOLUTION)
+        fit = fits(occ, px)
+        rr, cc = np.nonzero(fit)
+        k = int(np.argmin((rr - row) ** 2 + (cc - col) ** 2))
+        x, y = occupancy.pixel_to_world(int(rr[k]), int(cc[k]))
+        robots.append({"name": name, "radius": radius, "actuation_radius": act,
+                       "start": [round(float(x), 3), round(float(y), 3)]})
+    scenario = {"name": "warehouse", "map": "warehouse.png", "resolution": RESOLUTION,
+                "waypoint_spacing": spacing, "robots": robots}
+    path = folder / "warehouse.yaml"
+    path.write_text(yaml.safe_dump(scenario, sort_keys=False))
+    return path
+
+
+def fits(occ: np.ndarray, radius: int) -> np.ndarray:
+    """Pixels where a disk of ``radius`` px holds no obstacle (outside the image counts as
+    obstacle): the disk is a stack of horizontal runs, each tested with a running sum."""
+    r = int(radius)
+    pad = np.pad(np.asarray(occ, dtype=bool), r, constant_values=True)
+    h, w = occ.shape
+    csum = np.zeros((pad.shape[0], pad.shape[1] + 1), dtype=np.int32)
+    np.cumsum(pad, axis=1, out=csum[:, 1:])
+    blocked = np.zeros((h, w), dtype=bool)
+    for dy in range(-r, r + 1):
+        half = int(np.floor(np.sqrt(r * r - dy * dy)))
+        rows = csum[r + dy : r + dy + h]
+        # obstacles in columns [c - half, c + half] of row (row + dy), padded coordinates
+        hits = rows[:, r + half + 1 : r + half + 1 + w] - rows[:, r - half : r - half + w]
+        blocked |= hits > 0
+    return ~blocked
+
+
+def run(scenario: Path, args: list[str], out: Path) -> dict[str, Any]:
+    """One ``actmap run`` process: its report plus wall time and peak RSS."""
+    cmd = [sys.executable, "-m", "actmap", "run", str(scenario), *args, "--out", str(out),
+           "--quiet"]
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    assert proc.stderr is not None
+    stderr = proc.stderr.read().decode(errors="replace")
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.perf_counter() - t0
+    report_path = out / "report.json"
+    if proc.returncode != 0 or not report_path.is_file():
+        raise RuntimeError(f"{shlex.join(cmd)} failed ({proc.returncode}): {stderr[-2000:]}")
+    report = json.loads(report_path.read_text())
+    if not report["valid"]:
+        raise RuntimeError(f"{scenario}: invalid plan: {report['reason']}")
+    return {"report": report, "wall": wall, "peak_rss_kib": usage.ru_maxrss}
+
+
+def machine() -> str:
+    """CPU model (from /proc/cpuinfo), nproc and platform."""
+    model = "unknown CPU"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model}, nproc {os.cpu_count()}, {platform.system()} {platform.machine()}"
+
+
+def _row(label: str, config: str, shape: str, res: dict[str, Any]) -> str:
+    rep = res["report"]
+    t = rep["times"]
+    ga = sum(t.get(k, 0.0) for k in PHASES[:5])
+    return (f"| {label} | {config} | {shape} | {rep['goals']:,} | {rep['plan_length']:,} | "
+            f"{rep['makespan']:,} | {t['map_load']:.2f} | {t['actuation_maps']:.2f} | "
+            f"{t['waypoint_grid']:.2f} | {t['task_generation']:.2f} | {t['assignment']:.2f} | "
+            f"{ga:.2f} | {t['planning']:.2f} | {t['validation']:.2f} | "
+            f"{t['parallelisation']:.2f} | {t['total']:.2f} | {res['wall']:.2f} | "
+            f"{res['peak_rss_kib'] / 1024:.0f} |")
+
+
+def table(rows: list[str], command: str, spacing: int, total: float) -> str:
+    """The README section (without markers)."""
+    return "\n".join([
+        "## Scale: MAPM end to end on a warehouse-size map, real maps and the paper's maps",
+        "",
+        f"Machine: {machine()}. Command: `{command}`.",
+        f"Warehouse: synthetic, {COLS} x {ROWS} px at {RESOLUTION} m/px (seed {SEED}: office wing "
+        "with 1 m doors, shelf rows with 2 m and 1.2 m aisles, loading dock with pillars, "
+        f"pallets), robots of radius {', '.join(str(r[1]) for r in ROBOTS)} m, waypoint "
+        f"spacing {spacing} px. Other rows: the shipped scenarios in data/scenarios, LB-EC once "
+        "each. Times in seconds from report.json `times` (GA = map load + actuation maps + "
+        "waypoint grid + task generation + assignment); wall = the whole `actmap run` process "
+        "(interpreter start and writing the folder with map.png included); RSS = peak resident "
+        "memory of that process (`os.wait4`).",
+        "",
+        "| scenario | config | map (px) | goals | plan length | makespan | map load | "
+        "actuation | grid | task gen | assign | GA | planning | validation | parallel | total | "
+        "wall | RSS MiB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        *rows,
+        "",
+        f"Whole benchmark: {total:.1f} s wall.",
+    ])
+
+
+def write_readme(section: str) -> None:
+    """Replaces (or appends) the marked section of benchmarks/README.md."""
+    text = README.read_text() if README.exists() else "# Benchmarks\n"
+    block = f"{BEGIN}\n{section}\n{END}"
+    if BEGIN in text and END in text:
+        text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, text, flags=re.S)
+    else:
+        text = text.rstrip("\n") + "\n\n" + block + "\n"
+    README.write_text(text)
+
+
+def _shape(report: dict[str, Any]) -> str:
+    occupancy = actmap.load_map(report["config"]["map"],
+                                resolution=_scenario_resolution(report["config"]["scenario"]))
+    rows, cols = np.asarray(occupancy.occupied).shape
+    return f"{cols} x {rows}"
+
+
+def _scenario_resolution(path: str) -> float | None:
+    return actmap.scenario.load_scenario(path).resolution
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--spacing", type=int, default=14, help="warehouse waypoint spacing, px")
+    parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=list(CONFIGS))
+    parser.add_argument("--no-scenarios", action="store_true",
+                        help="only the warehouse, not the shipped scenarios")
+    parser.add_argument("--keep", metavar="DIR", help="keep the map and run folders in DIR")
+    parser.add_argument("--no-write", action="store_true", help="do not edit benchmarks/README.md")
+    args = parser.parse_args()
+    command = "python benchmarks/scale/bench_scale.py" + "".join(
+        f" {a}" for a in sys.argv[1:])
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="actmap-scale-") as tmp:
+        work = Path(args.keep) if args.keep else Path(tmp)
+        work.mkdir(parents=True, exist_ok=True)
+        scenario = write_warehouse(work, args.spacing)
+        rows = []
+        for config in args.configs:
+            res = run(scenario, CONFIGS[config], work / f"warehouse-{config}")
+            rows.append(_row("warehouse", config, f"{COLS} x {ROWS}", res))
+            print(rows[-1], flush=True)
+        if not args.no_scenarios:
+            for name in (*REAL, *PAPER):
+                path = SCENARIOS / f"{name}.yaml"
+                res = run(path, CONFIGS["LB-EC"], work / f"{name}-LB-EC")
+                rows.append(_row(name, "LB-EC", _shape(res["report"]), res))
+                print(rows[-1], flush=True)
+    total = time.perf_counter() - t0
+    section = table(rows, command, args.spacing, total)
+    print(section)
+    if not args.no_write:
+        write_readme(section)
+
+
+if __name__ == "__main__":
+    main()
