@@ -3,7 +3,7 @@ paper scenario, per phase.
 
 The warehouse is synthetic and deterministic (seed 11): 1000 x 1700 px at 0.05 m/px (50 m x
 85 m) with an outer wall, an office wing of rooms with 1 m doors, a storage hall of shelf rows
-with 2 m main aisles and 1.2 m side aisles, a loading dock with square pillars, and a few
+with 2 m main aisles and 1 m side aisles, a loading dock with square pillars, and a few
 pallets dropped at random. Four robots of radius 0.15, 0.3, 0.5 and 0.8 m share it (the large
 ones fit neither the narrow aisles nor the doors). It is written as a PNG with
 ``actmap.png.write_png`` into a temporary folder together with its scenario; each run is a
@@ -215,7 +215,7 @@ def table(rows: list[str], command: str, spacing: int, total: float) -> str:
         "",
         f"Machine: {machine()}. Command: `{command}`.",
         f"Warehouse: synthetic, {COLS} x {ROWS} px at {RESOLUTION} m/px (seed {SEED}: office wing "
-        "with 1 m doors, shelf rows with 2 m and 1.2 m aisles, loading dock with pillars, "
+        "with 1 m doors, shelf rows with 2 m and 1 m aisles, loading dock with pillars, "
         f"pallets), robots of radius {', '.join(str(r[1]) for r in ROBOTS)} m, waypoint "
         f"spacing {spacing} px. Other rows: the shipped scenarios in data/scenarios, LB-EC once "
         "each. Times in seconds from report.json `times` (GA = map load + actuation maps + "
