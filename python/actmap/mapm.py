@@ -18,10 +18,11 @@ Downward) can check and re-solve the same tasks.
 from __future__ import annotations
 
 import contextlib
+import gc
 import json
 import platform
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -53,6 +54,19 @@ Progress = Callable[[str, str], None]
 
 def _silent(stage: str, detail: str = "") -> None:
     del stage, detail
+
+
+@contextlib.contextmanager
+def _gc_paused() -> Iterator[None]:
+    """Pauses the cyclic garbage collector around stages that allocate many acyclic tuples
+    (task facts, validator states): it spent ~14 % of the warehouse run scanning them."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
 
 
 @dataclass(frozen=True)
@@ -270,7 +284,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     unfeasible_mask = np.asarray(grid.unfeasible, dtype=bool)
     feasible_goals = np.flatnonzero(~unfeasible_mask)
     domain = DOMAIN_PATH.read_text()
-    problem, problem_model = coverage_task(grid, name=scenario.name)
+    with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
+        problem, problem_model = coverage_task(grid, name=scenario.name)
     lap("task_generation")
     say("waypoint grid", f"{len(goal_names)} goal waypoints, {len(feasible_goals)} feasible, "
         f"spacing {scenario.waypoint_spacing} px")
@@ -306,8 +321,10 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
                 grid, r, goal_ids[list(assignment.goals_of[r])])
         lap("task_generation")
         say("planning", f"{len(planners)} robots in parallel")
-        tasks = [planning.Task.from_pddl(domain, agent_problems[robots[r].name])
-                 for r in planners]
+        # Parsing and grounding release the GIL: one thread per robot, as the searches.
+        with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
+            tasks = list(pool.map(lambda r: planning.Task.from_pddl(
+                domain, agent_problems[robots[r].name]), planners))
         results = planning.solve_many(tasks, **limits)
         lap("planning")
         for r, res in zip(planners, results):
@@ -341,7 +358,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         say("validation", f"{len(plan)} actions against the full task")
         domain_model = validation.parse_domain(domain)
         # The model holds the same facts as the text (coverage_task), without parsing them.
-        verdict = validation.validate(domain_model, problem_model, plan)
+        with _gc_paused():
+            verdict = validation.validate(domain_model, problem_model, plan)
         valid, reason = bool(verdict.valid), verdict.reason
         lap("validation")
         if valid:
