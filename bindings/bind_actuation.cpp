@@ -113,14 +113,11 @@ void bind_actuation(py::module_& m) {
             [](const ActuationMap& a) { return a.robot().effective_actuation_radius(); })
         .def_property_readonly("start",
                                [](const ActuationMap& a) {
-                                   return py::make_tuple(a.robot().start_row,
-                                                         a.robot().start_col);
+                                   return py::make_tuple(a.robot().start_row, a.robot().start_col);
                                })
         .def_property_readonly("connectivity", &ActuationMap::connectivity)
-        .def_property_readonly("shape",
-                               [](const ActuationMap& a) {
-                                   return py::make_tuple(a.rows(), a.cols());
-                               })
+        .def_property_readonly(
+            "shape", [](const ActuationMap& a) { return py::make_tuple(a.rows(), a.cols()); })
         .def_property_readonly("navigable_count", &ActuationMap::navigable_count)
         .def_property_readonly("actuation_count", &ActuationMap::actuation_count)
         .def("__repr__", [](const ActuationMap& a) {
@@ -166,23 +163,20 @@ void bind_actuation(py::module_& m) {
                            "estimated_cost (eq. 9), task_cost and feasible.")
         .def_readonly("name", &RobotCells::name)
         .def_readonly("start", &RobotCells::start, "Start cell id.")
-        .def_property_readonly("cells",
-                               [](py::object self) {
-                                   return vector_view(self, self.cast<const RobotCells&>().cells);
-                               })
-        .def_property_readonly("edges",
-                               [](py::object self) {
-                                   return pairs_view(self, self.cast<const RobotCells&>().edges);
-                               })
-        .def_property_readonly("reach",
-                               [](py::object self) {
-                                   return pairs_view(self, self.cast<const RobotCells&>().reach);
-                               })
         .def_property_readonly(
-            "estimated_cost",
-            [](py::object self) {
-                return vector_view(self, self.cast<const RobotCells&>().estimated_cost);
-            })
+            "cells",
+            [](py::object self) { return vector_view(self, self.cast<const RobotCells&>().cells); })
+        .def_property_readonly(
+            "edges",
+            [](py::object self) { return pairs_view(self, self.cast<const RobotCells&>().edges); })
+        .def_property_readonly(
+            "reach",
+            [](py::object self) { return pairs_view(self, self.cast<const RobotCells&>().reach); })
+        .def_property_readonly("estimated_cost",
+                               [](py::object self) {
+                                   return vector_view(
+                                       self, self.cast<const RobotCells&>().estimated_cost);
+                               })
         .def_property_readonly("task_cost",
                                [](py::object self) {
                                    return vector_view(self,
@@ -190,8 +184,8 @@ void bind_actuation(py::module_& m) {
                                })
         .def_property_readonly("feasible",
                                [](py::object self) {
-                                   return bool_vector_view(
-                                       self, self.cast<const RobotCells&>().feasible);
+                                   return bool_vector_view(self,
+                                                           self.cast<const RobotCells&>().feasible);
                                })
         .def("__repr__", [](const RobotCells& r) {
             return "RobotCells(name='" + r.name + "', start=" + std::to_string(r.start) +
@@ -206,35 +200,33 @@ void bind_actuation(py::module_& m) {
         .def_property_readonly("spacing", &WaypointGrid::spacing)
         .def_property_readonly("cell_rows", &WaypointGrid::cell_rows)
         .def_property_readonly("cell_cols", &WaypointGrid::cell_cols)
-        .def_property_readonly("shape",
-                               [](const WaypointGrid& w) {
-                                   return py::make_tuple(w.rows(), w.cols());
-                               })
+        .def_property_readonly(
+            "shape", [](const WaypointGrid& w) { return py::make_tuple(w.rows(), w.cols()); })
         .def_property_readonly("goals",
                                [](py::object self) {
                                    return vector_view(self,
                                                       self.cast<const WaypointGrid&>().goals());
                                })
-        .def_property_readonly(
-            "goal_pixels",
-            [](py::object self) {
-                return pairs_view(self, self.cast<const WaypointGrid&>().goal_pixels());
-            })
-        .def_property_readonly(
-            "unfeasible",
-            [](py::object self) {
-                return bool_vector_view(self, self.cast<const WaypointGrid&>().unfeasible());
-            })
-        .def_property_readonly("robots",
+        .def_property_readonly("goal_pixels",
                                [](py::object self) {
-                                   const auto& w = self.cast<const WaypointGrid&>();
-                                   py::list out;
-                                   for (const auto& r : w.robots()) {
-                                       out.append(py::cast(&r, py::return_value_policy::reference_internal,
-                                                           self));
-                                   }
-                                   return out;
+                                   return pairs_view(
+                                       self, self.cast<const WaypointGrid&>().goal_pixels());
                                })
+        .def_property_readonly("unfeasible",
+                               [](py::object self) {
+                                   return bool_vector_view(
+                                       self, self.cast<const WaypointGrid&>().unfeasible());
+                               })
+        .def_property_readonly(
+            "robots",
+            [](py::object self) {
+                const auto& w = self.cast<const WaypointGrid&>();
+                py::list out;
+                for (const auto& r : w.robots()) {
+                    out.append(py::cast(&r, py::return_value_policy::reference_internal, self));
+                }
+                return out;
+            })
         .def("waypoint_name", &WaypointGrid::waypoint_name, py::arg("cell"),
              "'wp_<cell row>_<cell col>'.")
         .def(
@@ -286,8 +278,8 @@ void bind_actuation(py::module_& m) {
             }
             const std::vector<std::string> renamed = names.value_or(std::vector<std::string>{});
             if (names && names->size() != maps.size()) {
-                throw GridError("waypoint_grid: " + std::to_string(names->size()) +
-                                " names for " + std::to_string(maps.size()) + " maps");
+                throw GridError("waypoint_grid: " + std::to_string(names->size()) + " names for " +
+                                std::to_string(maps.size()) + " maps");
             }
             py::gil_scoped_release release;
             return actuation::build_waypoint_grid(g.view, maps, spacing, renamed);

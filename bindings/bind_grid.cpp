@@ -96,11 +96,11 @@ void bind_grid(py::module_& m) {
             py::arg("row"), py::arg("col"), "World (x, y) of the centre of pixel (row, col).")
         .def("__repr__", [](const OccupancyMap& map) {
             return "OccupancyMap(shape=(" + std::to_string(map.rows()) + ", " +
-                   std::to_string(map.cols()) + "), resolution=" +
-                   std::string(py::str(py::float_(map.resolution()))) + ", origin=(" +
-                   std::string(py::str(py::float_(map.origin_x()))) + ", " +
-                   std::string(py::str(py::float_(map.origin_y()))) + "), source='" +
-                   map.source() + "')";
+                   std::to_string(map.cols()) +
+                   "), resolution=" + std::string(py::str(py::float_(map.resolution()))) +
+                   ", origin=(" + std::string(py::str(py::float_(map.origin_x()))) + ", " +
+                   std::string(py::str(py::float_(map.origin_y()))) + "), source='" + map.source() +
+                   "')";
         });
 
     m.def(

@@ -118,15 +118,15 @@ void bind_planning(py::module_& m) {
         .def_readonly("limit", &SearchStats::limit)
         .def_readonly("warnings", &SearchStats::warnings);
     py::class_<SearchResult>(m, "SearchResult")
-        .def_property_readonly("status",
-                               [](const SearchResult& r) { return std::string(to_string(r.status)); })
+        .def_property_readonly(
+            "status", [](const SearchResult& r) { return std::string(to_string(r.status)); })
         .def_readonly("plan", &SearchResult::plan)
         .def_readonly("stats", &SearchResult::stats);
 
     m.def(
         "solve",
-        [](const TaskPtr& task, double time_limit, long long max_expansions,
-           std::size_t memory_mb, bool preferred, const std::string& landmarks) {
+        [](const TaskPtr& task, double time_limit, long long max_expansions, std::size_t memory_mb,
+           bool preferred, const std::string& landmarks) {
             SolveOptions o =
                 make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
             py::gil_scoped_release release;

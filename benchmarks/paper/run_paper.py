@@ -28,6 +28,9 @@ from peers import fd_driver, run_fast_downward  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
+# Ours beyond the paper's five: the same LB-EC/BC-EC with each robot's search plan kept as
+# found (no stop re-ordering), i.e. the paper's pipeline with our planner.
+EXTRA_CONFIGS = ("LB-EC-search", "BC-EC-search")
 SCENARIOS = [f"{s}-{d}" for s in ("corridor", "extremities", "mutex") for d in ("high", "low")]
 PAPER_NAMES = {"corridor-high": "CorridorH", "corridor-low": "CorridorL",
                "extremities-high": "ExtremH", "extremities-low": "ExtremL",
@@ -66,7 +69,8 @@ def main() -> int:
 
     scenarios = [ROOT / "data" / "scenarios" / f"{s}.yaml" for s in SCENARIOS]
     out = Path(args.out)
-    rows = run_bench(scenarios, list(PAPER_CONFIGS), out_dir=out, time_limit=args.time_limit,
+    configs = [*PAPER_CONFIGS, *EXTRA_CONFIGS]
+    rows = run_bench(scenarios, configs, out_dir=out, time_limit=args.time_limit,
                      progress=lambda stage, detail: print(f"{stage}: {detail}", flush=True))
     results = HERE / "results"
     results.mkdir(exist_ok=True)
@@ -122,7 +126,7 @@ def main() -> int:
         f"Measured on {machine()}, {time.strftime('%Y-%m-%d')}, with",
         f"`.venv/bin/python benchmarks/paper/run_paper.py --time-limit {args.time_limit:g}`.",
         "",
-        tables_markdown(rows, list(PAPER_CONFIGS)),
+        tables_markdown(rows, configs),
         "### MAPM-LB-EC against Fast Downward on the same centralized task",
         "",
         *fd_lines,

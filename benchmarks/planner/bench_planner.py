@@ -175,6 +175,23 @@ def paper_cases(tmp: Path, per_robot: bool) -> list[tuple[str, Path, Path]]:
     return cases
 
 
+def scenario_cases(tmp: Path) -> list[tuple[str, Path, Path]]:
+    """The per-robot tasks that MAPM-LB-EC plans on the paper's six problems as actmap generates
+    them (data/scenarios/*.yaml): each robot alone with the goals Load-Balance gave it, exactly
+    the agents/<robot>.pddl files of an ``actmap run``."""
+    from actmap.mapm import DOMAIN_PATH, plan_scenario
+
+    cases = []
+    for name in (f"{s}-{d}" for s in ("corridor", "extremities", "mutex") for d in ("high", "low")):
+        result = plan_scenario(ROOT / "data" / "scenarios" / f"{name}.yaml", "lb", "am",
+                               improve=False)
+        for robot, text in result.agent_problems.items():
+            path = tmp / f"{name}-{robot}.pddl"
+            path.write_text(text)
+            cases.append((f"ours/{name}/{robot}", DOMAIN_PATH, path))
+    return cases
+
+
 def _natural(p: Path) -> list[object]:
     return [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", p.name)]
 
@@ -207,6 +224,8 @@ def main() -> None:
     parser.add_argument("--time-limit", type=float, default=60.0)
     parser.add_argument("--coverage", default="20x20r2,40x40r3,50x50r4")
     parser.add_argument("--paper", choices=("none", "full", "per-robot"), default="per-robot")
+    parser.add_argument("--scenarios", choices=("none", "per-robot"), default="per-robot",
+                        help="per-robot tasks MAPM-LB-EC generates on the paper's six problems")
     parser.add_argument("--no-fd", action="store_true")
     parser.add_argument("--no-readme", action="store_true")
     args = parser.parse_args()
@@ -222,6 +241,8 @@ def main() -> None:
             cases.append((f"coverage/{spec}", COVERAGE_DOMAIN, path))
         if args.paper != "none":
             cases.extend(paper_cases(Path(tmp), per_robot=args.paper == "per-robot"))
+        if args.scenarios != "none":
+            cases.extend(scenario_cases(Path(tmp)))
         for name, domain, problem in cases:
             ours = run_actmap(domain, problem, args.time_limit)
             fd = run_fd(driver, domain, problem, args.time_limit) if driver else None
@@ -243,21 +264,37 @@ def main() -> None:
 
     def solved(coverage_tasks: bool) -> str:
         sel = [
-            (o, f) for n, o, f in rows if n.startswith(("coverage/", "paper/")) == coverage_tasks
+            (o, f)
+            for n, o, f in rows
+            if n.startswith(("coverage/", "paper/", "ours/")) == coverage_tasks
         ]
         ours = sum(o.solved for o, _ in sel)
         fds = sum(bool(f and f.solved) for _, f in sel)
         return f"{ours}/{len(sel)} (FD: {fds if driver else '-'}/{len(sel)})"
 
+    def target(prefix: str) -> str:
+        pairs = [(o, f) for n, o, f in rows if n.startswith(prefix) and o.solved and f and f.solved]
+        if not pairs:
+            return ""
+        speeds = [f.wall / o.wall for o, f in pairs]
+        ratios = [(o.length or 0) / f.length for o, f in pairs if f.length]
+        return (f"`{prefix}` tasks: speed-up {min(speeds):.1f}x to {max(speeds):.1f}x "
+                f"(summed walls: {sum(f.wall for _, f in pairs):.2f} s FD vs "
+                f"{sum(o.wall for o, _ in pairs):.2f} s ours), length ratio "
+                f"{min(ratios):.2f} to {max(ratios):.2f} over {len(pairs)} tasks.")
+
     summary = [
         "",
         f"Solved: IPC {solved(False)}, coverage tasks (grids and paper) {solved(True)}.",
+        *(line for line in (target("ours/"), target("paper/")) if line),
         f"Wall time end to end (parse, ground/translate, search), time limit {args.time_limit:g} s,"
         f" first {args.per_domain} problems per IPC domain; "
         "coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
         "(bench_planner.py `coverage_problem`); `paper/S/all` = the authors' multi-robot "
         "problem of scenario S restricted to its achievable goals, `paper/S/robotK` = robot K "
-        "alone with its achievable goals (domain: the paper's, under the authors' names). "
+        "alone with its achievable goals (domain: the paper's, under the authors' names); "
+        "`ours/S/robotK` = the per-robot task MAPM-LB-EC generates and plans for scenario S "
+        "(data/scenarios, domain data/domains/coverage.pddl). "
         "Speed-up = FD wall / actmap-plan wall; length ratio = actmap-plan length / FD length.",
         "Command: `python benchmarks/planner/bench_planner.py " + " ".join(sys.argv[1:]) + "`",
     ]

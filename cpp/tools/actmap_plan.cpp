@@ -76,8 +76,7 @@ int main(int argc, char** argv) {
             } else if (arg == "--time-limit") {
                 time_limit = parse_number(arg, value());
             } else if (arg == "--max-expansions") {
-                options.limits.max_expansions =
-                    static_cast<long long>(parse_number(arg, value()));
+                options.limits.max_expansions = static_cast<long long>(parse_number(arg, value()));
             } else if (arg == "--memory-limit-mb") {
                 options.limits.memory_limit_mb =
                     static_cast<std::size_t>(parse_number(arg, value()));
@@ -112,8 +111,7 @@ int main(int argc, char** argv) {
 
     StripsTask task;
     try {
-        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem),
-                         time_limit);
+        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem), time_limit);
     } catch (const actmap::PddlError& e) {
         std::cerr << "actmap-plan: error: " << e.what() << "\n";
         return exit_bad_input;

@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
                   << "  free " << std::count(am.free().begin(), am.free().end(), 1)
                   << " px, navigable " << am.navigable_count() << " px, actuation "
                   << am.actuation_count() << " px, max cost " << max_cost << "\n"
-                  << "  waypoints every " << spacing << " px: " << grid.goals().size()
-                  << " goals, " << feasible << " feasible, " << cells.cells.size()
-                  << " cells, " << cells.edges.size() / 2 << " edges, "
-                  << cells.reach.size() / 2 << " reach pairs\n";
+                  << "  waypoints every " << spacing << " px: " << grid.goals().size() << " goals, "
+                  << feasible << " feasible, " << cells.cells.size() << " cells, "
+                  << cells.edges.size() / 2 << " edges, " << cells.reach.size() / 2
+                  << " reach pairs\n";
         return 0;
     } catch (const actmap::InputError& e) {
         std::cerr << "error: " << e.what() << "\n";

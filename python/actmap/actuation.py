@@ -17,7 +17,7 @@ buffers owned by the returned C++ object (no copies); computing releases the GIL
 from __future__ import annotations
 
 import operator
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -104,16 +104,39 @@ def actuation_map(
     )
 
 
+def _as_model(index: int, robot: Any) -> RobotModel:
+    """A :class:`RobotModel` from one entry of ``robots``: a RobotModel, a mapping with keys
+    ``name`` (optional), ``radius``, ``start``, ``actuation_radius`` (optional), or a tuple
+    ``(name, radius, start[, actuation_radius])`` / ``(radius, start[, actuation_radius])``.
+    Robots without a name are called ``robot<index>``."""
+    if isinstance(robot, RobotModel):
+        return robot
+    try:
+        if isinstance(robot, Mapping):
+            fields = dict(robot)
+            fields.setdefault("name", f"robot{index}")
+            return RobotModel(**fields)
+        if isinstance(robot, (tuple, list)) and 2 <= len(robot) <= 4:
+            if isinstance(robot[0], str):
+                return RobotModel(*robot)
+            if len(robot) <= 3:
+                return RobotModel(f"robot{index}", *robot)
+    except TypeError as err:
+        raise RobotError(f"robots[{index}]: {err}") from err
+    raise RobotError(
+        f"robots[{index}]: expected an actmap.RobotModel, a mapping or a (name, radius, start"
+        f"[, actuation_radius]) tuple, got {robot!r}"
+    )
+
+
 def actuation_maps(
-    occupied: Any, robots: Sequence[RobotModel], *, connectivity: int = 8
+    occupied: Any, robots: Sequence[Any], *, connectivity: int = 8
 ) -> list[ActuationMap]:
     """Compute several robots' actuation maps in parallel native threads; the result follows
-    the order of ``robots``. Duplicate names are a :class:`RobotError`; the first failing
-    robot's error is raised after all threads finished."""
-    models = list(robots)
-    for robot in models:
-        if not isinstance(robot, RobotModel):
-            raise RobotError(f"robots must be actmap.RobotModel objects, got {robot!r}")
+    the order of ``robots`` (each an :class:`RobotModel`, a mapping or a tuple: see
+    ``_as_model``). Duplicate names are a :class:`RobotError`; the first failing robot's error
+    is raised after all threads finished."""
+    models = [_as_model(i, robot) for i, robot in enumerate(robots)]
     seen: set[str] = set()
     for robot in models:
         if robot.name in seen:

@@ -227,6 +227,20 @@ def test_array_errors(occupied: object, pattern: str) -> None:
         actmap.actuation_maps(occupied, [actmap.RobotModel("a", 1, (4, 4))])
 
 
+def test_actuation_maps_take_models_mappings_and_tuples() -> None:
+    """Several robot spellings give the same maps as RobotModel objects, in order."""
+    models = [actmap.RobotModel("a", 1, (4, 4)), actmap.RobotModel("b", 0, (2, 2), 2)]
+    spelled = [("a", 1, (4, 4)), {"name": "b", "radius": 0, "start": (2, 2),
+                                  "actuation_radius": 2}]
+    unnamed = [(1, (4, 4)), (0, (2, 2), 2)]
+    reference = actmap.actuation_maps(ROOM, models)
+    for robots in (spelled, unnamed):
+        for got, want in zip(actmap.actuation_maps(ROOM, robots), reference):
+            assert np.array_equal(got.cost, want.cost)
+            assert np.array_equal(got.actuation, want.actuation)
+    assert [m.name for m in actmap.actuation_maps(ROOM, unnamed)] == ["robot0", "robot1"]
+
+
 def test_actuation_maps_errors_name_the_robot() -> None:
     good = actmap.RobotModel("good", 1, (4, 4))
     with pytest.raises(actmap.RobotError, match="robot 'good'.*duplicate"):
@@ -234,8 +248,10 @@ def test_actuation_maps_errors_name_the_robot() -> None:
     stuck = actmap.RobotModel("stuck", 2, (1, 1))
     with pytest.raises(actmap.RobotError, match="robot 'stuck'"):
         actmap.actuation_maps(ROOM, [good, stuck, good.__class__("other", 0, (2, 2))])
-    with pytest.raises(actmap.RobotError, match="RobotModel"):
-        actmap.actuation_maps(ROOM, [("a", 1, (4, 4))])  # type: ignore[list-item]
+    with pytest.raises(actmap.RobotError, match=r"robots\[1\]: expected an actmap.RobotModel"):
+        actmap.actuation_maps(ROOM, [good, ("a",)])
+    with pytest.raises(actmap.RobotError, match=r"robots\[0\]"):
+        actmap.actuation_maps(ROOM, [{"radius": 1, "start": (4, 4), "colour": "red"}])
     with pytest.raises(actmap.RobotError, match="non-empty"):
         actmap.RobotModel("", 1, (4, 4))
 

@@ -198,8 +198,8 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::stri
     out.estimated_cost.resize(n_goals);
     out.feasible.resize(n_goals);
     for (std::size_t k = 0; k < n_goals; ++k) {
-        const std::size_t px = static_cast<std::size_t>(g.goal_pixels[2 * k]) * cols +
-                               g.goal_pixels[2 * k + 1];
+        const std::size_t px =
+            static_cast<std::size_t>(g.goal_pixels[2 * k]) * cols + g.goal_pixels[2 * k + 1];
         const std::int32_t am = cost[px];
         out.estimated_cost[k] = am < 0 ? -1 : (am + g.spacing - 1) / g.spacing;
         out.feasible[k] = am >= 0 ? 1 : 0;

@@ -232,9 +232,8 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     for (const std::int32_t s : by_size) {
         if (stops[s].cell == graph.start)
             continue; // standing there costs nothing
-        const bool redundant =
-            std::all_of(stops[s].goals.begin(), stops[s].goals.end(),
-                        [&](std::int32_t g) { return covering[g] >= 2; });
+        const bool redundant = std::all_of(stops[s].goals.begin(), stops[s].goals.end(),
+                                           [&](std::int32_t g) { return covering[g] >= 2; });
         if (!redundant)
             continue;
         kept[s] = 0;

@@ -35,9 +35,8 @@ double checked_threshold(const std::string& path, double value) {
     return value;
 }
 
-OccupancyMap from_image(const cv::Mat& image,
-                        const detail::PixelRule& rule, double resolution, double ox, double oy,
-                        const std::string& source) {
+OccupancyMap from_image(const cv::Mat& image, const detail::PixelRule& rule, double resolution,
+                        double ox, double oy, const std::string& source) {
     return OccupancyMap(image.rows, image.cols, detail::image_occupancy(image, rule), resolution,
                         ox, oy, source);
 }
@@ -60,8 +59,8 @@ OccupancyMap load_ros_map(const std::string& path, const LoadOptions& options) {
                 : spec.mode == "raw" ? detail::PixelMode::raw
                                      : detail::PixelMode::trinary;
     rule.negate = spec.negate;
-    rule.occupied_thresh = options.threshold ? checked_threshold(path, *options.threshold)
-                                             : spec.occupied_thresh;
+    rule.occupied_thresh =
+        options.threshold ? checked_threshold(path, *options.threshold) : spec.occupied_thresh;
     rule.free_thresh = std::min(spec.free_thresh, rule.occupied_thresh);
     const double resolution =
         options.resolution ? checked_resolution(path, *options.resolution) : spec.resolution;

@@ -81,9 +81,9 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
     for (int r = 0; r < height; ++r) {
         next("a map row");
         if (static_cast<int>(line.size()) != width) {
-            fail(path, line_no, "map row " + std::to_string(r) + " has " +
-                                    std::to_string(line.size()) + " cells, expected " +
-                                    std::to_string(width));
+            fail(path, line_no,
+                 "map row " + std::to_string(r) + " has " + std::to_string(line.size()) +
+                     " cells, expected " + std::to_string(width));
         }
         for (int c = 0; c < width; ++c) {
             std::uint8_t blocked = 0;
@@ -100,8 +100,9 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
                 blocked = 1;
                 break;
             default:
-                fail(path, line_no, std::string("unknown terrain '") + line[c] + "' in column " +
-                                        std::to_string(c) + " (expected one of . G S @ O T W)");
+                fail(path, line_no,
+                     std::string("unknown terrain '") + line[c] + "' in column " +
+                         std::to_string(c) + " (expected one of . G S @ O T W)");
             }
             occupied[static_cast<std::size_t>(r) * width + c] = blocked;
         }
@@ -109,8 +110,8 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
     while (std::getline(in, line)) {
         ++line_no;
         if (!strip_cr(line).empty()) {
-            fail(path, line_no, "unexpected text after the " + std::to_string(height) +
-                                    " map rows");
+            fail(path, line_no,
+                 "unexpected text after the " + std::to_string(height) + " map rows");
         }
     }
     return OccupancyMap(height, width, std::move(occupied), resolution, 0.0, 0.0, path);

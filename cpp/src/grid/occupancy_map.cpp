@@ -7,8 +7,7 @@
 namespace actmap::grid {
 
 OccupancyMap::OccupancyMap(int rows, int cols, std::vector<std::uint8_t> occupied,
-                           double resolution, double origin_x, double origin_y,
-                           std::string source)
+                           double resolution, double origin_x, double origin_y, std::string source)
     : rows_(rows), cols_(cols), occupied_(std::move(occupied)), resolution_(resolution),
       origin_x_(origin_x), origin_y_(origin_y), source_(std::move(source)) {
     if (rows_ <= 0 || cols_ <= 0) {

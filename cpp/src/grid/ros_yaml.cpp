@@ -86,9 +86,8 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
     if (!in) {
         throw MapError(path + ": cannot open map yaml for reading");
     }
-    static const std::set<std::string> known = {"image",           "resolution", "origin",
-                                                "negate",          "mode",       "free_thresh",
-                                                "occupied_thresh"};
+    static const std::set<std::string> known = {"image", "resolution",  "origin",         "negate",
+                                                "mode",  "free_thresh", "occupied_thresh"};
     RosMapSpec spec;
     std::set<std::string> seen;
     std::string raw;
@@ -103,8 +102,9 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             continue;
         }
         if (raw.find_first_not_of(" \t") != 0) {
-            LineError(path, line_no, "").fail("indented line: only flat 'key: value' lines are "
-                                              "supported");
+            LineError(path, line_no, "")
+                .fail("indented line: only flat 'key: value' lines are "
+                      "supported");
         }
         const auto colon = line.find(':');
         if (colon == std::string::npos) {
@@ -180,12 +180,12 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
     }
     if (spec.free_thresh > spec.occupied_thresh) {
         throw MapError(path + ": free_thresh (" + std::to_string(spec.free_thresh) +
-                       ") is above occupied_thresh (" + std::to_string(spec.occupied_thresh) +
-                       ")");
+                       ") is above occupied_thresh (" + std::to_string(spec.occupied_thresh) + ")");
     }
     const std::filesystem::path image(spec.image);
     if (image.is_relative()) {
-        spec.image = (std::filesystem::path(path).parent_path() / image).lexically_normal().string();
+        spec.image =
+            (std::filesystem::path(path).parent_path() / image).lexically_normal().string();
     }
     return spec;
 }

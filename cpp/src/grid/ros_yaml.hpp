@@ -7,9 +7,9 @@ namespace actmap::grid::detail {
 
 /// The keys of a map_server yaml file, with map_server's defaults for the optional ones.
 struct RosMapSpec {
-    std::string image;             ///< image path, resolved against the yaml's directory
-    double resolution = 0.0;       ///< metres per pixel (required)
-    double origin_x = 0.0;         ///< origin: [x, y, yaw] (required; yaw must be 0)
+    std::string image;       ///< image path, resolved against the yaml's directory
+    double resolution = 0.0; ///< metres per pixel (required)
+    double origin_x = 0.0;   ///< origin: [x, y, yaw] (required; yaw must be 0)
     double origin_y = 0.0;
     bool negate = false;           ///< default 0
     double occupied_thresh = 0.65; ///< default 0.65

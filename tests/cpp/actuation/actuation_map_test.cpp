@@ -26,8 +26,7 @@ template <typename T> int at(const std::vector<T>& v, int cols, int r, int c) {
     return static_cast<int>(v[static_cast<std::size_t>(r) * cols + c]);
 }
 
-template <typename F>
-void expect_robot_error(F&& f, std::initializer_list<std::string> parts) {
+template <typename F> void expect_robot_error(F&& f, std::initializer_list<std::string> parts) {
     try {
         f();
         FAIL() << "no RobotError thrown";

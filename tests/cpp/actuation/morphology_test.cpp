@@ -56,7 +56,8 @@ TEST(Morphology, SquaredDistanceMatchesBruteForce) {
                     for (int x = -1; x <= cols; ++x) {
                         const bool outside = y < 0 || y >= rows || x < 0 || x >= cols;
                         if (outside || cells[static_cast<std::size_t>(y) * cols + x] != 0) {
-                            best = std::min(best, 1LL * (y - r) * (y - r) + 1LL * (x - c) * (x - c));
+                            best =
+                                std::min(best, 1LL * (y - r) * (y - r) + 1LL * (x - c) * (x - c));
                         }
                     }
                 }

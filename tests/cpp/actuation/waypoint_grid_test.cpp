@@ -56,12 +56,10 @@ TEST(WaypointGrid, RoomByHand) {
     EXPECT_EQ(r.edges.size() / 2, 20u);
     // Corner centres (1, 1) are sqrt(2) from L: unfeasible for reach 1. The cost of the edge
     // centre (1, 4) is 3, so EC = ceil(3 / 3) = 1; the centre (4, 4) costs 1, EC 1.
-    EXPECT_EQ(r.estimated_cost,
-              (std::vector<std::int32_t>{-1, 1, -1, 1, 1, 1, -1, 1, -1}));
+    EXPECT_EQ(r.estimated_cost, (std::vector<std::int32_t>{-1, 1, -1, 1, 1, 1, -1, 1, -1}));
     // Task cost: (4, 4) from the start cell itself; (1, 4) from cell 1 (pixel (2, 4)), 1 step.
     EXPECT_EQ(r.task_cost, (std::vector<std::int32_t>{-1, 2, -1, 2, 1, 2, -1, 2, -1}));
-    EXPECT_EQ(grid.unfeasible(),
-              (std::vector<std::uint8_t>{1, 0, 1, 0, 0, 0, 1, 0, 1}));
+    EXPECT_EQ(grid.unfeasible(), (std::vector<std::uint8_t>{1, 0, 1, 0, 0, 0, 1, 0, 1}));
     // Goal 1 (centre (1, 4)) is reached only from cell 1 (pixels (2, 3..5) are within 1).
     std::vector<std::int32_t> from_for_goal1;
     for (std::size_t i = 0; i < r.reach.size(); i += 2) {

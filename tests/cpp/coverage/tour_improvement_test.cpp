@@ -92,8 +92,8 @@ TEST(TourImprovement, DropsStopsWhoseGoalsAreReachedElsewhere) {
 
 TEST(TourImprovement, NeverReturnsALongerPlan) {
     CellGraph g = path_graph(4);
-    const std::vector<CoverageStep> plan{act(0, 0), nav(0, 1), act(1, 1), nav(1, 2), act(2, 2),
-                                         nav(2, 3), act(3, 3)};
+    const std::vector<CoverageStep> plan{act(0, 0), nav(0, 1), act(1, 1), nav(1, 2),
+                                         act(2, 2), nav(2, 3), act(3, 3)};
     const auto out = improve_coverage_plan(g, plan);
     EXPECT_EQ(out.size(), plan.size());
     EXPECT_EQ(replay(g, out), replay(g, plan));

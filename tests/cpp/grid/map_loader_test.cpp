@@ -8,8 +8,8 @@
 #include <fstream>
 
 using actmap::MapError;
-using actmap::grid::LoadOptions;
 using actmap::grid::load_occupancy_map;
+using actmap::grid::LoadOptions;
 
 namespace {
 
@@ -24,8 +24,9 @@ class TempDir : public ::testing::Test {
   protected:
     void SetUp() override {
         dir_ = std::filesystem::temp_directory_path() /
-               ("actmap_grid_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+               ("actmap_grid_test_" +
+                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(dir_);
     }
     void TearDown() override { std::filesystem::remove_all(dir_); }
@@ -38,8 +39,7 @@ class TempDir : public ::testing::Test {
 };
 
 // Expects a MapError whose message contains every one of `parts`.
-template <typename F>
-void expect_map_error(F&& f, std::initializer_list<std::string> parts) {
+template <typename F> void expect_map_error(F&& f, std::initializer_list<std::string> parts) {
     try {
         f();
         FAIL() << "no MapError thrown";
@@ -103,15 +103,17 @@ TEST_F(TempDir, RosYamlNegateFlipsAndPathIsRelative) {
 }
 
 TEST_F(TempDir, RosYamlErrorsNameFileLineAndKey) {
-    expect_map_error([&] { load_occupancy_map(write("a.yaml", "image: x.pgm\nresolution: abc\n")); },
-                     {"a.yaml:2", "resolution", "number"});
+    expect_map_error(
+        [&] { load_occupancy_map(write("a.yaml", "image: x.pgm\nresolution: abc\n")); },
+        {"a.yaml:2", "resolution", "number"});
     expect_map_error(
         [&] { load_occupancy_map(write("b.yaml", "image: x.pgm\nresolution: 1\norigin: 3\n")); },
         {"b.yaml:3", "origin", "flow list"});
     expect_map_error([&] { load_occupancy_map(write("c.yaml", "image: x.pgm\ncolour: red\n")); },
                      {"c.yaml:2", "colour", "unknown key"});
-    expect_map_error([&] { load_occupancy_map(write("d.yaml", "image: x.pgm\norigin: [0,0,0]\n")); },
-                     {"d.yaml", "resolution", "missing"});
+    expect_map_error(
+        [&] { load_occupancy_map(write("d.yaml", "image: x.pgm\norigin: [0,0,0]\n")); },
+        {"d.yaml", "resolution", "missing"});
     expect_map_error(
         [&] {
             load_occupancy_map(write("e.yaml", "image: missing.pgm\nresolution: 1\n"
@@ -146,7 +148,9 @@ TEST_F(TempDir, MovingAiTerrainAndErrors) {
     EXPECT_EQ(map.occupied(),
               (std::vector<std::uint8_t>{0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0}));
     expect_map_error(
-        [&] { load_occupancy_map(write("u.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n")); },
+        [&] {
+            load_occupancy_map(write("u.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n"));
+        },
         {"u.map:6", "unknown terrain 'x'"});
     expect_map_error(
         [&] { load_occupancy_map(write("v.map", "type octile\nheight 2\nwidth 3\nmap\n...\n")); },

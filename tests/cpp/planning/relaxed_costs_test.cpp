@@ -11,8 +11,8 @@ namespace {
 // s --op0--> {a, b}; {a, b} --op1--> g; s --op2--> c --op3--> d; e has no achiever.
 StripsTask diamond() {
     TaskBuilder b;
-    const int s = b.add_fact("s"), a = b.add_fact("a"), bb = b.add_fact("b"),
-              g = b.add_fact("g"), c = b.add_fact("c"), d = b.add_fact("d");
+    const int s = b.add_fact("s"), a = b.add_fact("a"), bb = b.add_fact("b"), g = b.add_fact("g"),
+              c = b.add_fact("c"), d = b.add_fact("d");
     b.add_fact("e");
     b.add_operator("op0", {s}, {a, bb}, {});
     b.add_operator("op1", {a, bb}, {g}, {});

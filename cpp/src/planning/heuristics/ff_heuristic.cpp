@@ -19,8 +19,8 @@ int FFHeuristic::compute(StateView state) {
         if (exploration_.cost(g) == RelaxedExploration::unreachable)
             return dead_end;
     plan_.clear();
-    const int h = exploration_.relaxed_plan(open_goals_.data(),
-                                            static_cast<int>(open_goals_.size()), &plan_);
+    const int h =
+        exploration_.relaxed_plan(open_goals_.data(), static_cast<int>(open_goals_.size()), &plan_);
     // Preferred: relaxed-plan operators whose preconditions all hold in the state.
     for (int op : plan_) {
         bool applicable = true;

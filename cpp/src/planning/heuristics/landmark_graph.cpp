@@ -103,8 +103,8 @@ LandmarkGraph::LandmarkGraph(const StripsTask& task) {
             order(id, lm);
         }
         // (2) disjunctions by predicate: every achiever needs one fact of the set.
-        std::map<int, std::vector<int>> by_pred;       // predicate -> facts
-        std::map<int, int> achievers_with;             // predicate -> achievers having one
+        std::map<int, std::vector<int>> by_pred; // predicate -> facts
+        std::map<int, int> achievers_with;       // predicate -> achievers having one
         for (int op : achievers) {
             std::vector<int> seen;
             for (int p : task.preconditions(op)) {

@@ -8,8 +8,8 @@ namespace {
 void check(const StripsTask& task, const std::vector<int>& facts) {
     for (int f : facts)
         if (f < 0 || f >= task.num_facts())
-            throw InputError("relaxed costs: fact id " + std::to_string(f) +
-                             " out of range [0, " + std::to_string(task.num_facts()) + ")");
+            throw InputError("relaxed costs: fact id " + std::to_string(f) + " out of range [0, " +
+                             std::to_string(task.num_facts()) + ")");
 }
 } // namespace
 

@@ -8,8 +8,8 @@ namespace actmap::planning {
 
 namespace {
 constexpr int kInf = std::numeric_limits<int>::max();
-constexpr int kCap = 1 << 29;         // h_add sums saturate here (no overflow when adding)
-constexpr int kMaxBucket = 1 << 16;   // larger costs go to a heap
+constexpr int kCap = 1 << 29;       // h_add sums saturate here (no overflow when adding)
+constexpr int kMaxBucket = 1 << 16; // larger costs go to a heap
 } // namespace
 
 RelaxedExploration::RelaxedExploration(const StripsTask& task)

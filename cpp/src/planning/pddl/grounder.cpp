@@ -34,8 +34,7 @@ class Grounder {
   private:
     // Checks the clock every 1024 calls (cheap enough for the fixpoint's inner steps).
     void check_deadline() {
-        if (deadline_ && (++ticks_ & 1023) == 0 &&
-            std::chrono::steady_clock::now() > *deadline_)
+        if (deadline_ && (++ticks_ & 1023) == 0 && std::chrono::steady_clock::now() > *deadline_)
             throw GroundingTimeout("grounding stopped: time limit reached after " +
                                    std::to_string(inst_schema_.size()) + " ground actions");
     }
@@ -97,7 +96,7 @@ class Grounder {
     std::vector<std::vector<int>> by_pred_;
     std::vector<std::vector<std::pair<int, int>>> triggers_; // pred -> (schema, pre index)
     std::vector<char> fluent_pred_;
-    std::vector<char> in_init_;                         // by atom id (init atoms come first)
+    std::vector<char> in_init_;                            // by atom id (init atoms come first)
     std::vector<std::vector<std::vector<char>>> param_ok_; // schema, param, object
     std::vector<std::vector<std::vector<int>>> param_objects_;
     std::vector<std::vector<char>> param_in_pre_;
@@ -130,8 +129,7 @@ bool Grounder::unify(int schema, const Atom& pre, int atom, std::vector<int>& bi
     return true;
 }
 
-void Grounder::join(int schema, std::vector<char>& done, std::vector<int>& binding,
-                    int remaining) {
+void Grounder::join(int schema, std::vector<char>& done, std::vector<int>& binding, int remaining) {
     const Schema& s = t_.schemas[schema];
     if (remaining == 0) {
         bind_free(schema, binding, 0);
@@ -251,7 +249,8 @@ void Grounder::ground_atoms(const std::vector<Atom>& atoms, const std::vector<in
         args.clear();
         for (const Term& term : at.args)
             args.push_back(value(term, binding));
-        out.push_back(create ? intern(at.predicate, args.data()) : find_atom(at.predicate, args.data()));
+        out.push_back(create ? intern(at.predicate, args.data())
+                             : find_atom(at.predicate, args.data()));
     }
 }
 

@@ -44,13 +44,13 @@ struct Predicate {
 
 /// A parsed domain plus problem, ready for grounding.
 struct LiftedTask {
-    std::vector<std::string> type_names;  // type 0 is "object"
-    std::vector<int> type_parent;         // -1 for "object"
+    std::vector<std::string> type_names; // type 0 is "object"
+    std::vector<int> type_parent;        // -1 for "object"
     std::vector<std::string> object_names;
     std::vector<std::vector<int>> object_types;
     std::vector<Predicate> predicates;
     std::vector<Schema> schemas;
-    std::vector<Atom> init;               // ground (objects only)
+    std::vector<Atom> init;                // ground (objects only)
     std::vector<Atom> goal, negative_goal; // ground
     bool goal_impossible = false;          // a false ground (in)equality in the goal
     std::vector<std::string> warnings;

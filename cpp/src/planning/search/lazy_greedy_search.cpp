@@ -31,8 +31,8 @@ LazyGreedySearch::LazyGreedySearch(const StripsTask& task, std::vector<Heuristic
     : task_(task), heuristics_(std::move(heuristics)), limits_(limits), options_(options),
       successors_(task), registry_(task.num_facts()),
       open_(static_cast<int>(heuristics_.size()), options.use_preferred, options.boost),
-      scratch_(registry_.words(), 0), is_preferred_(task.num_operators(), 0),
-      goal_(task.goal()), negative_goal_(task.negative_goal()), h_(heuristics_.size(), 0),
+      scratch_(registry_.words(), 0), is_preferred_(task.num_operators(), 0), goal_(task.goal()),
+      negative_goal_(task.negative_goal()), h_(heuristics_.size(), 0),
       best_h_(heuristics_.size(), Heuristic::dead_end) {
     if (heuristics_.empty())
         throw std::invalid_argument("LazyGreedySearch: at least one heuristic is needed");

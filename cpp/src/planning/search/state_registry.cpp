@@ -52,8 +52,8 @@ std::pair<int, bool> StateRegistry::insert(const std::uint64_t* packed) {
 }
 
 std::size_t StateRegistry::memory_bytes() const {
-    return buffer_.capacity() * sizeof(std::uint64_t) +
-           hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(int);
+    return buffer_.capacity() * sizeof(std::uint64_t) + hashes_.capacity() * sizeof(std::uint64_t) +
+           table_.capacity() * sizeof(int);
 }
 
 } // namespace actmap::planning

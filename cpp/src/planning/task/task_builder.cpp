@@ -70,7 +70,9 @@ void TaskBuilder::set_goal(std::vector<int> facts, std::vector<int> negative_fac
     task_.negative_goal_ = std::move(negative_facts);
 }
 
-void TaskBuilder::add_warning(std::string warning) { task_.warnings_.push_back(std::move(warning)); }
+void TaskBuilder::add_warning(std::string warning) {
+    task_.warnings_.push_back(std::move(warning));
+}
 
 StripsTask TaskBuilder::build() {
     const int n = num_facts();

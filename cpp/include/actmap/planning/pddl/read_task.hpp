@@ -26,7 +26,6 @@ class GroundingTimeout : public actmap::PlanningError {
 /// Parses and grounds a PDDL domain and problem; times are recorded in the task. With a
 /// positive `time_limit` (seconds, parsing included), grounding checks the clock as it goes
 /// and throws GroundingTimeout once the limit has passed.
-StripsTask read_task(const PddlSource& domain, const PddlSource& problem,
-                     double time_limit = 0.0);
+StripsTask read_task(const PddlSource& domain, const PddlSource& problem, double time_limit = 0.0);
 
 } // namespace actmap::planning

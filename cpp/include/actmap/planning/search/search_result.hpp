@@ -16,16 +16,16 @@ const char* to_string(SearchStatus status);
 
 /// Counters and times of one run (times in seconds).
 struct SearchStats {
-    long long expansions = 0;  ///< states expanded (successors generated)
-    long long evaluations = 0; ///< heuristic evaluations
-    long long generated = 0;   ///< successor entries generated
-    double search_time = 0.0;  ///< wall time of the search
-    double parse_time = 0.0;   ///< wall time of PDDL parsing (0 for built tasks)
-    double grounding_time = 0.0; ///< wall time of grounding (0 for built tasks)
-    long long peak_memory_kb = 0; ///< peak resident memory of the whole process (ru_maxrss)
-    int plan_length = 0;          ///< number of operators in the plan (unit cost)
-    std::string limit;            ///< the limit that stopped the search: "time", "expansions",
-                                  ///< "memory", or empty
+    long long expansions = 0;          ///< states expanded (successors generated)
+    long long evaluations = 0;         ///< heuristic evaluations
+    long long generated = 0;           ///< successor entries generated
+    double search_time = 0.0;          ///< wall time of the search
+    double parse_time = 0.0;           ///< wall time of PDDL parsing (0 for built tasks)
+    double grounding_time = 0.0;       ///< wall time of grounding (0 for built tasks)
+    long long peak_memory_kb = 0;      ///< peak resident memory of the whole process (ru_maxrss)
+    int plan_length = 0;               ///< number of operators in the plan (unit cost)
+    std::string limit;                 ///< the limit that stopped the search: "time", "expansions",
+                                       ///< "memory", or empty
     std::vector<std::string> warnings; ///< the task's warnings (e.g. action costs ignored)
 };
 

@@ -17,8 +17,8 @@ enum class Landmarks { none, goals, full };
 
 /// Options of solve().
 struct SolveOptions {
-    SearchLimits limits;       ///< time, expansion and memory limits
-    LazySearchOptions search;  ///< preferred operators and boost
+    SearchLimits limits;      ///< time, expansion and memory limits
+    LazySearchOptions search; ///< preferred operators and boost
     /// LAMA's second heuristic, with its own queues: landmark count over the landmark graph
     /// (`full`), over the goal facts only (`goals`, the goal-count heuristic), or none (FF alone).
     Landmarks landmarks = Landmarks::full;

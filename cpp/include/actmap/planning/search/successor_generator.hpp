@@ -22,8 +22,8 @@ class SuccessorGenerator {
 
   private:
     const StripsTask& task_;
-    std::vector<int> always_;         // operators without positive preconditions
-    std::vector<int> by_fact_begin_;  // CSR: operators filed under each fact
+    std::vector<int> always_;        // operators without positive preconditions
+    std::vector<int> by_fact_begin_; // CSR: operators filed under each fact
     std::vector<int> by_fact_;
 };
 
