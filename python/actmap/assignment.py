@@ -11,8 +11,9 @@ Strategies, as the paper takes them from Borrajo's MAPR (its [6]):
 - **Load-Balance (LB)**: every goal goes to its cheapest robot among those holding fewer than
   ``cap = ceil(feasible goals / robots)`` goals, goals in their given order. Goals only one robot
   can achieve go to that robot first, even past the cap; a goal whose every capable robot is
-  already full goes to its cheapest capable robot, past the cap, rather than being dropped. So
-  no feasible goal is ever left unassigned. ``robots`` in the cap counts the robots that can
+  already full goes, past the cap, to the capable robot holding the fewest goals (cheapest on
+  ties) rather than being dropped: balance is what LB is for. So no feasible goal is ever left
+  unassigned. ``robots`` in the cap counts the robots that can
   achieve at least one goal: a robot boxed into a closet does not shrink everyone's share.
 
 Goals no robot can achieve are reported as unfeasible and assigned to nobody; robots left
@@ -112,7 +113,8 @@ def assign_goals(costs: np.ndarray, strategy: str = "lb") -> Assignment:
         if open_robots.size:
             r = int(open_robots[column[open_robots].argmin()])
         else:
-            r = int(column.argmin())
+            capable_robots = np.flatnonzero(feasible[:, g])
+            r = int(min(capable_robots, key=lambda k: (load[k], column[k], k)))
             over_cap.append(int(g))
         robot_of[g] = r
         load[r] += 1

@@ -103,3 +103,19 @@ def test_unfeasible_goals_are_reported():
 def test_bad_input_is_a_clear_value_error(costs, strategy, message):
     with pytest.raises(InputError, match=message):
         assign_goals(costs, strategy)
+
+
+def test_goals_past_every_cap_go_to_the_least_loaded_capable_robot():
+    # cap = ceil(9 / 3) = 3. Robot 0 alone reaches goals 0-3 (forced: load 4, past the cap) and
+    # robot 2 alone goal 8; goals 4-7 suit robots 0 (cost 1) and 1 (cost 5). Robot 1 fills up
+    # with goals 4-6; goal 7 then finds both full and goes to the less loaded robot 1, not to
+    # the cheaper robot 0.
+    costs = np.array([
+        [1, 1, 1, 1, 1, 1, 1, 1, -1],
+        [-1, -1, -1, -1, 5, 5, 5, 5, -1],
+        [-1, -1, -1, -1, -1, -1, -1, -1, 1],
+    ])
+    a = assign_goals(costs, "lb")
+    assert a.cap == 3
+    assert a.goals_of == ((0, 1, 2, 3), (4, 5, 6, 7), (8,))
+    assert a.over_cap == (3, 7)

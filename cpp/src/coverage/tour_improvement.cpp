@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace actmap::coverage {
 
@@ -163,57 +164,124 @@ void improve_order(std::vector<std::int32_t>& order, const std::vector<std::int3
 
 } // namespace
 
-std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
-                                                const std::vector<CoverageStep>& plan,
-                                                const TourOptions& options, TourStats* stats) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const int n = graph.num_cells;
-    if (n <= 0 || graph.start < 0 || graph.start >= n)
-        throw std::invalid_argument("improve_coverage_plan: start cell outside the graph");
-    check_ids(graph.edges, n, "edges");
-    check_ids(graph.reach, n, "reach");
-    const Csr adjacency = build_csr(n, graph.edges, true);
-    const Csr reach_from = build_csr(n, graph.reach, false);
+namespace {
 
-    // 1. Walk the plan (checking it), collecting stops; a stop per cell, goals in plan order.
-    std::vector<std::int32_t> stop_of_cell(static_cast<std::size_t>(n), -1);
+/// What every stage of the pass shares: the graph in CSR form and the goals to achieve.
+struct Context {
+    int n = 0;
+    std::int32_t start = 0;
+    Csr adjacency;
+    Csr reach_from;         ///< cell -> goals it reaches
+    Csr reach_to;           ///< goal -> cells that reach it
+    std::vector<char> goal; ///< goal[g]: g is actuated by the input plan
+    TourOptions options;
+};
+
+/// A plan rebuilt through a set of stops, and how many stops it has.
+struct Route {
+    std::vector<CoverageStep> plan;
+    int stops = 0;
+};
+
+/// Step 1: the plan's stops (checking the plan), one per cell, goals in plan order.
+std::vector<Stop> stops_of_plan(Context& ctx, const std::vector<CoverageStep>& plan) {
+    std::vector<std::int32_t> stop_of_cell(static_cast<std::size_t>(ctx.n), -1);
     std::vector<Stop> stops;
-    std::vector<char> seen_goal(static_cast<std::size_t>(n), 0);
-    std::int32_t at = graph.start;
+    std::int32_t at = ctx.start;
     for (std::size_t s = 0; s < plan.size(); ++s) {
         const CoverageStep& step = plan[s];
         const std::string where = "improve_coverage_plan: step " + std::to_string(s) + ": ";
         if (step.a != at)
             throw std::invalid_argument(where + "the robot is at cell " + std::to_string(at) +
                                         ", not " + std::to_string(step.a));
-        if (step.b < 0 || step.b >= n)
+        if (step.b < 0 || step.b >= ctx.n)
             throw std::invalid_argument(where + "cell outside the graph");
         if (step.kind == CoverageStep::Kind::navigate) {
-            if (!adjacency.contains(step.a, step.b))
+            if (!ctx.adjacency.contains(step.a, step.b))
                 throw std::invalid_argument(where + "cells are not connected");
             at = step.b;
             continue;
         }
-        if (!reach_from.contains(step.a, step.b))
+        if (!ctx.reach_from.contains(step.a, step.b))
             throw std::invalid_argument(where + "goal out of reach");
-        if (seen_goal[step.b])
+        if (ctx.goal[step.b])
             continue; // actuated twice: once is enough
-        seen_goal[step.b] = 1;
+        ctx.goal[step.b] = 1;
         if (stop_of_cell[at] < 0) {
             stop_of_cell[at] = static_cast<std::int32_t>(stops.size());
             stops.push_back({at, {}});
         }
         stops[stop_of_cell[at]].goals.push_back(step.b);
     }
+    return stops;
+}
 
-    // 2. Drop redundant stops, smallest first: a stop goes when each of its goals is reached
-    // from another kept stop. covering[g] counts the kept stops that reach goal g.
-    std::vector<std::int32_t> covering(static_cast<std::size_t>(n), 0);
-    for (const Stop& stop : stops)
-        for (std::int32_t k = reach_from.offset[stop.cell]; k < reach_from.offset[stop.cell + 1];
-             ++k)
-            if (seen_goal[reach_from.target[k]])
-                ++covering[reach_from.target[k]];
+/// The alternative stop set: greedy set cover of the goals over every cell reachable from the
+/// start (the start first, since standing there costs no navigation), lazily re-evaluated.
+std::vector<Stop> greedy_cover(const Context& ctx) {
+    std::vector<std::int32_t> dist(static_cast<std::size_t>(ctx.n)), queue;
+    bfs(ctx.adjacency, ctx.start, dist, queue, nullptr);
+    std::vector<char> covered(static_cast<std::size_t>(ctx.n), 0);
+    std::vector<Stop> stops;
+    auto take = [&](std::int32_t cell) {
+        Stop stop{cell, {}};
+        for (std::int32_t k = ctx.reach_from.offset[cell]; k < ctx.reach_from.offset[cell + 1];
+             ++k) {
+            const std::int32_t g = ctx.reach_from.target[k];
+            if (ctx.goal[g] && !covered[g]) {
+                covered[g] = 1;
+                stop.goals.push_back(g);
+            }
+        }
+        if (!stop.goals.empty())
+            stops.push_back(std::move(stop));
+    };
+    auto gain = [&](std::int32_t cell) {
+        int count = 0;
+        for (std::int32_t k = ctx.reach_from.offset[cell]; k < ctx.reach_from.offset[cell + 1]; ++k)
+            count += ctx.goal[ctx.reach_from.target[k]] && !covered[ctx.reach_from.target[k]];
+        return count;
+    };
+    take(ctx.start);
+    // Max-heap on (gain, -cell): most new goals first, lower cell id on ties (deterministic).
+    std::vector<std::pair<int, std::int32_t>> heap;
+    for (std::int32_t c = 0; c < ctx.n; ++c)
+        if (dist[c] >= 0 && c != ctx.start) {
+            const int g = gain(c);
+            if (g > 0)
+                heap.push_back({g, -c});
+        }
+    std::make_heap(heap.begin(), heap.end());
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end());
+        auto [claimed, negative_cell] = heap.back();
+        heap.pop_back();
+        const int actual = gain(-negative_cell);
+        if (actual == 0)
+            continue;
+        if (heap.empty() || actual >= heap.front().first) {
+            take(-negative_cell);
+        } else {
+            heap.push_back({actual, negative_cell});
+            std::push_heap(heap.begin(), heap.end());
+        }
+        (void)claimed;
+    }
+    return stops;
+}
+
+/// Step 2: drops redundant stops, smallest first: a stop goes when each of its goals is reached
+/// from another kept stop (which takes it over). The start's stop stays (standing is free).
+std::vector<Stop> drop_redundant(const Context& ctx, std::vector<Stop> stops) {
+    std::vector<std::int32_t> stop_of_cell(static_cast<std::size_t>(ctx.n), -1);
+    std::vector<std::int32_t> covering(static_cast<std::size_t>(ctx.n), 0);
+    for (std::size_t s = 0; s < stops.size(); ++s) {
+        stop_of_cell[stops[s].cell] = static_cast<std::int32_t>(s);
+        const std::int32_t cell = stops[s].cell;
+        for (std::int32_t k = ctx.reach_from.offset[cell]; k < ctx.reach_from.offset[cell + 1]; ++k)
+            if (ctx.goal[ctx.reach_from.target[k]])
+                ++covering[ctx.reach_from.target[k]];
+    }
     std::vector<std::int32_t> by_size(stops.size());
     for (std::size_t s = 0; s < stops.size(); ++s)
         by_size[s] = static_cast<std::int32_t>(s);
@@ -221,56 +289,55 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
         return stops[x].goals.size() < stops[y].goals.size();
     });
     std::vector<char> kept(stops.size(), 1);
-    const Csr reach_to = [&] {
-        std::vector<std::int32_t> reversed(graph.reach.size());
-        for (std::size_t k = 0; k + 1 < graph.reach.size(); k += 2) {
-            reversed[k] = graph.reach[k + 1];
-            reversed[k + 1] = graph.reach[k];
-        }
-        return build_csr(n, reversed, false);
-    }();
     for (const std::int32_t s : by_size) {
-        if (stops[s].cell == graph.start)
-            continue; // standing there costs nothing
+        if (stops[s].cell == ctx.start)
+            continue;
         const bool redundant = std::all_of(stops[s].goals.begin(), stops[s].goals.end(),
                                            [&](std::int32_t g) { return covering[g] >= 2; });
         if (!redundant)
             continue;
         kept[s] = 0;
         const std::int32_t cell = stops[s].cell;
-        for (std::int32_t k = reach_from.offset[cell]; k < reach_from.offset[cell + 1]; ++k)
-            if (seen_goal[reach_from.target[k]])
-                --covering[reach_from.target[k]];
+        for (std::int32_t k = ctx.reach_from.offset[cell]; k < ctx.reach_from.offset[cell + 1]; ++k)
+            if (ctx.goal[ctx.reach_from.target[k]])
+                --covering[ctx.reach_from.target[k]];
         for (const std::int32_t g : stops[s].goals) {
-            for (std::int32_t k = reach_to.offset[g]; k < reach_to.offset[g + 1]; ++k) {
-                const std::int32_t other = stop_of_cell[reach_to.target[k]];
+            for (std::int32_t k = ctx.reach_to.offset[g]; k < ctx.reach_to.offset[g + 1]; ++k) {
+                const std::int32_t other = stop_of_cell[ctx.reach_to.target[k]];
                 if (other >= 0 && kept[other]) {
                     stops[other].goals.push_back(g);
                     break;
                 }
             }
         }
-        stops[s].goals.clear();
     }
+    std::vector<Stop> out;
+    for (std::size_t s = 0; s < stops.size(); ++s)
+        if (kept[s])
+            out.push_back(std::move(stops[s]));
+    return out;
+}
 
-    // 3. Nodes: 0 = the start cell (with the goals of a stop there), then the kept stops.
-    std::vector<std::int32_t> node_cell{graph.start};
+/// Steps 3-4: orders the stops as an open path from the start (nearest neighbour first when
+/// asked, else in the given order; then 2-opt/Or-opt) and rebuilds the plan along shortest
+/// paths, each stop's actuations on arrival.
+Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_first,
+            double seconds) {
+    std::vector<std::int32_t> node_cell{ctx.start};
     std::vector<const std::vector<std::int32_t>*> node_goals{nullptr};
-    for (std::size_t s = 0; s < stops.size(); ++s) {
-        if (!kept[s])
-            continue;
-        if (stops[s].cell == graph.start) {
-            node_goals[0] = &stops[s].goals;
+    for (const Stop& stop : stops) {
+        if (stop.cell == ctx.start) {
+            node_goals[0] = &stop.goals;
             continue;
         }
-        node_cell.push_back(stops[s].cell);
-        node_goals.push_back(&stops[s].goals);
+        node_cell.push_back(stop.cell);
+        node_goals.push_back(&stop.goals);
     }
     const std::size_t nodes = node_cell.size();
     std::vector<std::int32_t> dist(nodes * nodes);
-    std::vector<std::int32_t> cell_dist(static_cast<std::size_t>(n)), queue;
+    std::vector<std::int32_t> cell_dist(static_cast<std::size_t>(ctx.n)), queue;
     for (std::size_t u = 0; u < nodes; ++u) {
-        bfs(adjacency, node_cell[u], cell_dist, queue, nullptr);
+        bfs(ctx.adjacency, node_cell[u], cell_dist, queue, nullptr);
         for (std::size_t v = 0; v < nodes; ++v) {
             if (cell_dist[node_cell[v]] < 0)
                 throw std::invalid_argument("improve_coverage_plan: a stop is unreachable");
@@ -280,44 +347,100 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     std::vector<std::int32_t> order(nodes);
     for (std::size_t u = 0; u < nodes; ++u)
         order[u] = static_cast<std::int32_t>(u);
-    if (nodes > 2)
-        improve_order(order, dist, nodes, options, t0);
+    if (nearest_first) {
+        std::vector<char> placed(nodes, 0);
+        placed[0] = 1;
+        for (std::size_t i = 1; i < nodes; ++i) {
+            const std::size_t from = static_cast<std::size_t>(order[i - 1]);
+            std::int32_t best = -1;
+            for (std::size_t v = 1; v < nodes; ++v)
+                if (!placed[v] &&
+                    (best < 0 ||
+                     dist[from * nodes + v] < dist[from * nodes + static_cast<std::size_t>(best)]))
+                    best = static_cast<std::int32_t>(v);
+            order[i] = best;
+            placed[static_cast<std::size_t>(best)] = 1;
+        }
+    }
+    if (nodes > 2) {
+        TourOptions budget = ctx.options;
+        budget.time_limit = seconds;
+        improve_order(order, dist, nodes, budget, std::chrono::steady_clock::now());
+    }
 
-    // 4. Rebuild: shortest paths between consecutive stops, then their actuations.
-    std::vector<CoverageStep> out;
-    std::vector<std::int32_t> parent(static_cast<std::size_t>(n), -1), path;
+    Route out;
+    out.stops = static_cast<int>(nodes) - (node_goals[0] ? 0 : 1);
+    std::vector<std::int32_t> parent(static_cast<std::size_t>(ctx.n), -1), path;
     auto actuate_at = [&](std::int32_t node) {
         if (node_goals[node])
             for (const std::int32_t g : *node_goals[node])
-                out.push_back({CoverageStep::Kind::actuate, node_cell[node], g});
+                out.plan.push_back({CoverageStep::Kind::actuate, node_cell[node], g});
     };
     actuate_at(order[0]);
     for (std::size_t i = 1; i < nodes; ++i) {
         const std::int32_t from = node_cell[order[i - 1]], to = node_cell[order[i]];
-        bfs(adjacency, from, cell_dist, queue, &parent);
+        bfs(ctx.adjacency, from, cell_dist, queue, &parent);
         path.clear();
         for (std::int32_t v = to; v != from; v = parent[v])
             path.push_back(v);
         std::int32_t cur = from;
         for (auto it = path.rbegin(); it != path.rend(); ++it) {
-            out.push_back({CoverageStep::Kind::navigate, cur, *it});
+            out.plan.push_back({CoverageStep::Kind::navigate, cur, *it});
             cur = *it;
         }
         actuate_at(order[i]);
     }
+    return out;
+}
 
-    const int stops_before = static_cast<int>(stops.size());
-    const bool better = out.size() < plan.size() ||
-                        (out.size() == plan.size() && static_cast<int>(nodes) - 1 < stops_before);
+bool shorter(const Route& a, std::size_t length, int stops) {
+    return a.plan.size() < length || (a.plan.size() == length && a.stops < stops);
+}
+
+} // namespace
+
+std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
+                                                const std::vector<CoverageStep>& plan,
+                                                const TourOptions& options, TourStats* stats) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = graph.num_cells;
+    if (n <= 0 || graph.start < 0 || graph.start >= n)
+        throw std::invalid_argument("improve_coverage_plan: start cell outside the graph");
+    check_ids(graph.edges, n, "edges");
+    check_ids(graph.reach, n, "reach");
+    Context ctx;
+    ctx.n = n;
+    ctx.start = graph.start;
+    ctx.adjacency = build_csr(n, graph.edges, true);
+    ctx.reach_from = build_csr(n, graph.reach, false);
+    std::vector<std::int32_t> reversed(graph.reach.size());
+    for (std::size_t k = 0; k + 1 < graph.reach.size(); k += 2) {
+        reversed[k] = graph.reach[k + 1];
+        reversed[k + 1] = graph.reach[k];
+    }
+    ctx.reach_to = build_csr(n, reversed, false);
+    ctx.goal.assign(static_cast<std::size_t>(n), 0);
+    ctx.options = options;
+
+    // Two candidate stop sets, each pruned, ordered and routed: the search's own stops (in its
+    // order), and a greedy set cover (nearest neighbour first); the shortest plan wins.
+    const std::vector<Stop> found = stops_of_plan(ctx, plan);
+    const int stops_before = static_cast<int>(found.size());
+    const Route from_search = route(ctx, drop_redundant(ctx, found), false, options.time_limit / 2);
+    const Route from_cover =
+        route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, options.time_limit / 2);
+    const Route& best =
+        shorter(from_cover, from_search.plan.size(), from_search.stops) ? from_cover : from_search;
+    const bool better = shorter(best, plan.size(), stops_before);
     if (stats) {
         stats->stops_before = stops_before;
-        stats->stops_after = static_cast<int>(nodes) - (node_goals[0] ? 0 : 1);
+        stats->stops_after = better ? best.stops : stops_before;
         stats->length_before = static_cast<int>(plan.size());
-        stats->length_after = static_cast<int>(better ? out.size() : plan.size());
+        stats->length_after = static_cast<int>(better ? best.plan.size() : plan.size());
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
-    return better ? out : plan;
+    return better ? best.plan : plan;
 }
 
 } // namespace actmap::coverage
