@@ -1,0 +1,316 @@
+# Type stub of the compiled module actmap._core, generated from it by pybind11-stubgen:
+#   pip install pybind11-stubgen && pybind11-stubgen actmap._core -o /tmp/stubs
+#   cp /tmp/stubs/actmap/_core.pyi python/actmap/_core.pyi
+# tests/python/test_api.py checks that it names everything the module exports.
+"""
+actmap native core (private: use the actmap package)
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['ActuationMap', 'GridError', 'InputError', 'MapError', 'OccupancyMap', 'PddlError', 'PlanningError', 'RobotCells', 'RobotError', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
+class InputError(ValueError):
+    pass
+class MapError(InputError):
+    pass
+class RobotError(InputError):
+    pass
+class GridError(InputError):
+    pass
+class PddlError(InputError):
+    pass
+class PlanningError(RuntimeError):
+    pass
+class OccupancyMap:
+    """
+    A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
+    """
+    @staticmethod
+    def from_array(occupied: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex] = (0.0, 0.0)) -> OccupancyMap:
+        """
+        An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle).
+        """
+    def __repr__(self) -> str:
+        ...
+    def pixel_to_world(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        World (x, y) of the centre of pixel (row, col).
+        """
+    def world_to_pixel(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[int, int]:
+        """
+        (row, col) of the pixel holding world point (x, y): col = floor((x - ox) / res), row = H - 1 - floor((y - oy) / res). May lie outside the map.
+        """
+    @property
+    def occupied(self) -> numpy.ndarray:
+        """
+        2-D bool array, True = obstacle (a read-only view, no copy).
+        """
+    @property
+    def origin(self) -> tuple[float, float]:
+        """
+        World (x, y) of the lower-left corner of the lower-left pixel.
+        """
+    @property
+    def resolution(self) -> float:
+        """
+        Metres per pixel.
+        """
+    @property
+    def shape(self) -> tuple[int, int]:
+        """
+        (rows, cols).
+        """
+    @property
+    def source(self) -> str:
+        """
+        File path, or 'array'.
+        """
+class ActuationMap:
+    """
+    Eq. 1-8 for one robot: free (C_free), navigable (L), actuation (A) as bool arrays; distance (BFS steps in L) and cost (AM, eq. 8) as int32 arrays, -1 where undefined. Arrays are read-only views.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def actuation(self) -> numpy.ndarray:
+        """
+        A (eq. 4): L dilated by the actuation disk.
+        """
+    @property
+    def actuation_count(self) -> int:
+        ...
+    @property
+    def actuation_radius(self) -> int:
+        ...
+    @property
+    def connectivity(self) -> int:
+        ...
+    @property
+    def cost(self) -> numpy.ndarray:
+        """
+        AM (eq. 8): 1 + min distance over L within the actuation radius, -1 outside A.
+        """
+    @property
+    def distance(self) -> numpy.ndarray:
+        """
+        BFS steps from the start inside L (eq. 5), -1 outside L.
+        """
+    @property
+    def free(self) -> numpy.ndarray:
+        """
+        C_free (eq. 2): pixels whose body disk holds no obstacle.
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def navigable(self) -> numpy.ndarray:
+        """
+        L (eq. 3): the component of C_free holding the start.
+        """
+    @property
+    def navigable_count(self) -> int:
+        ...
+    @property
+    def radius(self) -> int:
+        ...
+    @property
+    def shape(self) -> tuple[int, int]:
+        ...
+    @property
+    def start(self) -> tuple[int, int]:
+        ...
+class RobotCells:
+    """
+    One robot's facts on a WaypointGrid: cells it stands on, edges of its cell graph, reach pairs (from cell id, goal cell id), and per-goal estimated_cost (eq. 9), task_cost and feasible.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cells(self) -> numpy.ndarray:
+        ...
+    @property
+    def edges(self) -> numpy.ndarray:
+        ...
+    @property
+    def estimated_cost(self) -> numpy.ndarray:
+        ...
+    @property
+    def feasible(self) -> numpy.ndarray:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def reach(self) -> numpy.ndarray:
+        ...
+    @property
+    def start(self) -> int:
+        """
+        Start cell id.
+        """
+    @property
+    def task_cost(self) -> numpy.ndarray:
+        ...
+class WaypointGrid:
+    """
+    The downsampled waypoint grid (Sec. II-D): cells, goal waypoints and per-robot cell graphs; see actmap.waypoint_grid.
+    """
+    def __repr__(self) -> str:
+        ...
+    def cell_bounds(self, cell: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int, int, int]:
+        """
+        (r0, r1, c0, c1), half-open pixel bounds of a cell.
+        """
+    def cell_of_pixel(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def centre_pixel(self, cell: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int]:
+        ...
+    def waypoint_name(self, cell: typing.SupportsInt | typing.SupportsIndex) -> str:
+        """
+        'wp_<cell row>_<cell col>'.
+        """
+    @property
+    def cell_cols(self) -> int:
+        ...
+    @property
+    def cell_rows(self) -> int:
+        ...
+    @property
+    def goal_pixels(self) -> numpy.ndarray:
+        ...
+    @property
+    def goals(self) -> numpy.ndarray:
+        ...
+    @property
+    def robots(self) -> list:
+        ...
+    @property
+    def shape(self) -> tuple[int, int]:
+        ...
+    @property
+    def spacing(self) -> int:
+        ...
+    @property
+    def unfeasible(self) -> numpy.ndarray:
+        ...
+class StripsTask:
+    """
+    A grounded STRIPS task (immutable).
+    """
+    def add_effects(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+        ...
+    def delete_effects(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+        ...
+    def fact_index(self, name: str) -> int:
+        ...
+    def fact_name(self, fact: typing.SupportsInt | typing.SupportsIndex) -> str:
+        ...
+    def negative_preconditions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+        ...
+    def operator_name(self, op: typing.SupportsInt | typing.SupportsIndex) -> str:
+        ...
+    def preconditions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+        ...
+    @property
+    def fact_names(self) -> list[str]:
+        ...
+    @property
+    def goal(self) -> list[int]:
+        ...
+    @property
+    def grounding_time(self) -> float:
+        ...
+    @property
+    def init(self) -> list[int]:
+        ...
+    @property
+    def negative_goal(self) -> list[int]:
+        ...
+    @property
+    def num_facts(self) -> int:
+        ...
+    @property
+    def num_operators(self) -> int:
+        ...
+    @property
+    def operator_names(self) -> list[str]:
+        ...
+    @property
+    def parse_time(self) -> float:
+        ...
+    @property
+    def warnings(self) -> list[str]:
+        ...
+class SearchStats:
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def expansions(self) -> int:
+        ...
+    @property
+    def generated(self) -> int:
+        ...
+    @property
+    def grounding_time(self) -> float:
+        ...
+    @property
+    def limit(self) -> str:
+        ...
+    @property
+    def parse_time(self) -> float:
+        ...
+    @property
+    def peak_memory_kb(self) -> int:
+        ...
+    @property
+    def plan_length(self) -> int:
+        ...
+    @property
+    def search_time(self) -> float:
+        ...
+    @property
+    def warnings(self) -> list[str]:
+        ...
+class SearchResult:
+    @property
+    def plan(self) -> list[int]:
+        ...
+    @property
+    def stats(self) -> SearchStats:
+        ...
+    @property
+    def status(self) -> str:
+        ...
+def actuation_map(occupied: typing.Any, radius: typing.SupportsInt | typing.SupportsIndex, start: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], actuation_radius: typing.SupportsInt | typing.SupportsIndex | None = None, connectivity: typing.SupportsInt | typing.SupportsIndex = 8, name: str = 'robot') -> ActuationMap:
+    ...
+def actuation_maps(occupied: typing.Any, robots: collections.abc.Sequence[tuple[str, typing.SupportsInt | typing.SupportsIndex, tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], typing.SupportsInt | typing.SupportsIndex | None]], connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> list[ActuationMap]:
+    ...
+def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
+    ...
+def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], dict]:
+    """
+    Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a.
+    """
+def load_map(path: str, resolution: typing.SupportsFloat | typing.SupportsIndex | None = None, threshold: typing.SupportsFloat | typing.SupportsIndex | None = None) -> OccupancyMap:
+    """
+    Loads an image, ROS map_server yaml or Moving AI .map file.
+    """
+def read_task(domain: str, domain_name: str, problem: str, problem_name: str) -> StripsTask:
+    """
+    Parses and grounds PDDL texts (names are used in error messages).
+    """
+def relaxed_costs(task: StripsTask, kind: str, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
+    ...
+def relaxed_plan_costs(task: StripsTask, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
+    ...
+def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> SearchResult:
+    ...
+def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> list[SearchResult]:
+    ...
+def waypoint_grid(occupied: typing.Any, maps: collections.abc.Sequence[ActuationMap], spacing: typing.SupportsInt | typing.SupportsIndex, names: collections.abc.Sequence[str] | None = None) -> WaypointGrid:
+    ...
+__version__: str = '0.1.0'
