@@ -39,10 +39,9 @@ RobotModel make_robot(const std::string& name, int radius, std::pair<int, int> s
     return robot;
 }
 
-template <typename Owner, typename T>
+template <typename T>
 py::array grid_view(py::object self, const std::vector<T>& values, int rows, int cols,
                     const py::dtype& dtype) {
-    (void)sizeof(Owner);
     return readonly_view(dtype, {rows, cols}, values.data(), self);
 }
 
@@ -75,35 +74,35 @@ void bind_actuation(py::module_& m) {
             "free",
             [b](py::object self) {
                 const auto& a = self.cast<const ActuationMap&>();
-                return grid_view<ActuationMap>(self, a.free(), a.rows(), a.cols(), b);
+                return grid_view(self, a.free(), a.rows(), a.cols(), b);
             },
             "C_free (eq. 2): pixels whose body disk holds no obstacle.")
         .def_property_readonly(
             "navigable",
             [b](py::object self) {
                 const auto& a = self.cast<const ActuationMap&>();
-                return grid_view<ActuationMap>(self, a.navigable(), a.rows(), a.cols(), b);
+                return grid_view(self, a.navigable(), a.rows(), a.cols(), b);
             },
             "L (eq. 3): the component of C_free holding the start.")
         .def_property_readonly(
             "actuation",
             [b](py::object self) {
                 const auto& a = self.cast<const ActuationMap&>();
-                return grid_view<ActuationMap>(self, a.actuation(), a.rows(), a.cols(), b);
+                return grid_view(self, a.actuation(), a.rows(), a.cols(), b);
             },
             "A (eq. 4): L dilated by the actuation disk.")
         .def_property_readonly(
             "distance",
             [i32](py::object self) {
                 const auto& a = self.cast<const ActuationMap&>();
-                return grid_view<ActuationMap>(self, a.distance(), a.rows(), a.cols(), i32);
+                return grid_view(self, a.distance(), a.rows(), a.cols(), i32);
             },
             "BFS steps from the start inside L (eq. 5), -1 outside L.")
         .def_property_readonly(
             "cost",
             [i32](py::object self) {
                 const auto& a = self.cast<const ActuationMap&>();
-                return grid_view<ActuationMap>(self, a.cost(), a.rows(), a.cols(), i32);
+                return grid_view(self, a.cost(), a.rows(), a.cols(), i32);
             },
             "AM (eq. 8): 1 + min distance over L within the actuation radius, -1 outside A.")
         .def_property_readonly("name", [](const ActuationMap& a) { return a.robot().name; })
