@@ -57,7 +57,7 @@ CONFIGS = {"LB-EC": ["--strategy", "lb", "--costs", "am"],
 REAL = ("turtlebot3-world", "depot", "room-64", "maze-128")
 PAPER = tuple(f"{m}-{d}" for m in ("corridor", "extremities", "mutex") for d in ("high", "low"))
 PHASES = ("map_load", "actuation_maps", "waypoint_grid", "task_generation", "assignment",
-          "planning", "merge", "validation", "parallelisation")
+          "planning", "improvement", "merge", "validation", "parallelisation")
 
 
 def warehouse(rows: int = ROWS, cols: int = COLS, seed: int = SEED) -> np.ndarray:
@@ -203,7 +203,8 @@ def _row(label: str, config: str, shape: str, res: dict[str, Any]) -> str:
     return (f"| {label} | {config} | {shape} | {rep['goals']:,} | {rep['plan_length']:,} | "
             f"{rep['makespan']:,} | {t['map_load']:.2f} | {t['actuation_maps']:.2f} | "
             f"{t['waypoint_grid']:.2f} | {t['task_generation']:.2f} | {t['assignment']:.2f} | "
-            f"{ga:.2f} | {t['planning']:.2f} | {t['validation']:.2f} | "
+            f"{ga:.2f} | {t['planning']:.2f} | {t.get('improvement', 0.0):.2f} | "
+            f"{t['validation']:.2f} | "
             f"{t['parallelisation']:.2f} | {t['total']:.2f} | {res['wall']:.2f} | "
             f"{res['peak_rss_kib'] / 1024:.0f} |")
 
@@ -224,9 +225,9 @@ def table(rows: list[str], command: str, spacing: int, total: float) -> str:
         "memory of that process (`os.wait4`).",
         "",
         "| scenario | config | map (px) | goals | plan length | makespan | map load | "
-        "actuation | grid | task gen | assign | GA | planning | validation | parallel | total | "
-        "wall | RSS MiB |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "actuation | grid | task gen | assign | GA | planning | stop re-ordering | validation | "
+        "parallel | total | wall | RSS MiB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
         f"Whole benchmark: {total:.1f} s wall.",

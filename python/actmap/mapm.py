@@ -337,9 +337,12 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
                 say("planning", f"robot {name}: {res.status}")
         if config.improve and not failures:
             say("improvement", "re-ordering each robot's stops on its cell graph")
-            for r in planners:
+            # The native pass releases the GIL: one thread per robot.
+            with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
+                improved = list(pool.map(lambda r: improve_plan(
+                    grid, grid.robots[r], agent_plans[robots[r].name]), planners))
+            for r, better in zip(planners, improved):
                 name = robots[r].name
-                better = improve_plan(grid, grid.robots[r], agent_plans[name])
                 agent_plans[name] = better.plan
                 robot_reports[name]["improvement"] = {
                     "length_before": better.length_before, "length_after": better.length_after,
