@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 import resource
 import subprocess
 import sys
@@ -25,11 +24,10 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from machine import machine  # noqa: E402
+from report import machine, write_section  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 README = ROOT / "benchmarks" / "README.md"
-BEGIN, END = "<!-- actuation:begin -->", "<!-- actuation:end -->"
 
 
 def building(rows: int, cols: int, room: int = 100, seed: int = 7) -> np.ndarray:
@@ -208,16 +206,6 @@ def table(rows: list[dict], command: str) -> str:
     return "\n".join(lines)
 
 
-def write_readme(section: str) -> None:
-    text = README.read_text() if README.exists() else "# actmap benchmarks\n"
-    block = f"{BEGIN}\n{section}\n{END}"
-    if BEGIN in text and END in text:
-        text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, text, flags=re.S)
-    else:
-        text = text.rstrip("\n") + "\n\n" + block + "\n"
-    README.write_text(text)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1000, 2000, 4000, 8000])
@@ -263,7 +251,7 @@ def main() -> None:
     section = table(rows, command.strip())
     print(section)
     if not args.no_write:
-        write_readme(section)
+        write_section(README, "actuation", section)
 
 
 if __name__ == "__main__":

@@ -23,8 +23,8 @@ from actmap.bench import PAPER_CONFIGS, run_bench, tables_markdown
 from actmap.parallel_plan import parallelise, plan_effects
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from machine import machine  # noqa: E402
 from peers import fd_driver, run_fast_downward  # noqa: E402
+from report import machine, write_section  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -122,7 +122,6 @@ def main() -> int:
                     f"**{(sum_fd / sum_ours) if sum_ours else 0:.1f}x** | | | |")
 
     measured = "\n".join([
-        "<!-- results:begin -->",
         f"Measured on {machine()}, {time.strftime('%Y-%m-%d')}, with",
         f"`.venv/bin/python benchmarks/paper/run_paper.py --time-limit {args.time_limit:g}`.",
         "",
@@ -132,17 +131,9 @@ def main() -> int:
         *fd_lines,
         "",
         paper_tables(),
-        "<!-- results:end -->",
     ])
     readme = HERE / "README.md"
-    text = readme.read_text() if readme.is_file() else "# Reproducing the paper\n\n"
-    if "<!-- results:begin -->" in text:
-        head, rest = text.split("<!-- results:begin -->", 1)
-        tail = rest.split("<!-- results:end -->", 1)[1]
-        text = head + measured + tail
-    else:
-        text = text + measured + "\n"
-    readme.write_text(text)
+    write_section(readme, "results", measured, heading="# Reproducing the paper")
     print(f"wrote {readme}")
     return 0
 

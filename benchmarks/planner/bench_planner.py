@@ -26,6 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from peers import fd_driver, run_fast_downward  # noqa: E402
+from report import write_section  # noqa: E402
 
 IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
 COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
@@ -45,7 +46,6 @@ AUTHORS_DOMAIN = """(define (domain robot-building)
     :effect (visited ?w)))
 """
 README = ROOT / "benchmarks" / "README.md"
-BEGIN, END = "<!-- planner:begin -->", "<!-- planner:end -->"
 
 
 @dataclass
@@ -301,14 +301,7 @@ def main() -> None:
     text = "\n".join(["### Planner: actmap-plan vs Fast Downward lama-first", "", *table, *summary])
     print(text)
     if not args.no_readme:
-        README.parent.mkdir(parents=True, exist_ok=True)
-        old = README.read_text() if README.exists() else "# Benchmarks\n"
-        block = f"{BEGIN}\n{text}\n{END}"
-        if BEGIN in old and END in old:
-            new = old[: old.index(BEGIN)] + block + old[old.index(END) + len(END) :]
-        else:
-            new = old.rstrip("\n") + "\n\n" + block + "\n"
-        README.write_text(new)
+        write_section(README, "planner", text)
 
 
 if __name__ == "__main__":

@@ -22,8 +22,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import re
 import shlex
 import subprocess
 import sys
@@ -38,9 +36,11 @@ import yaml
 from actmap.png import write_png
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from report import machine, write_section  # noqa: E402
+
 README = ROOT / "benchmarks" / "README.md"
 SCENARIOS = ROOT / "data" / "scenarios"
-BEGIN, END = "<!-- scale:begin -->", "<!-- scale:end -->"
 
 ROWS, COLS = 1000, 1700
 RESOLUTION = 0.05
@@ -183,19 +183,6 @@ def run(scenario: Path, args: list[str], out: Path) -> dict[str, Any]:
     return {"report": report, "wall": wall, "peak_rss_kib": usage.ru_maxrss}
 
 
-def machine() -> str:
-    """CPU model (from /proc/cpuinfo), nproc and platform."""
-    model = "unknown CPU"
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{model}, nproc {os.cpu_count()}, {platform.system()} {platform.machine()}"
-
-
 def _row(label: str, config: str, shape: str, res: dict[str, Any]) -> str:
     rep = res["report"]
     t = rep["times"]
@@ -232,17 +219,6 @@ def table(rows: list[str], command: str, spacing: int, total: float) -> str:
         "",
         f"Whole benchmark: {total:.1f} s wall.",
     ])
-
-
-def write_readme(section: str) -> None:
-    """Replaces (or appends) the marked section of benchmarks/README.md."""
-    text = README.read_text() if README.exists() else "# Benchmarks\n"
-    block = f"{BEGIN}\n{section}\n{END}"
-    if BEGIN in text and END in text:
-        text = re.sub(re.escape(BEGIN) + ".*?" + re.escape(END), lambda _: block, text, flags=re.S)
-    else:
-        text = text.rstrip("\n") + "\n\n" + block + "\n"
-    README.write_text(text)
 
 
 def _shape(report: dict[str, Any]) -> str:
@@ -287,7 +263,7 @@ def main() -> None:
     section = table(rows, command, args.spacing, total)
     print(section)
     if not args.no_write:
-        write_readme(section)
+        write_section(README, "scale", section)
 
 
 if __name__ == "__main__":

@@ -39,7 +39,7 @@ from actmap.validation import parse_domain, parse_problem, validate
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 import peers  # noqa: E402  (benchmarks/peers.py: the Fast Downward runner)
-from machine import machine  # noqa: E402
+from report import machine  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
