@@ -7,13 +7,14 @@
 /// not a short one: it revisits cells and keeps stops whose goals other stops reach too. This
 /// pass keeps the search's choice of what to actuate and improves how:
 ///
-///  1. stops: the cells where the plan actuates, each with the goals actuated there;
+///  1. stops: the cells where the plan actuates, each with the goals actuated there; a second
+///     candidate set is a greedy set cover of the same goals over every reachable cell;
 ///  2. redundant stops are dropped when every goal of theirs can be actuated at another kept
 ///     stop (the robot reaches it from there), smallest stops first;
 ///  3. the visiting order of the remaining stops, an open path from the start cell, is improved
 ///     by 2-opt and Or-opt moves on breadth-first distances in the cell graph;
 ///  4. the plan is rebuilt: shortest paths between consecutive stops, then the stop's
-///     actuations.
+///     actuations. Of the two candidates the shorter plan is kept.
 ///
 /// Every navigation uses an edge of the graph and every actuation a reach pair, so the result
 /// is a plan of the same task that achieves the same goals; it is returned only when it is no
