@@ -316,7 +316,9 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         assignment = assign_goals(costs, config.strategy)
         lap("assignment")
         planners = list(assignment.planning_robots)
-        for r in planners:
+        # Every robot's task is written (agents/<robot>.pddl); robots without goals get an
+        # empty goal and do not plan.
+        for r in range(len(robots)):
             agent_problems[robots[r].name] = single_robot_problem(
                 grid, r, goal_ids[list(assignment.goals_of[r])])
         lap("task_generation")

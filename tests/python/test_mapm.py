@@ -90,8 +90,10 @@ def test_low_problems_give_valid_parallel_plans(runs, name, strategy):
     # Files.
     for f in ("domain.pddl", "problem.pddl", "parallel_plan.txt", "map.png"):
         assert (folder / f).is_file(), f
-    for robot, goals in report["assignment"].items():
-        assert (folder / "agents" / f"{robot}.pddl").is_file() == bool(goals)
+    for robot in report["assignment"]:
+        assert (folder / "agents" / f"{robot}.pddl").is_file()
+    planned = {name for name, r in report["robots"].items() if "status" in r}
+    assert planned == {robot for robot, goals in report["assignment"].items() if goals}
     # The parallel plan lists every action once, at steps 0..makespan-1, as a valid schedule.
     lines = (folder / "parallel_plan.txt").read_text().splitlines()
     steps = [int(line.split(":", 1)[0]) for line in lines]
