@@ -91,10 +91,11 @@ def improve_named_plan(
     verbs: tuple[str, str] = ("navigate", "actuate"),
     time_limit: float = 5.0,
 ) -> TourImprovement:
-    """The same pass for any coverage-like task given by waypoint names: ``connected`` pairs
-    (only those present in both directions are used), ``reachable`` (standing, goal) pairs and
-    a plan of ``(navigate robot from to)`` / ``(actuate robot at goal)`` actions (``verbs``
-    renames them, e.g. the authors' ``look-at-point``)."""
+    """The same pass for any coverage-like task given by waypoint names: ``connected`` pairs,
+    ``reachable`` (standing, goal) pairs and a plan of ``(navigate robot from to)`` /
+    ``(actuate robot at goal)`` actions (``verbs`` renames them, e.g. the authors'
+    ``look-at-point``). The pass routes on an undirected graph: when some connection is one-way
+    the plan is returned unchanged."""
     ids: dict[str, int] = {}
 
     def id_of(name: str) -> int:
@@ -102,8 +103,10 @@ def improve_named_plan(
 
     start_id = id_of(start)
     directed = {(id_of(a), id_of(b)) for a, b in connected}
-    edges = np.array(sorted((a, b) for a, b in directed if a < b and (b, a) in directed),
-                     dtype=np.int32).reshape(-1, 2)
+    if any((b, a) not in directed for a, b in directed):
+        n = len(plan)
+        return TourImprovement([str(a) for a in plan], 0, 0, n, n, 0.0)
+    edges = np.array(sorted((a, b) for a, b in directed if a < b), dtype=np.int32).reshape(-1, 2)
     reach = np.array(sorted({(id_of(a), id_of(b)) for a, b in reachable}),
                      dtype=np.int32).reshape(-1, 2)
     robot_l = robot.lower()
