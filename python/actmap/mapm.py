@@ -255,124 +255,175 @@ def plan_scenario(
     return result
 
 
-def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) -> MapmResult:
-    times: dict[str, float] = {}
-    tick = time.perf_counter()
+class _Timer:
+    """Wall time per stage: ``lap(key)`` charges the time since the previous lap to ``key``."""
 
-    def lap(key: str) -> None:
-        nonlocal tick
+    def __init__(self) -> None:
+        self.times: dict[str, float] = {}
+        self._tick = time.perf_counter()
+
+    def lap(self, key: str) -> None:
         now = time.perf_counter()
-        times[key] = times.get(key, 0.0) + now - tick
-        tick = now
+        self.times[key] = self.times.get(key, 0.0) + now - self._tick
+        self._tick = now
 
+
+@dataclass
+class _Geometry:
+    """The map, the robots in pixels, their actuation maps and the waypoint grid."""
+
+    occupancy: Any
+    robots: list[PixelRobot]
+    maps: list[Any]
+    grid: Any
+
+
+def _geometry(scenario: Scenario, say: Progress, timer: _Timer | None = None) -> _Geometry:
     say("loading", str(scenario.map_path))
     occupancy = scenario.load_map()
     robots = scenario.robot_pixels(occupancy)
-    lap("map_load")
-
+    if timer:
+        timer.lap("map_load")
     say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
         f"{occupancy.occupied.shape[0]} px")
     models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
     maps = actuation_maps(occupancy.occupied, models)
-    lap("actuation_maps")
+    if timer:
+        timer.lap("actuation_maps")
     grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
                          names=[r.name for r in robots])
-    lap("waypoint_grid")
+    if timer:
+        timer.lap("waypoint_grid")
+    return _Geometry(occupancy, robots, maps, grid)
 
+
+@dataclass
+class _Planned:
+    """What planning produced: the merged plan, each robot's plan and task, search reports,
+    failures, and the goals each robot was given (or, centralized, actuated)."""
+
+    plan: list[str] = field(default_factory=list)
+    agent_plans: dict[str, list[str]] = field(default_factory=dict)
+    agent_problems: dict[str, str] = field(default_factory=dict)
+    robot_reports: dict[str, dict[str, Any]] = field(default_factory=dict)
+    failures: list[dict[str, Any]] = field(default_factory=list)
+    assigned: dict[str, list[str]] = field(default_factory=dict)
+    assignment: Assignment | None = None
+
+
+def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
+                      limits: dict[str, Any], say: Progress, timer: _Timer) -> _Planned:
+    """The paper's LAMA column: one search over the full task."""
+    say("planning", "centralized: one search over the full task")
+    result = planning.solve(planning.Task.from_pddl(domain, problem), **limits)
+    timer.lap("planning")
+    out = _Planned(robot_reports={"centralized": _search_report(result)})
+    if result.status == "solved":
+        out.plan = [str(a) for a in result.plan]
+    else:
+        out.failures.append({"robot": None, "status": result.status})
+    for robot in robots:
+        out.agent_plans[robot.name] = [a for a in out.plan
+                                       if a.split()[1] == robot.name.lower()]
+    out.assigned = _actuated_by(out.plan, robots)
+    timer.lap("merge")
+    return out
+
+
+def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dict[str, Any],
+                    say: Progress, timer: _Timer) -> _Planned:
+    """MAPM lines 1-3: assignment, per-robot planning in threads (then, unless turned off, the
+    stop re-ordering), merge by concatenation in robot order."""
+    grid, robots = geo.grid, geo.robots
     goal_ids = np.asarray(grid.goals)
     goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
-    unfeasible_mask = np.asarray(grid.unfeasible, dtype=bool)
-    feasible_goals = np.flatnonzero(~unfeasible_mask)
+    say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
+    costs = _cost_table(config, grid, domain, goal_names,
+                        np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)))
+    assignment = assign_goals(costs, config.strategy)
+    timer.lap("assignment")
+    out = _Planned(assignment=assignment)
+    out.assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
+                    for r in range(len(robots))}
+    # Every robot's task is written (agents/<robot>.pddl); robots without goals get an empty
+    # goal and do not plan.
+    for r, robot in enumerate(robots):
+        out.agent_problems[robot.name] = single_robot_problem(
+            grid, r, goal_ids[list(assignment.goals_of[r])])
+    timer.lap("task_generation")
+
+    planners = list(assignment.planning_robots)
+    say("planning", f"{len(planners)} robots in parallel")
+    # Parsing, grounding, search and the stop re-ordering release the GIL: a thread per robot.
+    with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
+        tasks = list(pool.map(lambda r: planning.Task.from_pddl(
+            domain, out.agent_problems[robots[r].name]), planners))
+        results = planning.solve_many(tasks, **limits)
+        timer.lap("planning")
+        for r, res in zip(planners, results):
+            name = robots[r].name
+            out.robot_reports[name] = _search_report(res) | {
+                "goals": len(assignment.goals_of[r])}
+            if res.status == "solved":
+                out.agent_plans[name] = [str(a) for a in res.plan]
+            else:
+                out.failures.append({"robot": name, "status": res.status})
+                say("planning", f"robot {name}: {res.status}")
+        if config.improve and not out.failures:
+            say("improvement", "re-ordering each robot's stops on its cell graph")
+            improved = list(pool.map(lambda r: improve_plan(
+                grid, grid.robots[r], out.agent_plans[robots[r].name]), planners))
+            for r, better in zip(planners, improved):
+                name = robots[r].name
+                out.agent_plans[name] = better.plan
+                out.robot_reports[name]["improvement"] = {
+                    "length_before": better.length_before, "length_after": better.length_after,
+                    "stops_before": better.stops_before, "stops_after": better.stops_after}
+            timer.lap("improvement")
+    out.plan = [a for r in planners for a in out.agent_plans.get(robots[r].name, [])]
+    timer.lap("merge")
+    return out
+
+
+def _check(domain: str, problem_model: Any, planned: _Planned, say: Progress,
+           timer: _Timer) -> tuple[bool, str, ParallelPlan | None]:
+    """MAPM lines 4-5: independent validation of the merged plan, then parallelisation."""
+    if planned.failures:
+        return False, "planning failed: " + ", ".join(
+            f"{f['robot'] or 'centralized'}: {f['status']}" for f in planned.failures), None
+    say("validation", f"{len(planned.plan)} actions against the full task")
+    domain_model = validation.parse_domain(domain)
+    # The model holds the same facts as the problem text (coverage_task), without parsing them.
+    with _gc_paused():
+        verdict = validation.validate(domain_model, problem_model, planned.plan)
+    timer.lap("validation")
+    if not verdict.valid:
+        say("validation", f"INVALID: {verdict.reason}")
+        return False, verdict.reason, None
+    say("parallelisation", "")
+    schedule = parallelise(plan_effects(domain_model, planned.plan))
+    timer.lap("parallelisation")
+    return True, "", schedule
+
+
+def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) -> MapmResult:
+    timer = _Timer()
+    geo = _geometry(scenario, say, timer)
+    grid = geo.grid
+    goal_names = [grid.waypoint_name(int(c)) for c in grid.goals]
+    unfeasible = np.asarray(grid.unfeasible, dtype=bool)
     domain = DOMAIN_PATH.read_text()
     with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
         problem, problem_model = coverage_task(grid, name=scenario.name)
-    lap("task_generation")
-    say("waypoint grid", f"{len(goal_names)} goal waypoints, {len(feasible_goals)} feasible, "
-        f"spacing {scenario.waypoint_spacing} px")
+    timer.lap("task_generation")
+    say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
+        f"feasible, spacing {scenario.waypoint_spacing} px")
 
-    assignment: Assignment | None = None
-    agent_problems: dict[str, str] = {}
-    agent_plans: dict[str, list[str]] = {}
-    robot_reports: dict[str, dict[str, Any]] = {}
-    failures: list[dict[str, Any]] = []
     limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
-
-    if config.centralized:
-        say("planning", "centralized: one search over the full task")
-        task = planning.Task.from_pddl(domain, problem)
-        result = planning.solve(task, **limits)
-        lap("planning")
-        plan = [str(a) for a in result.plan] if result.status == "solved" else []
-        if result.status != "solved":
-            failures.append({"robot": None, "status": result.status})
-        robot_reports["centralized"] = _search_report(result)
-        for robot in robots:
-            agent_plans[robot.name] = [a for a in plan if a.split()[1] == robot.name.lower()]
-        assigned = _actuated_by(plan, robots)
-        lap("merge")
-    else:
-        say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
-        costs = _cost_table(config, grid, domain, goal_names, feasible_goals)
-        assignment = assign_goals(costs, config.strategy)
-        lap("assignment")
-        planners = list(assignment.planning_robots)
-        # Every robot's task is written (agents/<robot>.pddl); robots without goals get an
-        # empty goal and do not plan.
-        for r in range(len(robots)):
-            agent_problems[robots[r].name] = single_robot_problem(
-                grid, r, goal_ids[list(assignment.goals_of[r])])
-        lap("task_generation")
-        say("planning", f"{len(planners)} robots in parallel")
-        # Parsing and grounding release the GIL: one thread per robot, as the searches.
-        with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
-            tasks = list(pool.map(lambda r: planning.Task.from_pddl(
-                domain, agent_problems[robots[r].name]), planners))
-        results = planning.solve_many(tasks, **limits)
-        lap("planning")
-        for r, res in zip(planners, results):
-            name = robots[r].name
-            robot_reports[name] = _search_report(res) | {"goals": len(assignment.goals_of[r])}
-            if res.status == "solved":
-                agent_plans[name] = [str(a) for a in res.plan]
-            else:
-                failures.append({"robot": name, "status": res.status})
-                say("planning", f"robot {name}: {res.status}")
-        if config.improve and not failures:
-            say("improvement", "re-ordering each robot's stops on its cell graph")
-            # The native pass releases the GIL: one thread per robot.
-            with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
-                improved = list(pool.map(lambda r: improve_plan(
-                    grid, grid.robots[r], agent_plans[robots[r].name]), planners))
-            for r, better in zip(planners, improved):
-                name = robots[r].name
-                agent_plans[name] = better.plan
-                robot_reports[name]["improvement"] = {
-                    "length_before": better.length_before, "length_after": better.length_after,
-                    "stops_before": better.stops_before, "stops_after": better.stops_after}
-            lap("improvement")
-        # Merge (MAPM line 3): concatenation in robot order.
-        plan = [a for r in planners for a in agent_plans.get(robots[r].name, [])]
-        assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
-                    for r in range(len(robots))}
-        lap("merge")
-
-    valid, reason = False, "planning failed: " + ", ".join(
-        f"{f['robot'] or 'centralized'}: {f['status']}" for f in failures)
-    schedule: ParallelPlan | None = None
-    if not failures:
-        say("validation", f"{len(plan)} actions against the full task")
-        domain_model = validation.parse_domain(domain)
-        # The model holds the same facts as the text (coverage_task), without parsing them.
-        with _gc_paused():
-            verdict = validation.validate(domain_model, problem_model, plan)
-        valid, reason = bool(verdict.valid), verdict.reason
-        lap("validation")
-        if valid:
-            say("parallelisation", "")
-            schedule = parallelise(plan_effects(domain_model, plan))
-            lap("parallelisation")
-        else:
-            say("validation", f"INVALID: {reason}")
+    planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
+               if config.centralized else _plan_per_robot(config, geo, domain, limits, say, timer))
+    valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+    times = timer.times
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
@@ -380,26 +431,27 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     report = {
         "name": scenario.name,
         "valid": valid,
-        "reason": "" if valid else reason,
-        "plan_length": len(plan) if valid else 0,
+        "reason": reason,
+        "plan_length": len(planned.plan) if valid else 0,
         "makespan": schedule.makespan if schedule else 0,
-        "goals": int(len(feasible_goals)),
+        "goals": int((~unfeasible).sum()),
         "waypoints": {n: [int(v) for v in p] for n, p in zip(goal_names, grid.goal_pixels)},
-        "unfeasible_goals": [goal_names[g] for g in np.flatnonzero(unfeasible_mask)],
-        "assignment": assigned,
+        "unfeasible_goals": [goal_names[g] for g in np.flatnonzero(unfeasible)],
+        "assignment": planned.assigned,
         "times": times,
         "config": asdict(config) | {
             "scenario": str(scenario.source or scenario.name),
             "map": str(scenario.map_path),
             "waypoint_spacing": scenario.waypoint_spacing,
-            "robots": [asdict(r) for r in robots],
+            "robots": [asdict(r) for r in geo.robots],
         },
-        "robots": robot_reports,
-        "failures": failures,
+        "robots": planned.robot_reports,
+        "failures": planned.failures,
         "versions": _versions(),
     }
-    return MapmResult(scenario, config, report, plan if valid else [], schedule, agent_plans,
-                      domain, problem, agent_problems, assignment, grid, maps, occupancy, robots)
+    return MapmResult(scenario, config, report, planned.plan if valid else [], schedule,
+                      planned.agent_plans, domain, problem, planned.agent_problems,
+                      planned.assignment, grid, geo.maps, geo.occupancy, geo.robots)
 
 
 def _search_report(result: Any) -> dict[str, Any]:
@@ -430,15 +482,9 @@ def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     with StagedOutput(out_dir) as out:
-        t0 = time.perf_counter()
-        occupancy = scenario.load_map()
-        robots = scenario.robot_pixels(occupancy)
-        models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
-        maps = actuation_maps(occupancy.occupied, models)
-        t1 = time.perf_counter()
-        grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
-                             names=[r.name for r in robots])
-        t2 = time.perf_counter()
+        timer = _Timer()
+        geo = _geometry(scenario, _silent, timer)
+        occupancy, robots, maps, grid = geo.occupancy, geo.robots, geo.maps, geo.grid
         names = [grid.waypoint_name(int(c)) for c in grid.goals]
         unfeasible = np.asarray(grid.unfeasible, dtype=bool)
         summary = {
@@ -462,7 +508,7 @@ def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path
                 }
                 for r, m, g in zip(robots, maps, grid.robots)
             },
-            "times": {"actuation_maps": t1 - t0, "waypoint_grid": t2 - t1},
+            "times": timer.times,
             "versions": _versions(),
         }
         (out.path / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
