@@ -12,15 +12,7 @@ using actmap::RobotError;
 
 namespace {
 
-RobotModel robot(const std::string& name, int radius, int row, int col, int act = -1) {
-    RobotModel r;
-    r.name = name;
-    r.radius = radius;
-    r.start_row = row;
-    r.start_col = col;
-    r.actuation_radius = act;
-    return r;
-}
+using actmap::test::robot;
 
 template <typename T> int at(const std::vector<T>& v, int cols, int r, int c) {
     return static_cast<int>(v[static_cast<std::size_t>(r) * cols + c]);

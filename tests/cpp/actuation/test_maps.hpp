@@ -1,6 +1,7 @@
 #pragma once
 // Tiny hand-drawn maps shared by the actuation tests: '#' obstacle, '.' free.
 
+#include "actmap/actuation/robot_model.hpp"
 #include "actmap/grid/occupancy_view.hpp"
 
 #include <cstdint>
@@ -39,6 +40,18 @@ inline TextMap doorway() {
     return text_map({"###############", "#......#......#", "#......#......#", "#......#......#",
                      "#.............#", "#......#......#", "#......#......#", "#......#......#",
                      "###############"});
+}
+
+/// A robot model in pixels (actuation radius -1: equal to the body radius).
+inline actuation::RobotModel robot(const std::string& name, int radius, int row, int col,
+                                   int act = -1) {
+    actuation::RobotModel r;
+    r.name = name;
+    r.radius = radius;
+    r.start_row = row;
+    r.start_col = col;
+    r.actuation_radius = act;
+    return r;
 }
 
 } // namespace actmap::test

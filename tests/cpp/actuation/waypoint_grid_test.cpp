@@ -10,19 +10,7 @@
 
 using namespace actmap::actuation;
 
-namespace {
-
-RobotModel robot(const std::string& name, int radius, int row, int col, int act = -1) {
-    RobotModel r;
-    r.name = name;
-    r.radius = radius;
-    r.start_row = row;
-    r.start_col = col;
-    r.actuation_radius = act;
-    return r;
-}
-
-} // namespace
+using actmap::test::robot;
 
 TEST(WaypointGrid, CellsCentresAndNames) {
     const auto room = actmap::test::room9();

@@ -11,15 +11,6 @@
 using namespace actmap::planning;
 using namespace actmap::planning::testing;
 
-namespace {
-std::string read_file(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-} // namespace
-
 TEST(Grounder, GripperTwoBallsCountsByHand) {
     StripsTask task = read_texts(gripper_domain, gripper2_problem);
     // Fluents: at-robby x 2 rooms, at x 2 balls x 2 rooms, free x 2, carry x 2 balls x 2

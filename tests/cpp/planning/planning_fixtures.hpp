@@ -3,6 +3,8 @@
 
 #include "actmap/planning/pddl/read_task.hpp"
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace actmap::planning::testing {
@@ -42,11 +44,21 @@ inline std::string coverage3_problem(const std::string& extra_goal = "") {
 )";
 }
 
-inline std::string data_file(const std::string& rel) { return std::string(ACTMAP_DATA_DIR) + "/" + rel; }
+inline std::string data_file(const std::string& rel) {
+    return std::string(ACTMAP_DATA_DIR) + "/" + rel;
+}
 
 inline StripsTask read_texts(const std::string& domain, const std::string& problem) {
     return read_task(PddlSource::from_text(domain, "<domain>"),
                      PddlSource::from_text(problem, "<problem>"));
+}
+
+/// The whole text of a file (empty if it cannot be read).
+inline std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
 }
 
 } // namespace actmap::planning::testing

@@ -17,13 +17,6 @@ using namespace actmap::planning::testing;
 
 namespace {
 
-std::string read_file(const std::string& path) {
-    std::ifstream in(path);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 /// Applies the plan from the initial state, checking every precondition; true if the goal holds.
 bool plan_reaches_goal(const StripsTask& task, const std::vector<int>& plan) {
     std::set<int> state(task.init().begin(), task.init().end());
