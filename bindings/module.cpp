@@ -12,15 +12,34 @@ PYBIND11_MODULE(_core, m) {
     m.doc() = "actmap native core (private: use the actmap package)";
     m.attr("__version__") = actmap::version();
 
-    // One Python exception class per C++ error type; every bad-input error is a ValueError.
-    // pybind11 tries translators in reverse registration order, so bases go first.
-    py::register_exception<actmap::InputError>(m, "InputError", PyExc_ValueError);
-    py::object input_error = m.attr("InputError");
-    py::register_exception<actmap::MapError>(m, "MapError", input_error);
-    py::register_exception<actmap::RobotError>(m, "RobotError", input_error);
-    py::register_exception<actmap::GridError>(m, "GridError", input_error);
-    py::register_exception<actmap::PddlError>(m, "PddlError", input_error);
-    py::register_exception<actmap::PlanningError>(m, "PlanningError", PyExc_RuntimeError);
+    // The exception classes are plain Python (actmap._errors), so that the independent
+    // validator loads without this module; here each C++ error type is translated to its
+    // namesake. Most derived first: a MapError must not be caught as its InputError base.
+    // Importing it here also fails loudly at import time if the package is broken, rather
+    // than at the first error.
+    static py::handle errors = py::module_::import("actmap._errors").release(); // kept for good
+    py::register_exception_translator([](std::exception_ptr p) {
+        auto raise = [](const char* name, const char* what) {
+            PyErr_SetString(errors.attr(name).ptr(), what);
+        };
+        try {
+            if (p) {
+                std::rethrow_exception(p);
+            }
+        } catch (const actmap::MapError& e) {
+            raise("MapError", e.what());
+        } catch (const actmap::RobotError& e) {
+            raise("RobotError", e.what());
+        } catch (const actmap::GridError& e) {
+            raise("GridError", e.what());
+        } catch (const actmap::PddlError& e) {
+            raise("PddlError", e.what());
+        } catch (const actmap::InputError& e) {
+            raise("InputError", e.what());
+        } catch (const actmap::PlanningError& e) {
+            raise("PlanningError", e.what());
+        }
+    });
 
     actmap::bindings::bind_grid(m);
     actmap::bindings::bind_actuation(m);

@@ -10,19 +10,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'GridError', 'InputError', 'MapError', 'OccupancyMap', 'PddlError', 'PlanningError', 'RobotCells', 'RobotError', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
-class InputError(ValueError):
-    pass
-class MapError(InputError):
-    pass
-class RobotError(InputError):
-    pass
-class GridError(InputError):
-    pass
-class PddlError(InputError):
-    pass
-class PlanningError(RuntimeError):
-    pass
+__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
