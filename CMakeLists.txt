@@ -1,5 +1,14 @@
 cmake_minimum_required(VERSION 3.20)
-project(actmap VERSION 0.1.0 LANGUAGES CXX)
+# The version is written once, in pyproject.toml: scikit-build-core passes it in as
+# SKBUILD_PROJECT_VERSION, and a plain CMake build reads it from the file.
+if(DEFINED SKBUILD_PROJECT_VERSION)
+  set(actmap_version "${SKBUILD_PROJECT_VERSION}")
+else()
+  file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/pyproject.toml" actmap_version
+       REGEX "^version = \"[0-9]+\\.[0-9]+\\.[0-9]+\"$" LIMIT_COUNT 1)
+  string(REGEX REPLACE "^version = \"([^\"]+)\"$" "\\1" actmap_version "${actmap_version}")
+endif()
+project(actmap VERSION ${actmap_version} LANGUAGES CXX)
 
 # Options: the C++ core always builds; Python bindings, tests and tools are optional so that
 # an embedded C++ user can build just the library (cmake -DACTMAP_PYTHON=OFF).
@@ -18,9 +27,18 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)
 
+# Compiler warnings, written once: every target of the project calls this.
+function(actmap_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  elseif(MSVC)
+    target_compile_options(${target} PRIVATE /W4)
+  endif()
+endfunction()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
 add_subdirectory(cpp)
 

@@ -9,10 +9,7 @@ pybind11_add_module(_core MODULE
   bind_planning.cpp
   bind_coverage.cpp)
 target_link_libraries(_core PRIVATE actmap::core)
-target_compile_definitions(_core PRIVATE ACTMAP_VERSION="${PROJECT_VERSION}")
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(_core PRIVATE -Wall -Wextra)
-endif()
+actmap_warnings(_core)
 
 install(TARGETS _core LIBRARY DESTINATION actmap COMPONENT python)
 if(ACTMAP_TOOLS)

@@ -20,21 +20,15 @@ target_compile_features(actmap_core PUBLIC cxx_std_17)
 # OpenCV stays behind src/: public headers never include it, so it links PRIVATE. Eigen is
 # header-only and appears in no public header either.
 target_link_libraries(actmap_core
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen
+  PRIVATE opencv_core opencv_imgcodecs Eigen3::Eigen
   PUBLIC Threads::Threads)
 target_compile_definitions(actmap_core PRIVATE ACTMAP_VERSION="${PROJECT_VERSION}")
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(actmap_core PRIVATE -Wall -Wextra -Wpedantic)
-elseif(MSVC)
-  target_compile_options(actmap_core PRIVATE /W4)
-endif()
+actmap_warnings(actmap_core)
 
 if(ACTMAP_TOOLS)
   add_executable(actmap-plan tools/actmap_plan.cpp)
   target_link_libraries(actmap-plan PRIVATE actmap::core)
-  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-    target_compile_options(actmap-plan PRIVATE -Wall -Wextra -Wpedantic)
-  endif()
+  actmap_warnings(actmap-plan)
 endif()
 
 # ---- install: headers, library, CMake package config (embedded C++ use) -------------------

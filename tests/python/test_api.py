@@ -38,3 +38,15 @@ def test_stub_names_everything_the_compiled_module_exports():
                 if isinstance(node, (ast.ClassDef, ast.FunctionDef))}
     exported = {name for name in dir(_core) if not name.startswith("_")}
     assert exported <= declared, sorted(exported - declared)
+
+
+def test_version_is_written_once():
+    """The native core reports the version pyproject.toml declares (CMake reads it from there
+    or from scikit-build-core), and the installed package metadata agrees."""
+    import importlib.metadata
+    import re
+
+    pyproject = Path(__file__).resolve().parents[2] / "pyproject.toml"
+    declared = re.search(r'^version = "([^"]+)"$', pyproject.read_text(), re.M).group(1)
+    assert actmap.__version__ == declared
+    assert importlib.metadata.version("actmap") == declared
