@@ -1,9 +1,11 @@
 # GoogleTest suites of the core, one executable per part; data paths come in as definitions.
+# Both point inside the repository (a user's clone has nothing beside it): data/ for the shipped
+# maps and domains, tests/fixtures/ for test-only copies shared with the Python suite.
 include(GoogleTest)
 
 set(ACTMAP_TEST_DEFINITIONS
   ACTMAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
-  ACTMAP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  ACTMAP_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/tests/fixtures")
 
 function(actmap_add_test name)
   add_executable(${name} ${ARGN})

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import struct
 import zlib
 from collections import deque
@@ -12,8 +13,13 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 DATA = REPO / "data"
-# The CI clone has the shared data directory as a sibling of the repository.
-SHARED = REPO.parent / "shared"
+# Everything the suites read lives in the repository (a user's clone has nothing beside it):
+# data/ for maps and domains, tests/fixtures/ for the test-only copies shared with tests/cpp.
+FIXTURES = REPO / "tests" / "fixtures"
+IPC = FIXTURES / "ipc"  # README.md there names the source commit and licence
+IPC_DOMAINS = ("blocks", "depot", "driverlog", "gripper", "logistics00", "miconic", "rovers",
+               "satellite", "visitall-sat11-strips", "zenotravel")
+IPC_PER_DOMAIN = 5  # the copied set: each domain's first five problems in natural order
 
 # The paper's scenarios (reference README): map, robot radii in px, starts (x, y) in metres.
 PAPER = {
@@ -21,6 +27,23 @@ PAPER = {
     "extremities": ([6, 15, 20, 25], [(8, 30), (8, 35), (8, 45), (8, 55)]),
     "mutually_exclusive": ([15, 15, 15], [(4.6, 4.4), (4.6, 11), (4.6, 17.6)]),
 }
+
+
+def _natural(path: Path) -> list[object]:
+    return [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", path.name)]
+
+
+def ipc_problems(domain: str) -> list[Path]:
+    """The copied problems of one IPC domain, in natural order (prob2 before prob10).
+
+    Raises FileNotFoundError (at collection, so the run fails) when the fixture set is missing
+    or incomplete: a test that cannot find its data must fail, never skip or shrink silently."""
+    folder = IPC / domain
+    problems = sorted((p for p in folder.glob("*.pddl") if p.name != "domain.pddl"), key=_natural)
+    if not (folder / "domain.pddl").is_file() or len(problems) != IPC_PER_DOMAIN:
+        raise FileNotFoundError(f"{folder}: expected domain.pddl and {IPC_PER_DOMAIN} problems, "
+                                f"found {len(problems)} problems (see {IPC / 'README.md'})")
+    return problems
 
 
 def write_png(path: Path, pixels: np.ndarray) -> Path:

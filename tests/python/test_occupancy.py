@@ -8,7 +8,7 @@ from pathlib import Path
 import actmap
 import numpy as np
 import pytest
-from conftest import DATA, SHARED, read_pgm, write_pgm, write_png
+from conftest import DATA, read_pgm, write_pgm, write_png
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -80,8 +80,8 @@ def _count_ros(grey: np.ndarray, occ: float, free: float, negate: bool = False) 
 
 
 def test_ros_turtlebot3_trinary() -> None:
-    m = actmap.load_map(SHARED / "maps" / "turtlebot3_world.yaml")
-    grey = read_pgm(SHARED / "maps" / "turtlebot3_world.pgm")
+    m = actmap.load_map(DATA / "maps" / "turtlebot3_world.yaml")
+    grey = read_pgm(DATA / "maps" / "turtlebot3_world.pgm")
     assert m.shape == grey.shape
     assert m.resolution == pytest.approx(0.05)
     assert m.origin == (-10.0, -10.0)
@@ -91,8 +91,8 @@ def test_ros_turtlebot3_trinary() -> None:
 
 
 def test_ros_depot_thresholds() -> None:
-    m = actmap.load_map(SHARED / "maps" / "depot.yaml")
-    grey = read_pgm(SHARED / "maps" / "depot.pgm")
+    m = actmap.load_map(DATA / "maps" / "depot.yaml")
+    grey = read_pgm(DATA / "maps" / "depot.pgm")
     assert m.shape == (307, 604)
     # free_thresh 0.25 makes grey 205 (p = 0.196) free.
     np.testing.assert_array_equal(m.occupied, grey == 0)
@@ -100,7 +100,7 @@ def test_ros_depot_thresholds() -> None:
 
 
 def test_ros_world_pixel_convention() -> None:
-    m = actmap.load_map(SHARED / "maps" / "turtlebot3_world.yaml")
+    m = actmap.load_map(DATA / "maps" / "turtlebot3_world.yaml")
     # The lower-left pixel holds the origin; its centre is half a pixel in.
     assert m.world_to_pixel(-10.0, -10.0) == (383, 0)
     assert m.pixel_to_world(383, 0) == pytest.approx((-9.975, -9.975))
@@ -151,7 +151,7 @@ def test_ros_raw_mode(tmp_path: Path) -> None:
 
 
 def test_moving_ai_room() -> None:
-    path = SHARED / "maps" / "room-64-64-8.map"
+    path = DATA / "maps" / "room-64-64-8.map"
     m = actmap.load_map(path)
     lines = path.read_text().splitlines()
     assert lines[:4] == ["type octile", "height 64", "width 64", "map"]
@@ -162,7 +162,7 @@ def test_moving_ai_room() -> None:
 
 
 def test_moving_ai_maze_shape() -> None:
-    m = actmap.load_map(SHARED / "maps" / "maze-128-128-10.map")
+    m = actmap.load_map(DATA / "maps" / "maze-128-128-10.map")
     assert m.shape == (128, 128)
     assert 0 < m.occupied.mean() < 1
 
@@ -306,7 +306,7 @@ def test_bad_arguments(tmp_path: Path) -> None:
         actmap.load_map(path, resolution=0.0)
     with _raises(actmap.MapError, "threshold"):
         actmap.load_map(path, threshold=1.5)
-    shutil.copy(SHARED / "maps" / "room-64-64-8.map", tmp_path / "r.map")
+    shutil.copy(DATA / "maps" / "room-64-64-8.map", tmp_path / "r.map")
     with _raises(actmap.MapError, "threshold"):
         actmap.load_map(tmp_path / "r.map", threshold=0.5)
 

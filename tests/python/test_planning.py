@@ -19,10 +19,10 @@ from actmap.planning import (
     solve,
     solve_many,
 )
+from conftest import IPC
 
 ROOT = Path(__file__).resolve().parents[2]
 COVERAGE = ROOT / "data" / "domains" / "coverage.pddl"
-IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
 ACTMAP_PLAN = Path(sys.executable).parent / "actmap-plan"
 
 

@@ -22,6 +22,7 @@ from actmap.validation import (
     parse_problem,
     validate,
 )
+from conftest import IPC
 from coverage_task import coverage_problem_text, snake_plan
 from val_runner import val_accepts, val_unusable_reason
 
@@ -29,7 +30,6 @@ ROOT = Path(__file__).resolve().parents[2]
 COVERAGE = ROOT / "data" / "domains" / "coverage.pddl"
 FIXTURES = Path(__file__).parent / "fixtures"
 
-IPC = FIXTURES / "ipc"  # copies of the shared IPC files, so a clean clone runs the suite
 GRIPPER = (IPC / "gripper" / "domain.pddl", IPC / "gripper" / "prob01.pddl")
 BLOCKS = (IPC / "blocks" / "domain.pddl", IPC / "blocks" / "probBLOCKS-4-0.pddl")
 TINY = (COVERAGE, FIXTURES / "coverage_tiny.pddl")

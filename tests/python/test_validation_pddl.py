@@ -19,9 +19,9 @@ from actmap.validation import (
     read_sexprs,
     write_plan,
 )
+from conftest import IPC, IPC_DOMAINS, ipc_problems
 
 ROOT = Path(__file__).resolve().parents[2]
-IPC = Path("/work/shared/benchmarks/ipc")
 COVERAGE = ROOT / "data" / "domains" / "coverage.pddl"
 FIXTURES = Path(__file__).parent / "fixtures"
 
@@ -99,18 +99,12 @@ def test_action_costs_are_tolerated() -> None:
     assert problem.init == frozenset({("at", "r1", "home")})
 
 
-IPC_FOLDERS = ["blocks", "depot", "driverlog", "gripper", "logistics00", "miconic", "rovers",
-               "satellite", "visitall-sat11-strips", "zenotravel"]
-
-
-@pytest.mark.parametrize("folder", IPC_FOLDERS)
+@pytest.mark.parametrize("folder", IPC_DOMAINS)
 def test_every_ipc_problem_parses(folder: str) -> None:
-    """Every shared IPC problem reads against its folder's domain (each has one domain.pddl)."""
-    if not (IPC / folder).is_dir():
-        pytest.skip(f"the shared IPC benchmarks are not on this machine ({IPC / folder})")
+    """Every copied IPC problem (tests/fixtures/ipc: the first five of each domain, standing for
+    the whole collection) reads against its folder's domain."""
     domain = parse_domain(IPC / folder / "domain.pddl")
-    problems = [p for p in sorted((IPC / folder).glob("*.pddl")) if p.name != "domain.pddl"]
-    assert problems
+    problems = ipc_problems(folder)  # fails, never skips, when the fixtures are missing
     for path in problems:
         problem = parse_problem(path, domain)
         assert problem.init and problem.goal, path

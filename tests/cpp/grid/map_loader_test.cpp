@@ -14,7 +14,6 @@ using actmap::grid::LoadOptions;
 namespace {
 
 const std::string data_dir = ACTMAP_DATA_DIR;
-const std::string shared_dir = ACTMAP_SHARED_DIR;
 
 std::size_t count_obstacles(const actmap::grid::OccupancyMap& map) {
     return static_cast<std::size_t>(std::count(map.occupied().begin(), map.occupied().end(), 1));
@@ -72,7 +71,7 @@ TEST(MapLoader, PaperMapIsBlackOnWhite) {
 TEST(MapLoader, RosTrinaryUnknownIsObstacle) {
     // turtlebot3_world.pgm holds 795 pixels of 0, 138722 of 205 (unknown: p = 50/255 lies
     // between free_thresh 0.196 and occupied_thresh 0.65) and 7939 of 254 (free).
-    const auto map = load_occupancy_map(shared_dir + "/maps/turtlebot3_world.yaml");
+    const auto map = load_occupancy_map(data_dir + "/maps/turtlebot3_world.yaml");
     EXPECT_EQ(map.rows(), 384);
     EXPECT_EQ(map.cols(), 384);
     EXPECT_DOUBLE_EQ(map.resolution(), 0.05);
@@ -83,14 +82,14 @@ TEST(MapLoader, RosTrinaryUnknownIsObstacle) {
 
 TEST(MapLoader, RosFreeThreshDecidesGrey205) {
     // depot.yaml has free_thresh 0.25: its 205-grey pixels (p = 0.196) are free.
-    const auto map = load_occupancy_map(shared_dir + "/maps/depot.yaml");
+    const auto map = load_occupancy_map(data_dir + "/maps/depot.yaml");
     EXPECT_EQ(map.rows(), 307);
     EXPECT_EQ(map.cols(), 604);
     EXPECT_EQ(count_obstacles(map), 5947u);
 }
 
 TEST_F(TempDir, RosYamlNegateFlipsAndPathIsRelative) {
-    std::filesystem::copy_file(shared_dir + "/maps/depot.pgm", dir_ / "d.pgm");
+    std::filesystem::copy_file(data_dir + "/maps/depot.pgm", dir_ / "d.pgm");
     const auto yaml = write("negated.yaml", "# a comment\nimage: \"d.pgm\"  # quoted\n"
                                             "resolution: 0.05\norigin: [1.5, -2, 0.0]\n"
                                             "negate: 1\noccupied_thresh: 0.65\n"
@@ -133,7 +132,7 @@ TEST_F(TempDir, RosYamlErrorsNameFileLineAndKey) {
 }
 
 TEST(MapLoader, MovingAiRoom) {
-    const auto map = load_occupancy_map(shared_dir + "/maps/room-64-64-8.map");
+    const auto map = load_occupancy_map(data_dir + "/maps/room-64-64-8.map");
     EXPECT_EQ(map.rows(), 64);
     EXPECT_EQ(map.cols(), 64);
     EXPECT_DOUBLE_EQ(map.resolution(), 1.0);

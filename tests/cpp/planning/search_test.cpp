@@ -41,8 +41,9 @@ bool plan_reaches_goal(const StripsTask& task, const std::vector<int>& plan) {
     return true;
 }
 
+/// An IPC task from the copies in tests/fixtures/ipc (a missing file throws: the test fails).
 StripsTask ipc(const std::string& domain, const std::string& problem) {
-    const std::string dir = std::string(ACTMAP_SHARED_DIR) + "/benchmarks/ipc/" + domain + "/";
+    const std::string dir = std::string(ACTMAP_FIXTURES_DIR) + "/ipc/" + domain + "/";
     return read_task(PddlSource::from_file(dir + "domain.pddl"),
                      PddlSource::from_file(dir + problem));
 }
@@ -141,9 +142,7 @@ TEST(Search, TimeLimit) {
 
 TEST(Search, MemoryLimit) {
     // depot p05 expands ~30k states (~1 KiB each with open entries): far more than 1 MiB.
-    const std::string dir = std::string(ACTMAP_SHARED_DIR) + "/benchmarks/ipc/";
-    StripsTask task = read_task(PddlSource::from_file(dir + "depot/domain.pddl"),
-                                PddlSource::from_file(dir + "depot/p05.pddl"));
+    StripsTask task = ipc("depot", "p05.pddl");
     SolveOptions o;
     o.limits.memory_limit_mb = 1;
     SearchResult r = solve(task, o);
