@@ -3,6 +3,8 @@ tests, the paper's maps and every bad input."""
 
 from __future__ import annotations
 
+import gc
+
 import actmap
 import numpy as np
 import pytest
@@ -101,9 +103,21 @@ def test_contract() -> None:
         a = getattr(am, key)
         assert a.dtype == np.int32 and a.shape == (9, 12)
         assert a.min() == -1
-    # Views of the same C++ buffer, not copies.
-    assert np.shares_memory(am.cost, am.cost)
-    assert am.cost.base is not None
+    # Views of the C++ object's own buffers, not copies: each read is a new array over the same
+    # memory, owned by the native ActuationMap (which the view keeps alive), and read-only.
+    for key in ("free", "navigable", "actuation", "distance", "cost"):
+        first, second = getattr(am, key), getattr(am, key)
+        assert first is not second
+        assert first.ctypes.data == second.ctypes.data, key  # a copy would have its own buffer
+        assert first.base is am, key
+        with pytest.raises(ValueError, match="read-only"):
+            first[0, 0] = first[0, 0]
+    cost = am.cost
+    expected = cost.copy()
+    del am
+    gc.collect()
+    np.testing.assert_array_equal(cost, expected)  # still the live buffer of the kept owner
+    am = cost.base
     assert am.distance[4, 5] == 0 and am.cost[4, 5] == 1
     assert am.name == "robot" and am.radius == 1 and am.actuation_radius == 1
     assert am.start == (4, 5) and am.connectivity == 8 and am.shape == (9, 12)

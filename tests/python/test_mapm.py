@@ -139,11 +139,20 @@ def test_validation_rejects_corrupted_merged_plans(runs):
     parts = plan[act].strip("()").split()
     other = next(r for r in result.report["assignment"] if r != parts[1])
     swapped = plan[:act] + [f"(actuate {other} {parts[2]} {parts[3]})"] + plan[act + 1:]
-    assert _corrupt_and_check(result, swapped).failed_step == act  # a swapped robot
-    far = next(g for g in result.report["waypoints"] if g not in
-               {a.strip("()").split()[3] for a in plan[: act + 1]} and g != parts[2])
-    out_of_reach = plan[:act] + [f"(actuate {parts[1]} {parts[2]} {far})"] + plan[act:]
-    assert _corrupt_and_check(result, out_of_reach).failed_step == act  # out of reach
+    verdict = _corrupt_and_check(result, swapped)  # a swapped robot: not where it actuates from
+    assert verdict.failed_step == act
+    assert verdict.reason.endswith(f"precondition (at {other} {parts[2]}) is false")
+    # Out of reach, and nothing else: a declared goal waypoint, actuated by the right robot from
+    # where it stands, so the step fails only on (reachable robot at far).
+    robot, at = parts[1], parts[2]
+    problem = actmap.validation.parse_problem(result.problem, parse_domain(result.domain))
+    far = next(lit.atom[1] for lit in problem.goal
+               if ("reachable", robot, at, lit.atom[1]) not in problem.init)
+    assert far in problem.objects
+    out_of_reach = plan[:act] + [f"(actuate {robot} {at} {far})"] + plan[act:]
+    verdict = _corrupt_and_check(result, out_of_reach)
+    assert verdict.failed_step == act
+    assert verdict.reason.endswith(f"precondition (reachable {robot} {at} {far}) is false")
 
 
 def test_runs_are_deterministic(tmp_path):
