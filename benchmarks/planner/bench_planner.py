@@ -1,36 +1,38 @@
 """actmap-plan against Fast Downward's lama-first on the same PDDL files.
 
-Both planners run as subprocesses on the same domain/problem files; wall time is end to end
-(parsing, translation/grounding and search). Results: a Markdown table written into
+Both planners run as subprocesses on the same domain/problem files; wall time is each process
+end to end (process start, parsing, translation/grounding, search, writing the plan). The IPC
+tasks are the in-repo copies in tests/fixtures/ipc (the first five problems per domain), the
+authors' tasks those in benchmarks/reference. Results: a Markdown table written into
 benchmarks/README.md between ``<!-- planner:begin -->`` and ``<!-- planner:end -->``.
 
 Fast Downward comes from the optional ``peers`` extra (``pip install up-fast-downward``);
 without it only actmap-plan runs.
 
-    python benchmarks/planner/bench_planner.py [--per-domain 5] [--time-limit 60]
+    python benchmarks/planner/bench_planner.py [--per-domain N<=5] [--time-limit 60]
         [--coverage 20x20r2,40x40r3,60x60r3] [--no-fd] [--no-readme]
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import re
-import subprocess
 import sys
 import tempfile
-import time
-from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
+from actmap_plan import PlannerRun, run_actmap_plan  # noqa: E402
 from peers import fd_driver, run_fast_downward  # noqa: E402
+from reference import problems_dir  # noqa: E402
 from report import write_section  # noqa: E402
 
-IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
+# In-repo copies only: the tests' IPC fixtures (each domain's first five problems, source in
+# tests/fixtures/ipc/README.md) and the authors' generated tasks (benchmarks/reference).
+IPC = ROOT / "tests" / "fixtures" / "ipc"
+IPC_PER_DOMAIN = 5
 COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
-PAPER = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
 # The paper's coverage domain under the authors' names, to read their problem files as they are.
 AUTHORS_DOMAIN = """(define (domain robot-building)
   (:requirements :strips :typing)
@@ -48,58 +50,10 @@ AUTHORS_DOMAIN = """(define (domain robot-building)
 README = ROOT / "benchmarks" / "README.md"
 
 
-@dataclass
-class Run:
-    """One planner run: solved?, wall seconds, plan length and expansions (None if unknown)."""
-
-    solved: bool
-    wall: float
-    length: int | None
-    expansions: int | None
-
-
-def actmap_plan_binary() -> Path:
-    """The installed actmap-plan (inside the package), else the CMake build's."""
-    spec = importlib.util.find_spec("actmap")
-    if spec and spec.origin:
-        binary = Path(spec.origin).parent / "bin" / "actmap-plan"
-        if binary.exists():
-            return binary
-    return ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
-
-
-def _plan_length(plan: Path) -> int | None:
-    if not plan.exists():
-        return None
-    return sum(1 for line in plan.read_text().splitlines() if line.startswith("("))
-
-
-def run_actmap(domain: Path, problem: Path, time_limit: float) -> Run:
-    with tempfile.TemporaryDirectory() as tmp:
-        plan = Path(tmp) / "plan"
-        start = time.perf_counter()
-        proc = subprocess.run(
-            [
-                str(actmap_plan_binary()),
-                str(domain),
-                str(problem),
-                "--plan-file",
-                str(plan),
-                "--time-limit",
-                str(time_limit),
-            ],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        wall = time.perf_counter() - start
-        m = re.search(r"^expansions: (\d+)", proc.stderr, re.M)
-        return Run(proc.returncode == 0, wall, _plan_length(plan), int(m.group(1)) if m else None)
-
-
-def run_fd(driver: Path, domain: Path, problem: Path, time_limit: float) -> Run:
+def run_fd(driver: Path, domain: Path, problem: Path, time_limit: float) -> PlannerRun:
     peer = run_fast_downward(driver, domain, problem, time_limit)
-    return Run(peer.solved, peer.wall, len(peer.plan) if peer.solved else None, peer.expansions)
+    return PlannerRun(peer.solved, peer.wall, len(peer.plan) if peer.solved else None,
+                      peer.expansions)
 
 
 def coverage_problem(rows: int, cols: int, radius: int) -> str:
@@ -144,7 +98,7 @@ def paper_cases(tmp: Path, per_robot: bool) -> list[tuple[str, Path, Path]]:
     domain = tmp / "robot-building.pddl"
     domain.write_text(AUTHORS_DOMAIN)
     cases = []
-    for scenario in sorted(PAPER.iterdir()) if PAPER.is_dir() else []:
+    for scenario in sorted(problems_dir().iterdir()):
         text = (scenario / "problem.pddl").read_text()
         # Known defect (reference README): robot2 starts on an undeclared waypoint.
         text = text.replace("waypoint3729_0", "waypoint3_7")
@@ -197,8 +151,11 @@ def _natural(p: Path) -> list[object]:
 
 
 def ipc_cases(per_domain: int) -> list[tuple[str, Path, Path]]:
+    if not 0 <= per_domain <= IPC_PER_DOMAIN:
+        raise SystemExit(f"--per-domain: the copied IPC set ({IPC}) holds {IPC_PER_DOMAIN} "
+                         f"problems per domain, got {per_domain}")
     cases = []
-    for d in sorted(IPC.iterdir()):
+    for d in sorted(p for p in IPC.iterdir() if p.is_dir()):
         problems = sorted((p for p in d.glob("*.pddl") if "domain" not in p.name), key=_natural)
         for p in problems[:per_domain]:
             domain = next(
@@ -210,7 +167,7 @@ def ipc_cases(per_domain: int) -> list[tuple[str, Path, Path]]:
     return cases
 
 
-def _fmt(run: Run | None) -> tuple[str, str, str]:
+def _fmt(run: PlannerRun | None) -> tuple[str, str, str]:
     if run is None:
         return ("-", "-", "-")
     if not run.solved:
@@ -231,7 +188,7 @@ def main() -> None:
     args = parser.parse_args()
     driver = None if args.no_fd else fd_driver()
 
-    rows: list[tuple[str, Run, Run | None]] = []
+    rows: list[tuple[str, PlannerRun, PlannerRun | None]] = []
     with tempfile.TemporaryDirectory() as tmp:
         cases = ipc_cases(args.per_domain)
         for spec in filter(None, args.coverage.split(",")):
@@ -244,7 +201,7 @@ def main() -> None:
         if args.scenarios != "none":
             cases.extend(scenario_cases(Path(tmp)))
         for name, domain, problem in cases:
-            ours = run_actmap(domain, problem, args.time_limit)
+            ours = run_actmap_plan(domain, problem, args.time_limit)
             fd = run_fd(driver, domain, problem, args.time_limit) if driver else None
             rows.append((name, ours, fd))
             print(name, _fmt(ours), _fmt(fd), flush=True)
@@ -287,8 +244,11 @@ def main() -> None:
         "",
         f"Solved: IPC {solved(False)}, coverage tasks (grids and paper) {solved(True)}.",
         *(line for line in (target("ours/"), target("paper/")) if line),
-        f"Wall time end to end (parse, ground/translate, search), time limit {args.time_limit:g} s,"
-        f" first {args.per_domain} problems per IPC domain; "
+        "Wall time of each planner process end to end, one process per task, the same files for "
+        "both: process start (FD: its Python driver, Python translator, then the search binary; "
+        "actmap-plan: one native binary), parsing, grounding/translation, search, writing the "
+        f"plan. Time limit {args.time_limit:g} s, first {args.per_domain} problems per IPC domain "
+        "(the copies in tests/fixtures/ipc); "
         "coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
         "(bench_planner.py `coverage_problem`); `paper/S/all` = the authors' multi-robot "
         "problem of scenario S restricted to its achievable goals, `paper/S/robotK` = robot K "

@@ -1,5 +1,5 @@
 ; An equivalent of the authors' domain for their generated problems (tiagoraulp/map_transform,
-; problems in ../../../../shared/reference/map_transform/problems/). Their domain file is not
+; problems copied into benchmarks/reference/map_transform/problems/). Their domain file is not
 ; shipped, so this one is written from their problem files and their plans, with their names:
 ;   visible ?r ?at ?w   = the paper's reachable (robot ?r standing on ?at can actuate ?w)
 ;   visited ?w          = the paper's actuated
