@@ -4,6 +4,15 @@ Each run is a separate ``actmap run`` process with a wall-clock limit (native se
 the GIL and cannot be interrupted from Python, so a process is the unit that can be stopped).
 Tables come out as Markdown (``tables.md``), CSV (``runs.csv``) and JSON (``runs.json``).
 
+Two clocks, kept apart because they measure different things:
+
+- ``total`` (the paper's TOTAL) is the run's own ``times.total``: in the process, from reading
+  the scenario to the end of parallelisation. It leaves out the interpreter's start, importing
+  actmap and writing the output folder.
+- ``wall`` is the ``actmap run`` process end to end, as a user waits for it: interpreter start,
+  imports, the run, writing the output folder. Compare this one with another program's
+  whole-process time (e.g. Fast Downward's).
+
 Columns follow the paper: GA includes the pre-processing (map, actuation maps, waypoint grid,
 PDDL generation) and the assignment; Planning is the per-robot (or centralized) search including
 its parsing and grounding, plus the plan improvement when on; Parallel is the parallelisation.
@@ -97,21 +106,28 @@ def tables_markdown(rows: Sequence[dict[str, Any]], configs: Sequence[str]) -> s
         if config not in configs:
             continue
         out.write(f"### Table {number}: MAPM-{config}, time per phase (s)\n\n")
-        out.write("| scenario | TOTAL | GA | Planning | Merge | Validation | Parallel |\n")
-        out.write("|---|---:|---:|---:|---:|---:|---:|\n")
+        out.write("| scenario | TOTAL | GA | Planning | Merge | Validation | Parallel "
+                  "| process wall |\n")
+        out.write("|---|---:|---:|---:|---:|---:|---:|---:|\n")
         for s in scenarios:
             r = by.get((s, config))
             cells = [_fmt(r, k) for k in ("total", "ga", "planning", "merge", "validation",
-                                          "parallel")]
+                                          "parallel", "wall")]
             out.write(f"| {s} | " + " | ".join(cells) + " |\n")
         out.write("\n")
-    out.write("### Table III: total time (s)\n\n")
-    out.write("| scenario | " + " | ".join(configs) + " |\n")
-    out.write("|---|" + "---:|" * len(configs) + "\n")
-    for s in scenarios:
-        out.write(f"| {s} | " + " | ".join(_fmt(by.get((s, c)), "total") for c in configs)
-                  + " |\n")
-    out.write("\n### Table IV: plan length and makespan\n\n")
+    out.write("TOTAL: in-process `times.total`, from reading the scenario to the parallel plan "
+              "(no interpreter start, imports or writing); process wall: the whole `actmap run` "
+              "process, interpreter start and writing the output folder included.\n\n")
+    for title, key in (("Table III: total time (s), in-process", "total"),
+                       ("Table III (wall): `actmap run` process wall time (s)", "wall")):
+        out.write(f"### {title}\n\n")
+        out.write("| scenario | " + " | ".join(configs) + " |\n")
+        out.write("|---|" + "---:|" * len(configs) + "\n")
+        for s in scenarios:
+            out.write(f"| {s} | " + " | ".join(_fmt(by.get((s, c)), key) for c in configs)
+                      + " |\n")
+        out.write("\n")
+    out.write("### Table IV: plan length and makespan\n\n")
     out.write("| scenario | " + " | ".join(f"length {c}" for c in configs) + " | "
               + " | ".join(f"makespan {c}" for c in configs) + " |\n")
     out.write("|---|" + "---:|" * (2 * len(configs)) + "\n")
@@ -143,7 +159,8 @@ def run_bench(
             row = run_one(scenario, config, time_limit, runs)
             rows.append(row)
             if progress:
-                progress("bench", f"  {row['status']} total {row.get('total', 0):.2f} s, "
+                progress("bench", f"  {row['status']} total {row.get('total', 0):.2f} s "
+                         f"(process wall {row.get('wall', 0):.2f} s), "
                          f"length {row.get('plan_length', '-')}, "
                          f"makespan {row.get('makespan', '-')}")
     (out_dir / "runs.json").write_text(json.dumps(rows, indent=2) + "\n")
