@@ -6,14 +6,16 @@
 
 Our scenario files produce different tasks from the paper's (starts, goal counts, cell
 semantics), so our plan lengths cannot be set beside Table IV directly. The authors' generated
-PDDL files (tiagoraulp/map_transform, copied to ``<repo>/../shared/reference/map_transform``)
-can: this script reads them, repairs their documented defects (each repair is printed and kept
-in results.json), restricts the goals to the union of the GAP lists, builds the EC table from
-Heur.pddl, assigns goals (LB and BC), plans one single-robot task per robot in parallel with the
-native planner, merges by concatenation, validates the merged plan against the full restricted
-task, parallelises it, and also runs the native planner centrally on the full restricted task
-(the paper's LAMA column). With ``--fd`` Fast Downward lama-first (PyPI ``up-fast-downward``)
-runs on the same per-robot and full tasks, for comparison.
+PDDL files (tiagoraulp/map_transform, copied into ``benchmarks/reference``, source and licence
+in its README.md) can: this script reads them, repairs their documented defects (each repair is
+printed and kept in results.json), restricts the goals to the union of the GAP lists, builds the
+EC table from Heur.pddl, assigns goals (LB and BC), plans one single-robot task per robot in
+parallel with the native planner, merges by concatenation, validates the merged plan against the
+full restricted task, parallelises it, and also runs the native planner centrally on the full
+restricted task (the paper's LAMA column). With ``--fd`` Fast Downward lama-first (PyPI
+``up-fast-downward``) runs on the same per-robot and full tasks, and so does actmap-plan (the
+native planner's command line), each task in its own process, so that the two are compared
+wall time against wall time.
 
 Writes ``results.md`` and ``results.json`` next to this file; the repaired PDDL files go to
 ``<repo>/out/authors/<problem>/``.
@@ -39,11 +41,12 @@ from actmap.validation import parse_domain, parse_problem, validate
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 import peers  # noqa: E402  (benchmarks/peers.py: the Fast Downward runner)
+from actmap_plan import run_actmap_plan  # noqa: E402  (the same tasks, one process each)
+from reference import problems_dir  # noqa: E402
 from report import machine  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[2]
-REFERENCE = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
 DOMAIN_FILE = HERE / "domain.pddl"
 PAPER_TABLES = ROOT / "benchmarks" / "paper" / "paper_tables.json"
 
@@ -366,7 +369,7 @@ def schedule(domain_model: object, problem_model: object, plan: list) -> dict:
 def run_problem(key: str, domain_text: str, out_dir: Path, args: argparse.Namespace,
                 driver: Path | None) -> dict:
     """All configurations on one authors' problem; returns its results.json entry."""
-    src = REFERENCE / key
+    src = problems_dir() / key
     log = f"[{key}]"
     t0 = time.perf_counter()
     task = read_authors_problem(src / "problem.pddl")
@@ -478,6 +481,10 @@ def run_problem(key: str, domain_text: str, out_dir: Path, args: argparse.Namesp
                                        if run["status"] != "solved")}
             fd["sum_wall"] = sum(run["wall"] for run in fd_runs)
             fd["max_wall"] = max(run["wall"] for run in fd_runs)
+            # Like with like: actmap-plan on the very same files, one process each, in turn.
+            ours = [run_actmap_plan(DOMAIN_FILE, out_dir / f"{config}_{robot}.pddl",
+                                    args.time_limit) for robot in robots]
+            fd["actmap_plan"] = _process_walls(ours)
             if fd["status"] == "solved":
                 fd.update(schedule(domain_model, problem_model,
                                    [s for run in fd_runs for s in run["plan"]]))
@@ -500,12 +507,21 @@ def run_problem(key: str, domain_text: str, out_dir: Path, args: argparse.Namesp
         row["total_s"] = row["ground_s"] + row["plan_s"] + row.get("parallel_s", 0.0)
     if driver is not None:
         fd = run_fast_downward(driver, DOMAIN_FILE, full_path, args.fd_time_limit)
+        fd["actmap_plan"] = _process_walls(
+            [run_actmap_plan(DOMAIN_FILE, full_path, args.central_time_limit)])
         if fd["status"] == "solved":
             fd.update(schedule(domain_model, problem_model, fd.pop("plan")))
         row["fd"] = fd
     entry["configs"]["centralized"] = row
     print(f"{log} centralized: {_summary(row)}", flush=True)
     return entry
+
+
+def _process_walls(runs: list) -> dict:
+    """actmap-plan processes on one configuration's tasks: all solved?, summed and longest
+    wall (process start to exit, as FD's are measured)."""
+    return {"solved": all(r.solved for r in runs), "sum_wall": sum(r.wall for r in runs),
+            "max_wall": max(r.wall for r in runs)}
 
 
 def _summary(row: dict) -> str:
@@ -570,11 +586,17 @@ def results_markdown(entries: list[dict], paper: dict, header: list[str]) -> str
                 f"| {_num(row.get('ground_s'), 3)} | {_num(row.get('plan_s'), 3)} "
                 f"| {_num(row.get('validate_s'), 3)} | {_num(row.get('parallel_s'), 3)} |")
     if any("fd" in row for e in entries for row in e["configs"].values()):
-        lines += ["", "Fast Downward lama-first (up-fast-downward, one subprocess per task, run "
-                  "one after the other; translate + search wall time) on the same tasks:", "",
+        lines += ["", "Fast Downward lama-first (up-fast-downward) and actmap-plan (the native "
+                  "planner's command line) on the same task files, one process per task, run one "
+                  "after the other; wall time of each process end to end (start, parsing, "
+                  "translation/grounding, search, writing the plan). Speed-up = FD sum / "
+                  "actmap-plan sum. The last column is the in-process search of the MAPM run "
+                  "above (tasks already in memory, threads in parallel): not comparable with "
+                  "the process walls, shown for reference.", "",
                   "| problem | config | FD status | FD length | FD makespan | FD sum s "
-                  "| FD max s | ours plan s |",
-                  "|---|---|---|---:|---:|---:|---:|---:|"]
+                  "| FD max s | actmap-plan sum s | actmap-plan max s | speed-up "
+                  "| in-process plan s |",
+                  "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for e in entries:
             name = PROBLEMS[e["problem"]][1]
             for config in CONFIGS:
@@ -584,9 +606,15 @@ def results_markdown(entries: list[dict], paper: dict, header: list[str]) -> str
                     continue
                 total = fd.get("sum_wall", fd.get("wall"))
                 longest = fd.get("max_wall", fd.get("wall"))
+                ours = fd.get("actmap_plan", {})
+                speed = "-"
+                if fd["status"] == "solved" and ours.get("solved") and ours["sum_wall"] > 0:
+                    speed = f"{total / ours['sum_wall']:.1f}x"
                 lines.append(f"| {name} | {config} | {fd['status']} "
                              f"| {_num(fd.get('plan_length'))} | {_num(fd.get('makespan'))} "
-                             f"| {_num(total)} | {_num(longest)} | {_num(row.get('plan_s'))} |")
+                             f"| {_num(total)} | {_num(longest)} "
+                             f"| {_num(ours.get('sum_wall'))} | {_num(ours.get('max_wall'))} "
+                             f"| {speed} | {_num(row.get('plan_s'))} |")
     lines += ["", "Repairs and checks, per problem:", ""]
     for e in entries:
         lines.append(f"- {PROBLEMS[e['problem']][1]} ({e['problem']}): starts {e['starts']}")
@@ -611,9 +639,7 @@ def main() -> int:
     parser.add_argument("--only", nargs="*", choices=list(PROBLEMS), default=list(PROBLEMS))
     args = parser.parse_args()
 
-    if not REFERENCE.is_dir():
-        print(f"run_authors: {REFERENCE} not found (expected <repo>/../shared)", file=sys.stderr)
-        return 2
+    problems_dir()  # the in-repo copies, decompressed; raises if they are missing
     driver = peers.fd_driver() if args.fd else None
     if args.fd and driver is None:
         print("run_authors: --fd given but up-fast-downward is not installed", file=sys.stderr)
