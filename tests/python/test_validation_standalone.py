@@ -8,8 +8,7 @@ import sys
 import textwrap
 from pathlib import Path
 
-FIXTURES = Path(__file__).parent / "fixtures"
-GRIPPER = FIXTURES / "ipc" / "gripper"
+GRIPPER = Path(__file__).resolve().parents[1] / "fixtures" / "ipc" / "gripper"
 
 # Blocks `actmap._core` before anything imports it; fails the child loudly if anything does.
 _BLOCK = textwrap.dedent("""
