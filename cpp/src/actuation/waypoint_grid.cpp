@@ -12,6 +12,23 @@
 
 namespace actmap::actuation {
 
+namespace {
+
+// The cell arithmetic runs in int: ceil(H / s), (i + 1) * s and the ceil(AM / s) of eq. 9 (AM is
+// at most H * W). All stay below 2^31 when H * W + s does, so anything larger is refused here,
+// before any of it is computed (2147483647 used to overflow into a crash, 2147483600 into an
+// empty grid).
+void check_spacing_fits(int spacing, int rows, int cols) {
+    const long long pixels = static_cast<long long>(rows) * cols;
+    if (pixels + spacing > std::numeric_limits<std::int32_t>::max()) {
+        throw GridError("waypoint spacing " + std::to_string(spacing) + " px is out of range for a " +
+                        std::to_string(rows) + " x " + std::to_string(cols) +
+                        " px map (pixels + spacing must stay below 2^31)");
+    }
+}
+
+} // namespace
+
 WaypointGrid::WaypointGrid(int spacing, int rows, int cols, std::vector<std::int32_t> goals,
                            std::vector<std::int32_t> goal_pixels,
                            std::vector<std::uint8_t> unfeasible, std::vector<RobotCells> robots)
@@ -24,6 +41,7 @@ WaypointGrid::WaypointGrid(int spacing, int rows, int cols, std::vector<std::int
     if (rows_ <= 0 || cols_ <= 0) {
         throw MapError("waypoint grid over an empty map");
     }
+    check_spacing_fits(spacing_, rows_, cols_);
     cell_rows_ = (rows_ + spacing_ - 1) / spacing_;
     cell_cols_ = (cols_ + spacing_ - 1) / spacing_;
 }
@@ -258,6 +276,7 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
     if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
         throw MapError("waypoint grid over an empty occupancy grid");
     }
+    check_spacing_fits(spacing, map.rows, map.cols);
     if (!names.empty() && names.size() != maps.size()) {
         throw GridError(std::to_string(names.size()) + " names given for " +
                         std::to_string(maps.size()) + " actuation maps");

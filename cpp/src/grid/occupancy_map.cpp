@@ -33,9 +33,17 @@ OccupancyMap::OccupancyMap(int rows, int cols, std::vector<std::uint8_t> occupie
 }
 
 std::pair<long long, long long> OccupancyMap::world_to_pixel(double x, double y) const {
-    const auto col = static_cast<long long>(std::floor((x - origin_x_) / resolution_));
-    const auto up = static_cast<long long>(std::floor((y - origin_y_) / resolution_));
-    return {static_cast<long long>(rows_) - 1 - up, col};
+    const double col = std::floor((x - origin_x_) / resolution_);
+    const double up = std::floor((y - origin_y_) / resolution_);
+    // Converting NaN or a double beyond the range of long long is undefined behaviour (a NaN
+    // start used to come out as a huge negative pixel); 2^62 leaves room for rows - 1 - up.
+    constexpr double limit = 4611686018427387904.0; // 2^62
+    if (!(std::fabs(col) < limit) || !(std::fabs(up) < limit)) {
+        throw MapError(source_ + ": world point (" + std::to_string(x) + ", " +
+                       std::to_string(y) + ") has no pixel (not finite or out of range)");
+    }
+    return {static_cast<long long>(rows_) - 1 - static_cast<long long>(up),
+            static_cast<long long>(col)};
 }
 
 std::pair<double, double> OccupancyMap::pixel_to_world(long long row, long long col) const {

@@ -65,6 +65,47 @@ std::string unquote(const std::string& value, const LineError& err) {
     return value;
 }
 
+// The reader takes flat `key: value` lines only, so YAML syntax that would span lines or needs a
+// full YAML parser is reported here, on its own line, as what it is: without this, `image:
+// [unclosed` was taken as an image path and the file was then reported as "missing key
+// resolution", pointing at the wrong problem.
+void check_value_syntax(const std::string& value, const LineError& err) {
+    const char first = value.front();
+    if (first == '&' || first == '*') {
+        err.fail("YAML syntax not supported: anchors and aliases ('" + std::string(1, first) +
+                 "')");
+    }
+    if (first == '|' || first == '>') {
+        err.fail("YAML syntax not supported: block scalars ('" + std::string(1, first) +
+                 "'); write the value on this line");
+    }
+    if (first == '!') {
+        err.fail("YAML syntax not supported: tags ('!')");
+    }
+    std::string open; // the flow brackets still open, innermost last
+    char quote = 0;
+    for (const char ch : value) {
+        if (quote != 0) {
+            quote = ch == quote ? 0 : quote;
+        } else if (ch == '"' || ch == '\'') {
+            quote = ch;
+        } else if (ch == '[' || ch == '{') {
+            open.push_back(ch);
+        } else if (ch == ']' || ch == '}') {
+            const char want = ch == ']' ? '[' : '{';
+            if (open.empty() || open.back() != want) {
+                err.fail(std::string("YAML syntax error: '") + ch + "' without a matching '" +
+                         want + "'");
+            }
+            open.pop_back();
+        }
+    }
+    if (!open.empty()) {
+        err.fail(std::string("YAML syntax error: '") + open.back() +
+                 "' is not closed on this line (flow collections must fit on one line)");
+    }
+}
+
 double to_number(const std::string& text, const LineError& err) {
     const std::string t = trim(text);
     if (t.empty()) {
@@ -85,6 +126,14 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
     std::ifstream in(path);
     if (!in) {
         throw MapError(path + ": cannot open map yaml for reading");
+    }
+    // A map_server file is a few hundred bytes; a huge one is not a map file and is not read.
+    constexpr std::uintmax_t max_bytes = 1u << 20;
+    std::error_code size_error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+    if (!size_error && bytes > max_bytes) {
+        throw MapError(path + ": map yaml of " + std::to_string(bytes) +
+                       " bytes is larger than the 1 MiB limit");
     }
     static const std::set<std::string> known = {"image", "resolution",  "origin",         "negate",
                                                 "mode",  "free_thresh", "occupied_thresh"};
@@ -123,7 +172,11 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
         if (value.empty()) {
             err.fail("missing value");
         }
+        check_value_syntax(value, err);
         if (key == "image") {
+            if (value.front() == '[' || value.front() == '{') {
+                err.fail("expected an image file path, got a flow collection '" + value + "'");
+            }
             spec.image = unquote(value, err);
             if (spec.image.empty()) {
                 err.fail("empty image path");

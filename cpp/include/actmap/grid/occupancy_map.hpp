@@ -53,7 +53,8 @@ class OccupancyMap {
     OccupancyView view() const { return OccupancyView{occupied_.data(), rows_, cols_}; }
 
     /// The pixel (row, col) holding the world point (x, y) (pinned rule in the file overview);
-    /// the result may lie outside the map (check with contains()).
+    /// the result may lie outside the map (check with contains()). Throws MapError when x or y
+    /// is not finite or the pixel lies beyond +-2^62.
     std::pair<long long, long long> world_to_pixel(double x, double y) const;
     /// The world point (x, y) of the centre of pixel (row, col).
     std::pair<double, double> pixel_to_world(long long row, long long col) const;

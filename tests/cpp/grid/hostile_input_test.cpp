@@ -1,0 +1,103 @@
+// Hostile input to the grid part: YAML syntax the flat ROS reader does not take, oversized files,
+// world points without a pixel. Each must be a MapError naming the file (and line and key).
+#include "actmap/errors.hpp"
+#include "actmap/grid/map_loader.hpp"
+#include "actmap/grid/occupancy_map.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+using actmap::MapError;
+using actmap::grid::load_occupancy_map;
+using actmap::grid::OccupancyMap;
+
+namespace {
+
+class HostileYaml : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("actmap_hostile_yaml_" +
+                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+    std::string write(const std::string& name, const std::string& text) {
+        const auto path = (dir_ / name).string();
+        std::ofstream(path, std::ios::binary) << text;
+        return path;
+    }
+    // The MapError message of loading `text` as a ROS yaml file (fails when none is thrown).
+    std::string error_of(const std::string& name, const std::string& text) {
+        try {
+            load_occupancy_map(write(name, text));
+        } catch (const MapError& e) {
+            return e.what();
+        }
+        ADD_FAILURE() << name << ": no MapError thrown";
+        return "";
+    }
+    std::filesystem::path dir_;
+};
+
+void expect_mentions(const std::string& message, std::initializer_list<std::string> parts) {
+    for (const auto& part : parts) {
+        EXPECT_NE(message.find(part), std::string::npos)
+            << "'" << message << "' does not mention '" << part << "'";
+    }
+}
+
+} // namespace
+
+TEST_F(HostileYaml, UnclosedFlowCollectionIsASyntaxErrorOnItsLine) {
+    // Was reported as "missing required key 'resolution'".
+    expect_mentions(error_of("a.yaml", "image: [unclosed\n"),
+                    {"a.yaml:1", "image", "syntax error", "'['", "not closed"});
+    expect_mentions(error_of("b.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0\n"),
+                    {"b.yaml:3", "origin", "not closed"});
+    expect_mentions(error_of("c.yaml", "image: m.pgm\norigin: {x: 0]\n"),
+                    {"c.yaml:2", "origin", "without a matching"});
+}
+
+TEST_F(HostileYaml, UnsupportedYamlIsNamedAsSuch) {
+    expect_mentions(error_of("a.yaml", "image: *img\n"), {"a.yaml:1", "aliases"});
+    expect_mentions(error_of("b.yaml", "image: &img m.pgm\n"), {"b.yaml:1", "anchors"});
+    expect_mentions(error_of("c.yaml", "image: |\n"), {"c.yaml:1", "block scalars"});
+    expect_mentions(error_of("d.yaml", "image: !!str m.pgm\n"), {"d.yaml:1", "tags"});
+    expect_mentions(error_of("e.yaml", "image: [a.pgm]\n"), {"e.yaml:1", "image", "file path"});
+}
+
+TEST_F(HostileYaml, OversizedYamlIsRefusedUnread) {
+    const std::string big = "# " + std::string((1u << 20) + 10, 'x') + "\n";
+    expect_mentions(error_of("big.yaml", big), {"big.yaml", "1 MiB"});
+}
+
+TEST_F(HostileYaml, BinaryGarbageIsAMapError) {
+    std::string junk;
+    for (int i = 0; i < 4096; ++i) {
+        junk.push_back(static_cast<char>((i * 7919) % 256));
+    }
+    expect_mentions(error_of("junk.yaml", junk), {"junk.yaml"});
+}
+
+TEST(OccupancyMapWorldToPixel, NonFiniteOrHugePointsAreMapErrors) {
+    const OccupancyMap map(3, 4, std::vector<std::uint8_t>(12, 0), 0.5, 0.0, 0.0, "m.png");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const auto& [x, y] : {std::pair{nan, 1.0}, std::pair{1.0, nan}, std::pair{inf, 1.0},
+                               std::pair{1.0, -inf}, std::pair{1e300, 1.0}, std::pair{1.0, 1e19}}) {
+        try {
+            (void)map.world_to_pixel(x, y);
+            ADD_FAILURE() << "no MapError for (" << x << ", " << y << ")";
+        } catch (const MapError& e) {
+            expect_mentions(e.what(), {"m.png", "no pixel"});
+        }
+    }
+    // Far but representable points still follow the pinned rule.
+    EXPECT_EQ(map.world_to_pixel(1e12, 0.25), std::make_pair(2LL, 2000000000000LL));
+}
