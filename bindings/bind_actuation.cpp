@@ -3,6 +3,7 @@
 // are returned as read-only numpy views of the C++ objects' own buffers (no copies).
 
 #include "bind.hpp"
+#include "checked_args.hpp"
 
 #include "actmap/actuation/actuation_map.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
@@ -22,21 +23,35 @@ using actuation::RobotCells;
 using actuation::RobotModel;
 using actuation::WaypointGrid;
 
-RobotModel make_robot(const std::string& name, int radius, std::pair<int, int> start,
-                      std::optional<int> actuation_radius) {
+// A robot from Python values, each checked (type and 32-bit range) with the robot's name.
+RobotModel make_robot(py::handle name, py::handle radius, py::handle start,
+                      py::handle actuation_radius) {
+    if (!py::isinstance<py::str>(name)) {
+        throw RobotError("robot name must be a string, got " + short_repr(name));
+    }
     RobotModel robot;
-    robot.name = name;
-    robot.radius = radius;
-    robot.start_row = start.first;
-    robot.start_col = start.second;
-    if (actuation_radius) {
-        if (*actuation_radius < 0) {
-            throw RobotError("robot '" + name + "': actuation radius must be >= 0 px, got " +
-                             std::to_string(*actuation_radius));
+    robot.name = name.cast<std::string>();
+    const std::string who = "robot '" + robot.name + "': ";
+    robot.radius = checked_int<RobotError>(radius, who + "radius");
+    if (!py::isinstance<py::sequence>(start) || py::isinstance<py::str>(start) ||
+        py::len(start) != 2) {
+        throw RobotError(who + "start must be a (row, col) pair, got " + short_repr(start));
+    }
+    const auto rc = py::reinterpret_borrow<py::sequence>(start);
+    robot.start_row = checked_int<RobotError>(rc[0], who + "start row");
+    robot.start_col = checked_int<RobotError>(rc[1], who + "start column");
+    if (!actuation_radius.is_none()) {
+        const int act = checked_int<RobotError>(actuation_radius, who + "actuation radius");
+        if (act < 0) {
+            throw RobotError(who + "actuation radius must be >= 0 px, got " + std::to_string(act));
         }
-        robot.actuation_radius = *actuation_radius;
+        robot.actuation_radius = act;
     }
     return robot;
+}
+
+int checked_connectivity(py::handle connectivity) {
+    return checked_int<RobotError>(connectivity, "connectivity");
 }
 
 template <typename T>
@@ -129,12 +144,13 @@ void bind_actuation(py::module_& m) {
 
     m.def(
         "actuation_map",
-        [](py::handle occupied, int radius, std::pair<int, int> start,
-           std::optional<int> actuation_radius, int connectivity, const std::string& name) {
-            const BoolGrid g = checked_bool_grid(occupied, "robot '" + name + "': occupied");
+        [](py::handle occupied, py::handle radius, py::handle start, py::handle actuation_radius,
+           py::handle connectivity, py::handle name) {
             const RobotModel robot = make_robot(name, radius, start, actuation_radius);
+            const BoolGrid g = checked_bool_grid(occupied, "robot '" + robot.name + "': occupied");
+            const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
-            return actuation::compute_actuation_map(g.view, robot, connectivity);
+            return actuation::compute_actuation_map(g.view, robot, k);
         },
         py::arg("occupied"), py::arg("radius"), py::arg("start"),
         py::arg("actuation_radius") = py::none(), py::arg("connectivity") = 8,
@@ -142,17 +158,26 @@ void bind_actuation(py::module_& m) {
 
     m.def(
         "actuation_maps",
-        [](py::handle occupied,
-           const std::vector<std::tuple<std::string, int, std::pair<int, int>, std::optional<int>>>&
-               robots,
-           int connectivity) {
+        [](py::handle occupied, py::handle robots, py::handle connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
-            std::vector<RobotModel> models;
-            for (const auto& [name, radius, start, act] : robots) {
-                models.push_back(make_robot(name, radius, start, act));
+            if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
+                throw RobotError("actuation_maps: robots must be a sequence of (name, radius, "
+                                 "start, actuation_radius) tuples, got " +
+                                 short_repr(robots));
             }
+            std::vector<RobotModel> models;
+            for (const py::handle entry : robots) {
+                if (!py::isinstance<py::tuple>(entry) || py::len(entry) != 4) {
+                    throw RobotError("actuation_maps: expected a (name, radius, start, "
+                                     "actuation_radius) tuple, got " +
+                                     short_repr(entry));
+                }
+                const auto t = py::reinterpret_borrow<py::tuple>(entry);
+                models.push_back(make_robot(t[0], t[1], t[2], t[3]));
+            }
+            const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
-            return actuation::compute_actuation_maps(g.view, models, connectivity);
+            return actuation::compute_actuation_maps(g.view, models, k);
         },
         py::arg("occupied"), py::arg("robots"), py::arg("connectivity") = 8);
 
@@ -226,11 +251,16 @@ void bind_actuation(py::module_& m) {
                 }
                 return out;
             })
-        .def("waypoint_name", &WaypointGrid::waypoint_name, py::arg("cell"),
-             "'wp_<cell row>_<cell col>'.")
+        .def(
+            "waypoint_name",
+            [](const WaypointGrid& w, py::handle cell) {
+                return w.waypoint_name(checked_int<GridError>(cell, "cell id"));
+            },
+            py::arg("cell"), "'wp_<cell row>_<cell col>'.")
         .def(
             "cell_bounds",
-            [](const WaypointGrid& w, std::int32_t cell) {
+            [](const WaypointGrid& w, py::handle cell_id) {
+                const int cell = checked_int<GridError>(cell_id, "cell id");
                 if (cell < 0 || cell >= w.cell_rows() * w.cell_cols()) {
                     throw GridError("cell id " + std::to_string(cell) + " outside the grid");
                 }
@@ -240,7 +270,8 @@ void bind_actuation(py::module_& m) {
             py::arg("cell"), "(r0, r1, c0, c1), half-open pixel bounds of a cell.")
         .def(
             "centre_pixel",
-            [](const WaypointGrid& w, std::int32_t cell) {
+            [](const WaypointGrid& w, py::handle cell_id) {
+                const int cell = checked_int<GridError>(cell_id, "cell id");
                 if (cell < 0 || cell >= w.cell_rows() * w.cell_cols()) {
                     throw GridError("cell id " + std::to_string(cell) + " outside the grid");
                 }
@@ -250,7 +281,9 @@ void bind_actuation(py::module_& m) {
             py::arg("cell"))
         .def(
             "cell_of_pixel",
-            [](const WaypointGrid& w, int row, int col) {
+            [](const WaypointGrid& w, py::handle row_value, py::handle col_value) {
+                const int row = checked_int<GridError>(row_value, "pixel row");
+                const int col = checked_int<GridError>(col_value, "pixel column");
                 if (row < 0 || row >= w.rows() || col < 0 || col >= w.cols()) {
                     throw GridError("pixel (" + std::to_string(row) + ", " + std::to_string(col) +
                                     ") outside the map");
@@ -267,18 +300,40 @@ void bind_actuation(py::module_& m) {
 
     m.def(
         "waypoint_grid",
-        [](py::handle occupied, const std::vector<const ActuationMap*>& maps, int spacing,
-           std::optional<std::vector<std::string>> names) {
+        [](py::handle occupied, py::handle map_list, py::handle spacing_value,
+           py::handle name_list) {
             const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid: occupied");
-            for (const auto* map : maps) {
-                if (map == nullptr) {
-                    throw GridError("waypoint_grid: maps must be ActuationMap objects, got None");
-                }
+            if (!py::isinstance<py::sequence>(map_list) || py::isinstance<py::str>(map_list)) {
+                throw GridError("waypoint_grid: maps must be a sequence of ActuationMap objects, "
+                                "got " +
+                                short_repr(map_list));
             }
-            const std::vector<std::string> renamed = names.value_or(std::vector<std::string>{});
-            if (names && names->size() != maps.size()) {
-                throw GridError("waypoint_grid: " + std::to_string(names->size()) + " names for " +
-                                std::to_string(maps.size()) + " maps");
+            std::vector<const ActuationMap*> maps;
+            for (const py::handle map : map_list) {
+                if (!py::isinstance<ActuationMap>(map)) {
+                    throw GridError("waypoint_grid: maps must be ActuationMap objects, got " +
+                                    short_repr(map));
+                }
+                maps.push_back(map.cast<const ActuationMap*>());
+            }
+            const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
+            std::vector<std::string> renamed;
+            if (!name_list.is_none()) {
+                if (!py::isinstance<py::sequence>(name_list) || py::isinstance<py::str>(name_list)) {
+                    throw GridError("waypoint_grid: names must be a sequence of strings, got " +
+                                    short_repr(name_list));
+                }
+                for (const py::handle name : name_list) {
+                    if (!py::isinstance<py::str>(name)) {
+                        throw GridError("waypoint_grid: names must be strings, got " +
+                                        short_repr(name));
+                    }
+                    renamed.push_back(name.cast<std::string>());
+                }
+                if (renamed.size() != maps.size()) {
+                    throw GridError("waypoint_grid: " + std::to_string(renamed.size()) +
+                                    " names for " + std::to_string(maps.size()) + " maps");
+                }
             }
             py::gil_scoped_release release;
             return actuation::build_waypoint_grid(g.view, maps, spacing, renamed);

@@ -1,6 +1,7 @@
 // Bindings of actmap::grid: OccupancyMap and map loading. Conversion only.
 
 #include "bind.hpp"
+#include "checked_args.hpp"
 
 #include "actmap/errors.hpp"
 #include "actmap/grid/map_loader.hpp"
@@ -51,15 +52,25 @@ void bind_grid(py::module_& m) {
                              "the lower-left corner); rows are image rows.")
         .def_static(
             "from_array",
-            [](py::handle occupied, double resolution, std::pair<double, double> origin) {
-                const BoolGrid g = checked_bool_grid(occupied, "OccupancyMap.from_array");
+            [](py::handle occupied, py::handle resolution, py::handle origin) {
+                const std::string what = "OccupancyMap.from_array";
+                const BoolGrid g = checked_bool_grid(occupied, what);
+                const double res = checked_double<MapError>(resolution, what + ": resolution");
+                if (!py::isinstance<py::sequence>(origin) || py::isinstance<py::str>(origin) ||
+                    py::len(origin) != 2) {
+                    throw MapError(what + ": origin must be an (x, y) pair, got " +
+                                   short_repr(origin));
+                }
+                const auto xy = py::reinterpret_borrow<py::sequence>(origin);
+                const double ox = checked_double<MapError>(xy[0], what + ": origin x");
+                const double oy = checked_double<MapError>(xy[1], what + ": origin y");
                 std::vector<std::uint8_t> cells(g.view.size());
                 std::memcpy(cells.data(), g.view.data, cells.size());
-                return OccupancyMap(g.view.rows, g.view.cols, std::move(cells), resolution,
-                                    origin.first, origin.second, "array");
+                return OccupancyMap(g.view.rows, g.view.cols, std::move(cells), res, ox, oy,
+                                    "array");
             },
             py::arg("occupied"), py::arg("resolution") = 1.0,
-            py::arg("origin") = std::make_pair(0.0, 0.0),
+            py::arg("origin") = py::make_tuple(0.0, 0.0),
             "An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle).")
         .def_property_readonly(
             "occupied",
@@ -80,8 +91,11 @@ void bind_grid(py::module_& m) {
         .def_property_readonly("source", &OccupancyMap::source, "File path, or 'array'.")
         .def(
             "world_to_pixel",
-            [](const OccupancyMap& map, double x, double y) {
-                const auto [row, col] = map.world_to_pixel(x, y);
+            [](const OccupancyMap& map, py::handle x, py::handle y) {
+                // Non-finite values pass here; the map refuses them naming its source.
+                const auto [row, col] =
+                    map.world_to_pixel(checked_double<MapError>(x, "world_to_pixel: x", true),
+                                       checked_double<MapError>(y, "world_to_pixel: y", true));
                 return py::make_tuple(row, col);
             },
             py::arg("x"), py::arg("y"),
@@ -89,8 +103,11 @@ void bind_grid(py::module_& m) {
             "row = H - 1 - floor((y - oy) / res). May lie outside the map.")
         .def(
             "pixel_to_world",
-            [](const OccupancyMap& map, long long row, long long col) {
-                const auto [x, y] = map.pixel_to_world(row, col);
+            [](const OccupancyMap& map, py::handle row, py::handle col) {
+                constexpr long long limit = 1LL << 62;
+                const auto [x, y] = map.pixel_to_world(
+                    checked_integer<MapError>(row, "pixel_to_world: row", -limit, limit),
+                    checked_integer<MapError>(col, "pixel_to_world: col", -limit, limit));
                 return py::make_tuple(x, y);
             },
             py::arg("row"), py::arg("col"), "World (x, y) of the centre of pixel (row, col).")
@@ -105,13 +122,27 @@ void bind_grid(py::module_& m) {
 
     m.def(
         "load_map",
-        [](const std::string& path, std::optional<double> resolution,
-           std::optional<double> threshold) {
+        [](py::handle path, py::handle resolution, py::handle threshold) {
+            if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__")) {
+                throw MapError("load_map: path must be a file path (str or os.PathLike), got " +
+                               short_repr(path));
+            }
+            const py::object text = py::module_::import("os").attr("fspath")(path);
+            if (!py::isinstance<py::str>(text)) {
+                throw MapError("load_map: path must be a str path, got " + short_repr(text));
+            }
+            const std::string file = text.cast<std::string>();
             grid::LoadOptions options;
-            options.resolution = resolution;
-            options.threshold = threshold;
+            // Out-of-range values pass to the loader, which refuses them naming the file.
+            if (!resolution.is_none()) {
+                options.resolution =
+                    checked_double<MapError>(resolution, file + ": resolution", true);
+            }
+            if (!threshold.is_none()) {
+                options.threshold = checked_double<MapError>(threshold, file + ": threshold", true);
+            }
             py::gil_scoped_release release;
-            return grid::load_occupancy_map(path, options);
+            return grid::load_occupancy_map(file, options);
         },
         py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
         "Loads an image, ROS map_server yaml or Moving AI .map file.");
