@@ -19,11 +19,19 @@ Lengths in metres become pixels as ``round(metres / resolution)``, rounding halv
 Everything is checked when the file is read, before any work: missing or mistyped keys, a map
 file that does not exist, duplicate robot names. ``Scenario.robot_pixels`` checks each start
 against the loaded map (inside the image, not on an obstacle).
+
+The YAML is read strictly, since a scenario may come from anyone: at most 1 MiB, no anchors or
+aliases (an alias bomb expands a small file into gigabytes), no duplicate keys (the last would
+win silently), nesting at most 32 levels deep. Floats in exponent form without a dot (``1e7``),
+strings in YAML 1.1, are read as numbers, as YAML 1.2 does. ``name`` becomes the PDDL problem
+name and a folder name, so it follows the PDDL rule (a letter, then letters, digits, ``_`` or
+``-``; at most 128 characters): no separators, no ``..``, never an absolute path.
 """
 
 from __future__ import annotations
 
 import math
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,7 +43,13 @@ import yaml
 from ._errors import InputError
 
 __all__ = ["ScenarioError", "RobotSpec", "PixelRobot", "Scenario", "load_scenario",
-           "metres_to_pixels"]
+           "metres_to_pixels", "check_name", "MAX_SCENARIO_BYTES"]
+
+MAX_SCENARIO_BYTES = 1 << 20
+_MAX_DEPTH = 32
+_MAX_NAME = 128
+_MAX_ROBOTS = 1000
+_INT32_MAX = 2**31 - 1
 
 
 class ScenarioError(InputError):
@@ -63,14 +77,46 @@ class PixelRobot:
 
 
 def metres_to_pixels(metres: float, resolution: float) -> int:
-    """``round(metres / resolution)``, halves up, robust to binary fractions (0.6/0.1 -> 6)."""
-    return int(math.floor(metres / resolution + 0.5))
+    """``round(metres / resolution)``, halves up, robust to binary fractions (0.6/0.1 -> 6).
+    A quotient that is not finite (a huge length over a tiny resolution) raises ScenarioError."""
+    pixels = metres / resolution + 0.5
+    if not math.isfinite(pixels):
+        raise ScenarioError(f"{metres} m at {resolution} m/px is not a finite number of pixels")
+    return int(math.floor(pixels))
+
+
+_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
+_IMAGE_SUFFIXES = {".png", ".pgm", ".ppm", ".bmp", ".jpg", ".jpeg", ".tif", ".tiff"}
+_ROS_SUFFIXES = {".yaml", ".yml"}
+
+
+def check_name(value: Any, what: str) -> str:
+    """``value`` if it is a usable name (see the module docstring), else ScenarioError naming
+    ``what``. Names become PDDL objects and file or folder names, so this is what keeps a
+    scenario's writes inside its output folder."""
+    if not isinstance(value, str) or not value:
+        raise ScenarioError(f"{what} must be a non-empty string, got {_short(value)}")
+    if len(value) > _MAX_NAME:
+        raise ScenarioError(f"{what} is {len(value)} characters long (at most {_MAX_NAME})")
+    if not _NAME.fullmatch(value):
+        raise ScenarioError(
+            f"{what} = {_short(value)}: start with a letter, then use letters, digits, '_' or "
+            "'-' (it becomes a PDDL name and a file name: no '/', '\\', '.' or spaces)"
+        )
+    return value
+
+
+def _short(value: Any, limit: int = 60) -> str:
+    """``repr(value)``, cut: hostile values can be megabytes long."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 5] + "...'" + f" ({len(text)} chars)"
 
 
 @dataclass(frozen=True)
 class Scenario:
     """A checked scenario. ``map_path`` is absolute; ``resolution`` is None for ROS/.map files
-    that carry their own (then the loaded map's resolution is used)."""
+    that carry their own (then the loaded map's resolution is used). ``name`` must pass
+    ``check_name`` (it names the problem and the output folder)."""
 
     name: str
     map_path: Path
@@ -79,60 +125,88 @@ class Scenario:
     robots: tuple[RobotSpec, ...]
     source: Path | None = None
 
+    def __post_init__(self) -> None:
+        where = str(self.source) if self.source else "scenario"
+        check_name(self.name, f"{where}: key 'name'")
+
     def load_map(self) -> Any:
-        """The occupancy map, with the scenario's resolution for plain images."""
+        """The occupancy map, with the scenario's resolution for plain images and Moving AI
+        maps. A ROS map yaml carries its own resolution: a scenario ``resolution`` that differs
+        from it is refused (it would silently rescale every radius and start)."""
         from .occupancy import load_map
 
-        occupancy = load_map(self.map_path, resolution=self.resolution)
+        is_ros = self.map_path.suffix.lower() in _ROS_SUFFIXES
+        occupancy = load_map(self.map_path, resolution=None if is_ros else self.resolution)
         if self.resolution is not None and not math.isclose(
             occupancy.resolution, self.resolution, rel_tol=1e-9
         ):
             raise ScenarioError(
-                f"{self._where()}: key 'resolution' is {self.resolution} but the map "
-                f"{self.map_path} says {occupancy.resolution}"
+                f"{self._where()}: key 'resolution' is {self.resolution} m/px but the map "
+                f"{self.map_path} says {occupancy.resolution} m/px (drop the key, or make them "
+                "agree)"
             )
         return occupancy
 
     def robot_pixels(self, occupancy: Any) -> list[PixelRobot]:
         """Robots converted to pixels on ``occupancy``; a start outside the image or on an
-        obstacle raises ScenarioError naming the robot."""
+        obstacle, or a radius beyond 2^31 - 1 px, raises ScenarioError naming the robot."""
         res = float(occupancy.resolution)
         occupied = np.asarray(occupancy.occupied)
         rows, cols = occupied.shape
         out = []
-        for robot in self.robots:
-            row, col = occupancy.world_to_pixel(*robot.start)
+        for index, robot in enumerate(self.robots):
+            who = f"{self._where()}: robot '{robot.name}'"
+            try:
+                row, col = occupancy.world_to_pixel(*robot.start)
+            except InputError as err:
+                raise ScenarioError(f"{who}: key 'robots[{index}].start': {err}") from None
             if not (0 <= row < rows and 0 <= col < cols):
                 raise ScenarioError(
-                    f"{self._where()}: robot '{robot.name}': start {list(robot.start)} m is "
-                    f"pixel (row {row}, col {col}), outside the {cols} x {rows} px map"
+                    f"{who}: start {list(robot.start)} m is pixel (row {row}, col {col}), "
+                    f"outside the {cols} x {rows} px map"
                 )
             if occupied[row, col]:
                 raise ScenarioError(
-                    f"{self._where()}: robot '{robot.name}': start {list(robot.start)} m is "
-                    f"pixel (row {row}, col {col}), inside an obstacle"
+                    f"{who}: start {list(robot.start)} m is pixel (row {row}, col {col}), "
+                    "inside an obstacle"
                 )
-            out.append(PixelRobot(robot.name, metres_to_pixels(robot.radius, res),
-                                  metres_to_pixels(robot.actuation_radius, res), (row, col)))
+            radii = []
+            for key, metres in (("radius", robot.radius),
+                                ("actuation_radius", robot.actuation_radius)):
+                try:
+                    pixels = metres_to_pixels(metres, res)
+                except ScenarioError as err:
+                    raise ScenarioError(f"{who}: key 'robots[{index}].{key}': {err}") from None
+                if pixels > _INT32_MAX:
+                    raise ScenarioError(
+                        f"{who}: key 'robots[{index}].{key}': {metres} m at {res} m/px is "
+                        f"beyond the largest radius ({_INT32_MAX} px)")
+                radii.append(pixels)
+            out.append(PixelRobot(robot.name, radii[0], radii[1], (row, col)))
         return out
 
     def _where(self) -> str:
         return str(self.source) if self.source else f"scenario '{self.name}'"
 
 
-_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
-_IMAGE_SUFFIXES = {".png", ".pgm", ".ppm", ".bmp", ".jpg", ".jpeg", ".tif", ".tiff"}
-
-
 def _number(where: str, key: str, value: Any, *, positive: bool, integer: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise ScenarioError(f"{where}: key '{key}' must be a number, got {value!r}")
-    if integer and not float(value).is_integer():
-        raise ScenarioError(f"{where}: key '{key}' must be an integer, got {value!r}")
-    if not math.isfinite(value) or (value <= 0 if positive else value < 0):
+        hint = ""
+        if isinstance(value, str) and _LOOSE_NUMBER.fullmatch(value.strip()):
+            hint = " (a number in quotes is a string)"
+        raise ScenarioError(f"{where}: key '{key}' must be a number, got {_short(value)}{hint}")
+    try:
+        number = float(value)
+    except OverflowError:  # a YAML integer with hundreds of digits
+        number = math.inf
+    if not math.isfinite(number):
+        raise ScenarioError(f"{where}: key '{key}' must be a finite number, got {_short(value)}")
+    if integer and not number.is_integer():
+        raise ScenarioError(f"{where}: key '{key}' must be an integer, got {_short(value)}")
+    if number <= 0 if positive else number < 0:
         bound = "> 0" if positive else ">= 0"
-        raise ScenarioError(f"{where}: key '{key}' must be {bound}, got {value!r}")
-    return float(value)
+        raise ScenarioError(f"{where}: key '{key}' must be {bound}, got {_short(value)}")
+    return number
 
 
 def _robot(where: str, index: int, entry: Any) -> RobotSpec:
@@ -143,39 +217,139 @@ def _robot(where: str, index: int, entry: Any) -> RobotSpec:
         if required not in entry:
             raise ScenarioError(f"{where}: key '{key}.{required}' is missing")
     name = entry["name"]
-    if not isinstance(name, (str, int)) or isinstance(name, bool) or str(name) == "":
-        raise ScenarioError(f"{where}: key '{key}.name' must be a non-empty string")
-    name = str(name)
-    if not _NAME.fullmatch(name):
-        raise ScenarioError(
-            f"{where}: key '{key}.name' = {name!r}: start with a letter, then use letters, "
-            "digits, '_' or '-' (it becomes a PDDL object and a file name)"
-        )
+    if isinstance(name, int) and not isinstance(name, bool):
+        name = str(name)  # "1r" style names are refused below with the naming rule
+    name = check_name(name, f"{where}: key '{key}.name'")
     radius = _number(where, f"{key}.radius", entry["radius"], positive=False)
     act = entry.get("actuation_radius", radius)
     act = _number(where, f"{key}.actuation_radius", act, positive=False)
     start = entry["start"]
-    if (
-        not isinstance(start, (list, tuple))
-        or len(start) != 2
-        or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in start)
-    ):
-        raise ScenarioError(f"{where}: key '{key}.start' must be [x, y] in metres, got {start!r}")
-    return RobotSpec(name, radius, act, (float(start[0]), float(start[1])))
+    if not isinstance(start, (list, tuple)) or len(start) != 2:
+        raise ScenarioError(
+            f"{where}: robot '{name}': key '{key}.start' must be [x, y] in metres, got "
+            f"{_short(start)}")
+    xy = tuple(_coordinate(where, f"{key}.start", name, v) for v in start)
+    return RobotSpec(name, radius, act, (xy[0], xy[1]))
+
+
+def _coordinate(where: str, key: str, robot: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ScenarioError(
+            f"{where}: robot '{robot}': key '{key}' must be [x, y] in metres, got {_short(value)}")
+    try:
+        number = float(value)
+    except OverflowError:
+        number = math.inf
+    if not math.isfinite(number):
+        raise ScenarioError(
+            f"{where}: robot '{robot}': key '{key}' must hold finite numbers, got {_short(value)}")
+    return number
+
+
+# YAML 1.2's float forms that YAML 1.1 (PyYAML) reads as strings: no dot before the exponent.
+_EXPONENT_FLOAT = re.compile(
+    r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9][0-9_]*)[eE][-+]?[0-9]+$")
+_LOOSE_NUMBER = re.compile(r"[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?")
+
+
+class _StrictLoader(yaml.SafeLoader):
+    """PyYAML's SafeLoader without its dangerous or silent parts (module docstring)."""
+
+    def __init__(self, stream: str) -> None:
+        super().__init__(stream)
+        self._depth = 0
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        event = self.peek_event()
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None) is not None:
+            raise yaml.composer.ComposerError(
+                None, None, "anchors and aliases are not allowed in a scenario file",
+                event.start_mark)
+        self._depth += 1
+        try:
+            if self._depth > _MAX_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nested more than {_MAX_DEPTH} levels deep", event.start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> Any:
+        seen: set[Any] = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            try:
+                duplicate = key in seen
+                seen.add(key)
+            except TypeError:  # unhashable: the base class reports it
+                continue
+            if duplicate:
+                raise yaml.constructor.ConstructorError(
+                    "while reading a mapping", node.start_mark,
+                    f"duplicate key {_short(key)} (the last one would win silently)",
+                    key_node.start_mark)
+        return super().construct_mapping(node, deep=deep)
+
+
+_StrictLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+0123456789."))
+
+
+def _yaml_error(where: str, err: yaml.YAMLError) -> ScenarioError:
+    """``file:line:col: problem`` for PyYAML's marked errors."""
+    mark = getattr(err, "problem_mark", None)
+    problem = getattr(err, "problem", None)
+    if mark is not None and problem:
+        context = getattr(err, "context", None)
+        text = f"{problem} ({context})" if context else problem
+        return ScenarioError(f"{where}:{mark.line + 1}:{mark.column + 1}: not valid YAML: {text}")
+    return ScenarioError(f"{where}: not valid YAML: {err}")
+
+
+def _read_yaml(source: Path, where: str) -> Any:
+    try:
+        with source.open("rb") as f:
+            raw = f.read(MAX_SCENARIO_BYTES + 1)
+    except OSError as err:
+        raise ScenarioError(f"{where}: cannot read the scenario file: {err}") from err
+    if len(raw) > MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{where}: scenario file larger than the {MAX_SCENARIO_BYTES} byte "
+                            "limit (1 MiB)")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ScenarioError(f"{where}: cannot read the scenario file: not UTF-8 text ({err})"
+                            ) from None
+    loader = _StrictLoader(text)
+    try:
+        return loader.get_single_data()
+    except yaml.YAMLError as err:
+        raise _yaml_error(where, err) from None
+    except RecursionError:
+        raise ScenarioError(f"{where}: not valid YAML: nested too deeply") from None
+    finally:
+        loader.dispose()
+
+
+def _default_name(source: Path) -> str:
+    """The file's stem made a valid name: other characters become '-', a leading non-letter
+    gets an 's-' prefix, and the length is capped."""
+    name = re.sub(r"[^A-Za-z0-9_-]", "-", source.stem)[:_MAX_NAME - 2] or "scenario"
+    return name if name[0].isalpha() and name[0].isascii() else f"s-{name}"
 
 
 def load_scenario(path: str | Path) -> Scenario:
     """Reads and checks a scenario file (see the module docstring for the format)."""
+    if not isinstance(path, (str, os.PathLike)):
+        raise ScenarioError(f"scenario: expected a file path, got {_short(path)}")
     source = Path(path)
     where = str(source)
-    if not source.is_file():
-        raise ScenarioError(f"{where}: scenario file does not exist")
     try:
-        data = yaml.safe_load(source.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as err:
-        raise ScenarioError(f"{where}: cannot read the scenario file: {err}") from err
-    except yaml.YAMLError as err:
-        raise ScenarioError(f"{where}: not valid YAML: {err}") from err
+        if not source.is_file():
+            raise ScenarioError(f"{where}: scenario file does not exist")
+    except (OSError, ValueError) as err:  # a name too long, an embedded NUL byte
+        raise ScenarioError(f"{_short(where)}: not a usable file path: {err}") from None
+    data = _read_yaml(source, where)
     if not isinstance(data, dict):
         raise ScenarioError(
             f"{where}: expected a mapping with keys name, map, waypoint_spacing, robots")
@@ -183,11 +357,16 @@ def load_scenario(path: str | Path) -> Scenario:
         if required not in data:
             raise ScenarioError(f"{where}: key '{required}' is missing")
 
-    name = str(data.get("name") or source.stem)
+    name = data["name"] if data.get("name") is not None else _default_name(source)
+    name = check_name(name, f"{where}: key 'name'")
     if not isinstance(data["map"], str) or not data["map"]:
         raise ScenarioError(f"{where}: key 'map' must be a file path")
-    map_path = (source.parent / data["map"]).resolve()
-    if not map_path.is_file():
+    try:
+        map_path = (source.parent / data["map"]).resolve()
+        map_exists = map_path.is_file()
+    except (OSError, ValueError, RuntimeError) as err:
+        raise ScenarioError(f"{where}: key 'map': not a usable file path: {err}") from None
+    if not map_exists:
         raise ScenarioError(f"{where}: key 'map': map file {map_path} does not exist")
 
     resolution = data.get("resolution")
@@ -198,11 +377,17 @@ def load_scenario(path: str | Path) -> Scenario:
             f"{where}: key 'resolution' is missing: it is required for image maps ({map_path.name})"
         )
 
-    spacing = int(_number(where, "waypoint_spacing", data["waypoint_spacing"], positive=True,
-                          integer=True))
+    spacing = _number(where, "waypoint_spacing", data["waypoint_spacing"], positive=True,
+                      integer=True)
+    if spacing > _INT32_MAX:
+        raise ScenarioError(f"{where}: key 'waypoint_spacing' must be at most {_INT32_MAX} px, "
+                            f"got {_short(data['waypoint_spacing'])}")
     robots_data = data["robots"]
     if not isinstance(robots_data, list) or not robots_data:
         raise ScenarioError(f"{where}: key 'robots' must be a non-empty list")
+    if len(robots_data) > _MAX_ROBOTS:
+        raise ScenarioError(f"{where}: key 'robots' lists {len(robots_data)} robots (at most "
+                            f"{_MAX_ROBOTS})")
     robots = tuple(_robot(where, i, entry) for i, entry in enumerate(robots_data))
     seen: set[str] = set()
     for robot in robots:
@@ -210,4 +395,4 @@ def load_scenario(path: str | Path) -> Scenario:
         if robot.name.lower() in seen:
             raise ScenarioError(f"{where}: key 'robots': duplicate robot name '{robot.name}'")
         seen.add(robot.name.lower())
-    return Scenario(name, map_path, resolution, spacing, robots, source.resolve())
+    return Scenario(name, map_path, resolution, int(spacing), robots, source.resolve())
