@@ -17,7 +17,7 @@ buffers owned by the returned C++ object (no copies); computing releases the GIL
 from __future__ import annotations
 
 import operator
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,13 +30,21 @@ from .occupancy import OccupancyMap
 __all__ = ["ActuationMap", "RobotModel", "actuation_map", "actuation_maps"]
 
 
+_INT32 = (-(2**31), 2**31 - 1)  # pixels and radii are 32-bit ints in the native core
+
+
 def _as_int(value: Any, what: str, who: str) -> int:
     if isinstance(value, bool):
         raise RobotError(f"robot '{who}': {what} must be an integer, got {value!r}")
     try:
-        return operator.index(value)
+        number = operator.index(value)
     except TypeError:
-        raise RobotError(f"robot '{who}': {what} must be an integer, got {value!r}") from None
+        raise RobotError(f"robot '{who}': {what} must be an integer, got {value!r:.60}") from None
+    if not _INT32[0] <= number <= _INT32[1]:
+        shown = str(number) if abs(number) < 10**30 else f"{str(number)[:20]}... "
+        raise RobotError(f"robot '{who}': {what} {shown} is out of range [{_INT32[0]}, "
+                         f"{_INT32[1]}]")
+    return number
 
 
 def _as_start(value: Any, who: str) -> tuple[int, int]:
@@ -93,7 +101,7 @@ def actuation_map(
         RobotError: radius < 0 or larger than the map, start outside the image, on an obstacle
             or outside C_free, connectivity not 4 or 8 (the message names the robot).
     """
-    robot = RobotModel(name, radius, tuple(start), actuation_radius)  # type: ignore[arg-type]
+    robot = RobotModel(name, radius, start, actuation_radius)  # type: ignore[arg-type]
     return _actuation_map(
         _grid(occupied),
         robot.radius,
@@ -136,6 +144,8 @@ def actuation_maps(
     the order of ``robots`` (each an :class:`RobotModel`, a mapping or a tuple: see
     ``_as_model``). Duplicate names are a :class:`RobotError`; the first failing robot's error
     is raised after all threads finished."""
+    if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
+        raise RobotError(f"actuation_maps: robots must be a sequence of robots, got {robots!r:.60}")
     models = [_as_model(i, robot) for i, robot in enumerate(robots)]
     seen: set[str] = set()
     for robot in models:

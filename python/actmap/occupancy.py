@@ -8,10 +8,12 @@ a pixel's world point is its centre.
 
 from __future__ import annotations
 
+import numbers
 import os
 
 from ._core import OccupancyMap
 from ._core import load_map as _load_map
+from ._errors import MapError
 
 __all__ = ["OccupancyMap", "load_map"]
 
@@ -34,6 +36,19 @@ def load_map(
 
     Raises:
         MapError: missing or unreadable file, unknown format, empty image, malformed yaml or
-            ``.map`` (the message names the file and the line or key).
+            ``.map``, a path or option of the wrong type (the message names the file and the
+            line or key).
     """
-    return _load_map(os.fspath(path), resolution, threshold)
+    if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
+        raise MapError(f"load_map: path must be a file path (str or os.PathLike), got {path!r:.60}")
+    try:
+        file = os.fspath(path)
+    except TypeError as err:  # an os.PathLike whose __fspath__ returns bytes or nonsense
+        raise MapError(f"load_map: path {path!r:.60} is not a usable file path: {err}") from None
+    if not isinstance(file, str):
+        raise MapError(f"load_map: path must be a str path, got {file!r:.60}")
+    for key, value in (("resolution", resolution), ("threshold", threshold)):
+        if value is not None and (isinstance(value, bool)
+                                  or not isinstance(value, (int, float, numbers.Real))):
+            raise MapError(f"{file}: {key} must be a number, got {value!r:.60}")
+    return _load_map(file, resolution, threshold)

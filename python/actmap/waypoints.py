@@ -24,7 +24,8 @@ cell, since L is k-connected and k-neighbouring pixels lie in equal or k-neighbo
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import operator
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 from ._core import ActuationMap, RobotCells, WaypointGrid
@@ -33,6 +34,8 @@ from ._errors import GridError
 from .occupancy import OccupancyMap
 
 __all__ = ["RobotCells", "WaypointGrid", "waypoint_grid"]
+
+_INT32_MAX = 2**31 - 1
 
 
 def waypoint_grid(
@@ -51,17 +54,36 @@ def waypoint_grid(
     (:class:`RobotCells` in map order) and ``waypoint_name(cell) -> "wp_<row>_<col>"``.
 
     Raises:
-        GridError: spacing < 1, wrong number of names, maps that are not ActuationMap objects.
+        GridError: spacing not an integer in [1, 2^31 - 1 - H * W], wrong number of names,
+            maps that are not ActuationMap objects.
         MapError: a map's shape differs from ``occupied``.
         RobotError: duplicate robot names.
     """
+    try:
+        spacing = operator.index(spacing) if not isinstance(spacing, bool) else spacing
+    except TypeError:
+        pass
     if isinstance(spacing, bool) or not isinstance(spacing, int):
-        raise GridError(f"waypoint spacing must be an integer, got {spacing!r}")
+        raise GridError(f"waypoint spacing must be an integer, got {spacing!r:.60}")
     if spacing < 1:
         raise GridError(f"waypoint spacing must be >= 1 px, got {spacing}")
+    if spacing > _INT32_MAX:
+        raise GridError(f"waypoint spacing {spacing:.6g} px is out of range (at most "
+                        f"{_INT32_MAX}, and pixels + spacing must stay below 2^31)")
     grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
-    maps = list(maps)
+    maps = _as_list(maps, "maps")
     for m in maps:
         if not isinstance(m, ActuationMap):
-            raise GridError(f"waypoint_grid: maps must be ActuationMap objects, got {m!r}")
-    return _waypoint_grid(grid, maps, spacing, None if names is None else list(names))
+            raise GridError(f"waypoint_grid: maps must be ActuationMap objects, got {m!r:.60}")
+    if names is not None:
+        names = _as_list(names, "names")
+        for name in names:
+            if not isinstance(name, str):
+                raise GridError(f"waypoint_grid: names must be strings, got {name!r:.60}")
+    return _waypoint_grid(grid, maps, spacing, names)
+
+
+def _as_list(values: Any, what: str) -> list[Any]:
+    if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
+        raise GridError(f"waypoint_grid: {what} must be a sequence, got {values!r:.60}")
+    return list(values)
