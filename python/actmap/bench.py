@@ -13,6 +13,7 @@ Validation and merge are reported in their own columns (the paper folds VAL into
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import io
 import json
@@ -56,6 +57,9 @@ def run_one(scenario: str | Path, config: str, time_limit: float, workdir: Path)
     except subprocess.TimeoutExpired:
         return row | {"status": "timeout", "wall": time.perf_counter() - t0}
     row["wall"] = time.perf_counter() - t0
+    # A failed run over a valid earlier one writes to <out>.failed; the summary says where.
+    with contextlib.suppress(ValueError, KeyError, TypeError, IndexError):
+        out = Path(json.loads(proc.stdout.strip().splitlines()[-1])["out"])
     report_path = out / "report.json"
     if not report_path.is_file():
         message = proc.stderr.strip().splitlines()[-1:] or [f"exit {proc.returncode}"]

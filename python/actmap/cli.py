@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import time
 from collections.abc import Sequence
@@ -38,15 +39,31 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
     progress = _Progress(args.quiet)
     scenario = load_scenario(args.scenario)
-    out = Path(args.out) if args.out else Path("out") / scenario.name
+    out = Path(args.out) if args.out else _default_out(scenario.name)
     config = MapmConfig(strategy=args.strategy, costs=args.costs, centralized=args.centralized,
                         time_limit=args.time_limit, improve=not args.no_improve)
-    result = plan_scenario(scenario, config=config, progress=progress, out_dir=out)
+    result = plan_scenario(scenario, config=config, progress=progress, out_dir=out,
+                           force=args.force)
     summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals")}
+    # Includes writing the output folder (report.json's "times_include" says what it covers).
     summary["total_time_s"] = round(result.report["times"]["total"], 3)
-    summary["out"] = str(out)
+    summary["out"] = str(result.out_dir)
+    if result.out_dir is not None and result.out_dir != Path(os.path.abspath(out)):
+        print(f"actmap run: the run failed; the valid earlier output in {out} is kept, this "
+              f"run's report is in {result.out_dir}", file=sys.stderr)
     print(json.dumps(summary))
     return 0 if result.report["valid"] else 1
+
+
+def _default_out(name: str) -> Path:
+    """``out/<name>``. Scenario names are checked to be plain names (``scenario.check_name``:
+    no separators, no ``..``); this checks the result once more, since a path derived from a
+    file's content must never leave the output root."""
+    root = Path("out")
+    out = root / name
+    if out.parent != root or os.path.isabs(name) or name in ("", ".", ".."):
+        raise InputError(f"scenario name {name!r:.60} does not make a folder name under {root}/")
+    return out
 
 
 def _cmd_actuation(args: argparse.Namespace) -> int:
@@ -54,8 +71,8 @@ def _cmd_actuation(args: argparse.Namespace) -> int:
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    out = Path(args.out) if args.out else Path("out") / f"{scenario.name}-actuation"
-    summary = write_actuation_summary(scenario, out)
+    out = Path(args.out) if args.out else _default_out(f"{scenario.name}-actuation")
+    summary = write_actuation_summary(scenario, out, force=args.force)
     print(json.dumps({"out": str(out), "goals": summary["goals"],
                       "unfeasible_goals": len(summary["unfeasible_goals"])}))
     return 0
@@ -74,6 +91,10 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     run_bench(scenarios, configs, out_dir=Path(args.out), time_limit=args.time_limit,
               progress=_Progress(args.quiet))
     return 0
+
+
+_FORCE_HELP = ("write into a non-empty folder that is not an earlier actmap output: actmap's "
+               "files replace same-named ones, everything else in it stays")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -99,14 +120,19 @@ def _parser() -> argparse.ArgumentParser:
                      "without re-ordering its stops on the cell graph")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",
                      help="wall-clock limit in seconds for each search")
-    run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>)")
+    run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>); "
+                     "an existing one is replaced only when it holds an earlier actmap output, "
+                     "and a failed run never replaces a valid one (it goes to DIR.failed)")
+    run.add_argument("--force", action="store_true", help=_FORCE_HELP)
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
     run.set_defaults(func=_cmd_run)
 
     act = sub.add_parser("actuation", help="actuation maps and estimated costs only: "
                          "writes map.png and summary.json")
     act.add_argument("scenario", help="scenario YAML file")
-    act.add_argument("--out", metavar="DIR", help="output folder")
+    act.add_argument("--out", metavar="DIR",
+                     help="output folder (default: out/<scenario name>-actuation)")
+    act.add_argument("--force", action="store_true", help=_FORCE_HELP)
     act.set_defaults(func=_cmd_actuation)
 
     bench = sub.add_parser("bench", help="run the paper's configurations and write its Tables "
@@ -130,6 +156,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as err:
         print(f"actmap {args.command}: error: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print(f"actmap {args.command}: interrupted (no unfinished output folder is left)",
+              file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -20,6 +20,7 @@ from __future__ import annotations
 import contextlib
 import gc
 import json
+import os
 import platform
 import time
 from collections.abc import Callable, Iterator
@@ -39,7 +40,7 @@ from .coverage import coverage_task, single_robot_problem
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
-from .scenario import PixelRobot, Scenario, load_scenario
+from .scenario import PixelRobot, Scenario, ScenarioError, load_scenario
 from .tour import improve_plan
 from .waypoints import waypoint_grid
 
@@ -50,6 +51,18 @@ COST_SOURCES = ("am", "task", "relaxed", "hadd")
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 
 Progress = Callable[[str, str], None]
+
+# What report.json's times measure (written next to them, so that a figure is never read as
+# more or less than it is).
+_TIMES_INCLUDE = {
+    "total": "wall clock of plan_scenario from its call: reading the scenario and map, every "
+             "stage below, and writing the output folder (all files but report.json itself, and "
+             "the final move into place); no interpreter start",
+    "write": "writing the output folder's files (all but report.json)",
+    "stages": "map_load, actuation_maps, waypoint_grid, task_generation, assignment, planning "
+              "(parsing, grounding and search), improvement, merge, validation, parallelisation: "
+              "wall clock of each",
+}
 
 
 def _silent(stage: str, detail: str = "") -> None:
@@ -112,6 +125,9 @@ class MapmResult:
     maps: list[Any] = field(repr=False)
     occupancy: Any = field(repr=False)
     robots: list[PixelRobot] = field(repr=False)
+    #: Where the run's folder was written (None until written): the ``out_dir`` asked for, or
+    #: ``<out_dir>.failed`` when a failed run met a valid earlier output there.
+    out_dir: Path | None = field(default=None, repr=False)
 
     @property
     def valid(self) -> bool:
@@ -129,13 +145,20 @@ class MapmResult:
         """``step: (action ...)`` lines, steps from 0 (empty for an invalid plan)."""
         return self.parallel_plan.lines(self.plan) if self.parallel_plan else []
 
-    def write(self, out_dir: str | Path) -> Path:
-        """Writes the run's folder atomically (see ``output_dir``)."""
-        with StagedOutput(out_dir) as out:
-            self._write_into(out.path)
-            return out.commit()
+    def write(self, out_dir: str | Path, *, force: bool = False) -> Path:
+        """Writes the run's folder atomically and returns where it went (see ``output_dir``:
+        someone else's non-empty folder is refused unless ``force``; a failed run never
+        replaces a valid earlier output, it goes to ``<out_dir>.failed``). The time taken is
+        added to ``report["times"]["write"]`` and ``["total"]``."""
+        with StagedOutput(out_dir, force=force) as out:
+            self._write_into(out.path, time.perf_counter() - self.report["times"]["total"])
+            self.out_dir = out.commit(valid=self.valid)
+        return self.out_dir
 
-    def _write_into(self, folder: Path) -> None:
+    def _write_into(self, folder: Path, started: float) -> None:
+        """Writes every file; report.json last, so that its times include the writing of the
+        others (``started`` is the perf_counter value the run's total counts from)."""
+        t_write = time.perf_counter()
         (folder / "domain.pddl").write_text(self.domain)
         (folder / "problem.pddl").write_text(self.problem)
         agents = folder / "agents"
@@ -146,9 +169,14 @@ class MapmResult:
             (folder / "plan.txt").write_text(_ipc_plan(self.plan))
             (folder / "parallel_plan.txt").write_text(
                 "".join(line + "\n" for line in self.parallel_plan_lines()))
-        (folder / "report.json").write_text(json.dumps(self.report, indent=2) + "\n")
         render_map(folder / "map.png", self.occupancy.occupied, self._layers(),
                    [tuple(p) for p in self._unfeasible_pixels()])
+        times = self.report["times"]
+        now = time.perf_counter()
+        times["write"] = times.get("write", 0.0) + now - t_write
+        times["total"] = now - started
+        self.report["times_include"] = _TIMES_INCLUDE
+        (folder / "report.json").write_text(json.dumps(self.report, indent=2) + "\n")
 
     def _unfeasible_pixels(self) -> list[list[int]]:
         return [self.report["waypoints"][name] for name in self.report["unfeasible_goals"]]
@@ -222,14 +250,23 @@ def plan_scenario(
     improve: bool | None = None,
     progress: Progress | None = None,
     out_dir: str | Path | None = None,
+    force: bool = False,
 ) -> MapmResult:
     """Runs MAPM on ``scenario`` (a Scenario or a scenario file).
 
     Keyword arguments override ``config``. With ``out_dir`` the run's folder is written
-    atomically (checked writable before any work). An invalid merged plan is never reported as a
-    solution: ``report["valid"]`` is False, and plan files are not written.
+    atomically, and everything that would stop it is checked before any work (see
+    ``actmap.output_dir``): someone else's non-empty folder is refused unless ``force`` (which
+    writes actmap's files into it and keeps the others), and another run writing the same folder
+    is an ``OutputBusyError``. An invalid merged plan is never reported as a solution:
+    ``report["valid"]`` is False, plan files are not written, and a valid earlier output in
+    ``out_dir`` is kept: the failed run's folder is then ``<out_dir>.failed``
+    (``result.out_dir`` says where it went). Arguments of the wrong type are InputErrors naming
+    the argument.
     """
     t_start = time.perf_counter()
+    _check_arguments(scenario, strategy, costs, config, centralized, time_limit, improve,
+                     progress, out_dir, force)
     base = config or MapmConfig()
     config = MapmConfig(
         strategy=strategy or base.strategy,
@@ -243,16 +280,59 @@ def plan_scenario(
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     with contextlib.ExitStack() as stack:
-        # Made first, so that an unwritable destination fails before any work.
-        staged = stack.enter_context(StagedOutput(out_dir)) if out_dir is not None else None
+        # Made first, so that an unwritable or refused destination fails before any work.
+        staged = (stack.enter_context(StagedOutput(out_dir, force=force))
+                  if out_dir is not None else None)
         result = _run(scenario, config, say, t_start)
         if staged is not None:
             say("writing", str(staged.target))
-            result._write_into(staged.path)
-            staged.commit()
+            result._write_into(staged.path, t_start)
+            result.out_dir = staged.commit(valid=result.valid)
+            if staged.diverted:
+                say("writing", f"the run failed: the valid earlier output in {staged.target} is "
+                    f"kept; this run's report is in {result.out_dir}")
     say("done", f"valid={result.valid} plan length {result.plan_length} "
         f"makespan {result.makespan} in {result.report['times']['total']:.2f} s")
     return result
+
+
+def _check_arguments(scenario: Any, strategy: Any, costs: Any, config: Any, centralized: Any,
+                     time_limit: Any, improve: Any, progress: Any, out_dir: Any,
+                     force: Any) -> None:
+    """Wrong types become InputErrors naming the argument (they were AttributeErrors deep in
+    the run, e.g. ``strategy=1``)."""
+    def fail(name: str, expected: str, value: Any) -> None:
+        raise InputError(f"plan_scenario: {name} must be {expected}, got {value!r:.60}")
+
+    if not isinstance(scenario, (Scenario, str, os.PathLike)):
+        fail("scenario", "a Scenario or a scenario file path", scenario)
+    if config is not None and not isinstance(config, MapmConfig):
+        fail("config", "an actmap.MapmConfig or None", config)
+    base = config or MapmConfig()
+    for name, value, own in (("strategy", strategy, base.strategy),
+                             ("costs", costs, base.costs)):
+        if value is not None and not isinstance(value, str):
+            fail(name, "a string or None", value)
+        if not isinstance(own, str):
+            fail(f"config.{name}", "a string", own)
+    for name, value in (("centralized", centralized), ("improve", improve),
+                        ("config.centralized", base.centralized),
+                        ("config.improve", base.improve)):
+        if value is not None and not isinstance(value, bool):
+            fail(name, "True or False", value)
+    for name, value in (("time_limit", time_limit), ("config.time_limit", base.time_limit)):
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            fail(name, "a number of seconds or None", value)
+    if base.max_expansions is not None and (isinstance(base.max_expansions, bool)
+                                            or not isinstance(base.max_expansions, int)):
+        fail("config.max_expansions", "an integer or None", base.max_expansions)
+    if progress is not None and not callable(progress):
+        fail("progress", "a callable (stage, detail) or None", progress)
+    if out_dir is not None and (isinstance(out_dir, bytes)
+                                or not isinstance(out_dir, (str, os.PathLike))):
+        fail("out_dir", "a folder path or None", out_dir)
+    if not isinstance(force, bool):
+        fail("force", "True or False", force)
 
 
 class _Timer:
@@ -280,21 +360,37 @@ class _Geometry:
 
 def _geometry(scenario: Scenario, say: Progress, timer: _Timer | None = None) -> _Geometry:
     say("loading", str(scenario.map_path))
-    occupancy = scenario.load_map()
+    with _naming(scenario, "key 'map'"):
+        occupancy = scenario.load_map()
     robots = scenario.robot_pixels(occupancy)
     if timer:
         timer.lap("map_load")
     say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
         f"{occupancy.occupied.shape[0]} px")
-    models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
-    maps = actuation_maps(occupancy.occupied, models)
+    with _naming(scenario, "key 'robots'"):
+        models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
+        maps = actuation_maps(occupancy.occupied, models)
     if timer:
         timer.lap("actuation_maps")
-    grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
-                         names=[r.name for r in robots])
+    with _naming(scenario, "key 'waypoint_spacing'"):
+        grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
+                             names=[r.name for r in robots])
     if timer:
         timer.lap("waypoint_grid")
     return _Geometry(occupancy, robots, maps, grid)
+
+
+@contextlib.contextmanager
+def _naming(scenario: Scenario, key: str) -> Iterator[None]:
+    """Re-raises an input error of a geometry stage (same class) with the scenario file and the
+    key it comes from in front: the native messages name the robot or map, not the file."""
+    try:
+        yield
+    except ScenarioError:
+        raise
+    except InputError as err:
+        where = str(scenario.source) if scenario.source else f"scenario '{scenario.name}'"
+        raise type(err)(f"{where}: {key}: {err}") from None
 
 
 @dataclass
@@ -477,11 +573,16 @@ def _actuated_by(plan: list[str], robots: list[PixelRobot]) -> dict[str, list[st
     return {k: sorted(set(v)) for k, v in out.items()}
 
 
-def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path) -> dict:
-    """The actuation-map stage alone: writes ``map.png`` and ``summary.json`` into out_dir."""
+def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path, *,
+                            force: bool = False) -> dict:
+    """The actuation-map stage alone: writes ``map.png`` and ``summary.json`` into out_dir
+    (by the rules of ``actmap.output_dir``; ``force`` as in ``plan_scenario``)."""
+    if not isinstance(scenario, (Scenario, str, os.PathLike)):
+        raise InputError(f"write_actuation_summary: scenario must be a Scenario or a scenario "
+                         f"file path, got {scenario!r:.60}")
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
-    with StagedOutput(out_dir) as out:
+    with StagedOutput(out_dir, force=force, kind="actuation") as out:
         timer = _Timer()
         geo = _geometry(scenario, _silent, timer)
         occupancy, robots, maps, grid = geo.occupancy, geo.robots, geo.maps, geo.grid
