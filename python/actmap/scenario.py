@@ -320,15 +320,17 @@ def _read_yaml(source: Path, where: str) -> Any:
     except UnicodeDecodeError as err:
         raise ScenarioError(f"{where}: cannot read the scenario file: not UTF-8 text ({err})"
                             ) from None
-    loader = _StrictLoader(text)
+    loader = None
     try:
+        loader = _StrictLoader(text)  # checks the characters: can raise already
         return loader.get_single_data()
     except yaml.YAMLError as err:
         raise _yaml_error(where, err) from None
     except RecursionError:
         raise ScenarioError(f"{where}: not valid YAML: nested too deeply") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
 
 
 def _default_name(source: Path) -> str:

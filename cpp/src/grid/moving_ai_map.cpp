@@ -3,6 +3,7 @@
 #include "actmap/grid/map_loader.hpp"
 
 #include "actmap/errors.hpp"
+#include "printable.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -27,13 +28,13 @@ std::string strip_cr(std::string s) {
 int header_number(const std::string& path, int line_no, const std::string& line,
                   const std::string& key) {
     if (line.compare(0, key.size() + 1, key + " ") != 0) {
-        fail(path, line_no, "expected '" + key + " <number>', got '" + line + "'");
+        fail(path, line_no, "expected '" + key + " <number>', got '" + detail::printable(line) + "'");
     }
     const std::string digits = line.substr(key.size() + 1);
     char* end = nullptr;
     const long v = std::strtol(digits.c_str(), &end, 10);
     if (digits.empty() || *end != '\0' || v <= 0 || v > 1000000) {
-        fail(path, line_no, "expected a positive " + key + ", got '" + digits + "'");
+        fail(path, line_no, "expected a positive " + key + ", got '" + detail::printable(digits) + "'");
     }
     return static_cast<int>(v);
 }
@@ -67,7 +68,7 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
     };
     next("'type octile'");
     if (line != "type octile") {
-        fail(path, line_no, "expected 'type octile', got '" + line + "'");
+        fail(path, line_no, "expected 'type octile', got '" + detail::printable(line) + "'");
     }
     next("'height H'");
     const int height = header_number(path, line_no, line, "height");
@@ -75,9 +76,24 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
     const int width = header_number(path, line_no, line, "width");
     next("'map'");
     if (line != "map") {
-        fail(path, line_no, "expected 'map', got '" + line + "'");
+        fail(path, line_no, "expected 'map', got '" + detail::printable(line) + "'");
     }
-    std::vector<std::uint8_t> occupied(static_cast<std::size_t>(height) * width);
+    // The header may claim up to 10^6 x 10^6 cells: check that the file holds them before
+    // allocating (a 40-byte file asked for a terabyte). Small claims are left to the row loop,
+    // which names the line where the file ends.
+    const auto cells = static_cast<long long>(height) * width;
+    const std::streamoff here = in.tellg();
+    std::error_code size_error;
+    const auto bytes = static_cast<long long>(std::filesystem::file_size(path, size_error));
+    if (cells > (1LL << 31) ||
+        (cells > (1LL << 20) && (here < 0 || size_error || bytes - here < cells))) {
+        fail(path, line_no,
+             "the header's " + std::to_string(height) + " x " + std::to_string(width) +
+                 " cells do not fit " +
+                 (cells > (1LL << 31) ? std::string("the 2^31 cell limit")
+                                      : "the file (" + std::to_string(bytes) + " bytes)"));
+    }
+    std::vector<std::uint8_t> occupied(static_cast<std::size_t>(cells));
     for (int r = 0; r < height; ++r) {
         next("a map row");
         if (static_cast<int>(line.size()) != width) {
@@ -101,7 +117,7 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
                 break;
             default:
                 fail(path, line_no,
-                     std::string("unknown terrain '") + line[c] + "' in column " +
+                     "unknown terrain '" + detail::printable(std::string(1, line[c])) + "' in column " +
                          std::to_string(c) + " (expected one of . G S @ O T W)");
             }
             occupied[static_cast<std::size_t>(r) * width + c] = blocked;

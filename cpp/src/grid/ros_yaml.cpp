@@ -1,6 +1,7 @@
 #include "ros_yaml.hpp"
 
 #include "actmap/errors.hpp"
+#include "printable.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -45,7 +46,7 @@ std::string strip_comment(const std::string& s) {
 class LineError {
   public:
     LineError(const std::string& path, int line, const std::string& key)
-        : where_(path + ":" + std::to_string(line) + (key.empty() ? "" : " (key '" + key + "')")) {}
+        : where_(path + ":" + std::to_string(line) + (key.empty() ? "" : " (key '" + printable(key) + "')")) {}
     [[noreturn]] void fail(const std::string& what) const { throw MapError(where_ + ": " + what); }
 
   private:
@@ -115,7 +116,7 @@ double to_number(const std::string& text, const LineError& err) {
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) {
-        err.fail("expected a number, got '" + t + "'");
+        err.fail("expected a number, got '" + printable(t) + "'");
     }
     return v;
 }
@@ -157,7 +158,7 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
         }
         const auto colon = line.find(':');
         if (colon == std::string::npos) {
-            LineError(path, line_no, "").fail("expected 'key: value', got '" + line + "'");
+            LineError(path, line_no, "").fail("expected 'key: value', got '" + printable(line) + "'");
         }
         const std::string key = trim(line.substr(0, colon));
         const std::string value = trim(line.substr(colon + 1));
@@ -175,11 +176,16 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
         check_value_syntax(value, err);
         if (key == "image") {
             if (value.front() == '[' || value.front() == '{') {
-                err.fail("expected an image file path, got a flow collection '" + value + "'");
+                err.fail("expected an image file path, got a flow collection '" + printable(value) + "'");
             }
             spec.image = unquote(value, err);
             if (spec.image.empty()) {
                 err.fail("empty image path");
+            }
+            // The path reappears in every later message about the image.
+            if (!is_printable(spec.image)) {
+                err.fail("image path is not UTF-8 text without control characters: '" +
+                         printable(spec.image) + "'");
             }
         } else if (key == "resolution") {
             spec.resolution = to_number(value, err);
@@ -188,7 +194,7 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             }
         } else if (key == "origin") {
             if (value.front() != '[' || value.back() != ']') {
-                err.fail("expected a flow list [x, y, yaw], got '" + value + "'");
+                err.fail("expected a flow list [x, y, yaw], got '" + printable(value) + "'");
             }
             std::vector<double> items;
             std::stringstream list(value.substr(1, value.size() - 2));
@@ -211,12 +217,12 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             } else if (v == "1" || v == "true" || v == "True") {
                 spec.negate = true;
             } else {
-                err.fail("expected 0 or 1, got '" + v + "'");
+                err.fail("expected 0 or 1, got '" + printable(v) + "'");
             }
         } else if (key == "mode") {
             spec.mode = unquote(value, err);
             if (spec.mode != "trinary" && spec.mode != "scale" && spec.mode != "raw") {
-                err.fail("expected trinary, scale or raw, got '" + spec.mode + "'");
+                err.fail("expected trinary, scale or raw, got '" + printable(spec.mode) + "'");
             }
         } else {
             const double v = to_number(value, err);

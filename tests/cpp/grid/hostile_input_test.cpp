@@ -101,3 +101,38 @@ TEST(OccupancyMapWorldToPixel, NonFiniteOrHugePointsAreMapErrors) {
     // Far but representable points still follow the pinned rule.
     EXPECT_EQ(map.world_to_pixel(1e12, 0.25), std::make_pair(2LL, 2000000000000LL));
 }
+
+TEST_F(HostileYaml, MovingAiHeaderClaimingMoreCellsThanTheFileHoldsIsRefusedUnallocated) {
+    const auto message =
+        [&](const std::string& name, const std::string& text) -> std::string {
+        try {
+            actmap::grid::load_moving_ai_map(write(name, text));
+        } catch (const MapError& e) {
+            return e.what();
+        }
+        ADD_FAILURE() << name << ": no MapError thrown";
+        return "";
+    };
+    expect_mentions(message("a.map", "type octile\nheight 1000000\nwidth 1000000\nmap\n..\n"),
+                    {"a.map:4", "1000000 x 1000000", "2^31"});
+    expect_mentions(message("b.map", "type octile\nheight 40000\nwidth 40000\nmap\n....\n"),
+                    {"b.map:4", "40000 x 40000", "bytes"});
+}
+
+TEST_F(HostileYaml, ContentEchoedInMessagesIsValidUtf8AndShort) {
+    // Invalid UTF-8 and control bytes come back as \xNN; the message stays short.
+    const std::string junk = "\xfc\xe0ot (ROS \x01 .map" + std::string(100000, 'z');
+    const std::string m1 = error_of("a.yaml", "resolution: " + junk + "\n");
+    expect_mentions(m1, {"a.yaml:1", "\\xfc\\xe0ot", "\\x01", "bytes)"});
+    EXPECT_LT(m1.size(), 400u);
+    const std::string m2 = error_of("b.yaml", "image: \xff.pgm\nresolution: 1\norigin: [0,0,0]\n");
+    expect_mentions(m2, {"b.yaml:1", "not UTF-8", "\\xff"});
+    // Valid UTF-8 is kept as it is.
+    expect_mentions(error_of("c.yaml", "mode: gr\xc3\xbcn\n"), {"c.yaml:1", "gr\xc3\xbcn"});
+    try {
+        actmap::grid::load_moving_ai_map(write("d.map", "type \xe9octile\n"));
+        ADD_FAILURE() << "no MapError";
+    } catch (const MapError& e) {
+        expect_mentions(e.what(), {"d.map:1", "type \\xe9octile"});
+    }
+}
