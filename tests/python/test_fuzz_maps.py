@@ -4,11 +4,11 @@ result or a typed error (a crash of the native code, an uncaught exception of an
 hang) fails.
 
 Two engines, both bounded and deterministic: atheris (coverage-guided libFuzzer over the
-instrumented Python and PyYAML code, in a child process since libFuzzer ends its process;
-fixed seed and run count, capped at 20 s of fuzzing) and a hypothesis-driven byte mutator (flips, inserts,
-deletions, truncations and splices across seeds of different formats; derandomized). atheris is
-a test dependency (scripts/bootstrap.sh, the test extra): without it its test fails, it is not
-skipped. Together about 25 s.
+instrumented Python and PyYAML code, in a child process since libFuzzer ends its process; fixed
+seed and run count, capped at 20 s of fuzzing) and a hypothesis-driven byte mutator (flips,
+inserts, deletions, truncations and splices across seeds of different formats; derandomized).
+atheris is a test dependency (scripts/bootstrap.sh, the test extra): without it its test fails,
+it is not skipped. Together about 15 s on an idle 2-core machine.
 
 Found by them and fixed: a control character in a scenario made PyYAML's reader raise before
 the loader's error handling; bytes of a map file that are not UTF-8, echoed in a MapError,
