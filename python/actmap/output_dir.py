@@ -153,12 +153,8 @@ def _state(folder: Path) -> str:
         return "absent"
     if not folder.is_dir():
         return "file"
-    try:
-        with os.scandir(folder) as entries:
-            empty = next(entries, None) is None
-    except OSError:
-        return "foreign"
-    if empty:
+    files, other = _files_in(folder)  # a running writer's own lock and staging do not count
+    if not files and not other and not (folder / MARKER).exists():
         return "empty"
     return "ours" if is_actmap_output(folder) else "foreign"
 
@@ -330,7 +326,7 @@ class StagedOutput:
         if threading.current_thread() is not threading.main_thread():
             return
         previous = signal.getsignal(signal.SIGTERM)
-        if previous in (signal.SIG_DFL, None):
+        if previous == signal.SIG_DFL:
             self._old_handlers[signal.SIGTERM] = previous
             signal.signal(signal.SIGTERM, _raise_terminated)
 
@@ -361,7 +357,8 @@ class StagedOutput:
                     self.diverted = True
                 self._write_marker(valid)
                 self._place(dest)
-            except OSError as err:
+            except (OSError, OutputError) as err:
+                # The run's files are never thrown away for a folder that changed under us.
                 kept = self._keep_unplaced()
                 raise OutputError(f"output folder {dest}: cannot move the finished output into "
                                   f"place ({err}); it is kept in {kept}") from err

@@ -78,6 +78,13 @@ def test_out_dot_with_force_writes_into_the_current_folder_and_keeps_it(tmp_path
     assert all(after[name] == data for name, data in mine.items())
     assert {"plan.txt", "report.json", "agents/robot1.pddl", MARKER} <= set(after)
     assert debris(tmp_path) == [] and not list(tmp_path.glob(".actmap-staging*"))
+    # An empty current folder is simply filled (its own lock and staging do not make it
+    # someone else's).
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    proc = actmap_cli("run", str(path), "--out", ".", "--quiet", cwd=empty)
+    assert proc.returncode == 0, proc.stderr
+    assert (empty / "plan.txt").is_file() and debris(empty) == []
     # Run from inside an earlier output (its own folder is the current one): updated in place.
     out = tmp_path / "o"
     plan_scenario(path, out_dir=out)
@@ -195,10 +202,15 @@ def test_a_failed_report_is_not_forced_into_someone_elses_failed_folder(tmp_path
     plan_scenario(path, out_dir=out)
     (tmp_path / "o.failed").mkdir()
     (tmp_path / "o.failed" / "mine.txt").write_text("mine")
-    with pytest.raises(OutputError, match="earlier valid output there is kept"):
+    with pytest.raises(OutputError, match="earlier valid output there is kept") as err:
         plan_scenario(path, config=FAIL, out_dir=out)
     assert (tmp_path / "o.failed" / "mine.txt").read_text() == "mine"
-    assert (out / "plan.txt").is_file() and debris(tmp_path) == []
+    assert (out / "plan.txt").is_file()
+    # Nor is the failed run's report thrown away: it is kept, and the message says where.
+    kept = tmp_path / f"o.unplaced-{os.getpid()}"
+    assert f"kept in {kept}" in str(err.value)
+    assert json.loads((kept / "report.json").read_text())["valid"] is False
+    assert debris(tmp_path) == [kept.name]
 
 
 @pytest.mark.parametrize("name", ["../../escaped", "/tmp/absolute", "a/b", "..", ".", "a\\b",
@@ -293,7 +305,8 @@ def test_a_signal_mid_run_leaves_no_staging_folder(tmp_path, signum):
     code = child.wait(timeout=60)
     child.stdout.close()
     child.stderr.close()
-    assert code in (128 + signum, 1, -signum)
+    # SIGTERM: SystemExit(143) from the handler; SIGINT: Python's own KeyboardInterrupt exit.
+    assert code in ((143,) if signum == signal.SIGTERM else (-signal.SIGINT, 130))
     assert not (tmp_path / "o").exists() and debris(tmp_path) == []
 
 
