@@ -1,6 +1,7 @@
 #include "ros_yaml.hpp"
 
 #include "actmap/errors.hpp"
+#include "printable.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -45,7 +46,7 @@ std::string strip_comment(const std::string& s) {
 class LineError {
   public:
     LineError(const std::string& path, int line, const std::string& key)
-        : where_(path + ":" + std::to_string(line) + (key.empty() ? "" : " (key '" + key + "')")) {}
+        : where_(path + ":" + std::to_string(line) + (key.empty() ? "" : " (key '" + printable(key) + "')")) {}
     [[noreturn]] void fail(const std::string& what) const { throw MapError(where_ + ": " + what); }
 
   private:
@@ -65,6 +66,47 @@ std::string unquote(const std::string& value, const LineError& err) {
     return value;
 }
 
+// The reader takes flat `key: value` lines only, so YAML syntax that would span lines or needs a
+// full YAML parser is reported here, on its own line, as what it is: without this, `image:
+// [unclosed` was taken as an image path and the file was then reported as "missing key
+// resolution", pointing at the wrong problem.
+void check_value_syntax(const std::string& value, const LineError& err) {
+    const char first = value.front();
+    if (first == '&' || first == '*') {
+        err.fail("YAML syntax not supported: anchors and aliases ('" + std::string(1, first) +
+                 "')");
+    }
+    if (first == '|' || first == '>') {
+        err.fail("YAML syntax not supported: block scalars ('" + std::string(1, first) +
+                 "'); write the value on this line");
+    }
+    if (first == '!') {
+        err.fail("YAML syntax not supported: tags ('!')");
+    }
+    std::string open; // the flow brackets still open, innermost last
+    char quote = 0;
+    for (const char ch : value) {
+        if (quote != 0) {
+            quote = ch == quote ? 0 : quote;
+        } else if (ch == '"' || ch == '\'') {
+            quote = ch;
+        } else if (ch == '[' || ch == '{') {
+            open.push_back(ch);
+        } else if (ch == ']' || ch == '}') {
+            const char want = ch == ']' ? '[' : '{';
+            if (open.empty() || open.back() != want) {
+                err.fail(std::string("YAML syntax error: '") + ch + "' without a matching '" +
+                         want + "'");
+            }
+            open.pop_back();
+        }
+    }
+    if (!open.empty()) {
+        err.fail(std::string("YAML syntax error: '") + open.back() +
+                 "' is not closed on this line (flow collections must fit on one line)");
+    }
+}
+
 double to_number(const std::string& text, const LineError& err) {
     const std::string t = trim(text);
     if (t.empty()) {
@@ -74,7 +116,7 @@ double to_number(const std::string& text, const LineError& err) {
     char* end = nullptr;
     const double v = std::strtod(t.c_str(), &end);
     if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) {
-        err.fail("expected a number, got '" + t + "'");
+        err.fail("expected a number, got '" + printable(t) + "'");
     }
     return v;
 }
@@ -85,6 +127,14 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
     std::ifstream in(path);
     if (!in) {
         throw MapError(path + ": cannot open map yaml for reading");
+    }
+    // A map_server file is a few hundred bytes; a huge one is not a map file and is not read.
+    constexpr std::uintmax_t max_bytes = 1u << 20;
+    std::error_code size_error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, size_error);
+    if (!size_error && bytes > max_bytes) {
+        throw MapError(path + ": map yaml of " + std::to_string(bytes) +
+                       " bytes is larger than the 1 MiB limit");
     }
     static const std::set<std::string> known = {"image", "resolution",  "origin",         "negate",
                                                 "mode",  "free_thresh", "occupied_thresh"};
@@ -108,7 +158,7 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
         }
         const auto colon = line.find(':');
         if (colon == std::string::npos) {
-            LineError(path, line_no, "").fail("expected 'key: value', got '" + line + "'");
+            LineError(path, line_no, "").fail("expected 'key: value', got '" + printable(line) + "'");
         }
         const std::string key = trim(line.substr(0, colon));
         const std::string value = trim(line.substr(colon + 1));
@@ -123,10 +173,19 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
         if (value.empty()) {
             err.fail("missing value");
         }
+        check_value_syntax(value, err);
         if (key == "image") {
+            if (value.front() == '[' || value.front() == '{') {
+                err.fail("expected an image file path, got a flow collection '" + printable(value) + "'");
+            }
             spec.image = unquote(value, err);
             if (spec.image.empty()) {
                 err.fail("empty image path");
+            }
+            // The path reappears in every later message about the image.
+            if (!is_printable(spec.image)) {
+                err.fail("image path is not UTF-8 text without control characters: '" +
+                         printable(spec.image) + "'");
             }
         } else if (key == "resolution") {
             spec.resolution = to_number(value, err);
@@ -135,7 +194,7 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             }
         } else if (key == "origin") {
             if (value.front() != '[' || value.back() != ']') {
-                err.fail("expected a flow list [x, y, yaw], got '" + value + "'");
+                err.fail("expected a flow list [x, y, yaw], got '" + printable(value) + "'");
             }
             std::vector<double> items;
             std::stringstream list(value.substr(1, value.size() - 2));
@@ -158,12 +217,12 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             } else if (v == "1" || v == "true" || v == "True") {
                 spec.negate = true;
             } else {
-                err.fail("expected 0 or 1, got '" + v + "'");
+                err.fail("expected 0 or 1, got '" + printable(v) + "'");
             }
         } else if (key == "mode") {
             spec.mode = unquote(value, err);
             if (spec.mode != "trinary" && spec.mode != "scale" && spec.mode != "raw") {
-                err.fail("expected trinary, scale or raw, got '" + spec.mode + "'");
+                err.fail("expected trinary, scale or raw, got '" + printable(spec.mode) + "'");
             }
         } else {
             const double v = to_number(value, err);
