@@ -6,6 +6,8 @@
 #include "actmap/errors.hpp"
 #include "actmap/version.hpp"
 
+#include <cstring>
+
 namespace py = pybind11;
 
 PYBIND11_MODULE(_core, m) {
@@ -19,8 +21,12 @@ PYBIND11_MODULE(_core, m) {
     // than at the first error.
     static py::handle errors = py::module_::import("actmap._errors").release(); // kept for good
     py::register_exception_translator([](std::exception_ptr p) {
+        // Messages may quote bytes of a hostile input file: decode with replacement, so that a
+        // non-UTF-8 byte never turns a typed error into a UnicodeDecodeError.
         auto raise = [](const char* name, const char* what) {
-            PyErr_SetString(errors.attr(name).ptr(), what);
+            py::object message = py::reinterpret_steal<py::object>(
+                PyUnicode_DecodeUTF8(what, static_cast<Py_ssize_t>(std::strlen(what)), "replace"));
+            PyErr_SetObject(errors.attr(name).ptr(), message.ptr());
         };
         try {
             if (p) {
