@@ -21,6 +21,14 @@ include(GNUInstallDirs)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# ROS map yaml files are read with yaml-cpp, as map_server reads them. 0.8 names its target
+# yaml-cpp::yaml-cpp, 0.7 (Debian 12) plain yaml-cpp.
+find_package(yaml-cpp REQUIRED)
+if(TARGET yaml-cpp::yaml-cpp)
+  set(ACTMAP_YAML_CPP_TARGET yaml-cpp::yaml-cpp)
+else()
+  set(ACTMAP_YAML_CPP_TARGET yaml-cpp)
+endif()
 
 add_subdirectory(cpp)
 

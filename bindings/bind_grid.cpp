@@ -51,16 +51,18 @@ void bind_grid(py::module_& m) {
                              "the lower-left corner); rows are image rows.")
         .def_static(
             "from_array",
-            [](py::handle occupied, double resolution, std::pair<double, double> origin) {
+            [](py::handle occupied, double resolution, std::pair<double, double> origin,
+               double yaw) {
                 const BoolGrid g = checked_bool_grid(occupied, "OccupancyMap.from_array");
                 std::vector<std::uint8_t> cells(g.view.size());
                 std::memcpy(cells.data(), g.view.data, cells.size());
                 return OccupancyMap(g.view.rows, g.view.cols, std::move(cells), resolution,
-                                    origin.first, origin.second, "array");
+                                    origin.first, origin.second, "array", yaw);
             },
             py::arg("occupied"), py::arg("resolution") = 1.0,
-            py::arg("origin") = std::make_pair(0.0, 0.0),
-            "An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle).")
+            py::arg("origin") = std::make_pair(0.0, 0.0), py::arg("yaw") = 0.0,
+            "An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle); yaw "
+            "(radians) rotates the image about its lower-left corner, as a ROS origin's yaw.")
         .def_property_readonly(
             "occupied",
             [](py::object self) {
@@ -74,9 +76,52 @@ void bind_grid(py::module_& m) {
             "origin",
             [](const OccupancyMap& map) { return py::make_tuple(map.origin_x(), map.origin_y()); },
             "World (x, y) of the lower-left corner of the lower-left pixel.")
+        .def_property_readonly("yaw", &OccupancyMap::yaw,
+                               "Rotation of the image about its lower-left corner, radians.")
+        .def_property_readonly("warnings", &OccupancyMap::warnings,
+                               "What loading noticed without failing (e.g. unknown ROS keys).")
         .def_property_readonly(
             "shape", [](const OccupancyMap& map) { return py::make_tuple(map.rows(), map.cols()); },
             "(rows, cols).")
+        .def(
+            "pixels_to_world",
+            [](const OccupancyMap& map,
+               py::array_t<double, py::array::c_style | py::array::forcecast> pixels) {
+                if (pixels.ndim() != 2 || pixels.shape(1) != 2) {
+                    throw InputError("pixels_to_world: expected an (N, 2) array of (row, col)");
+                }
+                const auto n = static_cast<std::size_t>(pixels.shape(0));
+                std::vector<double> out(2 * n);
+                const double* in = pixels.data();
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto [x, y] = map.image_point_to_world(in[2 * i], in[2 * i + 1]);
+                    out[2 * i] = x;
+                    out[2 * i + 1] = y;
+                }
+                return to_numpy(std::move(out), {static_cast<ssize_t>(n), 2});
+            },
+            py::arg("pixels"),
+            "World (x, y) of many (row, col) points at once: an (N, 2) float array in, (N, 2) "
+            "out; integers are pixel centres (as pixel_to_world), fractions lie between them.")
+        .def(
+            "world_to_pixels",
+            [](const OccupancyMap& map,
+               py::array_t<double, py::array::c_style | py::array::forcecast> points) {
+                if (points.ndim() != 2 || points.shape(1) != 2) {
+                    throw InputError("world_to_pixels: expected an (N, 2) array of (x, y)");
+                }
+                const auto n = static_cast<std::size_t>(points.shape(0));
+                std::vector<std::int64_t> out(2 * n);
+                const double* in = points.data();
+                for (std::size_t i = 0; i < n; ++i) {
+                    const auto [row, col] = map.world_to_pixel(in[2 * i], in[2 * i + 1]);
+                    out[2 * i] = row;
+                    out[2 * i + 1] = col;
+                }
+                return to_numpy(std::move(out), {static_cast<ssize_t>(n), 2});
+            },
+            py::arg("points"),
+            "(row, col) pixels of many world points at once ((N, 2) int64), as world_to_pixel.")
         .def_property_readonly("source", &OccupancyMap::source, "File path, or 'array'.")
         .def(
             "world_to_pixel",
@@ -99,8 +144,9 @@ void bind_grid(py::module_& m) {
                    std::to_string(map.cols()) +
                    "), resolution=" + std::string(py::str(py::float_(map.resolution()))) +
                    ", origin=(" + std::string(py::str(py::float_(map.origin_x()))) + ", " +
-                   std::string(py::str(py::float_(map.origin_y()))) + "), source='" + map.source() +
-                   "')";
+                   std::string(py::str(py::float_(map.origin_y()))) +
+                   "), yaw=" + std::string(py::str(py::float_(map.yaw()))) + ", source='" +
+                   map.source() + "')";
         });
 
     m.def(

@@ -9,6 +9,7 @@ add_subdirectory(src/grid)
 add_subdirectory(src/actuation)
 add_subdirectory(src/planning)
 add_subdirectory(src/coverage)
+add_subdirectory(src/execution)
 
 target_include_directories(actmap_core
   PUBLIC
@@ -17,11 +18,12 @@ target_include_directories(actmap_core
   PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(actmap_core PUBLIC cxx_std_17)
-# OpenCV stays behind src/: public headers never include it, so it links PRIVATE. Eigen is
-# header-only and appears in no public header either.
+# OpenCV and yaml-cpp stay behind src/: public headers never include them, so they link
+# PRIVATE. Eigen is PUBLIC: occupancy_map.hpp holds the map -> world transform as an
+# Eigen::Isometry2d (header-only, so a consumer needs its headers and nothing to link).
 target_link_libraries(actmap_core
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs Eigen3::Eigen
-  PUBLIC Threads::Threads)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs ${ACTMAP_YAML_CPP_TARGET}
+  PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_definitions(actmap_core PRIVATE ACTMAP_VERSION="${PROJECT_VERSION}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(actmap_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -9,6 +9,7 @@ a pixel's world point is its centre.
 from __future__ import annotations
 
 import os
+import warnings
 
 from ._core import OccupancyMap
 from ._core import load_map as _load_map
@@ -27,8 +28,9 @@ def load_map(
     Formats (by extension): images ``.png .pgm .ppm .pnm .bmp`` (grey, grey+alpha, RGB, RGBA,
     8 or 16 bit; occupancy ``p = (max - grey) / max`` with grey the mean of the colour channels,
     obstacle where ``p > threshold``, default 0.5, resolution default 1.0, origin (0, 0)); ROS
-    map_server ``.yaml``/``.yml`` (resolution, origin, negate, thresholds and mode read from the
-    file; unknown pixels are obstacles; ``resolution``/``threshold`` given here override the
+    map_server ``.yaml``/``.yml`` (resolution, origin ``[x, y, yaw]`` with any yaw, negate,
+    thresholds and mode read from the file; unknown keys are ignored with a ``UserWarning``, as
+    map_server ignores them; unknown pixels are obstacles; ``resolution``/``threshold`` given here override the
     file's ``resolution``/``occupied_thresh``); Moving AI ``.map`` (``. G S`` free,
     ``@ O T W`` blocked; a threshold is an error there).
 
@@ -36,4 +38,9 @@ def load_map(
         MapError: missing or unreadable file, unknown format, empty image, malformed yaml or
             ``.map`` (the message names the file and the line or key).
     """
-    return _load_map(os.fspath(path), resolution, threshold)
+    occupancy = _load_map(os.fspath(path), resolution, threshold)
+    # The native loader never prints; what it noticed (unknown ROS keys, which map_server
+    # ignores as well) reaches the caller as warnings.
+    for message in occupancy.warnings:
+        warnings.warn(message, UserWarning, stacklevel=2)
+    return occupancy

@@ -11,6 +11,8 @@ The format (pinned: outside tools write such files; further keys are allowed and
         radius: 0.6                 # metres
         actuation_radius: 0.6       # metres, optional, default = radius
         start: [10.0, 15.0]         # x, y in metres, world frame (ROS: origin = lower-left pixel)
+        speed: 0.5                  # m/s, optional, default 0.5 (the timed schedule)
+        actuation_time: 1.0         # seconds per actuated goal, optional, default 1.0
 
 Lengths in metres become pixels as ``round(metres / resolution)``, rounding halves up (so that
 0.6 / 0.1 = 5.999999999999999 gives 6); starts become pixels by the map's world -> pixel rule
@@ -18,7 +20,9 @@ Lengths in metres become pixels as ``round(metres / resolution)``, rounding halv
 
 Everything is checked when the file is read, before any work: missing or mistyped keys, a map
 file that does not exist, duplicate robot names. ``Scenario.robot_pixels`` checks each start
-against the loaded map (inside the image, not on an obstacle).
+against the loaded map (inside the image, not on an obstacle, the robot's disk clear of
+obstacles: navigable) and the starts against each other (no two robots' disks overlap, centres
+at their start pixels), before any planning.
 """
 
 from __future__ import annotations
@@ -50,6 +54,8 @@ class RobotSpec:
     radius: float
     actuation_radius: float
     start: tuple[float, float]
+    speed: float = 0.5  # m/s
+    actuation_time: float = 1.0  # seconds per actuated goal
 
 
 @dataclass(frozen=True)
@@ -114,7 +120,37 @@ class Scenario:
                 )
             out.append(PixelRobot(robot.name, metres_to_pixels(robot.radius, res),
                                   metres_to_pixels(robot.actuation_radius, res), (row, col)))
+        self._check_starts(occupancy, occupied, out)
         return out
+
+    def _check_starts(self, occupancy: Any, occupied: np.ndarray,
+                      robots: list[PixelRobot]) -> None:
+        """A start must be navigable (the robot's pixel disk holds no obstacle and lies inside
+        the image, the C_free rule of the actuation maps) and no two robots may overlap there
+        (centre distance at least the sum of the radii, in metres, centres at the start pixels
+        as the schedule places them)."""
+        rows, cols = occupied.shape
+        for robot, spec in zip(robots, self.robots):
+            row, col = robot.start
+            r = robot.radius
+            dy, dx = np.ogrid[-r:r + 1, -r:r + 1]
+            disk = dy * dy + dx * dx <= r * r
+            inside = row - r >= 0 and col - r >= 0 and row + r < rows and col + r < cols
+            if not inside or occupied[row - r:row + r + 1, col - r:col + r + 1][disk].any():
+                raise ScenarioError(
+                    f"{self._where()}: robot '{robot.name}': start {list(spec.start)} m is not "
+                    f"navigable: its {r} px disk around pixel (row {row}, col {col}) "
+                    + ("leaves the map" if not inside else "touches an obstacle"))
+        centres = [occupancy.pixel_to_world(*robot.start) for robot in robots]
+        for i in range(len(robots)):
+            for j in range(i + 1, len(robots)):
+                gap = math.dist(centres[i], centres[j])
+                need = self.robots[i].radius + self.robots[j].radius
+                if gap < need:
+                    raise ScenarioError(
+                        f"{self._where()}: robots '{robots[i].name}' and '{robots[j].name}' "
+                        f"start overlapping: centres {gap:.3f} m apart, radii sum to "
+                        f"{need:.3f} m")
 
     def _where(self) -> str:
         return str(self.source) if self.source else f"scenario '{self.name}'"
@@ -161,7 +197,13 @@ def _robot(where: str, index: int, entry: Any) -> RobotSpec:
         or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in start)
     ):
         raise ScenarioError(f"{where}: key '{key}.start' must be [x, y] in metres, got {start!r}")
-    return RobotSpec(name, radius, act, (float(start[0]), float(start[1])))
+    # Timing of the schedule: both strictly positive (a robot that never arrives, or actuates
+    # in no time, is a typo, not a robot).
+    speed = _number(where, f"{key}.speed (robot '{name}')", entry.get("speed", 0.5),
+                    positive=True)
+    act_time = _number(where, f"{key}.actuation_time (robot '{name}')",
+                       entry.get("actuation_time", 1.0), positive=True)
+    return RobotSpec(name, radius, act, (float(start[0]), float(start[1])), speed, act_time)
 
 
 def load_scenario(path: str | Path) -> Scenario:

@@ -263,12 +263,13 @@ def test_empty_and_corrupt_images(tmp_path: Path) -> None:
         ("image: m.pgm\nresolution: 1\norigin: 0\n", ("m.yaml:3", "origin", "flow list")),
         ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 2\n", ("m.yaml:4", "negate")),
         ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nmode: fuzzy\n", ("m.yaml:4", "mode")),
-        ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\nsize: 3\n", ("m.yaml:4", "size")),
         ("image: m.pgm\norigin: [0, 0, 0]\n", ("m.yaml", "missing required key 'resolution'")),
-        ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0.5]\n", ("m.yaml:3", "yaw")),
+        ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0, 1]\n", ("m.yaml:3", "3 numbers")),
+        ("image: m.pgm\nresolution: 1\norigin: [0, 0, 0\n", ("m.yaml:", "not valid YAML")),
         ("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n", ("m.yaml:2", "> 0")),
         ("image: other.pgm\nresolution: 1\norigin: [0, 0, 0]\n", ("m.yaml", "other.pgm")),
-        ("  image: m.pgm\n", ("m.yaml:1", "indented")),
+        ("image: m.pgm\n  resolution: 1\n", ("m.yaml:2", "not valid YAML")),
+        ("- image: m.pgm\n", ("m.yaml:1", "key: value")),
         ("image: m.pgm\nresolution: 1\nresolution: 2\n", ("m.yaml:3", "twice")),
         (
             "image: m.pgm\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 1.5\n",
@@ -328,3 +329,21 @@ def test_from_array_rejects(array: object, part: str) -> None:
 def test_shipped_maps_exist() -> None:
     for name in ["longCorridor", "extremities", "mutually_exclusive"]:
         assert (DATA / "maps" / f"{name}.png").is_file()
+
+
+def test_ros_yaml_as_map_server_reads_it(tmp_path: Path) -> None:
+    """Block lists (as PyYAML writes them), any yaw, unknown keys ignored with a warning."""
+    write_pgm(tmp_path / "m.pgm", GREYS)
+    body = "image: m.pgm\nresolution: 0.5\norigin:\n- 1.0\n- 2.0\n- 0.5\nmap_id: x\n"
+    with pytest.warns(UserWarning, match=r"m\.yaml:7.*unknown key 'map_id'"):
+        m = actmap.load_map(_yaml(tmp_path, body))
+    assert m.origin == (1.0, 2.0)
+    assert m.yaw == 0.5
+    rows = m.shape[0]
+    x, y = m.pixel_to_world(rows - 1, 0)  # the lower-left pixel: 0.25 m from the corner
+    c, s = np.cos(0.5), np.sin(0.5)
+    assert (x, y) == pytest.approx((1.0 + 0.25 * (c - s), 2.0 + 0.25 * (s + c)), abs=1e-12)
+    pixels = np.array([[0, 0], [rows - 1, 0], [1, 2]])
+    world = m.pixels_to_world(pixels)
+    assert world[1] == pytest.approx((x, y), abs=1e-12)
+    assert np.array_equal(m.world_to_pixels(world), pixels)

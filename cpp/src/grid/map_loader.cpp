@@ -36,9 +36,9 @@ double checked_threshold(const std::string& path, double value) {
 }
 
 OccupancyMap from_image(const cv::Mat& image, const detail::PixelRule& rule, double resolution,
-                        double ox, double oy, const std::string& source) {
+                        double ox, double oy, const std::string& source, double yaw = 0.0) {
     return OccupancyMap(image.rows, image.cols, detail::image_occupancy(image, rule), resolution,
-                        ox, oy, source);
+                        ox, oy, source, yaw);
 }
 
 } // namespace
@@ -70,7 +70,12 @@ OccupancyMap load_ros_map(const std::string& path, const LoadOptions& options) {
     } catch (const MapError& e) {
         throw MapError(path + ": image '" + spec.image + "': " + e.what());
     }
-    return from_image(image, rule, resolution, spec.origin_x, spec.origin_y, path);
+    OccupancyMap map =
+        from_image(image, rule, resolution, spec.origin_x, spec.origin_y, path, spec.origin_yaw);
+    for (const auto& warning : spec.warnings) {
+        map.add_warning(warning);
+    }
+    return map;
 }
 
 OccupancyMap load_occupancy_map(const std::string& path, const LoadOptions& options) {

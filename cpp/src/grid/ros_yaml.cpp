@@ -2,6 +2,8 @@
 
 #include "actmap/errors.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -15,58 +17,35 @@ namespace actmap::grid::detail {
 
 namespace {
 
-std::string trim(const std::string& s) {
-    const auto begin = s.find_first_not_of(" \t\r");
-    if (begin == std::string::npos) {
-        return "";
-    }
-    const auto end = s.find_last_not_of(" \t\r");
-    return s.substr(begin, end - begin + 1);
+// yaml-cpp marks are 0-based; messages count lines from 1, as editors do.
+std::string where(const std::string& path, const YAML::Mark& mark) {
+    return mark.is_null() ? path : path + ":" + std::to_string(mark.line + 1);
 }
 
-// Removes a trailing comment: a '#' at the start or after whitespace, outside quotes.
-std::string strip_comment(const std::string& s) {
-    char quote = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const char ch = s[i];
-        if (quote != 0) {
-            if (ch == quote) {
-                quote = 0;
-            }
-        } else if (ch == '"' || ch == '\'') {
-            quote = ch;
-        } else if (ch == '#' && (i == 0 || s[i - 1] == ' ' || s[i - 1] == '\t')) {
-            return s.substr(0, i);
-        }
-    }
-    return s;
-}
-
-class LineError {
+class KeyError {
   public:
-    LineError(const std::string& path, int line, const std::string& key)
-        : where_(path + ":" + std::to_string(line) + (key.empty() ? "" : " (key '" + key + "')")) {}
+    KeyError(const std::string& path, const YAML::Node& node, const std::string& key)
+        : where_(where(path, node.Mark()) + " (key '" + key + "')") {}
     [[noreturn]] void fail(const std::string& what) const { throw MapError(where_ + ": " + what); }
 
   private:
     std::string where_;
 };
 
-std::string unquote(const std::string& value, const LineError& err) {
-    if (value.size() >= 2 && (value.front() == '"' || value.front() == '\'')) {
-        if (value.back() != value.front()) {
-            err.fail("unterminated quoted string");
-        }
-        return value.substr(1, value.size() - 2);
+std::string scalar(const YAML::Node& value, const KeyError& err) {
+    if (!value.IsScalar()) {
+        err.fail("expected a single value");
     }
-    if (!value.empty() && (value.front() == '"' || value.front() == '\'')) {
-        err.fail("unterminated quoted string");
-    }
-    return value;
+    return value.Scalar();
 }
 
-double to_number(const std::string& text, const LineError& err) {
-    const std::string t = trim(text);
+// Numbers as map_server reads them (yaml-cpp's as<double>), but strict: the whole scalar must
+// be a finite number.
+double to_number(const YAML::Node& value, const KeyError& err) {
+    if (!value.IsScalar()) {
+        err.fail("expected a number");
+    }
+    const std::string t = value.Scalar();
     if (t.empty()) {
         err.fail("expected a number, got nothing");
     }
@@ -79,52 +58,49 @@ double to_number(const std::string& text, const LineError& err) {
     return v;
 }
 
-} // namespace
-
-RosMapSpec parse_ros_yaml(const std::string& path) {
-    std::ifstream in(path);
+std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw MapError(path + ": cannot open map yaml for reading");
     }
-    static const std::set<std::string> known = {"image", "resolution",  "origin",         "negate",
-                                                "mode",  "free_thresh", "occupied_thresh"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+RosMapSpec parse_ros_yaml(const std::string& path) {
+    const std::string text = read_text(path);
+    YAML::Node root;
+    try {
+        root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+        throw MapError(where(path, e.mark) + ": not valid YAML: " + e.msg);
+    }
+    if (!root.IsMap()) {
+        throw MapError(where(path, root.Mark()) +
+                       ": expected a mapping of 'key: value' lines (image, resolution, origin, "
+                       "...)");
+    }
     RosMapSpec spec;
     std::set<std::string> seen;
-    std::string raw;
-    int line_no = 0;
-    while (std::getline(in, raw)) {
-        ++line_no;
-        if (line_no == 1 && raw.size() >= 3 && raw.compare(0, 3, "\xEF\xBB\xBF") == 0) {
-            raw.erase(0, 3); // UTF-8 byte order mark
+    // Iterating the node (not indexing it) sees every pair, so a repeated key is caught.
+    for (const auto& pair : root) {
+        if (!pair.first.IsScalar()) {
+            throw MapError(where(path, pair.first.Mark()) + ": expected a plain key");
         }
-        const std::string line = trim(strip_comment(raw));
-        if (line.empty() || line == "---") {
-            continue;
-        }
-        if (raw.find_first_not_of(" \t") != 0) {
-            LineError(path, line_no, "")
-                .fail("indented line: only flat 'key: value' lines are "
-                      "supported");
-        }
-        const auto colon = line.find(':');
-        if (colon == std::string::npos) {
-            LineError(path, line_no, "").fail("expected 'key: value', got '" + line + "'");
-        }
-        const std::string key = trim(line.substr(0, colon));
-        const std::string value = trim(line.substr(colon + 1));
-        const LineError err(path, line_no, key);
-        if (known.count(key) == 0) {
-            err.fail("unknown key (expected one of image, resolution, origin, negate, mode, "
-                     "occupied_thresh, free_thresh)");
-        }
+        const std::string key = pair.first.Scalar();
+        const YAML::Node& value = pair.second;
+        const KeyError err(path, pair.first, key);
         if (!seen.insert(key).second) {
             err.fail("key given twice");
         }
-        if (value.empty()) {
+        if (value.IsNull()) {
             err.fail("missing value");
         }
         if (key == "image") {
-            spec.image = unquote(value, err);
+            spec.image = scalar(value, err);
             if (spec.image.empty()) {
                 err.fail("empty image path");
             }
@@ -134,25 +110,22 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
                 err.fail("resolution must be > 0");
             }
         } else if (key == "origin") {
-            if (value.front() != '[' || value.back() != ']') {
-                err.fail("expected a flow list [x, y, yaw], got '" + value + "'");
+            if (!value.IsSequence()) {
+                err.fail("expected a list [x, y, yaw] (a flow list or '- ' lines), got '" +
+                         (value.IsScalar() ? value.Scalar() : std::string("a mapping")) + "'");
             }
             std::vector<double> items;
-            std::stringstream list(value.substr(1, value.size() - 2));
-            std::string item;
-            while (std::getline(list, item, ',')) {
+            for (const auto& item : value) {
                 items.push_back(to_number(item, err));
             }
             if (items.size() != 3) {
                 err.fail("expected 3 numbers [x, y, yaw], got " + std::to_string(items.size()));
             }
-            if (items[2] != 0.0) {
-                err.fail("a rotated origin (yaw != 0) is not supported");
-            }
             spec.origin_x = items[0];
             spec.origin_y = items[1];
+            spec.origin_yaw = items[2];
         } else if (key == "negate") {
-            const std::string v = unquote(value, err);
+            const std::string v = scalar(value, err);
             if (v == "0" || v == "false" || v == "False") {
                 spec.negate = false;
             } else if (v == "1" || v == "true" || v == "True") {
@@ -161,16 +134,21 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
                 err.fail("expected 0 or 1, got '" + v + "'");
             }
         } else if (key == "mode") {
-            spec.mode = unquote(value, err);
+            spec.mode = scalar(value, err);
             if (spec.mode != "trinary" && spec.mode != "scale" && spec.mode != "raw") {
                 err.fail("expected trinary, scale or raw, got '" + spec.mode + "'");
             }
-        } else {
+        } else if (key == "free_thresh" || key == "occupied_thresh") {
             const double v = to_number(value, err);
             if (v < 0.0 || v > 1.0) {
                 err.fail("threshold must lie in [0, 1]");
             }
             (key == "free_thresh" ? spec.free_thresh : spec.occupied_thresh) = v;
+        } else {
+            // map_server reads only the keys it knows; files from other tools carry more.
+            spec.warnings.push_back(where(path, pair.first.Mark()) + ": unknown key '" + key +
+                                    "' ignored (known: image, resolution, origin, negate, mode, "
+                                    "occupied_thresh, free_thresh)");
         }
     }
     for (const char* required : {"image", "resolution", "origin"}) {

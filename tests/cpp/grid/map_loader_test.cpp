@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -109,8 +110,6 @@ TEST_F(TempDir, RosYamlErrorsNameFileLineAndKey) {
     expect_map_error(
         [&] { load_occupancy_map(write("b.yaml", "image: x.pgm\nresolution: 1\norigin: 3\n")); },
         {"b.yaml:3", "origin", "flow list"});
-    expect_map_error([&] { load_occupancy_map(write("c.yaml", "image: x.pgm\ncolour: red\n")); },
-                     {"c.yaml:2", "colour", "unknown key"});
     expect_map_error(
         [&] { load_occupancy_map(write("d.yaml", "image: x.pgm\norigin: [0,0,0]\n")); },
         {"d.yaml", "resolution", "missing"});
@@ -130,6 +129,41 @@ TEST_F(TempDir, RosYamlErrorsNameFileLineAndKey) {
                      {"h.yaml:2", "mode", "trinary"});
     expect_map_error([&] { load_occupancy_map(write("i.yaml", "just text\n")); },
                      {"i.yaml:1", "key: value"});
+}
+
+TEST_F(TempDir, RosYamlBlockListsYawAndUnknownKeys) {
+    // As PyYAML and Nav2's map saver write it: a block list, a rotated origin, extra keys.
+    std::filesystem::copy_file(data_dir + "/maps/depot.pgm", dir_ / "d.pgm");
+    const auto yaml = write("rotated.yaml", "image: d.pgm\nresolution: 0.05\norigin:\n- 1.5\n"
+                                            "- -2.0\n- 0.5\nmap_id: depot\nfree_thresh: 0.25\n");
+    const auto map = load_occupancy_map(yaml);
+    EXPECT_DOUBLE_EQ(map.origin_x(), 1.5);
+    EXPECT_DOUBLE_EQ(map.origin_y(), -2.0);
+    EXPECT_DOUBLE_EQ(map.yaw(), 0.5);
+    ASSERT_EQ(map.warnings().size(), 1u);
+    EXPECT_NE(map.warnings()[0].find("rotated.yaml:7"), std::string::npos) << map.warnings()[0];
+    EXPECT_NE(map.warnings()[0].find("map_id"), std::string::npos) << map.warnings()[0];
+    // The lower-left pixel's centre is (0.025, 0.025) m from the corner, rotated by 0.5 rad.
+    const auto [x, y] = map.pixel_to_world(map.rows() - 1, 0);
+    EXPECT_NEAR(x, 1.5 + 0.025 * (std::cos(0.5) - std::sin(0.5)), 1e-12);
+    EXPECT_NEAR(y, -2.0 + 0.025 * (std::sin(0.5) + std::cos(0.5)), 1e-12);
+    for (const auto& [r, c] : {std::pair{0, 0}, std::pair{17, 311}, std::pair{map.rows() - 1,
+                                                                           map.cols() - 1}}) {
+        const auto [wx, wy] = map.pixel_to_world(r, c);
+        EXPECT_EQ(map.world_to_pixel(wx, wy), (std::pair<long long, long long>(r, c)));
+    }
+}
+
+TEST_F(TempDir, RosYamlSyntaxErrorNamesTheLine) {
+    expect_map_error(
+        [&] {
+            load_occupancy_map(
+                write("s.yaml", "image: x.pgm\nresolution: 1\norigin: [0, 0, 0\nmode: raw\n"));
+        },
+        {"s.yaml:", "not valid YAML"});
+    expect_map_error(
+        [&] { load_occupancy_map(write("t.yaml", "image: x.pgm\n  resolution: 1\n")); },
+        {"t.yaml:2", "not valid YAML"});
 }
 
 TEST(MapLoader, MovingAiRoom) {

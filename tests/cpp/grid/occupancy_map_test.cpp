@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using actmap::grid::OccupancyMap;
 
 TEST(OccupancyMap, WorldToPixelFollowsThePinnedRule) {
@@ -32,4 +34,19 @@ TEST(OccupancyMap, NormalisesFlagsAndRejectsBadShapes) {
     EXPECT_THROW(OccupancyMap(2, 2, {0, 0, 0}), actmap::MapError);
     EXPECT_THROW(OccupancyMap(1, 1, {0}, 0.0), actmap::MapError);
     EXPECT_THROW(OccupancyMap(1, 1, {0}, -1.0), actmap::MapError);
+}
+
+TEST(OccupancyMap, YawRotatesAboutTheLowerLeftCorner) {
+    // 2 rows x 3 cols at 1 m/px, corner at (10, 20), rotated a quarter turn: the image's
+    // columns run along +y, its rows up along -x.
+    const double quarter = std::acos(-1.0) / 2;
+    OccupancyMap map(2, 3, std::vector<std::uint8_t>(6, 0), 1.0, 10.0, 20.0, "array", quarter);
+    EXPECT_DOUBLE_EQ(map.yaw(), quarter);
+    // Pixel (row 1, col 2): local (2.5, 0.5) -> world (10 - 0.5, 20 + 2.5).
+    const auto [x, y] = map.pixel_to_world(1, 2);
+    EXPECT_NEAR(x, 9.5, 1e-12);
+    EXPECT_NEAR(y, 22.5, 1e-12);
+    EXPECT_EQ(map.world_to_pixel(9.5, 22.5), std::make_pair(1LL, 2LL));
+    EXPECT_EQ(map.world_to_pixel(10.5, 20.5), std::make_pair(2LL, 0LL)); // below the map
+    EXPECT_THROW(OccupancyMap(1, 1, {0}, 1.0, 0.0, 0.0, "array", std::nan("")), actmap::MapError);
 }

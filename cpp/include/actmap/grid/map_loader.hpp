@@ -11,7 +11,10 @@
 ///   but pixels between the thresholds are known, partly occupied cells (free for a robot) unless
 ///   their alpha is below the maximum, which makes them unknown (obstacle). `mode: raw`: the grey
 ///   value is the occupancy in percent; values above occupied_thresh * 100 or above 100 (unknown)
-///   are obstacles. The image path is relative to the yaml file;
+///   are obstacles. The image path is relative to the yaml file; `origin: [x, y, yaw]` may carry
+///   any yaw (the map is rotated by it about its lower-left corner, see occupancy_map.hpp); the
+///   file is read as YAML (yaml-cpp, as map_server), so block lists work too; keys map_server
+///   does not know are ignored with a warning in OccupancyMap::warnings();
 /// - Moving AI `.map` (octile): '.', 'G', 'S' (swamp) are free; '@', 'O', 'T', 'W' (water) are
 ///   blocked; resolution 1.0 unless given, origin (0, 0).
 /// Every failure throws MapError naming the file and, where there is one, the line or key.

@@ -1,0 +1,440 @@
+#include "actmap/execution/schedule_planner.hpp"
+
+#include "actmap/errors.hpp"
+#include "obstacle_index.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <queue>
+#include <random>
+#include <unordered_map>
+
+namespace actmap::execution {
+
+namespace {
+
+using detail::Interval;
+using detail::kForever;
+using detail::ObstacleIndex;
+
+// During a move between neighbouring pixels the centre stays within half a diagonal of one of
+// them; the extra micro-pixel absorbs rounding in the interval arithmetic.
+const double kMargin = std::sqrt(2.0) / 2.0 + 1e-6;
+constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
+
+using Clock = std::chrono::steady_clock;
+
+// Safe intervals of the pixels one robot has looked at, computed on first use.
+class IntervalCache {
+  public:
+    IntervalCache(const ObstacleIndex& index, std::size_t pixels, double radius)
+        : index_(index), offset_(pixels, -1), count_(pixels, 0), radius_(radius) {}
+    const Interval* get(std::int32_t pixel, int& count) {
+        auto& off = offset_[static_cast<std::size_t>(pixel)];
+        if (off < 0) {
+            index_.safe_intervals(pixel, radius_, kMargin, scratch_);
+            off = static_cast<std::int64_t>(pool_.size());
+            pool_.insert(pool_.end(), scratch_.begin(), scratch_.end());
+            count_[static_cast<std::size_t>(pixel)] = static_cast<std::int32_t>(scratch_.size());
+        }
+        count = count_[static_cast<std::size_t>(pixel)];
+        return pool_.data() + off;
+    }
+
+  private:
+    const ObstacleIndex& index_;
+    std::vector<std::int64_t> offset_;
+    std::vector<std::int32_t> count_;
+    std::vector<Interval> pool_;
+    std::vector<Interval> scratch_;
+    double radius_;
+};
+
+struct Node {
+    std::int32_t pixel;
+    std::int32_t interval;
+    double arrival;
+    double depart_parent; // when the robot left the parent pixel
+    std::int32_t parent;
+};
+
+struct LegOutcome {
+    bool ok = false;
+    bool out_of_time = false;
+    std::vector<Knot> knots; // after the leg's first position, up to the arrival
+    std::int32_t interval = -1;
+    double arrival = 0.0;
+};
+
+class Planner {
+  public:
+    Planner(int rows, int cols, const ExecutionRobot& robot, IntervalCache& cache,
+            std::size_t max_expansions, Clock::time_point deadline, std::size_t& expansions)
+        : rows_(rows), cols_(cols), robot_(robot), cache_(cache), max_expansions_(max_expansions),
+          deadline_(deadline), expansions_(expansions) {}
+
+    // Earliest arrival at `goal` from `from` (standing there since `t0`, in its interval
+    // `interval`) such that the robot can then stay `stay` seconds (kForever: for good).
+    LegOutcome leg(std::int32_t from, std::int32_t interval, double t0, std::int32_t goal,
+                   double stay) {
+        LegOutcome out;
+        nodes_.clear();
+        best_.clear();
+        open_ = {};
+        const int gr = goal / cols_, gc = goal % cols_;
+        auto heuristic = [&](std::int32_t p) {
+            const double dr = std::abs(p / cols_ - gr), dc = std::abs(p % cols_ - gc);
+            const double lo = std::min(dr, dc), hi = std::max(dr, dc);
+            return ((hi - lo) + std::sqrt(2.0) * lo) / robot_.speed;
+        };
+        nodes_.push_back({from, interval, t0, t0, -1});
+        best_[key(from, interval)] = t0;
+        open_.push({t0 + heuristic(from), t0, 0});
+        std::size_t local = 0;
+        while (!open_.empty()) {
+            const Entry top = open_.top();
+            open_.pop();
+            const Node node = nodes_[static_cast<std::size_t>(top.node)];
+            if (node.arrival > best_[key(node.pixel, node.interval)]) {
+                continue; // stale entry
+            }
+            int count = 0;
+            const Interval* intervals = cache_.get(node.pixel, count);
+            const Interval here = intervals[node.interval];
+            if (node.pixel == goal &&
+                (stay == kForever ? here.end == kForever : here.end - node.arrival >= stay)) {
+                out.ok = true;
+                out.interval = node.interval;
+                out.arrival = node.arrival;
+                std::vector<std::int32_t> chain;
+                for (std::int32_t n = top.node; n > 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+                    chain.push_back(n);
+                }
+                std::reverse(chain.begin(), chain.end());
+                for (const std::int32_t n : chain) {
+                    const Node& cur = nodes_[static_cast<std::size_t>(n)];
+                    const Node& par = nodes_[static_cast<std::size_t>(cur.parent)];
+                    if (cur.depart_parent > par.arrival) {
+                        out.knots.push_back({par.pixel, cur.depart_parent}); // waited there
+                    }
+                    out.knots.push_back({cur.pixel, cur.arrival});
+                }
+                return out;
+            }
+            if (++local > max_expansions_) {
+                return out;
+            }
+            if ((++expansions_ & 4095u) == 0 && Clock::now() > deadline_) {
+                out.out_of_time = true;
+                return out;
+            }
+            const int r = node.pixel / cols_, c = node.pixel % cols_;
+            for (int k = 0; k < 8; ++k) {
+                const int nr = r + kDr[k], nc = c + kDc[k];
+                if (nr < 0 || nr >= rows_ || nc < 0 || nc >= cols_) {
+                    continue;
+                }
+                const std::int32_t q = nr * cols_ + nc;
+                if (robot_.navigable[static_cast<std::size_t>(q)] == 0) {
+                    continue;
+                }
+                const double dt = (k < 4 ? 1.0 : std::sqrt(2.0)) / robot_.speed;
+                int qcount = 0;
+                const Interval* qint = cache_.get(q, qcount);
+                for (int i = 0; i < qcount; ++i) {
+                    const Interval& iq = qint[i];
+                    if (iq.end <= node.arrival) {
+                        continue;
+                    }
+                    const double depart = std::max(node.arrival, iq.begin);
+                    if (depart + dt > here.end) {
+                        break; // later intervals start later still
+                    }
+                    const double arrival = depart + dt;
+                    if (arrival > iq.end) {
+                        continue;
+                    }
+                    const auto id = key(q, i);
+                    auto found = best_.find(id);
+                    if (found != best_.end() && found->second <= arrival) {
+                        continue;
+                    }
+                    best_[id] = arrival;
+                    nodes_.push_back({q, i, arrival, depart, top.node});
+                    open_.push({arrival + heuristic(q), arrival,
+                                static_cast<std::int32_t>(nodes_.size() - 1)});
+                }
+            }
+        }
+        return out;
+    }
+
+  private:
+    struct Entry {
+        double f;
+        double g;
+        std::int32_t node;
+        bool operator<(const Entry& o) const { // max-heap: invert; ties: deeper first, then id
+            if (f != o.f) {
+                return f > o.f;
+            }
+            if (g != o.g) {
+                return g < o.g;
+            }
+            return node > o.node;
+        }
+    };
+    static std::int64_t key(std::int32_t pixel, std::int32_t interval) {
+        return (static_cast<std::int64_t>(pixel) << 24) | interval;
+    }
+
+    int rows_;
+    int cols_;
+    const ExecutionRobot& robot_;
+    IntervalCache& cache_;
+    std::size_t max_expansions_;
+    Clock::time_point deadline_;
+    std::size_t& expansions_;
+    std::vector<Node> nodes_;
+    std::unordered_map<std::int64_t, double> best_;
+    std::priority_queue<Entry> open_;
+};
+
+// Drops the knots inside straight runs of equal steps (same direction, same duration), never
+// an arrival: the motion is the same, the timeline much shorter.
+void compress(Timeline& tl, int cols) {
+    auto& k = tl.knots;
+    if (k.size() < 3) {
+        return;
+    }
+    std::vector<char> keep(k.size(), 1);
+    for (const auto a : tl.arrivals) {
+        keep[static_cast<std::size_t>(a)] = 2; // pinned
+    }
+    auto step = [&](std::size_t i) {
+        return std::make_pair(k[i + 1].pixel / cols - k[i].pixel / cols,
+                              k[i + 1].pixel % cols - k[i].pixel % cols);
+    };
+    for (std::size_t i = 1; i + 1 < k.size(); ++i) {
+        if (keep[i] == 2) {
+            continue;
+        }
+        const auto in = step(i - 1), out = step(i);
+        const double din = k[i].time - k[i - 1].time, dout = k[i + 1].time - k[i].time;
+        if (in == out && (in.first != 0 || in.second != 0) &&
+            std::abs(din - dout) <= 1e-12 * std::max(1.0, din)) {
+            keep[i] = 0;
+        }
+    }
+    std::vector<Knot> kept;
+    std::vector<std::int32_t> new_index(k.size(), -1);
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        if (keep[i] != 0) {
+            new_index[i] = static_cast<std::int32_t>(kept.size());
+            kept.push_back(k[i]);
+        }
+    }
+    for (auto& a : tl.arrivals) {
+        a = new_index[static_cast<std::size_t>(a)];
+    }
+    k = std::move(kept);
+}
+
+struct Attempt {
+    bool ok = false;
+    bool out_of_time = false;
+    std::string reason;
+    std::vector<Timeline> timelines;
+};
+
+Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& robots,
+                      const std::vector<int>& order, bool avoid_later_starts,
+                      std::size_t max_expansions, Clock::time_point deadline,
+                      std::size_t& expansions) {
+    Attempt out;
+    out.timelines.resize(robots.size());
+    const std::size_t pixels = static_cast<std::size_t>(rows) * cols;
+    std::vector<Timeline> done; // in priority order
+    for (std::size_t rank = 0; rank < order.size(); ++rank) {
+        const ExecutionRobot& robot = robots[static_cast<std::size_t>(order[rank])];
+        ObstacleIndex index(rows, cols);
+        for (std::size_t h = 0; h < rank; ++h) {
+            index.add(out.timelines[static_cast<std::size_t>(order[h])],
+                      robots[static_cast<std::size_t>(order[h])].radius);
+        }
+        if (avoid_later_starts) {
+            for (std::size_t l = rank + 1; l < order.size(); ++l) {
+                const auto& later = robots[static_cast<std::size_t>(order[l])];
+                index.add_static(later.start, later.radius);
+            }
+        }
+        IntervalCache cache(index, pixels, robot.radius);
+        Planner planner(rows, cols, robot, cache, max_expansions, deadline, expansions);
+        Timeline tl;
+        tl.knots.push_back({robot.start, 0.0});
+        int count = 0;
+        const Interval* first = cache.get(robot.start, count);
+        if (count == 0 || first[0].begin > 0.0) {
+            out.reason = "robot '" + robot.name + "': its start is not clear at time 0";
+            return out;
+        }
+        if (robot.stands.empty() && first[0].end != kForever) {
+            // A robot without stops parks at its start for good: others must go round it.
+            out.reason = "robot '" + robot.name + "' stays at its start, which an earlier " +
+                         "robot's path crosses";
+            return out;
+        }
+        std::int32_t at = robot.start, interval = 0;
+        double now = 0.0;
+        for (std::size_t s = 0; s < robot.stands.size(); ++s) {
+            const bool last = s + 1 == robot.stands.size();
+            const double stay = last ? kForever : robot.dwell[s];
+            LegOutcome leg = planner.leg(at, interval, now, robot.stands[s], stay);
+            if (!leg.ok) {
+                out.out_of_time = leg.out_of_time;
+                const std::int32_t p = robot.stands[s];
+                out.reason = "robot '" + robot.name + "': " +
+                             (leg.out_of_time ? std::string("time limit reached")
+                                              : std::string("no collision-free way")) +
+                             " to stand " + std::to_string(s) + " (pixel row " +
+                             std::to_string(p / cols) + ", col " + std::to_string(p % cols) +
+                             ") after t = " + std::to_string(now) + " s" +
+                             (last ? " where it can park" : "");
+                return out;
+            }
+            // Already there (no knots): the arrival is the current knot itself (the start, or
+            // the end of the previous stop, which then ends one stop and begins the next).
+            tl.knots.insert(tl.knots.end(), leg.knots.begin(), leg.knots.end());
+            tl.arrivals.push_back(static_cast<std::int32_t>(tl.knots.size() - 1));
+            at = robot.stands[s];
+            interval = leg.interval;
+            now = leg.arrival + robot.dwell[s];
+            tl.knots.push_back({at, now});
+        }
+        compress(tl, cols);
+        out.timelines[static_cast<std::size_t>(order[rank])] = std::move(tl);
+    }
+    out.ok = true;
+    return out;
+}
+
+double route_length(const ExecutionRobot& robot, int cols) {
+    double total = 0.0;
+    std::int32_t at = robot.start;
+    for (const auto s : robot.stands) {
+        total += std::hypot(s / cols - at / cols, s % cols - at % cols);
+        at = s;
+    }
+    return total;
+}
+
+} // namespace
+
+ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobot>& robots,
+                             const ScheduleOptions& options) {
+    const auto t_start = Clock::now();
+    if (rows <= 0 || cols <= 0) {
+        throw InputError("plan_schedule: empty grid");
+    }
+    const std::int64_t pixels = static_cast<std::int64_t>(rows) * cols;
+    for (const auto& r : robots) {
+        const std::string who = "plan_schedule: robot '" + r.name + "'";
+        if (r.navigable == nullptr) {
+            throw InputError(who + ": no navigable mask");
+        }
+        if (!(r.speed > 0.0) || !std::isfinite(r.speed)) {
+            throw InputError(who + ": speed must be > 0");
+        }
+        if (!(r.radius >= 0.0) || !std::isfinite(r.radius)) {
+            throw InputError(who + ": radius must be >= 0");
+        }
+        if (r.dwell.size() != r.stands.size()) {
+            throw InputError(who + ": one dwell time per stand expected");
+        }
+        auto check_pixel = [&](std::int32_t p, const std::string& what) {
+            if (p < 0 || p >= pixels || r.navigable[static_cast<std::size_t>(p)] == 0) {
+                throw InputError(who + ": " + what + " is not a navigable pixel");
+            }
+        };
+        check_pixel(r.start, "start");
+        for (std::size_t s = 0; s < r.stands.size(); ++s) {
+            check_pixel(r.stands[s], "stand " + std::to_string(s));
+            if (!(r.dwell[s] > 0.0) || !std::isfinite(r.dwell[s])) {
+                throw InputError(who + ": dwell of stand " + std::to_string(s) + " must be > 0");
+            }
+        }
+    }
+    ScheduleResult result;
+    const auto deadline =
+        t_start + std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(std::max(0.0, options.time_limit)));
+    const std::size_t max_expansions =
+        options.max_expansions ? options.max_expansions : static_cast<std::size_t>(4 * pixels);
+
+    // Priority orders: as given, the longest route first, the reverse of both, then shuffles
+    // (fixed seed: the same input gives the same schedule).
+    const int n = static_cast<int>(robots.size());
+    std::vector<std::vector<int>> orders;
+    auto add_order = [&](const std::vector<int>& o) {
+        if (std::find(orders.begin(), orders.end(), o) == orders.end()) {
+            orders.push_back(o);
+        }
+    };
+    std::vector<int> given(static_cast<std::size_t>(n));
+    std::iota(given.begin(), given.end(), 0);
+    add_order(given);
+    std::vector<int> longest = given;
+    std::stable_sort(longest.begin(), longest.end(), [&](int a, int b) {
+        return route_length(robots[static_cast<std::size_t>(a)], cols) >
+               route_length(robots[static_cast<std::size_t>(b)], cols);
+    });
+    add_order(longest);
+    add_order(std::vector<int>(longest.rbegin(), longest.rend()));
+    add_order(std::vector<int>(given.rbegin(), given.rend()));
+    std::mt19937 rng(12345);
+    for (int tries = 0; tries < 64 && static_cast<int>(orders.size()) < options.max_orders;
+         ++tries) {
+        std::vector<int> o = given;
+        std::shuffle(o.begin(), o.end(), rng);
+        add_order(o);
+    }
+    if (static_cast<int>(orders.size()) > std::max(1, options.max_orders)) {
+        orders.resize(static_cast<std::size_t>(std::max(1, options.max_orders)));
+    }
+
+    std::string first_reason;
+    for (const bool avoid_later_starts : {false, true}) {
+        for (const auto& order : orders) {
+            ++result.orders_tried;
+            Attempt attempt = plan_in_order(rows, cols, robots, order, avoid_later_starts,
+                                            max_expansions, deadline, result.expansions);
+            if (attempt.ok) {
+                result.ok = true;
+                result.timelines = std::move(attempt.timelines);
+                result.priority = order;
+                result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+                return result;
+            }
+            if (first_reason.empty()) {
+                first_reason = attempt.reason;
+            }
+            if (attempt.out_of_time || Clock::now() > deadline) {
+                result.reason = "no collision-free schedule within the time limit (" +
+                                std::to_string(options.time_limit) + " s, " +
+                                std::to_string(result.orders_tried) +
+                                " priority orders tried); first failure: " + first_reason;
+                result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+                return result;
+            }
+        }
+    }
+    result.reason = "no collision-free schedule in " + std::to_string(result.orders_tried) +
+                    " priority orders; first failure: " + first_reason;
+    result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+    return result;
+}
+
+} // namespace actmap::execution

@@ -1,0 +1,199 @@
+#include "actmap/errors.hpp"
+#include "actmap/execution/schedule_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using actmap::execution::ExecutionRobot;
+using actmap::execution::plan_schedule;
+using actmap::execution::ScheduleResult;
+using actmap::execution::Timeline;
+
+namespace {
+
+// A grid drawn with '.' (navigable) and '#' (not).
+struct Grid {
+    explicit Grid(const std::vector<std::string>& lines)
+        : rows(static_cast<int>(lines.size())), cols(static_cast<int>(lines[0].size())) {
+        for (const auto& line : lines) {
+            for (const char ch : line) {
+                mask.push_back(ch == '.' ? 1 : 0);
+            }
+        }
+    }
+    std::int32_t id(int r, int c) const { return r * cols + c; }
+    int rows;
+    int cols;
+    std::vector<std::uint8_t> mask;
+};
+
+ExecutionRobot robot(const Grid& g, const std::string& name, std::int32_t start,
+                     std::vector<std::int32_t> stands, double radius = 1.0, double speed = 1.0) {
+    ExecutionRobot r;
+    r.name = name;
+    r.navigable = g.mask.data();
+    r.start = start;
+    r.dwell.assign(stands.size(), 2.0);
+    r.stands = std::move(stands);
+    r.radius = radius;
+    r.speed = speed;
+    return r;
+}
+
+// The centre of a timeline at time t (linear between knots, parked after the last).
+std::pair<double, double> position(const Timeline& tl, int cols, double t) {
+    const auto& k = tl.knots;
+    auto at = [&](std::size_t i) {
+        return std::make_pair(double(k[i].pixel / cols), double(k[i].pixel % cols));
+    };
+    if (t >= k.back().time) {
+        return at(k.size() - 1);
+    }
+    for (std::size_t i = 0; i + 1 < k.size(); ++i) {
+        if (t <= k[i + 1].time) {
+            const double span = k[i + 1].time - k[i].time;
+            const double s = span > 0 ? (t - k[i].time) / span : 1.0;
+            const auto a = at(i), b = at(i + 1);
+            return {a.first + (b.first - a.first) * s, a.second + (b.second - a.second) * s};
+        }
+    }
+    return at(k.size() - 1);
+}
+
+// An independent check of a schedule: sampled clearance, stands and dwell, speed, mask.
+void expect_valid(const Grid& g, const std::vector<ExecutionRobot>& robots,
+                  const ScheduleResult& result) {
+    ASSERT_TRUE(result.ok) << result.reason;
+    ASSERT_EQ(result.timelines.size(), robots.size());
+    double end = 0.0;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+        const Timeline& tl = result.timelines[i];
+        const ExecutionRobot& r = robots[i];
+        ASSERT_FALSE(tl.knots.empty());
+        EXPECT_EQ(tl.knots.front().pixel, r.start);
+        EXPECT_EQ(tl.knots.front().time, 0.0);
+        ASSERT_EQ(tl.arrivals.size(), r.stands.size());
+        for (std::size_t s = 0; s < r.stands.size(); ++s) {
+            const auto a = static_cast<std::size_t>(tl.arrivals[s]);
+            ASSERT_LT(a + 1, tl.knots.size());
+            EXPECT_EQ(tl.knots[a].pixel, r.stands[s]);
+            EXPECT_EQ(tl.knots[a + 1].pixel, r.stands[s]);
+            EXPECT_NEAR(tl.knots[a + 1].time - tl.knots[a].time, r.dwell[s], 1e-9);
+            if (s > 0) {
+                EXPECT_GT(a, static_cast<std::size_t>(tl.arrivals[s - 1]));
+            }
+        }
+        for (std::size_t k = 0; k + 1 < tl.knots.size(); ++k) {
+            const auto& a = tl.knots[k];
+            const auto& b = tl.knots[k + 1];
+            ASSERT_GE(b.time, a.time);
+            const double dist = std::hypot(b.pixel / g.cols - a.pixel / g.cols,
+                                           b.pixel % g.cols - a.pixel % g.cols);
+            EXPECT_LE(dist, r.speed * (b.time - a.time) + 1e-9) << "too fast";
+            // Every pixel of a straight run is navigable.
+            const int n = static_cast<int>(std::max(std::abs(b.pixel / g.cols - a.pixel / g.cols),
+                                                    std::abs(b.pixel % g.cols - a.pixel % g.cols)));
+            for (int j = 0; j <= n; ++j) {
+                const double s = n ? double(j) / n : 0.0;
+                const int row = static_cast<int>(std::lround(a.pixel / g.cols +
+                                                             (b.pixel / g.cols - a.pixel / g.cols) * s));
+                const int col = static_cast<int>(std::lround(a.pixel % g.cols +
+                                                             (b.pixel % g.cols - a.pixel % g.cols) * s));
+                EXPECT_TRUE(g.mask[static_cast<std::size_t>(g.id(row, col))]) << row << "," << col;
+            }
+        }
+        end = std::max(end, tl.knots.back().time);
+    }
+    for (double t = 0.0; t <= end + 1.0; t += 0.01) {
+        for (std::size_t i = 0; i < robots.size(); ++i) {
+            for (std::size_t j = i + 1; j < robots.size(); ++j) {
+                const auto p = position(result.timelines[i], g.cols, t);
+                const auto q = position(result.timelines[j], g.cols, t);
+                EXPECT_GE(std::hypot(p.first - q.first, p.second - q.second) + 1e-9,
+                          robots[i].radius + robots[j].radius)
+                    << "overlap of " << robots[i].name << " and " << robots[j].name << " at t=" << t;
+            }
+        }
+    }
+}
+
+// A corridor (row 4) with a dead-end bay going up at col 24.
+const std::vector<std::string> kBay = {
+    "########################.###############",
+    "########################.###############",
+    "########################.###############",
+    "########################.###############",
+    "........................................",
+    "########################################",
+};
+
+} // namespace
+
+TEST(SchedulePlanner, HeadOnInACorridorOneRobotStepsIntoTheBay) {
+    const Grid g(kBay);
+    const std::vector<ExecutionRobot> robots = {
+        robot(g, "a", g.id(4, 2), {g.id(4, 38)}),
+        robot(g, "b", g.id(4, 30), {g.id(4, 6)}),
+    };
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+    // Someone left the corridor row: a detour, not only waits.
+    bool detour = false;
+    for (const auto& tl : result.timelines) {
+        for (const auto& k : tl.knots) {
+            detour |= k.pixel / g.cols < 4;
+        }
+    }
+    EXPECT_TRUE(detour);
+}
+
+TEST(SchedulePlanner, ARobotParkedInTheCorridorGoesLast) {
+    // a ends in the middle of the corridor; b must pass it first, so b gets the priority.
+    const Grid g({"..............................", "##############################"});
+    const std::vector<ExecutionRobot> robots = {
+        robot(g, "a", g.id(0, 2), {g.id(0, 15)}, 1.0),
+        robot(g, "b", g.id(0, 6), {g.id(0, 28)}, 1.0, 0.5),
+    };
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+    EXPECT_EQ(result.priority.front(), 1);
+}
+
+TEST(SchedulePlanner, ASwapInAOnePixelCorridorIsReportedNotLooped) {
+    const Grid g({"....................", "####################"});
+    const std::vector<ExecutionRobot> robots = {
+        robot(g, "a", g.id(0, 1), {g.id(0, 18)}),
+        robot(g, "b", g.id(0, 18 - 10), {g.id(0, 1)}),
+    };
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    EXPECT_FALSE(result.ok);
+    EXPECT_NE(result.reason.find("robot '"), std::string::npos) << result.reason;
+    EXPECT_GE(result.orders_tried, 2);
+}
+
+TEST(SchedulePlanner, RobotsWithoutStandsStayAsObstacles) {
+    // b never moves; a must go round it through the lower lane.
+    const Grid g({"..........", "..........", "..........", "..........", ".........."});
+    const std::vector<ExecutionRobot> robots = {
+        robot(g, "a", g.id(0, 0), {g.id(0, 9)}, 1.0),
+        robot(g, "b", g.id(0, 5), {}, 1.0),
+    };
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+}
+
+TEST(SchedulePlanner, BadInputIsATypedError) {
+    const Grid g({".....", "##..."});
+    auto r = robot(g, "a", g.id(0, 0), {g.id(1, 0)});
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {r}), actmap::InputError);
+    r = robot(g, "a", g.id(0, 0), {g.id(0, 4)});
+    r.speed = 0.0;
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {r}), actmap::InputError);
+    r = robot(g, "a", g.id(0, 0), {g.id(0, 4)});
+    r.dwell = {0.0};
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {r}), actmap::InputError);
+}
