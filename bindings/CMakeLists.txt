@@ -7,7 +7,8 @@ pybind11_add_module(_core MODULE
   bind_grid.cpp
   bind_actuation.cpp
   bind_planning.cpp
-  bind_coverage.cpp)
+  bind_coverage.cpp
+  bind_execution.cpp)
 target_link_libraries(_core PRIVATE actmap::core)
 target_compile_definitions(_core PRIVATE ACTMAP_VERSION="${PROJECT_VERSION}")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

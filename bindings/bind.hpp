@@ -19,6 +19,7 @@ void bind_grid(py::module_& m);
 void bind_actuation(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_coverage(py::module_& m);
+void bind_execution(py::module_& m);
 
 /// A numpy array that views `data` without copying; `owner` keeps the memory alive.
 template <typename T>

@@ -45,4 +45,5 @@ PYBIND11_MODULE(_core, m) {
     actmap::bindings::bind_actuation(m);
     actmap::bindings::bind_planning(m);
     actmap::bindings::bind_coverage(m);
+    actmap::bindings::bind_execution(m);
 }

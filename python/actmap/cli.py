@@ -41,8 +41,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("out") / scenario.name
     config = MapmConfig(strategy=args.strategy, costs=args.costs, centralized=args.centralized,
                         time_limit=args.time_limit, improve=not args.no_improve)
-    result = plan_scenario(scenario, config=config, progress=progress, out_dir=out)
-    summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals")}
+    result = plan_scenario(scenario, config=config, progress=progress, out_dir=out,
+                           animate=args.animate)
+    summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals",
+                                             "schedule_ok", "makespan_s")}
     summary["total_time_s"] = round(result.report["times"]["total"], 3)
     summary["out"] = str(out)
     print(json.dumps(summary))
@@ -99,6 +101,8 @@ def _parser() -> argparse.ArgumentParser:
                      "without re-ordering its stops on the cell graph")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",
                      help="wall-clock limit in seconds for each search")
+    run.add_argument("--animate", action="store_true",
+                     help="also write animation.gif: the schedule played back (needs Pillow)")
     run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>)")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
     run.set_defaults(func=_cmd_run)

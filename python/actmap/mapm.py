@@ -8,6 +8,8 @@
                  ─▶ merge (concatenation)                                            line 3
                  ─▶ validation (independent Python validator, full MAP task)         line 4
                  ─▶ parallelisation (partial order, earliest steps)                  line 5
+                 ─▶ execution: routes per robot (map frame, Nav2 waypoint files) and a timed,
+                    collision-free schedule (seconds, speeds, actuation times)
 
 Every stage is timed; ``plan_scenario`` returns a ``MapmResult`` holding the plans, the
 metrics and the assignment, and can write the run's folder (PDDL, plans, report.json, map.png).
@@ -39,6 +41,8 @@ from .coverage import coverage_task, single_robot_problem
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
+from .routes import Route, plan_route, write_routes
+from .schedule import Schedule, build_schedule
 from .scenario import PixelRobot, Scenario, load_scenario
 from .tour import improve_plan
 from .waypoints import waypoint_grid
@@ -112,6 +116,9 @@ class MapmResult:
     maps: list[Any] = field(repr=False)
     occupancy: Any = field(repr=False)
     robots: list[PixelRobot] = field(repr=False)
+    routes: list[Route] = field(default_factory=list, repr=False)
+    schedule: Schedule | None = field(default=None, repr=False)
+    animate: bool = False
 
     @property
     def valid(self) -> bool:
@@ -146,9 +153,18 @@ class MapmResult:
             (folder / "plan.txt").write_text(_ipc_plan(self.plan))
             (folder / "parallel_plan.txt").write_text(
                 "".join(line + "\n" for line in self.parallel_plan_lines()))
+        if self.routes:
+            write_routes(folder / "routes", self.routes, self.occupancy)
+        if self.schedule is not None and self.schedule.ok:
+            (folder / "schedule.json").write_text(json.dumps(self.schedule.to_json()) + "\n")
         (folder / "report.json").write_text(json.dumps(self.report, indent=2) + "\n")
         render_map(folder / "map.png", self.occupancy.occupied, self._layers(),
-                   [tuple(p) for p in self._unfeasible_pixels()])
+                   [tuple(p) for p in self._unfeasible_pixels()],
+                   names=[r.name for r in self.robots])
+        if self.animate:
+            from .animation import write_animation
+
+            write_animation(folder / "animation.gif", self)
 
     def _unfeasible_pixels(self) -> list[list[int]]:
         return [self.report["waypoints"][name] for name in self.report["unfeasible_goals"]]
@@ -222,12 +238,14 @@ def plan_scenario(
     improve: bool | None = None,
     progress: Progress | None = None,
     out_dir: str | Path | None = None,
+    animate: bool = False,
 ) -> MapmResult:
     """Runs MAPM on ``scenario`` (a Scenario or a scenario file).
 
     Keyword arguments override ``config``. With ``out_dir`` the run's folder is written
     atomically (checked writable before any work). An invalid merged plan is never reported as a
-    solution: ``report["valid"]`` is False, and plan files are not written.
+    solution: ``report["valid"]`` is False, and plan files are not written. ``animate`` also
+    writes ``animation.gif`` (needs Pillow).
     """
     t_start = time.perf_counter()
     base = config or MapmConfig()
@@ -246,6 +264,7 @@ def plan_scenario(
         # Made first, so that an unwritable destination fails before any work.
         staged = stack.enter_context(StagedOutput(out_dir)) if out_dir is not None else None
         result = _run(scenario, config, say, t_start)
+        result.animate = animate
         if staged is not None:
             say("writing", str(staged.target))
             result._write_into(staged.path)
@@ -423,8 +442,10 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
                if config.centralized else _plan_per_robot(config, geo, domain, limits, say, timer))
     valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+    routes, timed = _execution(scenario, geo, planned, valid, say, timer)
     times = timer.times
-    for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
+    for key in ("assignment", "validation", "parallelisation", "merge", "improvement",
+                "schedule"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
 
@@ -449,9 +470,45 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         "failures": planned.failures,
         "versions": _versions(),
     }
+    _report_execution(report, geo.robots, timed)
     return MapmResult(scenario, config, report, planned.plan if valid else [], schedule,
                       planned.agent_plans, domain, problem, planned.agent_problems,
-                      planned.assignment, grid, geo.maps, geo.occupancy, geo.robots)
+                      planned.assignment, grid, geo.maps, geo.occupancy, geo.robots,
+                      routes, timed)
+
+
+def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: bool,
+               say: Progress, timer: _Timer) -> tuple[list[Route], Schedule]:
+    """The execution layer: routes from the validated per-robot plans (their actions on cell
+    ids, unchanged), then the timed collision-free schedule."""
+    if not valid:
+        return [], Schedule(False, "no valid plan to time")
+    say("schedule", "routes in the map frame, timed and deconflicted")
+    routes = [plan_route(geo.grid, robot, amap.navigable, planned.agent_plans.get(robot.name, []))
+              for robot, amap in zip(geo.robots, geo.maps)]
+    specs = {spec.name: spec for spec in scenario.robots}
+    team = [specs[r.name] for r in geo.robots]
+    timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.maps],
+                           [s.radius for s in team], [s.speed for s in team],
+                           [s.actuation_time for s in team])
+    if not timed.ok:
+        say("schedule", f"no collision-free schedule: {timed.reason}")
+    timer.lap("schedule")
+    return routes, timed
+
+
+def _report_execution(report: dict[str, Any], robots: list[PixelRobot], timed: Schedule) -> None:
+    """makespan_s, schedule_ok (and its reason) and, merged into each robot's existing entry,
+    eta_s, distance_m, wait_s (null when there is no schedule)."""
+    report["schedule_ok"] = timed.ok
+    report["schedule_reason"] = timed.reason
+    report["makespan_s"] = timed.makespan_s if timed.ok else None
+    report["schedule_priority"] = timed.priority
+    metrics = timed.robot_metrics() if timed.ok else {}
+    for robot in robots:
+        entry = report["robots"].setdefault(robot.name, {})
+        entry.update(metrics.get(robot.name, {"eta_s": None, "distance_m": None,
+                                              "wait_s": None}))
 
 
 def _search_report(result: Any) -> dict[str, Any]:

@@ -3,7 +3,9 @@ goals, the starts and the paths, one colour per robot.
 
 Drawing is plain numpy on an RGB array (no imaging package): actuation spaces are blended in
 their robot's colour, paths are Bresenham polylines through the centre pixels of the waypoints
-a robot visits, starts are filled disks, unfeasible goals small dark-red crosses.
+a robot visits, starts are filled disks, unfeasible goals small dark-red crosses. A legend in
+the top-left corner shows each robot's colour next to its name (a built-in 3 x 5 pixel font,
+scaled with the picture).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import numpy as np
 
 from .png import write_png
 
-__all__ = ["RobotLayer", "render_map", "robot_colour"]
+__all__ = ["RobotLayer", "render_map", "robot_colour", "draw_legend"]
 
 # Distinguishable colours (Tableau 10), cycled for larger teams.
 _PALETTE = np.array(
@@ -32,6 +34,49 @@ def robot_colour(index: int) -> tuple[int, int, int]:
     """The colour of the ``index``-th robot (cycled)."""
     c = _PALETTE[index % len(_PALETTE)]
     return int(c[0]), int(c[1]), int(c[2])
+
+
+# 3 x 5 glyphs, rows top to bottom, '#' = ink. Names are letters, digits, '_' and '-'
+# (the scenario's rule); lower case is drawn as upper case.
+_GLYPHS = {
+    "A": ".#.#.#####.##.#", "B": "##.#.###.#.###.", "C": ".###..#..#...##", "D": "##.#.##.##.###.",
+    "E": "####..###..####", "F": "####..###..#...", "G": ".###..#.##.#.##", "H": "#.##.#####.##.#",
+    "I": "###.#..#..#.###", "J": "..#..#..##.#.#.", "K": "#.##.###.#.##.#", "L": "#..#..#..#..###",
+    "M": "#.#####.##.##.#", "N": "##.#.##.##.##.#", "O": ".#.#.##.##.#.#.", "P": "##.#.###.#..#..",
+    "Q": ".#.#.##.##.#.##", "R": "##.#.###.#.##.#", "S": ".###...#...###.", "T": "###.#..#..#..#.",
+    "U": "#.##.##.##.####", "V": "#.##.##.##.#.#.", "W": "#.##.##.#####.#", "X": "#.##.#.#.#.##.#",
+    "Y": "#.##.#.#..#..#.", "Z": "###..#.#.#..###", "0": "####.##.##.####", "1": ".#.##..#..#.###",
+    "2": "##...#.#.#..###", "3": "###..#.##..####", "4": "#.##.####..#..#", "5": "####..##...###.",
+    "6": ".###..####.####", "7": "###..#..#.#..#.", "8": "####.#####.####", "9": "####.####..###.",
+    "-": "......###......", "_": "............###",
+}
+
+
+def _glyph(ch: str) -> np.ndarray:
+    code = _GLYPHS.get(ch.upper(), "###" * 5).ljust(15, ".")[:15]
+    return np.array([c == "#" for c in code], dtype=bool).reshape(5, 3)
+
+
+def draw_legend(image: np.ndarray, names: Sequence[str]) -> None:
+    """Draws the legend (a swatch in each robot's colour, then its name) into ``image``'s
+    top-left corner, on a white box, scaled to the picture (at least 2 px per font pixel)."""
+    if not names:
+        return
+    h, w = image.shape[:2]
+    scale = max(2, min(h, w) // 150)
+    line = 7 * scale
+    width = max(len(n) for n in names) * 4 * scale + 6 * scale
+    box_h, box_w = min(h, len(names) * line + scale), min(w, width + 2 * scale)
+    image[:box_h, :box_w] = 255
+    for i, name in enumerate(names):
+        top = scale + i * line
+        colour = _as_uint8(_PALETTE[i % len(_PALETTE)])
+        image[top:min(h, top + 5 * scale), scale:min(w, 5 * scale)] = colour
+        for k, ch in enumerate(name):
+            left = 6 * scale + k * 4 * scale
+            ink = np.kron(_glyph(ch), np.ones((scale, scale), dtype=bool))
+            region = image[top:top + ink.shape[0], left:left + ink.shape[1]]
+            region[ink[:region.shape[0], :region.shape[1]]] = 0
 
 
 @dataclass
@@ -116,8 +161,10 @@ def render_map(
     occupied: np.ndarray,
     robots: Sequence[RobotLayer],
     unfeasible: Sequence[tuple[int, int]] = (),
+    names: Sequence[str] = (),
 ) -> np.ndarray:
-    """Draws the picture, writes it to ``path`` as PNG (unless None) and returns it.
+    """Draws the picture, writes it to ``path`` as PNG (unless None) and returns it;
+    ``names`` (one per robot, in layer order) adds the legend.
 
     The actuation spaces are blended through a table of the pixel classes (see ``_blended``),
     disks are drawn in their bounding box and each robot's path in one vectorised pass, so a
@@ -142,6 +189,7 @@ def render_map(
         cross = (centres + offsets[None]).reshape(-1, 2)
         keep = (cross[:, 0] >= 0) & (cross[:, 0] < h) & (cross[:, 1] >= 0) & (cross[:, 1] < w)
         image[cross[keep, 0], cross[keep, 1]] = _as_uint8((150, 0, 0))
+    draw_legend(image, names)
     if path is not None:
         write_png(path, image)
     return image

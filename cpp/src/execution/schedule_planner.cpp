@@ -78,6 +78,7 @@ class Planner {
 
     // Earliest arrival at `goal` from `from` (standing there since `t0`, in its interval
     // `interval`) such that the robot can then stay `stay` seconds (kForever: for good).
+    // goal = -1: the nearest pixel (in time) where it can stay for good (a parking place).
     LegOutcome leg(std::int32_t from, std::int32_t interval, double t0, std::int32_t goal,
                    double stay) {
         LegOutcome out;
@@ -86,6 +87,9 @@ class Planner {
         open_ = {};
         const int gr = goal / cols_, gc = goal % cols_;
         auto heuristic = [&](std::int32_t p) {
+            if (goal < 0) {
+                return 0.0;
+            }
             const double dr = std::abs(p / cols_ - gr), dc = std::abs(p % cols_ - gc);
             const double lo = std::min(dr, dc), hi = std::max(dr, dc);
             return ((hi - lo) + std::sqrt(2.0) * lo) / robot_.speed;
@@ -104,7 +108,7 @@ class Planner {
             int count = 0;
             const Interval* intervals = cache_.get(node.pixel, count);
             const Interval here = intervals[node.interval];
-            if (node.pixel == goal &&
+            if ((goal < 0 || node.pixel == goal) &&
                 (stay == kForever ? here.end == kForever : here.end - node.arrival >= stay)) {
                 out.ok = true;
                 out.interval = node.interval;
@@ -250,8 +254,14 @@ struct Attempt {
     std::vector<Timeline> timelines;
 };
 
+// How robots of one attempt treat the robots after them and where they end.
+struct Variant {
+    bool avoid_later_starts = false; // later robots' starts are obstacles for all time
+    bool return_home = false;        // after its last stand a robot parks at its start again
+};
+
 Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& robots,
-                      const std::vector<int>& order, bool avoid_later_starts,
+                      const std::vector<int>& order, Variant variant,
                       std::size_t max_expansions, Clock::time_point deadline,
                       std::size_t& expansions) {
     Attempt out;
@@ -265,7 +275,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             index.add(out.timelines[static_cast<std::size_t>(order[h])],
                       robots[static_cast<std::size_t>(order[h])].radius);
         }
-        if (avoid_later_starts) {
+        if (variant.avoid_later_starts) {
             for (std::size_t l = rank + 1; l < order.size(); ++l) {
                 const auto& later = robots[static_cast<std::size_t>(order[l])];
                 index.add_static(later.start, later.radius);
@@ -289,10 +299,17 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
         }
         std::int32_t at = robot.start, interval = 0;
         double now = 0.0;
+        bool parking = false;
         for (std::size_t s = 0; s < robot.stands.size(); ++s) {
-            const bool last = s + 1 == robot.stands.size();
+            const bool last = s + 1 == robot.stands.size() && !variant.return_home;
             const double stay = last ? kForever : robot.dwell[s];
             LegOutcome leg = planner.leg(at, interval, now, robot.stands[s], stay);
+            if (!leg.ok && last && !leg.out_of_time) {
+                // Its last stand is crossed later by an earlier robot: actuate there, then
+                // drive on to the nearest place where it can park for good.
+                leg = planner.leg(at, interval, now, robot.stands[s], robot.dwell[s]);
+                parking = leg.ok;
+            }
             if (!leg.ok) {
                 out.out_of_time = leg.out_of_time;
                 const std::int32_t p = robot.stands[s];
@@ -313,6 +330,24 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             interval = leg.interval;
             now = leg.arrival + robot.dwell[s];
             tl.knots.push_back({at, now});
+        }
+        if (variant.return_home && !robot.stands.empty()) {
+            LegOutcome home = planner.leg(at, interval, now, robot.start, kForever);
+            if (!home.ok) {
+                out.out_of_time = home.out_of_time;
+                out.reason = "robot '" + robot.name + "': no way back to its start to park";
+                return out;
+            }
+            tl.knots.insert(tl.knots.end(), home.knots.begin(), home.knots.end());
+        }
+        if (parking) {
+            LegOutcome park = planner.leg(at, interval, now, -1, kForever);
+            if (!park.ok) {
+                out.out_of_time = park.out_of_time;
+                out.reason = "robot '" + robot.name + "': no place to park after its last stand";
+                return out;
+            }
+            tl.knots.insert(tl.knots.end(), park.knots.begin(), park.knots.end());
         }
         compress(tl, cols);
         out.timelines[static_cast<std::size_t>(order[rank])] = std::move(tl);
@@ -406,10 +441,13 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     }
 
     std::string first_reason;
-    for (const bool avoid_later_starts : {false, true}) {
+    // Variants, least constrained first: park at the last stand (or the nearest safe place);
+    // the same avoiding later robots' starts; every robot back to its start when done.
+    const Variant variants[] = {{false, false}, {true, false}, {false, true}};
+    for (const Variant& variant : variants) {
         for (const auto& order : orders) {
             ++result.orders_tried;
-            Attempt attempt = plan_in_order(rows, cols, robots, order, avoid_later_starts,
+            Attempt attempt = plan_in_order(rows, cols, robots, order, variant,
                                             max_expansions, deadline, result.expansions);
             if (attempt.ok) {
                 result.ok = true;

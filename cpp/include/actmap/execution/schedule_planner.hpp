@@ -16,10 +16,13 @@
 /// robot j's centre lies at least r_i + r_j + sqrt(2)/2 px away: during a move between two
 /// neighbouring pixels the centre stays within sqrt(2)/2 px of one of them, and a move is only
 /// made while both are safe, so the continuous motion keeps the clearance, not only its knots.
-/// A robot's last stand must be safe for ever (it parks there). When a leg has no solution in
-/// one priority order, other orders are tried (and, for each, a variant in which robots also
-/// avoid the starts of robots planned after them); the result says which order worked, or
-/// why none did. The search is complete for each leg within its limits, so it never loops.
+/// A robot parks at its last stand when that is safe for ever; otherwise it actuates there and
+/// drives on to the nearest (in time) pixel that is (the timeline's knots after the last
+/// arrival's dwell). When a leg has no solution in
+/// one priority order, other orders are tried, then two variants of all of them: robots also
+/// avoid the starts of robots planned after them; every robot drives back to its start to
+/// park when done (starts never overlap, so parked robots then block no stand). The result
+/// says which order worked, or why none did. The search is complete for each leg within its limits, so it never loops.
 
 #include "actmap/execution/timeline.hpp"
 
@@ -44,7 +47,7 @@ struct ExecutionRobot {
 /// Limits of the planner.
 struct ScheduleOptions {
     double time_limit = 60.0;      ///< seconds for the whole schedule, all orders together
-    int max_orders = 8;            ///< priority orders tried at most (each with two variants)
+    int max_orders = 8;            ///< priority orders tried at most (each in three variants)
     std::size_t max_expansions = 0; ///< per leg; 0 = 4 x the pixels of the map
 };
 

@@ -1,0 +1,175 @@
+"""Routes: each robot's stops in order, in the map frame, as Nav2 reads waypoint files.
+
+A robot's validated plan is a sequence of ``(navigate r from to)`` and ``(actuate r at goal)``
+actions on waypoint cells. Its **stops** are where it actuates: consecutive actuations from one
+cell form one stop. A cell is ``spacing`` pixels wide, so a stop is given a real **stand**: a
+pixel of the cell that the robot can stand on (its navigable set L, its disk clear of
+obstacles) within its actuation radius of every goal actuated there. When no single pixel of
+the cell reaches them all, the stop is split over several stands (greedy cover: the pixel
+reaching the most goals still open, the nearest to where the robot comes from on ties). The
+plan's stops, their order and goals are kept as they are; only how the robot drives between
+them is left to the schedule (``actmap.schedule``).
+
+``routes/<robot>.yaml`` uses the format of the Nav2 RViz panel's waypoint saver
+(``nav2_rviz_plugins`` ``Nav2Panel::handleGoalSaver``, read back by ``handleGoalLoader``)::
+
+    waypoints:
+      waypoint0:
+        pose: [x, y, 0.0]          # metres, map frame
+        orientation: [w, x, y, z]  # quaternion about z, w first as the panel writes it
+
+``waypoint0`` is the start; every pose faces the next one (the last keeps the previous heading).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ._errors import InputError
+
+__all__ = ["Stop", "Route", "plan_route", "route_poses", "route_yaml", "write_routes"]
+
+
+@dataclass(frozen=True)
+class Stop:
+    """Where the robot stands (pixel) to actuate ``goals`` (waypoint names), in plan order."""
+
+    pixel: tuple[int, int]
+    goals: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Route:
+    """A robot's start pixel and its stops in order."""
+
+    robot: str
+    start: tuple[int, int]
+    stops: tuple[Stop, ...]
+
+
+def _cell_id(grid: Any, name: str) -> int:
+    try:
+        prefix, i, j = name.split("_")
+        if prefix != "wp":
+            raise ValueError(name)
+        return int(i) * grid.cell_cols + int(j)
+    except ValueError as err:
+        raise InputError(f"routes: {name!r} is not a waypoint name wp_<row>_<col>") from err
+
+
+def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
+                  goals: list[str], came_from: tuple[int, int]) -> list[Stop]:
+    """Stands in ``cell`` covering ``goals`` (greedy set cover, see the module docstring)."""
+    r0, r1, c0, c1 = grid.cell_bounds(cell)
+    rows, cols = np.nonzero(navigable[r0:r1, c0:c1])
+    if len(rows) == 0:
+        raise InputError(f"routes: the plan stands on {grid.waypoint_name(cell)}, which holds "
+                         "no navigable pixel of the robot")
+    cand = np.stack([rows + r0, cols + c0], axis=1).astype(np.int64)
+    centres = np.array([grid.centre_pixel(_cell_id(grid, g)) for g in goals], dtype=np.int64)
+    d2 = ((cand[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
+    reach = d2 <= radius * radius  # the reach rule of the waypoint grid
+    open_goals = np.ones(len(goals), dtype=bool)
+    out: list[Stop] = []
+    here = np.asarray(came_from, dtype=np.int64)
+    while open_goals.any():
+        gain = (reach & open_goals).sum(axis=1)
+        best = gain.max()
+        if best == 0:
+            missing = [g for g, o in zip(goals, open_goals) if o]
+            raise InputError(f"routes: no pixel of {grid.waypoint_name(cell)} reaches "
+                             f"{missing}; the plan does not fit the robot's geometry")
+        ties = np.flatnonzero(gain == best)
+        near = ((cand[ties] - here) ** 2).sum(axis=1)
+        pick = int(ties[int(np.argmin(near))])
+        covered = reach[pick] & open_goals
+        out.append(Stop((int(cand[pick, 0]), int(cand[pick, 1])),
+                        tuple(g for g, c in zip(goals, covered) if c)))
+        open_goals &= ~covered
+        here = cand[pick]
+    return out
+
+
+def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: Sequence[str]) -> Route:
+    """The route of ``robot`` (a PixelRobot) from its validated plan (IPC action strings)."""
+    name = robot.name.lower()
+    navigable = np.asarray(navigable, dtype=bool)
+    stops: list[Stop] = []
+    here = tuple(robot.start)
+    group_cell: int | None = None
+    group: list[str] = []
+
+    def flush() -> None:
+        nonlocal here
+        if group_cell is None or not group:
+            return
+        for stop in _stand_groups(grid, navigable, robot.actuation_radius, group_cell,
+                                  list(group), here):
+            if stops and stops[-1].pixel == stop.pixel:  # the robot does not move: one stop
+                stops[-1] = Stop(stop.pixel, stops[-1].goals + stop.goals)
+            else:
+                stops.append(stop)
+            here = stop.pixel
+
+    for action in plan:
+        parts = str(action).strip().strip("()").lower().split()
+        if len(parts) != 4 or parts[1] != name or parts[0] not in ("navigate", "actuate"):
+            raise InputError(f"routes: {action!r} is not a coverage action of '{robot.name}'")
+        if parts[0] == "actuate":
+            cell = _cell_id(grid, parts[2])
+            if cell != group_cell:
+                flush()
+                group_cell, group = cell, []
+            group.append(parts[3])
+        else:
+            flush()
+            group_cell, group = None, []
+    flush()
+    return Route(robot.name, (int(robot.start[0]), int(robot.start[1])), tuple(stops))
+
+
+def _quaternion(yaw: float) -> list[float]:
+    """[w, x, y, z] of a rotation by ``yaw`` about z (the order the Nav2 panel writes)."""
+    return [math.cos(yaw / 2.0), 0.0, 0.0, math.sin(yaw / 2.0)]
+
+
+def route_poses(route: Route, occupancy: Any) -> list[tuple[float, float, float]]:
+    """(x, y, yaw) of the start and every stop, map frame: each faces the next distinct
+    position; the last (and any with no later distinct position) keeps the previous heading."""
+    pixels = np.array([route.start] + [s.pixel for s in route.stops], dtype=np.float64)
+    world = np.asarray(occupancy.pixels_to_world(pixels))
+    yaws: list[float] = []
+    heading: float | None = None
+    for i in range(len(world)):
+        later = [j for j in range(i + 1, len(world)) if not np.allclose(world[j], world[i])]
+        if later:
+            dx, dy = world[later[0]] - world[i]
+            heading = math.atan2(dy, dx)
+        yaws.append(heading if heading is not None else float(occupancy.yaw))
+    # The first poses before any distinct move take the first heading found.
+    return [(float(x), float(y), yaw) for (x, y), yaw in zip(world, yaws)]
+
+
+def route_yaml(poses: Sequence[tuple[float, float, float]]) -> str:
+    """The text of a Nav2 panel waypoint file (flow lists; floats written to round-trip)."""
+    lines = ["waypoints:"]
+    for i, (x, y, yaw) in enumerate(poses):
+        q = _quaternion(yaw)
+        lines.append(f"  waypoint{i}:")
+        lines.append(f"    pose: [{x!r}, {y!r}, 0.0]")
+        lines.append("    orientation: [" + ", ".join(repr(v) for v in q) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def write_routes(folder: str | Path, routes: Sequence[Route], occupancy: Any) -> None:
+    """Writes ``folder/<robot>.yaml`` for every route."""
+    out = Path(folder)
+    out.mkdir(parents=True, exist_ok=True)
+    for route in routes:
+        (out / f"{route.robot}.yaml").write_text(route_yaml(route_poses(route, occupancy)))
