@@ -53,6 +53,7 @@ def main() -> None:
             rows.append(row(scenario.stem, run(scenario, work / scenario.stem)))
             print(rows[-1], flush=True)
         if not args.no_warehouse:
+            import actmap.scenario  # noqa: F401  (bench_scale reads actmap.scenario)
             from bench_scale import write_warehouse
 
             (work / "warehouse").mkdir()

@@ -10,15 +10,15 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
+__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
     """
     @staticmethod
-    def from_array(occupied: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex] = (0.0, 0.0)) -> OccupancyMap:
+    def from_array(occupied: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex] = (0.0, 0.0), yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> OccupancyMap:
         """
-        An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle).
+        An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle); yaw (radians) rotates the image about its lower-left corner, as a ROS origin's yaw.
         """
     def __repr__(self) -> str:
         ...
@@ -26,9 +26,17 @@ class OccupancyMap:
         """
         World (x, y) of the centre of pixel (row, col).
         """
+    def pixels_to_world(self, pixels: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        World (x, y) of many (row, col) points at once: an (N, 2) float array in, (N, 2) out; integers are pixel centres (as pixel_to_world), fractions lie between them.
+        """
     def world_to_pixel(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[int, int]:
         """
         (row, col) of the pixel holding world point (x, y): col = floor((x - ox) / res), row = H - 1 - floor((y - oy) / res). May lie outside the map.
+        """
+    def world_to_pixels(self, points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        (row, col) pixels of many world points at once ((N, 2) int64), as world_to_pixel.
         """
     @property
     def occupied(self) -> numpy.ndarray:
@@ -54,6 +62,16 @@ class OccupancyMap:
     def source(self) -> str:
         """
         File path, or 'array'.
+        """
+    @property
+    def warnings(self) -> list[str]:
+        """
+        What loading noticed without failing (e.g. unknown ROS keys).
+        """
+    @property
+    def yaw(self) -> float:
+        """
+        Rotation of the image about its lower-left corner, radians.
         """
 class ActuationMap:
     """
@@ -286,6 +304,10 @@ def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, 
 def load_map(path: str, resolution: typing.SupportsFloat | typing.SupportsIndex | None = None, threshold: typing.SupportsFloat | typing.SupportsIndex | None = None) -> OccupancyMap:
     """
     Loads an image, ROS map_server yaml or Moving AI .map file.
+    """
+def plan_schedule(robots: collections.abc.Sequence[dict], time_limit: typing.SupportsFloat | typing.SupportsIndex = 60.0, max_orders: typing.SupportsInt | typing.SupportsIndex = 8) -> dict:
+    """
+    Times a team collision-free (prioritised SIPP, see schedule_planner.hpp). Each robot is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands (int32 pixel ids), dwell (seconds per stand), radius (px), speed (px/s). Returns a dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, orders_tried, expansions, seconds.
     """
 def read_task(domain: str, domain_name: str, problem: str, problem_name: str) -> StripsTask:
     """

@@ -1,0 +1,87 @@
+"""Scenario keys of the execution layer (speed, actuation_time) and the start checks, all
+typed errors before any planning; the legend and the animation of a run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import actmap
+import numpy as np
+import pytest
+import yaml
+from actmap.render import RobotLayer, render_map, robot_colour
+from PIL import Image
+from actmap.scenario import ScenarioError, load_scenario
+from conftest import DATA
+
+BASE = yaml.safe_load((DATA / "scenarios" / "mutex-high.yaml").read_text())
+
+
+def _write(tmp_path: Path, **robot_changes) -> Path:
+    doc = dict(BASE, map=str(DATA / "maps" / Path(BASE["map"]).name))
+    robots = [dict(r) for r in BASE["robots"]]
+    robots[0].update(robot_changes)
+    doc["robots"] = robots
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+@pytest.mark.parametrize(
+    ("change", "parts"),
+    [({"speed": 0}, "speed"), ({"speed": -1.0}, "speed"), ({"speed": "fast"}, "speed"),
+     ({"actuation_time": 0.0}, "actuation_time"), ({"actuation_time": [1]}, "actuation_time"),
+     ({"speed": True}, "speed")],
+)
+def test_bad_timing_keys_name_robot_and_key(tmp_path: Path, change: dict, parts: str) -> None:
+    name = BASE["robots"][0]["name"]
+    with pytest.raises(ScenarioError, match=rf"{parts}.*robot '{name}'"):
+        load_scenario(_write(tmp_path, **change))
+
+
+def test_timing_defaults(tmp_path: Path) -> None:
+    robot = load_scenario(_write(tmp_path)).robots[0]
+    assert (robot.speed, robot.actuation_time) == (0.5, 1.0)
+    robot = load_scenario(_write(tmp_path, speed=1.5, actuation_time=2)).robots[0]
+    assert (robot.speed, robot.actuation_time) == (1.5, 2.0)
+
+
+def test_overlapping_starts_are_refused_before_planning(tmp_path: Path) -> None:
+    other = BASE["robots"][1]["start"]
+    scenario = load_scenario(_write(tmp_path, start=[other[0] + 0.05, other[1]]))
+    with pytest.raises(ScenarioError, match="start overlapping"):
+        scenario.robot_pixels(scenario.load_map())
+    with pytest.raises(ScenarioError, match="start overlapping"):
+        actmap.plan_scenario(scenario)
+
+
+def test_a_start_that_is_not_navigable_is_refused(tmp_path: Path) -> None:
+    occ = load_scenario(_write(tmp_path)).load_map()
+    occupied = np.asarray(occ.occupied)
+    # A free pixel right next to an obstacle: free, but the robot's disk does not fit.
+    rows, cols = np.nonzero(~occupied[1:-1, 1:-1] & occupied[1:-1, 2:])
+    x, y = occ.pixel_to_world(int(rows[0]) + 1, int(cols[0]) + 1)
+    scenario = load_scenario(_write(tmp_path, start=[x, y]))
+    with pytest.raises(ScenarioError, match="not navigable"):
+        scenario.robot_pixels(occ)
+
+
+def test_legend_shows_each_colour_and_name() -> None:
+    occ = np.zeros((300, 300), dtype=bool)
+    layers = [RobotLayer(np.zeros_like(occ), (200, 200 + 20 * i)) for i in range(2)]
+    plain = render_map(None, occ, layers)
+    legend = render_map(None, occ, layers, names=["r1", "carrier"])
+    box = legend[:40, :80]
+    for i in range(2):
+        colour = np.array(robot_colour(i), dtype=np.uint8)
+        assert (box == colour).all(axis=2).any(), f"robot {i}'s swatch missing"
+    assert (box == 0).all(axis=2).sum() > 20  # the names' ink
+    assert not np.array_equal(plain[:40, :80], box)
+
+
+def test_animation_is_written(tmp_path: Path) -> None:
+    result = actmap.plan_scenario(DATA / "scenarios" / "mutex-high.yaml",
+                                  out_dir=tmp_path / "run", animate=True)
+    with Image.open(tmp_path / "run" / "animation.gif") as gif:
+        assert gif.n_frames >= 2 and max(gif.size) <= 480
+    assert result.schedule is not None and result.schedule.ok
