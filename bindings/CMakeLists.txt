@@ -7,7 +7,8 @@ pybind11_add_module(_core MODULE
   bind_grid.cpp
   bind_actuation.cpp
   bind_planning.cpp
-  bind_coverage.cpp)
+  bind_coverage.cpp
+  bind_execution.cpp)
 target_link_libraries(_core PRIVATE actmap::core)
 actmap_warnings(_core)
 

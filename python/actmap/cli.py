@@ -43,8 +43,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     config = MapmConfig(strategy=args.strategy, costs=args.costs, centralized=args.centralized,
                         time_limit=args.time_limit, improve=not args.no_improve)
     result = plan_scenario(scenario, config=config, progress=progress, out_dir=out,
-                           force=args.force)
-    summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals")}
+                           force=args.force, animate=args.animate)
+    summary = {k: result.report[k] for k in ("valid", "plan_length", "makespan", "goals",
+                                             "schedule_ok", "makespan_s")}
     # Includes writing the output folder (report.json's "times_include" says what it covers).
     summary["total_time_s"] = round(result.report["times"]["total"], 3)
     summary["out"] = str(result.out_dir)
@@ -120,6 +121,8 @@ def _parser() -> argparse.ArgumentParser:
                      "without re-ordering its stops on the cell graph")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",
                      help="wall-clock limit in seconds for each search")
+    run.add_argument("--animate", action="store_true",
+                     help="also write animation.gif: the schedule played back (needs Pillow)")
     run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>); "
                      "an existing one is replaced only when it holds an earlier actmap output, "
                      "and a failed run never replaces a valid one (it goes to DIR.failed)")
