@@ -199,16 +199,20 @@ class Scenario:
         (centre distance at least the sum of the radii, in metres, centres at the start pixels
         as the schedule places them)."""
         rows, cols = occupied.shape
-        for robot, spec in zip(robots, self.robots):
+        for index, (robot, spec) in enumerate(zip(robots, self.robots)):
             row, col = robot.start
             r = robot.radius
-            dy, dx = np.ogrid[-r:r + 1, -r:r + 1]
-            disk = dy * dy + dx * dx <= r * r
+            # Inside first: the disk mask is built only when it fits the map (a huge radius
+            # must not allocate a huge mask).
             inside = row - r >= 0 and col - r >= 0 and row + r < rows and col + r < cols
+            if inside:
+                dy, dx = np.ogrid[-r:r + 1, -r:r + 1]
+                disk = dy * dy + dx * dx <= r * r
             if not inside or occupied[row - r:row + r + 1, col - r:col + r + 1][disk].any():
                 raise ScenarioError(
-                    f"{self._where()}: robot '{robot.name}': start {list(spec.start)} m is not "
-                    f"navigable: its {r} px disk around pixel (row {row}, col {col}) "
+                    f"{self._where()}: key 'robots[{index}]': robot '{robot.name}': start "
+                    f"{list(spec.start)} m is not navigable for its radius ({spec.radius} m = "
+                    f"{r} px): the disk around pixel (row {row}, col {col}) "
                     + ("leaves the map" if not inside else "touches an obstacle"))
         centres = [occupancy.pixel_to_world(*robot.start) for robot in robots]
         for i in range(len(robots)):

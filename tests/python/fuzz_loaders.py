@@ -18,6 +18,7 @@ import os
 import shutil
 import sys
 import tempfile
+import warnings
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -64,16 +65,19 @@ def one_input(data: bytes, work: Path) -> None:
     else:
         path = work / "maps" / f"input{kind}"
     path.write_bytes(data[1:])
-    try:
-        if kind == "scenario":
-            scenario = load_scenario(path)
-            occupancy = scenario.load_map()
-            scenario.robot_pixels(occupancy)
-        else:
-            occupancy = actmap.load_map(path)
-            assert occupancy.occupied.shape == occupancy.shape
-    except actmap.InputError:
-        pass
+    # A warning (an unknown ROS map key, ignored as map_server ignores it) is a result too.
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        try:
+            if kind == "scenario":
+                scenario = load_scenario(path)
+                occupancy = scenario.load_map()
+                scenario.robot_pixels(occupancy)
+            else:
+                occupancy = actmap.load_map(path)
+                assert occupancy.occupied.shape == occupancy.shape
+        except actmap.InputError:
+            pass
 
 
 def main() -> None:

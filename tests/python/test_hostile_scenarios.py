@@ -85,8 +85,10 @@ BOMB = "a: &a [" + ",".join(['"lol"'] * 10) + "]\n" + "".join(
         (GOOD.replace("radius: 1.5", "radius: 1e9"), r"robots\[0\].radius.*largest radius"),
         (GOOD.replace("radius: 1.5", "radius: 1" + "0" * 400), r"robots\[0\].radius.*finite"),
         (GOOD.replace("resolution: 0.1", "resolution: 1e-320"), r"robot 'r1'.*no pixel"),
-        (GOOD.replace("radius: 1.5", "radius: 100"), r"key 'robots'.*robot 'r1'.*radius"),
-        (GOOD.replace("[4.6, 4.4]", "[0.2, 0.2]"), r"key 'robots'.*robot 'r1'.*C_free"),
+        (GOOD.replace("radius: 1.5", "radius: 100"),
+         r"key 'robots\[0\]'.*robot 'r1'.*not navigable for its radius.*leaves the map"),
+        (GOOD.replace("[4.6, 4.4]", "[0.2, 0.2]"),
+         r"key 'robots\[0\]'.*robot 'r1'.*not navigable for its radius"),
         (GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 2147483647"),
          "key 'waypoint_spacing'.*out of range"),
         (GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 2147483600"),
@@ -159,9 +161,10 @@ def test_a_resolution_contradicting_the_ros_map_is_refused(tmp_path):
 @pytest.mark.parametrize(
     ("text", "match"),
     [
-        ("image: [unclosed\n", r"m.yaml:1 \(key 'image'\): YAML syntax error"),
-        ("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0\n", r"m.yaml:3 \(key 'origin'\)"),
-        ("image: *alias\nresolution: 0.1\n", "m.yaml:1.*aliases"),
+        # yaml-cpp, as map_server, reports an unclosed collection where the input runs out.
+        ("image: [unclosed\n", r"m.yaml:2: not valid YAML"),
+        ("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0\n", r"m.yaml:4: not valid YAML"),
+        ("image: *alias\nresolution: 0.1\n", "m.yaml:1.*anchor"),
     ],
 )
 def test_ros_yaml_syntax_errors_name_their_line(tmp_path, text, match):

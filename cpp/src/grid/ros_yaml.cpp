@@ -113,6 +113,11 @@ RosMapSpec parse_ros_yaml(const std::string& path) {
             if (spec.image.empty()) {
                 err.fail("empty image path");
             }
+            // The path reappears in every later message about the image.
+            if (!is_printable(spec.image)) {
+                err.fail("image path is not UTF-8 text without control characters: '" +
+                         printable(spec.image) + "'");
+            }
         } else if (key == "resolution") {
             spec.resolution = to_number(value, err);
             if (!(spec.resolution > 0.0)) {

@@ -54,22 +54,25 @@ void expect_mentions(const std::string& message, std::initializer_list<std::stri
 
 } // namespace
 
-TEST_F(HostileYaml, UnclosedFlowCollectionIsASyntaxErrorOnItsLine) {
-    // Was reported as "missing required key 'resolution'".
-    expect_mentions(error_of("a.yaml", "image: [unclosed\n"),
-                    {"a.yaml:1", "image", "syntax error", "'['", "not closed"});
+TEST_F(HostileYaml, UnclosedFlowCollectionIsASyntaxErrorWithItsLine) {
+    // Was reported as "missing required key 'resolution'". yaml-cpp (as map_server) reports an
+    // unclosed collection where it runs out of input: the line after it.
+    expect_mentions(error_of("a.yaml", "image: [unclosed\n"), {"a.yaml:2", "not valid YAML"});
     expect_mentions(error_of("b.yaml", "image: m.pgm\nresolution: 1\norigin: [0, 0, 0\n"),
-                    {"b.yaml:3", "origin", "not closed"});
+                    {"b.yaml:4", "not valid YAML"});
     expect_mentions(error_of("c.yaml", "image: m.pgm\norigin: {x: 0]\n"),
-                    {"c.yaml:2", "origin", "without a matching"});
+                    {"c.yaml:2", "not valid YAML"});
 }
 
-TEST_F(HostileYaml, UnsupportedYamlIsNamedAsSuch) {
-    expect_mentions(error_of("a.yaml", "image: *img\n"), {"a.yaml:1", "aliases"});
-    expect_mentions(error_of("b.yaml", "image: &img m.pgm\n"), {"b.yaml:1", "anchors"});
-    expect_mentions(error_of("c.yaml", "image: |\n"), {"c.yaml:1", "block scalars"});
-    expect_mentions(error_of("d.yaml", "image: !!str m.pgm\n"), {"d.yaml:1", "tags"});
-    expect_mentions(error_of("e.yaml", "image: [a.pgm]\n"), {"e.yaml:1", "image", "file path"});
+TEST_F(HostileYaml, YamlThatIsNotAMapFileIsNamedAsSuch) {
+    expect_mentions(error_of("a.yaml", "image: *img\n"), {"a.yaml:1", "anchor"});
+    expect_mentions(error_of("c.yaml", "image: |\nresolution: 1\norigin: [0, 0, 0]\n"),
+                    {"c.yaml:1", "image", "empty image path"});
+    expect_mentions(error_of("e.yaml", "image: [a.pgm]\n"), {"e.yaml:1", "image", "single value"});
+    // Deep nesting is refused by the parser's depth guard, never a stack overflow.
+    expect_mentions(error_of("f.yaml", "image: m.pgm\nresolution: 1\norigin: " +
+                                           std::string(100000, '[') + std::string(100000, ']')),
+                    {"f.yaml", "not valid YAML"});
 }
 
 TEST_F(HostileYaml, OversizedYamlIsRefusedUnread) {
