@@ -14,6 +14,7 @@ target_sources(actmap_core PRIVATE
   heuristics/landmark_graph.cpp
   heuristics/landmark_count_heuristic.cpp
   search/search_result.cpp
+  search/search_limits.cpp
   search/state_registry.cpp
   search/successor_generator.cpp
   search/alternation_open_list.cpp

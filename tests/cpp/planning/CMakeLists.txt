@@ -5,4 +5,6 @@ actmap_add_test(test_planning
   task_builder_test.cpp
   relaxed_costs_test.cpp
   landmark_test.cpp
-  search_test.cpp)
+  search_test.cpp
+  hostile_input_test.cpp
+  stop_test.cpp)

@@ -44,6 +44,37 @@ inline std::string coverage3_problem(const std::string& extra_goal = "") {
 )";
 }
 
+/// A search that never ends on its own: n free bits (2^n states) and a goal that needs (a)
+/// and (b), which delete each other. Relaxed, the goal is one step away, so h never proves a
+/// dead end.
+inline const char* toggles_domain = R"((define (domain toggles)
+  (:requirements :strips :negative-preconditions)
+  (:predicates (on ?x) (a) (b))
+  (:action set :parameters (?x) :precondition (not (on ?x)) :effect (on ?x))
+  (:action unset :parameters (?x) :precondition (on ?x) :effect (not (on ?x)))
+  (:action make-a :effect (and (a) (not (b))))
+  (:action make-b :effect (and (b) (not (a))))))";
+
+inline std::string toggles_problem(int bits) {
+    std::string p = "(define (problem t) (:domain toggles) (:objects";
+    for (int i = 0; i < bits; ++i)
+        p += " x" + std::to_string(i);
+    return p + ") (:init) (:goal (and (a) (b))))";
+}
+
+/// Grounding that does not end in reasonable time: six free parameters over 40 objects,
+/// 4 billion ground actions.
+inline const char* blowup_domain = "(define (domain big) (:predicates (p ?a ?b ?c ?d ?e ?f))\n"
+                                   "  (:action make :parameters (?a ?b ?c ?d ?e ?f)\n"
+                                   "   :effect (p ?a ?b ?c ?d ?e ?f)))";
+
+inline std::string blowup_problem() {
+    std::string p = "(define (problem big1) (:domain big) (:objects";
+    for (int i = 0; i < 40; ++i)
+        p += " o" + std::to_string(i);
+    return p + ") (:init) (:goal (p o1 o2 o3 o4 o5 o6)))";
+}
+
 inline std::string data_file(const std::string& rel) {
     return std::string(ACTMAP_DATA_DIR) + "/" + rel;
 }

@@ -27,14 +27,19 @@ namespace {
 
 class Grounder {
   public:
-    using Deadline = std::optional<std::chrono::steady_clock::time_point>;
-    Grounder(const LiftedTask& t, Deadline deadline) : t_(t), deadline_(deadline) {}
+    Grounder(const LiftedTask& t, const GroundingLimits& limits) : t_(t), limits_(limits) {}
     StripsTask run();
 
   private:
-    // Checks the clock every 1024 calls (cheap enough for the fixpoint's inner steps).
+    // Checks the stop flag and the clock every 1024 calls (cheap enough for the fixpoint's
+    // inner steps, and often enough to stop within milliseconds).
     void check_deadline() {
-        if (deadline_ && (++ticks_ & 1023) == 0 && std::chrono::steady_clock::now() > *deadline_)
+        if ((++ticks_ & 1023) != 0)
+            return;
+        if (limits_.stop && limits_.stop->load(std::memory_order_relaxed))
+            throw GroundingStopped("grounding stopped on request after " +
+                                   std::to_string(inst_schema_.size()) + " ground actions");
+        if (limits_.deadline && std::chrono::steady_clock::now() > *limits_.deadline)
             throw GroundingTimeout("grounding stopped: time limit reached after " +
                                    std::to_string(inst_schema_.size()) + " ground actions");
     }
@@ -78,15 +83,23 @@ class Grounder {
     }
     bool unify(int schema, const Atom& pre, int atom, std::vector<int>& binding,
                std::vector<int>& newly) const;
+    struct JoinFrame {
+        int pre = 0;                            // the precondition this frame matches
+        const std::vector<int>* list = nullptr; // its candidate atoms
+        size_t pos = 0;                         // next candidate
+        std::vector<int> newly;                 // parameters the current candidate bound
+    };
+    bool open_frame(int schema, std::vector<char>& done, const std::vector<int>& binding,
+                    size_t depth);
     void join(int schema, std::vector<char>& done, std::vector<int>& binding, int remaining);
-    void bind_free(int schema, std::vector<int>& binding, size_t param);
+    void bind_free(int schema, std::vector<int>& binding);
     void emit(int schema, const std::vector<int>& binding);
     void process(int atom);
     void ground_atoms(const std::vector<Atom>& atoms, const std::vector<int>& binding,
                       std::vector<int>& out, bool create);
 
     const LiftedTask& t_;
-    Deadline deadline_;
+    GroundingLimits limits_;
     unsigned ticks_ = 0;
     std::unordered_map<std::string, int> atom_ids_;
     std::vector<int> atom_pred_, atom_args_begin_, atom_args_;
@@ -100,6 +113,9 @@ class Grounder {
     std::vector<std::vector<std::vector<char>>> param_ok_; // schema, param, object
     std::vector<std::vector<std::vector<int>>> param_objects_;
     std::vector<std::vector<char>> param_in_pre_;
+    std::vector<JoinFrame> frames_;             // the join's stack (reused)
+    std::vector<int> free_params_;              // bind_free's parameters (reused)
+    std::vector<size_t> odometer_;              // bind_free's object positions (reused)
     std::unordered_set<std::string> instance_keys_;
     std::vector<int> inst_schema_, inst_begin_{0}, inst_args_;
     int num_objects_ = 0;
@@ -129,12 +145,13 @@ bool Grounder::unify(int schema, const Atom& pre, int atom, std::vector<int>& bi
     return true;
 }
 
-void Grounder::join(int schema, std::vector<char>& done, std::vector<int>& binding, int remaining) {
+// The join is a depth-first search over the schema's remaining preconditions, run on an
+// explicit stack of frames (one per matched precondition) instead of recursion: a schema with
+// 100,000 preconditions costs heap, not thread stack. The visiting order is the recursive
+// one's, so facts are discovered in the same order.
+bool Grounder::open_frame(int schema, std::vector<char>& done, const std::vector<int>& binding,
+                          size_t depth) {
     const Schema& s = t_.schemas[schema];
-    if (remaining == 0) {
-        bind_free(schema, binding, 0);
-        return;
-    }
     // Pick the remaining precondition with the shortest candidate list.
     int best = -1;
     const std::vector<int>* best_list = nullptr;
@@ -156,35 +173,83 @@ void Grounder::join(int schema, std::vector<char>& done, std::vector<int>& bindi
             best_list = list;
         }
         if (list->empty())
-            return;
+            return false;
     }
     done[best] = 1;
-    std::vector<int> newly;
-    for (int atom : *best_list) {
-        newly.clear();
-        if (unify(schema, s.pre[best], atom, binding, newly))
-            join(schema, done, binding, remaining - 1);
-        for (int p : newly)
-            binding[p] = -1;
-    }
-    done[best] = 0;
+    if (frames_.size() <= depth)
+        frames_.resize(depth + 1);
+    JoinFrame& f = frames_[depth];
+    f.pre = best;
+    f.list = best_list;
+    f.pos = 0;
+    f.newly.clear();
+    return true;
 }
 
-void Grounder::bind_free(int schema, std::vector<int>& binding, size_t param) {
+void Grounder::join(int schema, std::vector<char>& done, std::vector<int>& binding, int remaining) {
     const Schema& s = t_.schemas[schema];
-    for (; param < s.params.size(); ++param) {
-        if (binding[param] < 0)
-            break;
+    if (remaining == 0) {
+        bind_free(schema, binding);
+        return;
     }
-    if (param == s.params.size()) {
+    const size_t goal_depth = static_cast<size_t>(remaining);
+    size_t depth = 0; // frames in use
+    if (open_frame(schema, done, binding, depth))
+        ++depth;
+    while (depth > 0) {
+        JoinFrame& f = frames_[depth - 1];
+        for (int p : f.newly)
+            binding[p] = -1; // undo the previous candidate
+        f.newly.clear();
+        if (f.pos == f.list->size()) {
+            done[f.pre] = 0;
+            --depth;
+            continue;
+        }
+        check_deadline();
+        const int atom = (*f.list)[f.pos++];
+        if (!unify(schema, s.pre[f.pre], atom, binding, f.newly))
+            continue;
+        if (depth == goal_depth) {
+            bind_free(schema, binding);
+            continue;
+        }
+        if (open_frame(schema, done, binding, depth)) // invalidates f
+            ++depth;
+    }
+}
+
+// Parameters bound by no precondition range over the objects of their type: an odometer over
+// them (the last one turning fastest, as the recursive enumeration did).
+void Grounder::bind_free(int schema, std::vector<int>& binding) {
+    free_params_.clear();
+    for (size_t p = 0; p < binding.size(); ++p)
+        if (binding[p] < 0) {
+            if (param_objects_[schema][p].empty())
+                return;
+            free_params_.push_back(static_cast<int>(p));
+        }
+    if (free_params_.empty()) {
         emit(schema, binding);
         return;
     }
-    for (int obj : param_objects_[schema][param]) {
-        binding[param] = obj;
-        bind_free(schema, binding, param + 1);
+    const size_t k = free_params_.size();
+    odometer_.assign(k, 0);
+    for (;;) {
+        for (size_t j = 0; j < k; ++j)
+            binding[free_params_[j]] = param_objects_[schema][free_params_[j]][odometer_[j]];
+        emit(schema, binding);
+        size_t j = k;
+        while (j > 0 && ++odometer_[j - 1] ==
+                            param_objects_[schema][free_params_[j - 1]].size()) {
+            odometer_[j - 1] = 0;
+            --j;
+        }
+        if (j == 0)
+            break;
     }
-    binding[param] = -1;
+    for (int p : free_params_)
+        binding[p] = -1;
 }
 
 void Grounder::emit(int schema, const std::vector<int>& binding) {
@@ -311,6 +376,7 @@ StripsTask Grounder::run() {
         std::vector<int> binding(t_.schemas[si].params.size(), -1);
         std::vector<char> done;
         join(static_cast<int>(si), done, binding, 0);
+        check_deadline();
     }
     for (; processed_ < atom_pred_.size(); ++processed_)
         process(static_cast<int>(processed_));
@@ -323,6 +389,7 @@ StripsTask Grounder::run() {
     std::vector<char> deleted(num_atoms, 0);
     std::vector<int> tmp;
     for (int i = 0; i < num_inst; ++i) {
+        check_deadline();
         const Schema& s = t_.schemas[inst_schema_[i]];
         std::vector<int> binding(inst_args_.begin() + inst_begin_[i],
                                  inst_args_.begin() + inst_begin_[i + 1]);
@@ -366,6 +433,7 @@ StripsTask Grounder::run() {
     // and with them every tie-break, do not depend on the order of the grounding fixpoint.
     std::vector<std::string> names(num_inst);
     for (int i = 0; i < num_inst; ++i) {
+        check_deadline();
         std::string& name = names[i];
         name = "(" + t_.schemas[inst_schema_[i]].name;
         for (int k = inst_begin_[i]; k < inst_begin_[i + 1]; ++k)
@@ -377,6 +445,7 @@ StripsTask Grounder::run() {
         order[i] = i;
     std::sort(order.begin(), order.end(), [&](int a, int b) { return names[a] < names[b]; });
     for (int i : order) {
+        check_deadline();
         bool never = false;
         for (int n : neg[i])
             never |= always_true(n);
@@ -444,9 +513,8 @@ StripsTask Grounder::run() {
 
 } // namespace
 
-StripsTask ground(const LiftedTask& task,
-                  std::optional<std::chrono::steady_clock::time_point> deadline) {
-    return Grounder(task, deadline).run();
+StripsTask ground(const LiftedTask& task, const GroundingLimits& limits) {
+    return Grounder(task, limits).run();
 }
 
 } // namespace actmap::planning::pddl

@@ -36,7 +36,7 @@ class Parser {
     }
     const SExpr& expect_list(const SExpr& e, const std::string& what) const {
         if (!e.is_list)
-            fail(e, "expected " + what + " but found '" + e.atom + "'");
+            fail(e, "expected " + what + " but found " + quoted(e.atom));
         return e;
     }
     const std::string& expect_name(const SExpr& e, const std::string& what) const {
@@ -60,7 +60,7 @@ class Parser {
 
     Atom parse_atom(const SExpr& e, const Names* vars) const;
     Term parse_term(const SExpr& e, const Names* vars) const;
-    void parse_condition(const SExpr& e, const Names* vars, Schema& out, bool is_goal);
+    void parse_condition(const SExpr& e, const Names* vars, Schema& out);
     void parse_effect(const SExpr& e, const Names& vars, Schema& out);
     void refuse_construct(const SExpr& e, const std::string& h, bool in_effect) const;
 
@@ -90,7 +90,7 @@ int Parser::type_id(const SExpr& e) const {
     const std::string& name = expect_name(e, "a type name");
     auto it = g_tables->types.find(name);
     if (it == g_tables->types.end())
-        fail(e, "unknown type '" + name + "'");
+        fail(e, "unknown type " + quoted(name));
     return it->second;
 }
 
@@ -123,7 +123,7 @@ Parser::typed_list(const std::vector<SExpr>& items, size_t from, bool variables)
         }
         const std::string& name = expect_name(e, variables ? "a ?variable" : "a name");
         if (variables && (name.size() < 2 || name[0] != '?'))
-            fail(e, "expected a ?variable but found '" + name + "'");
+            fail(e, "expected a ?variable but found " + quoted(name));
         out.push_back({&e, {0}});
     }
     return out;
@@ -173,22 +173,22 @@ void Parser::parse_types(const SExpr& section) {
         int cur = static_cast<int>(t);
         for (size_t steps = 0; cur > 0; ++steps) {
             if (steps > task_.type_names.size())
-                fail(section, "cyclic type hierarchy involving '" + task_.type_names[t] + "'");
+                fail(section, "cyclic type hierarchy involving " + quoted(task_.type_names[t]));
             cur = task_.type_parent[cur];
         }
     }
 }
 
 void Parser::parse_objects(const SExpr& section) {
+    // A name declared twice (in :objects, or as a domain constant and a problem object) is
+    // refused, as Fast Downward's translator does: merging the declarations would silently
+    // give the object the union of both types.
     for (auto& [e, types] : typed_list(section.items, 1, false)) {
-        auto it = g_tables->objects.find(e->atom);
-        if (it != g_tables->objects.end()) {
-            auto& known = task_.object_types[it->second];
-            for (int t : types)
-                if (std::find(known.begin(), known.end(), t) == known.end())
-                    known.push_back(t);
-            continue;
-        }
+        if (!e->atom.empty() && e->atom[0] == '?')
+            fail(*e, "expected an object name but found the variable " + quoted(e->atom));
+        if (g_tables->objects.count(e->atom))
+            fail(*e, "object " + quoted(e->atom) +
+                         " declared twice (in :constants or :objects)");
         g_tables->objects.emplace(e->atom, static_cast<int>(task_.object_names.size()));
         task_.object_names.push_back(e->atom);
         task_.object_types.push_back(types);
@@ -202,7 +202,7 @@ void Parser::parse_predicates(const SExpr& section) {
             fail(p, "expected a predicate name");
         const std::string& name = expect_name(p.items[0], "a predicate name");
         if (g_tables->predicates.count(name))
-            fail(p.items[0], "predicate '" + name + "' declared twice");
+            fail(p.items[0], "predicate " + quoted(name) + " declared twice");
         auto args = typed_list(p.items, 1, true);
         g_tables->predicates.emplace(name, static_cast<int>(task_.predicates.size()));
         task_.predicates.push_back({name, static_cast<int>(args.size())});
@@ -227,11 +227,11 @@ Term Parser::parse_term(const SExpr& e, const Names* vars) const {
             if (it != vars->end())
                 return Term{it->second, true};
         }
-        fail(e, "unknown variable '" + name + "'");
+        fail(e, "unknown variable " + quoted(name));
     }
     auto it = g_tables->objects.find(name);
     if (it == g_tables->objects.end())
-        fail(e, std::string(vars ? "undeclared constant '" : "undeclared object '") + name + "'");
+        fail(e, std::string(vars ? "undeclared constant " : "undeclared object ") + quoted(name));
     return Term{it->second, false};
 }
 
@@ -241,12 +241,12 @@ Atom Parser::parse_atom(const SExpr& e, const Names* vars) const {
     const std::string& name = e.items[0].atom;
     auto it = g_tables->predicates.find(name);
     if (it == g_tables->predicates.end())
-        fail(e.items[0], "unknown predicate '" + name + "'");
+        fail(e.items[0], "unknown predicate " + quoted(name));
     Atom atom;
     atom.predicate = it->second;
     const int arity = task_.predicates[it->second].arity;
     if (static_cast<int>(e.items.size()) - 1 != arity)
-        fail(e, "wrong arity for predicate '" + name + "': expected " + std::to_string(arity) +
+        fail(e, "wrong arity for predicate " + quoted(name) + ": expected " + std::to_string(arity) +
                     " arguments, found " + std::to_string(e.items.size() - 1));
     for (size_t i = 1; i < e.items.size(); ++i)
         atom.args.push_back(parse_term(e.items[i], vars));
@@ -279,75 +279,89 @@ void Parser::refuse_construct(const SExpr& e, const std::string& h, bool in_effe
     (void)in_effect;
 }
 
-void Parser::parse_condition(const SExpr& e, const Names* vars, Schema& out, bool is_goal) {
-    if (!e.is_list)
-        fail(e, "expected a condition but found '" + e.atom + "'");
-    if (e.items.empty())
-        return; // "()" is the empty conjunction
-    const std::string& h = head(e);
-    if (h == "and") {
-        for (size_t i = 1; i < e.items.size(); ++i)
-            parse_condition(e.items[i], vars, out, is_goal);
-        return;
-    }
-    if (h == "not") {
-        if (e.items.size() != 2)
-            fail(e, "expected (not ATOM)");
-        const SExpr& inner = e.items[1];
-        const std::string& ih = head(inner);
-        if (ih == "=") {
-            if (inner.items.size() != 3)
-                fail(inner, "expected (= TERM TERM)");
-            out.neq.push_back({parse_term(inner.items[1], vars), parse_term(inner.items[2], vars)});
-            return;
+// Conditions and effects are walked with an explicit stack, not recursion: a conjunction nested
+// as deep as the reader allows costs heap, not thread stack. Items are visited in text order.
+void Parser::parse_condition(const SExpr& root, const Names* vars, Schema& out) {
+    std::vector<const SExpr*> todo{&root};
+    while (!todo.empty()) {
+        const SExpr& e = *todo.back();
+        todo.pop_back();
+        if (!e.is_list)
+            fail(e, "expected a condition but found " + quoted(e.atom));
+        if (e.items.empty())
+            continue; // "()" is the empty conjunction
+        const std::string& h = head(e);
+        if (h == "and") {
+            for (size_t i = e.items.size(); i-- > 1;)
+                todo.push_back(&e.items[i]);
+            continue;
         }
-        if (inner.is_list && !inner.items.empty() && !g_tables->predicates.count(ih)) {
-            refuse_construct(inner, ih, false);
-            if (ih == "and" || ih == "not")
-                fail(inner, "negation of a compound formula not supported (STRIPS subset only)");
+        if (h == "not") {
+            if (e.items.size() != 2)
+                fail(e, "expected (not ATOM)");
+            const SExpr& inner = e.items[1];
+            const std::string& ih = head(inner);
+            if (ih == "=") {
+                if (inner.items.size() != 3)
+                    fail(inner, "expected (= TERM TERM)");
+                out.neq.push_back(
+                    {parse_term(inner.items[1], vars), parse_term(inner.items[2], vars)});
+                continue;
+            }
+            if (inner.is_list && !inner.items.empty() && !g_tables->predicates.count(ih)) {
+                refuse_construct(inner, ih, false);
+                if (ih == "and" || ih == "not")
+                    fail(inner,
+                         "negation of a compound formula not supported (STRIPS subset only)");
+            }
+            out.neg_pre.push_back(parse_atom(inner, vars));
+            continue;
         }
-        out.neg_pre.push_back(parse_atom(inner, vars));
-        return;
+        if (h == "=") {
+            if (e.items.size() != 3)
+                fail(e, "expected (= TERM TERM)");
+            out.eq.push_back({parse_term(e.items[1], vars), parse_term(e.items[2], vars)});
+            continue;
+        }
+        if (!g_tables->predicates.count(h))
+            refuse_construct(e, h, false);
+        out.pre.push_back(parse_atom(e, vars));
     }
-    if (h == "=") {
-        if (e.items.size() != 3)
-            fail(e, "expected (= TERM TERM)");
-        out.eq.push_back({parse_term(e.items[1], vars), parse_term(e.items[2], vars)});
-        return;
-    }
-    if (!g_tables->predicates.count(h))
-        refuse_construct(e, h, false);
-    out.pre.push_back(parse_atom(e, vars));
 }
 
-void Parser::parse_effect(const SExpr& e, const Names& vars, Schema& out) {
-    if (!e.is_list)
-        fail(e, "expected an effect but found '" + e.atom + "'");
-    if (e.items.empty())
-        return;
-    const std::string& h = head(e);
-    if (h == "and") {
-        for (size_t i = 1; i < e.items.size(); ++i)
-            parse_effect(e.items[i], vars, out);
-        return;
+void Parser::parse_effect(const SExpr& root, const Names& vars, Schema& out) {
+    std::vector<const SExpr*> todo{&root};
+    while (!todo.empty()) {
+        const SExpr& e = *todo.back();
+        todo.pop_back();
+        if (!e.is_list)
+            fail(e, "expected an effect but found " + quoted(e.atom));
+        if (e.items.empty())
+            continue;
+        const std::string& h = head(e);
+        if (h == "and") {
+            for (size_t i = e.items.size(); i-- > 1;)
+                todo.push_back(&e.items[i]);
+            continue;
+        }
+        if (h == "not") {
+            if (e.items.size() != 2)
+                fail(e, "expected (not ATOM)");
+            const std::string& ih = head(e.items[1]);
+            if (e.items[1].is_list && !g_tables->predicates.count(ih))
+                refuse_construct(e.items[1], ih, true);
+            out.del.push_back(parse_atom(e.items[1], &vars));
+            continue;
+        }
+        if (h == "increase" && e.items.size() == 3 && e.items[1].is_list &&
+            e.items[1].items.size() == 1 && head(e.items[1]) == "total-cost") {
+            g_tables->cost_effect_seen = true; // action costs: read, ignored (unit cost)
+            continue;
+        }
+        if (!g_tables->predicates.count(h))
+            refuse_construct(e, h, true);
+        out.add.push_back(parse_atom(e, &vars));
     }
-    if (h == "not") {
-        if (e.items.size() != 2)
-            fail(e, "expected (not ATOM)");
-        const std::string& ih = head(e.items[1]);
-        if (e.items[1].is_list && !g_tables->predicates.count(ih))
-            refuse_construct(e.items[1], ih, true);
-        out.del.push_back(parse_atom(e.items[1], &vars));
-        return;
-    }
-    if (h == "increase" && e.items.size() == 3 && e.items[1].is_list &&
-        e.items[1].items.size() == 1 && head(e.items[1]) == "total-cost") {
-        g_tables->cost_effect_seen = true; // action costs: read, ignored (unit cost)
-        return;
-    }
-    if (!g_tables->predicates.count(h))
-        refuse_construct(e, h, true);
-    out.add.push_back(parse_atom(e, &vars));
 }
 
 void Parser::parse_action(const SExpr& section) {
@@ -356,7 +370,7 @@ void Parser::parse_action(const SExpr& section) {
     Schema schema;
     schema.name = section.items[1].atom;
     if (g_tables->schemas.count(schema.name))
-        fail(section.items[1], "action '" + schema.name + "' declared twice");
+        fail(section.items[1], "action " + quoted(schema.name) + " declared twice");
     Names vars;
     const SExpr* pre = nullptr;
     const SExpr* eff = nullptr;
@@ -369,7 +383,7 @@ void Parser::parse_action(const SExpr& section) {
             expect_list(value, "a parameter list");
             for (auto& [v, types] : typed_list(value.items, 0, true)) {
                 if (vars.count(v->atom))
-                    fail(*v, "parameter '" + v->atom + "' declared twice");
+                    fail(*v, "parameter " + quoted(v->atom) + " declared twice");
                 vars.emplace(v->atom, static_cast<int>(schema.params.size()));
                 schema.params.push_back({v->atom, types});
             }
@@ -378,11 +392,11 @@ void Parser::parse_action(const SExpr& section) {
         } else if (key.atom == ":effect") {
             eff = &value;
         } else {
-            fail(key, "unknown action key '" + key.atom + "'");
+            fail(key, "unknown action key " + quoted(key.atom));
         }
     }
     if (pre)
-        parse_condition(*pre, &vars, schema, false);
+        parse_condition(*pre, &vars, schema);
     if (eff)
         parse_effect(*eff, vars, schema);
     g_tables->schemas.emplace(schema.name, static_cast<int>(task_.schemas.size()));
@@ -414,26 +428,33 @@ void Parser::parse_domain(const SExpr& root) {
         } else if (h == ":constraints") {
             fail(s, "constraints (:constraints) not supported (STRIPS subset only)");
         } else {
-            fail(s, "unknown domain section '" + (h.empty() ? std::string("()") : h) + "'");
+            fail(s, "unknown domain section " + quoted(h.empty() ? std::string("()") : h));
         }
     }
 }
 
 void Parser::parse_problem(const SExpr& root, const std::string& domain_name) {
     check_define(root, "problem");
+    bool seen_domain = false, seen_init = false, seen_goal = false;
     for (size_t i = 2; i < root.items.size(); ++i) {
         const SExpr& s = expect_list(root.items[i], "a problem section (:keyword ...)");
         const std::string& h = head(s);
         if (h == ":domain") {
             if (s.items.size() != 2 || s.items[1].is_list)
                 fail(s, "expected (:domain NAME)");
+            if (seen_domain)
+                fail(s, "(:domain ...) given twice");
+            seen_domain = true;
             if (s.items[1].atom != domain_name)
-                task_.warnings.push_back(file_ + ": problem names domain '" + s.items[1].atom +
-                                         "' but the domain is '" + domain_name + "'");
+                fail(s.items[1], "the problem is for domain " + quoted(s.items[1].atom) +
+                                     " but the domain given is " + quoted(domain_name));
         } else if (h == ":requirements") {
         } else if (h == ":objects") {
             parse_objects(s);
         } else if (h == ":init") {
+            if (seen_init)
+                fail(s, "(:init ...) given twice");
+            seen_init = true;
             for (size_t k = 1; k < s.items.size(); ++k) {
                 const SExpr& a = s.items[k];
                 if (head(a) == "=") {
@@ -448,10 +469,13 @@ void Parser::parse_problem(const SExpr& root, const std::string& domain_name) {
                 task_.init.push_back(parse_atom(a, nullptr));
             }
         } else if (h == ":goal") {
+            if (seen_goal)
+                fail(s, "(:goal ...) given twice");
+            seen_goal = true;
             if (s.items.size() != 2)
                 fail(s, "expected (:goal CONDITION)");
             Schema goal;
-            parse_condition(s.items[1], nullptr, goal, true);
+            parse_condition(s.items[1], nullptr, goal);
             task_.goal = std::move(goal.pre);
             task_.negative_goal = std::move(goal.neg_pre);
             for (auto& [a, b] : goal.eq)
@@ -465,9 +489,15 @@ void Parser::parse_problem(const SExpr& root, const std::string& domain_name) {
         } else if (h == ":constraints") {
             fail(s, "constraints (:constraints) not supported (STRIPS subset only)");
         } else {
-            fail(s, "unknown problem section '" + (h.empty() ? std::string("()") : h) + "'");
+            fail(s, "unknown problem section " + quoted(h.empty() ? std::string("()") : h));
         }
     }
+    // Both are required: without (:domain ...) nothing ties the problem to this domain, and a
+    // missing goal would make the empty plan a "solution" of whatever was meant.
+    if (!seen_domain)
+        fail(root, "the problem has no (:domain NAME)");
+    if (!seen_goal)
+        fail(root, "the problem has no (:goal ...)");
 }
 
 } // namespace

@@ -14,6 +14,13 @@ namespace {
 
 } // namespace
 
+std::string quoted(const std::string& text) {
+    if (text.size() <= max_quoted_length)
+        return "'" + text + "'";
+    return "'" + text.substr(0, max_quoted_length) + "...' (" + std::to_string(text.size()) +
+           " characters)";
+}
+
 SExpr read_sexpr(const std::string& text, const std::string& name) {
     // Iterative reader (no recursion: deep nesting cannot overflow the stack).
     std::vector<SExpr> stack;
@@ -47,6 +54,10 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
         if (c == '(') {
             if (have_root && stack.empty())
                 fail(name, line, col, "unexpected text after the closing ')' of the definition");
+            if (stack.size() >= static_cast<std::size_t>(max_nesting_depth))
+                fail(name, line, col,
+                     "parentheses nested deeper than " + std::to_string(max_nesting_depth) +
+                         " levels");
             SExpr list;
             list.is_list = true;
             list.line = line;
@@ -86,7 +97,7 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
         }
         if (stack.empty())
             fail(name, atom.line, atom.col,
-                 "expected '(' but found '" + atom.atom + "' outside any list");
+                 "expected '(' but found " + quoted(atom.atom) + " outside any list");
         stack.back().items.push_back(std::move(atom));
     }
     if (!stack.empty())

@@ -36,9 +36,18 @@ LazyGreedySearch::LazyGreedySearch(const StripsTask& task, std::vector<Heuristic
       best_h_(heuristics_.size(), Heuristic::dead_end) {
     if (heuristics_.empty())
         throw std::invalid_argument("LazyGreedySearch: at least one heuristic is needed");
+    validate_limits(limits_);
 }
 
 std::optional<SearchStatus> LazyGreedySearch::check_limits() {
+    if (limits_.stop && limits_.stop->load(std::memory_order_relaxed)) {
+        stats_.limit = "stopped";
+        return SearchStatus::limit_reached;
+    }
+    if (limits_.deadline && std::chrono::steady_clock::now() >= *limits_.deadline) {
+        stats_.limit = "time";
+        return SearchStatus::limit_reached;
+    }
     if (limits_.max_expansions > 0 && stats_.expansions >= limits_.max_expansions) {
         stats_.limit = "expansions";
         return SearchStatus::limit_reached;

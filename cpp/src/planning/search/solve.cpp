@@ -6,13 +6,38 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <memory>
 #include <thread>
 
 namespace actmap::planning {
 
+namespace {
+
+// The limit already hit before a search starts ("stopped", "time"), or nullptr: then building
+// the heuristics (the landmark graph can take a while on a large task) is skipped.
+const char* hit_before_start(const SearchLimits& limits) {
+    if (limits.stop && limits.stop->load(std::memory_order_relaxed))
+        return "stopped";
+    if (limits.deadline && std::chrono::steady_clock::now() >= *limits.deadline)
+        return "time";
+    return nullptr;
+}
+
+} // namespace
+
 SearchResult solve(const StripsTask& task, const SolveOptions& options) {
+    validate_limits(options.limits);
+    if (const char* limit = hit_before_start(options.limits)) {
+        SearchResult result;
+        result.status = SearchStatus::limit_reached;
+        result.stats.limit = limit;
+        result.stats.parse_time = task.parse_time();
+        result.stats.grounding_time = task.grounding_time();
+        result.stats.warnings = task.warnings();
+        return result;
+    }
     FFHeuristic ff(task);
     std::vector<Heuristic*> heuristics{&ff};
     std::unique_ptr<Heuristic> landmarks;
@@ -28,6 +53,7 @@ SearchResult solve(const StripsTask& task, const SolveOptions& options) {
 
 std::vector<SearchResult> solve_many(const std::vector<const StripsTask*>& tasks,
                                      const SolveOptions& options) {
+    validate_limits(options.limits);
     std::vector<SearchResult> results(tasks.size());
     std::vector<std::exception_ptr> errors(tasks.size());
     std::atomic<std::size_t> next{0};

@@ -25,7 +25,7 @@ struct SearchStats {
     long long peak_memory_kb = 0;      ///< peak resident memory of the whole process (ru_maxrss)
     int plan_length = 0;               ///< number of operators in the plan (unit cost)
     std::string limit;                 ///< the limit that stopped the search: "time", "expansions",
-                                       ///< "memory", or empty
+                                       ///< "memory", "stopped" (stop flag), or empty
     std::vector<std::string> warnings; ///< the task's warnings (e.g. action costs ignored)
 };
 

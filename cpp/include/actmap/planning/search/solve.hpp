@@ -24,11 +24,15 @@ struct SolveOptions {
     Landmarks landmarks = Landmarks::full;
 };
 
-/// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits.
+/// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits. Throws
+/// actmap::InputError for unusable limits (see validate_limits).
 SearchResult solve(const StripsTask& task, const SolveOptions& options = {});
 
 /// Solves every task in its own thread (at most hardware_concurrency at once, at least one).
-/// An exception thrown for one task is rethrown here after every thread has joined.
+/// The limits apply to each task; `options.limits.deadline` (and the stop flag) are shared, so
+/// a deadline bounds the whole call even when tasks wait for a free thread. Once the stop
+/// flag is raised, tasks not yet started end at once with limit "stopped". An exception thrown
+/// for one task is rethrown here after every thread has joined.
 std::vector<SearchResult> solve_many(const std::vector<const StripsTask*>& tasks,
                                      const SolveOptions& options = {});
 
