@@ -5,18 +5,37 @@
 // The plan goes to F in IPC format if --plan-file is given, else to stdout; statistics go to
 // stderr, one "key: value" per line. Exit codes: 0 solved, 10 proven unsolvable, 11 a limit
 // stopped the run, 2 bad input (the message on stderr).
+//
+// --time-limit and --memory-limit-mb bound the whole process (parsing, grounding, search): a
+// watchdog thread polls the clock and the resident memory every 10 ms and raises the stop flag
+// that grounding and search observe; should the run not end within half a second after that
+// (or memory keep growing past the limit by 5 %), the watchdog prints the verdict and ends the
+// process itself.
 
 #include "actmap/errors.hpp"
 #include "actmap/planning/pddl/read_task.hpp"
 #include "actmap/planning/search/solve.hpp"
 
+#include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <mutex>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -33,9 +52,11 @@ const char* usage =
     "operators, unit cost) for STRIPS PDDL with typing, negative preconditions and equality.\n"
     "\n"
     "  --plan-file F        write the plan to F (IPC format); default: print it to stdout\n"
-    "  --time-limit S       wall-clock seconds for the whole run (parsing and grounding included)\n"
-    "  --max-expansions N   stop after N expanded states\n"
-    "  --memory-limit-mb M  stop when the search's own data exceed M MiB\n"
+    "  --time-limit S       wall-clock seconds for the whole run (parsing, grounding and\n"
+    "                       search); 0 = none\n"
+    "  --max-expansions N   stop after N expanded states (an integer); 0 = none\n"
+    "  --memory-limit-mb M  stop when the process's resident memory exceeds M MiB (parsing,\n"
+    "                       grounding and search; an integer); 0 = none\n"
     "  --no-preferred       do not use preferred operators\n"
     "  --landmarks L        second heuristic: full (landmark count, default, as\n"
     "                       lama-first), goals (goal count), none (FF alone)\n"
@@ -44,13 +65,141 @@ const char* usage =
     "Statistics go to stderr. Exit codes: 0 solved, 10 unsolvable, 11 limit reached,\n"
     "2 bad input or usage.\n";
 
-double parse_number(const std::string& flag, const std::string& value) {
+// A value echoed in a message, cut like the PDDL reader's tokens.
+std::string shown(const std::string& text) {
+    return text.size() <= 60 ? "'" + text + "'" : "'" + text.substr(0, 60) + "...'";
+}
+
+double parse_seconds(const std::string& flag, const std::string& value) {
     char* end = nullptr;
+    errno = 0;
     const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || *end != '\0' || v < 0)
-        throw std::invalid_argument(flag + ": expected a non-negative number, got '" + value + "'");
+    // strtod reads "nan" and "inf": a NaN limit would compare false with everything and
+    // silently mean "no limit".
+    if (value.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v) || v < 0)
+        throw std::invalid_argument(flag + ": expected a finite number of seconds >= 0, got " +
+                                    shown(value));
     return v;
 }
+
+long long parse_count(const std::string& flag, const std::string& value, long long max) {
+    // Digits only: "2.7" is not silently 2, "1e30" not an overflow, "-1" not a huge count.
+    if (value.empty() || value.size() > 19 ||
+        value.find_first_not_of("0123456789") != std::string::npos)
+        throw std::invalid_argument(flag + ": expected an integer from 0 to " +
+                                    std::to_string(max) + ", got " + shown(value));
+    const long long v = std::stoll(value);
+    if (v > max)
+        throw std::invalid_argument(flag + ": expected an integer from 0 to " +
+                                    std::to_string(max) + ", got " + shown(value));
+    return v;
+}
+
+/// Resident memory of this process in bytes (0 when unknown).
+std::size_t resident_bytes() {
+#if defined(__linux__)
+    if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+        unsigned long long size = 0, resident = 0;
+        const int n = std::fscanf(f, "%llu %llu", &size, &resident);
+        std::fclose(f);
+        if (n == 2)
+            return static_cast<std::size_t>(resident) *
+                   static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    }
+#endif
+#if defined(__unix__) || defined(__APPLE__)
+    rusage usage{}; // peak, not current: good enough where /proc is missing
+    if (getrusage(RUSAGE_SELF, &usage) == 0)
+#if defined(__APPLE__)
+        return static_cast<std::size_t>(usage.ru_maxrss);
+#else
+        return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
+#endif
+#endif
+    return 0;
+}
+
+/// Holds the whole-process limits: raises `stop` at the deadline or when resident memory
+/// passes the limit, and ends the process itself if the run does not wrap up soon after.
+class Watchdog {
+  public:
+    using clock = std::chrono::steady_clock;
+
+    Watchdog(clock::time_point t0, double time_limit, std::size_t memory_mb)
+        : t0_(t0), time_limit_(time_limit), memory_bytes_(memory_mb * 1024 * 1024) {
+        if (time_limit_ > 0.0 || memory_bytes_ > 0)
+            thread_ = std::thread([this] { run(); });
+    }
+    ~Watchdog() {
+        finish();
+        if (thread_.joinable())
+            thread_.join();
+    }
+    Watchdog(const Watchdog&) = delete;
+    Watchdog& operator=(const Watchdog&) = delete;
+
+    const std::atomic<bool>* flag() const { return &stop_; }
+    /// "time" or "memory" once a limit was hit, else empty.
+    std::string reason() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return reason_;
+    }
+    /// The run is over: the watchdog will not end the process any more.
+    void finish() {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            finished_ = true;
+        }
+        wake_.notify_all();
+    }
+
+  private:
+    void run() {
+        std::unique_lock<std::mutex> lock(mutex_);
+        std::optional<clock::time_point> hit_at;
+        while (!finished_) {
+            wake_.wait_for(lock, std::chrono::milliseconds(10));
+            if (finished_)
+                return;
+            const auto now = clock::now();
+            const double elapsed = std::chrono::duration<double>(now - t0_).count();
+            const std::size_t rss = memory_bytes_ > 0 ? resident_bytes() : 0;
+            if (!hit_at) {
+                if (time_limit_ > 0.0 && elapsed >= time_limit_)
+                    reason_ = "time";
+                else if (memory_bytes_ > 0 && rss > memory_bytes_)
+                    reason_ = "memory";
+                if (!reason_.empty()) {
+                    hit_at = now;
+                    stop_ = true;
+                }
+                continue;
+            }
+            // Stopped, but still running: past 0.5 s, or with memory still growing past the
+            // limit, end the process here (freeing a huge task alone can take seconds).
+            const bool late = now - *hit_at > std::chrono::milliseconds(500);
+            const bool growing = memory_bytes_ > 0 && rss > memory_bytes_ + memory_bytes_ / 20;
+            if (late || growing) {
+                std::fprintf(stderr,
+                             "actmap-plan: %s limit reached, ending the process\n"
+                             "status: limit_reached\nlimit: %s\ntotal_time: %g\n",
+                             reason_.c_str(), reason_.c_str(), elapsed);
+                std::fflush(stderr);
+                std::_Exit(exit_limit);
+            }
+        }
+    }
+
+    clock::time_point t0_;
+    double time_limit_;
+    std::size_t memory_bytes_;
+    std::atomic<bool> stop_{false};
+    std::mutex mutex_;
+    std::condition_variable wake_;
+    bool finished_ = false;
+    std::string reason_;
+    std::thread thread_;
+};
 
 } // namespace
 
@@ -59,6 +208,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     std::string domain, problem, plan_file;
     double time_limit = 0.0;
+    std::size_t memory_limit_mb = 0;
     SolveOptions options;
     try {
         for (int i = 1; i < argc; ++i) {
@@ -74,12 +224,13 @@ int main(int argc, char** argv) {
             } else if (arg == "--plan-file") {
                 plan_file = value();
             } else if (arg == "--time-limit") {
-                time_limit = parse_number(arg, value());
+                time_limit = parse_seconds(arg, value());
             } else if (arg == "--max-expansions") {
-                options.limits.max_expansions = static_cast<long long>(parse_number(arg, value()));
+                options.limits.max_expansions =
+                    parse_count(arg, value(), std::numeric_limits<long long>::max());
             } else if (arg == "--memory-limit-mb") {
-                options.limits.memory_limit_mb =
-                    static_cast<std::size_t>(parse_number(arg, value()));
+                memory_limit_mb = static_cast<std::size_t>(
+                    parse_count(arg, value(), static_cast<long long>(max_memory_limit_mb)));
             } else if (arg == "--landmarks") {
                 const std::string v = value();
                 if (v == "none")
@@ -93,13 +244,13 @@ int main(int argc, char** argv) {
             } else if (arg == "--no-preferred") {
                 options.search.use_preferred = false;
             } else if (!arg.empty() && arg[0] == '-') {
-                throw std::invalid_argument("unknown option '" + arg + "'");
+                throw std::invalid_argument("unknown option " + shown(arg));
             } else if (domain.empty()) {
                 domain = arg;
             } else if (problem.empty()) {
                 problem = arg;
             } else {
-                throw std::invalid_argument("unexpected argument '" + arg + "'");
+                throw std::invalid_argument("unexpected argument " + shown(arg));
             }
         }
         if (problem.empty())
@@ -109,15 +260,31 @@ int main(int argc, char** argv) {
         return exit_bad_input;
     }
 
+    Watchdog watchdog(t0, time_limit, memory_limit_mb);
+    auto stopped_by_watchdog = [&](const char* what, const char* own_limit = "stopped") {
+        watchdog.finish();
+        const std::string limit = watchdog.reason().empty() ? own_limit : watchdog.reason();
+        std::cerr << "actmap-plan: " << what << "\nstatus: limit_reached\nlimit: " << limit
+                  << "\n";
+        return exit_limit;
+    };
     StripsTask task;
     try {
-        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem), time_limit);
-    } catch (const actmap::PddlError& e) {
+        ReadLimits read_limits;
+        read_limits.time_limit = time_limit;
+        read_limits.stop = watchdog.flag();
+        task = read_task(PddlSource::from_file(domain), PddlSource::from_file(problem),
+                         read_limits);
+    } catch (const actmap::InputError& e) {
+        watchdog.finish();
         std::cerr << "actmap-plan: error: " << e.what() << "\n";
         return exit_bad_input;
     } catch (const GroundingTimeout& e) {
-        std::cerr << "actmap-plan: " << e.what() << "\nstatus: limit_reached\nlimit: time\n";
-        return exit_limit;
+        return stopped_by_watchdog(e.what(), "time");
+    } catch (const GroundingStopped& e) {
+        return stopped_by_watchdog(e.what());
+    } catch (const std::bad_alloc&) {
+        return stopped_by_watchdog("out of memory while grounding");
     }
     for (const std::string& w : task.warnings())
         std::cerr << "actmap-plan: warning: " << w << "\n";
@@ -128,7 +295,16 @@ int main(int argc, char** argv) {
         // The limit covers the whole run: the search gets what parsing and grounding left.
         options.limits.time_limit = std::max(time_limit - used, 1e-9);
     }
-    const SearchResult result = solve(task, options);
+    options.limits.stop = watchdog.flag();
+    SearchResult result;
+    try {
+        result = solve(task, options);
+    } catch (const std::bad_alloc&) {
+        return stopped_by_watchdog("out of memory while searching");
+    }
+    watchdog.finish();
+    if (result.stats.limit == "stopped" && !watchdog.reason().empty())
+        result.stats.limit = watchdog.reason();
     const double total =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -162,13 +338,21 @@ int main(int argc, char** argv) {
               << "search_time: " << s.search_time << "\n"
               << "total_time: " << total << "\n"
               << "peak_memory_kb: " << s.peak_memory_kb << "\n";
+    int code = exit_limit;
     switch (result.status) {
     case SearchStatus::solved:
-        return exit_solved;
+        code = exit_solved;
+        break;
     case SearchStatus::unsolvable:
-        return exit_unsolvable;
+        code = exit_unsolvable;
+        break;
     case SearchStatus::limit_reached:
-        return exit_limit;
+        code = exit_limit;
+        break;
     }
-    return exit_limit;
+    // Everything is written: end without freeing the task and search data one allocation at
+    // a time (seconds for a huge task, and the time limit covers the whole process).
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(code);
 }
