@@ -3,8 +3,11 @@
 #include "bind.hpp"
 
 #include "actmap/coverage/tour_improvement.hpp"
+#include "actmap/errors.hpp"
 
+#include <cmath>
 #include <cstdint>
+#include <string>
 #include <stdexcept>
 
 namespace actmap::bindings {
@@ -26,6 +29,10 @@ void bind_coverage(py::module_& m) {
         "improve_coverage_plan",
         [](int num_cells, const IntArray& edges, const IntArray& reach, std::int32_t start,
            const IntArray& kinds, const IntArray& a, const IntArray& b, double time_limit) {
+            // NaN compares false with everything: as a budget it would mean "no limit".
+            if (!std::isfinite(time_limit) || time_limit < 0)
+                throw InputError("improve_coverage_plan: time_limit must be a finite number of "
+                                 "seconds >= 0, got " + std::to_string(time_limit));
             coverage::CellGraph graph{num_cells, flat_pairs(edges, "edges"),
                                       flat_pairs(reach, "reach"), start};
             if (kinds.ndim() != 1 || a.ndim() != 1 || b.ndim() != 1 || kinds.size() != a.size() ||

@@ -1,6 +1,14 @@
 // Bindings of the planner: StripsTask (read-only), TaskBuilder-based construction, solve,
 // solve_many and relaxed costs. Arguments are checked with the GIL held; every long call runs
 // under gil_scoped_release and touches no Python object.
+//
+// Ctrl-C: Python runs signal handlers only in the main thread and only when it holds the GIL,
+// so a native call that holds it released for minutes would ignore Ctrl-C until it returns.
+// Grounding and search therefore run on a native worker thread while the calling thread waits
+// in 20 ms slices; between slices it takes the GIL and calls PyErr_CheckSignals() (pybind11's
+// advice for long native calls). A pending KeyboardInterrupt raises the stop flag that the
+// grounder and the search poll, the worker ends within milliseconds, and the interrupt is
+// re-raised. A StopToken lets Python code stop calls running in other threads the same way.
 
 #include "bind.hpp"
 
@@ -12,8 +20,16 @@
 
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 #include <tuple>
+#include <type_traits>
 
 namespace actmap::bindings {
 
@@ -26,6 +42,103 @@ using TaskPtr = std::shared_ptr<StripsTask>;
 using OperatorSpec = std::tuple<std::string, std::vector<int>, std::vector<int>, std::vector<int>>;
 
 std::vector<int> ids(IdRange r) { return std::vector<int>(r.begin(), r.end()); }
+
+/// A stop switch Python code can flip from any thread (actmap.planning.StopToken).
+struct StopToken {
+    std::atomic<bool> stopped{false};
+};
+using StopTokenPtr = std::shared_ptr<StopToken>;
+
+unsigned long g_main_thread = 0; // Python's main thread: the only one that runs signal handlers
+
+/// Runs `fn(stop_flag)` on a worker thread with the GIL released, polling for Ctrl-C (main
+/// thread only) and `token` every 20 ms; see the top of this file. Exceptions of `fn` are
+/// rethrown here; a KeyboardInterrupt (or any error a signal handler raised) wins over them.
+/// `fn` owns everything it uses (captures by value): after an interrupt the worker gets 200 ms
+/// to end; past that (unwinding a huge half-built task frees memory for seconds) it is
+/// detached and finishes freeing on its own while the interrupt propagates.
+template <typename F>
+auto run_interruptible(const StopTokenPtr& token, F fn)
+    -> std::invoke_result_t<F&, const std::atomic<bool>*> {
+    using Result = std::invoke_result_t<F&, const std::atomic<bool>*>;
+    struct State {
+        explicit State(F f) : fn(std::move(f)) {}
+        F fn;
+        std::atomic<bool> stop{false};
+        std::mutex mutex;
+        std::condition_variable cv;
+        bool done = false;
+        std::optional<Result> result;
+        std::exception_ptr error;
+    };
+    auto state = std::make_shared<State>(std::move(fn));
+    std::optional<py::error_already_set> interrupt;
+    const bool main_thread = PyThread_get_thread_ident() == g_main_thread;
+    bool finished = false;
+    {
+        py::gil_scoped_release release;
+        std::thread worker([state] {
+            try {
+                state->result.emplace(state->fn(&state->stop));
+            } catch (...) {
+                state->error = std::current_exception();
+            }
+            {
+                std::lock_guard<std::mutex> lock(state->mutex);
+                state->done = true;
+            }
+            state->cv.notify_all();
+        });
+        std::unique_lock<std::mutex> lock(state->mutex);
+        auto is_done = [&] { return state->done; };
+        while (!state->cv.wait_for(lock, std::chrono::milliseconds(20), is_done)) {
+            if (token && token->stopped.load())
+                state->stop = true;
+            if (main_thread && !interrupt) {
+                lock.unlock();
+                {
+                    py::gil_scoped_acquire gil;
+                    if (PyErr_CheckSignals() != 0) {
+                        interrupt.emplace(); // fetches (and clears) the pending exception
+                        state->stop = true;
+                    }
+                }
+                lock.lock();
+                if (interrupt) {
+                    state->cv.wait_for(lock, std::chrono::milliseconds(200), is_done);
+                    break;
+                }
+            }
+        }
+        finished = state->done;
+        lock.unlock();
+        if (finished)
+            worker.join();
+        else
+            worker.detach(); // only after an interrupt; it owns what it touches (`state`)
+    }
+    if (interrupt)
+        throw std::move(*interrupt);
+    if (state->error)
+        std::rethrow_exception(state->error);
+    return std::move(*state->result);
+}
+
+/// IndexError unless 0 <= i < n (pybind11 maps py::index_error to IndexError).
+int checked_index(long long i, int n, const char* what) {
+    if (i < 0 || i >= n)
+        throw py::index_error(std::string(what) + " id " + std::to_string(i) +
+                              " out of range [0, " + std::to_string(n) + ")");
+    return static_cast<int>(i);
+}
+
+std::vector<int> checked_facts(const StripsTask& t, const std::vector<long long>& facts) {
+    std::vector<int> out;
+    out.reserve(facts.size());
+    for (long long f : facts)
+        out.push_back(checked_index(f, t.num_facts(), "fact"));
+    return out;
+}
 
 SolveOptions make_options(double time_limit, long long max_expansions, std::size_t memory_mb,
                           bool preferred, const std::string& landmarks) {
@@ -48,38 +161,84 @@ SolveOptions make_options(double time_limit, long long max_expansions, std::size
 } // namespace
 
 void bind_planning(py::module_& m) {
+    g_main_thread =
+        py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
     py::class_<StripsTask, TaskPtr>(m, "StripsTask", "A grounded STRIPS task (immutable).")
         .def_property_readonly("num_facts", &StripsTask::num_facts)
         .def_property_readonly("num_operators", &StripsTask::num_operators)
-        .def("fact_name", &StripsTask::fact_name, py::arg("fact"))
-        .def("operator_name", &StripsTask::operator_name, py::arg("op"))
+        .def(
+            "fact_name",
+            [](const StripsTask& t, long long f) {
+                return t.fact_name(checked_index(f, t.num_facts(), "fact"));
+            },
+            py::arg("fact"))
+        .def(
+            "operator_name",
+            [](const StripsTask& t, long long op) {
+                return t.operator_name(checked_index(op, t.num_operators(), "operator"));
+            },
+            py::arg("op"))
         .def("fact_index", &StripsTask::fact_index, py::arg("name"))
         .def_property_readonly("fact_names", &StripsTask::fact_names)
         .def_property_readonly("operator_names", &StripsTask::operator_names)
         .def_property_readonly("init", &StripsTask::init)
         .def_property_readonly("goal", &StripsTask::goal)
         .def_property_readonly("negative_goal", &StripsTask::negative_goal)
-        .def("preconditions", [](const StripsTask& t, int op) { return ids(t.preconditions(op)); })
-        .def("negative_preconditions",
-             [](const StripsTask& t, int op) { return ids(t.negative_preconditions(op)); })
-        .def("add_effects", [](const StripsTask& t, int op) { return ids(t.add_effects(op)); })
-        .def("delete_effects",
-             [](const StripsTask& t, int op) { return ids(t.delete_effects(op)); })
+        .def(
+            "preconditions",
+            [](const StripsTask& t, long long op) {
+                return ids(t.preconditions(checked_index(op, t.num_operators(), "operator")));
+            },
+            py::arg("op"))
+        .def(
+            "negative_preconditions",
+            [](const StripsTask& t, long long op) {
+                return ids(
+                    t.negative_preconditions(checked_index(op, t.num_operators(), "operator")));
+            },
+            py::arg("op"))
+        .def(
+            "add_effects",
+            [](const StripsTask& t, long long op) {
+                return ids(t.add_effects(checked_index(op, t.num_operators(), "operator")));
+            },
+            py::arg("op"))
+        .def(
+            "delete_effects",
+            [](const StripsTask& t, long long op) {
+                return ids(t.delete_effects(checked_index(op, t.num_operators(), "operator")));
+            },
+            py::arg("op"))
         .def_property_readonly("warnings", &StripsTask::warnings)
         .def_property_readonly("parse_time", &StripsTask::parse_time)
         .def_property_readonly("grounding_time", &StripsTask::grounding_time);
 
+    py::class_<StopToken, StopTokenPtr>(m, "StopToken",
+                                        "A stop switch for native calls in any thread.")
+        .def(py::init<>())
+        .def(
+            "stop", [](StopToken& t) { t.stopped = true; },
+            "Stops every grounding and search that was given this token (within ~20 ms).")
+        .def_property_readonly("stopped", [](const StopToken& t) { return t.stopped.load(); });
+
     m.def(
         "read_task",
         [](const std::string& domain, const std::string& domain_name, const std::string& problem,
-           const std::string& problem_name) {
+           const std::string& problem_name, double time_limit, const StopTokenPtr& token) {
             PddlSource d = PddlSource::from_text(domain, domain_name);
             PddlSource p = PddlSource::from_text(problem, problem_name);
-            py::gil_scoped_release release;
-            return std::make_shared<StripsTask>(read_task(d, p));
+            return run_interruptible(token, [d = std::move(d), p = std::move(p), time_limit](
+                                                const std::atomic<bool>* stop) {
+                ReadLimits limits;
+                limits.time_limit = time_limit;
+                limits.stop = stop;
+                return std::make_shared<StripsTask>(read_task(d, p, limits));
+            });
         },
         py::arg("domain"), py::arg("domain_name"), py::arg("problem"), py::arg("problem_name"),
-        "Parses and grounds PDDL texts (names are used in error messages).");
+        py::arg("time_limit") = 0.0, py::arg("stop") = nullptr,
+        "Parses and grounds PDDL texts (names are used in error messages); time_limit <= 0: "
+        "none. Ctrl-C and the stop token end grounding.");
 
     m.def(
         "build_task",
@@ -126,32 +285,47 @@ void bind_planning(py::module_& m) {
     m.def(
         "solve",
         [](const TaskPtr& task, double time_limit, long long max_expansions, std::size_t memory_mb,
-           bool preferred, const std::string& landmarks) {
+           bool preferred, const std::string& landmarks, const StopTokenPtr& token) {
             SolveOptions o =
                 make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
-            py::gil_scoped_release release;
-            return solve(*task, o);
+            validate_limits(o.limits);
+            return run_interruptible(token, [task, o](const std::atomic<bool>* stop) mutable {
+                o.limits.stop = stop;
+                return solve(*task, o);
+            });
         },
         py::arg("task"), py::arg("time_limit"), py::arg("max_expansions"),
-        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"));
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"),
+        py::arg("stop") = nullptr);
     m.def(
         "solve_many",
         [](const std::vector<TaskPtr>& tasks, double time_limit, long long max_expansions,
-           std::size_t memory_mb, bool preferred, const std::string& landmarks) {
+           std::size_t memory_mb, bool preferred, const std::string& landmarks,
+           const StopTokenPtr& token) {
             SolveOptions o =
                 make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
-            std::vector<const StripsTask*> raw;
-            for (const TaskPtr& t : tasks)
-                raw.push_back(t.get());
-            py::gil_scoped_release release;
-            return solve_many(raw, o);
+            validate_limits(o.limits);
+            // The time limit bounds the whole call: tasks waiting for a free thread share it.
+            if (time_limit > 0.0 && time_limit < 1e9)
+                o.limits.deadline = std::chrono::steady_clock::now() +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(time_limit));
+            return run_interruptible(token, [tasks, o](const std::atomic<bool>* stop) mutable {
+                std::vector<const StripsTask*> raw;
+                for (const TaskPtr& t : tasks)
+                    raw.push_back(t.get());
+                o.limits.stop = stop;
+                return solve_many(raw, o);
+            });
         },
         py::arg("tasks"), py::arg("time_limit"), py::arg("max_expansions"),
-        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"));
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"),
+        py::arg("stop") = nullptr);
 
     m.def(
         "relaxed_plan_costs",
-        [](const TaskPtr& task, const std::vector<int>& facts) {
+        [](const TaskPtr& task, const std::vector<long long>& fact_ids) {
+            const std::vector<int> facts = checked_facts(*task, fact_ids);
             std::vector<int> out;
             {
                 py::gil_scoped_release release;
@@ -163,7 +337,8 @@ void bind_planning(py::module_& m) {
         py::arg("task"), py::arg("facts"));
     m.def(
         "relaxed_costs",
-        [](const TaskPtr& task, const std::string& kind, const std::vector<int>& facts) {
+        [](const TaskPtr& task, const std::string& kind, const std::vector<long long>& fact_ids) {
+            const std::vector<int> facts = checked_facts(*task, fact_ids);
             RelaxedCostKind k;
             if (kind == "hadd")
                 k = RelaxedCostKind::add;
