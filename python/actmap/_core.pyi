@@ -196,6 +196,19 @@ class WaypointGrid:
     @property
     def unfeasible(self) -> numpy.ndarray:
         ...
+class StopToken:
+    """
+    A stop switch for native calls in any thread.
+    """
+    def __init__(self) -> None:
+        ...
+    def stop(self) -> None:
+        """
+        Stops every grounding and search that was given this token (within ~20 ms).
+        """
+    @property
+    def stopped(self) -> bool:
+        ...
 class StripsTask:
     """
     A grounded STRIPS task (immutable).
@@ -299,7 +312,7 @@ def load_map(path: str, resolution: typing.SupportsFloat | typing.SupportsIndex 
     """
     Loads an image, ROS map_server yaml or Moving AI .map file.
     """
-def read_task(domain: str, domain_name: str, problem: str, problem_name: str) -> StripsTask:
+def read_task(domain: str, domain_name: str, problem: str, problem_name: str, time_limit: typing.SupportsFloat | typing.SupportsIndex = 0.0, stop: StopToken | None = None) -> StripsTask:
     """
     Parses and grounds PDDL texts (names are used in error messages).
     """
@@ -307,9 +320,9 @@ def relaxed_costs(task: StripsTask, kind: str, facts: collections.abc.Sequence[t
     ...
 def relaxed_plan_costs(task: StripsTask, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
     ...
-def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> SearchResult:
+def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken | None = None) -> SearchResult:
     ...
-def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> list[SearchResult]:
+def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken | None = None) -> list[SearchResult]:
     ...
 def waypoint_grid(occupied: typing.Any, maps: collections.abc.Sequence[ActuationMap], spacing: typing.SupportsInt | typing.SupportsIndex, names: collections.abc.Sequence[str] | None = None) -> WaypointGrid:
     ...

@@ -5,11 +5,23 @@
 ``solve`` runs lazy greedy best-first search with FF and landmark count under limits and
 returns a :class:`SearchResult`; ``solve_many`` solves several tasks in parallel threads.
 ``relaxed_plan_costs`` and ``relaxed_costs`` give per-fact relaxed costs from the initial state.
-All long calls release the GIL; a search stops on its own limits (Ctrl-C cannot reach it).
+
+All long calls release the GIL. Grounding and search stop on their limits, on Ctrl-C (within
+about 50 ms in the main thread: ``KeyboardInterrupt`` is raised) and on a :class:`StopToken`
+flipped from any thread (a search then ends with status "limit_reached", limit "stopped";
+grounding raises :class:`actmap.PlanningError`).
+
+Arguments are checked before any native call: a wrong type or an out-of-range value raises
+:class:`actmap.InputError` (a ValueError) naming the argument; a fact or operator id outside
+the task raises ``IndexError``. Bad PDDL raises :class:`actmap.PddlError` with
+``file:line:col``.
 """
 
 from __future__ import annotations
 
+import math
+import numbers
+import operator
 import os
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -26,6 +38,7 @@ __all__ = [
     "Action",
     "SearchResult",
     "SearchStats",
+    "StopToken",
     "Task",
     "relaxed_costs",
     "relaxed_plan_costs",
@@ -36,6 +49,57 @@ __all__ = [
 PddlInput = Union[str, "os.PathLike[str]"]
 Status = Literal["solved", "unsolvable", "limit_reached"]
 
+#: A stop switch for native calls: ``token.stop()`` from any thread ends every grounding
+#: (``Task.from_pddl``) and search (``solve``, ``solve_many``) given ``stop=token``.
+StopToken = _core.StopToken
+
+_MAX_COUNT = 2**63 - 1  # max_expansions is a C++ long long
+_MAX_MEMORY_MB = 2**40  # the C++ limit (its byte count must fit in 64 bits)
+_LANDMARKS = ("full", "goals", "none")
+
+
+def _type_name(value: object) -> str:
+    return type(value).__name__
+
+
+def _seconds(name: str, value: object) -> float:
+    """A time limit: a finite real number > 0 (NaN would silently mean "no limit")."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise InputError(f"{name} must be a number of seconds, got {_type_name(value)} "
+                         f"{value!r:.60}")
+    seconds = float(value)
+    if not math.isfinite(seconds) or seconds <= 0:
+        raise InputError(f"{name} must be a finite number of seconds > 0, got {value!r}")
+    return seconds
+
+
+def _count(name: str, value: object, maximum: int) -> int:
+    """A positive integer count (2.7 is not silently 2; 2**70 does not wrap)."""
+    if isinstance(value, bool) or isinstance(value, float):
+        raise InputError(f"{name} must be an integer, got {_type_name(value)} {value!r}")
+    try:
+        count = operator.index(value)  # type: ignore[arg-type]
+    except TypeError:
+        raise InputError(f"{name} must be an integer, got {_type_name(value)} "
+                         f"{value!r:.60}") from None
+    if not 1 <= count <= maximum:
+        raise InputError(f"{name} must be from 1 to {maximum}, got {count}")
+    return count
+
+
+def _stop(value: object) -> _core.StopToken | None:
+    if value is not None and not isinstance(value, _core.StopToken):
+        raise InputError(f"stop must be an actmap.planning.StopToken or None, got "
+                         f"{_type_name(value)}")
+    return value
+
+
+def _task(name: str, value: object) -> Task:
+    if not isinstance(value, Task):
+        raise InputError(f"{name} must be an actmap.planning.Task (Task.from_pddl or "
+                         f"Task.from_strips), got {_type_name(value)}")
+    return value
+
 
 def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
     """Returns (text, name for messages): a path of an existing file is read, text kept."""
@@ -43,22 +107,29 @@ def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
         path = Path(value)
         if not path.is_file():
             raise PddlError(f"{path}: no such PDDL file")
-        return path.read_text(), str(path)
+        return _read_file(path, what), str(path)
     if not isinstance(value, str):
-        raise TypeError(f"{what}: expected a path or PDDL text, got {type(value).__name__}")
+        raise InputError(f"{what}: expected a path or PDDL text, got {_type_name(value)}")
     if "(" not in value:
         path = Path(value)
-        if path.is_file():
-            return path.read_text(), str(path)
-        raise PddlError(f"{value}: no such PDDL file (and not PDDL text: no '(')")
+        if _is_file(value):
+            return _read_file(path, what), str(path)
+        raise PddlError(f"{value[:200]!r}: no such PDDL file (and not PDDL text: no '(')")
     if "\n" not in value and _is_file(value):
-        return Path(value).read_text(), value
+        return _read_file(Path(value), what), value
     return value, f"<{what}>"
+
+
+def _read_file(path: Path, what: str) -> str:
+    try:
+        return path.read_text(encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise PddlError(f"{path}: cannot read the {what} file: {exc.strerror or exc}") from exc
 
 
 def _is_file(value: str) -> bool:
     try:
-        return Path(value).is_file()
+        return len(value) < 4096 and Path(value).is_file()
     except (OSError, ValueError):  # e.g. a one-line PDDL text longer than a file name may be
         return False
 
@@ -116,14 +187,29 @@ class Task:
         self._core_task = core_task
 
     @classmethod
-    def from_pddl(cls, domain: PddlInput, problem: PddlInput) -> Task:
+    def from_pddl(
+        cls,
+        domain: PddlInput,
+        problem: PddlInput,
+        *,
+        time_limit: float | None = None,
+        stop: StopToken | None = None,
+    ) -> Task:
         """Parses and grounds a domain and a problem, each a file path or PDDL text.
 
-        Raises :class:`actmap.PddlError` (a ValueError) with ``file:line:col: message``.
+        ``time_limit`` (seconds, parsing included; default none) bounds grounding, which can
+        blow up; ``stop`` ends it from another thread; Ctrl-C ends it too.
+
+        Raises:
+            PddlError: ``file:line:col: message`` (a ValueError) for bad PDDL.
+            InputError: a wrong argument type or limit, naming the argument.
+            PlanningError: the time limit or ``stop`` ended grounding (no task is built).
         """
+        t = 0.0 if time_limit is None else _seconds("time_limit", time_limit)
+        token = _stop(stop)
         dtext, dname = _read_pddl(domain, "domain")
         ptext, pname = _read_pddl(problem, "problem")
-        return cls(_core.read_task(dtext, dname, ptext, pname))
+        return cls(_core.read_task(dtext, dname, ptext, pname, t, token))
 
     @classmethod
     def from_strips(
@@ -139,15 +225,23 @@ class Task:
         (fact ids; unit cost). Raises ValueError on bad ids or duplicate fact names."""
         ops: list[tuple[str, list[int], list[int], list[int]]] = []
         negative: list[list[int]] = []
+        if isinstance(facts, str) or not isinstance(facts, Iterable):
+            raise InputError(f"facts must be a sequence of fact names, got {_type_name(facts)}")
+        facts = list(facts)
+        for f in facts:
+            if not isinstance(f, str):
+                raise InputError(f"facts: every fact name must be a str, got {_type_name(f)}")
+        if not isinstance(operators, Iterable):
+            raise InputError(f"operators must be a sequence, got {_type_name(operators)}")
         for spec in operators:
-            if len(spec) not in (4, 5):
-                raise InputError(f"operator {spec!r}: expected (name, pre, add, del[, neg])")
+            if isinstance(spec, str) or not isinstance(spec, Sequence) or len(spec) not in (4, 5):
+                raise InputError(f"operator {spec!r:.80}: expected (name, pre, add, del[, neg])")
             name, pre, add, dele = spec[0], spec[1], spec[2], spec[3]
             ops.append((str(name), _ints(pre), _ints(add), _ints(dele)))
             negative.append(_ints(spec[4]) if len(spec) == 5 else [])
         return cls(
             _core.build_task(
-                list(facts), list(init), list(goal), ops, negative, list(negative_goal)
+                facts, _ints(init), _ints(goal), ops, negative, _ints(negative_goal)
             )
         )
 
@@ -208,11 +302,13 @@ class Task:
 
     def fact_index(self, name: str) -> int:
         """Id of a fact by name (``(at r1 wp)`` or ``at r1 wp``); raises ValueError if unknown."""
+        if not isinstance(name, str):
+            raise InputError(f"fact_index: name must be a str, got {_type_name(name)}")
         index = int(self._core_task.fact_index(name))
         if index < 0 and not name.startswith("("):
             index = int(self._core_task.fact_index(f"({name})"))
         if index < 0:
-            raise InputError(f"unknown fact {name!r}")
+            raise InputError(f"unknown fact {name!r:.80}")
         return index
 
     def operator(self, op: int) -> tuple[list[int], list[int], list[int]]:
@@ -223,30 +319,58 @@ class Task:
 
     @staticmethod
     def _check(i: int, n: int, what: str) -> None:
-        if not 0 <= i < n:
-            raise IndexError(f"{what} id {i} out of range [0, {n})")
+        """Index arguments: an integer (not a bool or float) in [0, n), else IndexError
+        (range) or InputError (type). Negative ids are not counted from the end."""
+        if isinstance(i, (bool, float)):
+            raise InputError(f"{what} id must be an integer, got {_type_name(i)} {i!r}")
+        try:
+            index = operator.index(i)
+        except TypeError:
+            raise InputError(f"{what} id must be an integer, got {_type_name(i)}") from None
+        if not 0 <= index < n:
+            raise IndexError(f"{what} id {index} out of range [0, {n})")
 
     def __repr__(self) -> str:
         return f"Task(num_facts={self.num_facts}, num_operators={self.num_operators})"
 
 
 def _ints(values: object) -> list[int]:
-    if not isinstance(values, Iterable):
-        raise InputError(f"expected a list of fact ids, got {values!r}")
-    return [int(v) for v in values]
+    """Fact ids: integers (1.5 is not silently 1) that fit the native int."""
+    if isinstance(values, str) or not isinstance(values, Iterable):
+        raise InputError(f"expected a list of fact ids, got {values!r:.80}")
+    out = []
+    for v in values:
+        if isinstance(v, (bool, float)):
+            raise InputError(f"fact id must be an integer, got {_type_name(v)} {v!r}")
+        try:
+            i = operator.index(v)
+        except TypeError:
+            raise InputError(f"fact id must be an integer, got {_type_name(v)}") from None
+        if not -(2**31) <= i < 2**31:
+            raise InputError(f"fact id {i} out of range")
+        out.append(i)
+    return out
 
 
 def _limits(
     time_limit: float | None, max_expansions: int | None, memory_limit_mb: int | None
 ) -> tuple[float, int, int]:
-    for name, value in (
-        ("time_limit", time_limit),
-        ("max_expansions", max_expansions),
-        ("memory_limit_mb", memory_limit_mb),
-    ):
-        if value is not None and value <= 0:
-            raise InputError(f"{name} must be positive, got {value}")
-    return float(time_limit or 0.0), int(max_expansions or 0), int(memory_limit_mb or 0)
+    return (
+        0.0 if time_limit is None else _seconds("time_limit", time_limit),
+        0 if max_expansions is None else _count("max_expansions", max_expansions, _MAX_COUNT),
+        0 if memory_limit_mb is None else _count("memory_limit_mb", memory_limit_mb,
+                                                  _MAX_MEMORY_MB),
+    )
+
+
+def _search_options(preferred_operators: object, landmarks: object) -> tuple[bool, str]:
+    if not isinstance(preferred_operators, bool):
+        raise InputError(f"preferred_operators must be True or False, got "
+                         f"{_type_name(preferred_operators)}")
+    if not isinstance(landmarks, str) or landmarks not in _LANDMARKS:
+        raise InputError(f"landmarks must be one of {', '.join(_LANDMARKS)}, got "
+                         f"{landmarks!r:.60}")
+    return preferred_operators, landmarks
 
 
 def _result(task: Task, raw: _core.SearchResult) -> SearchResult:
@@ -276,16 +400,24 @@ def solve(
     memory_limit_mb: int | None = None,
     preferred_operators: bool = True,
     landmarks: Literal["full", "goals", "none"] = "full",
+    stop: StopToken | None = None,
 ) -> SearchResult:
     """Solves ``task`` (lazy GBFS, FF + landmark count, preferred operators, unit cost).
 
-    Limits: wall seconds of search, expanded states, MiB of search data. ``landmarks``: the
-    landmark-count heuristic's landmarks ("full": backchained fact and disjunctive landmarks,
-    "goals": goal facts only, "none": FF alone). Returns a :class:`SearchResult` whose status
-    is "solved", "unsolvable" or "limit_reached".
+    Limits: wall seconds of search (a finite number > 0), expanded states and MiB of search
+    data (integers >= 1); None = no limit. ``landmarks``: the landmark-count heuristic's
+    landmarks ("full": backchained fact and disjunctive landmarks, "goals": goal facts only,
+    "none": FF alone). ``stop``: a :class:`StopToken` that ends the search from another thread.
+    Ctrl-C raises KeyboardInterrupt within about 50 ms. Returns a :class:`SearchResult` whose
+    status is "solved", "unsolvable" or "limit_reached".
+
+    Raises:
+        InputError: a wrong argument type or out-of-range limit, naming the argument.
     """
+    _task("task", task)
     t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
-    raw = _core.solve(task._core_task, t, e, m, preferred_operators, landmarks)
+    pref, lm = _search_options(preferred_operators, landmarks)
+    raw = _core.solve(task._core_task, t, e, m, pref, lm, _stop(stop))
     return _result(task, raw)
 
 
@@ -297,19 +429,30 @@ def solve_many(
     memory_limit_mb: int | None = None,
     preferred_operators: bool = True,
     landmarks: Literal["full", "goals", "none"] = "full",
+    stop: StopToken | None = None,
 ) -> list[SearchResult]:
-    """Solves every task in parallel native threads (limits apply to each); results in order."""
+    """Solves every task in parallel native threads; results in order.
+
+    ``time_limit`` bounds the whole call (one deadline for all tasks, also those waiting for a
+    free thread); the expansion and memory limits apply to each search. Other arguments as in
+    :func:`solve`.
+    """
+    if isinstance(tasks, (str, bytes)) or not isinstance(tasks, Iterable):
+        raise InputError(f"tasks must be a sequence of actmap.planning.Task, got "
+                         f"{_type_name(tasks)}")
+    tasks = [_task(f"tasks[{i}]", task) for i, task in enumerate(tasks)]
     t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
-    tasks = list(tasks)
-    raws = _core.solve_many(
-        [task._core_task for task in tasks], t, e, m, preferred_operators, landmarks
-    )
+    pref, lm = _search_options(preferred_operators, landmarks)
+    raws = _core.solve_many([task._core_task for task in tasks], t, e, m, pref, lm, _stop(stop))
     return [_result(task, raw) for task, raw in zip(tasks, raws)]
 
 
 def _fact_ids(task: Task, facts: Sequence[str] | None) -> list[int]:
+    _task("task", task)
     if facts is None:
         return task.goal
+    if isinstance(facts, str) or not isinstance(facts, Iterable):
+        raise InputError(f"facts must be a sequence of fact names, got {_type_name(facts)}")
     return [task.fact_index(name) for name in facts]
 
 
@@ -326,4 +469,7 @@ def relaxed_costs(
 ) -> npt.NDArray[np.int32]:
     """h_add or h_max cost of each fact from the initial state (-1: unreachable), aligned with
     ``facts`` (default: the goal facts), from one relaxed exploration."""
-    return np.asarray(_core.relaxed_costs(task._core_task, kind, _fact_ids(task, facts)))
+    ids = _fact_ids(task, facts)
+    if kind not in ("hadd", "hmax"):
+        raise InputError(f"kind must be 'hadd' or 'hmax', got {kind!r:.60}")
+    return np.asarray(_core.relaxed_costs(task._core_task, kind, ids))
