@@ -13,12 +13,13 @@ id, robots in the given order, facts sorted; the same inputs give byte-identical
 
 from __future__ import annotations
 
+import operator
 import re
 from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from ._errors import GridError, RobotError
+from ._errors import GridError, InputError, RobotError
 from .validation.model import Literal, Problem
 from .waypoints import RobotCells, WaypointGrid
 
@@ -29,12 +30,24 @@ _WAYPOINT = re.compile(r"wp_[0-9]+_[0-9]+\Z")
 _PER_LINE = 12
 
 
+def _shown(name: str) -> str:
+    """A name as echoed in a message, cut to 60 characters."""
+    return name if len(name) <= 60 else name[:60] + "..."
+
+
+def _check_grid(grid: object) -> None:
+    if not isinstance(grid, WaypointGrid):
+        raise InputError(f"grid must be an actmap WaypointGrid (actmap.waypoint_grid), got "
+                         f"{type(grid).__name__}")
+
+
 def _check_robot_names(robots: Sequence[RobotCells]) -> None:
     seen: set[str] = set()
     for r in robots:
         if not _NAME.match(r.name):
             raise RobotError(
-                f"robot '{r.name}': not a PDDL name (a letter, then letters, digits, '_' or '-')"
+                f"robot '{_shown(r.name)}' (the robot's name in the scenario): not a PDDL name "
+                "(a letter, then letters, digits, '_' or '-')"
             )
         if _WAYPOINT.match(r.name):
             raise RobotError(f"robot '{r.name}': clashes with the waypoint naming scheme")
@@ -71,8 +84,10 @@ class _Facts:
 
     def __init__(self, name: str, robots: Sequence[RobotCells], goals: np.ndarray,
                  grid: WaypointGrid) -> None:
-        if not _NAME.match(name):
-            raise GridError(f"problem name '{name}' is not a PDDL name")
+        if not isinstance(name, str) or not _NAME.match(name):
+            shown = _shown(name) if isinstance(name, str) else type(name).__name__
+            raise GridError(f"problem name '{shown}' (argument name=, the scenario's 'name'): "
+                            "not a PDDL name (a letter, then letters, digits, '_' or '-')")
         names = _names(grid)
         used = np.zeros(grid.cell_rows * grid.cell_cols, dtype=bool)
         self.init: list[tuple[str, ...]] = []
@@ -127,10 +142,30 @@ def _problem(name: str, robots: Sequence[RobotCells], goals: np.ndarray,
 
 
 def _full_facts(grid: WaypointGrid, name: str) -> _Facts:
+    _check_grid(grid)
     robots = list(grid.robots)
     _check_robot_names(robots)
     goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible)]
     return _Facts(name, robots, goals, grid)
+
+
+def _goal_ids(goals: object) -> list[int]:
+    """Goal cell ids: integers (2.7 is not silently 2) that fit int64."""
+    if isinstance(goals, (str, bytes)) or not isinstance(goals, Iterable):
+        raise InputError(f"goals must be a sequence of goal cell ids, got {type(goals).__name__}")
+    values = goals.tolist() if isinstance(goals, np.ndarray) else list(goals)
+    out = []
+    for g in values:
+        if isinstance(g, (bool, float)):
+            raise InputError(f"goals: cell ids must be integers, got {type(g).__name__} {g!r}")
+        try:
+            i = operator.index(g)
+        except TypeError:
+            raise InputError(f"goals: cell ids must be integers, got {type(g).__name__}") from None
+        if not 0 <= i < 2**31:
+            raise GridError(f"goals: cell id {i} is not a goal waypoint of the grid")
+        out.append(i)
+    return out
 
 
 def coverage_task(grid: WaypointGrid, *, name: str = "coverage") -> tuple[str, Problem]:
@@ -167,23 +202,36 @@ def single_robot_problem(
             for this robot.
         GridError: a goal id that is not a goal waypoint of the grid.
     """
+    _check_grid(grid)
+    if name is not None and not isinstance(name, str):
+        raise InputError(f"name must be a str or None, got {type(name).__name__}")
+    if not isinstance(require_feasible, bool):
+        raise InputError(f"require_feasible must be True or False, got "
+                         f"{type(require_feasible).__name__}")
     robots = list(grid.robots)
     if isinstance(robot, str):
         matches = [r for r in robots if r.name == robot]
         if not matches:
-            raise RobotError(f"robot '{robot}': not in this waypoint grid")
+            raise RobotError(f"robot '{_shown(robot)}': not in this waypoint grid")
         cells = matches[0]
     else:
-        if not 0 <= robot < len(robots):
-            raise RobotError(f"robot index {robot} outside 0..{len(robots) - 1}")
-        cells = robots[robot]
+        if isinstance(robot, (bool, float)):
+            raise InputError(f"robot must be a robot name or index, got {type(robot).__name__}")
+        try:
+            index = operator.index(robot)
+        except TypeError:
+            raise InputError(f"robot must be a robot name or index, got "
+                             f"{type(robot).__name__}") from None
+        if not 0 <= index < len(robots):
+            raise RobotError(f"robot index {index} outside 0..{len(robots) - 1}")
+        cells = robots[index]
     _check_robot_names([cells])
     all_goals = np.asarray(grid.goals)
     feasible = np.asarray(cells.feasible)
     if goals is None:
         chosen = all_goals[feasible]
     else:
-        chosen = np.unique(np.asarray(list(goals), dtype=np.int64))
+        chosen = np.unique(np.asarray(_goal_ids(goals), dtype=np.int64))
         index = np.searchsorted(all_goals, chosen)
         index = np.minimum(index, max(len(all_goals) - 1, 0))
         if len(chosen) and (len(all_goals) == 0 or np.any(all_goals[index] != chosen)):

@@ -28,7 +28,7 @@ from .model import (
     TypeSpec,
     type_closure,
 )
-from .sexpr import Item, SList, pddl_error, read_sexprs
+from .sexpr import Item, SList, pddl_error, read_sexprs, shown
 from .source import Source, read_source
 
 __all__ = ["parse_domain", "parse_problem", "check_problem"]
@@ -171,7 +171,7 @@ class _DomainReader(_Reader):
             elif keyword in _UNSUPPORTED_SECTIONS:
                 raise self.unsupported(section.line, _UNSUPPORTED_SECTIONS[keyword])
             else:
-                raise self.error(section.line, f"unknown domain section '{keyword}'")
+                raise self.error(section.line, f"unknown domain section '{shown(keyword)}'")
         return self.domain
 
     def read_types(self, section: SList) -> None:
@@ -191,8 +191,10 @@ class _DomainReader(_Reader):
             types[name] = tuple(dict.fromkeys(types[name] + parents))
 
     def read_constants(self, section: SList) -> None:
-        for name, _, types, type_line in self.typed_list(section, 1):
+        for name, line, types, type_line in self.typed_list(section, 1):
             self.check_types(types, self.domain.types, type_line)
+            if name in self.domain.constants:
+                raise self.error(line, f"constant '{shown(name)}' is declared twice")
             self.domain.constants[name] = types
 
     def read_predicates(self, section: SList) -> None:
@@ -278,36 +280,40 @@ class _DomainReader(_Reader):
         eq: list[tuple[str, str]],
         neq: list[tuple[str, str]],
     ) -> None:
-        if isinstance(item, str):
-            raise self.error(line, f"expected a condition, found '{item}'")
-        if not item:
-            return  # '()' is the empty conjunction
-        head = item[0]
-        if not isinstance(head, str):
-            raise self.error(item.line, "expected a predicate or connective name")
-        if head == "and":
-            for i in range(1, len(item)):
-                self.condition(item[i], item.line_of(i), pos, neg, eq, neq)
-        elif head == "not":
-            if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
-                raise self.error(item.line, "'not' takes exactly one formula")
-            inner = item[1]
-            inner_head = inner[0]
-            if not isinstance(inner_head, str):
-                raise self.error(inner.line, "expected a predicate name")
-            if inner_head == "=":
-                neq.append(self.equality(inner))
-            elif inner_head in ("and", "not") or inner_head in _UNSUPPORTED_CONDITIONS:
-                raise self.unsupported(inner.line, f"negation of a compound formula "
-                                       f"'(not ({inner_head} ...))'")
+        # An explicit stack, not recursion: a conjunction nested as deep as the reader allows
+        # must not hit Python's recursion limit. Items are visited in text order.
+        todo: list[tuple[Item, int]] = [(item, line)]
+        while todo:
+            item, line = todo.pop()
+            if isinstance(item, str):
+                raise self.error(line, f"expected a condition, found '{shown(item)}'")
+            if not item:
+                continue  # '()' is the empty conjunction
+            head = item[0]
+            if not isinstance(head, str):
+                raise self.error(item.line, "expected a predicate or connective name")
+            if head == "and":
+                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
+            elif head == "not":
+                if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
+                    raise self.error(item.line, "'not' takes exactly one formula")
+                inner = item[1]
+                inner_head = inner[0]
+                if not isinstance(inner_head, str):
+                    raise self.error(inner.line, "expected a predicate name")
+                if inner_head == "=":
+                    neq.append(self.equality(inner))
+                elif inner_head in ("and", "not") or inner_head in _UNSUPPORTED_CONDITIONS:
+                    raise self.unsupported(inner.line, f"negation of a compound formula "
+                                           f"'(not ({inner_head} ...))'")
+                else:
+                    neg.append(self.schema_atom(inner))
+            elif head == "=":
+                eq.append(self.equality(item))
+            elif head in _UNSUPPORTED_CONDITIONS:
+                raise self.unsupported(item.line, _UNSUPPORTED_CONDITIONS[head])
             else:
-                neg.append(self.schema_atom(inner))
-        elif head == "=":
-            eq.append(self.equality(item))
-        elif head in _UNSUPPORTED_CONDITIONS:
-            raise self.unsupported(item.line, _UNSUPPORTED_CONDITIONS[head])
-        else:
-            pos.append(self.schema_atom(item))
+                pos.append(self.schema_atom(item))
 
     def equality(self, item: SList) -> tuple[str, str]:
         if any(isinstance(t, SList) for t in item[1:]):
@@ -317,37 +323,40 @@ class _DomainReader(_Reader):
         return self.term(item[1], item.line_of(1)), self.term(item[2], item.line_of(2))
 
     def effect(self, item: Item, line: int, add: list[Atom], delete: list[Atom]) -> None:
-        if isinstance(item, str):
-            raise self.error(line, f"expected an effect, found '{item}'")
-        if not item:
-            return
-        head = item[0]
-        if not isinstance(head, str):
-            raise self.error(item.line, "expected a predicate or connective name")
-        if head == "and":
-            for i in range(1, len(item)):
-                self.effect(item[i], item.line_of(i), add, delete)
-        elif head == "not":
-            if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
-                raise self.error(item.line, "'not' takes exactly one atom")
-            inner = item[1]
-            if not isinstance(inner[0], str) or inner[0] in ("and", "not", "=") \
-                    or inner[0] in _UNSUPPORTED_EFFECTS:
-                raise self.error(inner.line, "'not' in an effect must hold a plain atom")
-            delete.append(self.schema_atom(inner))
-        elif head == "increase":
-            target = item[1] if len(item) == 3 else None
-            if not (isinstance(target, SList) and len(target) == 1 and target[0] == _COST_FUNCTION):
-                raise self.unsupported(item.line, "numeric effect 'increase' (only "
-                                       "'(increase (total-cost) ...)' of :action-costs is "
-                                       "tolerated)")
-            # Action costs are ignored: plans are judged at unit cost.
-        elif head in _UNSUPPORTED_EFFECTS:
-            raise self.unsupported(item.line, _UNSUPPORTED_EFFECTS[head])
-        elif head == "=":
-            raise self.error(item.line, "'=' cannot be an effect")
-        else:
-            add.append(self.schema_atom(item))
+        todo: list[tuple[Item, int]] = [(item, line)]  # no recursion, as in condition()
+        while todo:
+            item, line = todo.pop()
+            if isinstance(item, str):
+                raise self.error(line, f"expected an effect, found '{shown(item)}'")
+            if not item:
+                continue
+            head = item[0]
+            if not isinstance(head, str):
+                raise self.error(item.line, "expected a predicate or connective name")
+            if head == "and":
+                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
+            elif head == "not":
+                if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
+                    raise self.error(item.line, "'not' takes exactly one atom")
+                inner = item[1]
+                if not isinstance(inner[0], str) or inner[0] in ("and", "not", "=") \
+                        or inner[0] in _UNSUPPORTED_EFFECTS:
+                    raise self.error(inner.line, "'not' in an effect must hold a plain atom")
+                delete.append(self.schema_atom(inner))
+            elif head == "increase":
+                target = item[1] if len(item) == 3 else None
+                if not (isinstance(target, SList) and len(target) == 1
+                        and target[0] == _COST_FUNCTION):
+                    raise self.unsupported(item.line, "numeric effect 'increase' (only "
+                                           "'(increase (total-cost) ...)' of :action-costs is "
+                                           "tolerated)")
+                # Action costs are ignored: plans are judged at unit cost.
+            elif head in _UNSUPPORTED_EFFECTS:
+                raise self.unsupported(item.line, _UNSUPPORTED_EFFECTS[head])
+            elif head == "=":
+                raise self.error(item.line, "'=' cannot be an effect")
+            else:
+                add.append(self.schema_atom(item))
 
     def schema_atom(self, item: SList) -> Atom:
         name = item[0]
@@ -474,22 +483,27 @@ class _ProblemReader(_Reader):
                     self.check_types(types, domain.types, type_line)
                     if obj.startswith("?"):
                         raise self.error(line, f"an object cannot be a variable: '{obj}'")
-                    previous = own_objects.get(obj)
-                    if previous is not None and previous != types:
-                        raise self.error(line, f"object '{obj}' is declared twice with "
-                                         "different types")
+                    # Refused like Fast Downward's translator does: which declaration
+                    # would count is a guess either way.
+                    if obj in own_objects or obj in domain.constants:
+                        raise self.error(line, f"object '{shown(obj)}' is declared twice (in "
+                                         ":constants or :objects)")
                     own_objects[obj] = types
                     objects[obj] = types
             elif keyword == ":init":
+                if init_section is not None:
+                    raise self.error(section.line, "'(:init ...)' is given twice")
                 init_section = section
             elif keyword == ":goal":
+                if goal_section is not None:
+                    raise self.error(section.line, "'(:goal ...)' is given twice")
                 goal_section = section
             elif keyword in (":requirements", ":metric", ":length"):
                 continue  # unit cost: the metric of :action-costs is ignored
             elif keyword in _UNSUPPORTED_SECTIONS:
                 raise self.unsupported(section.line, _UNSUPPORTED_SECTIONS[keyword])
             else:
-                raise self.error(section.line, f"unknown problem section '{keyword}'")
+                raise self.error(section.line, f"unknown problem section '{shown(keyword)}'")
         if domain_name is None:
             raise self.error(form.line, "the problem has no '(:domain NAME)'")
         if goal_section is None:
@@ -551,38 +565,40 @@ class _ProblemReader(_Reader):
         return item  # type: ignore[return-value]
 
     def goal(self, item: Item, line: int, checker: _GroundChecker, out: list[Literal]) -> None:
-        if isinstance(item, str):
-            raise self.error(line, f"expected a goal formula, found '{item}'")
-        if not item:
-            return
-        head = item[0]
-        if not isinstance(head, str):
-            raise self.error(item.line, "expected a predicate or connective name")
-        if head == "and":
-            for i in range(1, len(item)):
-                self.goal(item[i], item.line_of(i), checker, out)
-            return
-        positive = True
-        if head == "not":
-            if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
-                raise self.error(item.line, "'not' takes exactly one atom")
-            item = item[1]
+        todo: list[tuple[Item, int]] = [(item, line)]  # no recursion, as in condition()
+        while todo:
+            item, line = todo.pop()
+            if isinstance(item, str):
+                raise self.error(line, f"expected a goal formula, found '{shown(item)}'")
+            if not item:
+                continue
             head = item[0]
-            positive = False
             if not isinstance(head, str):
-                raise self.error(item.line, "expected a predicate name")
-            if head in ("and", "not") or head in _UNSUPPORTED_CONDITIONS:
-                raise self.unsupported(item.line, f"negation of a compound formula "
-                                       f"'(not ({head} ...))'")
-        if head in _UNSUPPORTED_CONDITIONS:
-            raise self.unsupported(item.line, _UNSUPPORTED_CONDITIONS[head])
-        if head == "=" and any(isinstance(t, SList) for t in item[1:]):
-            raise self.unsupported(item.line, "numeric condition '=' on function terms")
-        atom = tuple(self.ground_args(item))
-        message = checker.check(atom)
-        if message:
-            raise self.error(item.line, message)
-        out.append(Literal(atom, positive))
+                raise self.error(item.line, "expected a predicate or connective name")
+            if head == "and":
+                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
+                continue
+            positive = True
+            if head == "not":
+                if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
+                    raise self.error(item.line, "'not' takes exactly one atom")
+                item = item[1]
+                head = item[0]
+                positive = False
+                if not isinstance(head, str):
+                    raise self.error(item.line, "expected a predicate name")
+                if head in ("and", "not") or head in _UNSUPPORTED_CONDITIONS:
+                    raise self.unsupported(item.line, f"negation of a compound formula "
+                                           f"'(not ({head} ...))'")
+            if head in _UNSUPPORTED_CONDITIONS:
+                raise self.unsupported(item.line, _UNSUPPORTED_CONDITIONS[head])
+            if head == "=" and any(isinstance(t, SList) for t in item[1:]):
+                raise self.unsupported(item.line, "numeric condition '=' on function terms")
+            atom = tuple(self.ground_args(item))
+            message = checker.check(atom)
+            if message:
+                raise self.error(item.line, message)
+            out.append(Literal(atom, positive))
 
 
 def parse_problem(source: Source, domain: Domain) -> Problem:

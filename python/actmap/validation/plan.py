@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any, Union
 
 from .._errors import InputError, PddlError
+from .sexpr import cut_long_words
 from .source import Source, read_source
 
 __all__ = ["PlanStep", "PlanLike", "parse_plan", "as_plan_steps", "format_plan", "write_plan"]
@@ -67,7 +68,7 @@ def parse_plan(source: Source) -> list[PlanStep]:
         words = _split_action(body)
         if words is None:
             raise PddlError(f"{filename}:{lineno}: expected one action '(NAME ARG ...)' per "
-                            f"line, found '{raw.strip()}'")
+                            f"line, found '{cut_long_words(raw.strip()[:200])}'")
         steps.append(PlanStep(words[0], tuple(words[1:]), lineno))
     return steps
 

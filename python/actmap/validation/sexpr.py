@@ -17,7 +17,14 @@ from typing import Union
 
 from .._errors import PddlError
 
-__all__ = ["SList", "Item", "read_sexprs", "pddl_error"]
+__all__ = ["SList", "Item", "read_sexprs", "pddl_error", "MAX_NESTING_DEPTH", "shown",
+           "cut_long_words"]
+
+#: Deepest nesting of parentheses accepted (the native reader's limit too). Real PDDL nests a
+#: few levels; 100,000 nested ``(and`` is refused with a PddlError instead of a RecursionError
+#: somewhere above.
+MAX_NESTING_DEPTH = 1000
+_SHOWN = 60  # longest token echoed whole in a message
 
 # A token is a parenthesis, a comment (to the end of the line, skipped), a variable (``?`` then
 # a name) or a name. ``?`` always starts a new token, as in Fast Downward's reader: IPC zenotravel
@@ -43,9 +50,25 @@ class SList(list["Item"]):
 Item = Union[str, SList]
 
 
+def shown(token: str) -> str:
+    """A token as echoed in a message, cut to 60 characters (a 50 MB token must not be)."""
+    if len(token) <= _SHOWN:
+        return token
+    return f"{token[:_SHOWN]}... ({len(token)} characters)"
+
+
+_LONG_WORD = re.compile(r"[^\s'()]{%d,}" % (_SHOWN + 1))
+
+
+def cut_long_words(message: str) -> str:
+    """``message`` with every word longer than 60 characters cut (see :func:`shown`)."""
+    return _LONG_WORD.sub(lambda m: shown(m.group(0)), message)
+
+
 def pddl_error(filename: str, line: int, message: str) -> PddlError:
-    """The one error format of the reader: ``file:line: message`` (as compilers print it)."""
-    return PddlError(f"{filename}:{line}: {message}")
+    """The one error format of the reader: ``file:line: message`` (as compilers print it).
+    Names and tokens quoted in ``message`` are cut to 60 characters."""
+    return PddlError(f"{filename}:{line}: {cut_long_words(message)}")
 
 
 def read_sexprs(text: str, filename: str = "<pddl>") -> SList:
@@ -63,6 +86,9 @@ def read_sexprs(text: str, filename: str = "<pddl>") -> SList:
             continue
         for token in findall(raw):
             if token == "(":
+                if len(stack) >= MAX_NESTING_DEPTH:
+                    raise pddl_error(filename, lineno, "parentheses nested deeper than "
+                                     f"{MAX_NESTING_DEPTH} levels")
                 child = SList(lineno)
                 current.append(child)
                 current.lines.append(lineno)
