@@ -54,9 +54,10 @@ unsigned long g_main_thread = 0; // Python's main thread: the only one that runs
 /// Runs `fn(stop_flag)` on a worker thread with the GIL released, polling for Ctrl-C (main
 /// thread only) and `token` every 20 ms; see the top of this file. Exceptions of `fn` are
 /// rethrown here; a KeyboardInterrupt (or any error a signal handler raised) wins over them.
-/// `fn` owns everything it uses (captures by value): after an interrupt the worker gets 200 ms
-/// to end; past that (unwinding a huge half-built task frees memory for seconds) it is
-/// detached and finishes freeing on its own while the interrupt propagates.
+/// `fn` owns everything it uses (captures by value): after an interrupt or a token stop the
+/// worker gets 200 ms to end; past that (unwinding a huge half-built task frees memory for
+/// seconds) it is detached and finishes freeing on its own while the interrupt (or, for a
+/// token, a PlanningError) propagates.
 template <typename F>
 auto run_interruptible(const StopTokenPtr& token, F fn)
     -> std::invoke_result_t<F&, const std::atomic<bool>*> {
@@ -74,7 +75,7 @@ auto run_interruptible(const StopTokenPtr& token, F fn)
     auto state = std::make_shared<State>(std::move(fn));
     std::optional<py::error_already_set> interrupt;
     const bool main_thread = PyThread_get_thread_ident() == g_main_thread;
-    bool finished = false;
+    bool finished = false, token_stopped = false;
     {
         py::gil_scoped_release release;
         std::thread worker([state] {
@@ -92,8 +93,11 @@ auto run_interruptible(const StopTokenPtr& token, F fn)
         std::unique_lock<std::mutex> lock(state->mutex);
         auto is_done = [&] { return state->done; };
         while (!state->cv.wait_for(lock, std::chrono::milliseconds(20), is_done)) {
-            if (token && token->stopped.load())
+            if (token && token->stopped.load()) {
                 state->stop = true;
+                token_stopped = !state->cv.wait_for(lock, std::chrono::milliseconds(200), is_done);
+                break;
+            }
             if (main_thread && !interrupt) {
                 lock.unlock();
                 {
@@ -115,10 +119,13 @@ auto run_interruptible(const StopTokenPtr& token, F fn)
         if (finished)
             worker.join();
         else
-            worker.detach(); // only after an interrupt; it owns what it touches (`state`)
+            worker.detach(); // only after a stop; it owns what it touches (`state`)
     }
     if (interrupt)
         throw std::move(*interrupt);
+    if (token_stopped)
+        throw PlanningError("stopped on request (the native call frees its memory in the "
+                            "background)");
     if (state->error)
         std::rethrow_exception(state->error);
     return std::move(*state->result);

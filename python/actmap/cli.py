@@ -98,7 +98,11 @@ def _parser() -> argparse.ArgumentParser:
                      help="keep each robot's search plan as found (the paper's pipeline), "
                      "without re-ordering its stops on the cell graph")
     run.add_argument("--time-limit", type=float, default=None, metavar="S",
-                     help="wall-clock limit in seconds for each search")
+                     help="the run's whole planning wall clock in seconds: task parsing, "
+                          "grounding, search and stop re-ordering of all robots share one "
+                          "deadline (map loading, actuation maps, validation and writing are "
+                          "not counted); a run that hits it reports valid: false with the "
+                          "reason")
     run.add_argument("--out", metavar="DIR", help="output folder (default: out/<scenario name>)")
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
     run.set_defaults(func=_cmd_run)

@@ -32,7 +32,7 @@ import numpy as np
 
 from . import planning, validation
 from ._core import __version__
-from ._errors import InputError
+from ._errors import InputError, PlanningError
 from .actuation import RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .coverage import coverage_task, single_robot_problem
@@ -71,8 +71,14 @@ def _gc_paused() -> Iterator[None]:
 
 @dataclass(frozen=True)
 class MapmConfig:
-    """How to run MAPM. ``time_limit`` (seconds) and ``max_expansions`` bound each search;
-    ``improve`` post-optimises each robot's plan on its cell graph (see ``actmap.tour``)."""
+    """How to run MAPM.
+
+    ``time_limit`` (seconds) is the run's whole planning wall clock: task parsing, grounding,
+    search and the stop re-ordering of all robots (and, for the ``relaxed``/``hadd`` cost
+    sources, the tasks those costs are computed on), one deadline shared by the robots'
+    threads. A run that hits it reports ``valid: false`` with a reason naming the limit.
+    ``max_expansions`` bounds each search; ``improve`` post-optimises each robot's plan on its
+    cell graph (see ``actmap.tour``)."""
 
     strategy: str = "lb"
     costs: str = "am"
@@ -181,8 +187,52 @@ def _versions() -> dict[str, str]:
             "numpy": np.__version__, "platform": platform.platform()}
 
 
+class _Budget:
+    """The planning wall clock of a run (``MapmConfig.time_limit``): one deadline shared by
+    every parse, grounding, search and re-ordering of the run, in whatever thread, and one stop
+    token that ends them all (on Ctrl-C in the main thread)."""
+
+    def __init__(self, seconds: float | None) -> None:
+        self.seconds = seconds
+        self.deadline = None if seconds is None else time.monotonic() + seconds
+        self.stop = planning.StopToken()
+
+    def left(self) -> float | None:
+        """Seconds left (None: no limit); 0.0 once the deadline has passed."""
+        if self.deadline is None:
+            return None
+        return max(self.deadline - time.monotonic(), 0.0)
+
+    def failure(self, robot: str | None, stage: str) -> dict[str, Any]:
+        return {"robot": robot, "status": "limit_reached", "limit": "time", "stage": stage,
+                "time_limit": self.seconds}
+
+    @contextlib.contextmanager
+    def stopping_on_interrupt(self) -> Iterator[None]:
+        """Ctrl-C reaches only the main thread: stop the native calls of the worker threads
+        too, so that leaving the thread pool does not wait for them."""
+        try:
+            yield
+        except BaseException:
+            self.stop.stop()
+            raise
+
+
+def _from_pddl(domain: str, problem: str, budget: _Budget) -> planning.Task | None:
+    """The task, or None when the budget ran out before or during grounding."""
+    left = budget.left()
+    if left is not None and left <= 0.0:
+        return None
+    try:
+        return planning.Task.from_pddl(domain, problem, time_limit=left, stop=budget.stop)
+    except PlanningError:
+        if budget.left() == 0.0:
+            return None  # grounding ran into the deadline
+        raise
+
+
 def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str],
-                feasible_goals: np.ndarray) -> np.ndarray:
+                feasible_goals: np.ndarray, budget: _Budget | None = None) -> np.ndarray:
     """costs[robot, goal] from the configured source (-1: the robot cannot achieve it)."""
     if config.costs == "am":
         return np.stack([np.asarray(r.estimated_cost, dtype=np.int64) for r in grid.robots])
@@ -196,9 +246,13 @@ def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str
 
     goal_cells = np.asarray(grid.goals)[feasible_goals]
 
+    budget = budget or _Budget(None)
+
     def one(index: int) -> np.ndarray:
         text = single_robot_problem(grid, index, goal_cells, require_feasible=False)
-        task = planning.Task.from_pddl(domain, text)
+        task = _from_pddl(domain, text, budget)
+        if task is None:
+            raise _OutOfTime(grid.robots[index].name)
         if config.costs == "relaxed":
             values = planning.relaxed_plan_costs(task, facts)
         else:
@@ -207,8 +261,17 @@ def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str
         row[feasible_goals] = np.asarray(values, dtype=np.int64)
         return row
 
-    with ThreadPoolExecutor(max_workers=max(1, len(grid.robots))) as pool:
+    with ThreadPoolExecutor(max_workers=max(1, len(grid.robots))) as pool, \
+            budget.stopping_on_interrupt():
         return np.stack(list(pool.map(one, range(len(grid.robots)))))
+
+
+class _OutOfTime(Exception):
+    """The planning wall clock ran out while computing the cost table (for ``robot``)."""
+
+    def __init__(self, robot: str) -> None:
+        super().__init__(robot)
+        self.robot = robot
 
 
 def plan_scenario(
@@ -315,13 +378,27 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
                       limits: dict[str, Any], say: Progress, timer: _Timer) -> _Planned:
     """The paper's LAMA column: one search over the full task."""
     say("planning", "centralized: one search over the full task")
-    result = planning.solve(planning.Task.from_pddl(domain, problem), **limits)
-    timer.lap("planning")
-    out = _Planned(robot_reports={"centralized": _search_report(result)})
-    if result.status == "solved":
-        out.plan = [str(a) for a in result.plan]
+    budget = _Budget(limits["time_limit"])
+    task = _from_pddl(domain, problem, budget)
+    left = budget.left()
+    if task is None or (left is not None and left <= 0.0):
+        timer.lap("planning")
+        out = _Planned(failures=[budget.failure(None, "grounding" if task is None else
+                                                "search")])
     else:
-        out.failures.append({"robot": None, "status": result.status})
+        result = planning.solve(task, time_limit=left, max_expansions=limits["max_expansions"],
+                                stop=budget.stop)
+        timer.lap("planning")
+        out = _Planned(robot_reports={"centralized": _search_report(result)})
+        if result.status == "solved":
+            out.plan = [str(a) for a in result.plan]
+        elif result.stats.limit == "time":
+            out.failures.append(budget.failure(None, "search"))
+        else:
+            out.failures.append({"robot": None, "status": result.status,
+                                 "limit": result.stats.limit or None})
+    for failure in out.failures:
+        say("planning", f"centralized: {_failure_text(failure)}")
     for robot in robots:
         out.agent_plans[robot.name] = [a for a in out.plan
                                        if a.split()[1] == robot.name.lower()]
@@ -337,9 +414,16 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
     grid, robots = geo.grid, geo.robots
     goal_ids = np.asarray(grid.goals)
     goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
+    budget = _Budget(limits["time_limit"])
     say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
-    costs = _cost_table(config, grid, domain, goal_names,
-                        np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)))
+    try:
+        costs = _cost_table(config, grid, domain, goal_names,
+                            np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)), budget)
+    except _OutOfTime as out_of_time:
+        timer.lap("assignment")
+        failure = budget.failure(out_of_time.robot, f"{config.costs} cost table")
+        say("assignment", f"robot {out_of_time.robot}: {_failure_text(failure)}")
+        return _Planned(failures=[failure])
     assignment = assign_goals(costs, config.strategy)
     timer.lap("assignment")
     out = _Planned(assignment=assignment)
@@ -355,24 +439,44 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
     planners = list(assignment.planning_robots)
     say("planning", f"{len(planners)} robots in parallel")
     # Parsing, grounding, search and the stop re-ordering release the GIL: a thread per robot.
-    with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool:
-        tasks = list(pool.map(lambda r: planning.Task.from_pddl(
-            domain, out.agent_problems[robots[r].name]), planners))
-        results = planning.solve_many(tasks, **limits)
+    # All of it runs against one deadline (the budget), checked before and inside each call.
+    with ThreadPoolExecutor(max_workers=max(1, len(planners))) as pool, \
+            budget.stopping_on_interrupt():
+        tasks = list(pool.map(lambda r: _from_pddl(
+            domain, out.agent_problems[robots[r].name], budget), planners))
+        ready = [r for r, task in zip(planners, tasks) if task is not None]
+        for r, task in zip(planners, tasks):
+            if task is None:
+                out.failures.append(budget.failure(robots[r].name, "grounding"))
+        left = budget.left()
+        if ready and left is not None and left <= 0.0:
+            out.failures.extend(budget.failure(robots[r].name, "search") for r in ready)
+            ready = []
+        results = planning.solve_many(
+            [task for task in tasks if task is not None], time_limit=left,
+            max_expansions=limits["max_expansions"], stop=budget.stop) if ready else []
         timer.lap("planning")
-        for r, res in zip(planners, results):
+        for r, res in zip(ready, results):
             name = robots[r].name
             out.robot_reports[name] = _search_report(res) | {
                 "goals": len(assignment.goals_of[r])}
             if res.status == "solved":
                 out.agent_plans[name] = [str(a) for a in res.plan]
+            elif res.stats.limit == "time":
+                out.failures.append(budget.failure(name, "search"))
             else:
-                out.failures.append({"robot": name, "status": res.status})
-                say("planning", f"robot {name}: {res.status}")
-        if config.improve and not out.failures:
+                out.failures.append({"robot": name, "status": res.status,
+                                     "limit": res.stats.limit or None})
+        for failure in out.failures:
+            say("planning", f"robot {failure['robot']}: {_failure_text(failure)}")
+        left = budget.left()
+        if config.improve and not out.failures and (left is None or left > 0.0):
             say("improvement", "re-ordering each robot's stops on its cell graph")
+            # The re-ordering has its own 5 s budget per robot; it also stops at the deadline.
+            tour_limit = 5.0 if left is None else min(5.0, left)
             improved = list(pool.map(lambda r: improve_plan(
-                grid, grid.robots[r], out.agent_plans[robots[r].name]), planners))
+                grid, grid.robots[r], out.agent_plans[robots[r].name], time_limit=tour_limit),
+                planners))
             for r, better in zip(planners, improved):
                 name = robots[r].name
                 out.agent_plans[name] = better.plan
@@ -390,7 +494,7 @@ def _check(domain: str, problem_model: Any, planned: _Planned, say: Progress,
     """MAPM lines 4-5: independent validation of the merged plan, then parallelisation."""
     if planned.failures:
         return False, "planning failed: " + ", ".join(
-            f"{f['robot'] or 'centralized'}: {f['status']}" for f in planned.failures), None
+            f"{f['robot'] or 'centralized'}: {_failure_text(f)}" for f in planned.failures), None
     say("validation", f"{len(planned.plan)} actions against the full task")
     domain_model = validation.parse_domain(domain)
     # The model holds the same facts as the problem text (coverage_task), without parsing them.
@@ -404,6 +508,17 @@ def _check(domain: str, problem_model: Any, planned: _Planned, say: Progress,
     schedule = parallelise(plan_effects(domain_model, planned.plan))
     timer.lap("parallelisation")
     return True, "", schedule
+
+
+def _failure_text(failure: dict[str, Any]) -> str:
+    """Why planning failed, naming the limit that stopped it (if one did)."""
+    limit = failure.get("limit")
+    if limit == "time":
+        return (f"time limit of {failure['time_limit']:g} s reached during "
+                f"{failure['stage']} (time_limit is the run's whole planning wall clock)")
+    if limit:
+        return f"{failure['status']} ({limit} limit)"
+    return str(failure["status"])
 
 
 def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) -> MapmResult:
