@@ -10,7 +10,7 @@
 // watchdog thread polls the clock and the resident memory every 10 ms and raises the stop flag
 // that grounding and search observe; should the run not end within half a second after that
 // (or memory keep growing past the limit by 5 %), the watchdog prints the verdict and ends the
-// process itself.
+// process itself. "peak_rss_kb" is this program's peak resident memory (VmHWM).
 
 #include "actmap/errors.hpp"
 #include "actmap/planning/pddl/read_task.hpp"
@@ -119,6 +119,23 @@ std::size_t resident_bytes() {
     return 0;
 }
 
+/// Peak resident memory of this program image in KiB (VmHWM; -1 when unknown). Unlike
+/// getrusage's ru_maxrss it does not include the parent's memory when started by vfork+exec.
+long long peak_resident_kb() {
+#if defined(__linux__)
+    if (std::FILE* f = std::fopen("/proc/self/status", "r")) {
+        char line[256];
+        long long kb = -1;
+        while (std::fgets(line, sizeof line, f))
+            if (std::sscanf(line, "VmHWM: %lld kB", &kb) == 1)
+                break;
+        std::fclose(f);
+        return kb;
+    }
+#endif
+    return -1;
+}
+
 /// Holds the whole-process limits: raises `stop` at the deadline or when resident memory
 /// passes the limit, and ends the process itself if the run does not wrap up soon after.
 class Watchdog {
@@ -158,7 +175,8 @@ class Watchdog {
         std::unique_lock<std::mutex> lock(mutex_);
         std::optional<clock::time_point> hit_at;
         while (!finished_) {
-            wake_.wait_for(lock, std::chrono::milliseconds(10));
+            // 2 ms: memory can grow by tens of MB in 10 ms (a vector doubling its buffer).
+            wake_.wait_for(lock, std::chrono::milliseconds(memory_bytes_ > 0 ? 2 : 10));
             if (finished_)
                 return;
             const auto now = clock::now();
@@ -182,8 +200,9 @@ class Watchdog {
             if (late || growing) {
                 std::fprintf(stderr,
                              "actmap-plan: %s limit reached, ending the process\n"
-                             "status: limit_reached\nlimit: %s\ntotal_time: %g\n",
-                             reason_.c_str(), reason_.c_str(), elapsed);
+                             "status: limit_reached\nlimit: %s\ntotal_time: %g\n"
+                             "peak_rss_kb: %lld\n",
+                             reason_.c_str(), reason_.c_str(), elapsed, peak_resident_kb());
                 std::fflush(stderr);
                 std::_Exit(exit_limit);
             }
@@ -265,7 +284,7 @@ int main(int argc, char** argv) {
         watchdog.finish();
         const std::string limit = watchdog.reason().empty() ? own_limit : watchdog.reason();
         std::cerr << "actmap-plan: " << what << "\nstatus: limit_reached\nlimit: " << limit
-                  << "\n";
+                  << "\npeak_rss_kb: " << peak_resident_kb() << "\n";
         return exit_limit;
     };
     StripsTask task;
@@ -337,7 +356,8 @@ int main(int argc, char** argv) {
               << "grounding_time: " << s.grounding_time << "\n"
               << "search_time: " << s.search_time << "\n"
               << "total_time: " << total << "\n"
-              << "peak_memory_kb: " << s.peak_memory_kb << "\n";
+              << "peak_memory_kb: " << s.peak_memory_kb << "\n"
+              << "peak_rss_kb: " << peak_resident_kb() << "\n";
     int code = exit_limit;
     switch (result.status) {
     case SearchStatus::solved:
