@@ -329,3 +329,11 @@ def test_a_run_that_hits_its_time_limit_names_it(centralized: bool) -> None:
     assert "time limit of 0.01 s reached" in reason
     assert "whole planning wall clock" in reason
     assert all(f["limit"] == "time" for f in result.report["failures"])
+
+
+def test_a_cut_non_ascii_token_gives_a_readable_message() -> None:
+    # Found by fuzz_pddl.py: cutting a token inside a UTF-8 character made the message bytes
+    # undecodable, and a UnicodeDecodeError replaced the PddlError.
+    token = "x" * 59 + "\u20ac" * 10
+    with pytest.raises(PddlError, match="'" + "x" * 59 + r"\.\.\.'"):
+        Task.from_pddl(SMALL_DOMAIN, small_problem(f"({token} a)"))

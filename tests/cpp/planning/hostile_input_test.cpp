@@ -161,3 +161,11 @@ TEST(HostileInput, AHugeTokenIsCutInTheMessage) {
     EXPECT_EQ(message, "<problem>:2:10: unknown predicate '" + std::string(60, 'x') +
                            "...' (50000000 characters)");
 }
+
+TEST(HostileInput, ACutTokenStaysValidUtf8) {
+    // 59 ASCII characters, then a 3-byte character across the 60-byte cut: it goes whole.
+    const std::string token = std::string(59, 'x') + "\xe2\x82\xac" + std::string(10, 'y');
+    const std::string message = error_of(small_domain, small_problem("(" + token + " a)"));
+    EXPECT_NE(message.find("'" + std::string(59, 'x') + "...'"), std::string::npos) << message;
+    EXPECT_EQ(message.find("\xe2"), std::string::npos) << message;
+}

@@ -17,8 +17,12 @@ namespace {
 std::string quoted(const std::string& text) {
     if (text.size() <= max_quoted_length)
         return "'" + text + "'";
-    return "'" + text.substr(0, max_quoted_length) + "...' (" + std::to_string(text.size()) +
-           " characters)";
+    // Cut at a UTF-8 character boundary: half a character would make the message invalid
+    // UTF-8, which Python cannot even decode into the exception's text (found by fuzzing).
+    std::size_t cut = max_quoted_length;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+        --cut;
+    return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
 SExpr read_sexpr(const std::string& text, const std::string& name) {
