@@ -10,19 +10,19 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
+__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
     """
     @staticmethod
-    def from_array(occupied: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: tuple[typing.SupportsFloat | typing.SupportsIndex, typing.SupportsFloat | typing.SupportsIndex] = (0.0, 0.0), yaw: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> OccupancyMap:
+    def from_array(occupied: typing.Any, resolution: typing.Any = 1.0, origin: typing.Any = (0.0, 0.0), yaw: typing.Any = 0.0) -> OccupancyMap:
         """
         An occupancy map holding a copy of a 2-D numpy bool array (True = obstacle); yaw (radians) rotates the image about its lower-left corner, as a ROS origin's yaw.
         """
     def __repr__(self) -> str:
         ...
-    def pixel_to_world(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float]:
+    def pixel_to_world(self, row: typing.Any, col: typing.Any) -> tuple[float, float]:
         """
         World (x, y) of the centre of pixel (row, col).
         """
@@ -30,7 +30,7 @@ class OccupancyMap:
         """
         World (x, y) of many (row, col) points at once: an (N, 2) float array in, (N, 2) out; integers are pixel centres (as pixel_to_world), fractions lie between them.
         """
-    def world_to_pixel(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[int, int]:
+    def world_to_pixel(self, x: typing.Any, y: typing.Any) -> tuple[int, int]:
         """
         (row, col) of the pixel holding world point (x, y): col = floor((x - ox) / res), row = H - 1 - floor((y - oy) / res). May lie outside the map.
         """
@@ -166,15 +166,15 @@ class WaypointGrid:
     """
     def __repr__(self) -> str:
         ...
-    def cell_bounds(self, cell: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int, int, int]:
+    def cell_bounds(self, cell: typing.Any) -> tuple[int, int, int, int]:
         """
         (r0, r1, c0, c1), half-open pixel bounds of a cell.
         """
-    def cell_of_pixel(self, row: typing.SupportsInt | typing.SupportsIndex, col: typing.SupportsInt | typing.SupportsIndex) -> int:
+    def cell_of_pixel(self, row: typing.Any, col: typing.Any) -> int:
         ...
-    def centre_pixel(self, cell: typing.SupportsInt | typing.SupportsIndex) -> tuple[int, int]:
+    def centre_pixel(self, cell: typing.Any) -> tuple[int, int]:
         ...
-    def waypoint_name(self, cell: typing.SupportsInt | typing.SupportsIndex) -> str:
+    def waypoint_name(self, cell: typing.Any) -> str:
         """
         'wp_<cell row>_<cell col>'.
         """
@@ -206,19 +206,19 @@ class StripsTask:
     """
     A grounded STRIPS task (immutable).
     """
-    def add_effects(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+    def add_effects(self, op: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         ...
-    def delete_effects(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+    def delete_effects(self, op: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         ...
     def fact_index(self, name: str) -> int:
         ...
     def fact_name(self, fact: typing.SupportsInt | typing.SupportsIndex) -> str:
         ...
-    def negative_preconditions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+    def negative_preconditions(self, op: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         ...
     def operator_name(self, op: typing.SupportsInt | typing.SupportsIndex) -> str:
         ...
-    def preconditions(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
+    def preconditions(self, op: typing.SupportsInt | typing.SupportsIndex) -> list[int]:
         ...
     @property
     def fact_names(self) -> list[str]:
@@ -249,6 +249,19 @@ class StripsTask:
         ...
     @property
     def warnings(self) -> list[str]:
+        ...
+class StopToken:
+    """
+    A stop switch for native calls in any thread.
+    """
+    def __init__(self) -> None:
+        ...
+    def stop(self) -> None:
+        """
+        Stops every grounding and search that was given this token (within ~20 ms).
+        """
+    @property
+    def stopped(self) -> bool:
         ...
 class SearchStats:
     @property
@@ -291,9 +304,9 @@ class SearchResult:
     @property
     def status(self) -> str:
         ...
-def actuation_map(occupied: typing.Any, radius: typing.SupportsInt | typing.SupportsIndex, start: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], actuation_radius: typing.SupportsInt | typing.SupportsIndex | None = None, connectivity: typing.SupportsInt | typing.SupportsIndex = 8, name: str = 'robot') -> ActuationMap:
+def actuation_map(occupied: typing.Any, radius: typing.Any, start: typing.Any, actuation_radius: typing.Any = None, connectivity: typing.Any = 8, name: typing.Any = 'robot') -> ActuationMap:
     ...
-def actuation_maps(occupied: typing.Any, robots: collections.abc.Sequence[tuple[str, typing.SupportsInt | typing.SupportsIndex, tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], typing.SupportsInt | typing.SupportsIndex | None]], connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> list[ActuationMap]:
+def actuation_maps(occupied: typing.Any, robots: typing.Any, connectivity: typing.Any = 8) -> list[ActuationMap]:
     ...
 def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
     ...
@@ -301,7 +314,7 @@ def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, 
     """
     Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a.
     """
-def load_map(path: str, resolution: typing.SupportsFloat | typing.SupportsIndex | None = None, threshold: typing.SupportsFloat | typing.SupportsIndex | None = None) -> OccupancyMap:
+def load_map(path: typing.Any, resolution: typing.Any = None, threshold: typing.Any = None) -> OccupancyMap:
     """
     Loads an image, ROS map_server yaml or Moving AI .map file.
     """
@@ -309,18 +322,18 @@ def plan_schedule(robots: collections.abc.Sequence[dict], time_limit: typing.Sup
     """
     Times a team collision-free (prioritised SIPP, see schedule_planner.hpp). Each robot is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands (int32 pixel ids), dwell (seconds per stand), radius (px), speed (px/s). Returns a dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, orders_tried, expansions, seconds.
     """
-def read_task(domain: str, domain_name: str, problem: str, problem_name: str) -> StripsTask:
+def read_task(domain: str, domain_name: str, problem: str, problem_name: str, time_limit: typing.SupportsFloat | typing.SupportsIndex = 0.0, stop: StopToken = None) -> StripsTask:
     """
-    Parses and grounds PDDL texts (names are used in error messages).
+    Parses and grounds PDDL texts (names are used in error messages); time_limit <= 0: none. Ctrl-C and the stop token end grounding.
     """
 def relaxed_costs(task: StripsTask, kind: str, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
     ...
 def relaxed_plan_costs(task: StripsTask, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
     ...
-def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> SearchResult:
+def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken = None) -> SearchResult:
     ...
-def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> list[SearchResult]:
+def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken = None) -> list[SearchResult]:
     ...
-def waypoint_grid(occupied: typing.Any, maps: collections.abc.Sequence[ActuationMap], spacing: typing.SupportsInt | typing.SupportsIndex, names: collections.abc.Sequence[str] | None = None) -> WaypointGrid:
+def waypoint_grid(occupied: typing.Any, maps: typing.Any, spacing: typing.Any, names: typing.Any = None) -> WaypointGrid:
     ...
 __version__: str = '0.1.0'

@@ -14,6 +14,17 @@ namespace {
 
 } // namespace
 
+std::string quoted(const std::string& text) {
+    if (text.size() <= max_quoted_length)
+        return "'" + text + "'";
+    // Cut at a UTF-8 character boundary: half a character would make the message invalid
+    // UTF-8, which Python cannot even decode into the exception's text (found by fuzzing).
+    std::size_t cut = max_quoted_length;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
+        --cut;
+    return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " characters)";
+}
+
 SExpr read_sexpr(const std::string& text, const std::string& name) {
     // Iterative reader (no recursion: deep nesting cannot overflow the stack).
     std::vector<SExpr> stack;
@@ -47,6 +58,10 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
         if (c == '(') {
             if (have_root && stack.empty())
                 fail(name, line, col, "unexpected text after the closing ')' of the definition");
+            if (stack.size() >= static_cast<std::size_t>(max_nesting_depth))
+                fail(name, line, col,
+                     "parentheses nested deeper than " + std::to_string(max_nesting_depth) +
+                         " levels");
             SExpr list;
             list.is_list = true;
             list.line = line;
@@ -86,7 +101,7 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
         }
         if (stack.empty())
             fail(name, atom.line, atom.col,
-                 "expected '(' but found '" + atom.atom + "' outside any list");
+                 "expected '(' but found " + quoted(atom.atom) + " outside any list");
         stack.back().items.push_back(std::move(atom));
     }
     if (!stack.empty())
