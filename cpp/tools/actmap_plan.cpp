@@ -283,7 +283,11 @@ int main(int argc, char** argv) {
     auto stopped_by_watchdog = [&](const char* what, const char* own_limit = "stopped") {
         watchdog.finish();
         const std::string limit = watchdog.reason().empty() ? own_limit : watchdog.reason();
-        std::cerr << "actmap-plan: " << what << "\nstatus: limit_reached\nlimit: " << limit
+        // Say which limit stopped it: "stopped on request" alone reads like a user's stop.
+        const std::string why = limit == "time"     ? " (the time limit was reached)"
+                                : limit == "memory" ? " (the memory limit was reached)"
+                                                    : "";
+        std::cerr << "actmap-plan: " << what << why << "\nstatus: limit_reached\nlimit: " << limit
                   << "\npeak_rss_kb: " << peak_resident_kb() << "\n";
         return exit_limit;
     };

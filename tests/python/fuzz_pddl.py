@@ -26,13 +26,13 @@ with atheris.instrument_imports(include=["actmap.validation"]):
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 FIXTURES = HERE / "fixtures"
+IPC = ROOT / "tests" / "fixtures" / "ipc"  # shared with the C++ suite
 # (domain, problem) pairs the corpus is seeded with (all in the repository).
 PAIRS = [
     (ROOT / "data" / "domains" / "coverage.pddl", FIXTURES / "coverage_tiny.pddl"),
     (FIXTURES / "depot_typed_domain.pddl", FIXTURES / "depot_typed_problem.pddl"),
-    (FIXTURES / "ipc" / "gripper" / "domain.pddl", FIXTURES / "ipc" / "gripper" / "prob01.pddl"),
-    (FIXTURES / "ipc" / "blocks" / "domain.pddl",
-     FIXTURES / "ipc" / "blocks" / "probBLOCKS-4-0.pddl"),
+    (IPC / "gripper" / "domain.pddl", IPC / "gripper" / "prob01.pddl"),
+    (IPC / "blocks" / "domain.pddl", IPC / "blocks" / "probBLOCKS-4-0.pddl"),
 ]
 TEXTS = [(d.read_text(), p.read_text()) for d, p in PAIRS]
 EXPECTED = (PddlError, InputError, PlanningError)

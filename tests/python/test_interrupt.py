@@ -72,7 +72,9 @@ def test_ctrl_c_stops_actmap_run(tmp_path: Path) -> None:
     code, seconds, output = interrupt(
         [str(actmap), "run", str(path), "--out", str(tmp_path / "out"), "--time-limit", "60"],
         "planning:", after=1.5, stderr=True)
-    assert code != 0, output
-    assert "KeyboardInterrupt" in output, output
+    # The command line turns KeyboardInterrupt into its own message and exit code 130.
+    assert code == 130, output
+    assert "actmap run: interrupted" in output, output
+    assert not [p for p in tmp_path.iterdir() if p.name.endswith(".partial")], output
     assert seconds < PATIENCE, output
     assert not (tmp_path / "out").exists()  # nothing half-written
