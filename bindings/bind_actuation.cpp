@@ -23,9 +23,10 @@ using actuation::RobotModel;
 using actuation::WaypointGrid;
 
 RobotModel make_robot(const std::string& name, int radius, std::pair<int, int> start,
-                      std::optional<int> actuation_radius) {
+                      std::optional<int> actuation_radius, bool line_of_sight = false) {
     RobotModel robot;
     robot.name = name;
+    robot.line_of_sight = line_of_sight;
     robot.radius = radius;
     robot.start_row = start.first;
     robot.start_col = start.second;
@@ -110,6 +111,9 @@ void bind_actuation(py::module_& m) {
         .def_property_readonly(
             "actuation_radius",
             [](const ActuationMap& a) { return a.robot().effective_actuation_radius(); })
+        .def_property_readonly(
+            "line_of_sight", [](const ActuationMap& a) { return a.robot().line_of_sight; },
+            "True when the reach is cut by line of sight (walls block it).")
         .def_property_readonly("start",
                                [](const ActuationMap& a) {
                                    return py::make_tuple(a.robot().start_row, a.robot().start_col);
@@ -130,26 +134,28 @@ void bind_actuation(py::module_& m) {
     m.def(
         "actuation_map",
         [](py::handle occupied, int radius, std::pair<int, int> start,
-           std::optional<int> actuation_radius, int connectivity, const std::string& name) {
+           std::optional<int> actuation_radius, int connectivity, const std::string& name,
+           bool line_of_sight) {
             const BoolGrid g = checked_bool_grid(occupied, "robot '" + name + "': occupied");
-            const RobotModel robot = make_robot(name, radius, start, actuation_radius);
+            const RobotModel robot =
+                make_robot(name, radius, start, actuation_radius, line_of_sight);
             py::gil_scoped_release release;
             return actuation::compute_actuation_map(g.view, robot, connectivity);
         },
         py::arg("occupied"), py::arg("radius"), py::arg("start"),
         py::arg("actuation_radius") = py::none(), py::arg("connectivity") = 8,
-        py::arg("name") = "robot");
+        py::arg("name") = "robot", py::arg("line_of_sight") = false);
 
     m.def(
         "actuation_maps",
         [](py::handle occupied,
-           const std::vector<std::tuple<std::string, int, std::pair<int, int>, std::optional<int>>>&
-               robots,
+           const std::vector<std::tuple<std::string, int, std::pair<int, int>, std::optional<int>,
+                                        bool>>& robots,
            int connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
             std::vector<RobotModel> models;
-            for (const auto& [name, radius, start, act] : robots) {
-                models.push_back(make_robot(name, radius, start, act));
+            for (const auto& [name, radius, start, act, los] : robots) {
+                models.push_back(make_robot(name, radius, start, act, los));
             }
             py::gil_scoped_release release;
             return actuation::compute_actuation_maps(g.view, models, connectivity);

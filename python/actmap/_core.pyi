@@ -103,6 +103,11 @@ class ActuationMap:
         C_free (eq. 2): pixels whose body disk holds no obstacle.
         """
     @property
+    def line_of_sight(self) -> bool:
+        """
+        True when the reach is cut by line of sight (walls block it).
+        """
+    @property
     def name(self) -> str:
         ...
     @property
@@ -285,9 +290,9 @@ class SearchResult:
     @property
     def status(self) -> str:
         ...
-def actuation_map(occupied: typing.Any, radius: typing.SupportsInt | typing.SupportsIndex, start: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], actuation_radius: typing.SupportsInt | typing.SupportsIndex | None = None, connectivity: typing.SupportsInt | typing.SupportsIndex = 8, name: str = 'robot') -> ActuationMap:
+def actuation_map(occupied: typing.Any, radius: typing.SupportsInt | typing.SupportsIndex, start: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], actuation_radius: typing.SupportsInt | typing.SupportsIndex | None = None, connectivity: typing.SupportsInt | typing.SupportsIndex = 8, name: str = 'robot', line_of_sight: bool = False) -> ActuationMap:
     ...
-def actuation_maps(occupied: typing.Any, robots: collections.abc.Sequence[tuple[str, typing.SupportsInt | typing.SupportsIndex, tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], typing.SupportsInt | typing.SupportsIndex | None]], connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> list[ActuationMap]:
+def actuation_maps(occupied: typing.Any, robots: collections.abc.Sequence[tuple[str, typing.SupportsInt | typing.SupportsIndex, tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], typing.SupportsInt | typing.SupportsIndex | None, bool]], connectivity: typing.SupportsInt | typing.SupportsIndex = 8) -> list[ActuationMap]:
     ...
 def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
     ...

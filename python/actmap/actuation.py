@@ -10,6 +10,13 @@ Conventions (pinned by tests): radii are in pixels; the disk of radius r is
 - ``actuation`` (A, eq. 4): L dilated by the actuation disk;
 - ``cost`` (AM, eq. 8): ``1 + min{distance(p): p in L, |p - g| <= actuation_radius}``.
 
+With ``line_of_sight=True`` (beyond the paper, whose disk reaches through walls) p must also
+see g: no obstacle pixel's closed unit square meets the segment between the two pixel centres
+(corners count, so g itself must be free; exact integer geometry). ``actuation`` and ``cost``
+then hold only what is seen; nothing changes when ``actuation_radius <= radius``, because a
+robot sees all of its own body disk. The rule and its proofs: C++
+``actmap/actuation/line_of_sight.hpp``.
+
 ``distance`` and ``cost`` are int32 with -1 where undefined. All arrays are read-only views of
 buffers owned by the returned C++ object (no copies); computing releases the GIL.
 """
@@ -20,6 +27,8 @@ import operator
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
+
+import numpy as np
 
 from ._core import ActuationMap
 from ._core import actuation_map as _actuation_map
@@ -53,13 +62,15 @@ def _grid(occupied: Any) -> Any:
 
 @dataclass(frozen=True)
 class RobotModel:
-    """A robot in pixels: ``radius`` (body), ``start`` ``(row, col)`` and ``actuation_radius``
-    (reach; ``None`` means equal to ``radius``, the paper's case)."""
+    """A robot in pixels: ``radius`` (body), ``start`` ``(row, col)``, ``actuation_radius``
+    (reach; ``None`` means equal to ``radius``, the paper's case) and ``line_of_sight`` (the
+    reach stops at walls; False is the paper's disk)."""
 
     name: str
     radius: int
     start: tuple[int, int]
     actuation_radius: int | None = None
+    line_of_sight: bool = False
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
@@ -72,6 +83,10 @@ class RobotModel:
                 "actuation_radius",
                 _as_int(self.actuation_radius, "actuation radius", self.name),
             )
+        if not isinstance(self.line_of_sight, (bool, np.bool_)):
+            raise RobotError(f"robot '{self.name}': line_of_sight must be True or False, "
+                             f"got {self.line_of_sight!r}")
+        object.__setattr__(self, "line_of_sight", bool(self.line_of_sight))
 
 
 def actuation_map(
@@ -82,18 +97,22 @@ def actuation_map(
     actuation_radius: int | None = None,
     connectivity: int = 8,
     name: str = "robot",
+    line_of_sight: bool = False,
 ) -> ActuationMap:
     """Compute the actuation map of one robot on ``occupied`` (2-D numpy bool, True = obstacle,
     or an :class:`OccupancyMap`), ``radius``/``actuation_radius`` in pixels, ``start`` a
     ``(row, col)`` pair. Returns an :class:`ActuationMap` with ``free, navigable, actuation``
-    (bool) and ``distance, cost`` (int32, -1 where undefined).
+    (bool) and ``distance, cost`` (int32, -1 where undefined). With ``line_of_sight=True`` the
+    robot actuates only what it sees (see the module docstring).
 
     Raises:
         MapError: ``occupied`` is not a non-empty 2-D numpy bool array.
         RobotError: radius < 0 or larger than the map, start outside the image, on an obstacle
-            or outside C_free, connectivity not 4 or 8 (the message names the robot).
+            or outside C_free, connectivity not 4 or 8, line_of_sight not a bool (the message
+            names the robot).
     """
-    robot = RobotModel(name, radius, tuple(start), actuation_radius)  # type: ignore[arg-type]
+    robot = RobotModel(name, radius, tuple(start), actuation_radius,  # type: ignore[arg-type]
+                       line_of_sight)
     return _actuation_map(
         _grid(occupied),
         robot.radius,
@@ -101,13 +120,15 @@ def actuation_map(
         robot.actuation_radius,
         _as_int(connectivity, "connectivity", name),
         robot.name,
+        robot.line_of_sight,
     )
 
 
 def _as_model(index: int, robot: Any) -> RobotModel:
     """A :class:`RobotModel` from one entry of ``robots``: a RobotModel, a mapping with keys
-    ``name`` (optional), ``radius``, ``start``, ``actuation_radius`` (optional), or a tuple
-    ``(name, radius, start[, actuation_radius])`` / ``(radius, start[, actuation_radius])``.
+    ``name`` (optional), ``radius``, ``start``, ``actuation_radius`` and ``line_of_sight``
+    (optional), or a tuple ``(name, radius, start[, actuation_radius[, line_of_sight]])`` /
+    ``(radius, start[, actuation_radius[, line_of_sight]])``.
     Robots without a name are called ``robot<index>``."""
     if isinstance(robot, RobotModel):
         return robot
@@ -116,16 +137,16 @@ def _as_model(index: int, robot: Any) -> RobotModel:
             fields = dict(robot)
             fields.setdefault("name", f"robot{index}")
             return RobotModel(**fields)
-        if isinstance(robot, (tuple, list)) and 2 <= len(robot) <= 4:
+        if isinstance(robot, (tuple, list)) and 2 <= len(robot) <= 5:
             if isinstance(robot[0], str):
                 return RobotModel(*robot)
-            if len(robot) <= 3:
+            if len(robot) <= 4:
                 return RobotModel(f"robot{index}", *robot)
     except TypeError as err:
         raise RobotError(f"robots[{index}]: {err}") from err
     raise RobotError(
         f"robots[{index}]: expected an actmap.RobotModel, a mapping or a (name, radius, start"
-        f"[, actuation_radius]) tuple, got {robot!r}"
+        f"[, actuation_radius[, line_of_sight]]) tuple, got {robot!r}"
     )
 
 
@@ -144,6 +165,6 @@ def actuation_maps(
         seen.add(robot.name)
     return _actuation_maps(
         _grid(occupied),
-        [(r.name, r.radius, r.start, r.actuation_radius) for r in models],
+        [(r.name, r.radius, r.start, r.actuation_radius, r.line_of_sight) for r in models],
         _as_int(connectivity, "connectivity", "*"),
     )

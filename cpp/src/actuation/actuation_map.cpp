@@ -2,10 +2,12 @@
 
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
+#include "visibility_sweep.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <set>
 #include <thread>
@@ -78,6 +80,83 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
     }
 }
 
+// Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
+// when none. `disk` is the disk min-filter of `distance` (the same minimum without the
+// visibility condition), a lower bound, so a viewer stops as soon as it reaches it. Viewers
+// that provably need no sweep (each proof inline) are settled from `disk` directly:
+// - disk(q) < 0: nothing of L lies within a, so nothing is seen either;
+// - q an obstacle: q's own square meets every segment from q, nothing sees it;
+// - no obstacle in the (2a + 1)-box around q: by (Box) q sees every pixel of its disk;
+// - q in L with distance(q) = disk(q): q sees itself and attains the lower bound.
+// The others are swept (visibility_sweep.hpp), the bound ending most sweeps early.
+std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
+                                                   const std::vector<std::int32_t>& distance,
+                                                   const std::vector<std::int32_t>& disk,
+                                                   int radius) {
+    const int rows = map.rows;
+    const int cols = map.cols;
+    constexpr std::int32_t inf = std::numeric_limits<std::int32_t>::max();
+    // Summed-area table of obstacles: "any obstacle in a box" in O(1).
+    const std::size_t pc = static_cast<std::size_t>(cols) + 1;
+    std::vector<std::int32_t> sat((static_cast<std::size_t>(rows) + 1) * pc, 0);
+    for (int r = 0; r < rows; ++r) {
+        std::int32_t run = 0;
+        for (int c = 0; c < cols; ++c) {
+            run += map.occupied(r, c) ? 1 : 0;
+            sat[(r + 1) * pc + c + 1] = sat[r * pc + c + 1] + run;
+        }
+    }
+    const int R = std::min(radius, rows + cols);
+    std::vector<int> half(R + 1);
+    for (int d = 0; d <= R; ++d) {
+        half[d] = disk_half_width(R, d);
+    }
+    // The values a visitor scans, row-major and transposed (octant lines are rows or columns).
+    const std::size_t size = map.size();
+    std::vector<std::int32_t> val(size), val_t(size);
+    for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < cols; ++c) {
+            const std::int32_t d = distance[static_cast<std::size_t>(r) * cols + c];
+            const std::int32_t v = d >= 0 ? d : inf;
+            val[static_cast<std::size_t>(r) * cols + c] = v;
+            val_t[static_cast<std::size_t>(c) * rows + r] = v;
+        }
+    }
+    detail::VisibilitySweep sweep(map.data, rows, cols);
+    std::vector<std::int32_t> out(size, -1);
+    for (int r = 0; r < rows; ++r) {
+        const int r0 = std::max(0, r - R);
+        const int r1 = std::min(rows, r + R + 1);
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t q = static_cast<std::size_t>(r) * cols + c;
+            const std::int32_t bound = disk[q];
+            if (bound < 0 || map.occupied(r, c)) {
+                continue;
+            }
+            const int c0 = std::max(0, c - R);
+            const int c1 = std::min(cols, c + R + 1);
+            if (sat[r1 * pc + c1] - sat[r0 * pc + c1] - sat[r1 * pc + c0] + sat[r0 * pc + c0] ==
+                    0 ||
+                distance[q] == bound) {
+                out[q] = bound;
+                continue;
+            }
+            std::int32_t best = inf;
+            sweep.sweep(r, c, R, half, [&](const detail::Span& s) {
+                const std::int32_t* line =
+                    s.along_row ? val.data() + static_cast<std::size_t>(s.fixed) * cols
+                                : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
+                for (int i = s.lo; i <= s.hi; ++i) {
+                    best = std::min(best, line[i]);
+                }
+                return best == bound;
+            });
+            out[q] = best == inf ? -1 : best;
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
@@ -145,8 +224,13 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
     std::vector<std::int32_t>().swap(state);
 
     // Eq. 4, 7, 8: the actuation space is where the disk min-filter of distance is defined.
-    std::vector<std::int32_t> cost =
-        disk_min_filter(distance.data(), rows, cols, robot.effective_actuation_radius());
+    const int reach = robot.effective_actuation_radius();
+    std::vector<std::int32_t> cost = disk_min_filter(distance.data(), rows, cols, reach);
+    // Line of sight changes nothing when the reach stays within the body (Body lemma in
+    // line_of_sight.hpp), so only a longer reach pays for the sweeps.
+    if (robot.line_of_sight && reach > robot.radius) {
+        cost = line_of_sight_min_filter(map, distance, cost, reach);
+    }
     std::vector<std::uint8_t> actuation(size);
     for (std::size_t i = 0; i < size; ++i) {
         actuation[i] = cost[i] >= 0 ? 1 : 0;

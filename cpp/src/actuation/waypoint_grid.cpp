@@ -2,6 +2,7 @@
 
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
+#include "visibility_sweep.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -69,7 +70,8 @@ struct Layout {
     std::vector<std::int32_t> goal_index;  // cell id -> goal index or -1
 };
 
-RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::string& name) {
+RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint8_t* occupied,
+                       const std::string& name) {
     RobotCells out;
     out.name = name;
     const int rows = g.rows;
@@ -154,7 +156,34 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::stri
     const std::size_t n_goals = g.goals.size();
     std::vector<std::uint64_t> pairs;
     std::vector<std::int32_t> from;
-    for (std::size_t k = 0; k < n_goals; ++k) {
+    // Line of sight (a longer reach than the body only: the Body lemma makes the two rules one
+    // otherwise): a cell reaches a goal when one of its pixels of L sees the goal's centre
+    // within R, the very predicate of the actuation map's cost, from the same sweep. The goal
+    // centre is the viewer (visibility is symmetric: the segment is the same).
+    if (robot.line_of_sight && R > robot.radius) {
+        detail::VisibilitySweep sweep(occupied, rows, cols);
+        for (std::size_t k = 0; k < n_goals; ++k) {
+            from.clear();
+            sweep.sweep(g.goal_pixels[2 * k], g.goal_pixels[2 * k + 1], R, half,
+                        [&](const detail::Span& s) {
+                            for (int i = s.lo; i <= s.hi; ++i) {
+                                const int r = s.along_row ? s.fixed : i;
+                                const int c = s.along_row ? i : s.fixed;
+                                if (nav[static_cast<std::size_t>(r) * cols + c] != 0) {
+                                    from.push_back(cell_of(r, c));
+                                }
+                            }
+                            return false;
+                        });
+            std::sort(from.begin(), from.end());
+            from.erase(std::unique(from.begin(), from.end()), from.end());
+            for (const auto f : from) {
+                pairs.push_back((static_cast<std::uint64_t>(f) << 32) |
+                                static_cast<std::uint32_t>(g.goals[k]));
+            }
+        }
+    }
+    for (std::size_t k = 0; k < n_goals && !(robot.line_of_sight && R > robot.radius); ++k) {
         const int gr = g.goal_pixels[2 * k];
         const int gc = g.goal_pixels[2 * k + 1];
         from.clear();
@@ -327,7 +356,7 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
     auto worker = [&]() {
         for (std::size_t i = next++; i < n; i = next++) {
             try {
-                robots[i] = robot_cells(g, *maps[i], robot_names[i]);
+                robots[i] = robot_cells(g, *maps[i], map.data, robot_names[i]);
             } catch (...) {
                 errors[i] = std::current_exception();
             }

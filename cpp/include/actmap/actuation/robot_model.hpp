@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// A robot as the actuation code sees it: a disk-shaped body and a disk-shaped reach.
+/// A robot as the actuation code sees it: a disk-shaped body and a disk-shaped reach, optionally
+/// cut by line of sight (line_of_sight.hpp).
 
 #include <string>
 
@@ -13,6 +14,9 @@ struct RobotModel {
     int start_row = 0;         ///< start pixel r_i^0, image row
     int start_col = 0;         ///< start pixel r_i^0, image column
     int actuation_radius = -1; ///< reach in pixels; -1 means "equal to radius" (the paper's case)
+    /// Reach only what the robot sees from where it stands (line_of_sight.hpp); false is the
+    /// paper's disk, which reaches through walls.
+    bool line_of_sight = false;
 
     /// The actuation radius in effect: `actuation_radius`, or `radius` when it is -1.
     int effective_actuation_radius() const {

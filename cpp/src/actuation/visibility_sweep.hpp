@@ -1,0 +1,241 @@
+#pragma once
+// Exact visibility from one pixel within a radius, by octant sweeps over slope intervals: the
+// engine behind line of sight in the actuation map (cost) and the waypoint grid (reach). The
+// rule and the (Box)/(Body) lemmas are in actmap/actuation/line_of_sight.hpp.
+//
+// Why this algorithm. Line of sight is exact and per viewer, and the cost of q is a minimum
+// over the navigable pixels q sees, so the work is organised around the viewer q (the
+// "seer" side is not prunable to L's boundary: in an open room with the start far to the left,
+// the best seer of a pixel just right of L lies on the rim of q's disk, inside L). Per viewer,
+// the disk is cut into 8 octants and swept row by row outward (the disk min-filter cuts it into
+// rows too). A row holds the pixels at one major-axis distance u; what blocks them is a union
+// of closed slope intervals, one per obstacle run of the rows before. The sweep keeps that
+// union as a short sorted list of exact rationals and hands the visible stretches of each row
+// (contiguous pixels) to a visitor, which scans them (a min, a mark) and may stop the sweep.
+// Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
+// an octant stops as soon as its whole slope range is blocked (behind a wall nothing is
+// touched). Callers skip the viewers that provably need no sweep (see actuation_map.cpp).
+//
+// Octant geometry. In octant coordinates a target is (u, v) with u >= 1 the major-axis offset
+// and 0 <= v <= u the minor one; eight sign/axis choices cover every offset but (0, 0) (axes
+// and diagonals twice, harmless for a min or a mark). The segment from (0, 0) to (u, v) is
+// x = s * y with slope s = v / u in [0, 1], y in [0, u]. In doubled coordinates an obstacle
+// (ou, ov) is the square [2ou - 1, 2ou + 1] x [2ov - 1, 2ov + 1]. Cases:
+// - ou >= 1 and the target's u > ou: the segment crosses the square's whole depth range, so it
+//   meets the square iff the ray of slope s does: s in the closed interval
+//   [lo, hi], lo = (2ov - 1) / (2ou + 1) if 2ov - 1 >= 0 else (2ov - 1) / (2ou - 1),
+//   hi = (2ov + 1) / (2ou - 1) (ov >= 0 here). A run ov = v1..v2 of one row blocks the union
+//   [lo(v1), hi(v2)] (consecutive intervals overlap: hi(v) >= lo(v + 1)). Only 0 <= ov <=
+//   ou + 1 can reach slopes in [0, 1] (ov = -1 gives hi < 0, ov >= ou + 2 gives lo > 1).
+// - same row, u = ou: the segment's part y in [u - 1/2, u] spans x in [v - v/(2u), v], which
+//   meets only the target's own square, and the square of (u, v - 1) exactly when v = u (the
+//   corner (u - 1/2, u - 1/2)): the diagonal corner rule.
+// - ou = 0 (the viewer's own row): y in [0, 1/2] spans x in [0, s/2], which meets (0, 1)'s
+//   square only at s = 1 (a corner again): the interval [1, 1].
+// - rows ou > u lie beyond the segment.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace actmap::actuation::detail {
+
+/// One visible stretch of pixels: image row `fixed`, columns [lo, hi] (along_row), or image
+/// column `fixed`, rows [lo, hi].
+struct Span {
+    bool along_row;
+    int fixed;
+    int lo;
+    int hi;
+};
+
+/// Occupancy as 0/1 bytes, row-major and transposed, so that every octant row is contiguous.
+class VisibilitySweep {
+  public:
+    VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
+        : rows_(rows), cols_(cols), occ_(static_cast<std::size_t>(rows) * cols),
+          occ_t_(occ_.size()) {
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::uint8_t o =
+                    occupied[static_cast<std::size_t>(r) * cols + c] != 0 ? 1 : 0;
+                occ_[static_cast<std::size_t>(r) * cols + c] = o;
+                occ_t_[static_cast<std::size_t>(c) * rows + r] = o;
+            }
+        }
+    }
+
+    int rows() const { return rows_; }
+    int cols() const { return cols_; }
+    bool occupied(int r, int c) const { return occ_[static_cast<std::size_t>(r) * cols_ + c] != 0; }
+
+    /// Calls visit(span) for every stretch of pixels within `radius` of (row, col) that the
+    /// viewer sees (its own pixel first, as a one-pixel span); the spans may contain obstacle
+    /// pixels only where the visitor must ignore them anyway (they are never seen, see above:
+    /// the visitor reads values that are "absent" there). visit returns true to stop; sweep
+    /// returns true when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius.
+    /// A viewer on an obstacle sees nothing.
+    template <typename Visit>
+    bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit) {
+        if (occupied(row, col)) {
+            return false;
+        }
+        if (visit(Span{true, row, col, col})) {
+            return true;
+        }
+        for (int octant = 0; octant < 8; ++octant) {
+            if (sweep_octant(row, col, radius, half, octant, visit)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+  private:
+    struct Frac {
+        std::int64_t n;
+        std::int64_t d; // > 0
+    };
+    static bool less(const Frac& a, const Frac& b) { return a.n * b.d < b.n * a.d; }
+    static bool less_eq(const Frac& a, const Frac& b) { return a.n * b.d <= b.n * a.d; }
+    struct Interval {
+        Frac lo;
+        Frac hi;
+    };
+    static std::int64_t floor_div(std::int64_t a, std::int64_t b) { // b > 0
+        return a >= 0 ? a / b : -((-a + b - 1) / b);
+    }
+    static std::int64_t ceil_div(std::int64_t a, std::int64_t b) { // b > 0
+        return a >= 0 ? (a + b - 1) / b : -((-a) / b);
+    }
+
+    // Adds [lo, hi] to the sorted, disjoint list of closed intervals, merging overlaps.
+    void block(Frac lo, Frac hi) {
+        auto& list = blocked_;
+        std::size_t i = 0;
+        while (i < list.size() && less(list[i].hi, lo)) {
+            ++i;
+        }
+        std::size_t j = i;
+        while (j < list.size() && less_eq(list[j].lo, hi)) {
+            if (less(list[j].lo, lo)) {
+                lo = list[j].lo;
+            }
+            if (less(hi, list[j].hi)) {
+                hi = list[j].hi;
+            }
+            ++j;
+        }
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(i),
+                   list.begin() + static_cast<std::ptrdiff_t>(j));
+        list.insert(list.begin() + static_cast<std::ptrdiff_t>(i), Interval{lo, hi});
+    }
+
+    bool fully_blocked() const {
+        return blocked_.size() == 1 && blocked_[0].lo.n <= 0 &&
+               blocked_[0].hi.n >= blocked_[0].hi.d;
+    }
+
+    template <typename Visit>
+    bool sweep_octant(int row, int col, int radius, const std::vector<int>& half, int octant,
+                      Visit& visit) {
+        const bool major_row = octant < 4;      // u runs along image rows (lines are rows)
+        const int sm = (octant & 1) ? -1 : 1;   // sign of the major offset
+        const int sn = (octant & 2) ? -1 : 1;   // sign of the minor offset
+        const int line0 = major_row ? row : col; // the viewer's line index
+        const int base = major_row ? col : row;  // the viewer's position along lines
+        const int n_lines = major_row ? rows_ : cols_;
+        const int length = major_row ? cols_ : rows_;
+        const std::uint8_t* grid = major_row ? occ_.data() : occ_t_.data();
+        // Along a line, v >= 0 maps to position base + sn * v, which must stay in the image.
+        const int v_room = sn > 0 ? length - 1 - base : base;
+        blocked_.clear();
+        // The viewer's own line: (0, 1) blocks the diagonal s = 1 by its corner.
+        if (v_room >= 1 && grid[static_cast<std::size_t>(line0) * length + base + sn] != 0) {
+            block(Frac{1, 1}, Frac{1, 1});
+        }
+        for (int u = 1; u <= radius; ++u) {
+            const int line = line0 + sm * u;
+            if (line < 0 || line >= n_lines) {
+                return false;
+            }
+            const std::uint8_t* occ = grid + static_cast<std::size_t>(line) * length;
+            const int vmax = std::min({u, half[u], v_room});
+            // Visible v: [0, vmax] minus the blocked intervals, minus the diagonal corner rule.
+            int v = 0;
+            auto emit = [&](int v0, int v1) {
+                if (v0 > v1) {
+                    return false;
+                }
+                const int p0 = base + sn * v0;
+                const int p1 = base + sn * v1;
+                return visit(Span{major_row, line, std::min(p0, p1), std::max(p0, p1)});
+            };
+            const bool diagonal_blocked =
+                vmax == u && occ[base + sn * (u - 1)] != 0; // (u, u - 1) touches (u, u)
+            for (const auto& iv : blocked_) {
+                if (v > vmax) {
+                    break;
+                }
+                const std::int64_t b0 = ceil_div(iv.lo.n * u, iv.lo.d);
+                const std::int64_t b1 = floor_div(iv.hi.n * u, iv.hi.d);
+                if (b0 > b1 || b1 < v) {
+                    continue;
+                }
+                const int end = static_cast<int>(std::min<std::int64_t>(b0 - 1, vmax));
+                if (emit(v, diagonal_blocked && end == u ? end - 1 : end)) {
+                    return true;
+                }
+                v = static_cast<int>(std::max<std::int64_t>(v, b1 + 1));
+            }
+            if (v <= vmax && emit(v, diagonal_blocked ? vmax - 1 : vmax)) {
+                return true;
+            }
+            if (u == radius) {
+                break;
+            }
+            // This line's obstacle runs with 0 <= v <= u + 1 block the lines beyond.
+            const int vscan = std::min(u + 1, v_room);
+            const int lo = sn > 0 ? base : base - vscan;
+            const int hi = sn > 0 ? base + vscan : base;
+            int p = lo;
+            while (p <= hi) {
+                const void* hit = std::memchr(occ + p, 1, static_cast<std::size_t>(hi - p + 1));
+                if (hit == nullptr) {
+                    break;
+                }
+                const int start = static_cast<int>(static_cast<const std::uint8_t*>(hit) - occ);
+                const void* gap =
+                    std::memchr(occ + start, 0, static_cast<std::size_t>(hi - start + 1));
+                const int end = gap == nullptr
+                                    ? hi
+                                    : static_cast<int>(static_cast<const std::uint8_t*>(gap) -
+                                                       occ) - 1;
+                int v1 = sn * (start - base);
+                int v2 = sn * (end - base);
+                if (v1 > v2) {
+                    std::swap(v1, v2);
+                }
+                const std::int64_t ou = u;
+                const Frac flo = v1 >= 1 ? Frac{2LL * v1 - 1, 2 * ou + 1}
+                                         : Frac{2LL * v1 - 1, 2 * ou - 1};
+                const Frac fhi{2LL * v2 + 1, 2 * ou - 1};
+                block(flo, fhi);
+                p = end + 2;
+            }
+            if (fully_blocked()) {
+                return false;
+            }
+        }
+        return false;
+    }
+
+    int rows_;
+    int cols_;
+    std::vector<std::uint8_t> occ_;
+    std::vector<std::uint8_t> occ_t_;
+    std::vector<Interval> blocked_;
+};
+
+} // namespace actmap::actuation::detail

@@ -1,0 +1,275 @@
+"""Line of sight (issue 10): the reach stops at walls.
+
+Pinned rule: q is actuated when some navigable p has |q - p| <= actuation radius and no
+obstacle pixel's closed unit square meets the segment between p's and q's centres (corners
+count); the cost is 1 + the least BFS distance over such p.
+
+Everything fast is checked against an independent, slow and obviously correct reference: for
+every offset v of the disk, the pixels whose closed squares meet the segment 0 -> v are found
+by clipping the segment against each square of the bounding box widened by one pixel, in exact
+``Fraction`` arithmetic (Liang-Barsky; the C++ uses neither this test nor its octant sweeps);
+then, for every pixel q at once, p = q + v sees q iff all of those pixels around q are free.
+"""
+
+from __future__ import annotations
+
+import functools
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import actmap
+from conftest import DATA
+from actmap._errors import RobotError
+
+# ---- the reference -------------------------------------------------------------------------
+
+
+def _clip_meets(ay: int, ax: int, by: int, bx: int, y0: Fraction, y1: Fraction, x0: Fraction,
+                x1: Fraction) -> bool:
+    """Does the closed segment (ay, ax)-(by, bx) meet the closed box [y0, y1] x [x0, x1]?
+    Liang-Barsky: the parameters t in [0, 1] inside every slab form one interval."""
+    lo, hi = Fraction(0), Fraction(1)
+    for start, delta, a, b in ((ay, by - ay, y0, y1), (ax, bx - ax, x0, x1)):
+        if delta == 0:
+            if not a <= start <= b:
+                return False
+            continue
+        t0, t1 = (a - start) / delta, (b - start) / delta
+        if t0 > t1:
+            t0, t1 = t1, t0
+        lo, hi = max(lo, t0), min(hi, t1)
+        if lo > hi:
+            return False
+    return True
+
+
+@functools.lru_cache(maxsize=None)
+def footprint(dy: int, dx: int) -> tuple[tuple[int, int], ...]:
+    """Offsets w (relative to the segment's start) whose closed unit square meets the segment
+    from (0, 0) to (dy, dx), both ends included: searched in the bounding box widened by one."""
+    half = Fraction(1, 2)
+    out = []
+    for wy in range(min(0, dy) - 1, max(0, dy) + 2):
+        for wx in range(min(0, dx) - 1, max(0, dx) + 2):
+            if _clip_meets(0, 0, dy, dx, wy - half, wy + half, wx - half, wx + half):
+                out.append((wy, wx))
+    return tuple(out)
+
+
+def disk_offsets(a: int) -> list[tuple[int, int]]:
+    return [(dy, dx) for dy in range(-a, a + 1) for dx in range(-a, a + 1)
+            if dy * dy + dx * dx <= a * a]
+
+
+def reference_cost(occ: np.ndarray, navigable: np.ndarray, distance: np.ndarray,
+                   a: int) -> np.ndarray:
+    """AM under line of sight, from L and its BFS distances: -1 where nothing seen."""
+    h, w = occ.shape
+    pad = a + 2
+    blocked = np.pad(occ, pad, constant_values=False)  # outside the image never blocks
+    nav = np.pad(navigable, pad, constant_values=False)
+    big = np.iinfo(np.int64).max
+    dist = np.pad(np.where(navigable, distance, big).astype(np.int64), pad, constant_values=big)
+    best = np.full((h, w), big, dtype=np.int64)
+
+    def at(array: np.ndarray, dy: int, dx: int) -> np.ndarray:
+        return array[pad + dy: pad + dy + h, pad + dx: pad + dx + w]
+
+    for dy, dx in disk_offsets(a):
+        # p = q + (dy, dx) sees q iff no pixel of the segment's footprint around q is blocked.
+        seen = at(nav, dy, dx).copy()
+        for wy, wx in footprint(dy, dx):
+            seen &= ~at(blocked, wy, wx)
+        best = np.minimum(best, np.where(seen, at(dist, dy, dx), big))
+    return np.where(best < big, best + 1, -1).astype(np.int32)
+
+
+def reference_sees(occ: np.ndarray, p: tuple[int, int], q: tuple[int, int]) -> bool:
+    h, w = occ.shape
+    for wy, wx in footprint(q[0] - p[0], q[1] - p[1]):
+        r, c = p[0] + wy, p[1] + wx
+        if 0 <= r < h and 0 <= c < w and occ[r, c]:
+            return False
+    return True
+
+
+def check_map(occ: np.ndarray, radius: int, start: tuple[int, int], a: int,
+              connectivity: int = 8) -> tuple[actmap.ActuationMap, actmap.ActuationMap]:
+    """LOS map == reference; free, navigable, distance equal to the disk map's."""
+    disk = actmap.actuation_map(occ, radius, start, actuation_radius=a,
+                                connectivity=connectivity)
+    los = actmap.actuation_map(occ, radius, start, actuation_radius=a,
+                               connectivity=connectivity, line_of_sight=True)
+    assert los.line_of_sight and not disk.line_of_sight
+    for key in ("free", "navigable", "distance"):
+        np.testing.assert_array_equal(getattr(los, key), getattr(disk, key), err_msg=key)
+    expected = reference_cost(occ, np.asarray(disk.navigable), np.asarray(disk.distance), a)
+    np.testing.assert_array_equal(np.asarray(los.cost), expected)
+    np.testing.assert_array_equal(np.asarray(los.actuation), expected >= 0)
+    return disk, los
+
+
+# ---- the reference itself -------------------------------------------------------------------
+
+
+def test_reference_footprints_by_hand() -> None:
+    # Axis segments meet only their own pixels; a diagonal also meets the two corner-touching
+    # pixels beside each step (corners count); (1, 2) passes through the corner-free middle.
+    assert footprint(0, 3) == ((0, 0), (0, 1), (0, 2), (0, 3))
+    assert set(footprint(1, 1)) == {(0, 0), (0, 1), (1, 0), (1, 1)}
+    assert set(footprint(1, 2)) == {(0, 0), (0, 1), (1, 1), (1, 2)}
+    assert set(footprint(2, 2)) == {(0, 0), (0, 1), (1, 0), (1, 1), (1, 2), (2, 1), (2, 2)}
+
+
+# ---- the issue's wall example ---------------------------------------------------------------
+
+
+def wall_room() -> np.ndarray:
+    """60 x 60 px room (1 px outer wall), split by a 2 px wall without a door (columns 29-30)."""
+    occ = np.zeros((60, 60), dtype=bool)
+    occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
+    occ[:, 29:31] = True
+    return occ
+
+
+def test_wall_example_nothing_behind_the_wall() -> None:
+    occ = wall_room()
+    disk, los = check_map(occ, 3, (30, 10), 10)
+    behind = np.zeros_like(occ)
+    behind[:, 31:] = True
+    # The issue's measurement: the disk reaches 292 pixels on the far side of the wall.
+    assert int(np.count_nonzero(np.asarray(disk.actuation) & behind)) == 292
+    assert int(np.count_nonzero(np.asarray(los.actuation) & behind)) == 0
+    # The free pixels of the robot's own side are unchanged (a convex half-room hides
+    # nothing)...
+    mine = np.zeros_like(occ)
+    mine[:, :29] = True
+    mine &= ~occ
+    np.testing.assert_array_equal(np.asarray(los.cost)[mine], np.asarray(disk.cost)[mine])
+    # ... and the wall itself is not actuated (its pixels' own squares block).
+    assert not np.asarray(los.actuation)[occ].any()
+
+
+def test_reach_within_the_body_is_the_disk() -> None:
+    # Body lemma: with actuation radius <= radius line of sight changes nothing, even at walls.
+    rng = np.random.default_rng(3)
+    occ = rng.random((40, 40)) < 0.08
+    occ[18:22, 18:22] = False
+    for radius, a in ((2, 2), (2, 1), (1, 0)):
+        disk, los = check_map(occ, radius, (20, 20), a)
+        np.testing.assert_array_equal(np.asarray(los.cost), np.asarray(disk.cost))
+
+
+def test_corner_graze_is_blocked_and_the_seer_need_not_be_on_the_boundary() -> None:
+    # Two obstacles touching at a corner: the diagonal through the touching corner is closed.
+    occ = np.zeros((9, 9), dtype=bool)
+    occ[4, 3] = occ[3, 4] = True
+    assert not reference_sees(occ, (2, 2), (5, 5))
+    am = actmap.actuation_map(occ, 0, (0, 0), actuation_radius=8, line_of_sight=True)
+    check_map(occ, 0, (0, 0), 8)
+    assert np.asarray(am.actuation)[5, 5]  # seen from elsewhere, but not through the corner
+    # In an open room with the start far left, the best seer of a pixel just right of L lies
+    # on the rim of its disk, deep inside L (a pruning to L's boundary would be wrong): the cost
+    # at (50, 105) is 1 + distance(50, 80).
+    occ = np.zeros((101, 111), dtype=bool)
+    occ[:, 106:] = True
+    disk, los = check_map(occ, 5, (50, 5), 25)
+    nav = np.asarray(los.navigable)
+    assert not nav[50, 105] and nav[50, 80] and nav[50, 100]
+    assert int(np.asarray(los.cost)[50, 105]) == int(np.asarray(los.distance)[50, 80]) + 1
+
+
+# ---- random maps with thin walls ------------------------------------------------------------
+
+
+@st.composite
+def thin_wall_maps(draw: st.DrawFn) -> tuple[np.ndarray, int, tuple[int, int], int, int]:
+    h = draw(st.integers(8, 26))
+    w = draw(st.integers(8, 26))
+    occ = np.zeros((h, w), dtype=bool)
+    for _ in range(draw(st.integers(0, 6))):  # 1 px walls: rows, columns, diagonals
+        kind = draw(st.sampled_from(["row", "col", "diag", "anti"]))
+        r, c = draw(st.integers(0, h - 1)), draw(st.integers(0, w - 1))
+        n = draw(st.integers(1, max(h, w)))
+        for i in range(n):
+            rr, cc = {"row": (r, c + i), "col": (r + i, c), "diag": (r + i, c + i),
+                      "anti": (r + i, c - i)}[kind]
+            if 0 <= rr < h and 0 <= cc < w:
+                occ[rr, cc] = True
+    for _ in range(draw(st.integers(0, 8))):  # isolated pixels
+        occ[draw(st.integers(0, h - 1)), draw(st.integers(0, w - 1))] = True
+    radius = draw(st.integers(0, 2))
+    a = draw(st.integers(0, 9))
+    connectivity = draw(st.sampled_from([4, 8]))
+    rows, cols = np.nonzero(~occ)
+    index = draw(st.integers(0, max(0, len(rows) - 1)))
+    start = (int(rows[index]), int(cols[index])) if len(rows) else (0, 0)
+    return occ, radius, start, a, connectivity
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(thin_wall_maps())
+def test_random_thin_wall_maps_match_reference(scene: tuple) -> None:
+    occ, radius, start, a, connectivity = scene
+    try:
+        actmap.actuation_map(occ, radius, start, actuation_radius=a)
+    except RobotError:
+        return  # the start does not fit the body: no map (the disk version refuses it too)
+    check_map(occ, radius, start, a, connectivity)
+
+
+# ---- the shipped real maps ------------------------------------------------------------------
+
+REAL_MAPS = ["depot.yaml", "turtlebot3_world.yaml", "lab.png", "longCorridor.png",
+             "extremities.png", "mutually_exclusive.png", "maze.png", "maze-128-128-10.map",
+             "room-64-64-8.map"]
+
+
+@pytest.mark.parametrize("name", REAL_MAPS)
+def test_real_maps_match_reference(name: str) -> None:
+    # Whole maps, no crop: body radius 2 px, actuation radius 8 px (0.4 m at 0.05 m/px), a
+    # long reach over 1-3 px walls; the start is the free pixel nearest the map's centre where
+    # the body fits.
+    occ = np.asarray(actmap.load_map(DATA / "maps" / name, resolution=0.05).occupied)
+    cells = np.argwhere(_fits(occ, 2))
+    centre = np.array(occ.shape) // 2
+    start = tuple(int(v) for v in cells[np.argmin(np.abs(cells - centre).sum(axis=1))])
+    disk, los = check_map(occ, 2, start, 8)
+    # Walls do hide something on every shipped map.
+    assert int(np.count_nonzero(los.actuation)) < int(np.count_nonzero(disk.actuation))
+
+
+def _fits(occ: np.ndarray, radius: int) -> np.ndarray:
+    """Pixels whose disk of ``radius`` holds no obstacle and stays in the image."""
+    h, w = occ.shape
+    pad = np.pad(occ, radius, constant_values=True)
+    fits = np.ones((h, w), dtype=bool)
+    for dy, dx in disk_offsets(radius):
+        fits &= ~pad[radius + dy: radius + dy + h, radius + dx: radius + dx + w]
+    return fits
+
+
+# ---- API --------------------------------------------------------------------------------------
+
+
+def test_api_flag_and_errors() -> None:
+    occ = wall_room()
+    robots = [actmap.RobotModel("near", 3, (30, 10), 10, line_of_sight=True),
+              {"name": "far", "radius": 3, "start": (30, 40), "actuation_radius": 10,
+               "line_of_sight": True},
+              ("disk", 3, (30, 10), 10, False)]
+    maps = actmap.actuation_maps(occ, robots)
+    assert [m.line_of_sight for m in maps] == [True, True, False]
+    single = actmap.actuation_map(occ, 3, (30, 10), actuation_radius=10, line_of_sight=True)
+    np.testing.assert_array_equal(np.asarray(maps[0].cost), np.asarray(single.cost))
+    assert not np.asarray(maps[0].actuation)[:, 31:].any()
+    assert not np.asarray(maps[1].actuation)[:, :29].any()
+    assert np.asarray(maps[2].actuation)[:, 31:].any()
+    with pytest.raises(RobotError, match="robot 'x': line_of_sight must be True or False"):
+        actmap.actuation_map(occ, 3, (30, 10), name="x", line_of_sight="yes")
+    with pytest.raises(RobotError, match="line_of_sight"):
+        actmap.actuation_maps(occ, [("x", 3, (30, 10), 10, 1)])
