@@ -111,6 +111,64 @@ def test_random_maps_agree() -> None:
                 assert (ec >= 0) == (grid.waypoint_name(g) in reach)
 
 
+def _thin_walls(rng: np.random.Generator, rows: int, cols: int) -> np.ndarray:
+    """A map of 1 px walls (rows, columns, diagonals) with gaps, and a free middle band."""
+    occ = np.zeros((rows, cols), dtype=bool)
+    for _ in range(6):
+        r, c, n = int(rng.integers(0, rows)), int(rng.integers(0, cols)), int(rng.integers(5, 30))
+        dr, dc = [(0, 1), (1, 0), (1, 1), (1, -1)][int(rng.integers(0, 4))]
+        for i in range(n):
+            if 0 <= r + i * dr < rows and 0 <= c + i * dc < cols:
+                occ[r + i * dr, c + i * dc] = True
+    occ[rows // 2 - 1 : rows // 2 + 2, :] = False
+    return occ
+
+
+def test_line_of_sight_three_ways() -> None:
+    # Under line of sight, for every robot and goal: EC feasible <=> the goal is reachable in
+    # the generated PDDL text (BFS over its facts, written here) <=> the planner's relaxed
+    # exploration of the robot's task reaches it <=> task_cost >= 0; and walls do make a
+    # difference (some goal of the disk is lost), so the check is not vacuous.
+    domain = actmap.mapm.DOMAIN_PATH.read_text()
+    rng = np.random.default_rng(10)
+    lost = 0
+    scenes = []
+    for trial in range(8):
+        occ = _thin_walls(rng, 36, 48)
+        mid = 36 // 2
+        scenes.append((occ, [("a", 1, (mid, 4 + trial), 7), ("b", 0, (mid, 40), 4)],
+                       1 + trial % 4, 4 if trial % 2 else 8))
+    wall = np.zeros((60, 60), dtype=bool)
+    wall[0, :] = wall[-1, :] = wall[:, 0] = wall[:, -1] = True
+    wall[:, 29:31] = True
+    scenes.append((wall, [("left", 3, (30, 10), 10), ("right", 3, (30, 50), 10)], 5, 8))
+    for occ, specs, spacing, connectivity in scenes:
+        grids = {}
+        for los in (False, True):
+            robots = [actmap.RobotModel(n, r, xy, a, line_of_sight=los) for n, r, xy, a in specs]
+            maps = actmap.actuation_maps(occ, robots, connectivity=connectivity)
+            grids[los] = actmap.waypoint_grid(occ, maps, spacing)
+        grid = grids[True]
+        facts = parse(actmap.coverage_problem(grid))
+        names = [grid.waypoint_name(int(g)) for g in grid.goals]
+        for index, r in enumerate(grid.robots):
+            reach = achievable(facts, r.name)
+            text = actmap.single_robot_problem(grid, index, grid.goals, require_feasible=False)
+            relaxed = actmap.planning.relaxed_plan_costs(
+                actmap.planning.Task.from_pddl(domain, text), [f"(actuated {n})" for n in names])
+            ec = r.estimated_cost.tolist()
+            for k, name in enumerate(names):
+                assert (ec[k] >= 0) == (name in reach) == (relaxed[k] >= 0) == (
+                    r.task_cost[k] >= 0), (r.name, name)
+            lost += int(np.count_nonzero(grids[False].robots[index].feasible & ~r.feasible))
+        # The wall room: nothing behind the wall is feasible for either robot.
+        if occ is wall:
+            cols = grid.goal_pixels[:, 1]
+            assert not grid.robots[0].feasible[cols > 30].any()
+            assert not grid.robots[1].feasible[cols < 29].any()
+    assert lost > 0
+
+
 def test_byte_identical(corridor: actmap.WaypointGrid) -> None:
     first = actmap.coverage_problem(corridor)
     assert first == actmap.coverage_problem(corridor)

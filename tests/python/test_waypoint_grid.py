@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Callable
 
 import actmap
 import numpy as np
@@ -12,10 +13,13 @@ import pytest
 from conftest import PAPER
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_line_of_sight import reference_sees, thin_wall_maps
 
 
-def reference_grid(occupied: np.ndarray, am: actmap.ActuationMap, s: int) -> dict:
-    """The rules of actmap.waypoints, written pixel by pixel."""
+def reference_grid(occupied: np.ndarray, am: actmap.ActuationMap, s: int,
+                   sees: Callable[[tuple[int, int], tuple[int, int]], bool] | None = None) -> dict:
+    """The rules of actmap.waypoints, written pixel by pixel; with ``sees`` (line of sight) a
+    pixel of L reaches a goal only when it also sees the goal's centre."""
     rows, cols = occupied.shape
     crows, ccols = math.ceil(rows / s), math.ceil(cols / s)
 
@@ -47,7 +51,8 @@ def reference_grid(occupied: np.ndarray, am: actmap.ActuationMap, s: int) -> dic
     for g, (gr, gc) in zip(goals, pixels):
         close = navpx[(navpx[:, 0] - gr) ** 2 + (navpx[:, 1] - gc) ** 2 <= act * act]
         for r, c in close.tolist():
-            reach.add((cell(r, c), g))
+            if sees is None or sees((r, c), (gr, gc)):
+                reach.add((cell(r, c), g))
     start = cell(*am.start)
     adjacency: dict[int, list[int]] = {}
     for a, b in edges:
@@ -129,6 +134,31 @@ def test_matches_reference(scene: tuple) -> None:
     # The design rule: EC feasibility == task feasibility.
     np.testing.assert_array_equal(r.estimated_cost >= 0, r.task_cost >= 0)
     np.testing.assert_array_equal(r.feasible, r.estimated_cost >= 0)
+    np.testing.assert_array_equal(grid.unfeasible, ~r.feasible)
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scene=thin_wall_maps(), spacing=st.integers(1, 6))
+def test_line_of_sight_matches_reference(scene: tuple, spacing: int) -> None:
+    # The reach under line of sight: a cell reaches a goal when one of its pixels of L sees the
+    # goal's centre within the radius (reference: the Fraction footprints of
+    # test_line_of_sight); EC and the task costs follow, and still agree on feasibility.
+    occupied, radius, start, act, connectivity = scene
+    try:
+        am = actmap.actuation_map(occupied, radius, start, actuation_radius=act,
+                                  connectivity=connectivity, name="x", line_of_sight=True)
+    except actmap.RobotError:
+        return
+    grid = actmap.waypoint_grid(occupied, [am], spacing)
+    want = reference_grid(occupied, am, spacing,
+                          sees=lambda p, g: reference_sees(occupied, p, g))
+    r = grid.robots[0]
+    assert [tuple(e) for e in r.reach.tolist()] == want["reach"]
+    assert r.cells.tolist() == want["cells"]
+    assert [tuple(e) for e in r.edges.tolist()] == want["edges"]
+    assert r.task_cost.tolist() == want["task"]
+    assert r.estimated_cost.tolist() == want["ec"]
+    np.testing.assert_array_equal(r.estimated_cost >= 0, r.task_cost >= 0)
     np.testing.assert_array_equal(grid.unfeasible, ~r.feasible)
 
 
