@@ -5,6 +5,7 @@
 #include "visibility_sweep.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <exception>
 #include <limits>
@@ -81,21 +82,78 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
 }
 
 // Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
-// when none. `disk` is the disk min-filter of `distance` (the same minimum without the
-// visibility condition), a lower bound, so a viewer stops as soon as it reaches it. Viewers
-// that provably need no sweep (each proof inline) are settled from `disk` directly:
-// - disk(q) < 0: nothing of L lies within a, so nothing is seen either;
+// when none. The disk min-filter over keys (distance << 32 | pixel index) gives, per q, the
+// same minimum without the visibility condition, a lower bound, and a pixel p* attaining it.
+// Settled without a sweep (each exact):
+// - no key: nothing of L lies within a, so nothing is seen either;
 // - q an obstacle: q's own square meets every segment from q, nothing sees it;
-// - no obstacle in the (2a + 1)-box around q: by (Box) q sees every pixel of its disk;
-// - q in L with distance(q) = disk(q): q sees itself and attains the lower bound.
-// The others are swept (visibility_sweep.hpp), the bound ending most sweeps early.
+// - p* sees q (no obstacle in their bounding box, by (Box); else one exact walk along the
+//   segment, VisibilitySweep::sees): p* attains the bound.
+// The others are swept (visibility_sweep.hpp), stopping as soon as the bound is reached. On
+// building maps the certificate settles most pixels (benchmarks/README.md); the sweeps are the
+// pixels whose disk minimum lies behind a wall or a pillar.
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
-                                                   const std::vector<std::int32_t>& disk,
                                                    int radius) {
     const int rows = map.rows;
     const int cols = map.cols;
+    const std::size_t size = map.size();
     constexpr std::int32_t inf = std::numeric_limits<std::int32_t>::max();
+    // The keys carry the seer's position: in full (64-bit keys), or, when the distances leave
+    // room, as (row mod m, col mod m) with m >= 2a + 1 a power of two (32-bit keys, the filter
+    // twice as fast): the seer lies within a of q, so q pins the residues down to one pixel.
+    const int R = std::min(radius, rows + cols);
+    int shift = 0;
+    while ((1 << shift) < 2 * R + 1 && shift < 16) {
+        ++shift;
+    }
+    const std::int32_t max_distance = *std::max_element(distance.begin(), distance.end());
+    const bool packed = (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
+                        static_cast<std::int64_t>(max_distance) < (1LL << (31 - 2 * shift));
+    const int m = 1 << shift;
+    std::vector<std::int32_t> keys32;
+    std::vector<std::int64_t> keys64;
+    if (packed) {
+        keys32.resize(size);
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::size_t i = static_cast<std::size_t>(r) * cols + c;
+                keys32[i] = distance[i] >= 0 ? (distance[i] << (2 * shift)) |
+                                                   ((r & (m - 1)) << shift) | (c & (m - 1))
+                                             : -1;
+            }
+        }
+        keys32 = disk_min_filter(keys32.data(), rows, cols, R);
+    } else {
+        keys64.resize(size);
+        for (std::size_t i = 0; i < size; ++i) {
+            keys64[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
+                                               static_cast<std::int64_t>(i)
+                                         : -1;
+        }
+        keys64 = disk_min_filter(keys64.data(), rows, cols, R);
+    }
+    // -> (bound, seer row, seer col), bound -1 when nothing of L lies within a.
+    auto decode = [&](int r, int c) -> std::array<std::int32_t, 3> {
+        const std::size_t q = static_cast<std::size_t>(r) * cols + c;
+        if (packed) {
+            const std::int32_t key = keys32[q];
+            if (key < 0) {
+                return {-1, 0, 0};
+            }
+            const int tr = (key >> shift) & (m - 1);
+            const int tc = key & (m - 1);
+            return {key >> (2 * shift), r - R + (((tr - (r - R)) % m + m) % m),
+                    c - R + (((tc - (c - R)) % m + m) % m)};
+        }
+        const std::int64_t key = keys64[q];
+        if (key < 0) {
+            return {-1, 0, 0};
+        }
+        const auto seer = static_cast<std::size_t>(key & 0xffffffffLL);
+        return {static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(seer / cols),
+                static_cast<std::int32_t>(seer % cols)};
+    };
     // Summed-area table of obstacles: "any obstacle in a box" in O(1).
     const std::size_t pc = static_cast<std::size_t>(cols) + 1;
     std::vector<std::int32_t> sat((static_cast<std::size_t>(rows) + 1) * pc, 0);
@@ -106,48 +164,50 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             sat[(r + 1) * pc + c + 1] = sat[r * pc + c + 1] + run;
         }
     }
-    const int R = std::min(radius, rows + cols);
+    auto box_clear = [&](int r0, int c0, int r1, int c1) { // inclusive corners, any order
+        const std::size_t a0 = static_cast<std::size_t>(std::min(r0, r1));
+        const std::size_t a1 = static_cast<std::size_t>(std::max(r0, r1)) + 1;
+        const std::size_t b0 = static_cast<std::size_t>(std::min(c0, c1));
+        const std::size_t b1 = static_cast<std::size_t>(std::max(c0, c1)) + 1;
+        return sat[a1 * pc + b1] - sat[a0 * pc + b1] - sat[a1 * pc + b0] + sat[a0 * pc + b0] == 0;
+    };
     std::vector<int> half(R + 1);
     for (int d = 0; d <= R; ++d) {
         half[d] = disk_half_width(R, d);
     }
-    // The values a visitor scans, row-major and transposed (octant lines are rows or columns).
-    const std::size_t size = map.size();
-    std::vector<std::int32_t> val(size), val_t(size);
-    for (int r = 0; r < rows; ++r) {
-        for (int c = 0; c < cols; ++c) {
-            const std::int32_t d = distance[static_cast<std::size_t>(r) * cols + c];
-            const std::int32_t v = d >= 0 ? d : inf;
-            val[static_cast<std::size_t>(r) * cols + c] = v;
-            val_t[static_cast<std::size_t>(c) * rows + r] = v;
-        }
+    // The values a visitor scans (a column span is read with a stride).
+    std::vector<std::int32_t> val(size);
+    for (std::size_t i = 0; i < size; ++i) {
+        val[i] = distance[i] >= 0 ? distance[i] : inf;
     }
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
     for (int r = 0; r < rows; ++r) {
-        const int r0 = std::max(0, r - R);
-        const int r1 = std::min(rows, r + R + 1);
         for (int c = 0; c < cols; ++c) {
             const std::size_t q = static_cast<std::size_t>(r) * cols + c;
-            const std::int32_t bound = disk[q];
-            if (bound < 0 || map.occupied(r, c)) {
+            if (map.occupied(r, c)) {
                 continue;
             }
-            const int c0 = std::max(0, c - R);
-            const int c1 = std::min(cols, c + R + 1);
-            if (sat[r1 * pc + c1] - sat[r0 * pc + c1] - sat[r1 * pc + c0] + sat[r0 * pc + c0] ==
-                    0 ||
-                distance[q] == bound) {
+            const auto [bound, sr, sc] = decode(r, c);
+            if (bound < 0) {
+                continue;
+            }
+            if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
                 out[q] = bound;
                 continue;
             }
             std::int32_t best = inf;
             sweep.sweep(r, c, R, half, [&](const detail::Span& s) {
-                const std::int32_t* line =
-                    s.along_row ? val.data() + static_cast<std::size_t>(s.fixed) * cols
-                                : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
-                for (int i = s.lo; i <= s.hi; ++i) {
-                    best = std::min(best, line[i]);
+                if (s.along_row) {
+                    const std::int32_t* line = val.data() + static_cast<std::size_t>(s.fixed) * cols;
+                    for (int i = s.lo; i <= s.hi; ++i) {
+                        best = std::min(best, line[i]);
+                    }
+                } else {
+                    const std::int32_t* line = val.data() + s.fixed;
+                    for (int i = s.lo; i <= s.hi; ++i) {
+                        best = std::min(best, line[static_cast<std::size_t>(i) * cols]);
+                    }
                 }
                 return best == bound;
             });
@@ -225,12 +285,11 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 
     // Eq. 4, 7, 8: the actuation space is where the disk min-filter of distance is defined.
     const int reach = robot.effective_actuation_radius();
-    std::vector<std::int32_t> cost = disk_min_filter(distance.data(), rows, cols, reach);
     // Line of sight changes nothing when the reach stays within the body (Body lemma in
-    // line_of_sight.hpp), so only a longer reach pays for the sweeps.
-    if (robot.line_of_sight && reach > robot.radius) {
-        cost = line_of_sight_min_filter(map, distance, cost, reach);
-    }
+    // line_of_sight.hpp), so only a longer reach pays for it.
+    std::vector<std::int32_t> cost = robot.line_of_sight && reach > robot.radius
+                                         ? line_of_sight_min_filter(map, distance, reach)
+                                         : disk_min_filter(distance.data(), rows, cols, reach);
     std::vector<std::uint8_t> actuation(size);
     for (std::size_t i = 0; i < size; ++i) {
         actuation[i] = cost[i] >= 0 ? 1 : 0;

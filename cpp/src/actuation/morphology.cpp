@@ -51,6 +51,21 @@ void fold_min(std::int32_t* __restrict o, const std::int32_t* __restrict a, int 
     }
 }
 
+// The same two loops on 64-bit keys (AVX2 compares 4 lanes of int64 at a time).
+ACTMAP_VECTOR_CLONES
+void grow_min(const std::int64_t* __restrict a, std::int64_t* __restrict b, int lo, int hi) {
+    for (int c = lo; c <= hi; ++c) {
+        b[c] = std::min(std::min(a[c - 1], a[c]), a[c + 1]);
+    }
+}
+
+ACTMAP_VECTOR_CLONES
+void fold_min(std::int64_t* __restrict o, const std::int64_t* __restrict a, int lo, int hi) {
+    for (int c = lo; c <= hi; ++c) {
+        o[c] = std::min(o[c], a[c]);
+    }
+}
+
 void check_view(const grid::OccupancyView& map) {
     if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
         throw MapError("occupancy grid is empty (" + std::to_string(map.rows) + " x " +
@@ -156,14 +171,16 @@ std::vector<std::uint8_t> free_configuration_space(const grid::OccupancyView& ma
     return free;
 }
 
-std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, int cols,
-                                          int radius) {
+namespace {
+
+template <typename T>
+std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int radius) {
     if (radius < 0) {
         throw RobotError("actuation radius must be >= 0, got " + std::to_string(radius));
     }
-    constexpr std::int32_t inf = std::numeric_limits<std::int32_t>::max();
+    constexpr T inf = std::numeric_limits<T>::max();
     const std::size_t size = static_cast<std::size_t>(rows) * cols;
-    std::vector<std::int32_t> out(size, inf);
+    std::vector<T> out(size, inf);
     // A disk wider than the image behaves like one as wide as the image.
     const int big = rows + cols;
     const int R = std::min(radius, big);
@@ -173,9 +190,9 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
     }
     // Two row buffers with one INF pixel of padding on each side: cur holds the horizontal
     // minimum of the current half-width, nxt the next one.
-    std::vector<std::int32_t> cur_buf(cols + 2, inf), nxt_buf(cols + 2, inf);
+    std::vector<T> cur_buf(cols + 2, inf), nxt_buf(cols + 2, inf);
     for (int r = 0; r < rows; ++r) {
-        const std::int32_t* in = values + static_cast<std::size_t>(r) * cols;
+        const T* in = values + static_cast<std::size_t>(r) * cols;
         int lo = cols;
         int hi = -1;
         for (int c = 0; c < cols; ++c) {
@@ -190,8 +207,8 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
         // Work only on the columns this row can reach.
         const int span_lo = std::max(0, lo - R);
         const int span_hi = std::min(cols - 1, hi + R);
-        std::int32_t* cur = cur_buf.data() + 1;
-        std::int32_t* nxt = nxt_buf.data() + 1;
+        T* cur = cur_buf.data() + 1;
+        T* nxt = nxt_buf.data() + 1;
         cur[span_lo - 1] = inf;
         cur[span_hi + 1] = inf;
         nxt[span_lo - 1] = inf;
@@ -230,6 +247,18 @@ std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, 
         }
     }
     return out;
+}
+
+} // namespace
+
+std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, int cols,
+                                          int radius) {
+    return disk_min_filter_impl(values, rows, cols, radius);
+}
+
+std::vector<std::int64_t> disk_min_filter(const std::int64_t* values, int rows, int cols,
+                                          int radius) {
+    return disk_min_filter_impl(values, rows, cols, radius);
 }
 
 } // namespace actmap::actuation

@@ -36,7 +36,7 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
+#include <cstdlib>
 #include <vector>
 
 namespace actmap::actuation::detail {
@@ -50,25 +50,21 @@ struct Span {
     int hi;
 };
 
-/// Occupancy as 0/1 bytes, row-major and transposed, so that every octant row is contiguous.
+/// Sweeps over a caller's row-major occupancy grid (non-zero = obstacle), read in place.
+/// Octant lines are image rows or columns; columns are read with a stride, which stays cheap
+/// because one sweep touches only its (2a + 1)-square window.
 class VisibilitySweep {
   public:
     VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
-        : rows_(rows), cols_(cols), occ_(static_cast<std::size_t>(rows) * cols),
-          occ_t_(occ_.size()) {
-        for (int r = 0; r < rows; ++r) {
-            for (int c = 0; c < cols; ++c) {
-                const std::uint8_t o =
-                    occupied[static_cast<std::size_t>(r) * cols + c] != 0 ? 1 : 0;
-                occ_[static_cast<std::size_t>(r) * cols + c] = o;
-                occ_t_[static_cast<std::size_t>(c) * rows + r] = o;
-            }
-        }
+        : rows_(rows), cols_(cols), occ_(occupied) {
+        blocked_.reserve(16);
     }
 
     int rows() const { return rows_; }
     int cols() const { return cols_; }
-    bool occupied(int r, int c) const { return occ_[static_cast<std::size_t>(r) * cols_ + c] != 0; }
+    bool occupied(int r, int c) const {
+        return occ_[static_cast<std::size_t>(r) * cols_ + c] != 0;
+    }
 
     /// Calls visit(span) for every stretch of pixels within `radius` of (row, col) that the
     /// viewer sees (its own pixel first, as a one-pixel span); the spans may contain obstacle
@@ -92,37 +88,101 @@ class VisibilitySweep {
         return false;
     }
 
+    /// Does (r0, c0) see (r1, c1)? One exact walk along the segment's major axis, O(|dr| + |dc|):
+    /// in octant form (0, 0) -> (u, v), 0 <= v <= u, line i's part of the segment,
+    /// y in [i - 1/2, i + 1/2] clipped to [0, u], spans x in [v(2i - 1)/(2u), v(2i + 1)/(2u)]
+    /// (clipped likewise), so it meets the squares of minor indices
+    /// ceil((v(2i - 1) - u) / (2u)) .. floor((v(2i + 1) + u) / (2u)) (0 at i = 0, v at i = u).
+    bool sees(int r0, int c0, int r1, int c1) const {
+        const int dr = r1 - r0;
+        const int dc = c1 - c0;
+        const bool major_row = std::abs(dr) >= std::abs(dc);
+        const int u = major_row ? std::abs(dr) : std::abs(dc);
+        const int v = major_row ? std::abs(dc) : std::abs(dr);
+        const int su = (major_row ? dr : dc) < 0 ? -1 : 1;
+        const int sv = (major_row ? dc : dr) < 0 ? -1 : 1;
+        const int length = major_row ? cols_ : rows_;
+        const int line0 = major_row ? r0 : c0;
+        const int base = major_row ? c0 : r0;
+        const std::ptrdiff_t line_step = major_row ? cols_ : 1; // next line
+        const std::ptrdiff_t pos_step = major_row ? 1 : cols_;  // next position along a line
+        if (u == 0) {
+            return !occupied(r0, c0);
+        }
+        const std::int64_t two_u = 2LL * u;
+        for (int i = 0; i <= u; ++i) {
+            const std::int64_t jmin = i == 0 ? 0 : ceil_div(std::int64_t{v} * (2 * i - 1) - u, two_u);
+            const std::int64_t jmax =
+                i == u ? v : floor_div(std::int64_t{v} * (2 * i + 1) + u, two_u);
+            const std::uint8_t* line = occ_ + (line0 + su * i) * line_step;
+            for (std::int64_t j = jmin; j <= jmax; ++j) {
+                const std::int64_t pos = base + sv * j;
+                if (pos >= 0 && pos < length && line[pos * pos_step] != 0) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
+
   private:
     struct Frac {
         std::int64_t n;
         std::int64_t d; // > 0
     };
     static bool less(const Frac& a, const Frac& b) { return a.n * b.d < b.n * a.d; }
-    static bool less_eq(const Frac& a, const Frac& b) { return a.n * b.d <= b.n * a.d; }
-    struct Interval {
-        Frac lo;
-        Frac hi;
-    };
     static std::int64_t floor_div(std::int64_t a, std::int64_t b) { // b > 0
         return a >= 0 ? a / b : -((-a + b - 1) / b);
     }
     static std::int64_t ceil_div(std::int64_t a, std::int64_t b) { // b > 0
         return a >= 0 ? (a + b - 1) / b : -((-a) / b);
     }
+    // An interval end n/d and, for the current line u, floor(n u / d) = f with remainder rem,
+    // stepped to the next line without a division: slopes outside [0, 1] are clamped
+    // (`open`: a lower end <= 0 blocks from v = 0, an upper end >= 1 up to v = u), so
+    // 0 < n < d and one subtraction carries.
+    struct End {
+        Frac value;
+        bool open;
+        std::int64_t f;
+        std::int64_t rem;
+        void start(int u) {
+            if (!open) {
+                f = floor_div(value.n * u, value.d);
+                rem = value.n * u - f * value.d;
+            }
+        }
+        void step() {
+            if (!open) {
+                rem += value.n;
+                if (rem >= value.d) {
+                    rem -= value.d;
+                    ++f;
+                }
+            }
+        }
+    };
+    struct Interval {
+        End lo;
+        End hi;
+    };
 
-    // Adds [lo, hi] to the sorted, disjoint list of closed intervals, merging overlaps.
-    void block(Frac lo, Frac hi) {
+    // Adds [lo, hi] to the sorted, disjoint list of closed intervals, merging overlaps; the
+    // merged ends keep their stepped state.
+    void block(const End& lo_end, const End& hi_end) {
         auto& list = blocked_;
+        End lo = lo_end;
+        End hi = hi_end;
         std::size_t i = 0;
-        while (i < list.size() && less(list[i].hi, lo)) {
+        while (i < list.size() && less(list[i].hi.value, lo.value)) {
             ++i;
         }
         std::size_t j = i;
-        while (j < list.size() && less_eq(list[j].lo, hi)) {
-            if (less(list[j].lo, lo)) {
+        while (j < list.size() && !less(hi.value, list[j].lo.value)) {
+            if (less(list[j].lo.value, lo.value)) {
                 lo = list[j].lo;
             }
-            if (less(hi, list[j].hi)) {
+            if (less(hi.value, list[j].hi.value)) {
                 hi = list[j].hi;
             }
             ++j;
@@ -132,9 +192,18 @@ class VisibilitySweep {
         list.insert(list.begin() + static_cast<std::ptrdiff_t>(i), Interval{lo, hi});
     }
 
+    // An obstacle run v1..v2 of line ou blocks [lo(v1), hi(v2)] for the lines from ou + 1 on.
+    void block_run(int ou, int v1, int v2) {
+        End lo{v1 >= 1 ? Frac{2LL * v1 - 1, 2LL * ou + 1} : Frac{2LL * v1 - 1, 2LL * ou - 1},
+               v1 < 1, 0, 0};
+        End hi{Frac{2LL * v2 + 1, 2LL * ou - 1}, 2LL * v2 + 1 >= 2LL * ou - 1, 0, 0};
+        lo.start(ou + 1);
+        hi.start(ou + 1);
+        block(lo, hi);
+    }
+
     bool fully_blocked() const {
-        return blocked_.size() == 1 && blocked_[0].lo.n <= 0 &&
-               blocked_[0].hi.n >= blocked_[0].hi.d;
+        return blocked_.size() == 1 && blocked_[0].lo.open && blocked_[0].hi.open;
     }
 
     template <typename Visit>
@@ -147,20 +216,23 @@ class VisibilitySweep {
         const int base = major_row ? col : row;  // the viewer's position along lines
         const int n_lines = major_row ? rows_ : cols_;
         const int length = major_row ? cols_ : rows_;
-        const std::uint8_t* grid = major_row ? occ_.data() : occ_t_.data();
+        const std::ptrdiff_t line_step = major_row ? cols_ : 1;
+        const std::ptrdiff_t pos_step = major_row ? 1 : cols_;
         // Along a line, v >= 0 maps to position base + sn * v, which must stay in the image.
         const int v_room = sn > 0 ? length - 1 - base : base;
         blocked_.clear();
         // The viewer's own line: (0, 1) blocks the diagonal s = 1 by its corner.
-        if (v_room >= 1 && grid[static_cast<std::size_t>(line0) * length + base + sn] != 0) {
-            block(Frac{1, 1}, Frac{1, 1});
+        if (v_room >= 1 && occ_[line0 * line_step + (base + sn) * pos_step] != 0) {
+            End one{Frac{1, 1}, false, 0, 0};
+            one.start(1);
+            block(one, End{Frac{1, 1}, true, 0, 0});
         }
         for (int u = 1; u <= radius; ++u) {
             const int line = line0 + sm * u;
             if (line < 0 || line >= n_lines) {
                 return false;
             }
-            const std::uint8_t* occ = grid + static_cast<std::size_t>(line) * length;
+            const std::uint8_t* occ = occ_ + line * line_step; // position p at occ[p * pos_step]
             const int vmax = std::min({u, half[u], v_room});
             // Visible v: [0, vmax] minus the blocked intervals, minus the diagonal corner rule.
             int v = 0;
@@ -173,13 +245,13 @@ class VisibilitySweep {
                 return visit(Span{major_row, line, std::min(p0, p1), std::max(p0, p1)});
             };
             const bool diagonal_blocked =
-                vmax == u && occ[base + sn * (u - 1)] != 0; // (u, u - 1) touches (u, u)
+                vmax == u && occ[(base + sn * (u - 1)) * pos_step] != 0; // corner of (u, u)
             for (const auto& iv : blocked_) {
                 if (v > vmax) {
                     break;
                 }
-                const std::int64_t b0 = ceil_div(iv.lo.n * u, iv.lo.d);
-                const std::int64_t b1 = floor_div(iv.hi.n * u, iv.hi.d);
+                const std::int64_t b0 = iv.lo.open ? 0 : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
+                const std::int64_t b1 = iv.hi.open ? u : iv.hi.f;
                 if (b0 > b1 || b1 < v) {
                     continue;
                 }
@@ -195,34 +267,28 @@ class VisibilitySweep {
             if (u == radius) {
                 break;
             }
+            for (auto& iv : blocked_) {
+                iv.lo.step();
+                iv.hi.step();
+            }
             // This line's obstacle runs with 0 <= v <= u + 1 block the lines beyond.
             const int vscan = std::min(u + 1, v_room);
             const int lo = sn > 0 ? base : base - vscan;
             const int hi = sn > 0 ? base + vscan : base;
-            int p = lo;
-            while (p <= hi) {
-                const void* hit = std::memchr(occ + p, 1, static_cast<std::size_t>(hi - p + 1));
-                if (hit == nullptr) {
-                    break;
+            for (int p = lo; p <= hi; ++p) {
+                if (occ[p * pos_step] == 0) {
+                    continue;
                 }
-                const int start = static_cast<int>(static_cast<const std::uint8_t*>(hit) - occ);
-                const void* gap =
-                    std::memchr(occ + start, 0, static_cast<std::size_t>(hi - start + 1));
-                const int end = gap == nullptr
-                                    ? hi
-                                    : static_cast<int>(static_cast<const std::uint8_t*>(gap) -
-                                                       occ) - 1;
+                const int start = p;
+                while (p + 1 <= hi && occ[(p + 1) * pos_step] != 0) {
+                    ++p;
+                }
                 int v1 = sn * (start - base);
-                int v2 = sn * (end - base);
+                int v2 = sn * (p - base);
                 if (v1 > v2) {
                     std::swap(v1, v2);
                 }
-                const std::int64_t ou = u;
-                const Frac flo = v1 >= 1 ? Frac{2LL * v1 - 1, 2 * ou + 1}
-                                         : Frac{2LL * v1 - 1, 2 * ou - 1};
-                const Frac fhi{2LL * v2 + 1, 2 * ou - 1};
-                block(flo, fhi);
-                p = end + 2;
+                block_run(u, v1, v2);
             }
             if (fully_blocked()) {
                 return false;
@@ -233,8 +299,7 @@ class VisibilitySweep {
 
     int rows_;
     int cols_;
-    std::vector<std::uint8_t> occ_;
-    std::vector<std::uint8_t> occ_t_;
+    const std::uint8_t* occ_;
     std::vector<Interval> blocked_;
 };
 

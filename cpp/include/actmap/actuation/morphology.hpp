@@ -35,4 +35,10 @@ std::vector<std::uint8_t> free_configuration_space(const grid::OccupancyView& ma
 std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, int cols,
                                           int radius);
 
+/// The same min-filter over 64-bit values: with keys (value << 32 | pixel index) it yields the
+/// minimum and one pixel attaining it (the smallest index among ties), which line of sight
+/// uses to certify most pixels with one O(1) test.
+std::vector<std::int64_t> disk_min_filter(const std::int64_t* values, int rows, int cols,
+                                          int radius);
+
 } // namespace actmap::actuation
