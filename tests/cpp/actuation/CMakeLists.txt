@@ -1,2 +1,3 @@
 # Tests of the actuation part.
-actmap_add_test(test_actuation morphology_test.cpp actuation_map_test.cpp waypoint_grid_test.cpp)
+actmap_add_test(test_actuation morphology_test.cpp actuation_map_test.cpp waypoint_grid_test.cpp
+  line_of_sight_test.cpp)

@@ -79,6 +79,16 @@ TEST(Morphology, DiskMinFilterMatchesBruteForce) {
             v = rng() % 3 == 0 ? static_cast<std::int32_t>(rng() % 50) : -1;
         }
         const auto out = disk_min_filter(values.data(), rows, cols, radius);
+        // The 64-bit overload (line of sight's keys) is the same filter: values beyond 32 bits
+        // keep their order.
+        std::vector<std::int64_t> wide(values.size());
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            wide[i] = values[i] < 0 ? -1 : (static_cast<std::int64_t>(values[i]) << 32) | 7;
+        }
+        const auto wide_out = disk_min_filter(wide.data(), rows, cols, radius);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            ASSERT_EQ(wide_out[i], out[i] < 0 ? -1 : (static_cast<std::int64_t>(out[i]) << 32) | 7);
+        }
         for (int r = 0; r < rows; ++r) {
             for (int c = 0; c < cols; ++c) {
                 std::int32_t best = -1;

@@ -1,0 +1,216 @@
+#include "actmap/actuation/line_of_sight.hpp"
+
+#include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/waypoint_grid.hpp"
+#include "actmap/errors.hpp"
+#include "test_maps.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+#include <set>
+#include <utility>
+
+using namespace actmap::actuation;
+
+using actmap::test::robot;
+
+namespace {
+
+RobotModel seeing(RobotModel r) {
+    r.line_of_sight = true;
+    return r;
+}
+
+// The 60 x 60 room of issue 10: a 1 px outer wall, split by a 2 px wall without a door.
+actmap::test::TextMap wall_room() {
+    actmap::test::TextMap m;
+    m.rows = 60;
+    m.cols = 60;
+    m.cells.assign(3600, 0);
+    for (int r = 0; r < 60; ++r) {
+        for (int c = 0; c < 60; ++c) {
+            if (r == 0 || r == 59 || c == 0 || c == 59 || c == 29 || c == 30) {
+                m.cells[r * 60 + c] = 1;
+            }
+        }
+    }
+    return m;
+}
+
+// Eq. 8 under line of sight, brute force: every pixel of L within a, tested with
+// segment_clear (a separating-axis test of each obstacle, unrelated to the sweeps).
+std::vector<std::int32_t> brute_cost(const actmap::grid::OccupancyView& map,
+                                     const ActuationMap& disk, int a) {
+    std::vector<std::int32_t> out(map.size(), -1);
+    for (int r = 0; r < map.rows; ++r) {
+        for (int c = 0; c < map.cols; ++c) {
+            std::int32_t best = std::numeric_limits<std::int32_t>::max();
+            for (int pr = std::max(0, r - a); pr <= std::min(map.rows - 1, r + a); ++pr) {
+                for (int pc = std::max(0, c - a); pc <= std::min(map.cols - 1, c + a); ++pc) {
+                    const std::int32_t d = disk.distance()[pr * map.cols + pc];
+                    if (d >= 0 && (pr - r) * (pr - r) + (pc - c) * (pc - c) <= a * a &&
+                        d < best && segment_clear(map, pr, pc, r, c)) {
+                        best = d;
+                    }
+                }
+            }
+            if (best != std::numeric_limits<std::int32_t>::max()) {
+                out[r * map.cols + c] = best + 1;
+            }
+        }
+    }
+    return out;
+}
+
+actmap::test::TextMap thin_walls(std::mt19937& rng, int rows, int cols) {
+    actmap::test::TextMap m;
+    m.rows = rows;
+    m.cols = cols;
+    m.cells.assign(static_cast<std::size_t>(rows) * cols, 0);
+    std::uniform_int_distribution<int> row(0, rows - 1), col(0, cols - 1), len(2, 20), dir(0, 3);
+    const int steps[4][2] = {{0, 1}, {1, 0}, {1, 1}, {1, -1}};
+    for (int k = 0; k < 5; ++k) {
+        int r = row(rng), c = col(rng);
+        const int d = dir(rng);
+        for (int i = len(rng); i > 0; --i, r += steps[d][0], c += steps[d][1]) {
+            if (r >= 0 && r < rows && c >= 0 && c < cols) {
+                m.cells[r * cols + c] = 1;
+            }
+        }
+    }
+    return m;
+}
+
+} // namespace
+
+TEST(LineOfSight, SegmentRule) {
+    const auto room = actmap::test::room9();
+    EXPECT_TRUE(segment_clear(room.view(), 1, 1, 7, 7));
+    EXPECT_TRUE(segment_clear(room.view(), 4, 4, 4, 4));
+    EXPECT_FALSE(segment_clear(room.view(), 0, 0, 4, 4)); // an obstacle end
+    EXPECT_FALSE(segment_clear(room.view(), 1, 1, 1, 9)); // outside the image
+    // Two obstacles meeting at a corner close the diagonal through that corner.
+    auto m = actmap::test::text_map({".....", ".....", "...#.", "..#..", "....."});
+    EXPECT_FALSE(segment_clear(m.view(), 1, 1, 4, 4));
+    EXPECT_TRUE(segment_clear(m.view(), 1, 1, 1, 4));
+    // A segment passing exactly through an obstacle's corner is blocked: (0,0)-(2,2) passes
+    // (0.5, 0.5), the corner of (1, 0).
+    auto corner = actmap::test::text_map({"...", "#..", "..."});
+    EXPECT_FALSE(segment_clear(corner.view(), 0, 0, 2, 2));
+    EXPECT_TRUE(segment_clear(corner.view(), 0, 0, 0, 2));
+}
+
+TEST(LineOfSight, WallExampleOfTheIssue) {
+    const auto room = wall_room();
+    const auto disk = compute_actuation_map(room.view(), robot("r", 3, 30, 10, 10));
+    const auto los = compute_actuation_map(room.view(), seeing(robot("r", 3, 30, 10, 10)));
+    int disk_behind = 0;
+    int los_behind = 0;
+    for (int r = 0; r < 60; ++r) {
+        for (int c = 31; c < 60; ++c) {
+            disk_behind += disk.actuation()[r * 60 + c];
+            los_behind += los.actuation()[r * 60 + c];
+        }
+    }
+    EXPECT_EQ(disk_behind, 292);
+    EXPECT_EQ(los_behind, 0);
+    EXPECT_EQ(los.cost(), brute_cost(room.view(), disk, 10));
+    EXPECT_TRUE(los.robot().line_of_sight);
+}
+
+TEST(LineOfSight, ReachWithinTheBodyIsTheDisk) {
+    std::mt19937 rng(4);
+    for (int trial = 0; trial < 20; ++trial) {
+        const auto m = thin_walls(rng, 30, 30);
+        for (const auto& [radius, a] : {std::pair{2, 2}, std::pair{2, 1}, std::pair{1, 1}}) {
+            try {
+                const auto disk = compute_actuation_map(m.view(), robot("r", radius, 15, 15, a));
+                const auto los =
+                    compute_actuation_map(m.view(), seeing(robot("r", radius, 15, 15, a)));
+                EXPECT_EQ(los.cost(), disk.cost());
+                EXPECT_EQ(los.actuation(), disk.actuation());
+            } catch (const actmap::RobotError&) {
+                // the start does not fit: no map either way
+            }
+        }
+    }
+}
+
+TEST(LineOfSight, RandomThinWallsMatchBruteForce) {
+    std::mt19937 rng(11);
+    int checked = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int rows = 12 + trial % 17;
+        const int cols = 10 + (trial * 7) % 19;
+        const auto m = thin_walls(rng, rows, cols);
+        const int radius = trial % 3;
+        const int a = 2 + trial % 9;
+        const int connectivity = trial % 2 ? 4 : 8;
+        for (int s = 0; s < rows * cols; s += 7) {
+            try {
+                const auto disk = compute_actuation_map(
+                    m.view(), robot("r", radius, s / cols, s % cols, a), connectivity);
+                const auto los = compute_actuation_map(
+                    m.view(), seeing(robot("r", radius, s / cols, s % cols, a)), connectivity);
+                ASSERT_EQ(los.cost(), brute_cost(m.view(), disk, a)) << "trial " << trial;
+                for (std::size_t i = 0; i < los.cost().size(); ++i) {
+                    ASSERT_EQ(los.actuation()[i], los.cost()[i] >= 0 ? 1 : 0);
+                }
+                ++checked;
+                break;
+            } catch (const actmap::RobotError&) {
+                continue;
+            }
+        }
+    }
+    EXPECT_GT(checked, 40);
+}
+
+TEST(LineOfSight, WaypointReachSeesTheGoalCentre) {
+    std::mt19937 rng(5);
+    int lost = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        const auto m = thin_walls(rng, 24, 28);
+        const int spacing = 1 + trial % 5;
+        const int a = 3 + trial % 6;
+        for (int s = 0; s < 24 * 28; s += 5) {
+            try {
+                const auto disk = compute_actuation_map(m.view(), robot("r", 1, s / 28, s % 28, a));
+                const auto los =
+                    compute_actuation_map(m.view(), seeing(robot("r", 1, s / 28, s % 28, a)));
+                const auto grid = build_waypoint_grid(m.view(), {&los}, spacing);
+                const auto disk_grid = build_waypoint_grid(m.view(), {&disk}, spacing);
+                const auto& rc = grid.robots()[0];
+                std::set<std::pair<std::int32_t, std::int32_t>> want;
+                for (std::size_t k = 0; k < grid.goals().size(); ++k) {
+                    const int gr = grid.goal_pixels()[2 * k];
+                    const int gc = grid.goal_pixels()[2 * k + 1];
+                    for (int r = 0; r < 24; ++r) {
+                        for (int c = 0; c < 28; ++c) {
+                            if (los.navigable()[r * 28 + c] &&
+                                (r - gr) * (r - gr) + (c - gc) * (c - gc) <= a * a &&
+                                segment_clear(m.view(), r, c, gr, gc)) {
+                                want.insert({grid.cell_of_pixel(r, c), grid.goals()[k]});
+                            }
+                        }
+                    }
+                    ASSERT_EQ(rc.estimated_cost[k] >= 0, rc.task_cost[k] >= 0);
+                    lost += disk_grid.robots()[0].feasible[k] && !rc.feasible[k] ? 1 : 0;
+                }
+                std::vector<std::int32_t> flat;
+                for (const auto& [f, g] : want) {
+                    flat.push_back(f);
+                    flat.push_back(g);
+                }
+                ASSERT_EQ(rc.reach, flat) << "trial " << trial;
+                break;
+            } catch (const actmap::RobotError&) {
+                continue;
+            }
+        }
+    }
+    EXPECT_GT(lost, 0); // the walls do cut some reach, so the check is not vacuous
+}
