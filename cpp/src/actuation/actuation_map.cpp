@@ -1,5 +1,6 @@
 #include "actmap/actuation/actuation_map.hpp"
 
+#include "actmap/actuation/line_of_sight.hpp"
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
 #include "visibility_sweep.hpp"
@@ -81,6 +82,8 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
     }
 }
 
+} // namespace
+
 // Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
 // when none. The disk min-filter over keys (distance << 32 | pixel index) gives, per q, the
 // same minimum without the visibility condition, a lower bound, and a pixel p* attaining it.
@@ -94,7 +97,15 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
 // pixels whose disk minimum lies behind a wall or a pillar.
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
-                                                   int radius) {
+                                                   int radius, bool wide_keys) {
+    if (radius < 0) {
+        throw RobotError("actuation radius must be >= 0, got " + std::to_string(radius));
+    }
+    if (distance.size() != map.size()) {
+        throw MapError("line of sight: " + std::to_string(distance.size()) +
+                       " distances for a " + std::to_string(map.rows) + " x " +
+                       std::to_string(map.cols) + " map");
+    }
     const int rows = map.rows;
     const int cols = map.cols;
     const std::size_t size = map.size();
@@ -108,7 +119,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
         ++shift;
     }
     const std::int32_t max_distance = *std::max_element(distance.begin(), distance.end());
-    const bool packed = (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
+    const bool packed = !wide_keys && (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
                         static_cast<std::int64_t>(max_distance) < (1LL << (31 - 2 * shift));
     const int m = 1 << shift;
     std::vector<std::int32_t> keys32;
@@ -216,8 +227,6 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     }
     return out;
 }
-
-} // namespace
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
                                    int connectivity) {

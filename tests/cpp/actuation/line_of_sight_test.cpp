@@ -155,7 +155,14 @@ TEST(LineOfSight, RandomThinWallsMatchBruteForce) {
                     m.view(), robot("r", radius, s / cols, s % cols, a), connectivity);
                 const auto los = compute_actuation_map(
                     m.view(), seeing(robot("r", radius, s / cols, s % cols, a)), connectivity);
-                ASSERT_EQ(los.cost(), brute_cost(m.view(), disk, a)) << "trial " << trial;
+                const auto want = brute_cost(m.view(), disk, a);
+                ASSERT_EQ(los.cost(), want) << "trial " << trial;
+                // The 64-bit keys (used when distances are too long to pack) agree.
+                auto wide = line_of_sight_min_filter(m.view(), disk.distance(), a, true);
+                for (auto& v : wide) {
+                    v = v >= 0 ? v + 1 : -1;
+                }
+                ASSERT_EQ(wide, want) << "trial " << trial;
                 for (std::size_t i = 0; i < los.cost().size(); ++i) {
                     ASSERT_EQ(los.actuation()[i], los.cost()[i] >= 0 ? 1 : 0);
                 }

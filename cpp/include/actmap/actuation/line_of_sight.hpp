@@ -31,6 +31,9 @@
 
 #include "actmap/grid/occupancy_view.hpp"
 
+#include <cstdint>
+#include <vector>
+
 namespace actmap::actuation {
 
 /// True when pixel (r0, c0) sees pixel (r1, c1) under the rule above: both inside the image,
@@ -38,5 +41,15 @@ namespace actmap::actuation {
 /// must be free). A direct test of every obstacle in the bounding box (Box), O(box area): the
 /// reference the fast sweeps are checked against, and a convenience for single queries.
 bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c1);
+
+/// Eq. 8 under line of sight, the counterpart of disk_min_filter: out(q) = min{distance(p) :
+/// distance(p) >= 0, |p - q| <= radius, p sees q}, -1 when there is none (q an obstacle
+/// included). `distance` is row-major over the map (-1 = not in L). The disk minimum's keys
+/// carry the pixel attaining it, packed into 32 bits when the distances leave room, else in
+/// 64 bits; `wide_keys` forces the 64-bit form (the two give the same result; tests use it).
+/// Throws RobotError for a negative radius, MapError for a size mismatch.
+std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
+                                                   const std::vector<std::int32_t>& distance,
+                                                   int radius, bool wide_keys = false);
 
 } // namespace actmap::actuation
