@@ -161,7 +161,10 @@ class MapmResult:
                 parts = action.strip("()").split()
                 if parts[0] == "navigate":
                     path.append(_cell_centre(self.grid, parts[3]))
-            layers.append(RobotLayer(amap.actuation, robot.start, path))
+            los = self.report.get("line_of_sight", {})
+            hidden = los.get("hidden_goals", {}).get(robot.name, [])
+            layers.append(RobotLayer(amap.actuation, robot.start, path,
+                                     [tuple(self.report["waypoints"][n]) for n in hidden]))
         return layers
 
 
@@ -286,7 +289,8 @@ def _geometry(scenario: Scenario, say: Progress, timer: _Timer | None = None) ->
         timer.lap("map_load")
     say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
         f"{occupancy.occupied.shape[0]} px")
-    models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius) for r in robots]
+    models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius, r.line_of_sight)
+              for r in robots]
     maps = actuation_maps(occupancy.occupied, models)
     if timer:
         timer.lap("actuation_maps")
@@ -443,15 +447,52 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
             "scenario": str(scenario.source or scenario.name),
             "map": str(scenario.map_path),
             "waypoint_spacing": scenario.waypoint_spacing,
-            "robots": [asdict(r) for r in geo.robots],
+            # line_of_sight only where set, so that reports of disk-only teams stay as they were.
+            "robots": [{k: v for k, v in asdict(r).items() if k != "line_of_sight" or v}
+                       for r in geo.robots],
         },
         "robots": planned.robot_reports,
         "failures": planned.failures,
         "versions": _versions(),
     }
+    if any(r.line_of_sight for r in geo.robots):
+        report["line_of_sight"] = _line_of_sight_report(geo, scenario, goal_names,
+                                                        planned.assigned)
     return MapmResult(scenario, config, report, planned.plan if valid else [], schedule,
                       planned.agent_plans, domain, problem, planned.agent_problems,
                       planned.assignment, grid, geo.maps, geo.occupancy, geo.robots)
+
+
+def _line_of_sight_report(geo: _Geometry, scenario: Scenario, goal_names: list[str],
+                          assigned: dict[str, list[str]]) -> dict[str, Any]:
+    """What line of sight changed, against the same team with the paper's disk reach:
+
+    - ``robots``: the robots whose reach stops at walls;
+    - ``hidden_goals``: per such robot, the goals its disk reaches but its line of sight does
+      not (drawn as hollow squares in map.png);
+    - ``unfeasible``: goals no robot reaches any more that some robot's disk reached;
+    - ``handed_over``: hidden goals some other robot now covers, goal -> robot.
+    """
+    seeing = [i for i, r in enumerate(geo.robots) if r.line_of_sight]
+    disk_models = [RobotModel(geo.robots[i].name, geo.robots[i].radius, geo.robots[i].start,
+                              geo.robots[i].actuation_radius) for i in seeing]
+    disk_grid = waypoint_grid(geo.occupancy.occupied,
+                              actuation_maps(geo.occupancy.occupied, disk_models),
+                              scenario.waypoint_spacing, names=[m.name for m in disk_models])
+    disk_feasible = ~np.asarray(geo.grid.unfeasible, dtype=bool)
+    hidden: dict[str, list[str]] = {}
+    for k, i in enumerate(seeing):
+        lost = (np.asarray(disk_grid.robots[k].feasible, dtype=bool)
+                & ~np.asarray(geo.grid.robots[i].feasible, dtype=bool))
+        disk_feasible |= np.asarray(disk_grid.robots[k].feasible, dtype=bool)
+        hidden[geo.robots[i].name] = [goal_names[g] for g in np.flatnonzero(lost)]
+    unfeasible = np.asarray(geo.grid.unfeasible, dtype=bool) & disk_feasible
+    owner = {goal: robot for robot, goals in assigned.items() for goal in goals}
+    handed = {goal: owner[goal] for name, goals in hidden.items() for goal in goals
+              if goal in owner and owner[goal] != name}
+    return {"robots": [geo.robots[i].name for i in seeing], "hidden_goals": hidden,
+            "unfeasible": [goal_names[g] for g in np.flatnonzero(unfeasible)],
+            "handed_over": dict(sorted(handed.items()))}
 
 
 def _search_report(result: Any) -> dict[str, Any]:

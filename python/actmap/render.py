@@ -3,7 +3,10 @@ goals, the starts and the paths, one colour per robot.
 
 Drawing is plain numpy on an RGB array (no imaging package): actuation spaces are blended in
 their robot's colour, paths are Bresenham polylines through the centre pixels of the waypoints
-a robot visits, starts are filled disks, unfeasible goals small dark-red crosses.
+a robot visits, starts are filled disks, unfeasible goals small dark-red crosses, and the goals
+a robot's disk would reach but its line of sight does not (``RobotLayer.hidden``) hollow 7 x 7
+squares in the robot's colour, darkened (a goal that nobody reaches any more also gets its
+cross, drawn on top).
 """
 
 from __future__ import annotations
@@ -36,12 +39,30 @@ def robot_colour(index: int) -> tuple[int, int, int]:
 
 @dataclass
 class RobotLayer:
-    """What to draw of one robot: its actuation space (bool mask), start pixel and path (a
-    sequence of (row, col) pixels visited in order)."""
+    """What to draw of one robot: its actuation space (bool mask), start pixel, path (a
+    sequence of (row, col) pixels visited in order) and the goal centres its line of sight
+    hides (reached by its disk, not by what it sees)."""
 
     actuation: np.ndarray
     start: tuple[int, int]
     path: Sequence[tuple[int, int]] = field(default_factory=list)
+    hidden: Sequence[tuple[int, int]] = field(default_factory=list)
+
+
+def _square_outline(image: np.ndarray, centres: Sequence[tuple[int, int]], half: int,
+                    colour: np.ndarray) -> None:
+    """Hollow squares of side ``2 * half + 1`` around ``centres``, clipped to the image."""
+    if not len(centres):
+        return
+    h, w = image.shape[:2]
+    d = np.arange(-half, half + 1)
+    ring = np.concatenate([np.stack([np.full_like(d, -half), d], 1),
+                           np.stack([np.full_like(d, half), d], 1),
+                           np.stack([d, np.full_like(d, -half)], 1),
+                           np.stack([d, np.full_like(d, half)], 1)])
+    points = (np.asarray(centres, dtype=np.int64).reshape(-1, 1, 2) + ring[None]).reshape(-1, 2)
+    keep = (points[:, 0] >= 0) & (points[:, 0] < h) & (points[:, 1] >= 0) & (points[:, 1] < w)
+    image[points[keep, 0], points[keep, 1]] = colour
 
 
 def _polyline(points: Sequence[tuple[int, int]]) -> tuple[np.ndarray, np.ndarray]:
@@ -135,6 +156,9 @@ def render_map(
         start = (int(layer.start[0]), int(layer.start[1]))
         _fill_disk(image, start, radius + 1, _as_uint8((0, 0, 0)))
         _fill_disk(image, start, radius, _as_uint8(colour))
+    for i, layer in enumerate(robots):
+        _square_outline(image, [tuple(map(int, p)) for p in layer.hidden], 3,
+                        _as_uint8(_PALETTE[i % len(_PALETTE)] * 0.5))
     if len(unfeasible):
         centres = np.asarray(unfeasible, dtype=np.int64).reshape(-1, 1, 2)
         d = np.arange(-2, 3)

@@ -10,6 +10,7 @@ The format (pinned: outside tools write such files; further keys are allowed and
       - name: r1
         radius: 0.6                 # metres
         actuation_radius: 0.6       # metres, optional, default = radius
+        line_of_sight: false        # optional: true = the reach stops at walls (default: disk)
         start: [10.0, 15.0]         # x, y in metres, world frame (ROS: origin = lower-left pixel)
 
 Lengths in metres become pixels as ``round(metres / resolution)``, rounding halves up (so that
@@ -50,16 +51,19 @@ class RobotSpec:
     radius: float
     actuation_radius: float
     start: tuple[float, float]
+    line_of_sight: bool = False
 
 
 @dataclass(frozen=True)
 class PixelRobot:
-    """A robot on a loaded map: radii in pixels, start as a (row, col) pixel."""
+    """A robot on a loaded map: radii in pixels, start as a (row, col) pixel, and whether its
+    reach stops at walls (``line_of_sight``)."""
 
     name: str
     radius: int
     actuation_radius: int
     start: tuple[int, int]
+    line_of_sight: bool = False
 
 
 def metres_to_pixels(metres: float, resolution: float) -> int:
@@ -113,7 +117,8 @@ class Scenario:
                     f"pixel (row {row}, col {col}), inside an obstacle"
                 )
             out.append(PixelRobot(robot.name, metres_to_pixels(robot.radius, res),
-                                  metres_to_pixels(robot.actuation_radius, res), (row, col)))
+                                  metres_to_pixels(robot.actuation_radius, res), (row, col),
+                                  robot.line_of_sight))
         return out
 
     def _where(self) -> str:
@@ -161,7 +166,11 @@ def _robot(where: str, index: int, entry: Any) -> RobotSpec:
         or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in start)
     ):
         raise ScenarioError(f"{where}: key '{key}.start' must be [x, y] in metres, got {start!r}")
-    return RobotSpec(name, radius, act, (float(start[0]), float(start[1])))
+    line_of_sight = entry.get("line_of_sight", False)
+    if not isinstance(line_of_sight, bool):
+        raise ScenarioError(
+            f"{where}: key '{key}.line_of_sight' must be true or false, got {line_of_sight!r}")
+    return RobotSpec(name, radius, act, (float(start[0]), float(start[1])), line_of_sight)
 
 
 def load_scenario(path: str | Path) -> Scenario:

@@ -13,7 +13,10 @@ then, for every pixel q at once, p = q + v sees q iff all of those pixels around
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import json
+import math
 from fractions import Fraction
 
 import numpy as np
@@ -22,23 +25,27 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import actmap
-from conftest import DATA
 from actmap._errors import RobotError
+from actmap.mapm import plan_scenario
+from actmap.render import render_map, robot_colour
+from actmap.scenario import ScenarioError, load_scenario
+from conftest import DATA
 
 # ---- the reference -------------------------------------------------------------------------
 
 
-def _clip_meets(ay: int, ax: int, by: int, bx: int, y0: Fraction, y1: Fraction, x0: Fraction,
-                x1: Fraction) -> bool:
-    """Does the closed segment (ay, ax)-(by, bx) meet the closed box [y0, y1] x [x0, x1]?
-    Liang-Barsky: the parameters t in [0, 1] inside every slab form one interval."""
+def _clip_meets(ay: int, ax: int, by: int, bx: int, y0: int, y1: int, x0: int,
+                x1: int) -> bool:
+    """Does the closed segment (ay, ax)-(by, bx) meet the closed box [y0, y1] x [x0, x1]
+    (all integers)? Liang-Barsky: the parameters t in [0, 1] inside every slab form one
+    interval; its ends are exact fractions (Fraction), compared exactly."""
     lo, hi = Fraction(0), Fraction(1)
     for start, delta, a, b in ((ay, by - ay, y0, y1), (ax, bx - ax, x0, x1)):
         if delta == 0:
             if not a <= start <= b:
                 return False
             continue
-        t0, t1 = (a - start) / delta, (b - start) / delta
+        t0, t1 = Fraction(a - start, delta), Fraction(b - start, delta)
         if t0 > t1:
             t0, t1 = t1, t0
         lo, hi = max(lo, t0), min(hi, t1)
@@ -50,12 +57,17 @@ def _clip_meets(ay: int, ax: int, by: int, bx: int, y0: Fraction, y1: Fraction, 
 @functools.lru_cache(maxsize=None)
 def footprint(dy: int, dx: int) -> tuple[tuple[int, int], ...]:
     """Offsets w (relative to the segment's start) whose closed unit square meets the segment
-    from (0, 0) to (dy, dx), both ends included: searched in the bounding box widened by one."""
-    half = Fraction(1, 2)
+    from (0, 0) to (dy, dx), both ends included: searched in the bounding box widened by one.
+    Doubled coordinates keep everything integral: centres at even values, square sides at odd.
+    A square far from the line (its centre more than a unit from it) cannot meet the segment,
+    which skips most of a long segment's box before the exact test."""
     out = []
+    norm = math.hypot(dy, dx)
     for wy in range(min(0, dy) - 1, max(0, dy) + 2):
         for wx in range(min(0, dx) - 1, max(0, dx) + 2):
-            if _clip_meets(0, 0, dy, dx, wy - half, wy + half, wx - half, wx + half):
+            if norm and abs(wy * dx - wx * dy) > 1.0 * norm:
+                continue  # distance from the line > 1 > half the square's diagonal
+            if _clip_meets(0, 0, 2 * dy, 2 * dx, 2 * wy - 1, 2 * wy + 1, 2 * wx - 1, 2 * wx + 1):
                 out.append((wy, wx))
     return tuple(out)
 
@@ -273,3 +285,69 @@ def test_api_flag_and_errors() -> None:
         actmap.actuation_map(occ, 3, (30, 10), name="x", line_of_sight="yes")
     with pytest.raises(RobotError, match="line_of_sight"):
         actmap.actuation_maps(occ, [("x", 3, (30, 10), 10, 1)])
+
+
+# ---- scenario files, report and picture -----------------------------------------------------
+
+
+def test_scenario_key(tmp_path) -> None:
+    text = (DATA / "scenarios" / "depot-los.yaml").read_text().replace(
+        "../maps/depot.yaml", str(DATA / "maps" / "depot.yaml"))
+    path = tmp_path / "s.yaml"
+    path.write_text(text)
+    scenario = load_scenario(path)
+    assert [r.line_of_sight for r in scenario.robots] == [False, False, True]
+    path.write_text(text.replace("line_of_sight: true", "line_of_sight: yes please"))
+    with pytest.raises(ScenarioError, match=r"s\.yaml: key 'robots\[2\]\.line_of_sight' must be "
+                                            r"true or false, got 'yes please'"):
+        load_scenario(path)
+    # Every shipped scenario but depot-los keeps the paper's disk (its results unchanged).
+    for shipped in sorted((DATA / "scenarios").glob("*.yaml")):
+        robots = load_scenario(shipped).robots
+        assert any(r.line_of_sight for r in robots) == (shipped.stem == "depot-los"), shipped
+
+
+def test_depot_planned_with_and_without_line_of_sight(tmp_path) -> None:
+    scenario = load_scenario(DATA / "scenarios" / "depot-los.yaml")
+    disk_scenario = dataclasses.replace(scenario, robots=tuple(
+        dataclasses.replace(r, line_of_sight=False) for r in scenario.robots))
+    los = plan_scenario(scenario, out_dir=tmp_path / "los")
+    disk = plan_scenario(disk_scenario, out_dir=tmp_path / "disk")
+    assert los.valid and disk.valid
+    # The disk reaches every goal (through the racks); its report has no line-of-sight section
+    # and no line_of_sight key per robot (reports of disk-only teams are as before).
+    assert disk.report["unfeasible_goals"] == []
+    assert "line_of_sight" not in disk.report
+    assert all("line_of_sight" not in r for r in disk.report["config"]["robots"])
+    section = json.loads((tmp_path / "los" / "report.json").read_text())["line_of_sight"]
+    assert section["robots"] == ["scanner"]
+    hidden = section["hidden_goals"]["scanner"]
+    assert hidden, "the racks hide some goals from the scanner"
+    # Each hidden goal is either handed to another robot or feasible for nobody.
+    assert set(hidden) == set(section["unfeasible"]) | set(section["handed_over"])
+    assert section["unfeasible"] and section["handed_over"]
+    assert set(section["unfeasible"]) == set(los.report["unfeasible_goals"])
+    assert not set(hidden) & set(los.report["assignment"]["scanner"])
+    for goal, robot in section["handed_over"].items():
+        assert goal in los.report["assignment"][robot] and robot != "scanner"
+    # The disk run gave the scanner some of the goals it cannot see.
+    assert set(hidden) & set(disk.report["assignment"]["scanner"])
+    # Independent check of a few hidden goals: no navigable pixel of the scanner within its
+    # reach sees the goal's centre (the Fraction reference).
+    index = [r.name for r in los.robots].index("scanner")
+    amap, robot = los.maps[index], los.robots[index]
+    occ = np.asarray(los.occupancy.occupied)
+    nav = np.asarray(amap.navigable)
+    for goal in hidden[:4]:
+        g = tuple(los.report["waypoints"][goal])
+        for dy, dx in disk_offsets(robot.actuation_radius):
+            p = (g[0] + dy, g[1] + dx)
+            if 0 <= p[0] < occ.shape[0] and 0 <= p[1] < occ.shape[1] and nav[p]:
+                assert not reference_sees(occ, p, g), (goal, p)
+    # map.png: the hidden goals are hollow squares in the scanner's colour, darkened.
+    picture = render_map(None, occ, los._layers())
+    colour = (np.array(robot_colour(index)) * 0.5).astype(np.uint8)
+    for goal in hidden:
+        r, c = los.report["waypoints"][goal]
+        np.testing.assert_array_equal(picture[r - 3, c], colour)
+    assert (tmp_path / "los" / "map.png").read_bytes() != (tmp_path / "disk" / "map.png").read_bytes()
