@@ -56,8 +56,21 @@ struct Span {
 class VisibilitySweep {
   public:
     VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
-        : rows_(rows), cols_(cols), occ_(occupied) {
+        : rows_(rows), cols_(cols), occ_(occupied),
+          row_count_(static_cast<std::size_t>(rows) * (cols + 1), 0),
+          col_count_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
         blocked_.reserve(16);
+        // Obstacles before each position of each row and column: a line stretch without any
+        // is skipped in O(1) (most stretches, even next to a wall).
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::int32_t o = occupied[static_cast<std::size_t>(r) * cols + c] != 0;
+                row_count_[static_cast<std::size_t>(r) * (cols + 1) + c + 1] =
+                    row_count_[static_cast<std::size_t>(r) * (cols + 1) + c] + o;
+                col_count_[static_cast<std::size_t>(c) * (rows + 1) + r + 1] =
+                    col_count_[static_cast<std::size_t>(c) * (rows + 1) + r] + o;
+            }
+        }
     }
 
     int rows() const { return rows_; }
@@ -275,7 +288,10 @@ class VisibilitySweep {
             const int vscan = std::min(u + 1, v_room);
             const int lo = sn > 0 ? base : base - vscan;
             const int hi = sn > 0 ? base + vscan : base;
-            for (int p = lo; p <= hi; ++p) {
+            const std::int32_t* count =
+                major_row ? row_count_.data() + static_cast<std::size_t>(line) * (cols_ + 1)
+                          : col_count_.data() + static_cast<std::size_t>(line) * (rows_ + 1);
+            for (int p = count[hi + 1] == count[lo] ? hi + 1 : lo; p <= hi; ++p) {
                 if (occ[p * pos_step] == 0) {
                     continue;
                 }
@@ -300,6 +316,8 @@ class VisibilitySweep {
     int rows_;
     int cols_;
     const std::uint8_t* occ_;
+    std::vector<std::int32_t> row_count_; // per row: cols + 1 prefix counts of obstacles
+    std::vector<std::int32_t> col_count_; // per column: rows + 1 prefix counts
     std::vector<Interval> blocked_;
 };
 

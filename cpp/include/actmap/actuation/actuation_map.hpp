@@ -11,6 +11,11 @@
 /// - cost (eq. 8): 1 + min{distance(p) : p in L, |p - g| <= a}, -1 outside A.
 /// All five are row-major arrays of the map's shape, computed in O(pixels * a) time and
 /// O(pixels) memory (exact EDT, one BFS, one disk min-filter).
+///
+/// With RobotModel::line_of_sight (and a > r; otherwise nothing changes) A and cost count only
+/// the p that see g (line_of_sight.hpp): the disk min-filter carries the pixel attaining each
+/// minimum, most pixels are settled by one O(1) or O(a) test of that pixel, the rest by an
+/// exact visibility sweep of their disk, O(a^2) each at worst.
 
 #include "actmap/actuation/robot_model.hpp"
 #include "actmap/grid/occupancy_view.hpp"

@@ -14,7 +14,8 @@
 /// - two k-neighbouring cells are connected when a pixel of L in one is a k-neighbour of a
 ///   pixel of L in the other;
 /// - from a cell it reaches (can actuate) every goal whose centre pixel lies within a of one of
-///   that cell's pixels of L;
+///   that cell's pixels of L; with RobotModel::line_of_sight, within a of one of that cell's
+///   pixels of L that also sees the centre (line_of_sight.hpp);
 /// - its start cell holds its start pixel;
 /// - estimated_cost[g] = ceil(AM(centre(g)) / s) (eq. 9), -1 when the centre lies outside A;
 /// - task_cost[g] = 1 + the fewest cell-graph steps from the start cell to a cell that reaches
@@ -25,6 +26,15 @@
 /// and every cell holding a pixel of L is connected to the start cell, because L is
 /// k-connected and k-neighbouring pixels lie in equal or k-neighbouring cells. So EC never
 /// calls a goal feasible that the generated task cannot achieve, nor the other way round.
+///
+/// Line of sight keeps the equivalence, with "within a" read as "within a and seen" on both
+/// sides. The actuation map gives the centre a cost iff some pixel p of L within a sees it
+/// (line_of_sight_min_filter: the certificate and the sweep both only ever accept a seeing p,
+/// and the sweep visits every seen pixel unless it stops at the disk lower bound, which is then
+/// attained); the reach relation holds (cell of p, g) for exactly those p, computed from the
+/// goal centre by the same visibility sweep (symmetric: the segment is the same). The
+/// connectivity half of the argument does not involve the reach and is unchanged. When
+/// a <= r both rules are the disk's (Body lemma), and the disk code runs.
 
 #include "actmap/actuation/actuation_map.hpp"
 #include "actmap/actuation/robot_cells.hpp"
