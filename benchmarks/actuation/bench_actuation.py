@@ -4,11 +4,14 @@ Compares actmap.actuation_map with a straightforward numpy/scipy implementation
 (scipy.ndimage.distance_transform_edt, scipy.ndimage.label, a vectorised frontier BFS, and
 scipy.ndimage.minimum_filter with a disk footprint) on the same map in the same run, checks that
 both agree exactly, and measures time and peak memory (max RSS of a fresh subprocess per size)
-up to 8000 x 8000 px. Writes the table into benchmarks/README.md between the markers
-<!-- actuation:begin --> and <!-- actuation:end -->.
+up to 8000 x 8000 px. Line of sight (issue 10) is measured on the same maps: the paper's robot
+(actuation radius = radius, where line of sight provably changes nothing) and a long-reach robot
+(body radius --los-body, actuation radius --radius), each against its own disk version, plus
+the growth with the actuation radius on the 1000 px map. Writes the tables into
+benchmarks/README.md between the markers <!-- actuation:begin --> and <!-- actuation:end -->.
 
 Usage: python benchmarks/actuation/bench_actuation.py [--sizes 1000 2000 4000 8000]
-       [--radius 25] [--repeat 7] [--no-write]
+       [--radius 25] [--los-body 5] [--los-radii 12 25 50] [--repeat 7] [--no-write]
 """
 
 from __future__ import annotations
@@ -140,6 +143,27 @@ def timed(fn, repeat: int) -> tuple[float, object]:
     return float(np.median(times)), out
 
 
+def measure_line_of_sight(size: int, body: int, radius: int, repeat: int) -> dict:
+    """A robot of body radius ``body`` reaching ``radius``: disk and line of sight, same run.
+    Line of sight must keep free, navigable, distance and only ever remove actuated pixels."""
+    import actmap
+
+    occ = building(size, size)
+    start = start_pixel(occ, body)
+    disk_s, disk = timed(lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius),
+                         repeat)
+    los_s, los = timed(lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius,
+                                                    line_of_sight=True), repeat)
+    for key in ("free", "navigable", "distance"):
+        if not np.array_equal(getattr(los, key), getattr(disk, key)):
+            raise SystemExit(f"line of sight changed '{key}' at {size} px")
+    seen, near = np.asarray(los.actuation), np.asarray(disk.actuation)
+    if np.any(seen & ~near) or np.any(np.asarray(los.cost)[seen] < np.asarray(disk.cost)[seen]):
+        raise SystemExit(f"line of sight reached beyond the disk at {size} px")
+    return {"size": size, "body": body, "radius": radius, "disk_s": disk_s, "los_s": los_s,
+            "disk_px": int(near.sum()), "los_px": int(seen.sum())}
+
+
 def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
     """One size, in this process (run it in a fresh subprocess for a clean max RSS)."""
     import actmap
@@ -156,12 +180,18 @@ def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
     rss_after = status_kib("VmHWM") * 1024
     del am
     ours, am = timed(lambda: actmap.actuation_map(occ, radius, start), repeat)
+    # Line of sight for the same robot: its reach stays within its body, nothing to cut.
+    los_s, los = timed(lambda: actmap.actuation_map(occ, radius, start, line_of_sight=True),
+                       repeat)
+    if not np.array_equal(los.cost, am.cost):
+        raise SystemExit(f"line of sight changed a reach within the body at {size} px")
     row = {
         "size": size,
         "radius": radius,
         "pixels": size * size,
         "navigable": int(am.navigable_count),
         "actmap_s": ours,
+        "los_same_s": los_s,
         "generate_s": gen,
         "rss_before": rss_before,
         "rss_peak": rss_after,
@@ -173,6 +203,35 @@ def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
                 raise SystemExit(f"mismatch with the scipy reference in '{key}' at {size} px")
         row["scipy_s"] = theirs
     return row
+
+
+def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict]) -> str:
+    lines = [
+        "",
+        "### Line of sight (issue 10)",
+        "",
+        "Same maps and starts; median wall time, disk and line of sight in the same process.",
+        "Algorithm (`cpp/src/actuation/actuation_map.cpp`, `visibility_sweep.hpp`): the disk",
+        "min-filter over keys that carry the pixel attaining each minimum; a pixel whose minimum",
+        "is seen (O(1) box test, else one exact walk) is settled, the others get an exact octant",
+        "sweep of their disk (slope intervals in integers, stopping at the disk minimum). Both",
+        "runs are checked: line of sight keeps free, navigable and distance, and never reaches",
+        "beyond the disk.",
+        "",
+        "| map (px) | robot (body / reach px) | disk | line of sight | ratio | actuated px (disk -> seen) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['size']} x {r['size']} | {r['radius']} / {r['radius']} | "
+            f"{r['actmap_s'] * 1e3:.1f} ms | {r['los_same_s'] * 1e3:.1f} ms | "
+            f"{r['los_same_s'] / r['actmap_s']:.2f}x | unchanged (reach within the body) |")
+    for r in long_rows + scaling:
+        lines.append(
+            f"| {r['size']} x {r['size']} | {r['body']} / {r['radius']} | "
+            f"{r['disk_s'] * 1e3:.1f} ms | {r['los_s'] * 1e3:.1f} ms | "
+            f"{r['los_s'] / r['disk_s']:.1f}x | {r['disk_px']:,} -> {r['los_px']:,} |")
+    return "\n".join(lines)
 
 
 def table(rows: list[dict], command: str) -> str:
@@ -212,43 +271,48 @@ def main() -> None:
     parser.add_argument("--radius", type=int, default=25)
     parser.add_argument("--repeat", type=int, default=7)
     parser.add_argument("--compare-up-to", type=int, default=2000)
+    parser.add_argument("--los-body", type=int, default=5)
+    parser.add_argument("--los-radii", type=int, nargs="*", default=[12, 50])
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument("--child", type=int, help=argparse.SUPPRESS)
+    parser.add_argument("--child-los", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         row = measure(args.child, args.radius, args.repeat, args.child <= args.compare_up_to)
         print(json.dumps(row))
         return
-    rows = []
+    if args.child_los:
+        print(json.dumps(measure_line_of_sight(args.child_los, args.los_body, args.radius,
+                                               args.repeat)))
+        return
+
+    def child(flag: str, size: int, radius: int, repeat: int) -> dict:
+        out = subprocess.run(
+            [sys.executable, __file__, flag, str(size), "--radius", str(radius), "--repeat",
+             str(repeat), "--compare-up-to", str(args.compare_up_to), "--los-body",
+             str(args.los_body)],
+            check=True, capture_output=True, text=True,
+        )
+        return json.loads(out.stdout.strip().splitlines()[-1])
+
+    rows, long_rows, scaling = [], [], []
     for size in args.sizes:
         repeat = args.repeat if size <= 2000 else 3
-        out = subprocess.run(
-            [
-                sys.executable,
-                __file__,
-                "--child",
-                str(size),
-                "--radius",
-                str(args.radius),
-                "--repeat",
-                str(repeat),
-                "--compare-up-to",
-                str(args.compare_up_to),
-            ],
-            check=True,
-            capture_output=True,
-            text=True,
-        )
-        row = json.loads(out.stdout.strip().splitlines()[-1])
+        row = child("--child", size, args.radius, repeat)
         rows.append(row)
+        long_rows.append(child("--child-los", size, args.radius, repeat))
+        print(f"{size} x {size}: line of sight {long_rows[-1]['los_s'] * 1e3:.1f} ms vs disk "
+              f"{long_rows[-1]['disk_s'] * 1e3:.1f} ms (body {args.los_body} px)", flush=True)
         print(
             f"{size} x {size}: actmap {row['actmap_s'] * 1e3:.1f} ms"
             + (f", scipy {row['scipy_s'] * 1e3:.0f} ms" if "scipy_s" in row else "")
             + f", extra peak RSS {(row['rss_peak'] - row['rss_before']) / 2**20:.0f} MiB",
             flush=True,
         )
+    for radius in args.los_radii:
+        scaling.append(child("--child-los", args.sizes[0], radius, args.repeat))
     command = "python benchmarks/actuation/bench_actuation.py " + " ".join(sys.argv[1:])
-    section = table(rows, command.strip())
+    section = table(rows, command.strip()) + "\n" + los_table(rows, long_rows, scaling)
     print(section)
     if not args.no_write:
         write_section(README, "actuation", section)
