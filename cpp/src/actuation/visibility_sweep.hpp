@@ -79,12 +79,13 @@ class VisibilitySweep {
         return occ_[static_cast<std::size_t>(r) * cols_ + c] != 0;
     }
 
-    /// Calls visit(span) for every stretch of pixels within `radius` of (row, col) that the
-    /// viewer sees (its own pixel first, as a one-pixel span); the spans may contain obstacle
-    /// pixels only where the visitor must ignore them anyway (they are never seen, see above:
-    /// the visitor reads values that are "absent" there). visit returns true to stop; sweep
-    /// returns true when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius.
-    /// A viewer on an obstacle sees nothing.
+    /// Calls visit(span) for the stretches of pixels within `radius` of (row, col) whose
+    /// segment to the viewer meets no obstacle square other than, possibly, the target's own
+    /// (its own pixel first, as a one-pixel span). So a stretch holds every seen pixel and, in
+    /// addition, obstacle pixels (never seen: their own square blocks), which visitors skip
+    /// because they look only at pixels of L. visit returns true to stop; sweep returns true
+    /// when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius. A viewer on
+    /// an obstacle sees nothing.
     template <typename Visit>
     bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit) {
         if (occupied(row, col)) {
