@@ -1,38 +1,40 @@
 #pragma once
-// Exact visibility from one pixel within a radius, by octant sweeps over slope intervals: the
-// engine behind line of sight in the actuation map (cost) and the waypoint grid (reach). The
-// rule and the (Box)/(Body) lemmas are in actmap/actuation/line_of_sight.hpp.
+// Exact visibility from one pixel within a radius, by half-plane sweeps over slope intervals:
+// the engine behind line of sight in the actuation map (cost) and the waypoint grid (reach).
+// The rule and the (Box)/(Body) lemmas are in actmap/actuation/line_of_sight.hpp.
 //
 // Why this algorithm. Line of sight is exact and per viewer, and the cost of q is a minimum
-// over the navigable pixels q sees, so the work is organised around the viewer q (the
-// "seer" side is not prunable to L's boundary: in an open room with the start far to the left,
-// the best seer of a pixel just right of L lies on the rim of q's disk, inside L). Per viewer,
-// the disk is cut into 8 octants and swept row by row outward (the disk min-filter cuts it into
-// rows too). A row holds the pixels at one major-axis distance u; what blocks them is a union
-// of closed slope intervals, one per obstacle run of the rows before. The sweep keeps that
-// union as a short sorted list of exact rationals and hands the visible stretches of each row
+// over the navigable pixels q sees, so the work is organised around the viewer q (the "seer"
+// side is not prunable to L's boundary: in an open room with the start far to the left, the
+// best seer of a pixel just right of L lies on the rim of q's disk, inside L; a test pins it).
+// Per viewer, the disk is cut into 4 quarter-planes, one per direction of the major axis
+// (|v| <= u), and each is swept line by line outward (the disk min-filter cuts the disk into
+// rows too). A line holds the pixels at one major-axis distance u; what blocks them is a union
+// of closed slope intervals, one per obstacle run of the lines before. The sweep keeps that
+// union as a short sorted list of exact rationals and hands the visible stretches of each line
 // (contiguous pixels) to a visitor, which scans them (a min, a mark) and may stop the sweep.
 // Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
-// an octant stops as soon as its whole slope range is blocked (behind a wall nothing is
+// a quarter stops as soon as its whole slope range is blocked (behind a wall nothing is
 // touched). Callers skip the viewers that provably need no sweep (see actuation_map.cpp).
 //
-// Octant geometry. In octant coordinates a target is (u, v) with u >= 1 the major-axis offset
-// and 0 <= v <= u the minor one; eight sign/axis choices cover every offset but (0, 0) (axes
-// and diagonals twice, harmless for a min or a mark). The segment from (0, 0) to (u, v) is
-// x = s * y with slope s = v / u in [0, 1], y in [0, u]. In doubled coordinates an obstacle
-// (ou, ov) is the square [2ou - 1, 2ou + 1] x [2ov - 1, 2ov + 1]. Cases:
-// - ou >= 1 and the target's u > ou: the segment crosses the square's whole depth range, so it
-//   meets the square iff the ray of slope s does: s in the closed interval
-//   [lo, hi], lo = (2ov - 1) / (2ou + 1) if 2ov - 1 >= 0 else (2ov - 1) / (2ou - 1),
-//   hi = (2ov + 1) / (2ou - 1) (ov >= 0 here). A run ov = v1..v2 of one row blocks the union
-//   [lo(v1), hi(v2)] (consecutive intervals overlap: hi(v) >= lo(v + 1)). Only 0 <= ov <=
-//   ou + 1 can reach slopes in [0, 1] (ov = -1 gives hi < 0, ov >= ou + 2 gives lo > 1).
-// - same row, u = ou: the segment's part y in [u - 1/2, u] spans x in [v - v/(2u), v], which
-//   meets only the target's own square, and the square of (u, v - 1) exactly when v = u (the
-//   corner (u - 1/2, u - 1/2)): the diagonal corner rule.
-// - ou = 0 (the viewer's own row): y in [0, 1/2] spans x in [0, s/2], which meets (0, 1)'s
-//   square only at s = 1 (a corner again): the interval [1, 1].
-// - rows ou > u lie beyond the segment.
+// Geometry. In quarter coordinates a target is (u, v) with u >= 1 the major-axis offset and
+// -u <= v <= u the minor one; the four quarters cover every offset but (0, 0) (the diagonals
+// twice, harmless for a min or a mark). The segment from (0, 0) to (u, v) is x = s * y with
+// slope s = v / u in [-1, 1], y in [0, u]. In doubled coordinates an obstacle (ou, ov) is the
+// square [2ou - 1, 2ou + 1] x [2ov - 1, 2ov + 1]. Cases:
+// - ou >= 1 and the target's u > ou: the segment crosses the square's whole depth range
+//   y in [ou - 1/2, ou + 1/2], so it meets the square iff the ray of slope s does: for a given
+//   y, s in [(ov - 1/2) / y, (ov + 1/2) / y]; over the depth range (connected) the closed
+//   interval [lo, hi], lo = (2ov - 1) / (2ou + 1) if 2ov - 1 >= 0 else (2ov - 1) / (2ou - 1),
+//   hi = (2ov + 1) / (2ou - 1) if 2ov + 1 >= 0 else (2ov + 1) / (2ou + 1). A run ov = v1..v2
+//   of one line blocks the union [lo(v1), hi(v2)] (consecutive intervals overlap,
+//   hi(v) >= lo(v + 1), in all three sign cases). Only |ov| <= ou + 1 reach [-1, 1].
+// - same line, u = ou: the segment's part y in [u - 1/2, u] spans x between v - v/(2u) and v,
+//   which meets only the target's own square, and the square of (u, v -+ 1) exactly when
+//   v = +-u (the corner (u - 1/2, +-(u - 1/2))): the diagonal corner rule.
+// - ou = 0 (the viewer's own line): y in [0, 1/2] spans x between 0 and s/2, which meets
+//   (0, +-1)'s square only at s = +-1 (a corner again): the intervals [1, 1] and [-1, -1].
+// - lines ou > u lie beyond the segment.
 
 #include <algorithm>
 #include <cstdint>
@@ -94,8 +96,8 @@ class VisibilitySweep {
         if (visit(Span{true, row, col, col})) {
             return true;
         }
-        for (int octant = 0; octant < 8; ++octant) {
-            if (sweep_octant(row, col, radius, half, octant, visit)) {
+        for (int side = 0; side < 4; ++side) {
+            if (sweep_half(row, col, radius, half, side, visit)) {
                 return true;
             }
         }
@@ -103,7 +105,7 @@ class VisibilitySweep {
     }
 
     /// Does (r0, c0) see (r1, c1)? One exact walk along the segment's major axis, O(|dr| + |dc|):
-    /// in octant form (0, 0) -> (u, v), 0 <= v <= u, line i's part of the segment,
+    /// in the form (0, 0) -> (u, v), 0 <= v <= u, line i's part of the segment,
     /// y in [i - 1/2, i + 1/2] clipped to [0, u], spans x in [v(2i - 1)/(2u), v(2i + 1)/(2u)]
     /// (clipped likewise), so it meets the squares of minor indices
     /// ceil((v(2i - 1) - u) / (2u)) .. floor((v(2i + 1) + u) / (2u)) (0 at i = 0, v at i = u).
@@ -172,6 +174,9 @@ class VisibilitySweep {
                 if (rem >= value.d) {
                     rem -= value.d;
                     ++f;
+                } else if (rem < 0) {
+                    rem += value.d;
+                    --f;
                 }
             }
         }
@@ -208,9 +213,12 @@ class VisibilitySweep {
 
     // An obstacle run v1..v2 of line ou blocks [lo(v1), hi(v2)] for the lines from ou + 1 on.
     void block_run(int ou, int v1, int v2) {
-        End lo{v1 >= 1 ? Frac{2LL * v1 - 1, 2LL * ou + 1} : Frac{2LL * v1 - 1, 2LL * ou - 1},
-               v1 < 1, 0, 0};
-        End hi{Frac{2LL * v2 + 1, 2LL * ou - 1}, 2LL * v2 + 1 >= 2LL * ou - 1, 0, 0};
+        const Frac lo_value = 2LL * v1 - 1 >= 0 ? Frac{2LL * v1 - 1, 2LL * ou + 1}
+                                                : Frac{2LL * v1 - 1, 2LL * ou - 1};
+        const Frac hi_value = 2LL * v2 + 1 >= 0 ? Frac{2LL * v2 + 1, 2LL * ou - 1}
+                                                : Frac{2LL * v2 + 1, 2LL * ou + 1};
+        End lo{lo_value, lo_value.n <= -lo_value.d, 0, 0}; // <= -1: blocks from v = -u
+        End hi{hi_value, hi_value.n >= hi_value.d, 0, 0};  // >= 1: blocks up to v = u
         lo.start(ou + 1);
         hi.start(ou + 1);
         block(lo, hi);
@@ -221,25 +229,33 @@ class VisibilitySweep {
     }
 
     template <typename Visit>
-    bool sweep_octant(int row, int col, int radius, const std::vector<int>& half, int octant,
-                      Visit& visit) {
-        const bool major_row = octant < 4;      // u runs along image rows (lines are rows)
-        const int sm = (octant & 1) ? -1 : 1;   // sign of the major offset
-        const int sn = (octant & 2) ? -1 : 1;   // sign of the minor offset
+    bool sweep_half(int row, int col, int radius, const std::vector<int>& half, int side,
+                    Visit& visit) {
+        const bool major_row = side < 2;         // u runs along image rows (lines are rows)
+        const int sm = (side & 1) ? -1 : 1;      // sign of the major offset
         const int line0 = major_row ? row : col; // the viewer's line index
         const int base = major_row ? col : row;  // the viewer's position along lines
         const int n_lines = major_row ? rows_ : cols_;
         const int length = major_row ? cols_ : rows_;
         const std::ptrdiff_t line_step = major_row ? cols_ : 1;
         const std::ptrdiff_t pos_step = major_row ? 1 : cols_;
-        // Along a line, v >= 0 maps to position base + sn * v, which must stay in the image.
-        const int v_room = sn > 0 ? length - 1 - base : base;
+        // Along a line, v maps to position base + v, which must stay in the image.
+        const int room_pos = length - 1 - base;
+        const int room_neg = base;
+        const std::int32_t* count_base = major_row ? row_count_.data() : col_count_.data();
+        const std::size_t count_len = static_cast<std::size_t>(length) + 1;
         blocked_.clear();
-        // The viewer's own line: (0, 1) blocks the diagonal s = 1 by its corner.
-        if (v_room >= 1 && occ_[line0 * line_step + (base + sn) * pos_step] != 0) {
+        // The viewer's own line: (0, +-1) block the diagonals s = +-1 by their corners.
+        const std::uint8_t* own = occ_ + line0 * line_step;
+        if (room_pos >= 1 && own[(base + 1) * pos_step] != 0) {
             End one{Frac{1, 1}, false, 0, 0};
             one.start(1);
             block(one, End{Frac{1, 1}, true, 0, 0});
+        }
+        if (room_neg >= 1 && own[(base - 1) * pos_step] != 0) {
+            End minus{Frac{-1, 1}, false, 0, 0};
+            minus.start(1);
+            block(End{Frac{-1, 1}, true, 0, 0}, minus);
         }
         for (int u = 1; u <= radius; ++u) {
             const int line = line0 + sm * u;
@@ -247,35 +263,40 @@ class VisibilitySweep {
                 return false;
             }
             const std::uint8_t* occ = occ_ + line * line_step; // position p at occ[p * pos_step]
-            const int vmax = std::min({u, half[u], v_room});
-            // Visible v: [0, vmax] minus the blocked intervals, minus the diagonal corner rule.
-            int v = 0;
+            const int vpos = std::min({u, half[u], room_pos});
+            const int vneg = std::min({u, half[u], room_neg});
+            // (u, +-(u - 1)) touch the diagonal targets (u, +-u) at a corner.
+            const bool diag_pos = vpos == u && occ[(base + u - 1) * pos_step] != 0;
+            const bool diag_neg = vneg == u && occ[(base - u + 1) * pos_step] != 0;
             auto emit = [&](int v0, int v1) {
+                if (diag_neg && v0 == -u) {
+                    ++v0; // only the row's first pixel can be -u
+                }
+                if (diag_pos && v1 == u) {
+                    --v1; // only the row's last pixel can be u
+                }
                 if (v0 > v1) {
                     return false;
                 }
-                const int p0 = base + sn * v0;
-                const int p1 = base + sn * v1;
-                return visit(Span{major_row, line, std::min(p0, p1), std::max(p0, p1)});
+                return visit(Span{major_row, line, base + v0, base + v1});
             };
-            const bool diagonal_blocked =
-                vmax == u && occ[(base + sn * (u - 1)) * pos_step] != 0; // corner of (u, u)
+            // Visible v: [-vneg, vpos] minus the blocked intervals (sorted by slope).
+            int v = -vneg;
             for (const auto& iv : blocked_) {
-                if (v > vmax) {
+                if (v > vpos) {
                     break;
                 }
-                const std::int64_t b0 = iv.lo.open ? 0 : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
+                const std::int64_t b0 = iv.lo.open ? -u : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
                 const std::int64_t b1 = iv.hi.open ? u : iv.hi.f;
                 if (b0 > b1 || b1 < v) {
                     continue;
                 }
-                const int end = static_cast<int>(std::min<std::int64_t>(b0 - 1, vmax));
-                if (emit(v, diagonal_blocked && end == u ? end - 1 : end)) {
+                if (emit(v, static_cast<int>(std::min<std::int64_t>(b0 - 1, vpos)))) {
                     return true;
                 }
                 v = static_cast<int>(std::max<std::int64_t>(v, b1 + 1));
             }
-            if (v <= vmax && emit(v, diagonal_blocked ? vmax - 1 : vmax)) {
+            if (v <= vpos && emit(v, vpos)) {
                 return true;
             }
             if (u == radius) {
@@ -285,13 +306,10 @@ class VisibilitySweep {
                 iv.lo.step();
                 iv.hi.step();
             }
-            // This line's obstacle runs with 0 <= v <= u + 1 block the lines beyond.
-            const int vscan = std::min(u + 1, v_room);
-            const int lo = sn > 0 ? base : base - vscan;
-            const int hi = sn > 0 ? base + vscan : base;
-            const std::int32_t* count =
-                major_row ? row_count_.data() + static_cast<std::size_t>(line) * (cols_ + 1)
-                          : col_count_.data() + static_cast<std::size_t>(line) * (rows_ + 1);
+            // This line's obstacle runs with |v| <= u + 1 block the lines beyond.
+            const int lo = base - std::min(u + 1, room_neg);
+            const int hi = base + std::min(u + 1, room_pos);
+            const std::int32_t* count = count_base + static_cast<std::size_t>(line) * count_len;
             for (int p = count[hi + 1] == count[lo] ? hi + 1 : lo; p <= hi; ++p) {
                 if (occ[p * pos_step] == 0) {
                     continue;
@@ -300,12 +318,7 @@ class VisibilitySweep {
                 while (p + 1 <= hi && occ[(p + 1) * pos_step] != 0) {
                     ++p;
                 }
-                int v1 = sn * (start - base);
-                int v2 = sn * (p - base);
-                if (v1 > v2) {
-                    std::swap(v1, v2);
-                }
-                block_run(u, v1, v2);
+                block_run(u, start - base, p - base);
             }
             if (fully_blocked()) {
                 return false;
