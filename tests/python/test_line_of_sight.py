@@ -350,4 +350,5 @@ def test_depot_planned_with_and_without_line_of_sight(tmp_path) -> None:
     for goal in hidden:
         r, c = los.report["waypoints"][goal]
         np.testing.assert_array_equal(picture[r - 3, c], colour)
-    assert (tmp_path / "los" / "map.png").read_bytes() != (tmp_path / "disk" / "map.png").read_bytes()
+    pictures = [(tmp_path / run / "map.png").read_bytes() for run in ("los", "disk")]
+    assert pictures[0] != pictures[1]

@@ -85,16 +85,20 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
 } // namespace
 
 // Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
-// when none. The disk min-filter over keys (distance << 32 | pixel index) gives, per q, the
-// same minimum without the visibility condition, a lower bound, and a pixel p* attaining it.
+// when none. The disk min-filter over keys that carry the pixel attaining the minimum (see
+// the packing below) gives, per q, the same minimum without the visibility condition, a lower
+// bound, and a pixel p* attaining it.
 // Settled without a sweep (each exact):
 // - no key: nothing of L lies within a, so nothing is seen either;
 // - q an obstacle: q's own square meets every segment from q, nothing sees it;
 // - p* sees q (no obstacle in their bounding box, by (Box); else one exact walk along the
 //   segment, VisibilitySweep::sees): p* attains the bound.
-// The others are swept (visibility_sweep.hpp), stopping as soon as the bound is reached. On
-// building maps the certificate settles most pixels (benchmarks/README.md); the sweeps are the
-// pixels whose disk minimum lies behind a wall or a pillar.
+// The others are swept (visibility_sweep.hpp), stopping as soon as the bound is reached.
+// Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
+// most), plus O(a^2) per swept pixel, so O(pixels * a^2) in the worst case (every minimum
+// hidden, e.g. noise). On the benchmark's building map (a = 25) the certificate settles all
+// but 4.5 % of the pixels: those whose disk minimum lies behind a wall or a pillar, where the
+// answer really differs from the disk's and no cheaper exact bound is known here.
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys) {
@@ -210,7 +214,8 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             std::int32_t best = inf;
             sweep.sweep(r, c, R, half, [&](const detail::Span& s) {
                 if (s.along_row) {
-                    const std::int32_t* line = val.data() + static_cast<std::size_t>(s.fixed) * cols;
+                    const std::int32_t* line =
+                        val.data() + static_cast<std::size_t>(s.fixed) * cols;
                     for (int i = s.lo; i <= s.hi; ++i) {
                         best = std::min(best, line[i]);
                     }

@@ -127,7 +127,8 @@ class VisibilitySweep {
         }
         const std::int64_t two_u = 2LL * u;
         for (int i = 0; i <= u; ++i) {
-            const std::int64_t jmin = i == 0 ? 0 : ceil_div(std::int64_t{v} * (2 * i - 1) - u, two_u);
+            const std::int64_t jmin =
+                i == 0 ? 0 : ceil_div(std::int64_t{v} * (2 * i - 1) - u, two_u);
             const std::int64_t jmax =
                 i == u ? v : floor_div(std::int64_t{v} * (2 * i + 1) + u, two_u);
             const std::uint8_t* line = occ_ + (line0 + su * i) * line_step;
