@@ -158,8 +158,9 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             }
             const int tr = (key >> shift) & (m - 1);
             const int tc = key & (m - 1);
-            return {key >> (2 * shift), r - R + (((tr - (r - R)) % m + m) % m),
-                    c - R + (((tc - (c - R)) % m + m) % m)};
+            // m is a power of two: & (m - 1) is the residue, negative differences included.
+            return {key >> (2 * shift), r - R + ((tr - (r - R)) & (m - 1)),
+                    c - R + ((tc - (c - R)) & (m - 1))};
         }
         const std::int64_t key = keys64[q];
         if (key < 0) {

@@ -125,18 +125,38 @@ class VisibilitySweep {
         if (u == 0) {
             return !occupied(r0, c0);
         }
+        // jmin(i) = ceil((v(2i - 1) - u) / 2u) and jmax(i) = floor((v(2i + 1) + u) / 2u):
+        // both numerators grow by 2v <= 2u per line, so quotient and remainder step without a
+        // division (one carry at most).
         const std::int64_t two_u = 2LL * u;
+        std::int64_t lo_num = std::int64_t{v} - u; // numerator of jmin at i = 1
+        std::int64_t lo_q = floor_div(lo_num, two_u);
+        std::int64_t lo_r = lo_num - lo_q * two_u;
+        std::int64_t hi_num = std::int64_t{v} + u; // numerator of jmax at i = 0
+        std::int64_t hi_q = floor_div(hi_num, two_u);
+        std::int64_t hi_r = hi_num - hi_q * two_u;
+        const std::int64_t step = 2LL * v;
         for (int i = 0; i <= u; ++i) {
-            const std::int64_t jmin =
-                i == 0 ? 0 : ceil_div(std::int64_t{v} * (2 * i - 1) - u, two_u);
-            const std::int64_t jmax =
-                i == u ? v : floor_div(std::int64_t{v} * (2 * i + 1) + u, two_u);
+            const std::int64_t jmin = i == 0 ? 0 : lo_q + (lo_r > 0 ? 1 : 0);
+            const std::int64_t jmax = i == u ? v : hi_q;
             const std::uint8_t* line = occ_ + (line0 + su * i) * line_step;
             for (std::int64_t j = jmin; j <= jmax; ++j) {
                 const std::int64_t pos = base + sv * j;
                 if (pos >= 0 && pos < length && line[pos * pos_step] != 0) {
                     return false;
                 }
+            }
+            if (i >= 1) {
+                lo_r += step;
+                if (lo_r >= two_u) {
+                    lo_r -= two_u;
+                    ++lo_q;
+                }
+            }
+            hi_r += step;
+            if (hi_r >= two_u) {
+                hi_r -= two_u;
+                ++hi_q;
             }
         }
         return true;
