@@ -25,7 +25,7 @@ using actuation::WaypointGrid;
 
 // A robot from Python values, each checked (type and 32-bit range) with the robot's name.
 RobotModel make_robot(py::handle name, py::handle radius, py::handle start,
-                      py::handle actuation_radius) {
+                      py::handle actuation_radius, py::handle line_of_sight) {
     if (!py::isinstance<py::str>(name)) {
         throw RobotError("robot name must be a string, got " + short_repr(name));
     }
@@ -33,6 +33,11 @@ RobotModel make_robot(py::handle name, py::handle radius, py::handle start,
     robot.name = name.cast<std::string>();
     const std::string who = "robot '" + robot.name + "': ";
     robot.radius = checked_int<RobotError>(radius, who + "radius");
+    if (!py::isinstance<py::bool_>(line_of_sight)) {
+        throw RobotError(who + "line_of_sight must be True or False, got " +
+                         short_repr(line_of_sight));
+    }
+    robot.line_of_sight = line_of_sight.cast<bool>();
     if (!py::isinstance<py::sequence>(start) || py::isinstance<py::str>(start) ||
         py::len(start) != 2) {
         throw RobotError(who + "start must be a (row, col) pair, got " + short_repr(start));
@@ -125,6 +130,9 @@ void bind_actuation(py::module_& m) {
         .def_property_readonly(
             "actuation_radius",
             [](const ActuationMap& a) { return a.robot().effective_actuation_radius(); })
+        .def_property_readonly(
+            "line_of_sight", [](const ActuationMap& a) { return a.robot().line_of_sight; },
+            "True when the reach is cut by line of sight (walls block it).")
         .def_property_readonly("start",
                                [](const ActuationMap& a) {
                                    return py::make_tuple(a.robot().start_row, a.robot().start_col);
@@ -145,8 +153,9 @@ void bind_actuation(py::module_& m) {
     m.def(
         "actuation_map",
         [](py::handle occupied, py::handle radius, py::handle start, py::handle actuation_radius,
-           py::handle connectivity, py::handle name) {
-            const RobotModel robot = make_robot(name, radius, start, actuation_radius);
+           py::handle connectivity, py::handle name, py::handle line_of_sight) {
+            const RobotModel robot =
+                make_robot(name, radius, start, actuation_radius, line_of_sight);
             const BoolGrid g = checked_bool_grid(occupied, "robot '" + robot.name + "': occupied");
             const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
@@ -154,7 +163,7 @@ void bind_actuation(py::module_& m) {
         },
         py::arg("occupied"), py::arg("radius"), py::arg("start"),
         py::arg("actuation_radius") = py::none(), py::arg("connectivity") = 8,
-        py::arg("name") = "robot");
+        py::arg("name") = "robot", py::arg("line_of_sight") = false);
 
     m.def(
         "actuation_maps",
@@ -162,18 +171,18 @@ void bind_actuation(py::module_& m) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
             if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
                 throw RobotError("actuation_maps: robots must be a sequence of (name, radius, "
-                                 "start, actuation_radius) tuples, got " +
+                                 "start, actuation_radius, line_of_sight) tuples, got " +
                                  short_repr(robots));
             }
             std::vector<RobotModel> models;
             for (const py::handle entry : robots) {
-                if (!py::isinstance<py::tuple>(entry) || py::len(entry) != 4) {
+                if (!py::isinstance<py::tuple>(entry) || py::len(entry) != 5) {
                     throw RobotError("actuation_maps: expected a (name, radius, start, "
-                                     "actuation_radius) tuple, got " +
+                                     "actuation_radius, line_of_sight) tuple, got " +
                                      short_repr(entry));
                 }
                 const auto t = py::reinterpret_borrow<py::tuple>(entry);
-                models.push_back(make_robot(t[0], t[1], t[2], t[3]));
+                models.push_back(make_robot(t[0], t[1], t[2], t[3], t[4]));
             }
             const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;

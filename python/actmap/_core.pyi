@@ -109,6 +109,11 @@ class ActuationMap:
         C_free (eq. 2): pixels whose body disk holds no obstacle.
         """
     @property
+    def line_of_sight(self) -> bool:
+        """
+        True when the reach is cut by line of sight (walls block it).
+        """
+    @property
     def name(self) -> str:
         ...
     @property
@@ -304,7 +309,7 @@ class SearchResult:
     @property
     def status(self) -> str:
         ...
-def actuation_map(occupied: typing.Any, radius: typing.Any, start: typing.Any, actuation_radius: typing.Any = None, connectivity: typing.Any = 8, name: typing.Any = 'robot') -> ActuationMap:
+def actuation_map(occupied: typing.Any, radius: typing.Any, start: typing.Any, actuation_radius: typing.Any = None, connectivity: typing.Any = 8, name: typing.Any = 'robot', line_of_sight: typing.Any = False) -> ActuationMap:
     ...
 def actuation_maps(occupied: typing.Any, robots: typing.Any, connectivity: typing.Any = 8) -> list[ActuationMap]:
     ...

@@ -10,6 +10,7 @@ The format (pinned: outside tools write such files; further keys are allowed and
       - name: r1
         radius: 0.6                 # metres
         actuation_radius: 0.6       # metres, optional, default = radius
+        line_of_sight: false        # optional: true = the reach stops at walls (default: disk)
         start: [10.0, 15.0]         # x, y in metres, world frame (ROS: origin = lower-left pixel)
         speed: 0.5                  # m/s, optional, default 0.5 (the timed schedule)
         actuation_time: 1.0         # seconds per actuated goal, optional, default 1.0
@@ -70,16 +71,19 @@ class RobotSpec:
     start: tuple[float, float]
     speed: float = 0.5  # m/s
     actuation_time: float = 1.0  # seconds per actuated goal
+    line_of_sight: bool = False
 
 
 @dataclass(frozen=True)
 class PixelRobot:
-    """A robot on a loaded map: radii in pixels, start as a (row, col) pixel."""
+    """A robot on a loaded map: radii in pixels, start as a (row, col) pixel, and whether its
+    reach stops at walls (``line_of_sight``)."""
 
     name: str
     radius: int
     actuation_radius: int
     start: tuple[int, int]
+    line_of_sight: bool = False
 
 
 def metres_to_pixels(metres: float, resolution: float) -> int:
@@ -188,7 +192,8 @@ class Scenario:
                         f"{who}: key 'robots[{index}].{key}': {metres} m at {res} m/px is "
                         f"beyond the largest radius ({_INT32_MAX} px)")
                 radii.append(pixels)
-            out.append(PixelRobot(robot.name, radii[0], radii[1], (row, col)))
+            out.append(PixelRobot(robot.name, radii[0], radii[1], (row, col),
+                                  robot.line_of_sight))
         self._check_starts(occupancy, occupied, out)
         return out
 
@@ -275,7 +280,12 @@ def _robot(where: str, index: int, entry: Any) -> RobotSpec:
                     positive=True)
     act_time = _number(where, f"{key}.actuation_time (robot '{name}')",
                        entry.get("actuation_time", 1.0), positive=True)
-    return RobotSpec(name, radius, act, (xy[0], xy[1]), speed, act_time)
+    line_of_sight = entry.get("line_of_sight", False)
+    if not isinstance(line_of_sight, bool):
+        raise ScenarioError(
+            f"{where}: robot '{name}': key '{key}.line_of_sight' must be true or false, got "
+            f"{_short(line_of_sight)}")
+    return RobotSpec(name, radius, act, (xy[0], xy[1]), speed, act_time, line_of_sight)
 
 
 def _coordinate(where: str, key: str, robot: str, value: Any) -> float:

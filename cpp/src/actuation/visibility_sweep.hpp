@@ -1,0 +1,359 @@
+#pragma once
+// Exact visibility from one pixel within a radius, by half-plane sweeps over slope intervals:
+// the engine behind line of sight in the actuation map (cost) and the waypoint grid (reach).
+// The rule and the (Box)/(Body) lemmas are in actmap/actuation/line_of_sight.hpp.
+//
+// Why this algorithm. Line of sight is exact and per viewer, and the cost of q is a minimum
+// over the navigable pixels q sees, so the work is organised around the viewer q (the "seer"
+// side is not prunable to L's boundary: in an open room with the start far to the left, the
+// best seer of a pixel just right of L lies on the rim of q's disk, inside L; a test pins it).
+// Per viewer, the disk is cut into 4 quarter-planes, one per direction of the major axis
+// (|v| <= u), and each is swept line by line outward (the disk min-filter cuts the disk into
+// rows too). A line holds the pixels at one major-axis distance u; what blocks them is a union
+// of closed slope intervals, one per obstacle run of the lines before. The sweep keeps that
+// union as a short sorted list of exact rationals and hands the visible stretches of each line
+// (contiguous pixels) to a visitor, which scans them (a min, a mark) and may stop the sweep.
+// Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
+// a quarter stops as soon as its whole slope range is blocked (behind a wall nothing is
+// touched). Callers skip the viewers that provably need no sweep (see actuation_map.cpp).
+//
+// Geometry. In quarter coordinates a target is (u, v) with u >= 1 the major-axis offset and
+// -u <= v <= u the minor one; the four quarters cover every offset but (0, 0) (the diagonals
+// twice, harmless for a min or a mark). The segment from (0, 0) to (u, v) is x = s * y with
+// slope s = v / u in [-1, 1], y in [0, u]. In doubled coordinates an obstacle (ou, ov) is the
+// square [2ou - 1, 2ou + 1] x [2ov - 1, 2ov + 1]. Cases:
+// - ou >= 1 and the target's u > ou: the segment crosses the square's whole depth range
+//   y in [ou - 1/2, ou + 1/2], so it meets the square iff the ray of slope s does: for a given
+//   y, s in [(ov - 1/2) / y, (ov + 1/2) / y]; over the depth range (connected) the closed
+//   interval [lo, hi], lo = (2ov - 1) / (2ou + 1) if 2ov - 1 >= 0 else (2ov - 1) / (2ou - 1),
+//   hi = (2ov + 1) / (2ou - 1) if 2ov + 1 >= 0 else (2ov + 1) / (2ou + 1). A run ov = v1..v2
+//   of one line blocks the union [lo(v1), hi(v2)] (consecutive intervals overlap,
+//   hi(v) >= lo(v + 1), in all three sign cases). Only |ov| <= ou + 1 reach [-1, 1].
+// - same line, u = ou: the segment's part y in [u - 1/2, u] spans x between v - v/(2u) and v,
+//   which meets only the target's own square, and the square of (u, v -+ 1) exactly when
+//   v = +-u (the corner (u - 1/2, +-(u - 1/2))): the diagonal corner rule.
+// - ou = 0 (the viewer's own line): y in [0, 1/2] spans x between 0 and s/2, which meets
+//   (0, +-1)'s square only at s = +-1 (a corner again): the intervals [1, 1] and [-1, -1].
+// - lines ou > u lie beyond the segment.
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+namespace actmap::actuation::detail {
+
+/// One visible stretch of pixels: image row `fixed`, columns [lo, hi] (along_row), or image
+/// column `fixed`, rows [lo, hi].
+struct Span {
+    bool along_row;
+    int fixed;
+    int lo;
+    int hi;
+};
+
+/// Sweeps over a caller's row-major occupancy grid (non-zero = obstacle), read in place.
+/// Octant lines are image rows or columns; columns are read with a stride, which stays cheap
+/// because one sweep touches only its (2a + 1)-square window.
+class VisibilitySweep {
+  public:
+    VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
+        : rows_(rows), cols_(cols), occ_(occupied),
+          row_count_(static_cast<std::size_t>(rows) * (cols + 1), 0),
+          col_count_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
+        blocked_.reserve(16);
+        // Obstacles before each position of each row and column: a line stretch without any
+        // is skipped in O(1) (most stretches, even next to a wall).
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::int32_t o = occupied[static_cast<std::size_t>(r) * cols + c] != 0;
+                row_count_[static_cast<std::size_t>(r) * (cols + 1) + c + 1] =
+                    row_count_[static_cast<std::size_t>(r) * (cols + 1) + c] + o;
+                col_count_[static_cast<std::size_t>(c) * (rows + 1) + r + 1] =
+                    col_count_[static_cast<std::size_t>(c) * (rows + 1) + r] + o;
+            }
+        }
+    }
+
+    int rows() const { return rows_; }
+    int cols() const { return cols_; }
+    bool occupied(int r, int c) const {
+        return occ_[static_cast<std::size_t>(r) * cols_ + c] != 0;
+    }
+
+    /// Calls visit(span) for the stretches of pixels within `radius` of (row, col) whose
+    /// segment to the viewer meets no obstacle square other than, possibly, the target's own
+    /// (its own pixel first, as a one-pixel span). So a stretch holds every seen pixel and, in
+    /// addition, obstacle pixels (never seen: their own square blocks), which visitors skip
+    /// because they look only at pixels of L. visit returns true to stop; sweep returns true
+    /// when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius. A viewer on
+    /// an obstacle sees nothing.
+    template <typename Visit>
+    bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit) {
+        if (occupied(row, col)) {
+            return false;
+        }
+        if (visit(Span{true, row, col, col})) {
+            return true;
+        }
+        for (int side = 0; side < 4; ++side) {
+            if (sweep_half(row, col, radius, half, side, visit)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /// Does (r0, c0) see (r1, c1)? One exact walk along the segment's major axis, O(|dr| + |dc|):
+    /// in the form (0, 0) -> (u, v), 0 <= v <= u, line i's part of the segment,
+    /// y in [i - 1/2, i + 1/2] clipped to [0, u], spans x in [v(2i - 1)/(2u), v(2i + 1)/(2u)]
+    /// (clipped likewise), so it meets the squares of minor indices
+    /// ceil((v(2i - 1) - u) / (2u)) .. floor((v(2i + 1) + u) / (2u)) (0 at i = 0, v at i = u).
+    bool sees(int r0, int c0, int r1, int c1) const {
+        const int dr = r1 - r0;
+        const int dc = c1 - c0;
+        const bool major_row = std::abs(dr) >= std::abs(dc);
+        const int u = major_row ? std::abs(dr) : std::abs(dc);
+        const int v = major_row ? std::abs(dc) : std::abs(dr);
+        const int su = (major_row ? dr : dc) < 0 ? -1 : 1;
+        const int sv = (major_row ? dc : dr) < 0 ? -1 : 1;
+        const int length = major_row ? cols_ : rows_;
+        const int line0 = major_row ? r0 : c0;
+        const int base = major_row ? c0 : r0;
+        const std::ptrdiff_t line_step = major_row ? cols_ : 1; // next line
+        const std::ptrdiff_t pos_step = major_row ? 1 : cols_;  // next position along a line
+        if (u == 0) {
+            return !occupied(r0, c0);
+        }
+        // jmin(i) = ceil((v(2i - 1) - u) / 2u) and jmax(i) = floor((v(2i + 1) + u) / 2u):
+        // both numerators grow by 2v <= 2u per line, so quotient and remainder step without a
+        // division (one carry at most).
+        const std::int64_t two_u = 2LL * u;
+        std::int64_t lo_num = std::int64_t{v} - u; // numerator of jmin at i = 1
+        std::int64_t lo_q = floor_div(lo_num, two_u);
+        std::int64_t lo_r = lo_num - lo_q * two_u;
+        std::int64_t hi_num = std::int64_t{v} + u; // numerator of jmax at i = 0
+        std::int64_t hi_q = floor_div(hi_num, two_u);
+        std::int64_t hi_r = hi_num - hi_q * two_u;
+        const std::int64_t step = 2LL * v;
+        for (int i = 0; i <= u; ++i) {
+            const std::int64_t jmin = i == 0 ? 0 : lo_q + (lo_r > 0 ? 1 : 0);
+            const std::int64_t jmax = i == u ? v : hi_q;
+            const std::uint8_t* line = occ_ + (line0 + su * i) * line_step;
+            for (std::int64_t j = jmin; j <= jmax; ++j) {
+                const std::int64_t pos = base + sv * j;
+                if (pos >= 0 && pos < length && line[pos * pos_step] != 0) {
+                    return false;
+                }
+            }
+            if (i >= 1) {
+                lo_r += step;
+                if (lo_r >= two_u) {
+                    lo_r -= two_u;
+                    ++lo_q;
+                }
+            }
+            hi_r += step;
+            if (hi_r >= two_u) {
+                hi_r -= two_u;
+                ++hi_q;
+            }
+        }
+        return true;
+    }
+
+  private:
+    struct Frac {
+        std::int64_t n;
+        std::int64_t d; // > 0
+    };
+    static bool less(const Frac& a, const Frac& b) { return a.n * b.d < b.n * a.d; }
+    static std::int64_t floor_div(std::int64_t a, std::int64_t b) { // b > 0
+        return a >= 0 ? a / b : -((-a + b - 1) / b);
+    }
+    static std::int64_t ceil_div(std::int64_t a, std::int64_t b) { // b > 0
+        return a >= 0 ? (a + b - 1) / b : -((-a) / b);
+    }
+    // An interval end n/d and, for the current line u, floor(n u / d) = f with remainder rem,
+    // stepped to the next line without a division: slopes outside [0, 1] are clamped
+    // (`open`: a lower end <= 0 blocks from v = 0, an upper end >= 1 up to v = u), so
+    // 0 < n < d and one subtraction carries.
+    struct End {
+        Frac value;
+        bool open;
+        std::int64_t f;
+        std::int64_t rem;
+        void start(int u) {
+            if (!open) {
+                f = floor_div(value.n * u, value.d);
+                rem = value.n * u - f * value.d;
+            }
+        }
+        void step() {
+            if (!open) {
+                rem += value.n;
+                if (rem >= value.d) {
+                    rem -= value.d;
+                    ++f;
+                } else if (rem < 0) {
+                    rem += value.d;
+                    --f;
+                }
+            }
+        }
+    };
+    struct Interval {
+        End lo;
+        End hi;
+    };
+
+    // Adds [lo, hi] to the sorted, disjoint list of closed intervals, merging overlaps; the
+    // merged ends keep their stepped state.
+    void block(const End& lo_end, const End& hi_end) {
+        auto& list = blocked_;
+        End lo = lo_end;
+        End hi = hi_end;
+        std::size_t i = 0;
+        while (i < list.size() && less(list[i].hi.value, lo.value)) {
+            ++i;
+        }
+        std::size_t j = i;
+        while (j < list.size() && !less(hi.value, list[j].lo.value)) {
+            if (less(list[j].lo.value, lo.value)) {
+                lo = list[j].lo;
+            }
+            if (less(hi.value, list[j].hi.value)) {
+                hi = list[j].hi;
+            }
+            ++j;
+        }
+        list.erase(list.begin() + static_cast<std::ptrdiff_t>(i),
+                   list.begin() + static_cast<std::ptrdiff_t>(j));
+        list.insert(list.begin() + static_cast<std::ptrdiff_t>(i), Interval{lo, hi});
+    }
+
+    // An obstacle run v1..v2 of line ou blocks [lo(v1), hi(v2)] for the lines from ou + 1 on.
+    void block_run(int ou, int v1, int v2) {
+        const Frac lo_value = 2LL * v1 - 1 >= 0 ? Frac{2LL * v1 - 1, 2LL * ou + 1}
+                                                : Frac{2LL * v1 - 1, 2LL * ou - 1};
+        const Frac hi_value = 2LL * v2 + 1 >= 0 ? Frac{2LL * v2 + 1, 2LL * ou - 1}
+                                                : Frac{2LL * v2 + 1, 2LL * ou + 1};
+        End lo{lo_value, lo_value.n <= -lo_value.d, 0, 0}; // <= -1: blocks from v = -u
+        End hi{hi_value, hi_value.n >= hi_value.d, 0, 0};  // >= 1: blocks up to v = u
+        lo.start(ou + 1);
+        hi.start(ou + 1);
+        block(lo, hi);
+    }
+
+    bool fully_blocked() const {
+        return blocked_.size() == 1 && blocked_[0].lo.open && blocked_[0].hi.open;
+    }
+
+    template <typename Visit>
+    bool sweep_half(int row, int col, int radius, const std::vector<int>& half, int side,
+                    Visit& visit) {
+        const bool major_row = side < 2;         // u runs along image rows (lines are rows)
+        const int sm = (side & 1) ? -1 : 1;      // sign of the major offset
+        const int line0 = major_row ? row : col; // the viewer's line index
+        const int base = major_row ? col : row;  // the viewer's position along lines
+        const int n_lines = major_row ? rows_ : cols_;
+        const int length = major_row ? cols_ : rows_;
+        const std::ptrdiff_t line_step = major_row ? cols_ : 1;
+        const std::ptrdiff_t pos_step = major_row ? 1 : cols_;
+        // Along a line, v maps to position base + v, which must stay in the image.
+        const int room_pos = length - 1 - base;
+        const int room_neg = base;
+        const std::int32_t* count_base = major_row ? row_count_.data() : col_count_.data();
+        const std::size_t count_len = static_cast<std::size_t>(length) + 1;
+        blocked_.clear();
+        // The viewer's own line: (0, +-1) block the diagonals s = +-1 by their corners.
+        const std::uint8_t* own = occ_ + line0 * line_step;
+        if (room_pos >= 1 && own[(base + 1) * pos_step] != 0) {
+            End one{Frac{1, 1}, false, 0, 0};
+            one.start(1);
+            block(one, End{Frac{1, 1}, true, 0, 0});
+        }
+        if (room_neg >= 1 && own[(base - 1) * pos_step] != 0) {
+            End minus{Frac{-1, 1}, false, 0, 0};
+            minus.start(1);
+            block(End{Frac{-1, 1}, true, 0, 0}, minus);
+        }
+        for (int u = 1; u <= radius; ++u) {
+            const int line = line0 + sm * u;
+            if (line < 0 || line >= n_lines) {
+                return false;
+            }
+            const std::uint8_t* occ = occ_ + line * line_step; // position p at occ[p * pos_step]
+            const int vpos = std::min({u, half[u], room_pos});
+            const int vneg = std::min({u, half[u], room_neg});
+            // (u, +-(u - 1)) touch the diagonal targets (u, +-u) at a corner.
+            const bool diag_pos = vpos == u && occ[(base + u - 1) * pos_step] != 0;
+            const bool diag_neg = vneg == u && occ[(base - u + 1) * pos_step] != 0;
+            auto emit = [&](int v0, int v1) {
+                if (diag_neg && v0 == -u) {
+                    ++v0; // only the row's first pixel can be -u
+                }
+                if (diag_pos && v1 == u) {
+                    --v1; // only the row's last pixel can be u
+                }
+                if (v0 > v1) {
+                    return false;
+                }
+                return visit(Span{major_row, line, base + v0, base + v1});
+            };
+            // Visible v: [-vneg, vpos] minus the blocked intervals (sorted by slope).
+            int v = -vneg;
+            for (const auto& iv : blocked_) {
+                if (v > vpos) {
+                    break;
+                }
+                const std::int64_t b0 = iv.lo.open ? -u : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
+                const std::int64_t b1 = iv.hi.open ? u : iv.hi.f;
+                if (b0 > b1 || b1 < v) {
+                    continue;
+                }
+                if (emit(v, static_cast<int>(std::min<std::int64_t>(b0 - 1, vpos)))) {
+                    return true;
+                }
+                v = static_cast<int>(std::max<std::int64_t>(v, b1 + 1));
+            }
+            if (v <= vpos && emit(v, vpos)) {
+                return true;
+            }
+            if (u == radius) {
+                break;
+            }
+            for (auto& iv : blocked_) {
+                iv.lo.step();
+                iv.hi.step();
+            }
+            // This line's obstacle runs with |v| <= u + 1 block the lines beyond.
+            const int lo = base - std::min(u + 1, room_neg);
+            const int hi = base + std::min(u + 1, room_pos);
+            const std::int32_t* count = count_base + static_cast<std::size_t>(line) * count_len;
+            for (int p = count[hi + 1] == count[lo] ? hi + 1 : lo; p <= hi; ++p) {
+                if (occ[p * pos_step] == 0) {
+                    continue;
+                }
+                const int start = p;
+                while (p + 1 <= hi && occ[(p + 1) * pos_step] != 0) {
+                    ++p;
+                }
+                block_run(u, start - base, p - base);
+            }
+            if (fully_blocked()) {
+                return false;
+            }
+        }
+        return false;
+    }
+
+    int rows_;
+    int cols_;
+    const std::uint8_t* occ_;
+    std::vector<std::int32_t> row_count_; // per row: cols + 1 prefix counts of obstacles
+    std::vector<std::int32_t> col_count_; // per column: rows + 1 prefix counts
+    std::vector<Interval> blocked_;
+};
+
+} // namespace actmap::actuation::detail
