@@ -4,15 +4,13 @@
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
 #include "visibility_sweep.hpp"
+#include "parallel_for.hpp"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <exception>
 #include <limits>
 #include <memory>
 #include <set>
-#include <thread>
 
 namespace actmap::actuation {
 
@@ -325,33 +323,10 @@ std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
     }
     const std::size_t n = robots.size();
     std::vector<std::unique_ptr<ActuationMap>> results(n);
-    std::vector<std::exception_ptr> errors(n);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t i = next++; i < n; i = next++) {
-            try {
-                results[i] = std::make_unique<ActuationMap>(
-                    compute_actuation_map(map, robots[i], connectivity));
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n_threads = std::min(n, hw);
-    std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < n_threads; ++t) {
-        threads.emplace_back(worker);
-    }
-    worker(); // the calling thread works too
-    for (auto& t : threads) {
-        t.join();
-    }
-    for (const auto& e : errors) {
-        if (e) {
-            std::rethrow_exception(e);
-        }
-    }
+    actmap::detail::parallel_for(n, [&](std::size_t i) {
+        results[i] =
+            std::make_unique<ActuationMap>(compute_actuation_map(map, robots[i], connectivity));
+    });
     std::vector<ActuationMap> out;
     out.reserve(n);
     for (auto& r : results) {

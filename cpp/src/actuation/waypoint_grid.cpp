@@ -3,13 +3,11 @@
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
 #include "visibility_sweep.hpp"
+#include "parallel_for.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <exception>
 #include <limits>
 #include <set>
-#include <thread>
 
 namespace actmap::actuation {
 
@@ -370,32 +368,8 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
 
     const std::size_t n = maps.size();
     std::vector<RobotCells> robots(n);
-    std::vector<std::exception_ptr> errors(n);
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t i = next++; i < n; i = next++) {
-            try {
-                robots[i] = robot_cells(g, *maps[i], map.data, robot_names[i]);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    const std::size_t n_threads =
-        std::min<std::size_t>(n, std::max(1u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < n_threads; ++t) {
-        threads.emplace_back(worker);
-    }
-    worker();
-    for (auto& t : threads) {
-        t.join();
-    }
-    for (const auto& e : errors) {
-        if (e) {
-            std::rethrow_exception(e);
-        }
-    }
+    actmap::detail::parallel_for(
+        n, [&](std::size_t i) { robots[i] = robot_cells(g, *maps[i], map.data, robot_names[i]); });
     std::vector<std::uint8_t> unfeasible(g.goals.size(), 1);
     for (const auto& robot : robots) {
         for (std::size_t k = 0; k < g.goals.size(); ++k) {

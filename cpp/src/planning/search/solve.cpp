@@ -3,13 +3,11 @@
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
 #include "actmap/planning/heuristics/goal_count_heuristic.hpp"
 #include "actmap/planning/heuristics/landmark_count_heuristic.hpp"
+#include "parallel_for.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <memory>
-#include <thread>
 
 namespace actmap::planning {
 
@@ -55,27 +53,8 @@ std::vector<SearchResult> solve_many(const std::vector<const StripsTask*>& tasks
                                      const SolveOptions& options) {
     validate_limits(options.limits);
     std::vector<SearchResult> results(tasks.size());
-    std::vector<std::exception_ptr> errors(tasks.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&]() {
-        for (std::size_t i = next++; i < tasks.size(); i = next++) {
-            try {
-                results[i] = solve(*tasks[i], options);
-            } catch (...) {
-                errors[i] = std::current_exception();
-            }
-        }
-    };
-    const std::size_t hw = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t num_threads = std::min(hw, tasks.size());
-    std::vector<std::thread> threads;
-    for (std::size_t t = 0; t < num_threads; ++t)
-        threads.emplace_back(worker);
-    for (std::thread& t : threads)
-        t.join();
-    for (const std::exception_ptr& e : errors)
-        if (e)
-            std::rethrow_exception(e);
+    actmap::detail::parallel_for(tasks.size(),
+                                 [&](std::size_t i) { results[i] = solve(*tasks[i], options); });
     return results;
 }
 
