@@ -15,9 +15,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
 endif()
 
 install(TARGETS _core LIBRARY DESTINATION actmap COMPONENT python)
-if(ACTMAP_TOOLS)
-  # The wheel carries the C++ planner; the `actmap-plan` console script execs it.
-  install(TARGETS actmap-plan RUNTIME DESTINATION actmap/bin COMPONENT python)
+if(ACTMAP_TOOLS AND DEFINED SKBUILD_SCRIPTS_DIR)
+  # The wheel carries the C++ planner as the `actmap-plan` command itself: scikit-build-core
+  # puts what is installed into SKBUILD_SCRIPTS_DIR into the environment's bin/ (Scripts\ on
+  # Windows), so the command starts without a Python interpreter in front of it.
+  install(TARGETS actmap-plan RUNTIME DESTINATION ${SKBUILD_SCRIPTS_DIR} COMPONENT python)
 endif()
 
 # Domains, scenarios and maps travel with the package (actmap/data), found at run time.
