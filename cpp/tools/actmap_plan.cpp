@@ -1,5 +1,5 @@
 // actmap-plan DOMAIN PROBLEM [--plan-file F] [--time-limit S] [--max-expansions N]
-//             [--memory-limit-mb M] [--no-preferred]
+//             [--memory-limit-mb M] [--no-preferred] [--landmarks L] [--landmark-preferred]
 //
 // The native planner's command line: parse, ground, lazy GBFS with FF (lama-first, unit cost).
 // The plan goes to F in IPC format if --plan-file is given, else to stdout; statistics go to
@@ -28,6 +28,7 @@ constexpr int exit_limit = 11;
 const char* usage =
     "usage: actmap-plan DOMAIN PROBLEM [--plan-file F] [--time-limit S] [--max-expansions N]\n"
     "                   [--memory-limit-mb M] [--no-preferred] [--landmarks L]\n"
+    "                   [--landmark-preferred]\n"
     "\n"
     "Native lama-first planner (lazy greedy best-first search, FF heuristic, preferred\n"
     "operators, unit cost) for STRIPS PDDL with typing, negative preconditions and equality.\n"
@@ -39,6 +40,8 @@ const char* usage =
     "  --no-preferred       do not use preferred operators\n"
     "  --landmarks L        second heuristic: full (landmark count, default, as\n"
     "                       lama-first), goals (goal count), none (FF alone)\n"
+    "  --landmark-preferred also prefer operators that achieve a future landmark\n"
+    "                       (lama-first does not)\n"
     "  --help               show this text\n"
     "\n"
     "Statistics go to stderr. Exit codes: 0 solved, 10 unsolvable, 11 limit reached,\n"
@@ -90,6 +93,8 @@ int main(int argc, char** argv) {
                     options.landmarks = Landmarks::full;
                 else
                     throw std::invalid_argument("--landmarks: expected none, goals or full");
+            } else if (arg == "--landmark-preferred") {
+                options.landmark_preferred = true;
             } else if (arg == "--no-preferred") {
                 options.search.use_preferred = false;
             } else if (!arg.empty() && arg[0] == '-') {
@@ -157,6 +162,7 @@ int main(int argc, char** argv) {
               << "expansions: " << s.expansions << "\n"
               << "evaluations: " << s.evaluations << "\n"
               << "generated: " << s.generated << "\n"
+              << "dead_ends: " << s.dead_ends << "\n"
               << "parse_time: " << s.parse_time << "\n"
               << "grounding_time: " << s.grounding_time << "\n"
               << "search_time: " << s.search_time << "\n"

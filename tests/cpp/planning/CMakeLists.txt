@@ -5,4 +5,5 @@ actmap_add_test(test_planning
   task_builder_test.cpp
   relaxed_costs_test.cpp
   landmark_test.cpp
+  landmark_orderings_test.cpp
   search_test.cpp)

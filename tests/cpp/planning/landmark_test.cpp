@@ -42,21 +42,32 @@ TEST(LandmarkGraph, GripperTwoBallsByHand) {
     StripsTask t = read_texts(gripper_domain, gripper2_problem);
     LandmarkGraph g(t);
     // Goals; at-robby roomb (shared by every drop in roomb); at-robby rooma (shared by the only
-    // move to roomb); per ball, "carried by left or right" (every drop needs a carry).
-    EXPECT_EQ(g.size(), 6);
+    // move to roomb); per ball, "carried by left or right" (every drop needs a carry). The
+    // first achievers of a carry are the picks in rooma only (a pick in roomb needs the ball
+    // there, which needs a carry first), so "ball in rooma" and "robby in rooma" come before it.
+    EXPECT_EQ(g.size(), 8);
     const int goal1 = find(t, g, {"(at ball1 roomb)"});
     const int goal2 = find(t, g, {"(at ball2 roomb)"});
     const int robby_b = find(t, g, {"(at-robby roomb)"});
     const int robby_a = find(t, g, {"(at-robby rooma)"});
     const int carry1 = find(t, g, {"(carry ball1 left)", "(carry ball1 right)"});
-    ASSERT_TRUE(goal1 >= 0 && goal2 >= 0 && robby_b >= 0 && robby_a >= 0 && carry1 >= 0);
-    EXPECT_GE(find(t, g, {"(carry ball2 left)", "(carry ball2 right)"}), 0);
+    const int carry2 = find(t, g, {"(carry ball2 left)", "(carry ball2 right)"});
+    const int ball1_a = find(t, g, {"(at ball1 rooma)"});
+    ASSERT_TRUE(goal1 >= 0 && goal2 >= 0 && robby_b >= 0 && robby_a >= 0 && carry1 >= 0 &&
+                carry2 >= 0 && ball1_a >= 0);
     EXPECT_TRUE(g.is_goal(goal1));
     EXPECT_FALSE(g.is_goal(robby_b));
+    EXPECT_TRUE(g.is_initially_true(robby_a));
+    EXPECT_FALSE(g.is_initially_true(carry1));
     EXPECT_EQ(std::set<int>(g.children(robby_b).begin(), g.children(robby_b).end()),
               (std::set<int>{goal1, goal2}));
-    EXPECT_EQ(g.children(robby_a), std::vector<int>{robby_b});
+    EXPECT_EQ(std::set<int>(g.children(robby_a).begin(), g.children(robby_a).end()),
+              (std::set<int>{robby_b, carry1, carry2}));
     EXPECT_EQ(g.children(carry1), std::vector<int>{goal1});
+    EXPECT_EQ(g.children(ball1_a), std::vector<int>{carry1});
+    EXPECT_EQ(g.parents(goal1).size(), 2u);
+    for (int lm = 0; lm < g.size(); ++lm)
+        EXPECT_TRUE(g.has_first_achiever(lm) || g.is_initially_true(lm)) << lm;
 }
 
 TEST(LandmarkCount, PathDependentCounts) {
@@ -80,7 +91,9 @@ TEST(LandmarkCount, PathDependentCounts) {
     EXPECT_EQ(h.compute(StateView{bits.data()}), 4);
     apply("(move rooma roomb)");
     h.notify_state(2, 1, StateView{bits.data()});
-    EXPECT_EQ(h.compute(StateView{bits.data()}), 3);
+    // at-robby roomb is reached, but at-robby rooma is needed again: it is a greedy-necessary
+    // parent of "carry ball2", which is not past yet.
+    EXPECT_EQ(h.compute(StateView{bits.data()}), 4);
     apply("(move roomb rooma)");
     h.notify_state(3, 2, StateView{bits.data()});
     // at-robby roomb was reached but is false while the goals after it are not: needed again.

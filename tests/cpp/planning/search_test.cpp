@@ -55,8 +55,10 @@ TEST(Search, GripperTwoBalls) {
     ASSERT_EQ(r.status, SearchStatus::solved);
     EXPECT_TRUE(plan_reaches_goal(task, r.plan));
     EXPECT_EQ(r.stats.plan_length, static_cast<int>(r.plan.size()));
-    // 5 (pick, pick, move, drop, drop) is the optimum; full landmarks take one ball at a time.
-    EXPECT_EQ(r.plan.size(), 7u);
+    // 5 (pick, pick, move, drop, drop) is the optimum. Landmark progression keeps
+    // at-robby rooma future while a ball is still to be picked, so the search does not walk
+    // one ball over at a time (7).
+    EXPECT_EQ(r.plan.size(), 5u);
     EXPECT_GT(r.stats.expansions, 0);
     SolveOptions goals;
     goals.landmarks = Landmarks::goals;

@@ -100,8 +100,10 @@ std::optional<SearchStatus> LazyGreedySearch::step() {
     for (std::size_t i = 0; i < heuristics_.size(); ++i) {
         heuristics_[i]->notify_state(id, parent_[id], state);
         h_[i] = heuristics_[i]->compute(state);
-        if (h_[i] == Heuristic::dead_end)
+        if (h_[i] == Heuristic::dead_end) {
+            ++stats_.dead_ends;
             return std::nullopt; // every heuristic here is safe: a dead end is one
+        }
         // Progress (first values count too, as in Fast Downward) boosts preferred successors.
         if (best_h_[i] == Heuristic::dead_end || h_[i] < best_h_[i]) {
             best_h_[i] = h_[i];

@@ -19,7 +19,7 @@ SearchResult solve(const StripsTask& task, const SolveOptions& options) {
     if (options.landmarks == Landmarks::goals)
         landmarks = std::make_unique<GoalCountHeuristic>(task);
     else if (options.landmarks == Landmarks::full)
-        landmarks = std::make_unique<LandmarkCountHeuristic>(task);
+        landmarks = std::make_unique<LandmarkCountHeuristic>(task, options.landmark_preferred);
     if (landmarks)
         heuristics.push_back(landmarks.get());
     LazyGreedySearch search(task, heuristics, options.limits, options.search);

@@ -1,16 +1,33 @@
 #pragma once
 /// \file
-/// Fact and disjunctive landmarks of a task, found by backchaining from the goal (after
-/// Richter, Helmert & Westphal's RHW method as used by LAMA, with every achiever instead of
-/// only the possible first achievers: no relaxed exploration per landmark, so building the graph
-/// stays linear in the task).
+/// Fact and disjunctive landmarks of a task with their orderings, after Richter, Helmert &
+/// Westphal's RHW method as LAMA uses it (Fast Downward's lm_reasonable_orders_hps(lm_rhw())).
 ///
 /// A landmark is a set of facts, one of which must hold at some point of every plan (a fact
 /// landmark when the set has one fact). Starting from the goal facts, for each landmark L not
-/// true initially: (1) every fact shared by the preconditions of all operators that achieve L
-/// is a fact landmark ordered before L (greedy-necessary); (2) if every achiever has a
-/// precondition with the same predicate, the set of those preconditions is a disjunctive
-/// landmark (kept when it has at most four facts), ordered before L.
+/// true initially, the *first achievers* of L are the operators that add a fact of L and whose
+/// preconditions can all be reached (in the delete relaxation, from the initial state) without
+/// any operator that adds L: every plan makes L true for the first time with one of them. Then
+/// (1) every fact shared by the preconditions of all first achievers is a fact landmark
+/// greedy-necessarily ordered before L (it holds whenever L is first made true); (2) if every
+/// first achiever has a precondition with the same predicate, the set of those preconditions is
+/// a disjunctive landmark (kept when it has at most four facts), ordered the same way.
+///
+/// Reasonable orderings A ->r B (Hoffmann, Porteous & Sebastia 2004, as Fast Downward
+/// approximates them): B should not be made true before A, because achieving A would destroy B.
+/// They are inserted between fact landmarks when A "interferes" with B: A and B are mutex, or
+/// all operators that add A share another add effect E that is mutex with B, or (the STRIPS
+/// form of the same) all operators that add A delete B. Candidates are, for a goal landmark B,
+/// every other fact landmark, and otherwise the other greedy-necessary parents (and their
+/// ancestors) of B's greedy-necessary children. Fast Downward reads mutexes off its translator's
+/// invariants; a STRIPS task has none, and the sound test available here (x and y are mutex when
+/// not both initially true and every operator adding either deletes the other) makes the first
+/// two conditions special cases of the third, so the third is what is tested. Orderings that
+/// need invariants the task does not show (blocks' clear/on) are therefore not found.
+///
+/// The per-landmark relaxed exploration costs O(task) each; once the total work passes a fixed
+/// budget (large tasks with thousands of landmarks, e.g. coverage), further landmarks take all
+/// their achievers as first achievers, which is what the graph then uses (sound, weaker).
 
 #include "actmap/planning/task/strips_task.hpp"
 
@@ -18,7 +35,7 @@
 
 namespace actmap::planning {
 
-/// Landmarks and their greedy-necessary orderings.
+/// Landmarks, their greedy-necessary and reasonable orderings, and which have achievers.
 class LandmarkGraph {
   public:
     /// Builds the graph for `task`.
@@ -31,19 +48,37 @@ class LandmarkGraph {
     }
     /// True when landmark i is a goal fact.
     bool is_goal(int i) const { return is_goal_[i] != 0; }
-    /// Landmarks that must come after landmark i (greedy-necessary orderings i -> j).
+    /// True when a fact of landmark i holds in the initial state.
+    bool is_initially_true(int i) const { return initially_true_[i] != 0; }
+    /// Landmarks greedy-necessarily ordered after landmark i (i must hold right before each
+    /// of them is first made true).
     const std::vector<int>& children(int i) const { return children_[i]; }
+    /// Landmarks greedy-necessarily ordered before landmark i.
+    const std::vector<int>& parents(int i) const { return parents_[i]; }
+    /// Landmarks reasonably ordered after landmark i (i ->r j).
+    const std::vector<int>& reasonable_children(int i) const { return reasonable_children_[i]; }
+    /// True when some operator adds a fact of landmark i.
+    bool has_achiever(int i) const { return has_achiever_[i] != 0; }
+    /// True when some operator can make landmark i true for the first time (false: no plan
+    /// reaches it, so a state that still needs it first is a dead end).
+    bool has_first_achiever(int i) const { return has_first_achiever_[i] != 0; }
     /// Landmarks that contain a fact, by fact.
     IdRange landmarks_of(int fact) const {
         return IdRange{of_fact_.data() + of_fact_begin_[fact],
                        of_fact_.data() + of_fact_begin_[fact + 1]};
     }
+    /// Number of reasonable orderings.
+    int num_reasonable_orderings() const { return num_reasonable_; }
 
   private:
+    void add_reasonable_orderings(const StripsTask& task, const std::vector<int>& ach_begin,
+                                  const std::vector<int>& ach);
+
     std::vector<int> facts_begin_{0}, facts_;
-    std::vector<char> is_goal_;
-    std::vector<std::vector<int>> children_;
+    std::vector<char> is_goal_, initially_true_, has_achiever_, has_first_achiever_;
+    std::vector<std::vector<int>> children_, parents_, reasonable_children_;
     std::vector<int> of_fact_begin_, of_fact_;
+    int num_reasonable_ = 0;
 };
 
 } // namespace actmap::planning

@@ -19,6 +19,7 @@ struct SearchStats {
     long long expansions = 0;          ///< states expanded (successors generated)
     long long evaluations = 0;         ///< heuristic evaluations
     long long generated = 0;           ///< successor entries generated
+    long long dead_ends = 0;           ///< evaluated states some heuristic proved dead ends
     double search_time = 0.0;          ///< wall time of the search
     double parse_time = 0.0;           ///< wall time of PDDL parsing (0 for built tasks)
     double grounding_time = 0.0;       ///< wall time of grounding (0 for built tasks)

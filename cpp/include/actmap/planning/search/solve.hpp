@@ -22,6 +22,9 @@ struct SolveOptions {
     /// LAMA's second heuristic, with its own queues: landmark count over the landmark graph
     /// (`full`), over the goal facts only (`goals`, the goal-count heuristic), or none (FF alone).
     Landmarks landmarks = Landmarks::full;
+    /// Preferred operators of the landmark-count heuristic too (operators that achieve a future
+    /// landmark); lama-first leaves them out (pref=false), so the default does.
+    bool landmark_preferred = false;
 };
 
 /// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits.
