@@ -16,18 +16,8 @@ LandmarkCountHeuristic::LandmarkCountHeuristic(const StripsTask& task, bool pref
             reasonable_.emplace_back(lm, child);
     }
     if (preferred_operators_) {
-        const int n = task.num_facts();
-        ach_begin_.assign(n + 1, 0);
-        for (int op = 0; op < task.num_operators(); ++op)
-            for (int f : task.add_effects(op))
-                ++ach_begin_[f + 1];
-        for (int f = 0; f < n; ++f)
-            ach_begin_[f + 1] += ach_begin_[f];
-        ach_.resize(ach_begin_[n]);
-        std::vector<int> fill(ach_begin_.begin(), ach_begin_.end() - 1);
-        for (int op = 0; op < task.num_operators(); ++op)
-            for (int f : task.add_effects(op))
-                ach_[fill[f]++] = op;
+        successors_ = std::make_unique<SuccessorGenerator>(task);
+        future_fact_.assign(task.num_facts(), 0);
     }
 }
 
@@ -94,27 +84,21 @@ int LandmarkCountHeuristic::compute(StateView state) {
         }
     }
     if (preferred_operators_ && h > 0) {
+        if (++stamp_ == 0) {
+            std::fill(future_fact_.begin(), future_fact_.end(), 0);
+            stamp_ = 1;
+        }
         for (int w = 0; w < words_; ++w)
-            for (std::uint64_t bits = future[w]; bits; bits &= bits - 1) {
-                const int lm = w * 64 + __builtin_ctzll(bits);
-                for (int f : graph_.facts(lm))
-                    for (int i = ach_begin_[f]; i < ach_begin_[f + 1]; ++i) {
-                        const int op = ach_[i];
-                        bool applicable = true;
-                        for (int p : task_.preconditions(op))
-                            if (!state.has(p)) {
-                                applicable = false;
-                                break;
-                            }
-                        for (int p : task_.negative_preconditions(op))
-                            if (applicable && state.has(p))
-                                applicable = false;
-                        if (applicable)
-                            preferred_.push_back(op);
-                    }
-            }
-        std::sort(preferred_.begin(), preferred_.end());
-        preferred_.erase(std::unique(preferred_.begin(), preferred_.end()), preferred_.end());
+            for (std::uint64_t bits = future[w]; bits; bits &= bits - 1)
+                for (int f : graph_.facts(w * 64 + __builtin_ctzll(bits)))
+                    future_fact_[f] = stamp_;
+        successors_->applicable(state, applicable_); // sorted by id
+        for (int op : applicable_)
+            for (int f : task_.add_effects(op))
+                if (future_fact_[f] == stamp_) {
+                    preferred_.push_back(op);
+                    break;
+                }
     }
     return h;
 }

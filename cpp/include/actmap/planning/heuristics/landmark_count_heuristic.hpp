@@ -14,11 +14,15 @@
 /// end. It is path-dependent: the search reports every new state with its parent
 /// (notify_state), once, before compute().
 ///
-/// Preferred operators (off in lama-first, which sets pref=false): operators applicable in the
-/// state that add a fact of a future landmark.
+/// Preferred operators (off in lama-first, which sets pref=false; Fast Downward's notes find
+/// them helpful next to FF): operators applicable in the state that add a fact of a future
+/// landmark. They cost one applicable-operator lookup per evaluation.
 
 #include "actmap/planning/heuristics/heuristic.hpp"
 #include "actmap/planning/heuristics/landmark_graph.hpp"
+#include "actmap/planning/search/successor_generator.hpp"
+
+#include <memory>
 
 #include <cstdint>
 #include <vector>
@@ -51,7 +55,10 @@ class LandmarkCountHeuristic : public Heuristic {
     std::vector<std::uint64_t> true_now_;
     std::vector<std::pair<int, int>> gn_, reasonable_; // (tail, head) orderings
     std::vector<int> goal_landmarks_;
-    std::vector<int> ach_begin_, ach_; // achievers of each fact, for preferred operators
+    std::unique_ptr<SuccessorGenerator> successors_; // for preferred operators only
+    std::vector<int> applicable_;
+    std::vector<std::uint32_t> future_fact_; // stamp: fact of a future landmark
+    std::uint32_t stamp_ = 0;
 };
 
 } // namespace actmap::planning
