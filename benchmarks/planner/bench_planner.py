@@ -1,20 +1,25 @@
 """actmap-plan against Fast Downward's lama-first on the same PDDL files.
 
-Both planners run as subprocesses on the same domain/problem files; wall time is end to end
-(parsing, translation/grounding and search). Results: a Markdown table written into
-benchmarks/README.md between ``<!-- planner:begin -->`` and ``<!-- planner:end -->``.
+Both planners run as subprocesses on the same domain/problem files, one after the other in the
+same run; wall time is each process end to end (process start, parsing, translation/grounding,
+search, writing the plan; for Fast Downward also its Python driver and translator). Results: a
+per-domain table over every task of the IPC suite copied into the repository
+(benchmarks/planner/ipc, see its SOURCES.md), a per-task table of the coverage tasks, both
+written into benchmarks/README.md between ``<!-- planner:begin -->`` and
+``<!-- planner:end -->``, and every IPC task's row in benchmarks/planner/results.csv.
 
 Fast Downward comes from the optional ``peers`` extra (``pip install up-fast-downward``);
 without it only actmap-plan runs.
 
-    python benchmarks/planner/bench_planner.py [--per-domain 5] [--time-limit 60]
-        [--coverage 20x20r2,40x40r3,60x60r3] [--no-fd] [--no-readme]
+    python benchmarks/planner/bench_planner.py [--per-domain 0] [--time-limit 60]
+        [--coverage 20x20r2,40x40r3,50x50r4] [--no-fd] [--no-readme]
 """
 
 from __future__ import annotations
 
 import argparse
-import importlib.util
+import csv
+import math
 import re
 import subprocess
 import sys
@@ -26,9 +31,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 from peers import fd_driver, run_fast_downward  # noqa: E402
-from report import write_section  # noqa: E402
+from report import machine, write_section  # noqa: E402
 
-IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
+IPC = ROOT / "benchmarks" / "planner" / "ipc"
+RESULTS_CSV = ROOT / "benchmarks" / "planner" / "results.csv"
 COVERAGE_DOMAIN = ROOT / "data" / "domains" / "coverage.pddl"
 PAPER = ROOT.parent / "shared" / "reference" / "map_transform" / "problems"
 # The paper's coverage domain under the authors' names, to read their problem files as they are.
@@ -59,13 +65,9 @@ class Run:
 
 
 def actmap_plan_binary() -> Path:
-    """The installed actmap-plan (inside the package), else the CMake build's."""
-    spec = importlib.util.find_spec("actmap")
-    if spec and spec.origin:
-        binary = Path(spec.origin).parent / "bin" / "actmap-plan"
-        if binary.exists():
-            return binary
-    return ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
+    """The installed native actmap-plan (next to this interpreter), else the CMake build's."""
+    binary = Path(sys.executable).parent / "actmap-plan"
+    return binary if binary.exists() else ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
 
 
 def _plan_length(plan: Path) -> int | None:
@@ -99,7 +101,10 @@ def run_actmap(domain: Path, problem: Path, time_limit: float) -> Run:
 
 def run_fd(driver: Path, domain: Path, problem: Path, time_limit: float) -> Run:
     peer = run_fast_downward(driver, domain, problem, time_limit)
-    return Run(peer.solved, peer.wall, len(peer.plan) if peer.solved else None, peer.expansions)
+    # Fast Downward's --overall-time-limit counts CPU seconds; on a busy machine a run can end
+    # well after the wall-clock limit ours obeys. Only plans found within it count, as ours.
+    solved = peer.solved and peer.wall <= time_limit
+    return Run(solved, peer.wall, len(peer.plan) if solved else None, peer.expansions)
 
 
 def coverage_problem(rows: int, cols: int, radius: int) -> str:
@@ -197,10 +202,11 @@ def _natural(p: Path) -> list[object]:
 
 
 def ipc_cases(per_domain: int) -> list[tuple[str, Path, Path]]:
+    """Every problem of every IPC domain (the first `per_domain` of each when positive)."""
     cases = []
-    for d in sorted(IPC.iterdir()):
+    for d in sorted(p for p in IPC.iterdir() if p.is_dir()):
         problems = sorted((p for p in d.glob("*.pddl") if "domain" not in p.name), key=_natural)
-        for p in problems[:per_domain]:
+        for p in problems[:per_domain] if per_domain > 0 else problems:
             domain = next(
                 c
                 for c in (d / f"domain_{p.name}", d / f"{p.stem}-domain.pddl", d / "domain.pddl")
@@ -210,17 +216,84 @@ def ipc_cases(per_domain: int) -> list[tuple[str, Path, Path]]:
     return cases
 
 
-def _fmt(run: Run | None) -> tuple[str, str, str]:
-    if run is None:
-        return ("-", "-", "-")
-    if not run.solved:
-        return (f"{run.wall:.2f} (unsolved)", "-", "-")
-    return (f"{run.wall:.3f}", str(run.length), str(run.expansions))
+def _geomean(values: list[float]) -> float:
+    return math.exp(sum(math.log(v) for v in values) / len(values))
+
+
+def domain_table(rows: list[tuple[str, Run, Run | None]], with_fd: bool) -> list[str]:
+    """One line per IPC domain: tasks solved by each planner, summed wall time and summed plan
+    length over the tasks both solved, and the geometric means of the per-task ratios."""
+    by_domain: dict[str, list[tuple[Run, Run | None]]] = {}
+    for name, ours, fd in rows:
+        by_domain.setdefault(name.split("/", 1)[0], []).append((ours, fd))
+    lines = [
+        "| domain | tasks | solved: ours | solved: FD | only FD solved | wall s, both solved: "
+        "ours | FD | length, both solved: ours | FD | length ratio (geo-mean) | worst ratio |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    total = [0, 0, 0, 0]
+    for domain, pairs in by_domain.items():
+        both = [(o, f) for o, f in pairs if o.solved and f and f.solved and f.length]
+        ratios = [(o.length or 0) / f.length for o, f in both]
+        solved_ours = sum(o.solved for o, _ in pairs)
+        solved_fd = sum(bool(f and f.solved) for _, f in pairs)
+        only_fd = sum(bool(f and f.solved) and not o.solved for o, f in pairs)
+        total = [total[0] + len(pairs), total[1] + solved_ours, total[2] + solved_fd,
+                 total[3] + only_fd]
+        cells = [domain, str(len(pairs)), str(solved_ours),
+                 str(solved_fd) if with_fd else "-", str(only_fd) if with_fd else "-"]
+        if both:
+            cells += [f"{sum(o.wall for o, _ in both):.2f}", f"{sum(f.wall for _, f in both):.2f}",
+                      str(sum(o.length or 0 for o, _ in both)), str(sum(f.length for _, f in both)),
+                      f"{_geomean(ratios):.3f}", f"{max(ratios):.2f}"]
+        else:
+            cells += ["-"] * 6
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append(f"| all | {total[0]} | {total[1]} | {total[2] if with_fd else '-'} | "
+                 f"{total[3] if with_fd else '-'} | | | | | | |")
+    return lines
+
+
+CSV_FIELDS = ["task", "ours_solved", "ours_wall_s", "ours_length", "ours_expansions",
+              "fd_solved", "fd_wall_s", "fd_length", "fd_expansions"]
+
+
+def write_csv(rows: list[tuple[str, Run, Run | None]]) -> None:
+    """Every task's row, so that the tables can be rendered again (``--from-csv``)."""
+    with RESULTS_CSV.open("w", newline="") as out:
+        w = csv.writer(out)
+        w.writerow(CSV_FIELDS)
+        for name, o, f in rows:
+            w.writerow([name, int(o.solved), f"{o.wall:.3f}", o.length or "", o.expansions or "",
+                        int(f.solved) if f else "", f"{f.wall:.3f}" if f else "",
+                        (f.length or "") if f else "", (f.expansions or "") if f else ""])
+
+
+def read_csv(path: Path, time_limit: float) -> list[tuple[str, Run, Run | None]]:
+    """Rows written by write_csv; a Fast Downward plan found after `time_limit` wall seconds
+    does not count (see run_fd)."""
+
+    def num(v: str) -> int | None:
+        return int(v) if v else None
+
+    rows = []
+    with path.open(newline="") as src:
+        for r in csv.DictReader(src):
+            ours = Run(r["ours_solved"] == "1", float(r["ours_wall_s"]), num(r["ours_length"]),
+                       num(r["ours_expansions"]))
+            fd = None
+            if r["fd_wall_s"]:
+                wall = float(r["fd_wall_s"])
+                ok = r["fd_solved"] == "1" and wall <= time_limit
+                fd = Run(ok, wall, num(r["fd_length"]) if ok else None, num(r["fd_expansions"]))
+            rows.append((r["task"], ours, fd))
+    return rows
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--per-domain", type=int, default=5)
+    parser.add_argument("--per-domain", type=int, default=0,
+                        help="first N problems of each IPC domain (0: all)")
     parser.add_argument("--time-limit", type=float, default=60.0)
     parser.add_argument("--coverage", default="20x20r2,40x40r3,50x50r4")
     parser.add_argument("--paper", choices=("none", "full", "per-robot"), default="per-robot")
@@ -228,20 +301,25 @@ def main() -> None:
                         help="per-robot tasks MAPM-LB-EC generates on the paper's six problems")
     parser.add_argument("--no-fd", action="store_true")
     parser.add_argument("--no-readme", action="store_true")
+    parser.add_argument("--from-csv", type=Path,
+                        help="render the tables from a results.csv of an earlier run instead")
     args = parser.parse_args()
-    driver = None if args.no_fd else fd_driver()
+    driver = None if args.no_fd or args.from_csv else fd_driver()
 
     rows: list[tuple[str, Run, Run | None]] = []
+    if args.from_csv:
+        rows = read_csv(args.from_csv, args.time_limit)
+        driver = Path("fd") if any(f for _, _, f in rows) else None
     with tempfile.TemporaryDirectory() as tmp:
-        cases = ipc_cases(args.per_domain)
-        for spec in filter(None, args.coverage.split(",")):
+        cases = [] if args.from_csv else ipc_cases(args.per_domain)
+        for spec in [] if args.from_csv else filter(None, args.coverage.split(",")):
             r, c, k = map(int, re.fullmatch(r"(\d+)x(\d+)r(\d+)", spec).groups())
             path = Path(tmp) / f"coverage-{spec}.pddl"
             path.write_text(coverage_problem(r, c, k))
             cases.append((f"coverage/{spec}", COVERAGE_DOMAIN, path))
-        if args.paper != "none":
+        if args.paper != "none" and not args.from_csv:
             cases.extend(paper_cases(Path(tmp), per_robot=args.paper == "per-robot"))
-        if args.scenarios != "none":
+        if args.scenarios != "none" and not args.from_csv:
             cases.extend(scenario_cases(Path(tmp)))
         for name, domain, problem in cases:
             ours = run_actmap(domain, problem, args.time_limit)
@@ -249,12 +327,16 @@ def main() -> None:
             rows.append((name, ours, fd))
             print(name, _fmt(ours), _fmt(fd), flush=True)
 
+    ipc_rows = [r for r in rows if not r[0].startswith(("coverage/", "paper/", "ours/"))]
+    task_rows = [r for r in rows if r[0].startswith(("coverage/", "paper/", "ours/"))]
+    if not args.from_csv:
+        write_csv(rows)
     table = [
         "| task | actmap-plan s | length | expansions | FD lama-first s | length | "
         "expansions | speed-up | length ratio |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    for name, ours, fd in rows:
+    for name, ours, fd in task_rows:
         speed = ratio = "-"
         if fd and fd.solved and ours.solved:
             speed = f"{fd.wall / ours.wall:.1f}x"
@@ -283,22 +365,33 @@ def main() -> None:
                 f"{sum(o.wall for o, _ in pairs):.2f} s ours), length ratio "
                 f"{min(ratios):.2f} to {max(ratios):.2f} over {len(pairs)} tasks.")
 
+    scope = "all problems" if args.per_domain <= 0 else f"first {args.per_domain} problems"
     summary = [
         "",
         f"Solved: IPC {solved(False)}, coverage tasks (grids and paper) {solved(True)}.",
         *(line for line in (target("ours/"), target("paper/")) if line),
-        f"Wall time end to end (parse, ground/translate, search), time limit {args.time_limit:g} s,"
-        f" first {args.per_domain} problems per IPC domain; "
-        "coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
+        f"Machine: {machine()}. Time limit {args.time_limit:g} s per task and planner. "
+        "Wall time = each planner's process end to end, measured around the subprocess in the "
+        "same run on the same files: for actmap-plan process start, parsing, grounding, search "
+        "and writing the plan; for Fast Downward (`fast-downward.py --alias lama-first`) its "
+        "Python driver, translator and search. Length = plan steps (unit cost). "
+        f"IPC: {scope} of each domain in benchmarks/planner/ipc (per task: "
+        "benchmarks/planner/results.csv); the length ratio is ours / FD's per task solved "
+        "by both, its geometric mean per domain. "
+        "Coverage tasks `RxCrK` = R x C waypoints with walls, actuation radius K "
         "(bench_planner.py `coverage_problem`); `paper/S/all` = the authors' multi-robot "
         "problem of scenario S restricted to its achievable goals, `paper/S/robotK` = robot K "
         "alone with its achievable goals (domain: the paper's, under the authors' names); "
         "`ours/S/robotK` = the per-robot task MAPM-LB-EC generates and plans for scenario S "
         "(data/scenarios, domain data/domains/coverage.pddl). "
         "Speed-up = FD wall / actmap-plan wall; length ratio = actmap-plan length / FD length.",
-        "Command: `python benchmarks/planner/bench_planner.py " + " ".join(sys.argv[1:]) + "`",
+        "Command: `python benchmarks/planner/bench_planner.py " + " ".join(sys.argv[1:]) + "`"
+        + (" (the tables of a run's results.csv, rendered again)" if args.from_csv else ""),
     ]
-    text = "\n".join(["### Planner: actmap-plan vs Fast Downward lama-first", "", *table, *summary])
+    ipc_table = domain_table(ipc_rows, driver is not None) if ipc_rows else []
+    text = "\n".join(["### Planner: actmap-plan vs Fast Downward lama-first", "",
+                      "IPC suite, per domain:", "", *ipc_table, "",
+                      "Coverage tasks:", "", *table, *summary])
     print(text)
     if not args.no_readme:
         write_section(README, "planner", text)
