@@ -290,6 +290,14 @@ def read_csv(path: Path, time_limit: float) -> list[tuple[str, Run, Run | None]]
     return rows
 
 
+def _fmt(run: Run | None) -> tuple[str, str, str]:
+    if run is None:
+        return ("-", "-", "-")
+    if not run.solved:
+        return (f"{run.wall:.2f} (unsolved)", "-", "-")
+    return (f"{run.wall:.3f}", str(run.length), str(run.expansions))
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--per-domain", type=int, default=0,
