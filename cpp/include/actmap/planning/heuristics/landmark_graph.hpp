@@ -25,9 +25,14 @@
 /// two conditions special cases of the third, so the third is what is tested. Orderings that
 /// need invariants the task does not show (blocks' clear/on) are therefore not found.
 ///
-/// The per-landmark relaxed exploration costs O(task) each; once the total work passes a fixed
-/// budget (large tasks with thousands of landmarks, e.g. coverage), further landmarks take all
-/// their achievers as first achievers, which is what the graph then uses (sound, weaker).
+/// Finding first achievers: an achiever whose preconditions the h_max best supporters from the
+/// initial state reach without adding L is a first achiever (one exploration for the whole
+/// task, then a walk of the supporter graph per landmark). Only when that does not settle every
+/// achiever of L does an exact relaxed exploration without L's achievers run, O(task) each;
+/// once their total work passes a fixed budget, such landmarks take all their achievers as first
+/// achievers (sound, weaker). Coverage tasks with thousands of goals are settled by the walk.
+/// The landmarks of the first achievers are what the landmark-count heuristic also uses for
+/// its dead-end test (a future landmark that is not past and has no first achiever).
 
 #include "actmap/planning/task/strips_task.hpp"
 
