@@ -31,8 +31,8 @@
 /// achiever of L does an exact relaxed exploration without L's achievers run, O(task) each;
 /// once their total work passes a fixed budget, such landmarks take all their achievers as first
 /// achievers (sound, weaker). Coverage tasks with thousands of goals are settled by the walk.
-/// The landmarks of the first achievers are what the landmark-count heuristic also uses for
-/// its dead-end test (a future landmark that is not past and has no first achiever).
+/// Whether a landmark has any first achiever also feeds the landmark-count heuristic's dead-end
+/// test (a future landmark that is not past and has none).
 
 #include "actmap/planning/task/strips_task.hpp"
 
