@@ -4,9 +4,9 @@ grounding, search, writing the plan), so the two are compared like with like."""
 
 from __future__ import annotations
 
-import importlib.util
 import re
 import subprocess
+import sys
 import tempfile
 import time
 from dataclasses import dataclass
@@ -29,13 +29,10 @@ class PlannerRun:
 
 
 def actmap_plan_binary() -> Path:
-    """The installed actmap-plan (inside the package), else the CMake build's."""
-    spec = importlib.util.find_spec("actmap")
-    if spec and spec.origin:
-        binary = Path(spec.origin).parent / "bin" / "actmap-plan"
-        if binary.exists():
-            return binary
-    return _ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
+    """The installed native actmap-plan (the wheel puts it beside this interpreter), else the
+    CMake build's."""
+    binary = Path(sys.executable).parent / "actmap-plan"
+    return binary if binary.exists() else _ROOT / "build" / "cpp" / "cpp" / "actmap-plan"
 
 
 def run_actmap_plan(domain: Path, problem: Path, time_limit: float) -> PlannerRun:

@@ -253,8 +253,8 @@ def test_index_arguments_of_other_types_are_input_errors(small_task: Task) -> No
 
 
 def test_single_robot_problem_argument_types() -> None:
-    from actmap import actuation_map, waypoint_grid  # noqa: PLC0415 - only this test
     import numpy as np  # noqa: PLC0415
+    from actmap import actuation_map, waypoint_grid  # noqa: PLC0415 - only this test
 
     occupied = np.zeros((20, 20), dtype=bool)
     grid = waypoint_grid(occupied, [actuation_map(occupied, 1, (5, 5))], 5, names=["r1"])

@@ -19,17 +19,16 @@ import json
 import math
 from fractions import Fraction
 
+import actmap
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
-
-import actmap
 from actmap._errors import RobotError
 from actmap.mapm import plan_scenario
 from actmap.render import render_map, robot_colour
 from actmap.scenario import ScenarioError, load_scenario
 from conftest import DATA
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 # ---- the reference -------------------------------------------------------------------------
 
@@ -54,7 +53,7 @@ def _clip_meets(ay: int, ax: int, by: int, bx: int, y0: int, y1: int, x0: int,
     return True
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def footprint(dy: int, dx: int) -> tuple[tuple[int, int], ...]:
     """Offsets w (relative to the segment's start) whose closed unit square meets the segment
     from (0, 0) to (dy, dx), both ends included: searched in the bounding box widened by one.

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 import yaml
 from actmap.render import RobotLayer, render_map, robot_colour
-from PIL import Image
 from actmap.scenario import ScenarioError, load_scenario
 from conftest import DATA
+from PIL import Image
 
 BASE = yaml.safe_load((DATA / "scenarios" / "mutex-high.yaml").read_text())
 
