@@ -307,9 +307,9 @@ def test_actmap_plan_time_limit_holds_through_grounding(tmp_path: Path) -> None:
 def test_actmap_plan_memory_limit_holds_through_grounding(tmp_path: Path) -> None:
     d, p = write(tmp_path, "d.pddl", BLOWUP_DOMAIN), write(tmp_path, "p.pddl", blowup_problem())
     limit_mb = 120
-    # The binary itself: the console-script wrapper's interpreter (and, through vfork, this
-    # process) would count in its ru_maxrss; the tool reports its own peak (VmHWM).
-    binary = Path(actmap.__file__).resolve().parent / "bin" / "actmap-plan"
+    # The native command the wheel installs beside the interpreter; it reports its own peak
+    # (VmHWM), since ru_maxrss seen from here would also count this process.
+    binary = Path(sys.executable).parent / "actmap-plan"
     run = subprocess.run([str(binary), d, p, "--memory-limit-mb", str(limit_mb)],
                          capture_output=True, text=True, timeout=60, check=False)
     assert run.returncode == 11, run.stderr
