@@ -2,7 +2,10 @@
 
 #include "bind.hpp"
 
+#include "actmap/coverage/makespan_routing.hpp"
 #include "actmap/coverage/tour_improvement.hpp"
+
+#include <pybind11/stl.h>
 
 #include <cstdint>
 #include <stdexcept>
@@ -19,13 +22,35 @@ std::vector<std::int32_t> flat_pairs(const IntArray& pairs, const char* what) {
     return {pairs.data(), pairs.data() + pairs.size()};
 }
 
+/// Stops from flat arrays: stop i at cells[i] actuates goals[offsets[i]:offsets[i + 1]].
+std::vector<coverage::CoverageStop> stops_from_arrays(const IntArray& cells, const IntArray& offsets,
+                                                      const IntArray& goals) {
+    if (cells.ndim() != 1 || offsets.ndim() != 1 || goals.ndim() != 1 ||
+        offsets.size() != cells.size() + 1)
+        throw std::invalid_argument(
+            "candidate stops: stop_cells, stop_goal_offsets (one longer) and stop_goals must be "
+            "1-D arrays");
+    std::vector<coverage::CoverageStop> out;
+    const std::int32_t* o = offsets.data();
+    if (o[0] != 0 || o[cells.size()] != goals.size())
+        throw std::invalid_argument("candidate stops: offsets must run from 0 to len(stop_goals)");
+    for (ssize_t i = 0; i < cells.size(); ++i) {
+        if (o[i + 1] < o[i])
+            throw std::invalid_argument("candidate stops: offsets must not decrease");
+        out.push_back({cells.data()[i], {goals.data() + o[i], goals.data() + o[i + 1]}});
+    }
+    return out;
+}
+
 } // namespace
 
 void bind_coverage(py::module_& m) {
     m.def(
         "improve_coverage_plan",
         [](int num_cells, const IntArray& edges, const IntArray& reach, std::int32_t start,
-           const IntArray& kinds, const IntArray& a, const IntArray& b, double time_limit) {
+           const IntArray& kinds, const IntArray& a, const IntArray& b, double time_limit,
+           const py::object& stop_cells, const py::object& stop_goal_offsets,
+           const py::object& stop_goals, const std::string& objective) {
             coverage::CellGraph graph{num_cells, flat_pairs(edges, "edges"),
                                       flat_pairs(reach, "reach"), start};
             if (kinds.ndim() != 1 || a.ndim() != 1 || b.ndim() != 1 || kinds.size() != a.size() ||
@@ -38,11 +63,23 @@ void bind_coverage(py::module_& m) {
                            a.data()[i], b.data()[i]};
             coverage::TourOptions options;
             options.time_limit = time_limit;
+            if (objective == "makespan")
+                options.objective = coverage::TourObjective::makespan;
+            else if (objective != "length")
+                throw std::invalid_argument("objective must be 'length' or 'makespan', got '" +
+                                            objective + "'");
+            std::vector<coverage::CoverageStop> candidate;
+            const bool has_candidate = !stop_cells.is_none();
+            if (has_candidate)
+                candidate = stops_from_arrays(stop_cells.cast<IntArray>(),
+                                              stop_goal_offsets.cast<IntArray>(),
+                                              stop_goals.cast<IntArray>());
             coverage::TourStats stats;
             std::vector<coverage::CoverageStep> out;
             {
                 py::gil_scoped_release release;
-                out = coverage::improve_coverage_plan(graph, plan, options, &stats);
+                out = coverage::improve_coverage_plan(graph, plan, options, &stats,
+                                                      has_candidate ? &candidate : nullptr);
             }
             std::vector<std::int32_t> ok(out.size()), oa(out.size()), ob(out.size());
             for (std::size_t i = 0; i < out.size(); ++i) {
@@ -62,8 +99,73 @@ void bind_coverage(py::module_& m) {
         },
         py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("start"),
         py::arg("kinds"), py::arg("a"), py::arg("b"), py::arg("time_limit") = 5.0,
+        py::arg("stop_cells") = py::none(), py::arg("stop_goal_offsets") = py::none(),
+        py::arg("stop_goals") = py::none(), py::arg("objective") = "length",
         "Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): "
-        "kinds 0 = navigate a->b, 1 = actuate goal b standing on a.");
+        "kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: "
+        "stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].");
+
+    m.def(
+        "route_min_makespan",
+        [](int num_cells, const std::vector<IntArray>& edges, const std::vector<IntArray>& reach,
+           const std::vector<std::int32_t>& starts, const IntArray& goals, double time_limit,
+           long max_iterations, long stall_iterations, int target_makespan, std::uint64_t seed,
+           std::size_t distance_memory) {
+            if (edges.size() != reach.size() || edges.size() != starts.size())
+                throw std::invalid_argument(
+                    "route_min_makespan: edges, reach and starts need one entry per robot");
+            if (goals.ndim() != 1)
+                throw std::invalid_argument("route_min_makespan: goals must be a 1-D array");
+            std::vector<coverage::CellGraph> graphs;
+            for (std::size_t r = 0; r < edges.size(); ++r)
+                graphs.push_back({num_cells, flat_pairs(edges[r], "edges"),
+                                  flat_pairs(reach[r], "reach"), starts[r]});
+            const std::vector<std::int32_t> goal_cells(goals.data(), goals.data() + goals.size());
+            coverage::MakespanOptions options;
+            options.time_limit = time_limit;
+            options.max_iterations = max_iterations;
+            options.stall_iterations = stall_iterations;
+            options.target_makespan = target_makespan;
+            options.seed = seed;
+            options.distance_memory = distance_memory;
+            coverage::MakespanRouting routing;
+            {
+                py::gil_scoped_release release;
+                routing = coverage::route_min_makespan(graphs, goal_cells, options);
+            }
+            py::list routes;
+            for (const coverage::RobotRoute& route : routing.routes) {
+                std::vector<std::int32_t> cells, offsets{0}, stop_goals;
+                for (const coverage::CoverageStop& stop : route.stops) {
+                    cells.push_back(stop.cell);
+                    stop_goals.insert(stop_goals.end(), stop.goals.begin(), stop.goals.end());
+                    offsets.push_back(static_cast<std::int32_t>(stop_goals.size()));
+                }
+                const auto ns = static_cast<ssize_t>(cells.size());
+                const auto no = static_cast<ssize_t>(offsets.size());
+                const auto ng = static_cast<ssize_t>(stop_goals.size());
+                routes.append(py::make_tuple(to_numpy(std::move(cells), {ns}),
+                                             to_numpy(std::move(offsets), {no}),
+                                             to_numpy(std::move(stop_goals), {ng}),
+                                             route.navigations));
+            }
+            const coverage::MakespanStats& st = routing.stats;
+            py::dict info;
+            info["initial_makespan"] = st.initial_makespan;
+            info["makespan"] = st.makespan;
+            info["navigations"] = st.navigations;
+            info["iterations"] = st.iterations;
+            info["accepted"] = st.accepted;
+            info["seconds"] = st.seconds;
+            info["distance_rows"] = st.distance_rows;
+            return py::make_tuple(routes, info);
+        },
+        py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("starts"),
+        py::arg("goals"), py::arg("time_limit") = 1.0, py::arg("max_iterations") = 20000,
+        py::arg("stall_iterations") = 3000, py::arg("target_makespan") = 0,
+        py::arg("seed") = 1, py::arg("distance_memory") = std::size_t{256} << 20,
+        "Min-makespan routes for all robots (see makespan_routing.hpp): per robot a tuple "
+        "(stop cells, goal offsets, goal cells, navigations), and statistics.");
 }
 
 } // namespace actmap::bindings

@@ -38,6 +38,7 @@ CONFIGS: dict[str, list[str]] = {
     "BC-EC-search": ["--strategy", "bc", "--costs", "am", "--no-improve"],
     "LB-task": ["--strategy", "lb", "--costs", "task"],
     "BC-task": ["--strategy", "bc", "--costs", "task"],
+    "makespan": ["--strategy", "makespan"],
 }
 PAPER_CONFIGS = ("LB-EC", "BC-EC", "LB", "BC", "centralized")
 

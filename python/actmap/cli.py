@@ -86,8 +86,9 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="plan one scenario: assignment, planning, merge, "
                          "validation, parallelisation; writes PDDL, plans, report.json, map.png")
     run.add_argument("scenario", help="scenario YAML file")
-    run.add_argument("--strategy", choices=["lb", "bc"], default="lb",
-                     help="goal assignment: Load-Balance (default) or Best-Cost")
+    run.add_argument("--strategy", choices=["lb", "bc", "makespan"], default="lb",
+                     help="goal assignment: Load-Balance (default), Best-Cost, or makespan "
+                     "(goals, stops and their order chosen for the fewest parallel steps)")
     run.add_argument("--costs", choices=["am", "task", "relaxed", "hadd"], default="am",
                      help="cost source: actuation-map estimates (default, the paper's EC), the "
                      "exact cell-graph cost of each goal (task), a relaxed plan per robot-goal "

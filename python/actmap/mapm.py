@@ -35,7 +35,9 @@ from ._core import __version__
 from ._errors import InputError
 from .actuation import RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
+from .bounds import Bounds, lower_bounds
 from .coverage import coverage_task, single_robot_problem
+from .makespan import MakespanRoutes, route_min_makespan
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
@@ -47,6 +49,11 @@ __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_
            "write_actuation_summary"]
 
 COST_SOURCES = ("am", "task", "relaxed", "hadd")
+# "makespan" chooses goals, stops and their order at once (actmap.makespan); it uses no costs.
+RUN_STRATEGIES = (*STRATEGIES, "makespan")
+# Seconds the lower bound's linear programs may take (actmap.bounds); past it only the
+# farthest-goal bound is reported.
+BOUND_TIME_LIMIT = 2.0
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 
 Progress = Callable[[str, str], None]
@@ -83,8 +90,9 @@ class MapmConfig:
 
     def checked(self) -> MapmConfig:
         strategy, costs = self.strategy.lower(), self.costs.lower()
-        if strategy not in STRATEGIES:
-            raise InputError(f"config: unknown strategy {self.strategy!r} (expected lb or bc)")
+        if strategy not in RUN_STRATEGIES:
+            raise InputError(f"config: unknown strategy {self.strategy!r} "
+                             f"(expected one of {', '.join(RUN_STRATEGIES)})")
         if costs not in COST_SOURCES:
             raise InputError(f"config: unknown cost source {self.costs!r} "
                              f"(expected one of {', '.join(COST_SOURCES)})")
@@ -309,6 +317,7 @@ class _Planned:
     failures: list[dict[str, Any]] = field(default_factory=list)
     assigned: dict[str, list[str]] = field(default_factory=dict)
     assignment: Assignment | None = None
+    routes: MakespanRoutes | None = None
 
 
 def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
@@ -331,18 +340,25 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
 
 
 def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dict[str, Any],
-                    say: Progress, timer: _Timer) -> _Planned:
+                    say: Progress, timer: _Timer, bounds: Bounds) -> _Planned:
     """MAPM lines 1-3: assignment, per-robot planning in threads (then, unless turned off, the
     stop re-ordering), merge by concatenation in robot order."""
     grid, robots = geo.grid, geo.robots
     goal_ids = np.asarray(grid.goals)
     goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
-    say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
-    costs = _cost_table(config, grid, domain, goal_names,
-                        np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)))
-    assignment = assign_goals(costs, config.strategy)
+    routes: MakespanRoutes | None = None
+    if config.strategy == "makespan":
+        say("assignment", "min-makespan routing of goals and stops (lower bound "
+            f"{bounds.makespan})")
+        routes = route_min_makespan(grid, target_makespan=bounds.makespan)
+        assignment = routes.assignment
+    else:
+        say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
+        costs = _cost_table(config, grid, domain, goal_names,
+                            np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)))
+        assignment = assign_goals(costs, config.strategy)
     timer.lap("assignment")
-    out = _Planned(assignment=assignment)
+    out = _Planned(assignment=assignment, routes=routes)
     out.assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
                     for r in range(len(robots))}
     # Every robot's task is written (agents/<robot>.pddl); robots without goals get an empty
@@ -371,8 +387,11 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
                 say("planning", f"robot {name}: {res.status}")
         if config.improve and not out.failures:
             say("improvement", "re-ordering each robot's stops on its cell graph")
+            # The routing's stops are one more candidate, compared by parallel steps.
             improved = list(pool.map(lambda r: improve_plan(
-                grid, grid.robots[r], out.agent_plans[robots[r].name]), planners))
+                grid, grid.robots[r], out.agent_plans[robots[r].name],
+                stops=None if routes is None else routes.routes[r].stops,
+                objective="length" if routes is None else "makespan"), planners))
             for r, better in zip(planners, improved):
                 name = robots[r].name
                 out.agent_plans[name] = better.plan
@@ -416,15 +435,18 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
         problem, problem_model = coverage_task(grid, name=scenario.name)
     timer.lap("task_generation")
+    bounds = lower_bounds(grid, time_limit=BOUND_TIME_LIMIT)
+    timer.lap("bounds")
     say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
         f"feasible, spacing {scenario.waypoint_spacing} px")
 
     limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
     planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
-               if config.centralized else _plan_per_robot(config, geo, domain, limits, say, timer))
+               if config.centralized
+               else _plan_per_robot(config, geo, domain, limits, say, timer, bounds))
     valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
     times = timer.times
-    for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
+    for key in ("assignment", "validation", "parallelisation", "merge", "improvement", "bounds"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
 
@@ -434,6 +456,10 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         "reason": reason,
         "plan_length": len(planned.plan) if valid else 0,
         "makespan": schedule.makespan if schedule else 0,
+        # A proven lower bound on every valid plan of problem.pddl (actmap.bounds), and how far
+        # this plan is from it; gap is None without a valid plan.
+        "bounds": bounds.report(),
+        "gap": _gap(schedule.makespan if schedule else 0, bounds.makespan, valid),
         "goals": int((~unfeasible).sum()),
         "waypoints": {n: [int(v) for v in p] for n, p in zip(goal_names, grid.goal_pixels)},
         "unfeasible_goals": [goal_names[g] for g in np.flatnonzero(unfeasible)],
@@ -447,11 +473,19 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         },
         "robots": planned.robot_reports,
         "failures": planned.failures,
+        "routing": ({"makespan": planned.routes.makespan} | planned.routes.stats
+                    if planned.routes is not None else None),
         "versions": _versions(),
     }
     return MapmResult(scenario, config, report, planned.plan if valid else [], schedule,
                       planned.agent_plans, domain, problem, planned.agent_problems,
                       planned.assignment, grid, geo.maps, geo.occupancy, geo.robots)
+
+
+def _gap(makespan: int, bound: int, valid: bool) -> float | None:
+    if not valid:
+        return None
+    return float(makespan) / bound if bound > 0 else 1.0
 
 
 def _search_report(result: Any) -> dict[str, Any]:

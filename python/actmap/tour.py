@@ -19,7 +19,7 @@ from . import _core
 from ._errors import InputError
 from .waypoints import RobotCells, WaypointGrid
 
-__all__ = ["TourImprovement", "improve_named_plan", "improve_plan"]
+__all__ = ["OBJECTIVES", "TourImprovement", "improve_named_plan", "improve_plan"]
 
 
 @dataclass(frozen=True)
@@ -34,14 +34,30 @@ class TourImprovement:
     seconds: float
 
 
+OBJECTIVES = ("length", "makespan")
+
+
 def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: int,
                  steps: Sequence[tuple[int, int, int]], time_limit: float,
-                 render: Callable[[int, int, int], str]) -> TourImprovement:
-    """The native pass on integer ids; ``steps`` are (kind, a, b), kind 0 = navigate."""
+                 render: Callable[[int, int, int], str],
+                 stops: Sequence[tuple[int, Sequence[int]]] | None = None,
+                 objective: str = "length") -> TourImprovement:
+    """The native pass on integer ids; ``steps`` are (kind, a, b), kind 0 = navigate;
+    ``stops`` an extra candidate (cell, goal cells) in visiting order."""
+    if objective not in OBJECTIVES:
+        raise InputError(f"improve_plan: objective must be one of {OBJECTIVES}, got {objective!r}")
     kinds, a, b = (np.asarray(column, dtype=np.int32).reshape(-1)
                    for column in (zip(*steps) if steps else ((), (), ())))
+    candidate: dict[str, np.ndarray] = {}
+    if stops is not None:
+        cells = np.asarray([int(c) for c, _ in stops], dtype=np.int32)
+        lists = [np.asarray(list(g), dtype=np.int32).reshape(-1) for _, g in stops]
+        offsets = np.zeros(len(lists) + 1, dtype=np.int32)
+        offsets[1:] = np.cumsum([len(g) for g in lists])
+        goals = np.concatenate(lists) if lists else np.zeros(0, dtype=np.int32)
+        candidate = {"stop_cells": cells, "stop_goal_offsets": offsets, "stop_goals": goals}
     out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
-        num_cells, edges, reach, start, kinds, a, b, time_limit)
+        num_cells, edges, reach, start, kinds, a, b, time_limit, objective=objective, **candidate)
     improved = [render(k, x, y)
                 for k, x, y in zip(out_kinds.tolist(), out_a.tolist(), out_b.tolist())]
     return TourImprovement(improved, int(info["stops_before"]), int(info["stops_after"]),
@@ -64,8 +80,15 @@ def _cell(grid: WaypointGrid, name: str) -> int:
 
 
 def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], *,
-                 time_limit: float = 5.0) -> TourImprovement:
-    """Improves ``plan`` (IPC action strings of one robot of ``grid``) on its cell graph."""
+                 time_limit: float = 5.0,
+                 stops: Sequence[tuple[int, Sequence[int]]] | None = None,
+                 objective: str = "length") -> TourImprovement:
+    """Improves ``plan`` (IPC action strings of one robot of ``grid``) on its cell graph.
+
+    ``stops``, (standing cell id, goal cell ids) in visiting order, is one more candidate (the
+    min-makespan routing's, see ``actmap.makespan``): the result is never worse than it either,
+    when it actuates every goal the plan does. ``objective`` "makespan" compares candidates by
+    parallel steps (navigations + stops) before length."""
     name = robot.name.lower()
     steps = []
     for action in plan:
@@ -78,7 +101,8 @@ def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], 
     verbs = ("navigate", "actuate")
     return _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach, robot.start,
                         steps, time_limit,
-                        lambda k, x, y: f"({verbs[k]} {name} {names[x]} {names[y]})")
+                        lambda k, x, y: f"({verbs[k]} {name} {names[x]} {names[y]})",
+                        stops, objective)
 
 
 def improve_named_plan(

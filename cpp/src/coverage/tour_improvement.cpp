@@ -1,5 +1,7 @@
 #include "actmap/coverage/tour_improvement.hpp"
 
+#include "cell_graph_search.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
@@ -10,62 +12,11 @@ namespace actmap::coverage {
 
 namespace {
 
-/// Compressed adjacency: the neighbours of node v are target[offset[v] .. offset[v + 1]).
-struct Csr {
-    std::vector<std::int32_t> offset;
-    std::vector<std::int32_t> target;
+using detail::bfs;
+using detail::build_csr;
+using detail::Csr;
 
-    bool contains(std::int32_t v, std::int32_t w) const {
-        return std::find(target.begin() + offset[v], target.begin() + offset[v + 1], w) !=
-               target.begin() + offset[v + 1];
-    }
-};
-
-Csr build_csr(int n, const std::vector<std::int32_t>& pairs, bool symmetric) {
-    Csr g;
-    g.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-        ++g.offset[pairs[k] + 1];
-        if (symmetric)
-            ++g.offset[pairs[k + 1] + 1];
-    }
-    for (int v = 0; v < n; ++v)
-        g.offset[v + 1] += g.offset[v];
-    g.target.resize(g.offset[n]);
-    std::vector<std::int32_t> fill(g.offset.begin(), g.offset.end() - 1);
-    for (std::size_t k = 0; k + 1 < pairs.size(); k += 2) {
-        g.target[fill[pairs[k]]++] = pairs[k + 1];
-        if (symmetric)
-            g.target[fill[pairs[k + 1]]++] = pairs[k];
-    }
-    return g;
-}
-
-/// Breadth-first distances from `source` (-1: unreachable) and, if asked, BFS parents.
-void bfs(const Csr& g, std::int32_t source, std::vector<std::int32_t>& dist,
-         std::vector<std::int32_t>& queue, std::vector<std::int32_t>* parent) {
-    std::fill(dist.begin(), dist.end(), -1);
-    queue.clear();
-    dist[source] = 0;
-    queue.push_back(source);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        const std::int32_t v = queue[head];
-        for (std::int32_t k = g.offset[v]; k < g.offset[v + 1]; ++k) {
-            const std::int32_t w = g.target[k];
-            if (dist[w] < 0) {
-                dist[w] = dist[v] + 1;
-                if (parent)
-                    (*parent)[w] = v;
-                queue.push_back(w);
-            }
-        }
-    }
-}
-
-struct Stop {
-    std::int32_t cell;
-    std::vector<std::int32_t> goals;
-};
+using Stop = CoverageStop;
 
 void check_ids(const std::vector<std::int32_t>& pairs, int n, const char* what) {
     if (pairs.size() % 2 != 0)
@@ -76,90 +27,6 @@ void check_ids(const std::vector<std::int32_t>& pairs, int n, const char* what) 
             throw std::invalid_argument(std::string("improve_coverage_plan: ") + what +
                                         " names cell " + std::to_string(v) + " outside 0.." +
                                         std::to_string(n - 1));
-}
-
-/// Open-path local search (2-opt and Or-opt) on order[0..K], order[0] fixed.
-void improve_order(std::vector<std::int32_t>& order, const std::vector<std::int32_t>& dist,
-                   std::size_t nodes, const TourOptions& options,
-                   std::chrono::steady_clock::time_point start) {
-    const std::size_t k = order.size() - 1;
-    auto d = [&](std::int32_t a, std::int32_t b) {
-        return dist[static_cast<std::size_t>(a) * nodes + static_cast<std::size_t>(b)];
-    };
-    auto out_of_time = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() >
-               options.time_limit;
-    };
-    for (int pass = 0; pass < options.max_passes; ++pass) {
-        bool improved = false;
-        // 2-opt: reverse order[i..j]; distances are symmetric, so only the two ends change.
-        for (std::size_t i = 1; i < k; ++i) {
-            for (std::size_t j = i + 1; j <= k; ++j) {
-                const std::int32_t a = order[i - 1], b = order[i], c = order[j];
-                long delta = static_cast<long>(d(a, c)) - d(a, b);
-                if (j < k)
-                    delta += static_cast<long>(d(b, order[j + 1])) - d(c, order[j + 1]);
-                if (delta < 0) {
-                    std::reverse(order.begin() + static_cast<long>(i),
-                                 order.begin() + static_cast<long>(j) + 1);
-                    improved = true;
-                }
-            }
-            if (out_of_time())
-                return;
-        }
-        // Or-opt: move a segment of 1-3 stops elsewhere, forwards or reversed.
-        for (std::size_t len = 1; len <= 3; ++len) {
-            for (std::size_t i = 1; i + len - 1 <= k; ++i) {
-                const std::size_t j = i + len - 1; // segment order[i..j]
-                const std::int32_t prev = order[i - 1], first = order[i], last = order[j];
-                const bool has_next = j < k;
-                const std::int32_t next = has_next ? order[j + 1] : -1;
-                long removed = d(prev, first) + (has_next ? d(last, next) : 0) -
-                               (has_next ? d(prev, next) : 0);
-                long best = 0;
-                std::size_t best_pos = 0;
-                bool best_reversed = false;
-                // Insert between order[p] and order[p + 1] (or at the end), outside the segment.
-                for (std::size_t p = 0; p <= k; ++p) {
-                    if (p + 1 >= i && p <= j)
-                        continue;
-                    const std::int32_t u = order[p];
-                    const bool end = p == k;
-                    const std::int32_t v = end ? -1 : order[p + 1];
-                    const long base = end ? 0 : d(u, v);
-                    const long fwd = d(u, first) + (end ? 0 : d(last, v)) - base;
-                    const long rev = d(u, last) + (end ? 0 : d(first, v)) - base;
-                    if (fwd - removed < best) {
-                        best = fwd - removed;
-                        best_pos = p;
-                        best_reversed = false;
-                    }
-                    if (rev - removed < best) {
-                        best = rev - removed;
-                        best_pos = p;
-                        best_reversed = true;
-                    }
-                }
-                if (best < 0) {
-                    std::vector<std::int32_t> segment(order.begin() + static_cast<long>(i),
-                                                      order.begin() + static_cast<long>(j) + 1);
-                    if (best_reversed)
-                        std::reverse(segment.begin(), segment.end());
-                    const std::int32_t anchor = order[best_pos];
-                    order.erase(order.begin() + static_cast<long>(i),
-                                order.begin() + static_cast<long>(j) + 1);
-                    const auto at = std::find(order.begin(), order.end(), anchor);
-                    order.insert(at + 1, segment.begin(), segment.end());
-                    improved = true;
-                }
-            }
-            if (out_of_time())
-                return;
-        }
-        if (!improved)
-            return;
-    }
 }
 
 } // namespace
@@ -220,7 +87,7 @@ std::vector<Stop> stops_of_plan(Context& ctx, const std::vector<CoverageStep>& p
 /// start (the start first, since standing there costs no navigation), lazily re-evaluated.
 std::vector<Stop> greedy_cover(const Context& ctx) {
     std::vector<std::int32_t> dist(static_cast<std::size_t>(ctx.n)), queue;
-    bfs(ctx.adjacency, ctx.start, dist, queue, nullptr);
+    bfs(ctx.adjacency, ctx.start, dist.data(), queue, nullptr);
     std::vector<char> covered(static_cast<std::size_t>(ctx.n), 0);
     std::vector<Stop> stops;
     auto take = [&](std::int32_t cell) {
@@ -337,7 +204,7 @@ Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_fir
     std::vector<std::int32_t> dist(nodes * nodes);
     std::vector<std::int32_t> cell_dist(static_cast<std::size_t>(ctx.n)), queue;
     for (std::size_t u = 0; u < nodes; ++u) {
-        bfs(ctx.adjacency, node_cell[u], cell_dist, queue, nullptr);
+        bfs(ctx.adjacency, node_cell[u], cell_dist.data(), queue, nullptr);
         for (std::size_t v = 0; v < nodes; ++v) {
             if (cell_dist[node_cell[v]] < 0)
                 throw std::invalid_argument("improve_coverage_plan: a stop is unreachable");
@@ -363,9 +230,15 @@ Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_fir
         }
     }
     if (nodes > 2) {
-        TourOptions budget = ctx.options;
-        budget.time_limit = seconds;
-        improve_order(order, dist, nodes, budget, std::chrono::steady_clock::now());
+        const auto deadline = std::chrono::steady_clock::now() +
+                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(seconds));
+        detail::improve_open_path(
+            order,
+            [&](std::int32_t a, std::int32_t b) {
+                return dist[static_cast<std::size_t>(a) * nodes + static_cast<std::size_t>(b)];
+            },
+            ctx.options.max_passes, deadline);
     }
 
     Route out;
@@ -379,7 +252,7 @@ Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_fir
     actuate_at(order[0]);
     for (std::size_t i = 1; i < nodes; ++i) {
         const std::int32_t from = node_cell[order[i - 1]], to = node_cell[order[i]];
-        bfs(ctx.adjacency, from, cell_dist, queue, &parent);
+        bfs(ctx.adjacency, from, cell_dist.data(), queue, &parent);
         path.clear();
         for (std::int32_t v = to; v != from; v = parent[v])
             path.push_back(v);
@@ -393,15 +266,72 @@ Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_fir
     return out;
 }
 
-bool shorter(const Route& a, std::size_t length, int stops) {
-    return a.plan.size() < length || (a.plan.size() == length && a.stops < stops);
+/// Whether a plan of `length` actions and `stops` stops beats one of `other_length` and
+/// `other_stops` under `objective`; length = navigations + actuations, and the parallel steps
+/// of one robot's plan are navigations + stops (parallel_plan.py: a stop's actuations share one
+/// step), so steps = length - actuations + stops with the same actuations on both sides.
+bool better_than(TourObjective objective, std::size_t length, int stops, std::size_t other_length,
+                 int other_stops) {
+    const long a = static_cast<long>(length), b = static_cast<long>(other_length);
+    if (objective == TourObjective::makespan && a + stops != b + other_stops)
+        return a + stops < b + other_stops;
+    return a < b || (a == b && stops < other_stops);
+}
+
+/// The caller's candidate as stops of this plan's goals: checked against the graph; goals the
+/// plan does not actuate are dropped, and when it misses one of the plan's goals the candidate
+/// is not used (nullopt-like: an empty vector and `usable` false).
+std::vector<Stop> candidate_stops(const Context& ctx, const std::vector<Stop>& candidate,
+                                  bool& usable) {
+    std::vector<std::int32_t> dist(static_cast<std::size_t>(ctx.n)), queue;
+    bfs(ctx.adjacency, ctx.start, dist.data(), queue, nullptr);
+    std::vector<char> seen(static_cast<std::size_t>(ctx.n), 0);
+    std::vector<Stop> out;
+    for (const Stop& stop : candidate) {
+        const std::string where = "improve_coverage_plan: candidate stop at cell " +
+                                  std::to_string(stop.cell) + ": ";
+        if (stop.cell < 0 || stop.cell >= ctx.n)
+            throw std::invalid_argument(where + "cell outside the graph");
+        if (dist[stop.cell] < 0)
+            throw std::invalid_argument(where + "the robot cannot reach it");
+        Stop kept{stop.cell, {}};
+        for (const std::int32_t g : stop.goals) {
+            if (g < 0 || g >= ctx.n || !ctx.reach_from.contains(stop.cell, g))
+                throw std::invalid_argument(where + "goal " + std::to_string(g) +
+                                            " out of reach");
+            if (ctx.goal[g] && !seen[g]) {
+                seen[g] = 1;
+                kept.goals.push_back(g);
+            }
+        }
+        if (!kept.goals.empty())
+            out.push_back(std::move(kept));
+    }
+    usable = true;
+    for (std::int32_t g = 0; g < ctx.n; ++g)
+        if (ctx.goal[g] && !seen[g])
+            usable = false;
+    // Two candidate stops on one cell become one (route() expects distinct cells).
+    std::vector<std::int32_t> first(static_cast<std::size_t>(ctx.n), -1);
+    std::vector<Stop> merged;
+    for (Stop& stop : out) {
+        if (first[stop.cell] >= 0) {
+            auto& goals = merged[static_cast<std::size_t>(first[stop.cell])].goals;
+            goals.insert(goals.end(), stop.goals.begin(), stop.goals.end());
+        } else {
+            first[stop.cell] = static_cast<std::int32_t>(merged.size());
+            merged.push_back(std::move(stop));
+        }
+    }
+    return merged;
 }
 
 } // namespace
 
 std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
                                                 const std::vector<CoverageStep>& plan,
-                                                const TourOptions& options, TourStats* stats) {
+                                                const TourOptions& options, TourStats* stats,
+                                                const std::vector<CoverageStop>* candidate) {
     const auto t0 = std::chrono::steady_clock::now();
     const int n = graph.num_cells;
     if (n <= 0 || graph.start < 0 || graph.start >= n)
@@ -422,25 +352,41 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     ctx.goal.assign(static_cast<std::size_t>(n), 0);
     ctx.options = options;
 
-    // Two candidate stop sets, each pruned, ordered and routed: the search's own stops (in its
-    // order), and a greedy set cover (nearest neighbour first); the shortest plan wins.
+    // Candidate stop sets, each pruned, ordered and routed: the search's own stops (in its
+    // order), a greedy set cover (nearest neighbour first) and, when given, the caller's stops
+    // (in their order); the best plan under the objective wins.
     const std::vector<Stop> found = stops_of_plan(ctx, plan);
     const int stops_before = static_cast<int>(found.size());
-    const Route from_search = route(ctx, drop_redundant(ctx, found), false, options.time_limit / 2);
-    const Route from_cover =
-        route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, options.time_limit / 2);
-    const Route& best =
-        shorter(from_cover, from_search.plan.size(), from_search.stops) ? from_cover : from_search;
-    const bool better = shorter(best, plan.size(), stops_before);
+    bool use_candidate = false;
+    const std::vector<Stop> given =
+        candidate ? candidate_stops(ctx, *candidate, use_candidate) : std::vector<Stop>{};
+    const double share = options.time_limit / (use_candidate ? 3 : 2);
+    std::vector<Route> routes;
+    routes.push_back(route(ctx, drop_redundant(ctx, found), false, share));
+    routes.push_back(route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, share));
+    if (use_candidate)
+        routes.push_back(route(ctx, drop_redundant(ctx, given), false, share));
+    const Route* best = &routes[0];
+    for (const Route& r : routes)
+        if (better_than(options.objective, r.plan.size(), r.stops, best->plan.size(), best->stops))
+            best = &r;
+    // The input's parallel steps count each run of actuations (between two navigations) once,
+    // even when it returns to a cell: its stops for the comparison are those runs.
+    int runs = 0;
+    for (std::size_t s = 0; s < plan.size(); ++s)
+        runs += plan[s].kind == CoverageStep::Kind::actuate &&
+                (s == 0 || plan[s - 1].kind != CoverageStep::Kind::actuate);
+    const bool better =
+        better_than(options.objective, best->plan.size(), best->stops, plan.size(), runs);
     if (stats) {
         stats->stops_before = stops_before;
-        stats->stops_after = better ? best.stops : stops_before;
+        stats->stops_after = better ? best->stops : stops_before;
         stats->length_before = static_cast<int>(plan.size());
-        stats->length_after = static_cast<int>(better ? best.plan.size() : plan.size());
+        stats->length_after = static_cast<int>(better ? best->plan.size() : plan.size());
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
-    return better ? best.plan : plan;
+    return better ? best->plan : plan;
 }
 
 } // namespace actmap::coverage

@@ -14,7 +14,12 @@
 ///  3. the visiting order of the remaining stops, an open path from the start cell, is improved
 ///     by 2-opt and Or-opt moves on breadth-first distances in the cell graph;
 ///  4. the plan is rebuilt: shortest paths between consecutive stops, then the stop's
-///     actuations. Of the two candidates the shorter plan is kept.
+///     actuations. Of the candidates the best plan is kept: the shorter one, or under
+///     `TourObjective::makespan` the one with the fewest parallel steps (navigations + stops).
+///
+/// A caller may hand in a third candidate, stops in a chosen order (the min-makespan routing of
+/// makespan_routing.hpp does): it goes through the same steps 2-4, its order as the start of the
+/// local search, so the robot's plan is never worse than that candidate either.
 ///
 /// Every navigation uses an edge of the graph and every actuation a reach pair, so the result
 /// is a plan of the same task that achieves the same goals; it is returned only when it is no
@@ -43,10 +48,24 @@ struct CoverageStep {
     std::int32_t b;
 };
 
+/// A stop: a cell the robot stands on and the goals it actuates there.
+struct CoverageStop {
+    std::int32_t cell;
+    std::vector<std::int32_t> goals;
+};
+
+/// What "better" means when candidates are compared.
+enum class TourObjective : std::uint8_t {
+    length,   ///< fewest actions, then fewest stops
+    makespan, ///< fewest parallel steps (navigations + stops: the actuations at one stop share a
+              ///< step), then fewest actions
+};
+
 /// Limits of the improvement (it always returns a valid plan; these only bound its effort).
 struct TourOptions {
     double time_limit = 5.0; ///< wall seconds for the local search, per call
     int max_passes = 50;     ///< improvement passes over the whole tour
+    TourObjective objective = TourObjective::length; ///< how candidates and the input compare
 };
 
 /// Statistics of one improvement.
@@ -58,12 +77,16 @@ struct TourStats {
     double seconds = 0.0;
 };
 
-/// The improved plan (or `plan` itself when no shorter one was found). Throws
-/// std::invalid_argument when `plan` is not a plan of `graph` (an unknown edge or reach pair,
-/// a navigation from where the robot is not).
+/// The improved plan (or `plan` itself when no better one was found). `candidate`, when given,
+/// is one more stop sequence to try; it is used only when its stops actuate every goal the plan
+/// actuates (its other goals are dropped). Throws std::invalid_argument when `plan` is not a
+/// plan of `graph` (an unknown edge or reach pair, a navigation from where the robot is not) or
+/// `candidate` names a cell outside the graph, a stop the robot cannot reach or a goal out of
+/// reach of its stop.
 std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
                                                 const std::vector<CoverageStep>& plan,
                                                 const TourOptions& options = {},
-                                                TourStats* stats = nullptr);
+                                                TourStats* stats = nullptr,
+                                                const std::vector<CoverageStop>* candidate = nullptr);
 
 } // namespace actmap::coverage

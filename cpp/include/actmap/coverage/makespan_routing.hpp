@@ -1,0 +1,89 @@
+#pragma once
+/// \file
+/// Min-makespan coverage routing: which robot actuates which goal, from which cells, in which
+/// order, so that the team finishes in as few parallel steps as possible.
+///
+/// The problem. Every robot r has its own cell graph (undirected edges), its reach relation
+/// (standing cell -> goal cells) and a start cell. A robot's route is a sequence of distinct
+/// stops; walking it along shortest paths and actuating, at each stop, the goals given to it
+/// takes navigations + stops parallel steps (the actuations at one stop share a step in the
+/// parallelisation of parallel_plan.py, robots never interact in the coverage domain). The
+/// makespan is the largest robot's count; every goal must be actuated by some stop. This is a
+/// min-max multi-vehicle covering-tour problem with robot-specific reach; the aim is the
+/// smallest makespan, then the fewest navigations (plan length = navigations + goals).
+///
+/// The method, as the field does it for min-max routing (set cover for the stops, cheapest
+/// insertion, then a large-neighbourhood search around the busiest vehicle):
+///
+///  1. construction: robots take turns, the one with the fewest steps first, each appending the
+///     stop with the most uncovered goals per step from its last stop (greedy set cover and
+///     nearest neighbour at once);
+///  2. large-neighbourhood search: remove a run of consecutive stops of the busiest robot (and
+///     sometimes of another one), then re-cover the goals left uncovered by cheapest insertion
+///     of (robot, cell) stops into any route, preferring insertions that keep every robot below
+///     the current makespan and, among those, the fewest added steps per goal; stops made
+///     redundant are dropped and the touched routes re-ordered (2-opt, Or-opt). A move is kept
+///     when (makespan, robots at the makespan, navigations) does not get worse.
+///
+/// Why hand-written rather than OR-Tools routing or LKH-3 (elkai): the choice of stops (which
+/// cell covers which goals, robot by robot) is part of the problem, and those solvers route a
+/// fixed set of nodes; the outside reference that combines OR-Tools routing over goal groups
+/// with a covering LNS needs 60 s per paper problem, while this search reaches lower makespans
+/// there in well under a second (benchmarks/makespan/README.md).
+///
+/// Distances are breadth-first rows from the stops only (never all pairs), kept in a cache of
+/// bounded size; everything else is flat arrays. The search is deterministic for a given seed
+/// when it stops on its iteration limits; the wall-time limit only caps it.
+
+#include "actmap/coverage/tour_improvement.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace actmap::coverage {
+
+/// Effort and stopping rules of the routing.
+struct MakespanOptions {
+    double time_limit = 1.0;     ///< wall seconds (a cap: the search is deterministic below it)
+    long max_iterations = 20000; ///< search iterations (remove + re-cover moves)
+    long stall_iterations = 3000; ///< stop after this many iterations without a new best
+    int target_makespan = 0;      ///< stop once the makespan is this low (a proven lower bound)
+    std::uint64_t seed = 1;       ///< seed of the search's random choices
+    std::size_t distance_memory = std::size_t{256} << 20; ///< bytes of cached distance rows
+};
+
+/// One robot's route: its stops in visiting order, each with the goals it actuates there.
+struct RobotRoute {
+    std::vector<CoverageStop> stops;
+    int navigations = 0; ///< shortest-path navigations from the start through the stops
+    /// Parallel steps of the route's plan: navigations + stops.
+    int steps() const { return navigations + static_cast<int>(stops.size()); }
+};
+
+/// What the routing did.
+struct MakespanStats {
+    int initial_makespan = 0; ///< after the construction
+    int makespan = 0;         ///< of the returned routes
+    int navigations = 0;      ///< summed over the returned routes
+    long iterations = 0;      ///< search iterations run
+    long accepted = 0;        ///< moves kept
+    double seconds = 0.0;     ///< wall time of the whole call
+    std::size_t distance_rows = 0; ///< breadth-first searches run
+};
+
+/// Routes for every robot (one entry per `robots` element, possibly without stops).
+struct MakespanRouting {
+    std::vector<RobotRoute> routes;
+    MakespanStats stats;
+};
+
+/// Routes covering every cell of `goals` (each given to exactly one stop). All robots' graphs
+/// must have the same `num_cells` (cell ids are shared: a goal is a cell id). Throws
+/// std::invalid_argument on ids outside the graph, differing cell counts, a duplicate goal or a
+/// goal that no robot can reach from a cell connected to its start.
+MakespanRouting route_min_makespan(const std::vector<CellGraph>& robots,
+                                   const std::vector<std::int32_t>& goals,
+                                   const MakespanOptions& options = {});
+
+} // namespace actmap::coverage

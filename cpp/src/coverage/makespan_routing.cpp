@@ -1,0 +1,636 @@
+#include "actmap/coverage/makespan_routing.hpp"
+
+#include "cell_graph_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace actmap::coverage {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using detail::Csr;
+
+/// SplitMix64: a tiny generator whose sequence is the same on every platform (the standard
+/// distributions are not), so a seed gives the same routes everywhere.
+struct Random {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+        return z ^ (z >> 31);
+    }
+    int below(int n) { return n <= 1 ? 0 : static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+};
+
+/// One robot in the search's terms: graph, reach to goal *indices* (0..G-1), start distances.
+struct Robot {
+    Csr adjacency;
+    Csr reach_from; ///< cell -> goal indices it reaches
+    Csr reach_to;   ///< goal index -> cells that reach it (connected to the start only)
+    std::int32_t start = 0;
+    std::vector<std::int32_t> start_dist;
+};
+
+/// Breadth-first rows d_r(cell, .) on demand, cached up to a byte budget. Rows are only dropped
+/// in `trim()`, which the search calls between iterations, so pointers stay valid within one.
+class DistanceRows {
+  public:
+    DistanceRows(const std::vector<Robot>& robots, int n, std::size_t budget)
+        : robots_(robots), n_(n), budget_(budget),
+          slot_(robots.size() * static_cast<std::size_t>(n), -1) {}
+
+    const std::int32_t* row(std::size_t r, std::int32_t cell) {
+        const std::size_t key = r * static_cast<std::size_t>(n_) + static_cast<std::size_t>(cell);
+        if (slot_[key] < 0) {
+            slot_[key] = static_cast<std::int32_t>(rows_.size());
+            keys_.push_back(key);
+            rows_.emplace_back(new std::int32_t[static_cast<std::size_t>(n_)]);
+            detail::bfs(robots_[r].adjacency, cell, rows_.back().get(), queue_, nullptr);
+            ++computed_;
+        }
+        return rows_[static_cast<std::size_t>(slot_[key])].get();
+    }
+    std::int32_t d(std::size_t r, std::int32_t a, std::int32_t b) { return row(r, a)[b]; }
+
+    void trim() {
+        if (rows_.size() * static_cast<std::size_t>(n_) * sizeof(std::int32_t) <= budget_)
+            return;
+        for (const std::size_t key : keys_)
+            slot_[key] = -1;
+        keys_.clear();
+        rows_.clear();
+    }
+    std::size_t computed() const { return computed_; }
+
+  private:
+    const std::vector<Robot>& robots_;
+    int n_;
+    std::size_t budget_;
+    std::vector<std::int32_t> slot_;
+    std::vector<std::size_t> keys_;
+    std::vector<std::unique_ptr<std::int32_t[]>> rows_;
+    std::vector<std::int32_t> queue_;
+    std::size_t computed_ = 0;
+};
+
+/// The search's comparison: makespan, then how many robots have it, then navigations.
+struct Key {
+    int makespan = 0;
+    int at_makespan = 0;
+    long navigations = 0;
+    bool operator<(const Key& o) const {
+        if (makespan != o.makespan)
+            return makespan < o.makespan;
+        if (at_makespan != o.at_makespan)
+            return at_makespan < o.at_makespan;
+        return navigations < o.navigations;
+    }
+    bool operator<=(const Key& o) const { return !(o < *this); }
+};
+
+/// Routes (stop cells per robot) with what the moves need kept up to date: the navigations of
+/// each route, how many stops cover each goal, and which cells are stops of each robot.
+struct Solution {
+    std::vector<std::vector<std::int32_t>> route;
+    std::vector<int> navigations;
+};
+
+class Search {
+  public:
+    Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_cells,
+           const MakespanOptions& options)
+        : robots_(std::move(robots)), n_(n), goal_cells_(std::move(goal_cells)),
+          goals_(static_cast<int>(goal_cells_.size())), options_(options),
+          rows_(robots_, n, options.distance_memory), rng_{options.seed} {
+        const std::size_t count = robots_.size();
+        sol_.route.assign(count, {});
+        sol_.navigations.assign(count, 0);
+        covering_.assign(goal_cells_.size(), 0);
+        is_stop_.assign(count, std::vector<char>(static_cast<std::size_t>(n), 0));
+        deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(options.time_limit));
+    }
+
+    MakespanRouting run() {
+        const auto t0 = Clock::now();
+        MakespanRouting out;
+        construct();
+        for (std::size_t r = 0; r < robots_.size(); ++r)
+            reorder(r, 50);
+        drop_redundant_all();
+        out.stats.initial_makespan = key().makespan;
+        search(out.stats);
+        out.routes = routes();
+        out.stats.makespan = key().makespan;
+        out.stats.navigations = static_cast<int>(key().navigations);
+        out.stats.distance_rows = rows_.computed();
+        out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        return out;
+    }
+
+  private:
+    int steps(std::size_t r) const {
+        return sol_.navigations[r] + static_cast<int>(sol_.route[r].size());
+    }
+
+    Key key() const {
+        Key k;
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            const int s = steps(r);
+            if (s > k.makespan) {
+                k.makespan = s;
+                k.at_makespan = 0;
+            }
+            k.at_makespan += s == k.makespan;
+            k.navigations += sol_.navigations[r];
+        }
+        return k;
+    }
+
+    void recount(std::size_t r) {
+        int total = 0;
+        std::int32_t at = robots_[r].start;
+        for (const std::int32_t c : sol_.route[r]) {
+            total += rows_.d(r, at, c);
+            at = c;
+        }
+        sol_.navigations[r] = total;
+    }
+
+    void cover(std::size_t r, std::int32_t cell, int delta) {
+        const Csr& reach = robots_[r].reach_from;
+        for (std::int32_t k = reach.offset[cell]; k < reach.offset[cell + 1]; ++k)
+            covering_[static_cast<std::size_t>(reach.target[k])] += delta;
+        is_stop_[r][static_cast<std::size_t>(cell)] = delta > 0;
+    }
+
+    /// Step 1: robots take turns, fewest steps first; each appends the stop with the most
+    /// uncovered goals per step (navigations from its last stop + the stop's own step).
+    void construct() {
+        const std::size_t count = robots_.size();
+        // gain[r][c]: uncovered goals cell c of robot r reaches, kept up to date incrementally.
+        std::vector<std::vector<std::int32_t>> gain(count);
+        std::vector<char> active(count, 0);
+        for (std::size_t r = 0; r < count; ++r) {
+            gain[r].assign(static_cast<std::size_t>(n_), 0);
+            for (std::int32_t c = 0; c < n_; ++c)
+                if (robots_[r].start_dist[c] >= 0) {
+                    gain[r][c] = robots_[r].reach_from.degree(c);
+                    active[r] = active[r] || gain[r][c] > 0;
+                }
+        }
+        int uncovered = goals_;
+        while (uncovered > 0) {
+            std::size_t r = count;
+            for (std::size_t q = 0; q < count; ++q)
+                if (active[q] && (r == count || steps(q) < steps(r)))
+                    r = q;
+            if (r == count)
+                throw std::logic_error("route_min_makespan: goals left that no robot reaches");
+            const std::int32_t last = sol_.route[r].empty() ? robots_[r].start : sol_.route[r].back();
+            const std::int32_t* row = rows_.row(r, last);
+            std::int32_t best = -1;
+            long best_gain = 0, best_cost = 1;
+            for (std::int32_t c = 0; c < n_; ++c) {
+                const long g = gain[r][c];
+                if (g <= 0 || row[c] < 0)
+                    continue;
+                const long cost = row[c] + 1;
+                // g / cost > best_gain / best_cost, ties: nearer, then lower id.
+                if (best < 0 || g * best_cost > best_gain * cost ||
+                    (g * best_cost == best_gain * cost && cost < best_cost)) {
+                    best = c;
+                    best_gain = g;
+                    best_cost = cost;
+                }
+            }
+            if (best < 0) {
+                active[r] = 0;
+                continue;
+            }
+            sol_.route[r].push_back(best);
+            sol_.navigations[r] += row[best];
+            const Csr& reach = robots_[r].reach_from;
+            for (std::int32_t k = reach.offset[best]; k < reach.offset[best + 1]; ++k) {
+                const std::int32_t goal = reach.target[k];
+                if (covering_[goal]++ == 0) {
+                    --uncovered;
+                    for (std::size_t q = 0; q < count; ++q) {
+                        const Csr& to = robots_[q].reach_to;
+                        for (std::int32_t j = to.offset[goal]; j < to.offset[goal + 1]; ++j)
+                            --gain[q][to.target[j]];
+                    }
+                }
+            }
+            is_stop_[r][best] = 1;
+        }
+    }
+
+    /// 2-opt and Or-opt on robot r's route (the start fixed in front).
+    void reorder(std::size_t r, int passes) {
+        auto& route = sol_.route[r];
+        if (route.size() < 2)
+            return;
+        const std::int32_t start = robots_[r].start;
+        // A stop on the start cell costs no navigation first: keep it there, out of the search.
+        const auto at_start = std::find(route.begin(), route.end(), start);
+        const bool start_stop = at_start != route.end();
+        if (start_stop)
+            route.erase(at_start);
+        // Node 0 is the start, node i the i-th stop; a dense matrix of their distances makes
+        // the passes' many lookups cache-friendly (k^2 entries, k = stops of one robot).
+        nodes_.assign(1, start);
+        nodes_.insert(nodes_.end(), route.begin(), route.end());
+        const std::size_t k = nodes_.size();
+        matrix_.resize(k * k);
+        for (std::size_t i = 0; i < k; ++i) {
+            const std::int32_t* row = rows_.row(r, nodes_[i]);
+            for (std::size_t j = 0; j < k; ++j)
+                matrix_[i * k + j] = row[nodes_[j]];
+        }
+        std::vector<std::int32_t> order(k);
+        for (std::size_t i = 0; i < k; ++i)
+            order[i] = static_cast<std::int32_t>(i);
+        detail::improve_open_path(
+            order,
+            [&](std::int32_t a, std::int32_t b) {
+                return matrix_[static_cast<std::size_t>(a) * k + static_cast<std::size_t>(b)];
+            },
+            passes, deadline_);
+        for (std::size_t i = 0; i < k; ++i)
+            order[i] = nodes_[static_cast<std::size_t>(order[i])];
+        route.clear();
+        if (start_stop)
+            route.push_back(start);
+        route.insert(route.end(), order.begin() + 1, order.end());
+        recount(r);
+    }
+
+    /// Drops stops whose goals are all covered elsewhere, from the busiest robots first; returns
+    /// the robots changed.
+    std::vector<std::size_t> drop_redundant_all() {
+        std::vector<std::size_t> order(robots_.size());
+        for (std::size_t r = 0; r < order.size(); ++r)
+            order[r] = r;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return steps(a) > steps(b); });
+        std::vector<std::size_t> changed;
+        for (const std::size_t r : order) {
+            auto& route = sol_.route[r];
+            const Csr& reach = robots_[r].reach_from;
+            bool any = false;
+            for (std::size_t i = 0; i < route.size();) {
+                const std::int32_t c = route[i];
+                bool needed = false;
+                for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1] && !needed; ++k)
+                    needed = covering_[reach.target[k]] == 1;
+                if (needed) {
+                    ++i;
+                    continue;
+                }
+                cover(r, c, -1);
+                route.erase(route.begin() + static_cast<long>(i));
+                any = true;
+            }
+            if (any) {
+                recount(r);
+                changed.push_back(r);
+            }
+        }
+        return changed;
+    }
+
+    /// Robot r's route as insertion needs it: the rows of the start and of every stop, and the
+    /// legs between consecutive ones (rebuilt whenever the route changes).
+    struct RouteView {
+        std::vector<const std::int32_t*> rows; ///< rows[0]: start, rows[i + 1]: stop i
+        std::vector<std::int32_t> legs;        ///< legs[i]: d(rows[i] node, stop i)
+    };
+
+    void view(std::size_t r, RouteView& out) {
+        const auto& route = sol_.route[r];
+        out.rows.resize(route.size() + 1);
+        out.legs.resize(route.size());
+        out.rows[0] = rows_.row(r, robots_[r].start);
+        for (std::size_t i = 0; i < route.size(); ++i) {
+            out.rows[i + 1] = rows_.row(r, route[i]);
+            out.legs[i] = out.rows[i][route[i]];
+        }
+    }
+
+    /// Cheapest position to insert cell c into a route: (added steps, position).
+    static std::pair<int, std::size_t> insertion(const RouteView& v, std::int32_t c) {
+        const std::size_t k = v.legs.size();
+        int best = v.rows[k][c] + 1; // at the end
+        std::size_t best_pos = k;
+        for (std::size_t i = 0; i < k; ++i) {
+            const int delta = v.rows[i][c] + v.rows[i + 1][c] - v.legs[i] + 1;
+            if (delta < best) {
+                best = delta;
+                best_pos = i;
+            }
+        }
+        return {best, best_pos};
+    }
+
+    struct Candidate {
+        std::size_t robot;
+        std::int32_t cell;
+        int delta;
+        std::size_t pos;
+        int gain;
+    };
+
+    /// Re-covers `open` (goal indices with no covering stop) by cheapest insertion: the stop that
+    /// keeps the makespan lowest, then the fewest added steps per goal. Returns robots changed.
+    void recover(std::vector<std::int32_t> open, std::vector<char>& touched) {
+        const std::size_t count = robots_.size();
+        std::vector<Candidate> candidates;
+        for (const std::int32_t g : open)
+            for (std::size_t r = 0; r < count; ++r) {
+                const Csr& to = robots_[r].reach_to;
+                for (std::int32_t j = to.offset[g]; j < to.offset[g + 1]; ++j) {
+                    const std::int32_t c = to.target[j];
+                    if (!is_stop_[r][c])
+                        candidates.push_back({r, c, 0, 0, 0});
+                }
+            }
+        std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+            return a.robot != b.robot ? a.robot < b.robot : a.cell < b.cell;
+        });
+        candidates.erase(std::unique(candidates.begin(), candidates.end(),
+                                     [](const Candidate& a, const Candidate& b) {
+                                         return a.robot == b.robot && a.cell == b.cell;
+                                     }),
+                         candidates.end());
+        std::vector<RouteView> views(count);
+        std::vector<char> viewed(count, 0);
+        for (Candidate& cand : candidates) {
+            if (!viewed[cand.robot]) {
+                view(cand.robot, views[cand.robot]);
+                viewed[cand.robot] = 1;
+            }
+            std::tie(cand.delta, cand.pos) = insertion(views[cand.robot], cand.cell);
+        }
+        std::size_t remaining = open.size();
+        while (remaining > 0) {
+            int makespan = 0;
+            for (std::size_t r = 0; r < count; ++r)
+                makespan = std::max(makespan, steps(r));
+            const Candidate* best = nullptr;
+            long best_top = 0;
+            for (Candidate& cand : candidates) {
+                if (is_stop_[cand.robot][cand.cell])
+                    continue;
+                const Csr& reach = robots_[cand.robot].reach_from;
+                cand.gain = 0;
+                for (std::int32_t k = reach.offset[cand.cell]; k < reach.offset[cand.cell + 1]; ++k)
+                    cand.gain += covering_[reach.target[k]] == 0;
+                if (cand.gain == 0)
+                    continue;
+                const long top = std::max(makespan, steps(cand.robot) + cand.delta);
+                // (top, delta / gain) lexicographically; ties to the earlier candidate.
+                if (!best || top < best_top ||
+                    (top == best_top && static_cast<long>(cand.delta) * best->gain <
+                                            static_cast<long>(best->delta) * cand.gain)) {
+                    best = &cand;
+                    best_top = top;
+                }
+            }
+            if (!best)
+                throw std::logic_error("route_min_makespan: a removed goal has no stop left");
+            const std::size_t r = best->robot;
+            const std::int32_t c = best->cell;
+            auto& route = sol_.route[r];
+            route.insert(route.begin() + static_cast<long>(best->pos), c);
+            sol_.navigations[r] += best->delta - 1;
+            const Csr& reach = robots_[r].reach_from;
+            for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                remaining -= covering_[reach.target[k]] == 0 &&
+                             std::find(open.begin(), open.end(), reach.target[k]) != open.end();
+            cover(r, c, +1);
+            touched[r] = 1;
+            view(r, views[r]);
+            for (Candidate& cand : candidates)
+                if (cand.robot == r && !is_stop_[r][cand.cell])
+                    std::tie(cand.delta, cand.pos) = insertion(views[r], cand.cell);
+        }
+    }
+
+    /// Step 2: the large-neighbourhood search.
+    void search(MakespanStats& stats) {
+        Solution best = sol_;
+        Key best_key = key();
+        Key current = best_key;
+        long since_best = 0;
+        const std::size_t count = robots_.size();
+        std::vector<char> touched(count, 0);
+        for (long it = 0; it < options_.max_iterations; ++it) {
+            if (current.makespan <= options_.target_makespan || since_best >= options_.stall_iterations ||
+                Clock::now() > deadline_)
+                break;
+            rows_.trim();
+            ++stats.iterations;
+            // The busiest robot (a random one among ties).
+            std::vector<std::size_t> busiest;
+            for (std::size_t r = 0; r < count; ++r)
+                if (steps(r) == current.makespan)
+                    busiest.push_back(r);
+            const std::size_t r0 = busiest[static_cast<std::size_t>(rng_.below(static_cast<int>(busiest.size())))];
+            if (sol_.route[r0].empty())
+                break;
+            const Solution saved = sol_;
+            std::fill(touched.begin(), touched.end(), 0);
+            std::vector<std::int32_t> open;
+            auto remove_run = [&](std::size_t r, int max_len) {
+                auto& route = sol_.route[r];
+                const int size = static_cast<int>(route.size());
+                const int len = 1 + rng_.below(std::min(max_len, size));
+                const int from = rng_.below(size - len + 1);
+                for (int i = from; i < from + len; ++i) {
+                    const std::int32_t c = route[static_cast<std::size_t>(i)];
+                    cover(r, c, -1);
+                    const Csr& reach = robots_[r].reach_from;
+                    for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                        if (covering_[reach.target[k]] == 0)
+                            open.push_back(reach.target[k]);
+                }
+                route.erase(route.begin() + from, route.begin() + from + len);
+                recount(r);
+                touched[r] = 1;
+            };
+            remove_run(r0, 8);
+            if (count > 1 && rng_.below(3) == 0) {
+                const std::size_t r1 = static_cast<std::size_t>(rng_.below(static_cast<int>(count)));
+                if (r1 != r0 && !sol_.route[r1].empty())
+                    remove_run(r1, 4);
+            }
+            std::sort(open.begin(), open.end());
+            open.erase(std::unique(open.begin(), open.end()), open.end());
+            recover(open, touched);
+            for (const std::size_t r : drop_redundant_all())
+                touched[r] = 1;
+            // Re-ordering only shortens routes, by a few steps: a move already well above the
+            // makespan is not worth its O(stops^2) passes.
+            const int slack = std::max(2, current.makespan / 50);
+            if (key().makespan <= current.makespan + slack)
+                for (std::size_t r = 0; r < count; ++r)
+                    if (touched[r])
+                        reorder(r, 1);
+            const Key next = key();
+            if (next <= current) {
+                current = next;
+                ++stats.accepted;
+                if (next < best_key) {
+                    best_key = next;
+                    best = sol_;
+                    since_best = 0;
+                    continue;
+                }
+            } else {
+                restore(saved);
+            }
+            ++since_best;
+        }
+        restore(best);
+    }
+
+    void restore(const Solution& saved) {
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            if (sol_.route[r] == saved.route[r])
+                continue;
+            for (const std::int32_t c : sol_.route[r])
+                cover(r, c, -1);
+            for (const std::int32_t c : saved.route[r])
+                cover(r, c, +1);
+        }
+        sol_ = saved;
+    }
+
+    /// The routes with each goal given to one stop (the first covering it, robots in order).
+    std::vector<RobotRoute> routes() {
+        std::vector<char> given(static_cast<std::size_t>(goals_), 0);
+        std::vector<RobotRoute> out(robots_.size());
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            const Csr& reach = robots_[r].reach_from;
+            for (const std::int32_t c : sol_.route[r]) {
+                CoverageStop stop{c, {}};
+                for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                    if (!given[reach.target[k]]) {
+                        given[reach.target[k]] = 1;
+                        stop.goals.push_back(goal_cells_[reach.target[k]]);
+                    }
+                out[r].stops.push_back(std::move(stop));
+            }
+            out[r].navigations = sol_.navigations[r];
+        }
+        return out;
+    }
+
+    std::vector<Robot> robots_;
+    int n_;
+    std::vector<std::int32_t> goal_cells_;
+    int goals_;
+    MakespanOptions options_;
+    DistanceRows rows_;
+    Random rng_;
+    Solution sol_;
+    std::vector<std::int32_t> covering_;
+    std::vector<std::vector<char>> is_stop_;
+    Clock::time_point deadline_;
+    std::vector<std::int32_t> nodes_, matrix_; ///< scratch of reorder()
+};
+
+void check_pairs(const std::vector<std::int32_t>& pairs, int n, std::size_t robot,
+                 const char* what) {
+    const std::string where = "route_min_makespan: robot " + std::to_string(robot) + ": ";
+    if (pairs.size() % 2 != 0)
+        throw std::invalid_argument(where + what + " must hold (a, b) pairs");
+    for (const std::int32_t v : pairs)
+        if (v < 0 || v >= n)
+            throw std::invalid_argument(where + what + " names cell " + std::to_string(v) +
+                                        " outside 0.." + std::to_string(n - 1));
+}
+
+} // namespace
+
+MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
+                                   const std::vector<std::int32_t>& goals,
+                                   const MakespanOptions& options) {
+    if (graphs.empty())
+        throw std::invalid_argument("route_min_makespan: there are no robots");
+    const int n = graphs.front().num_cells;
+    if (n <= 0)
+        throw std::invalid_argument("route_min_makespan: the graphs have no cells");
+    if (!(options.time_limit >= 0) || options.max_iterations < 0 || options.stall_iterations < 0)
+        throw std::invalid_argument("route_min_makespan: negative limits");
+    std::vector<std::int32_t> goal_index(static_cast<std::size_t>(n), -1);
+    for (std::size_t i = 0; i < goals.size(); ++i) {
+        const std::int32_t g = goals[i];
+        if (g < 0 || g >= n)
+            throw std::invalid_argument("route_min_makespan: goal cell " + std::to_string(g) +
+                                        " outside 0.." + std::to_string(n - 1));
+        if (goal_index[g] >= 0)
+            throw std::invalid_argument("route_min_makespan: goal cell " + std::to_string(g) +
+                                        " listed twice");
+        goal_index[g] = static_cast<std::int32_t>(i);
+    }
+    const int count = static_cast<int>(goals.size());
+    std::vector<Robot> robots(graphs.size());
+    std::vector<char> reachable(goals.size(), 0);
+    std::vector<std::int32_t> queue;
+    for (std::size_t r = 0; r < graphs.size(); ++r) {
+        const CellGraph& g = graphs[r];
+        if (g.num_cells != n)
+            throw std::invalid_argument("route_min_makespan: robot " + std::to_string(r) +
+                                        " has " + std::to_string(g.num_cells) + " cells, not " +
+                                        std::to_string(n));
+        if (g.start < 0 || g.start >= n)
+            throw std::invalid_argument("route_min_makespan: robot " + std::to_string(r) +
+                                        ": start cell outside the graph");
+        check_pairs(g.edges, n, r, "edges");
+        check_pairs(g.reach, n, r, "reach");
+        Robot& robot = robots[r];
+        robot.adjacency = detail::build_csr(n, g.edges, true);
+        robot.start = g.start;
+        robot.start_dist.assign(static_cast<std::size_t>(n), -1);
+        detail::bfs(robot.adjacency, g.start, robot.start_dist.data(), queue, nullptr);
+        // Reach to the goals of this call only, from cells connected to the start, once each.
+        std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+        for (std::size_t k = 0; k + 1 < g.reach.size(); k += 2) {
+            const std::int32_t c = g.reach[k], goal = goal_index[g.reach[k + 1]];
+            if (goal >= 0 && robot.start_dist[c] >= 0)
+                pairs.emplace_back(c, goal);
+        }
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+        std::vector<std::int32_t> from, to;
+        for (const auto& [c, goal] : pairs) {
+            from.insert(from.end(), {c, goal});
+            to.insert(to.end(), {goal, c});
+            reachable[goal] = 1;
+        }
+        robot.reach_from = detail::build_csr(n, from, false);
+        robot.reach_to = detail::build_csr(count, to, false);
+    }
+    for (std::size_t i = 0; i < goals.size(); ++i)
+        if (!reachable[i])
+            throw std::invalid_argument("route_min_makespan: goal cell " +
+                                        std::to_string(goals[i]) + " is reached by no robot");
+    if (goals.empty()) {
+        MakespanRouting out;
+        out.routes.resize(graphs.size());
+        return out;
+    }
+    return Search(std::move(robots), n, goals, options).run();
+}
+
+} // namespace actmap::coverage
