@@ -61,8 +61,8 @@ def routing_budget(grid: WaypointGrid) -> tuple[float, int]:
     within a few times LB's wall time)."""
     feasible = int((~np.asarray(grid.unfeasible, dtype=bool)).sum())
     size = feasible * max(1, len(grid.robots))
-    seconds = min(20.0, 0.2 + size * 2e-4)
-    iterations = int(min(40000, max(2000, size * 4)))
+    seconds = min(30.0, 0.5 + size * 5e-4)
+    iterations = int(min(40000, max(1000, size * 3 // 2)))
     return seconds, iterations
 
 
@@ -83,7 +83,7 @@ def route_min_makespan(
     auto_seconds, auto_iterations = routing_budget(grid)
     seconds = auto_seconds if time_limit is None else float(time_limit)
     iterations = auto_iterations if max_iterations is None else int(max_iterations)
-    stall = max(500, iterations // 4) if stall_iterations is None else int(stall_iterations)
+    stall = max(500, iterations // 2) if stall_iterations is None else int(stall_iterations)
     if not seconds >= 0 or iterations < 0 or stall < 0:
         raise InputError("route_min_makespan: limits must be >= 0")
     goal_cells = np.asarray(grid.goals, dtype=np.int32)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <tuple>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -28,6 +30,7 @@ struct Random {
         return z ^ (z >> 31);
     }
     int below(int n) { return n <= 1 ? 0 : static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+    double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
 /// One robot in the search's terms: graph, reach to goal *indices* (0..G-1), start distances.
@@ -425,8 +428,40 @@ class Search {
         }
     }
 
+    /// Removes the `want` stops nearest to a random stop of robot r0 (by r0's distances), from
+    /// any robot: a region re-covered afresh, so stops can change hands between robots.
+    void remove_related(std::size_t r0, int want, std::vector<std::int32_t>& open,
+                        std::vector<char>& touched) {
+        const auto& base = sol_.route[r0];
+        const std::int32_t seed = base[static_cast<std::size_t>(rng_.below(static_cast<int>(base.size())))];
+        const std::int32_t* row = rows_.row(r0, seed);
+        std::vector<std::tuple<std::int32_t, std::size_t, std::int32_t>> near; // (d, robot, cell)
+        for (std::size_t r = 0; r < sol_.route.size(); ++r)
+            for (const std::int32_t c : sol_.route[r])
+                if (row[c] >= 0)
+                    near.emplace_back(row[c], r, c);
+        const std::size_t k = std::min(near.size(), static_cast<std::size_t>(want));
+        std::partial_sort(near.begin(), near.begin() + static_cast<long>(k), near.end());
+        for (std::size_t i = 0; i < k; ++i) {
+            const auto [d, r, c] = near[i];
+            (void)d;
+            auto& route = sol_.route[r];
+            route.erase(std::find(route.begin(), route.end(), c));
+            cover(r, c, -1);
+            const Csr& reach = robots_[r].reach_from;
+            for (std::int32_t j = reach.offset[c]; j < reach.offset[c + 1]; ++j)
+                if (covering_[reach.target[j]] == 0)
+                    open.push_back(reach.target[j]);
+            touched[r] = 1;
+        }
+        for (std::size_t r = 0; r < sol_.route.size(); ++r)
+            if (touched[r])
+                recount(r);
+    }
+
     /// Step 2: the large-neighbourhood search.
     void search(MakespanStats& stats) {
+        started_ = Clock::now();
         Solution best = sol_;
         Key best_key = key();
         Key current = best_key;
@@ -467,11 +502,18 @@ class Search {
                 recount(r);
                 touched[r] = 1;
             };
-            remove_run(r0, 8);
-            if (count > 1 && rng_.below(3) == 0) {
-                const std::size_t r1 = static_cast<std::size_t>(rng_.below(static_cast<int>(count)));
-                if (r1 != r0 && !sol_.route[r1].empty())
-                    remove_run(r1, 4);
+            // Half the moves remove a run of the busiest route, half a region around one of its
+            // stops (Shaw-style related removal).
+            if (rng_.below(2) == 0) {
+                remove_run(r0, 8);
+                if (count > 1 && rng_.below(3) == 0) {
+                    const std::size_t r1 =
+                        static_cast<std::size_t>(rng_.below(static_cast<int>(count)));
+                    if (r1 != r0 && !sol_.route[r1].empty())
+                        remove_run(r1, 4);
+                }
+            } else {
+                remove_related(r0, 3 + rng_.below(10), open, touched);
             }
             std::sort(open.begin(), open.end());
             open.erase(std::unique(open.begin(), open.end()), open.end());
@@ -486,7 +528,17 @@ class Search {
                     if (touched[r])
                         reorder(r, 1);
             const Key next = key();
-            if (next <= current) {
+            // Mostly descent; early on a slightly worse solution is kept now and then (simulated
+            // annealing on steps, cooling to zero), which lets the search leave plateaus.
+            const double worse = (next.makespan - current.makespan) +
+                                 0.01 * static_cast<double>(next.navigations - current.navigations);
+            const double progress = std::max(
+                static_cast<double>(it) / static_cast<double>(options_.max_iterations),
+                std::chrono::duration<double>(Clock::now() - started_).count() /
+                    std::max(options_.time_limit, 1e-9));
+            const double temperature = annealing_ * (1.0 - progress);
+            if (next <= current ||
+                (temperature > 0 && rng_.unit() < std::exp(-worse / temperature))) {
                 current = next;
                 ++stats.accepted;
                 if (next < best_key) {
@@ -545,7 +597,10 @@ class Search {
     Solution sol_;
     std::vector<std::int32_t> covering_;
     std::vector<std::vector<char>> is_stop_;
-    Clock::time_point deadline_;
+    Clock::time_point deadline_, started_;
+    /// Starting temperature, in steps: a move one step worse is kept with probability
+    /// exp(-1 / 0.3) ~ 4 % at first. Tuned on the paper's problems (benchmarks/makespan).
+    static constexpr double annealing_ = 0.3;
     std::vector<std::int32_t> nodes_, matrix_; ///< scratch of reorder()
 };
 
