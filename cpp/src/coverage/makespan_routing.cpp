@@ -130,7 +130,8 @@ class Search {
             reorder(r, 50);
         drop_redundant_all();
         out.stats.initial_makespan = key().makespan;
-        search(out.stats);
+        search(out.stats, false, options_.max_iterations);
+        search(out.stats, true, options_.max_iterations / 4);
         out.routes = routes();
         out.stats.makespan = key().makespan;
         out.stats.navigations = static_cast<int>(key().navigations);
@@ -459,8 +460,11 @@ class Search {
                 recount(r);
     }
 
-    /// Step 2: the large-neighbourhood search.
-    void search(MakespanStats& stats) {
+    /// Step 2: the large-neighbourhood search. `polish`: the second phase, which keeps the
+    /// makespan and shortens any robot's route (plan length is the second aim): moves start
+    /// from a random robot and are kept only when the makespan does not grow and the
+    /// navigations do not either.
+    void search(MakespanStats& stats, bool polish, long iterations) {
         started_ = Clock::now();
         Solution best = sol_;
         Key best_key = key();
@@ -468,18 +472,21 @@ class Search {
         long since_best = 0;
         const std::size_t count = robots_.size();
         std::vector<char> touched(count, 0);
-        for (long it = 0; it < options_.max_iterations; ++it) {
-            if (current.makespan <= options_.target_makespan || since_best >= options_.stall_iterations ||
-                Clock::now() > deadline_)
+        std::vector<std::size_t> pool;
+        for (long it = 0; it < iterations; ++it) {
+            if ((!polish && current.makespan <= options_.target_makespan) ||
+                since_best >= options_.stall_iterations || Clock::now() > deadline_)
                 break;
             rows_.trim();
             ++stats.iterations;
-            // The busiest robot (a random one among ties).
-            std::vector<std::size_t> busiest;
+            // The busiest robot (a random one among ties), or when polishing any with stops.
+            pool.clear();
             for (std::size_t r = 0; r < count; ++r)
-                if (steps(r) == current.makespan)
-                    busiest.push_back(r);
-            const std::size_t r0 = busiest[static_cast<std::size_t>(rng_.below(static_cast<int>(busiest.size())))];
+                if (polish ? !sol_.route[r].empty() : steps(r) == current.makespan)
+                    pool.push_back(r);
+            if (pool.empty())
+                break;
+            const std::size_t r0 = pool[static_cast<std::size_t>(rng_.below(static_cast<int>(pool.size())))];
             if (sol_.route[r0].empty())
                 break;
             const Solution saved = sol_;
@@ -533,15 +540,21 @@ class Search {
             const double worse = (next.makespan - current.makespan) +
                                  0.01 * static_cast<double>(next.navigations - current.navigations);
             const double progress = std::max(
-                static_cast<double>(it) / static_cast<double>(options_.max_iterations),
+                static_cast<double>(it) / static_cast<double>(iterations),
                 std::chrono::duration<double>(Clock::now() - started_).count() /
                     std::max(options_.time_limit, 1e-9));
-            const double temperature = annealing_ * (1.0 - progress);
-            if (next <= current ||
-                (temperature > 0 && rng_.unit() < std::exp(-worse / temperature))) {
+            const double temperature = polish ? 0.0 : annealing_ * (1.0 - progress);
+            const bool keep =
+                polish ? next.makespan <= best_key.makespan &&
+                             next.navigations <= current.navigations
+                       : next <= current ||
+                             (temperature > 0 && rng_.unit() < std::exp(-worse / temperature));
+            const bool improves =
+                polish ? next.navigations < best_key.navigations : next < best_key;
+            if (keep) {
                 current = next;
                 ++stats.accepted;
-                if (next < best_key) {
+                if (improves) {
                     best_key = next;
                     best = sol_;
                     since_best = 0;
@@ -669,8 +682,10 @@ MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
         pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
         std::vector<std::int32_t> from, to;
         for (const auto& [c, goal] : pairs) {
-            from.insert(from.end(), {c, goal});
-            to.insert(to.end(), {goal, c});
+            from.push_back(c);
+            from.push_back(goal);
+            to.push_back(goal);
+            to.push_back(c);
             reachable[goal] = 1;
         }
         robot.reach_from = detail::build_csr(n, from, false);

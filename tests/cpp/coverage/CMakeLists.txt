@@ -1,1 +1,1 @@
-actmap_add_test(test_coverage tour_improvement_test.cpp)
+actmap_add_test(test_coverage tour_improvement_test.cpp makespan_routing_test.cpp)

@@ -23,7 +23,10 @@
 ///     of (robot, cell) stops into any route, preferring insertions that keep every robot below
 ///     the current makespan and, among those, the fewest added steps per goal; stops made
 ///     redundant are dropped and the touched routes re-ordered (2-opt, Or-opt). A move is kept
-///     when (makespan, robots at the makespan, navigations) does not get worse.
+///     when (makespan, robots at the makespan, navigations) does not get worse (early on, a
+///     slightly worse one now and then: simulated annealing that cools to plain descent);
+///  3. polishing: the same moves around any robot, kept when the makespan stays and the
+///     navigations (so the plan length) do not grow.
 ///
 /// Why hand-written rather than OR-Tools routing or LKH-3 (elkai): the choice of stops (which
 /// cell covers which goals, robot by robot) is part of the problem, and those solvers route a
@@ -46,7 +49,8 @@ namespace actmap::coverage {
 /// Effort and stopping rules of the routing.
 struct MakespanOptions {
     double time_limit = 1.0;     ///< wall seconds (a cap: the search is deterministic below it)
-    long max_iterations = 20000; ///< search iterations (remove + re-cover moves)
+    long max_iterations = 20000; ///< search iterations (remove + re-cover moves); polishing
+                                 ///< runs a quarter as many more
     long stall_iterations = 3000; ///< stop after this many iterations without a new best
     int target_makespan = 0;      ///< stop once the makespan is this low (a proven lower bound)
     std::uint64_t seed = 1;       ///< seed of the search's random choices
