@@ -33,14 +33,15 @@ layer l] and m[r, l] >= max(y[r, l], sum of x[r, c] over layer l):
                       0 <= x, y <= 1
 
 The stops, layers and navigations of any valid plan give a feasible point with T <= its
-makespan, so the optimum (rounded up, the makespan being an integer) is a lower bound; with the
-objective sum_{r, l} m[r, l] instead, |G| + the optimum bounds the length. HiGHS solves both
-(``scipy.optimize.linprog``). The **farthest-goal bound** adds what the fractional optimum can
-spread thin: some robot must reach a cell that reaches g and actuate there, so
-makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c). Each
-reported bound is the larger of the two; ``method`` names the ones used. When the LP would be
-too large or does not finish within its time limit, only the farthest-goal bounds are reported
-(``method`` says so): a bound is never taken from an unfinished solve.
+makespan, so the optimum (rounded up, the makespan being an integer) is a lower bound. HiGHS
+solves it (``scipy.optimize.linprog``). The **farthest-goal bound** adds what the fractional
+optimum can spread thin: some robot must reach a cell that reaches g and actuate there, so
+makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c) (the
+length bound is this one alone: the LP with the objective sum m, which would bound the
+navigations, doubles the solve time for a figure no target uses). The reported makespan bound
+is the larger of the two; ``method`` names the one used. Whether the LP is solved depends on its
+size only (at most ``MAX_LP_NONZEROS``), so the same task always gets the same bound; a time
+limit is only a safety net, and a bound is never taken from an unfinished solve.
 
 ``tests/python/test_bounds.py`` checks the bounds against exhaustive search over all plans of
 tiny tasks (none beats them, and they are tight on some).
@@ -60,7 +61,7 @@ __all__ = ["Bounds", "RobotGraph", "lower_bounds", "task_lower_bounds"]
 
 # LPs with more non-zeros than this are skipped (HiGHS would need seconds and memory that the
 # run does not have); the farthest-goal bounds are reported alone.
-MAX_LP_NONZEROS = 2_000_000
+MAX_LP_NONZEROS = 400_000
 
 
 @dataclass(frozen=True)
@@ -81,7 +82,6 @@ class Bounds:
     length: int
     method: str
     lp_makespan: float | None = None
-    lp_navigations: float | None = None
     farthest_goal: int = 0
     seconds: float = 0.0
 
@@ -103,7 +103,7 @@ def _distances(num_cells: int, edges: np.ndarray, start: int) -> np.ndarray:
 
 
 def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Sequence[int], *,
-                      time_limit: float = 10.0) -> Bounds:
+                      time_limit: float = 30.0) -> Bounds:
     """Lower bounds for the coverage task of ``robots`` with goal = every cell of ``goals``
     actuated (the module docstring has the argument). Raises InputError when some goal is
     reached by no robot (the task has no plan)."""
@@ -135,32 +135,22 @@ def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Seque
     far = int(farthest.max())
     makespan, length, methods = far, n_goals + far - 1, ["farthest-goal"]
 
-    lp = _lp_bounds(robots, pairs, dists, n_goals, time_limit)
-    if lp is None:
-        methods = ["farthest-goal (LP skipped: too large or unfinished)"]
-        lp_t = lp_nav = None
+    lp_t = _lp_bound(robots, pairs, dists, n_goals, time_limit)
+    if lp_t is None:
+        methods = ["makespan: farthest goal (LP too large or unfinished)"]
     else:
-        lp_t, lp_nav = lp
         lp_makespan = int(np.ceil(lp_t - 1e-6))
-        lp_length = n_goals + int(np.ceil(lp_nav - 1e-6))
-        chosen = []
-        if lp_makespan > makespan:
-            chosen.append("makespan: LP stop cover with layered walks")
-        else:
-            chosen.append("makespan: farthest goal")
-        if lp_length > length:
-            chosen.append("length: LP stop cover with layered walks")
-        else:
-            chosen.append("length: farthest goal")
-        makespan, length, methods = max(makespan, lp_makespan), max(length, lp_length), chosen
-    return Bounds(makespan, length, "; ".join(methods), lp_t, lp_nav, far,
-                  time.perf_counter() - t0)
+        methods = ["makespan: LP stop cover with layered walks" if lp_makespan > makespan
+                   else "makespan: farthest goal"]
+        makespan = max(makespan, lp_makespan)
+    methods.append("length: goals + farthest goal")
+    return Bounds(makespan, length, "; ".join(methods), lp_t, far, time.perf_counter() - t0)
 
 
-def _lp_bounds(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: int,
-               time_limit: float) -> tuple[float, float] | None:
-    """Optima of the module docstring's LP (makespan objective, navigation objective), or None
-    when too large or unsolved within ``time_limit`` seconds."""
+def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: int,
+              time_limit: float) -> float | None:
+    """Optimum of the module docstring's LP, or None when too large or unsolved within
+    ``time_limit`` seconds."""
     from scipy.optimize import linprog
     from scipy.sparse import coo_matrix
 
@@ -168,7 +158,7 @@ def _lp_bounds(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: 
     n_var = 0
     n_row = n_goals  # rows 0..G-1: covering (as -sum x <= -1)
     t_var_rows = []  # per robot: (row index of its time constraint)
-    m_vars = []  # indices of all m variables (navigation objective)
+    m_vars = []  # indices of all m variables (unbounded above)
     for (cells, goals), dist in zip(pairs, dists):
         if len(cells) == 0:
             continue
@@ -247,19 +237,10 @@ def _lp_bounds(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: 
 
     c_time = np.zeros(n_var)
     c_time[t_var] = 1.0
-    lp_t = solve(c_time)
-    if lp_t is None:
-        return None
-    c_nav = np.zeros(n_var)
-    for m in m_vars:
-        c_nav[m] = 1.0
-    lp_nav = solve(c_nav)
-    if lp_nav is None:
-        return None
-    return lp_t, lp_nav
+    return solve(c_time)
 
 
-def lower_bounds(grid: object, *, time_limit: float = 10.0) -> Bounds:
+def lower_bounds(grid: object, *, time_limit: float = 30.0) -> Bounds:
     """Lower bounds for the task ``actmap run`` writes for ``grid`` (a WaypointGrid): every
     robot, goal = every feasible goal."""
     goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible, dtype=bool)]

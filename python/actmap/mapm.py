@@ -51,9 +51,11 @@ __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_
 COST_SOURCES = ("am", "task", "relaxed", "hadd")
 # "makespan" chooses goals, stops and their order at once (actmap.makespan); it uses no costs.
 RUN_STRATEGIES = (*STRATEGIES, "makespan")
-# Seconds the lower bound's linear programs may take (actmap.bounds); past it only the
-# farthest-goal bound is reported.
-BOUND_TIME_LIMIT = 2.0
+# A safety net for the lower bound's linear program (actmap.bounds decides by its size whether
+# to solve it, so that a task always gets the same bound). The bound is computed in a thread of
+# its own while the run plans (HiGHS releases the GIL): it costs wall time only when it takes
+# longer than planning.
+BOUND_TIME_LIMIT = 30.0
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 
 Progress = Callable[[str, str], None]
@@ -340,7 +342,7 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
 
 
 def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dict[str, Any],
-                    say: Progress, timer: _Timer, bounds: Bounds) -> _Planned:
+                    say: Progress, timer: _Timer) -> _Planned:
     """MAPM lines 1-3: assignment, per-robot planning in threads (then, unless turned off, the
     stop re-ordering), merge by concatenation in robot order."""
     grid, robots = geo.grid, geo.robots
@@ -348,9 +350,8 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
     goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
     routes: MakespanRoutes | None = None
     if config.strategy == "makespan":
-        say("assignment", "min-makespan routing of goals and stops (lower bound "
-            f"{bounds.makespan})")
-        routes = route_min_makespan(grid, target_makespan=bounds.makespan)
+        say("assignment", "min-makespan routing of goals and stops")
+        routes = route_min_makespan(grid)
         assignment = routes.assignment
     else:
         say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
@@ -435,18 +436,21 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
         problem, problem_model = coverage_task(grid, name=scenario.name)
     timer.lap("task_generation")
-    bounds = lower_bounds(grid, time_limit=BOUND_TIME_LIMIT)
-    timer.lap("bounds")
     say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
         f"feasible, spacing {scenario.waypoint_spacing} px")
 
     limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
-    planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
-               if config.centralized
-               else _plan_per_robot(config, geo, domain, limits, say, timer, bounds))
-    valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending_bounds = pool.submit(lower_bounds, grid, time_limit=BOUND_TIME_LIMIT)
+        planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
+                   if config.centralized
+                   else _plan_per_robot(config, geo, domain, limits, say, timer))
+        valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+        bounds: Bounds = pending_bounds.result()
+    timer.lap("waiting_for_bounds")
     times = timer.times
-    for key in ("assignment", "validation", "parallelisation", "merge", "improvement", "bounds"):
+    times["bounds"] = bounds.seconds  # its own wall time, overlapping the stages above
+    for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
 

@@ -56,8 +56,12 @@ def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: in
         offsets[1:] = np.cumsum([len(g) for g in lists])
         goals = np.concatenate(lists) if lists else np.zeros(0, dtype=np.int32)
         candidate = {"stop_cells": cells, "stop_goal_offsets": offsets, "stop_goals": goals}
-    out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
-        num_cells, edges, reach, start, kinds, a, b, time_limit, objective=objective, **candidate)
+    try:
+        out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
+            num_cells, edges, reach, start, kinds, a, b, time_limit, objective=objective,
+            **candidate)
+    except ValueError as err:  # std::invalid_argument: a plan or candidate not of this graph
+        raise InputError(str(err)) from err
     improved = [render(k, x, y)
                 for k, x, y in zip(out_kinds.tolist(), out_a.tolist(), out_b.tolist())]
     return TourImprovement(improved, int(info["stops_before"]), int(info["stops_after"]),

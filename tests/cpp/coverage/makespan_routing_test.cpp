@@ -1,0 +1,276 @@
+#include "actmap/coverage/makespan_routing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <vector>
+
+using actmap::coverage::CellGraph;
+using actmap::coverage::CoverageStep;
+using actmap::coverage::CoverageStop;
+using actmap::coverage::improve_coverage_plan;
+using actmap::coverage::MakespanOptions;
+using actmap::coverage::MakespanRouting;
+using actmap::coverage::route_min_makespan;
+using actmap::coverage::TourObjective;
+using actmap::coverage::TourOptions;
+using Kind = CoverageStep::Kind;
+
+namespace {
+
+/// Appends the pair (a, b) (push_back: GCC 12 warns wrongly on insert of a braced list).
+void add(std::vector<std::int32_t>& pairs, int a, int b) {
+    pairs.push_back(a);
+    pairs.push_back(b);
+}
+
+/// A path 0 - 1 - ... - (n-1) where every cell reaches the goal on itself.
+CellGraph path(int n, int start) {
+    CellGraph g;
+    g.num_cells = n;
+    g.start = start;
+    for (int v = 0; v + 1 < n; ++v)
+        add(g.edges, v, v + 1);
+    for (int v = 0; v < n; ++v)
+        add(g.reach, v, v);
+    return g;
+}
+
+std::vector<std::int32_t> all_cells(int n) {
+    std::vector<std::int32_t> goals(static_cast<std::size_t>(n));
+    for (int v = 0; v < n; ++v)
+        goals[static_cast<std::size_t>(v)] = v;
+    return goals;
+}
+
+/// Breadth-first distance on an unweighted graph (a slow, obvious reference).
+int distance(const CellGraph& g, int a, int b) {
+    std::vector<int> dist(static_cast<std::size_t>(g.num_cells), -1);
+    std::vector<int> queue{a};
+    dist[a] = 0;
+    for (std::size_t h = 0; h < queue.size(); ++h)
+        for (std::size_t k = 0; k < g.edges.size(); k += 2)
+            for (int side = 0; side < 2; ++side) {
+                const int u = g.edges[k + side], w = g.edges[k + 1 - side];
+                if (u == queue[h] && dist[w] < 0) {
+                    dist[w] = dist[u] + 1;
+                    queue.push_back(w);
+                }
+            }
+    return dist[b];
+}
+
+/// Checks the routing against the graphs: every goal given exactly once, from a stop that
+/// reaches it; navigations are the shortest-path sums; the makespan is the largest steps.
+void expect_consistent(const std::vector<CellGraph>& graphs, const std::vector<std::int32_t>& goals,
+                       const MakespanRouting& out) {
+    ASSERT_EQ(out.routes.size(), graphs.size());
+    std::map<int, int> given;
+    int makespan = 0;
+    for (std::size_t r = 0; r < graphs.size(); ++r) {
+        const CellGraph& g = graphs[r];
+        std::set<std::pair<int, int>> reach;
+        for (std::size_t k = 0; k < g.reach.size(); k += 2)
+            reach.insert({g.reach[k], g.reach[k + 1]});
+        int at = g.start, navigations = 0;
+        for (const CoverageStop& stop : out.routes[r].stops) {
+            const int d = distance(g, at, stop.cell);
+            ASSERT_GE(d, 0);
+            navigations += d;
+            at = stop.cell;
+            EXPECT_FALSE(stop.goals.empty());
+            for (const int goal : stop.goals) {
+                EXPECT_TRUE(reach.count({stop.cell, goal}));
+                ++given[goal];
+            }
+        }
+        EXPECT_EQ(out.routes[r].navigations, navigations);
+        makespan = std::max(makespan, out.routes[r].steps());
+    }
+    EXPECT_EQ(out.stats.makespan, makespan);
+    EXPECT_EQ(given.size(), goals.size());
+    for (const int goal : goals)
+        EXPECT_EQ(given[goal], 1) << "goal " << goal;
+}
+
+} // namespace
+
+TEST(MakespanRouting, SplitsAPathBetweenRobotsAtBothEnds) {
+    // Ten goals on a path, robots at both ends: the best split gives each five stops and four
+    // navigations (9 steps); any other split leaves one robot with more.
+    const std::vector<CellGraph> graphs{path(10, 0), path(10, 9)};
+    const auto goals = all_cells(10);
+    const MakespanRouting out = route_min_makespan(graphs, goals);
+    expect_consistent(graphs, goals, out);
+    EXPECT_EQ(out.stats.makespan, 9);
+    EXPECT_EQ(out.stats.navigations, 8);
+}
+
+TEST(MakespanRouting, GoalsOnlyOneRobotReachesGoToIt) {
+    // Robot 1 stands on the path too but reaches nothing beyond cell 2.
+    CellGraph only_near = path(8, 0);
+    only_near.reach = {0, 0, 1, 1, 2, 2};
+    const std::vector<CellGraph> graphs{path(8, 7), only_near};
+    const auto goals = all_cells(8);
+    const MakespanRouting out = route_min_makespan(graphs, goals);
+    expect_consistent(graphs, goals, out);
+    for (const CoverageStop& stop : out.routes[1].stops)
+        EXPECT_LE(stop.cell, 2);
+    // Robot 0 covers 3..7 (5 stops, 4 navigations), robot 1 covers 0..2 (3 stops, 2 navs).
+    EXPECT_EQ(out.stats.makespan, 9);
+}
+
+TEST(MakespanRouting, OneStopCoversEveryGoalItReaches) {
+    // From the start cell a wide reach covers everything: one stop, no navigation.
+    CellGraph g = path(6, 2);
+    for (int v = 0; v < 6; ++v)
+        add(g.reach, 2, v);
+    const std::vector<CellGraph> graphs{g};
+    const auto goals = all_cells(6);
+    const MakespanRouting out = route_min_makespan(graphs, goals);
+    expect_consistent(graphs, goals, out);
+    EXPECT_EQ(out.stats.makespan, 1);
+}
+
+TEST(MakespanRouting, SameSeedSameRoutes) {
+    // A grid 6 x 6 with four robots in the corners.
+    CellGraph base;
+    base.num_cells = 36;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j) {
+            if (j + 1 < 6)
+                add(base.edges, i * 6 + j, i * 6 + j + 1);
+            if (i + 1 < 6)
+                add(base.edges, i * 6 + j, (i + 1) * 6 + j);
+            add(base.reach, i * 6 + j, i * 6 + j);
+            if (j + 1 < 6)
+                add(base.reach, i * 6 + j, i * 6 + j + 1);
+        }
+    std::vector<CellGraph> graphs;
+    for (const int start : {0, 5, 30, 35}) {
+        graphs.push_back(base);
+        graphs.back().start = start;
+    }
+    const auto goals = all_cells(36);
+    MakespanOptions options;
+    options.time_limit = 60; // the iteration limits stop it
+    options.max_iterations = 500;
+    const MakespanRouting a = route_min_makespan(graphs, goals, options);
+    const MakespanRouting b = route_min_makespan(graphs, goals, options);
+    expect_consistent(graphs, goals, a);
+    ASSERT_EQ(a.stats.makespan, b.stats.makespan);
+    for (std::size_t r = 0; r < graphs.size(); ++r) {
+        ASSERT_EQ(a.routes[r].stops.size(), b.routes[r].stops.size());
+        for (std::size_t i = 0; i < a.routes[r].stops.size(); ++i) {
+            EXPECT_EQ(a.routes[r].stops[i].cell, b.routes[r].stops[i].cell);
+            EXPECT_EQ(a.routes[r].stops[i].goals, b.routes[r].stops[i].goals);
+        }
+    }
+    EXPECT_LE(a.stats.makespan, a.stats.initial_makespan);
+}
+
+TEST(MakespanRouting, StopsAtTheTargetMakespan) {
+    const std::vector<CellGraph> graphs{path(10, 0), path(10, 9)};
+    MakespanOptions options;
+    options.target_makespan = 1000; // any solution meets it: no search iteration runs
+    const MakespanRouting out = route_min_makespan(graphs, all_cells(10), options);
+    EXPECT_EQ(out.stats.iterations, 0);
+    expect_consistent(graphs, all_cells(10), out);
+}
+
+TEST(MakespanRouting, RefusesBadInput) {
+    const std::vector<CellGraph> graphs{path(4, 0)};
+    EXPECT_THROW(route_min_makespan({}, {0}), std::invalid_argument);
+    EXPECT_THROW(route_min_makespan(graphs, {0, 0}), std::invalid_argument);
+    EXPECT_THROW(route_min_makespan(graphs, {7}), std::invalid_argument);
+    CellGraph cut = path(4, 0);
+    cut.edges = {0, 1}; // cells 2 and 3 are not connected to the start
+    EXPECT_THROW(route_min_makespan({cut}, {3}), std::invalid_argument);
+    EXPECT_THROW(route_min_makespan({path(4, 0), path(5, 0)}, {1}), std::invalid_argument);
+    CellGraph odd = path(4, 0);
+    odd.reach.push_back(1);
+    EXPECT_THROW(route_min_makespan({odd}, {1}), std::invalid_argument);
+    CellGraph far = path(4, 9);
+    EXPECT_THROW(route_min_makespan({far}, {1}), std::invalid_argument);
+}
+
+TEST(MakespanRouting, NoGoalsNoStops) {
+    const MakespanRouting out = route_min_makespan({path(3, 0)}, {});
+    ASSERT_EQ(out.routes.size(), 1u);
+    EXPECT_TRUE(out.routes[0].stops.empty());
+    EXPECT_EQ(out.stats.makespan, 0);
+}
+
+// The extra candidate of the stop re-ordering.
+
+namespace {
+
+CoverageStep nav(int a, int b) { return {Kind::navigate, a, b}; }
+CoverageStep act(int at, int goal) { return {Kind::actuate, at, goal}; }
+
+} // namespace
+
+TEST(TourCandidate, KeepsTheCandidateWhenItHasFewerSteps) {
+    // A star: centre 0 with leaves 1..4; cell 0 reaches every goal, but the plan walks to each
+    // leaf. The search's and the set cover's candidates both find the centre already; here the
+    // plan is also best rebuilt from its own stops, so check the candidate alone: it must be
+    // used, never make things worse, and give 1 step (stand still, actuate all).
+    CellGraph g;
+    g.num_cells = 5;
+    g.start = 0;
+    for (int v = 1; v < 5; ++v) {
+        add(g.edges, 0, v);
+        add(g.reach, v, v);
+        add(g.reach, 0, v);
+    }
+    const std::vector<CoverageStep> plan{nav(0, 1), act(1, 1), nav(1, 0), nav(0, 2), act(2, 2)};
+    const std::vector<CoverageStop> candidate{{0, {1, 2}}};
+    TourOptions options;
+    options.objective = TourObjective::makespan;
+    const auto out = improve_coverage_plan(g, plan, options, nullptr, &candidate);
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_EQ(out[0].kind, Kind::actuate);
+    EXPECT_EQ(out[1].kind, Kind::actuate);
+}
+
+TEST(TourCandidate, MakespanObjectivePrefersFewerStepsOverFewerActions) {
+    // Path 0 - 1 - 2 - 3. Goals 10 and 11 (isolated cells): cell 1 reaches goal 10, cell 3
+    // reaches both. Plan A (the input): 0->1 act 10, 1->2->3 act 11: 3 navigations, 2 stops =
+    // 5 steps, 5 actions. Candidate: 0->1->2->3 act 10, 11: 3 navigations, 1 stop = 4 steps,
+    // 5 actions. Equal length, so only the makespan objective picks the candidate for its steps;
+    // under the length objective the tie on actions goes to fewer stops too.
+    CellGraph g;
+    g.num_cells = 12;
+    g.start = 0;
+    g.edges = {0, 1, 1, 2, 2, 3};
+    g.reach = {1, 10, 3, 10, 3, 11};
+    const std::vector<CoverageStep> plan{nav(0, 1), act(1, 10), nav(1, 2), nav(2, 3), act(3, 11)};
+    const std::vector<CoverageStop> candidate{{3, {10, 11}}};
+    TourOptions options;
+    options.objective = TourObjective::makespan;
+    const auto out = improve_coverage_plan(g, plan, options, nullptr, &candidate);
+    int stops = 0;
+    for (std::size_t s = 0; s < out.size(); ++s)
+        stops += out[s].kind == Kind::actuate && (s == 0 || out[s - 1].kind != Kind::actuate);
+    EXPECT_EQ(stops, 1);
+    EXPECT_EQ(out.size(), 5u);
+}
+
+TEST(TourCandidate, IgnoresACandidateMissingAGoalAndRefusesBadOnes) {
+    CellGraph g;
+    g.num_cells = 3;
+    g.start = 0;
+    g.edges = {0, 1, 1, 2};
+    g.reach = {0, 0, 1, 1, 2, 2};
+    const std::vector<CoverageStep> plan{act(0, 0), nav(0, 1), act(1, 1)};
+    const std::vector<CoverageStop> partial{{0, {0}}};
+    const auto out = improve_coverage_plan(g, plan, {}, nullptr, &partial);
+    EXPECT_EQ(out.size(), plan.size()); // still actuates goal 1
+    const std::vector<CoverageStop> out_of_reach{{0, {2}}};
+    EXPECT_THROW(improve_coverage_plan(g, plan, {}, nullptr, &out_of_reach), std::invalid_argument);
+    const std::vector<CoverageStop> outside{{7, {0}}};
+    EXPECT_THROW(improve_coverage_plan(g, plan, {}, nullptr, &outside), std::invalid_argument);
+}
