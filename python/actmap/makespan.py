@@ -61,7 +61,7 @@ def routing_budget(grid: WaypointGrid) -> tuple[float, int]:
     within a few times LB's wall time)."""
     feasible = int((~np.asarray(grid.unfeasible, dtype=bool)).sum())
     size = feasible * max(1, len(grid.robots))
-    seconds = min(30.0, 0.5 + size * 5e-4)
+    seconds = min(60.0, 2.0 + size * 2e-3)
     iterations = int(min(40000, max(1000, size * 3 // 2)))
     return seconds, iterations
 

@@ -131,7 +131,7 @@ class Search {
         drop_redundant_all();
         out.stats.initial_makespan = key().makespan;
         search(out.stats, false, options_.max_iterations);
-        search(out.stats, true, options_.max_iterations / 4);
+        search(out.stats, true, options_.max_iterations / 2);
         out.routes = routes();
         out.stats.makespan = key().makespan;
         out.stats.navigations = static_cast<int>(key().navigations);
