@@ -23,7 +23,8 @@ std::vector<std::int32_t> flat_pairs(const IntArray& pairs, const char* what) {
 }
 
 /// Stops from flat arrays: stop i at cells[i] actuates goals[offsets[i]:offsets[i + 1]].
-std::vector<coverage::CoverageStop> stops_from_arrays(const IntArray& cells, const IntArray& offsets,
+std::vector<coverage::CoverageStop> stops_from_arrays(const IntArray& cells,
+                                                      const IntArray& offsets,
                                                       const IntArray& goals) {
     if (cells.ndim() != 1 || offsets.ndim() != 1 || goals.ndim() != 1 ||
         offsets.size() != cells.size() + 1)

@@ -132,28 +132,38 @@ vary by some tenths of a second between runs; the makespans do not (the search i
 iterations, deterministic).
 
 Gap = makespan / proven lower bound (report.json `bounds`, `actmap.bounds`: an LP over stop
-covers with layered walks, or the farthest goal). Where the gap is large, the bound is the weak
-side rather than the plan: ten times the search budget ("10x search") lowers the makespan by
-at most a step or two, and the outside reference, with 60 s per problem, ends at the same
-makespans. The LP prices a robot's walk as one navigation per distinct cell it stands on or
-passes through layer by layer; it cannot see that a robot covering two far-apart regions must
-walk between them, which is most of a coverage tour's length on the long maps (ExtremH, depot,
-maze-128)."""
+covers with layered walks, or the farthest goal). Which side is weak where the gap is large?
+"10x search" re-runs the routing with ten times its budget. On the paper's problems it changes
+the makespan by at most one step, and the outside reference (60 s per problem) ends at the same
+makespans: there the plans are near what search finds and the bound is the weak side. The LP
+prices a robot's walk as one navigation per distinct cell it stands on or passes, layer by
+layer; it cannot see that a robot covering two far-apart regions must walk between them, which
+is most of a coverage tour on the long maps (ExtremH, depot, maze-128). On maze-128 (and by a
+few steps on depot and room-64) the longer search does find lower makespans (247 vs 269): there
+the plan is weak too, and the default budget (kept so that a run stays within about 2x
+LB-EC's wall time) is what limits it.
+"""
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--scenarios", nargs="+", default=[*PAPER, *REAL])
     parser.add_argument("--no-write", action="store_true")
+    parser.add_argument("--from-json", action="store_true",
+                        help="re-render the tables from results.json without running")
     args = parser.parse_args()
-    rows = measure(args.scenarios)
+    if args.from_json:
+        rows = json.loads((HERE / "results.json").read_text())
+    else:
+        rows = measure(args.scenarios)
     body = "\n".join([
         "## Makespan strategy and lower bounds (`python benchmarks/makespan/bench_makespan.py`)",
         "", f"Machine: {machine()}.", "", table(rows), "", NOTES])
     print(body)
     if args.no_write:
         return
-    (HERE / "results.json").write_text(json.dumps(rows, indent=2) + "\n")
+    if not args.from_json:
+        (HERE / "results.json").write_text(json.dumps(rows, indent=2) + "\n")
     write_section(HERE / "README.md", "makespan", body, heading="# Makespan benchmark")
     write_section(ROOT / "benchmarks" / "README.md", "makespan", body)
 

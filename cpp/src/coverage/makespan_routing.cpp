@@ -29,7 +29,13 @@ struct Random {
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
         return z ^ (z >> 31);
     }
-    int below(int n) { return n <= 1 ? 0 : static_cast<int>(next() % static_cast<std::uint64_t>(n)); }
+    int below(int n) {
+        return n <= 1 ? 0 : static_cast<int>(next() % static_cast<std::uint64_t>(n));
+    }
+    /// A uniformly random element of `items` (not empty).
+    template <class T> const T& pick(const std::vector<T>& items) {
+        return items[static_cast<std::size_t>(below(static_cast<int>(items.size())))];
+    }
     double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
@@ -199,7 +205,8 @@ class Search {
                     r = q;
             if (r == count)
                 throw std::logic_error("route_min_makespan: goals left that no robot reaches");
-            const std::int32_t last = sol_.route[r].empty() ? robots_[r].start : sol_.route[r].back();
+            const std::int32_t last =
+                sol_.route[r].empty() ? robots_[r].start : sol_.route[r].back();
             const std::int32_t* row = rows_.row(r, last);
             std::int32_t best = -1;
             long best_gain = 0, best_cost = 1;
@@ -434,7 +441,7 @@ class Search {
     void remove_related(std::size_t r0, int want, std::vector<std::int32_t>& open,
                         std::vector<char>& touched) {
         const auto& base = sol_.route[r0];
-        const std::int32_t seed = base[static_cast<std::size_t>(rng_.below(static_cast<int>(base.size())))];
+        const std::int32_t seed = rng_.pick(base);
         const std::int32_t* row = rows_.row(r0, seed);
         std::vector<std::tuple<std::int32_t, std::size_t, std::int32_t>> near; // (d, robot, cell)
         for (std::size_t r = 0; r < sol_.route.size(); ++r)
@@ -486,7 +493,7 @@ class Search {
                     pool.push_back(r);
             if (pool.empty())
                 break;
-            const std::size_t r0 = pool[static_cast<std::size_t>(rng_.below(static_cast<int>(pool.size())))];
+            const std::size_t r0 = rng_.pick(pool);
             if (sol_.route[r0].empty())
                 break;
             const Solution saved = sol_;

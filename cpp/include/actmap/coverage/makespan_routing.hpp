@@ -30,9 +30,11 @@
 ///
 /// Why hand-written rather than OR-Tools routing or LKH-3 (elkai): the choice of stops (which
 /// cell covers which goals, robot by robot) is part of the problem, and those solvers route a
-/// fixed set of nodes; the outside reference that combines OR-Tools routing over goal groups
-/// with a covering LNS needs 60 s per paper problem, while this search reaches lower makespans
-/// there in well under a second (benchmarks/makespan/README.md).
+/// fixed set of nodes, so they need a set cover fixed beforehand and an outer loop around them.
+/// The outside reference built that way (OR-Tools global-span routing over greedy goal groups,
+/// OR-Tools TSP re-cover, covering LNS) needs 60 s per paper problem for its makespans; this
+/// search reaches the same or lower ones in 0.1-3 s of one core, inside a run that stays within
+/// 2x LB-EC's wall time (benchmarks/makespan/README.md), and adds no dependency.
 ///
 /// Distances are breadth-first rows from the stops only (never all pairs), kept in a cache of
 /// bounded size; everything else is flat arrays. The search is deterministic for a given seed
