@@ -172,13 +172,19 @@ TEST(MakespanRouting, SameSeedSameRoutes) {
     EXPECT_LE(a.stats.makespan, a.stats.initial_makespan);
 }
 
-TEST(MakespanRouting, StopsAtTheTargetMakespan) {
+TEST(MakespanRouting, StopsBalancingAtTheTargetMakespan) {
+    // With a target every solution meets, only the polishing phase runs (half the iterations).
     const std::vector<CellGraph> graphs{path(10, 0), path(10, 9)};
     MakespanOptions options;
-    options.target_makespan = 1000; // any solution meets it: no search iteration runs
-    const MakespanRouting out = route_min_makespan(graphs, all_cells(10), options);
-    EXPECT_EQ(out.stats.iterations, 0);
-    expect_consistent(graphs, all_cells(10), out);
+    options.max_iterations = 100;
+    options.target_makespan = 1000;
+    const MakespanRouting reached = route_min_makespan(graphs, all_cells(10), options);
+    EXPECT_LE(reached.stats.iterations, 50);
+    EXPECT_LE(reached.stats.makespan, reached.stats.initial_makespan);
+    expect_consistent(graphs, all_cells(10), reached);
+    options.target_makespan = 0;
+    const MakespanRouting full = route_min_makespan(graphs, all_cells(10), options);
+    EXPECT_GT(full.stats.iterations, 50);
 }
 
 TEST(MakespanRouting, RefusesBadInput) {

@@ -52,9 +52,9 @@ namespace actmap::coverage {
 struct MakespanOptions {
     double time_limit = 1.0;     ///< wall seconds (a cap: the search is deterministic below it)
     long max_iterations = 20000; ///< search iterations (remove + re-cover moves); polishing
-                                 ///< runs a quarter as many more
+                                 ///< runs half as many more
     long stall_iterations = 3000; ///< stop after this many iterations without a new best
-    int target_makespan = 0;      ///< stop once the makespan is this low (a proven lower bound)
+    int target_makespan = 0; ///< end the balancing once the makespan is this low (a bound)
     std::uint64_t seed = 1;       ///< seed of the search's random choices
     std::size_t distance_memory = std::size_t{256} << 20; ///< bytes of cached distance rows
 };
