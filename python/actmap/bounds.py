@@ -59,9 +59,9 @@ from ._errors import InputError
 
 __all__ = ["Bounds", "RobotGraph", "lower_bounds", "task_lower_bounds"]
 
-# LPs with more non-zeros than this are skipped (HiGHS would need seconds and memory that the
-# run does not have); the farthest-goal bounds are reported alone.
-MAX_LP_NONZEROS = 400_000
+# LPs with more non-zeros than this are skipped, the farthest-goal bound is reported alone:
+# HiGHS needs ~2 s for ExtremH's 95,000 and did not finish the 4-robot warehouse's in 30 s.
+MAX_LP_NONZEROS = 150_000
 
 
 @dataclass(frozen=True)

@@ -536,10 +536,12 @@ class Search {
                 touched[r] = 1;
             // Re-ordering only shortens routes, by a few steps: a move already well above the
             // makespan is not worth its O(stops^2) passes.
+            // Long routes (warehouse-size maps) are left to cheapest insertion here and
+            // re-ordered once per phase below: a pass costs O(stops^2) per move.
             const int slack = std::max(2, current.makespan / 50);
             if (key().makespan <= current.makespan + slack)
                 for (std::size_t r = 0; r < count; ++r)
-                    if (touched[r])
+                    if (touched[r] && sol_.route[r].size() <= kReorderEachMove)
                         reorder(r, 1);
             const Key next = key();
             // Mostly descent; early on a slightly worse solution is kept now and then (simulated
@@ -573,7 +575,13 @@ class Search {
             ++since_best;
         }
         restore(best);
+        for (std::size_t r = 0; r < count; ++r)
+            if (sol_.route[r].size() > kReorderEachMove)
+                reorder(r, 50);
     }
+
+    /// Routes up to this many stops are re-ordered after every move that touches them.
+    static constexpr std::size_t kReorderEachMove = 300;
 
     void restore(const Solution& saved) {
         for (std::size_t r = 0; r < robots_.size(); ++r) {
