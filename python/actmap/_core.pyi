@@ -10,7 +10,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'GridError', 'InputError', 'MapError', 'OccupancyMap', 'PddlError', 'PlanningError', 'RobotCells', 'RobotError', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'solve', 'solve_many', 'waypoint_grid']
+__all__: list[str] = ['ActuationMap', 'GridError', 'InputError', 'MapError', 'OccupancyMap', 'PddlError', 'PlanningError', 'RobotCells', 'RobotError', 'SearchResult', 'SearchStats', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'route_min_makespan', 'solve', 'solve_many', 'waypoint_grid']
 class InputError(ValueError):
     pass
 class MapError(InputError):
@@ -291,9 +291,9 @@ def actuation_maps(occupied: typing.Any, robots: collections.abc.Sequence[tuple[
     ...
 def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
     ...
-def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], dict]:
+def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, stop_cells: typing.Any = None, stop_goal_offsets: typing.Any = None, stop_goals: typing.Any = None, objective: str = 'length') -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], dict]:
     """
-    Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a.
+    Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].
     """
 def load_map(path: str, resolution: typing.SupportsFloat | typing.SupportsIndex | None = None, threshold: typing.SupportsFloat | typing.SupportsIndex | None = None) -> OccupancyMap:
     """
@@ -307,6 +307,10 @@ def relaxed_costs(task: StripsTask, kind: str, facts: collections.abc.Sequence[t
     ...
 def relaxed_plan_costs(task: StripsTask, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
     ...
+def route_min_makespan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], reach: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], starts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 20000, stall_iterations: typing.SupportsInt | typing.SupportsIndex = 3000, target_makespan: typing.SupportsInt | typing.SupportsIndex = 0, seed: typing.SupportsInt | typing.SupportsIndex = 1, distance_memory: typing.SupportsInt | typing.SupportsIndex = 268435456) -> tuple:
+    """
+    Min-makespan routes for all robots (see makespan_routing.hpp): per robot a tuple (stop cells, goal offsets, goal cells, navigations), and statistics.
+    """
 def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> SearchResult:
     ...
 def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str) -> list[SearchResult]:
