@@ -19,7 +19,8 @@ the makespan either, the search has converged and the bound is the likelier weak
 Writes benchmarks/makespan/README.md (table and notes, between ``<!-- makespan:begin -->`` and
 ``<!-- makespan:end -->``), the same section of benchmarks/README.md, and results.json.
 
-Usage: python benchmarks/makespan/bench_makespan.py [--scenarios NAME ...] [--no-write]
+Usage: python benchmarks/makespan/bench_makespan.py [--scenarios NAME ...] [--warehouse]
+       [--no-write] [--from-json]
 """
 
 from __future__ import annotations
@@ -46,15 +47,17 @@ REAL = ("depot", "turtlebot3-world", "room-64", "maze-128")
 REFERENCE = {"corridor-high": (276, 1222), "corridor-low": (215, 586),
              "extremities-high": (290, 2725), "extremities-low": (245, 1343),
              "mutex-high": (76, 623), "mutex-low": (56, 320)}
+# benchmarks/scale's synthetic warehouse (1000 x 1700 px, 4 robots), spacing 12 px.
+WAREHOUSE = "warehouse-4-robots"
 CONFIGS = {"LB-EC": ["--strategy", "lb", "--costs", "am"],
            "BC-EC": ["--strategy", "bc", "--costs", "am"],
            "makespan": ["--strategy", "makespan"]}
 
 
-def run(scenario: str, config: str, workdir: Path) -> dict[str, Any]:
-    out = workdir / f"{scenario}-{config}"
-    cmd = [sys.executable, "-m", "actmap", "run", str(SCENARIOS / f"{scenario}.yaml"),
-           *CONFIGS[config], "--out", str(out), "--quiet"]
+def run(scenario: Path, config: str, workdir: Path) -> dict[str, Any]:
+    out = workdir / f"{scenario.stem}-{config}"
+    cmd = [sys.executable, "-m", "actmap", "run", str(scenario), *CONFIGS[config], "--out",
+           str(out), "--quiet"]
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True)
     wall = time.perf_counter() - t0
@@ -66,28 +69,35 @@ def run(scenario: str, config: str, workdir: Path) -> dict[str, Any]:
             "times": report["times"], "routing": report.get("routing")}
 
 
-def longer_search(scenario: str, routing: dict[str, Any]) -> int:
+def longer_search(scenario: Path) -> int:
     """The routing alone with 10x its iterations and time cap (same seed)."""
     from actmap.makespan import route_min_makespan, routing_budget
     from actmap.mapm import _geometry, _silent
     from actmap.scenario import load_scenario
 
-    grid = _geometry(load_scenario(SCENARIOS / f"{scenario}.yaml"), _silent).grid
+    grid = _geometry(load_scenario(scenario), _silent).grid
     seconds, iterations = routing_budget(grid)
     return route_min_makespan(grid, time_limit=10 * seconds,
                               max_iterations=10 * iterations).makespan
 
 
-def measure(names: list[str]) -> list[dict[str, Any]]:
+def measure(names: list[str], warehouse: bool) -> list[dict[str, Any]]:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for name in names:
+        paths = [(name, SCENARIOS / f"{name}.yaml") for name in names]
+        if warehouse:
+            sys.path.insert(0, str(ROOT / "benchmarks" / "scale"))
+            from bench_scale import write_warehouse
+
+            paths.append((WAREHOUSE, write_warehouse(Path(tmp), 12)))
+        for name, path in paths:
             row: dict[str, Any] = {"scenario": name}
             for config in CONFIGS:
-                row[config] = run(name, config, Path(tmp))
+                row[config] = run(path, config, Path(tmp))
                 print(f"{name} {config}: makespan {row[config]['makespan']} length "
                       f"{row[config]['length']} wall {row[config]['wall']:.2f} s", flush=True)
-            row["longer_search"] = longer_search(name, row["makespan"]["routing"])
+            # Ten times the warehouse's search would take ten minutes: not run there.
+            row["longer_search"] = None if name == WAREHOUSE else longer_search(path)
             rows.append(row | check(row))
     return rows
 
@@ -118,7 +128,8 @@ def table(rows: list[dict[str, Any]]) -> str:
             cells.append(f"**{text}**" if config == "makespan" else text)
         ms = row["makespan"]
         cells += [f"{row['wall_ratio']:.2f}", str(ms["bounds"]["makespan"]), f"{ms['gap']:.2f}",
-                  str(row["longer_search"]), "met" if row["target_met"] else "**missed**"]
+                  "-" if row["longer_search"] is None else str(row["longer_search"]),
+                  "met" if row["target_met"] else "**missed**"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -142,12 +153,22 @@ is most of a coverage tour on the long maps (ExtremH, depot, maze-128). On maze-
 few steps on depot and room-64) the longer search does find lower makespans (247 vs 269): there
 the plan is weak too, and the default budget (kept so that a run stays within about 2x
 LB-EC's wall time) is what limits it.
+
+The warehouse row (`--warehouse`: benchmarks/scale's map, 7,075 goals, 4 robots) is the one
+run where the search stops on its wall-time cap (60 s) rather than its iterations, and where
+the native planner needs about twice LB-EC's time on the routed tasks, so that run takes
+about 4x LB-EC's wall time and is not deterministic. Its LP (over 150,000 non-zeros) is not
+solved, so its bound is the farthest goal alone and its gap says little. The bound's LP takes
+up to ~2 s (ExtremH), more than a small run's own planning; it runs in a thread beside
+planning, and `times.bounds` in report.json gives its wall time.
 """
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--scenarios", nargs="+", default=[*PAPER, *REAL])
+    parser.add_argument("--scenarios", nargs="*", default=[*PAPER, *REAL])
+    parser.add_argument("--warehouse", action="store_true",
+                        help="also the warehouse of benchmarks/scale (about 5 minutes)")
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument("--from-json", action="store_true",
                         help="re-render the tables from results.json without running")
@@ -155,7 +176,14 @@ def main() -> None:
     if args.from_json:
         rows = json.loads((HERE / "results.json").read_text())
     else:
-        rows = measure(args.scenarios)
+        rows = measure(args.scenarios, args.warehouse)
+        # Rows of problems not measured this time are kept from results.json.
+        path = HERE / "results.json"
+        old = json.loads(path.read_text()) if path.exists() else []
+        fresh = {r["scenario"] for r in rows}
+        order = [*PAPER, *REAL, WAREHOUSE]
+        rows = sorted([r for r in old if r["scenario"] not in fresh] + rows,
+                      key=lambda r: order.index(r["scenario"]) if r["scenario"] in order else 99)
     body = "\n".join([
         "## Makespan strategy and lower bounds (`python benchmarks/makespan/bench_makespan.py`)",
         "", f"Machine: {machine()}.", "", table(rows), "", NOTES])

@@ -89,10 +89,13 @@ def route_min_makespan(
     goal_cells = np.asarray(grid.goals, dtype=np.int32)
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
     robots = list(grid.robots)
-    raw, stats = _core.route_min_makespan(
-        grid.cell_rows * grid.cell_cols, [r.edges for r in robots], [r.reach for r in robots],
-        [int(r.start) for r in robots], goal_cells[~unfeasible], seconds, iterations, stall,
-        int(target_makespan), int(seed))
+    try:
+        raw, stats = _core.route_min_makespan(
+            grid.cell_rows * grid.cell_cols, [r.edges for r in robots],
+            [r.reach for r in robots], [int(r.start) for r in robots], goal_cells[~unfeasible],
+            seconds, iterations, stall, int(target_makespan), int(seed))
+    except ValueError as err:  # std::invalid_argument from the native routing
+        raise InputError(str(err)) from err
     index_of = {int(c): g for g, c in enumerate(goal_cells.tolist())}
     routes = []
     robot_of = np.full(len(goal_cells), -1, dtype=np.int64)

@@ -157,3 +157,11 @@ def test_extra_candidate_arguments_are_checked() -> None:
         improve_plan(grid, robot, [], stops=[(far, [goal])])
     with pytest.raises(actmap.InputError, match="candidate stop at cell"):
         improve_plan(grid, robot, [], stops=[(10**6, [goal])])
+
+
+def test_routing_limits_and_native_errors_are_typed() -> None:
+    grid = _geometry(load_scenario(SCENARIOS / "mutex-low.yaml"), _silent).grid
+    with pytest.raises(actmap.InputError, match="limits"):
+        route_min_makespan(grid, max_iterations=-1)
+    with pytest.raises(actmap.InputError, match="limits"):
+        route_min_makespan(grid, time_limit=float("nan"))
