@@ -38,7 +38,9 @@ from ._core import __version__
 from ._errors import InputError, PlanningError
 from .actuation import RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
+from .bounds import Bounds, lower_bounds
 from .coverage import coverage_task, single_robot_problem
+from .makespan import MakespanRoutes, route_min_makespan
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise, plan_effects
 from .render import RobotLayer, render_map
@@ -52,6 +54,13 @@ __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_
            "write_actuation_summary"]
 
 COST_SOURCES = ("am", "task", "relaxed", "hadd")
+# "makespan" chooses goals, stops and their order at once (actmap.makespan); it uses no costs.
+RUN_STRATEGIES = (*STRATEGIES, "makespan")
+# A safety net for the lower bound's linear program (actmap.bounds decides by its size whether
+# to solve it, so that a task always gets the same bound). The bound is computed in a thread of
+# its own while the run plans (HiGHS releases the GIL): it costs wall time only when it takes
+# longer than planning.
+BOUND_TIME_LIMIT = 30.0
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 
 Progress = Callable[[str, str], None]
@@ -106,8 +115,9 @@ class MapmConfig:
 
     def checked(self) -> MapmConfig:
         strategy, costs = self.strategy.lower(), self.costs.lower()
-        if strategy not in STRATEGIES:
-            raise InputError(f"config: unknown strategy {self.strategy!r} (expected lb or bc)")
+        if strategy not in RUN_STRATEGIES:
+            raise InputError(f"config: unknown strategy {self.strategy!r} "
+                             f"(expected one of {', '.join(RUN_STRATEGIES)})")
         if costs not in COST_SOURCES:
             raise InputError(f"config: unknown cost source {self.costs!r} "
                              f"(expected one of {', '.join(COST_SOURCES)})")
@@ -492,6 +502,7 @@ class _Planned:
     failures: list[dict[str, Any]] = field(default_factory=list)
     assigned: dict[str, list[str]] = field(default_factory=dict)
     assignment: Assignment | None = None
+    routing: MakespanRoutes | None = None  # the makespan strategy's routes (stops per robot)
 
 
 def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
@@ -535,18 +546,25 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
     goal_ids = np.asarray(grid.goals)
     goal_names = [grid.waypoint_name(int(c)) for c in goal_ids]
     budget = _Budget(limits["time_limit"])
-    say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
-    try:
-        costs = _cost_table(config, grid, domain, goal_names,
-                            np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)), budget)
-    except _OutOfTime as out_of_time:
-        timer.lap("assignment")
-        failure = budget.failure(out_of_time.robot, f"{config.costs} cost table")
-        say("assignment", f"robot {out_of_time.robot}: {_failure_text(failure)}")
-        return _Planned(failures=[failure])
-    assignment = assign_goals(costs, config.strategy)
+    routing: MakespanRoutes | None = None
+    if config.strategy == "makespan":
+        say("assignment", "min-makespan routing of goals and stops")
+        routing = route_min_makespan(grid)
+        assignment = routing.assignment
+    else:
+        say("assignment", f"{config.strategy.upper()} over {config.costs} costs")
+        try:
+            costs = _cost_table(config, grid, domain, goal_names,
+                                np.flatnonzero(~np.asarray(grid.unfeasible, dtype=bool)),
+                                budget)
+        except _OutOfTime as out_of_time:
+            timer.lap("assignment")
+            failure = budget.failure(out_of_time.robot, f"{config.costs} cost table")
+            say("assignment", f"robot {out_of_time.robot}: {_failure_text(failure)}")
+            return _Planned(failures=[failure])
+        assignment = assign_goals(costs, config.strategy)
     timer.lap("assignment")
-    out = _Planned(assignment=assignment)
+    out = _Planned(assignment=assignment, routing=routing)
     out.assigned = {robots[r].name: [goal_names[g] for g in assignment.goals_of[r]]
                     for r in range(len(robots))}
     # Every robot's task is written (agents/<robot>.pddl); robots without goals get an empty
@@ -593,10 +611,12 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, limits: dic
         if config.improve and not out.failures and (left is None or left > 0.0):
             say("improvement", "re-ordering each robot's stops on its cell graph")
             # The re-ordering has its own 5 s budget per robot; it also stops at the deadline.
+            # The routing's stops are one more candidate, compared by parallel steps.
             tour_limit = 5.0 if left is None else min(5.0, left)
             improved = list(pool.map(lambda r: improve_plan(
-                grid, grid.robots[r], out.agent_plans[robots[r].name], time_limit=tour_limit),
-                planners))
+                grid, grid.robots[r], out.agent_plans[robots[r].name], time_limit=tour_limit,
+                stops=None if routing is None else routing.routes[r].stops,
+                objective="length" if routing is None else "makespan"), planners))
             for r, better in zip(planners, improved):
                 name = robots[r].name
                 out.agent_plans[name] = better.plan
@@ -655,11 +675,17 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         f"feasible, spacing {scenario.waypoint_spacing} px")
 
     limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
-    planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
-               if config.centralized else _plan_per_robot(config, geo, domain, limits, say, timer))
-    valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        pending_bounds = pool.submit(lower_bounds, grid, time_limit=BOUND_TIME_LIMIT)
+        planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
+                   if config.centralized
+                   else _plan_per_robot(config, geo, domain, limits, say, timer))
+        valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+        bounds: Bounds = pending_bounds.result()
+    timer.lap("waiting_for_bounds")
     routes, timed = _execution(scenario, geo, planned, valid, say, timer)
     times = timer.times
+    times["bounds"] = bounds.seconds  # its own wall time, overlapping the stages above
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement",
                 "schedule"):
         times.setdefault(key, 0.0)
@@ -671,6 +697,10 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         "reason": reason,
         "plan_length": len(planned.plan) if valid else 0,
         "makespan": schedule.makespan if schedule else 0,
+        # A proven lower bound on every valid plan of problem.pddl (actmap.bounds), and how far
+        # this plan is from it; gap is None without a valid plan.
+        "bounds": bounds.report(),
+        "gap": _gap(schedule.makespan if schedule else 0, bounds.makespan, valid),
         "goals": int((~unfeasible).sum()),
         "waypoints": {n: [int(v) for v in p] for n, p in zip(goal_names, grid.goal_pixels)},
         "unfeasible_goals": [goal_names[g] for g in np.flatnonzero(unfeasible)],
@@ -686,6 +716,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
         },
         "robots": planned.robot_reports,
         "failures": planned.failures,
+        "routing": ({"makespan": planned.routing.makespan} | planned.routing.stats
+                    if planned.routing is not None else None),
         "versions": _versions(),
     }
     _report_execution(report, geo.robots, timed)
@@ -762,6 +794,12 @@ def _line_of_sight_report(geo: _Geometry, scenario: Scenario, goal_names: list[s
     return {"robots": [geo.robots[i].name for i in seeing], "hidden_goals": hidden,
             "unfeasible": [goal_names[g] for g in np.flatnonzero(unfeasible)],
             "handed_over": dict(sorted(handed.items()))}
+
+
+def _gap(makespan: int, bound: int, valid: bool) -> float | None:
+    if not valid:
+        return None
+    return float(makespan) / bound if bound > 0 else 1.0
 
 
 def _search_report(result: Any) -> dict[str, Any]:
