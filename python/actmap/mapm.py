@@ -73,8 +73,10 @@ _TIMES_INCLUDE = {
              "the final move into place); no interpreter start",
     "write": "writing the output folder's files (all but report.json)",
     "stages": "map_load, actuation_maps, waypoint_grid, task_generation, assignment, planning "
-              "(parsing, grounding and search), improvement, merge, validation, parallelisation: "
-              "wall clock of each",
+              "(parsing, grounding and search), improvement, merge, validation, parallelisation, "
+              "waiting_for_bounds, schedule: wall clock of each, disjoint laps of the total",
+    "bounds": "the lower bounds' own wall time: computed in a thread beside the stages, so it "
+              "overlaps them and is not one of the laps",
 }
 
 
