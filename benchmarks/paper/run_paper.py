@@ -108,8 +108,9 @@ def _fd_table(rows: list[dict], fd: dict, mapm_measured: str) -> list[str]:
     by = {(r["scenario"], r["config"]): r for r in rows}
     lines = [f"Fast Downward measured {fd['measured']}"
              + (f" with a {fd['time_limit']:g} s limit" if "time_limit" in fd else "")
-             + f"; MAPM measured {mapm_measured}. Wall = the whole process, interpreter start and writing "
-             "included: `actmap run` (MAPM) and `fast-downward.py --alias lama-first` (FD). "
+             + f"; MAPM measured {mapm_measured}. Wall = the whole process, interpreter start "
+             "and writing included: `actmap run` (MAPM) and "
+             "`fast-downward.py --alias lama-first` (FD). "
              "In-process total = MAPM's `times.total` (no interpreter start, imports or "
              "writing), for reference only: it is not comparable with FD's wall.",
              "",

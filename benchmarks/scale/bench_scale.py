@@ -31,6 +31,7 @@ from pathlib import Path
 from typing import Any
 
 import actmap
+import actmap.scenario
 import numpy as np
 import yaml
 from actmap.png import write_png

@@ -32,9 +32,9 @@ def load_map(
     obstacle where ``p > threshold``, default 0.5, resolution default 1.0, origin (0, 0)); ROS
     map_server ``.yaml``/``.yml`` (resolution, origin ``[x, y, yaw]`` with any yaw, negate,
     thresholds and mode read from the file; unknown keys are ignored with a ``UserWarning``, as
-    map_server ignores them; unknown pixels are obstacles; ``resolution``/``threshold`` given here override the
-    file's ``resolution``/``occupied_thresh``); Moving AI ``.map`` (``. G S`` free,
-    ``@ O T W`` blocked; a threshold is an error there).
+    map_server ignores them; unknown pixels are obstacles; ``resolution``/``threshold`` given
+    here override the file's ``resolution``/``occupied_thresh``); Moving AI ``.map``
+    (``. G S`` free, ``@ O T W`` blocked; a threshold is an error there).
 
     Raises:
         MapError: missing or unreadable file, unknown format, empty image, malformed yaml or

@@ -93,7 +93,8 @@ def test_unsolvable_and_limit_exit_codes(tmp_path: Path, solvable: Path) -> None
     [
         (["--bogus"], "unknown option '--bogus'"),
         (["only-one.pddl"], "expected DOMAIN and PROBLEM"),
-        (["--time-limit", "soon", "d", "p"], "--time-limit: expected a finite number of seconds >= 0"),
+        (["--time-limit", "soon", "d", "p"],
+         "--time-limit: expected a finite number of seconds >= 0"),
         (["--landmarks", "some", "d", "p"], "--landmarks: expected none, goals or full"),
         (["--plan-file"], "--plan-file: missing value"),
     ],

@@ -4,10 +4,9 @@ on some, and typed errors on tasks without plans."""
 
 from __future__ import annotations
 
+import actmap
 import numpy as np
 import pytest
-
-import actmap
 from actmap import validation
 from actmap._errors import InputError
 from actmap.bounds import RobotGraph, lower_bounds, task_lower_bounds

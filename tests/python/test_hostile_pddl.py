@@ -10,7 +10,6 @@ import threading
 import time
 from pathlib import Path
 
-import actmap
 import pytest
 from actmap import InputError, PddlError, PlanningError, _core, validation
 from actmap.coverage import coverage_problem, single_robot_problem

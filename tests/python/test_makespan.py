@@ -10,10 +10,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+import actmap
 import numpy as np
 import pytest
-
-import actmap
 from actmap import validation
 from actmap.bench import CONFIGS
 from actmap.makespan import route_min_makespan

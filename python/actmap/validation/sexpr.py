@@ -57,7 +57,7 @@ def shown(token: str) -> str:
     return f"{token[:_SHOWN]}... ({len(token)} characters)"
 
 
-_LONG_WORD = re.compile(r"[^\s'()]{%d,}" % (_SHOWN + 1))
+_LONG_WORD = re.compile(rf"[^\s'()]{{{_SHOWN + 1},}}")
 
 
 def cut_long_words(message: str) -> str:
