@@ -144,15 +144,23 @@ def route_poses(route: Route, occupancy: Any) -> list[tuple[float, float, float]
     position; the last (and any with no later distinct position) keeps the previous heading."""
     pixels = np.array([route.start] + [s.pixel for s in route.stops], dtype=np.float64)
     world = np.asarray(occupancy.pixels_to_world(pixels))
+    n = len(world)
+    # next_distinct[i]: the first j > i at another position (n if none). If pose i + 1 stands
+    # where pose i stands, pose i's next distinct position is pose i + 1's: one backward pass
+    # (a scan per pose was quadratic: 1.7 s of writing CorridorH's routes).
+    moves = ~np.all(np.isclose(world[1:], world[:-1]), axis=1)
+    next_distinct = np.full(n, n, dtype=np.int64)
+    for i in range(n - 2, -1, -1):
+        next_distinct[i] = i + 1 if moves[i] else next_distinct[i + 1]
     yaws: list[float] = []
     heading: float | None = None
-    for i in range(len(world)):
-        later = [j for j in range(i + 1, len(world)) if not np.allclose(world[j], world[i])]
-        if later:
-            dx, dy = world[later[0]] - world[i]
+    for i in range(n):
+        j = int(next_distinct[i])
+        if j < n:
+            dx, dy = world[j] - world[i]
             heading = math.atan2(dy, dx)
+        # Poses that never move on keep the previous heading (the map's yaw if there is none).
         yaws.append(heading if heading is not None else float(occupancy.yaw))
-    # The first poses before any distinct move take the first heading found.
     return [(float(x), float(y), yaw) for (x, y), yaw in zip(world, yaws)]
 
 
