@@ -34,7 +34,7 @@ layer l] and m[r, l] >= max(y[r, l], sum of x[r, c] over layer l):
 
 The stops, layers and navigations of any valid plan give a feasible point with T <= its
 makespan, so the optimum (rounded up, the makespan being an integer) is a lower bound. HiGHS
-solves it (``scipy.optimize.linprog``). The **farthest-goal bound** adds what the fractional
+solves it (``highspy``, interior point with crossover). The **farthest-goal bound** adds what the fractional
 optimum can spread thin: some robot must reach a cell that reaches g and actuate there, so
 makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c) (the
 length bound is this one alone: the LP with the objective sum m, which would bound the
@@ -92,14 +92,29 @@ class Bounds:
 
 
 def _distances(num_cells: int, edges: np.ndarray, start: int) -> np.ndarray:
-    """Breadth-first distances from ``start`` (-1: not connected)."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import shortest_path
-
+    """Breadth-first distances from ``start`` over the undirected ``edges`` (-1: not
+    connected): a frontier at a time over a CSR adjacency, in numpy."""
     e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    graph = coo_matrix((np.ones(len(e)), (e[:, 0], e[:, 1])), shape=(num_cells, num_cells))
-    dist = shortest_path(graph.tocsr(), directed=False, unweighted=True, indices=int(start))
-    return np.where(np.isfinite(dist), dist, -1).astype(np.int64)
+    tails = np.concatenate([e[:, 0], e[:, 1]])
+    heads = np.concatenate([e[:, 1], e[:, 0]])
+    order = np.argsort(tails, kind="stable")
+    heads = heads[order]
+    indptr = np.zeros(num_cells + 1, dtype=np.int64)
+    np.cumsum(np.bincount(tails, minlength=num_cells), out=indptr[1:])
+    dist = np.full(num_cells, -1, dtype=np.int64)
+    dist[start] = 0
+    frontier = np.array([start], dtype=np.int64)
+    level = 0
+    while frontier.size:
+        level += 1
+        counts = indptr[frontier + 1] - indptr[frontier]
+        firsts = np.repeat(indptr[frontier], counts)
+        offsets = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+        nxt = np.unique(heads[firsts + offsets])
+        nxt = nxt[dist[nxt] < 0]
+        dist[nxt] = level
+        frontier = nxt
+    return dist
 
 
 def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Sequence[int], *,
@@ -151,8 +166,7 @@ def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: i
               time_limit: float) -> float | None:
     """Optimum of the module docstring's LP, or None when too large or unsolved within
     ``time_limit`` seconds."""
-    from scipy.optimize import linprog
-    from scipy.sparse import coo_matrix
+    import highspy  # HiGHS itself: scipy.optimize's import alone took longer than most runs
 
     rows, cols, vals = [], [], []
     n_var = 0
@@ -214,30 +228,43 @@ def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: i
     cols.append(np.full(len(t_var_rows), t_var))
     vals.append(-np.ones(len(t_var_rows)))
     nnz = sum(len(v) for v in vals)
-    if nnz > MAX_LP_NONZEROS:
+    if nnz > MAX_LP_NONZEROS or not time_limit > 0:
         return None
-    a_ub = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                      shape=(n_row, n_var)).tocsr()
+    # Row-wise (CSR) constraint matrix: entries sorted by row.
+    row_of = np.concatenate(rows).astype(np.int64)
+    order = np.argsort(row_of, kind="stable")
+    indptr = np.zeros(n_row + 1, dtype=np.int32)
+    np.cumsum(np.bincount(row_of, minlength=n_row), out=indptr[1:])
     b_ub = np.zeros(n_row)
     b_ub[:n_goals] = -1.0
     upper = np.ones(n_var)
     upper[t_var] = np.inf
     for m in m_vars:
         upper[m] = np.inf
-    bounds = np.stack([np.zeros(n_var), upper], axis=1)
-    deadline = time.perf_counter() + time_limit
+    cost = np.zeros(n_var)
+    cost[t_var] = 1.0
 
-    def solve(objective: np.ndarray) -> float | None:
-        left = deadline - time.perf_counter()
-        if left <= 0:
-            return None
-        res = linprog(objective, A_ub=a_ub, b_ub=b_ub, bounds=bounds, method="highs-ipm",
-                      options={"time_limit": left, "presolve": True})
-        return float(res.fun) if res.status == 0 else None
-
-    c_time = np.zeros(n_var)
-    c_time[t_var] = 1.0
-    return solve(c_time)
+    lp = highspy.HighsLp()
+    lp.num_col_, lp.num_row_ = n_var, n_row
+    lp.col_cost_, lp.col_lower_, lp.col_upper_ = cost, np.zeros(n_var), upper
+    lp.row_lower_, lp.row_upper_ = np.full(n_row, -highspy.kHighsInf), b_ub
+    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
+    lp.a_matrix_.start_ = indptr
+    lp.a_matrix_.index_ = np.concatenate(cols).astype(np.int32)[order]
+    lp.a_matrix_.value_ = np.concatenate(vals).astype(np.float64)[order]
+    solver = highspy.Highs()
+    solver.setOptionValue("output_flag", False)
+    solver.setOptionValue("log_to_console", False)
+    solver.setOptionValue("time_limit", float(time_limit))
+    solver.setOptionValue("threads", 1)
+    # Interior point with crossover to an exact vertex (ExtremH: 1.0 s against 2.8 s for dual
+    # simplex); never PDLP, whose first-order optimum is approximate and so proves nothing.
+    solver.setOptionValue("solver", "ipm")
+    solver.passModel(lp)
+    solver.run()
+    if solver.getModelStatus() != highspy.HighsModelStatus.kOptimal:
+        return None
+    return float(solver.getInfo().objective_function_value)
 
 
 def lower_bounds(grid: object, *, time_limit: float = 30.0) -> Bounds:

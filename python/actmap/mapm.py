@@ -669,23 +669,24 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float) 
     grid = geo.grid
     goal_names = [grid.waypoint_name(int(c)) for c in grid.goals]
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
-    domain = DOMAIN_PATH.read_text()
-    with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
-        problem, problem_model = coverage_task(grid, name=scenario.name)
-    timer.lap("task_generation")
-    say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
-        f"feasible, spacing {scenario.waypoint_spacing} px")
-
-    limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
     with ThreadPoolExecutor(max_workers=1) as pool:
+        # The bounds need only the grid: computed in a thread beside every stage after it.
         pending_bounds = pool.submit(lower_bounds, grid, time_limit=BOUND_TIME_LIMIT)
+        domain = DOMAIN_PATH.read_text()
+        with _gc_paused():  # hundreds of thousands of small tuples, none of them cyclic
+            problem, problem_model = coverage_task(grid, name=scenario.name)
+        timer.lap("task_generation")
+        say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
+            f"feasible, spacing {scenario.waypoint_spacing} px")
+
+        limits = {"time_limit": config.time_limit, "max_expansions": config.max_expansions}
         planned = (_plan_centralized(domain, problem, geo.robots, limits, say, timer)
                    if config.centralized
                    else _plan_per_robot(config, geo, domain, limits, say, timer))
         valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
+        routes, timed = _execution(scenario, geo, planned, valid, say, timer)
         bounds: Bounds = pending_bounds.result()
     timer.lap("waiting_for_bounds")
-    routes, timed = _execution(scenario, geo, planned, valid, say, timer)
     times = timer.times
     times["bounds"] = bounds.seconds  # its own wall time, overlapping the stages above
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement",

@@ -99,6 +99,25 @@ TEST(Search, NegativePreconditionsAreRespected) {
     EXPECT_TRUE(plan_reaches_goal(task, r.plan));
 }
 
+TEST(Search, EmptyGoalIsSolvedByTheEmptyPlanWithEveryHeuristic) {
+    // No landmark at all: the landmark count once read 64 phantom ones and crashed (found by
+    // fuzzing the reader with a blocks problem whose goal is (and)).
+    const std::string dir = std::string(ACTMAP_FIXTURES_DIR) + "/ipc/blocks/";
+    const StripsTask task = read_task(
+        PddlSource::from_file(dir + "domain.pddl"),
+        PddlSource::from_text("(define (problem empty) (:domain blocks) (:objects a b)"
+                              " (:init (clear a) (clear b) (ontable a) (ontable b) (handempty))"
+                              " (:goal (and)))",
+                              "empty.pddl"));
+    for (const Landmarks landmarks : {Landmarks::full, Landmarks::goals, Landmarks::none}) {
+        SolveOptions options;
+        options.landmarks = landmarks;
+        const SearchResult r = solve(task, options);
+        EXPECT_EQ(r.status, SearchStatus::solved);
+        EXPECT_TRUE(r.plan.empty());
+    }
+}
+
 TEST(Search, UnreachableGoalIsUnsolvable) {
     StripsTask task = read_texts(read_file(data_file("domains/coverage.pddl")),
                                  coverage3_problem("(actuated w3)"));

@@ -65,8 +65,12 @@ void LandmarkCountHeuristic::notify_state(int state_id, int parent_id, StateView
             if (!test(past, tail))
                 set(future, head);
     }
-    // Bits past the last landmark stay clear so that counting may use whole words.
-    if (const int extra = words_ * 64 - graph_.size(); extra > 0)
+    // Bits past the last landmark stay clear so that counting may use whole words. A task with
+    // no landmark at all (an empty goal) still has one word: all 64 bits are extra there, and
+    // a shift by 64 is undefined (on x86 it kept every bit: a crash found by fuzzing).
+    if (const int extra = words_ * 64 - graph_.size(); extra >= 64)
+        future[words_ - 1] = 0;
+    else if (extra > 0)
         future[words_ - 1] &= ~std::uint64_t(0) >> extra;
 }
 
