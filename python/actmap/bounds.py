@@ -35,13 +35,13 @@ layer l] and m[r, l] >= max(y[r, l], sum of x[r, c] over layer l):
 The stops, layers and navigations of any valid plan give a feasible point with T <= its
 makespan, so the optimum (rounded up, the makespan being an integer) is a lower bound. HiGHS
 solves it (``highspy``, interior point with crossover). The **farthest-goal bound** adds what
-the fractional optimum can spread thin: some robot must reach a cell that reaches g and
-actuate there, so makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c) (the
-length bound is this one alone: the LP with the objective sum m, which would bound the
+the fractional optimum can spread thin: some robot must reach a cell that reaches g and actuate
+there, so makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c)
+(the length bound is this one alone: the LP with the objective sum m, which would bound the
 navigations, doubles the solve time for a figure no target uses). The reported makespan bound
-is the larger of the two; ``method`` names the one used. Whether the LP is solved depends on its
-size only (at most ``MAX_LP_NONZEROS``), so the same task always gets the same bound; a time
-limit is only a safety net, and a bound is never taken from an unfinished solve.
+is the larger of the two; ``method`` names the one used. Whether the LP is solved depends on
+its size only (at most ``MAX_LP_NONZEROS``), so the same task always gets the same bound; a
+time limit is only a safety net, and a bound is never taken from an unfinished solve.
 
 ``tests/python/test_bounds.py`` checks the bounds against exhaustive search over all plans of
 tiny tasks (none beats them, and they are tight on some).
