@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _core
+from ._core import improve_coverage_plan as _improve_coverage_plan
 from ._errors import InputError
 from .waypoints import RobotCells, WaypointGrid
 
@@ -57,7 +57,7 @@ def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: in
         goals = np.concatenate(lists) if lists else np.zeros(0, dtype=np.int32)
         candidate = {"stop_cells": cells, "stop_goal_offsets": offsets, "stop_goals": goals}
     try:
-        out_kinds, out_a, out_b, info = _core.improve_coverage_plan(
+        out_kinds, out_a, out_b, info = _improve_coverage_plan(
             num_cells, edges, reach, start, kinds, a, b, time_limit, objective=objective,
             **candidate)
     except ValueError as err:  # std::invalid_argument: a plan or candidate not of this graph

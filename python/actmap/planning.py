@@ -31,8 +31,9 @@ from typing import Literal, Union
 import numpy as np
 import numpy.typing as npt
 
-from .. import _core
-from .._errors import InputError, PddlError
+from . import _core
+from ._errors import InputError, PddlError
+from .validation.source import is_inline_text
 
 __all__ = [
     "Action",
@@ -102,22 +103,19 @@ def _task(name: str, value: object) -> Task:
 
 
 def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
-    """Returns (text, name for messages): a path of an existing file is read, text kept."""
-    if isinstance(value, os.PathLike):
-        path = Path(value)
-        if not path.is_file():
-            raise PddlError(f"{path}: no such PDDL file")
-        return _read_file(path, what), str(path)
-    if not isinstance(value, str):
+    """Returns (text, name for messages): a path of an existing file is read, text kept. Path
+    or text is told by the validator's rule (``validation.source.is_inline_text``), so that both
+    readers take the same argument the same way."""
+    if isinstance(value, bytes) or not isinstance(value, (str, os.PathLike)):
         raise InputError(f"{what}: expected a path or PDDL text, got {_type_name(value)}")
-    if "(" not in value:
-        path = Path(value)
-        if _is_file(value):
-            return _read_file(path, what), str(path)
-        raise PddlError(f"{value[:200]!r}: no such PDDL file (and not PDDL text: no '(')")
-    if "\n" not in value and _is_file(value):
-        return _read_file(Path(value), what), value
-    return value, f"<{what}>"
+    if is_inline_text(value):
+        return str(value), f"<{what}>"
+    path = Path(value)
+    if not _is_file(os.fspath(path)):
+        shown = repr(str(value)[:200])
+        raise PddlError(f"{shown}: no such PDDL file" + (
+            " (and not PDDL text: no '(')" if isinstance(value, str) else ""))
+    return _read_file(path, what), str(path)
 
 
 def _read_file(path: Path, what: str) -> str:
