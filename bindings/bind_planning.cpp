@@ -154,14 +154,11 @@ SolveOptions make_options(double time_limit, long long max_expansions, std::size
     o.limits.max_expansions = max_expansions;
     o.limits.memory_limit_mb = memory_mb;
     o.search.use_preferred = preferred;
-    if (landmarks == "full")
-        o.landmarks = Landmarks::full;
-    else if (landmarks == "goals")
-        o.landmarks = Landmarks::goals;
-    else if (landmarks == "none")
-        o.landmarks = Landmarks::none;
-    else
-        throw InputError("landmarks must be 'full', 'goals' or 'none', got '" + landmarks + "'");
+    try {
+        o.landmarks = parse_landmarks(landmarks);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("landmarks: ") + e.what());
+    }
     return o;
 }
 

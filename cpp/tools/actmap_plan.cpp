@@ -254,15 +254,11 @@ int main(int argc, char** argv) {
                 memory_limit_mb = static_cast<std::size_t>(
                     parse_count(arg, value(), static_cast<long long>(max_memory_limit_mb)));
             } else if (arg == "--landmarks") {
-                const std::string v = value();
-                if (v == "none")
-                    options.landmarks = Landmarks::none;
-                else if (v == "goals")
-                    options.landmarks = Landmarks::goals;
-                else if (v == "full")
-                    options.landmarks = Landmarks::full;
-                else
-                    throw std::invalid_argument("--landmarks: expected none, goals or full");
+                try {
+                    options.landmarks = parse_landmarks(value());
+                } catch (const std::invalid_argument& e) {
+                    throw std::invalid_argument(std::string("--landmarks: ") + e.what());
+                }
             } else if (arg == "--landmark-preferred") {
                 options.landmark_preferred = true;
             } else if (arg == "--no-preferred") {

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <stdexcept>
 
 namespace actmap::planning {
 
@@ -24,6 +25,17 @@ const char* hit_before_start(const SearchLimits& limits) {
 }
 
 } // namespace
+
+Landmarks parse_landmarks(const std::string& name) {
+    if (name == "none")
+        return Landmarks::none;
+    if (name == "goals")
+        return Landmarks::goals;
+    if (name == "full")
+        return Landmarks::full;
+    throw std::invalid_argument("expected none, goals or full, got '" +
+                                name.substr(0, 60) + (name.size() > 60 ? "...'" : "'"));
+}
 
 SearchResult solve(const StripsTask& task, const SolveOptions& options) {
     validate_limits(options.limits);

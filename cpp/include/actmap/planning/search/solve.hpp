@@ -8,12 +8,17 @@
 #include "actmap/planning/search/search_result.hpp"
 #include "actmap/planning/task/strips_task.hpp"
 
+#include <string>
 #include <vector>
 
 namespace actmap::planning {
 
 /// Which landmarks the landmark-count heuristic uses.
 enum class Landmarks { none, goals, full };
+
+/// The Landmarks named `name` ("none", "goals" or "full"), as the command line and the Python
+/// API spell it; throws std::invalid_argument naming the choices otherwise.
+Landmarks parse_landmarks(const std::string& name);
 
 /// Options of solve().
 struct SolveOptions {
