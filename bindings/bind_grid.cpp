@@ -192,6 +192,23 @@ void bind_grid(py::module_& m) {
         },
         py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
         "Loads an image, ROS map_server yaml or Moving AI .map file.");
+
+    m.def(
+        "map_format",
+        [](const std::string& path) {
+            switch (grid::map_format(path)) {
+            case grid::MapFormat::ros_yaml:
+                return "ros_yaml";
+            case grid::MapFormat::moving_ai:
+                return "moving_ai";
+            case grid::MapFormat::image:
+                break;
+            }
+            return "image";
+        },
+        py::arg("path"),
+        "The kind of map file load_map reads at `path`, by its extension: 'image', 'ros_yaml' "
+        "or 'moving_ai'; MapError for an extension it does not read.");
 }
 
 } // namespace actmap::bindings

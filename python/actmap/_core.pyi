@@ -10,7 +10,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'route_min_makespan', 'solve', 'solve_many', 'waypoint_grid']
+__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'route_min_makespan', 'solve', 'solve_many', 'waypoint_grid']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -322,6 +322,10 @@ def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, 
 def load_map(path: typing.Any, resolution: typing.Any = None, threshold: typing.Any = None) -> OccupancyMap:
     """
     Loads an image, ROS map_server yaml or Moving AI .map file.
+    """
+def map_format(path: str) -> str:
+    """
+    The kind of map file load_map reads at `path`, by its extension: 'image', 'ros_yaml' or 'moving_ai'; MapError for an extension it does not read.
     """
 def plan_schedule(robots: collections.abc.Sequence[dict], time_limit: typing.SupportsFloat | typing.SupportsIndex = 60.0, max_orders: typing.SupportsInt | typing.SupportsIndex = 8) -> dict:
     """

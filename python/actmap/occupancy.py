@@ -12,11 +12,11 @@ import numbers
 import os
 import warnings
 
-from ._core import OccupancyMap
+from ._core import OccupancyMap, map_format
 from ._core import load_map as _load_map
 from ._errors import MapError
 
-__all__ = ["OccupancyMap", "load_map"]
+__all__ = ["OccupancyMap", "load_map", "map_format"]
 
 
 def load_map(

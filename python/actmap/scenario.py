@@ -96,7 +96,6 @@ def metres_to_pixels(metres: float, resolution: float) -> int:
 
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
-_IMAGE_SUFFIXES = {".png", ".pgm", ".ppm", ".bmp", ".jpg", ".jpeg", ".tif", ".tiff"}
 _ROS_SUFFIXES = {".yaml", ".yml"}
 
 
@@ -427,10 +426,16 @@ def load_scenario(path: str | Path) -> Scenario:
     if not map_exists:
         raise ScenarioError(f"{where}: key 'map': map file {map_path} does not exist")
 
+    from .occupancy import map_format  # the loader's own list of extensions, not a copy
+
+    try:
+        kind = map_format(str(map_path))
+    except InputError as err:
+        raise ScenarioError(f"{where}: key 'map': {err}") from None
     resolution = data.get("resolution")
     if resolution is not None:
         resolution = _number(where, "resolution", resolution, positive=True)
-    elif map_path.suffix.lower() in _IMAGE_SUFFIXES:
+    elif kind == "image":
         raise ScenarioError(
             f"{where}: key 'resolution' is missing: it is required for image maps ({map_path.name})"
         )

@@ -270,3 +270,17 @@ def test_the_largest_accepted_spacing_gives_the_one_cell_answer():
     same = actmap.waypoint_grid(OCC, [am], 30)  # the map's larger side: the same single cell
     assert np.asarray(same.goal_pixels).tolist() == np.asarray(one.goal_pixels).tolist()
     assert np.asarray(one.robots[0].estimated_cost).tolist() == [1]
+
+
+@pytest.mark.parametrize(("suffix", "match"), [
+    # The loader reads .pnm as an image: without a resolution it would silently get 1 m/px.
+    (".pnm", "key 'resolution' is missing: it is required for image maps"),
+    # A format the loader does not read is refused when the scenario is read, not later.
+    (".jpg", r"key 'map':.*unknown map format '\.jpg'"),
+])
+def test_map_kind_comes_from_the_loaders_one_list(tmp_path, suffix, match):
+    (tmp_path / f"m{suffix}").write_bytes((MAPS / "mutually_exclusive.png").read_bytes())
+    path = write(tmp_path, GOOD.replace("mutually_exclusive.png", f"m{suffix}")
+                 .replace("resolution: 0.1\n", ""))
+    with pytest.raises(actmap.InputError, match=match):
+        load_scenario(path)

@@ -78,19 +78,31 @@ OccupancyMap load_ros_map(const std::string& path, const LoadOptions& options) {
     return map;
 }
 
-OccupancyMap load_occupancy_map(const std::string& path, const LoadOptions& options) {
+MapFormat map_format(const std::string& path) {
     const std::string ext = lower_extension(path);
     if (ext == ".yaml" || ext == ".yml") {
-        return load_ros_map(path, options);
+        return MapFormat::ros_yaml;
     }
     if (ext == ".map") {
-        return load_moving_ai_map(path, options);
+        return MapFormat::moving_ai;
     }
     if (ext == ".png" || ext == ".pgm" || ext == ".ppm" || ext == ".pnm" || ext == ".bmp") {
-        return load_image_map(path, options);
+        return MapFormat::image;
     }
     throw MapError(path + ": unknown map format '" + ext +
                    "' (expected .png, .pgm, .ppm, .pnm, .bmp, .yaml, .yml or .map)");
+}
+
+OccupancyMap load_occupancy_map(const std::string& path, const LoadOptions& options) {
+    switch (map_format(path)) {
+    case MapFormat::ros_yaml:
+        return load_ros_map(path, options);
+    case MapFormat::moving_ai:
+        return load_moving_ai_map(path, options);
+    case MapFormat::image:
+        break;
+    }
+    return load_image_map(path, options);
 }
 
 } // namespace actmap::grid

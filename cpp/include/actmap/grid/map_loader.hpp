@@ -26,8 +26,16 @@
 
 namespace actmap::grid {
 
-/// Loads a map file, choosing the reader by extension: .png .pgm .ppm .pnm .bmp (image),
-/// .yaml .yml (ROS map_server), .map (Moving AI). Throws MapError on any bad input.
+/// The kinds of map file load_occupancy_map() reads.
+enum class MapFormat { image, ros_yaml, moving_ai };
+
+/// The format of `path` by its extension, case-insensitive: .png .pgm .ppm .pnm .bmp (image),
+/// .yaml .yml (ROS map_server), .map (Moving AI). The one list of extensions: callers that need
+/// to know a map's kind before loading it (a scenario needs a resolution for images) ask here.
+/// Throws MapError naming the known extensions for any other.
+MapFormat map_format(const std::string& path);
+
+/// Loads a map file, choosing the reader by map_format(). Throws MapError on any bad input.
 OccupancyMap load_occupancy_map(const std::string& path, const LoadOptions& options = {});
 
 /// Loads an image file (grey, grey+alpha, RGB, RGBA; 8 or 16 bit) as a plain image map.
