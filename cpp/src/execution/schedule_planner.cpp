@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numeric>
 #include <queue>
+#include <map>
 #include <random>
-#include <unordered_map>
 
 namespace actmap::execution {
 
@@ -43,6 +43,10 @@ class IntervalCache {
         count = count_[static_cast<std::size_t>(pixel)];
         return pool_.data() + off;
     }
+    /// The slot of a pixel's first interval among all cached intervals (after get()): slot +
+    /// interval index names one (pixel, interval) state, a flat index for search bookkeeping.
+    std::int64_t slot(std::int32_t pixel) const { return offset_[static_cast<std::size_t>(pixel)]; }
+    std::size_t slots() const { return pool_.size(); }
 
   private:
     const ObstacleIndex& index_;
@@ -83,8 +87,9 @@ class Planner {
                    double stay) {
         LegOutcome out;
         nodes_.clear();
-        best_.clear();
         open_ = {};
+        // A new stamp forgets the previous leg's best arrivals without clearing the array.
+        ++stamp_;
         const int gr = goal / cols_, gc = goal % cols_;
         auto heuristic = [&](std::int32_t p) {
             if (goal < 0) {
@@ -95,18 +100,22 @@ class Planner {
             return ((hi - lo) + std::sqrt(2.0) * lo) / robot_.speed;
         };
         nodes_.push_back({from, interval, t0, t0, -1});
-        best_[key(from, interval)] = t0;
+        {
+            int count = 0;
+            cache_.get(from, count);
+            set_best(cache_.slot(from) + interval, t0);
+        }
         open_.push({t0 + heuristic(from), t0, 0});
         std::size_t local = 0;
         while (!open_.empty()) {
             const Entry top = open_.top();
             open_.pop();
             const Node node = nodes_[static_cast<std::size_t>(top.node)];
-            if (node.arrival > best_[key(node.pixel, node.interval)]) {
-                continue; // stale entry
-            }
             int count = 0;
             const Interval* intervals = cache_.get(node.pixel, count);
+            if (node.arrival > best(cache_.slot(node.pixel) + node.interval)) {
+                continue; // stale entry
+            }
             const Interval here = intervals[node.interval];
             if ((goal < 0 || node.pixel == goal) &&
                 (stay == kForever ? here.end == kForever : here.end - node.arrival >= stay)) {
@@ -148,11 +157,13 @@ class Planner {
                 const double dt = (k < 4 ? 1.0 : std::sqrt(2.0)) / robot_.speed;
                 int qcount = 0;
                 const Interval* qint = cache_.get(q, qcount);
-                for (int i = 0; i < qcount; ++i) {
+                // Intervals are ascending and disjoint: skip those over before the arrival by
+                // binary search (a busy pixel has hundreds over a long schedule).
+                const Interval* open_after = std::upper_bound(
+                    qint, qint + qcount, node.arrival,
+                    [](double t, const Interval& iv) { return t < iv.end; });
+                for (int i = static_cast<int>(open_after - qint); i < qcount; ++i) {
                     const Interval& iq = qint[i];
-                    if (iq.end <= node.arrival) {
-                        continue;
-                    }
                     const double depart = std::max(node.arrival, iq.begin);
                     if (depart + dt > here.end) {
                         break; // later intervals start later still
@@ -161,12 +172,11 @@ class Planner {
                     if (arrival > iq.end) {
                         continue;
                     }
-                    const auto id = key(q, i);
-                    auto found = best_.find(id);
-                    if (found != best_.end() && found->second <= arrival) {
+                    const std::int64_t id = cache_.slot(q) + i;
+                    if (best(id) <= arrival) {
                         continue;
                     }
-                    best_[id] = arrival;
+                    set_best(id, arrival);
                     nodes_.push_back({q, i, arrival, depart, top.node});
                     open_.push({arrival + heuristic(q), arrival,
                                 static_cast<std::int32_t>(nodes_.size() - 1)});
@@ -191,8 +201,20 @@ class Planner {
             return node > o.node;
         }
     };
-    static std::int64_t key(std::int32_t pixel, std::int32_t interval) {
-        return (static_cast<std::int64_t>(pixel) << 24) | interval;
+    // Best arrival of a (pixel, interval) slot in this leg (kForever when not reached yet).
+    double best(std::int64_t slot) const {
+        const auto s = static_cast<std::size_t>(slot);
+        return s < stamps_.size() && stamps_[s] == stamp_ ? best_[s] : kForever;
+    }
+    void set_best(std::int64_t slot, double arrival) {
+        const auto s = static_cast<std::size_t>(slot);
+        if (s >= stamps_.size()) {
+            const std::size_t size = std::max(cache_.slots(), 2 * stamps_.size());
+            stamps_.resize(size, 0);
+            best_.resize(size, kForever);
+        }
+        stamps_[s] = stamp_;
+        best_[s] = arrival;
     }
 
     int rows_;
@@ -203,7 +225,9 @@ class Planner {
     Clock::time_point deadline_;
     std::size_t& expansions_;
     std::vector<Node> nodes_;
-    std::unordered_map<std::int64_t, double> best_;
+    std::vector<double> best_;          // by interval slot (IntervalCache::slot)
+    std::vector<std::uint32_t> stamps_; // the leg that wrote best_[slot]
+    std::uint32_t stamp_ = 0;
     std::priority_queue<Entry> open_;
 };
 
@@ -254,22 +278,76 @@ struct Attempt {
     std::vector<Timeline> timelines;
 };
 
+// Where a robot goes when it is done.
+enum class Home {
+    never,    // parks at its last stand (or the nearest place safe for good)
+    blockers, // drives back to its start only when it would park on a later robot's stand
+    always,   // every robot drives back to its start
+};
+
 // How robots of one attempt treat the robots after them and where they end.
 struct Variant {
     bool avoid_later_starts = false; // later robots' starts are obstacles for all time
-    bool return_home = false;        // after its last stand a robot parks at its start again
+    Home home = Home::never;
 };
+
+// blocks[j][i]: robot j parked at its last stand (its start when it has none) overlaps a stand
+// of robot i (clearance r_i + r_j + kMargin), so i can never reach that stand once j is parked:
+// i must be planned before j, or j must park elsewhere. The planner's most frequent failure on
+// crowded maps, cheap to see before any search.
+std::vector<std::vector<char>> parking_blocks(const std::vector<ExecutionRobot>& robots,
+                                              int cols) {
+    const std::size_t n = robots.size();
+    std::vector<std::vector<char>> blocks(n, std::vector<char>(n, 0));
+    for (std::size_t j = 0; j < n; ++j) {
+        const auto& rj = robots[j];
+        const std::int32_t park = rj.stands.empty() ? rj.start : rj.stands.back();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (i == j) {
+                continue;
+            }
+            const double clear = robots[i].radius + rj.radius + kMargin;
+            for (const auto s : robots[i].stands) {
+                if (std::hypot(s / cols - park / cols, s % cols - park % cols) < clear) {
+                    blocks[j][i] = 1;
+                    break;
+                }
+            }
+        }
+    }
+    return blocks;
+}
+
+// Timelines already planned, by priority prefix (with each robot's end and the variant's
+// obstacles): a robot's timeline depends only on the robots before it (their timelines), the
+// set after it (their starts) and where it ends, so an order sharing a prefix with a failed one re-plans only
+// from where they differ.
+using PrefixMemo = std::map<std::vector<int>, Timeline>;
 
 Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& robots,
                       const std::vector<int>& order, Variant variant,
+                      const std::vector<std::vector<char>>& blocks, PrefixMemo& memo,
                       std::size_t max_expansions, Clock::time_point deadline,
                       std::size_t& expansions) {
     Attempt out;
     out.timelines.resize(robots.size());
     const std::size_t pixels = static_cast<std::size_t>(rows) * cols;
-    std::vector<Timeline> done; // in priority order
+    // The memo key of a prefix: the variant's obstacles, then each robot with where it ends.
+    std::vector<int> memo_key = {variant.avoid_later_starts ? 1 : 0};
     for (std::size_t rank = 0; rank < order.size(); ++rank) {
         const ExecutionRobot& robot = robots[static_cast<std::size_t>(order[rank])];
+        bool return_home = variant.home == Home::always;
+        if (variant.home == Home::blockers) {
+            for (std::size_t l = rank + 1; l < order.size(); ++l) {
+                return_home |= blocks[static_cast<std::size_t>(order[rank])]
+                                     [static_cast<std::size_t>(order[l])] != 0;
+            }
+        }
+        memo_key.push_back(2 * order[rank] + (return_home ? 1 : 0));
+        if (const auto hit = memo.find(memo_key); hit != memo.end()) {
+            out.timelines[static_cast<std::size_t>(order[rank])] = hit->second;
+            continue;
+        }
         ObstacleIndex index(rows, cols);
         for (std::size_t h = 0; h < rank; ++h) {
             index.add(out.timelines[static_cast<std::size_t>(order[h])],
@@ -301,7 +379,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
         double now = 0.0;
         bool parking = false;
         for (std::size_t s = 0; s < robot.stands.size(); ++s) {
-            const bool last = s + 1 == robot.stands.size() && !variant.return_home;
+            const bool last = s + 1 == robot.stands.size() && !return_home;
             const double stay = last ? kForever : robot.dwell[s];
             LegOutcome leg = planner.leg(at, interval, now, robot.stands[s], stay);
             if (!leg.ok && last && !leg.out_of_time) {
@@ -331,7 +409,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             now = leg.arrival + robot.dwell[s];
             tl.knots.push_back({at, now});
         }
-        if (variant.return_home && !robot.stands.empty()) {
+        if (return_home && !robot.stands.empty()) {
             LegOutcome home = planner.leg(at, interval, now, robot.start, kForever);
             if (!home.ok) {
                 out.out_of_time = home.out_of_time;
@@ -350,9 +428,63 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             tl.knots.insert(tl.knots.end(), park.knots.begin(), park.knots.end());
         }
         compress(tl, cols);
+        memo.emplace(memo_key, tl);
         out.timelines[static_cast<std::size_t>(order[rank])] = std::move(tl);
     }
     out.ok = true;
+    return out;
+}
+
+// The priority order (robot indices) with the fewest pairs "j before i while j parks on a
+// stand of i" (those j must drive home instead, a longer schedule); among equals the first in
+// the lexicographic order of positions in `preferred`. All orders up to 7 robots, greedily
+// beyond (the robot blocking fewest of the rest next).
+std::vector<int> parking_order(const std::vector<std::vector<char>>& blocks,
+                               const std::vector<int>& preferred) {
+    const std::size_t n = preferred.size();
+    auto cost = [&](const std::vector<int>& o) {
+        int c = 0;
+        for (std::size_t a = 0; a < n; ++a) {
+            for (std::size_t b = a + 1; b < n; ++b) {
+                c += blocks[static_cast<std::size_t>(o[a])][static_cast<std::size_t>(o[b])];
+            }
+        }
+        return c;
+    };
+    if (n <= 7) {
+        std::vector<int> pos(n);
+        std::iota(pos.begin(), pos.end(), 0);
+        std::vector<int> best = preferred, o(n);
+        int best_cost = cost(best);
+        while (best_cost > 0 && std::next_permutation(pos.begin(), pos.end())) {
+            for (std::size_t k = 0; k < n; ++k) {
+                o[k] = preferred[static_cast<std::size_t>(pos[k])];
+            }
+            const int c = cost(o);
+            if (c < best_cost) {
+                best_cost = c;
+                best = o;
+            }
+        }
+        return best;
+    }
+    std::vector<int> rest = preferred, out;
+    while (!rest.empty()) {
+        std::size_t pick = 0;
+        int fewest = -1;
+        for (std::size_t k = 0; k < rest.size(); ++k) {
+            int c = 0;
+            for (const int other : rest) {
+                c += blocks[static_cast<std::size_t>(rest[k])][static_cast<std::size_t>(other)];
+            }
+            if (fewest < 0 || c < fewest) {
+                fewest = c;
+                pick = k;
+            }
+        }
+        out.push_back(rest[pick]);
+        rest.erase(rest.begin() + static_cast<long>(pick));
+    }
     return out;
 }
 
@@ -409,9 +541,11 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     const std::size_t max_expansions =
         options.max_expansions ? options.max_expansions : static_cast<std::size_t>(4 * pixels);
 
-    // Priority orders: as given, the longest route first, the reverse of both, then shuffles
-    // (fixed seed: the same input gives the same schedule).
+    // Priority orders: first the one that parks fewest robots on later robots' stands (among
+    // equals the closest to longest route first), then as given, the longest route first, the
+    // reverse of both, then shuffles (fixed seed: the same input gives the same schedule).
     const int n = static_cast<int>(robots.size());
+    const auto blocks = parking_blocks(robots, cols);
     std::vector<std::vector<int>> orders;
     auto add_order = [&](const std::vector<int>& o) {
         if (std::find(orders.begin(), orders.end(), o) == orders.end()) {
@@ -420,12 +554,13 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     };
     std::vector<int> given(static_cast<std::size_t>(n));
     std::iota(given.begin(), given.end(), 0);
-    add_order(given);
     std::vector<int> longest = given;
     std::stable_sort(longest.begin(), longest.end(), [&](int a, int b) {
         return route_length(robots[static_cast<std::size_t>(a)], cols) >
                route_length(robots[static_cast<std::size_t>(b)], cols);
     });
+    add_order(parking_order(blocks, longest));
+    add_order(given);
     add_order(longest);
     add_order(std::vector<int>(longest.rbegin(), longest.rend()));
     add_order(std::vector<int>(given.rbegin(), given.rend()));
@@ -441,13 +576,19 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     }
 
     std::string first_reason;
-    // Variants, least constrained first: park at the last stand (or the nearest safe place);
-    // the same avoiding later robots' starts; every robot back to its start when done.
-    const Variant variants[] = {{false, false}, {true, false}, {false, true}};
+    // Variants, least constrained first: robots that would park on a later robot's stand
+    // drive back to their start, the others park at their last stand (or the nearest safe
+    // place); every robot parks at its last stand; the same avoiding later robots' starts;
+    // every robot back to its start when done.
+    const Variant variants[] = {{false, Home::blockers},
+                                {false, Home::never},
+                                {true, Home::never},
+                                {false, Home::always}};
+    PrefixMemo memo;
     for (const Variant& variant : variants) {
         for (const auto& order : orders) {
             ++result.orders_tried;
-            Attempt attempt = plan_in_order(rows, cols, robots, order, variant,
+            Attempt attempt = plan_in_order(rows, cols, robots, order, variant, blocks, memo,
                                             max_expansions, deadline, result.expansions);
             if (attempt.ok) {
                 result.ok = true;

@@ -197,3 +197,20 @@ TEST(SchedulePlanner, BadInputIsATypedError) {
     r.dwell = {0.0};
     EXPECT_THROW(plan_schedule(g.rows, g.cols, {r}), actmap::InputError);
 }
+
+TEST(SchedulePlanner, RobotsParkingOnEachOthersStandsAreSeenBeforeAnySearch) {
+    // a ends on (2, 30), next to b's first stand; b ends on (2, 11), next to a's first stand:
+    // in every priority order the robot planned first would park on the other's stand. The
+    // planner sees it from the stands alone and sends that robot home in its first attempt
+    // instead of failing every order first.
+    const Grid g(std::vector<std::string>(5, std::string(40, '.')));
+    const std::vector<ExecutionRobot> robots = {
+        robot(g, "a", g.id(0, 0), {g.id(2, 10), g.id(2, 30)}),
+        robot(g, "b", g.id(4, 39), {g.id(2, 29), g.id(2, 11)}),
+    };
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+    EXPECT_EQ(result.orders_tried, 1);
+    const Timeline& first = result.timelines[static_cast<std::size_t>(result.priority.front())];
+    EXPECT_EQ(first.knots.back().pixel, robots[static_cast<std::size_t>(result.priority.front())].start);
+}
