@@ -18,11 +18,16 @@
 /// made while both are safe, so the continuous motion keeps the clearance, not only its knots.
 /// A robot parks at its last stand when that is safe for ever; otherwise it actuates there and
 /// drives on to the nearest (in time) pixel that is (the timeline's knots after the last
-/// arrival's dwell). When a leg has no solution in
-/// one priority order, other orders are tried, then two variants of all of them: robots also
-/// avoid the starts of robots planned after them; every robot drives back to its start to
-/// park when done (starts never overlap, so parked robots then block no stand). The result
-/// says which order worked, or why none did. The search is complete for each leg within its limits, so it never loops.
+/// arrival's dwell). Before any search the planner looks at the stands alone: a robot whose
+/// last stand lies next to a stand of another would block it for ever once parked, so the
+/// first priority order is the one with fewest such pairs (closest to longest route first),
+/// and in the first variant only the robots that would still park on a later robot's stand
+/// drive back to their start (starts never overlap). When a leg has no solution, other orders
+/// are tried, then three variants of all of them: every robot parks at its last stand; robots
+/// also avoid the starts of robots planned after them; every robot drives back to its start to
+/// park when done. A robot's timeline depends only on the robots before it, so orders sharing
+/// a prefix re-plan only from where they differ. The result says which order worked, or why
+/// none did. The search is complete for each leg within its limits, so it never loops.
 
 #include "actmap/execution/timeline.hpp"
 
@@ -47,7 +52,7 @@ struct ExecutionRobot {
 /// Limits of the planner.
 struct ScheduleOptions {
     double time_limit = 60.0;      ///< seconds for the whole schedule, all orders together
-    int max_orders = 8;            ///< priority orders tried at most (each in three variants)
+    int max_orders = 8;            ///< priority orders tried at most (each in four variants)
     std::size_t max_expansions = 0; ///< per leg; 0 = 4 x the pixels of the map
 };
 
