@@ -20,7 +20,8 @@ BoolGrid checked_bool_grid(py::handle occupied, const std::string& what) {
                        std::string(py::str(py::type::of(occupied).attr("__name__"))));
     }
     auto array = py::reinterpret_borrow<py::array>(occupied);
-    if (!array.dtype().is(py::dtype::of<bool>())) {
+    // By kind and size, not identity: a bool array from pickle has an equal but distinct dtype.
+    if (array.dtype().kind() != 'b' || array.dtype().itemsize() != 1) {
         throw MapError(what + ": expected dtype bool, got " + std::string(py::str(array.dtype())));
     }
     if (array.ndim() != 2) {

@@ -298,3 +298,13 @@ def test_gil_is_released_while_computing() -> None:
     worker.join()
     assert duration[0] > 0.05
     assert longest < 0.5 * duration[0], (longest, duration[0])
+
+
+def test_a_pickled_bool_array_is_accepted():
+    # Unpickling makes an equal but distinct dtype object: it was refused as "expected dtype
+    # bool, got bool" when the binding compared dtypes by identity.
+    import pickle
+
+    occ = pickle.loads(pickle.dumps(np.zeros((20, 20), dtype=bool)))
+    am = actmap.actuation_map(occ, 2, (10, 10))
+    assert am.navigable.sum() == 16 * 16
