@@ -82,6 +82,53 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
 
 } // namespace
 
+namespace {
+
+// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop (short stretches
+// once the sweep hands over only the rim, so inlined rather than dispatched to an AVX2 clone).
+inline std::uint32_t span_min(const std::uint32_t* __restrict line, int lo, int hi) {
+    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
+    for (int i = lo; i <= hi; ++i) {
+        best = std::min(best, line[i]);
+    }
+    return best;
+}
+
+// True when at most one pixel has distance 0 and every pixel with distance d >= 1 has an
+// 8-neighbour with distance d - 1: a BFS distance (4- or 8-connected) from one start, as
+// every actuation map has.
+bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, int cols) {
+    int zeros = 0;
+    for (int r = 0; r < rows; ++r) {
+        const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+        for (int c = 0; c < cols; ++c) {
+            if (d[c] <= 0) {
+                zeros += d[c] == 0 ? 1 : 0;
+                continue;
+            }
+            bool lower = false;
+            for (int dr = -1; dr <= 1 && !lower; ++dr) {
+                if (r + dr < 0 || r + dr >= rows) {
+                    continue;
+                }
+                const std::int32_t* n = d + static_cast<std::ptrdiff_t>(dr) * cols;
+                for (int dc = -1; dc <= 1; ++dc) {
+                    if (c + dc >= 0 && c + dc < cols && n[c + dc] == d[c] - 1) {
+                        lower = true;
+                        break;
+                    }
+                }
+            }
+            if (!lower) {
+                return false;
+            }
+        }
+    }
+    return zeros <= 1;
+}
+
+} // namespace
+
 // Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
 // when none. The disk min-filter over keys that carry the pixel attaining the minimum (see
 // the packing below) gives, per q, the same minimum without the visibility condition, a lower
@@ -92,11 +139,27 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
 // - p* sees q (no obstacle in their bounding box, by (Box); else one exact walk along the
 //   segment, VisibilitySweep::sees): p* attains the bound.
 // The others are swept (visibility_sweep.hpp), stopping as soon as the bound is reached.
+//
+// (Rim) Only the rim of what q sees needs scanning, when the distances are a BFS from one
+// start (checked: without_local_minima). Let E be the set the sweep hands over (every seen
+// pixel within a, plus obstacle pixels), so S = E minus obstacles, intersected with L, is the
+// set the minimum runs over. Let p in S attain it, with distance d. If d = 0, p is the start;
+// but then the bound is 0 and p* is the start as well (the only 0), which was tested and
+// found hidden, so a swept q never has d = 0. If d >= 1, p has an 8-neighbour p' with
+// distance d - 1 (a BFS, 4- or 8-connected, has one: checked for every pixel), so p' is in L,
+// hence free (checked on entry), and not in S (it would beat p), hence not in E (the pixels
+// of E outside S are obstacles or not in L): p has an 8-neighbour outside E. The sweep's
+// rim_only mode hands over every such pixel (and leaves out only pixels whose 3 x 3 block
+// lies in E), so the minimum over what it hands over is the minimum over S. It scans
+// O(lines x stretches) pixels instead of O(a^2) per swept q.
+//
 // Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
-// most), plus O(a^2) per swept pixel, so O(pixels * a^2) in the worst case (every minimum
-// hidden, e.g. noise). On the benchmark's building map (a = 25) the certificate settles all
-// but 4.5 % of the pixels: those whose disk minimum lies behind a wall or a pillar, where the
-// answer really differs from the disk's and no cheaper exact bound is known here.
+// most), plus per swept pixel O(a) lines of interval work times the blocked intervals per line
+// (few: one per wall or pillar in view), so O(pixels * a) with a bound on the obstacles in
+// view, O(pixels * a^2) at worst (noise). On the benchmark's building map (a = 25) the
+// certificate settles all but 4.5 % of the pixels: those whose disk minimum lies behind a
+// wall or a pillar, where the answer really differs from the disk's and no cheaper exact
+// bound is known here.
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys) {
@@ -111,7 +174,16 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     const int rows = map.rows;
     const int cols = map.cols;
     const std::size_t size = map.size();
-    constexpr std::int32_t inf = std::numeric_limits<std::int32_t>::max();
+    // L lies in C_free: an obstacle with a distance would be scanned as a seer (a sweep hands
+    // over obstacle pixels and relies on their -1).
+    for (std::size_t i = 0; i < size; ++i) {
+        if (distance[i] >= 0 && map.data[i] != 0) {
+            throw MapError("line of sight: obstacle pixel (" + std::to_string(i / cols) + ", " +
+                           std::to_string(i % cols) + ") has distance " +
+                           std::to_string(distance[i]) + " (only pixels of L may)");
+        }
+    }
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max(); // -1 as unsigned
     // The keys carry the seer's position: in full (64-bit keys), or, when the distances leave
     // room, as (row mod m, col mod m) with m >= 2a + 1 a power of two (32-bit keys, the filter
     // twice as fast): the seer lies within a of q, so q pins the residues down to one pixel.
@@ -189,11 +261,25 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     for (int d = 0; d <= R; ++d) {
         half[d] = disk_half_width(R, d);
     }
-    // The values a visitor scans (a column span is read with a stride).
-    std::vector<std::int32_t> val(size);
-    for (std::size_t i = 0; i < size; ++i) {
-        val[i] = distance[i] >= 0 ? distance[i] : inf;
+    // The values a visitor scans, as unsigned so that "not in L" (-1) is the largest value
+    // and needs no replacement: row spans read `distance` in place, column spans a
+    // column-major copy (contiguous, so the minimum is a vectorised loop; a column read with a
+    // stride of `cols` took a cache line, and soon a TLB entry, per pixel). The copy is made
+    // in tiles so that both sides stay in cache.
+    const auto* val = reinterpret_cast<const std::uint32_t*>(distance.data());
+    std::vector<std::uint32_t> val_t(size);
+    constexpr int tile = 64;
+    for (int r0 = 0; r0 < rows; r0 += tile) {
+        for (int c0 = 0; c0 < cols; c0 += tile) {
+            for (int c = c0; c < std::min(c0 + tile, cols); ++c) {
+                for (int r = r0; r < std::min(r0 + tile, rows); ++r) {
+                    val_t[static_cast<std::size_t>(c) * rows + r] =
+                        val[static_cast<std::size_t>(r) * cols + c];
+                }
+            }
+        }
     }
+    const bool rim_only = without_local_minima(distance, rows, cols);
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
     for (int r = 0; r < rows; ++r) {
@@ -210,23 +296,15 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                 out[q] = bound;
                 continue;
             }
-            std::int32_t best = inf;
+            std::uint32_t best = none;
             sweep.sweep(r, c, R, half, [&](const detail::Span& s) {
-                if (s.along_row) {
-                    const std::int32_t* line =
-                        val.data() + static_cast<std::size_t>(s.fixed) * cols;
-                    for (int i = s.lo; i <= s.hi; ++i) {
-                        best = std::min(best, line[i]);
-                    }
-                } else {
-                    const std::int32_t* line = val.data() + s.fixed;
-                    for (int i = s.lo; i <= s.hi; ++i) {
-                        best = std::min(best, line[static_cast<std::size_t>(i) * cols]);
-                    }
-                }
-                return best == bound;
-            });
-            out[q] = best == inf ? -1 : best;
+                const std::uint32_t* line =
+                    s.along_row ? val + static_cast<std::size_t>(s.fixed) * cols
+                                : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
+                best = std::min(best, span_min(line, s.lo, s.hi));
+                return best == static_cast<std::uint32_t>(bound);
+            }, rim_only);
+            out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
         }
     }
     return out;

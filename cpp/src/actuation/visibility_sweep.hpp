@@ -16,6 +16,10 @@
 // Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
 // a quarter stops as soon as its whole slope range is blocked (behind a wall nothing is
 // touched). Callers skip the viewers that provably need no sweep (see actuation_map.cpp).
+// A minimum over a BFS distance needs only the rim of the visible set (pixels with a
+// neighbour outside it; proof in actuation_map.cpp), which `rim_only` hands over instead:
+// the pixel work drops to O(lines x stretches). Obstacle runs are found by jumps along
+// next-obstacle tables, so a line costs its runs, not its length.
 //
 // Geometry. In quarter coordinates a target is (u, v) with u >= 1 the major-axis offset and
 // -u <= v <= u the minor one; the four quarters cover every offset but (0, 0) (the diagonals
@@ -37,6 +41,7 @@
 // - lines ou > u lie beyond the segment.
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <vector>
@@ -59,18 +64,33 @@ class VisibilitySweep {
   public:
     VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
         : rows_(rows), cols_(cols), occ_(occupied),
-          row_count_(static_cast<std::size_t>(rows) * (cols + 1), 0),
-          col_count_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
+          row_next_(static_cast<std::size_t>(rows) * (cols + 1), 0),
+          col_next_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
         blocked_.reserve(16);
-        // Obstacles before each position of each row and column: a line stretch without any
-        // is skipped in O(1) (most stretches, even next to a wall).
+        // The next obstacle at or after each position of each row and column (the line's
+        // length when none): a line's obstacle runs are found by jumps, so a line costs its
+        // runs, not its length (a stretch with one pillar used to be scanned whole).
         for (int r = 0; r < rows; ++r) {
-            for (int c = 0; c < cols; ++c) {
-                const std::int32_t o = occupied[static_cast<std::size_t>(r) * cols + c] != 0;
-                row_count_[static_cast<std::size_t>(r) * (cols + 1) + c + 1] =
-                    row_count_[static_cast<std::size_t>(r) * (cols + 1) + c] + o;
-                col_count_[static_cast<std::size_t>(c) * (rows + 1) + r + 1] =
-                    col_count_[static_cast<std::size_t>(c) * (rows + 1) + r] + o;
+            std::int32_t* next = row_next_.data() + static_cast<std::size_t>(r) * (cols + 1);
+            next[cols] = cols;
+            for (int c = cols - 1; c >= 0; --c) {
+                next[c] = occupied[static_cast<std::size_t>(r) * cols + c] != 0 ? c : next[c + 1];
+            }
+        }
+        for (int c = 0; c < cols; ++c) {
+            std::int32_t* next = col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
+            next[rows] = rows;
+        }
+        // Columns in tiles of 64, so that the 64 tables being written stay in cache.
+        for (int c0 = 0; c0 < cols; c0 += 64) {
+            const int c1 = std::min(c0 + 64, cols);
+            for (int r = rows - 1; r >= 0; --r) {
+                const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
+                for (int c = c0; c < c1; ++c) {
+                    std::int32_t* next =
+                        col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
+                    next[r] = o[c] != 0 ? r : next[r + 1];
+                }
             }
         }
     }
@@ -88,8 +108,17 @@ class VisibilitySweep {
     /// because they look only at pixels of L. visit returns true to stop; sweep returns true
     /// when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius. A viewer on
     /// an obstacle sees nothing.
+    ///
+    /// With `rim_only`, the visitor gets only part of that set E: every pixel of E with an
+    /// 8-neighbour outside E is handed over, the others may be left out (the pixels whose
+    /// 3 x 3 block lies in E within one quarter, which is cheap to see: a line is handed over
+    /// once the next one is known). For a minimum over a distance field without local minima
+    /// that is enough (see line_of_sight_min_filter), and a quarter then costs O(lines x
+    /// intervals), not O(pixels).
     template <typename Visit>
-    bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit) {
+    bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit,
+               bool rim_only = false) {
+        rim_only_ = rim_only;
         if (occupied(row, col)) {
             return false;
         }
@@ -206,6 +235,18 @@ class VisibilitySweep {
         End lo;
         End hi;
     };
+    // The visible v-stretches [v0, v1] of one line, in order; storage is reused between lines.
+    struct Stretches {
+        std::vector<std::array<int, 2>> v;
+        int n = 0;
+        void clear() { n = 0; }
+        void push(int v0, int v1) {
+            if (n == static_cast<int>(v.size())) {
+                v.resize(v.size() * 2 + 4);
+            }
+            v[n++] = {v0, v1};
+        }
+    };
 
     // Adds [lo, hi] to the sorted, disjoint list of closed intervals, merging overlaps; the
     // merged ends keep their stepped state.
@@ -263,9 +304,13 @@ class VisibilitySweep {
         // Along a line, v maps to position base + v, which must stay in the image.
         const int room_pos = length - 1 - base;
         const int room_neg = base;
-        const std::int32_t* count_base = major_row ? row_count_.data() : col_count_.data();
-        const std::size_t count_len = static_cast<std::size_t>(length) + 1;
+        const std::int32_t* next_base = major_row ? row_next_.data() : col_next_.data();
+        const std::size_t next_len = static_cast<std::size_t>(length) + 1;
         blocked_.clear();
+        // rim_only: the viewer's own line counts as seeing nothing (a conservative start).
+        line_a_.clear();
+        line_b_.clear();
+        line_c_.clear();
         // The viewer's own line: (0, +-1) block the diagonals s = +-1 by their corners.
         const std::uint8_t* own = occ_ + line0 * line_step;
         if (room_pos >= 1 && own[(base + 1) * pos_step] != 0) {
@@ -281,7 +326,7 @@ class VisibilitySweep {
         for (int u = 1; u <= radius; ++u) {
             const int line = line0 + sm * u;
             if (line < 0 || line >= n_lines) {
-                return false;
+                return rim_only_ && flush(visit, major_row, line - sm, base, nullptr);
             }
             const std::uint8_t* occ = occ_ + line * line_step; // position p at occ[p * pos_step]
             const int vpos = std::min({u, half[u], room_pos});
@@ -297,6 +342,10 @@ class VisibilitySweep {
                     --v1; // only the row's last pixel can be u
                 }
                 if (v0 > v1) {
+                    return false;
+                }
+                if (rim_only_) {
+                    line_c_.push(v0, v1); // handed over once line u + 1 is known
                     return false;
                 }
                 return visit(Span{major_row, line, base + v0, base + v1});
@@ -320,8 +369,17 @@ class VisibilitySweep {
             if (v <= vpos && emit(v, vpos)) {
                 return true;
             }
+            if (rim_only_) {
+                // Line u - 1 between lines u - 2 and u, then shift the three lines by one.
+                if (flush(visit, major_row, line - sm, base, &line_c_)) {
+                    return true;
+                }
+                std::swap(line_a_, line_b_);
+                std::swap(line_b_, line_c_);
+                line_c_.clear();
+            }
             if (u == radius) {
-                break;
+                return rim_only_ && flush(visit, major_row, line, base, nullptr);
             }
             for (auto& iv : blocked_) {
                 iv.lo.step();
@@ -330,11 +388,9 @@ class VisibilitySweep {
             // This line's obstacle runs with |v| <= u + 1 block the lines beyond.
             const int lo = base - std::min(u + 1, room_neg);
             const int hi = base + std::min(u + 1, room_pos);
-            const std::int32_t* count = count_base + static_cast<std::size_t>(line) * count_len;
-            for (int p = count[hi + 1] == count[lo] ? hi + 1 : lo; p <= hi; ++p) {
-                if (occ[p * pos_step] == 0) {
-                    continue;
-                }
+            const std::int32_t* next = next_base + static_cast<std::size_t>(line) * next_len;
+            // p <= hi < length, so next[p + 1] exists (next[length] = length).
+            for (int p = next[lo]; p <= hi; p = next[p + 1]) {
                 const int start = p;
                 while (p + 1 <= hi && occ[(p + 1) * pos_step] != 0) {
                     ++p;
@@ -342,7 +398,47 @@ class VisibilitySweep {
                 block_run(u, start - base, p - base);
             }
             if (fully_blocked()) {
-                return false;
+                return rim_only_ && flush(visit, major_row, line, base, nullptr);
+            }
+        }
+        return false;
+    }
+
+    // rim_only: hands over line_b_ (the v-stretches of image line `line`), less the pixels
+    // whose 3 x 3 block lies in line_a_ (the line before, nearer the viewer), line_b_ and
+    // `after` (the line beyond; null when nothing beyond is seen). Conservative: stretches
+    // are intersected one pair at a time, so a pixel where two touching stretches meet counts
+    // as a rim pixel, and so do pixels next to another quarter (which this one does not know).
+    template <typename Visit>
+    bool flush(Visit& visit, bool major_row, int line, int base, const Stretches* after) {
+        for (int ib = 0; ib < line_b_.n; ++ib) {
+            const auto& b = line_b_.v[ib];
+            int pos = b[0];
+            if (after != nullptr) {
+                for (int ia = 0; ia < line_a_.n; ++ia) {
+                    const auto& a = line_a_.v[ia];
+                    const int s1 = std::max(b[0], a[0]);
+                    const int e1 = std::min(b[1], a[1]);
+                    if (s1 > e1) {
+                        continue;
+                    }
+                    for (int ic = 0; ic < after->n; ++ic) {
+                        const auto& c = after->v[ic];
+                        const int i0 = std::max(s1, c[0]) + 1; // the interior of the overlap
+                        const int i1 = std::min(e1, c[1]) - 1;
+                        if (i0 > i1) {
+                            continue;
+                        }
+                        if (pos <= i0 - 1 &&
+                            visit(Span{major_row, line, base + pos, base + i0 - 1})) {
+                            return true;
+                        }
+                        pos = i1 + 1;
+                    }
+                }
+            }
+            if (pos <= b[1] && visit(Span{major_row, line, base + pos, base + b[1]})) {
+                return true;
             }
         }
         return false;
@@ -351,9 +447,14 @@ class VisibilitySweep {
     int rows_;
     int cols_;
     const std::uint8_t* occ_;
-    std::vector<std::int32_t> row_count_; // per row: cols + 1 prefix counts of obstacles
-    std::vector<std::int32_t> col_count_; // per column: rows + 1 prefix counts
+    std::vector<std::int32_t> row_next_; // per row: cols + 1 next-obstacle positions
+    std::vector<std::int32_t> col_next_; // per column: rows + 1 next-obstacle positions
     std::vector<Interval> blocked_;
+    bool rim_only_ = false;
+    // rim_only: the v-stretches of lines u - 2, u - 1 and u of the quarter being swept.
+    Stretches line_a_;
+    Stretches line_b_;
+    Stretches line_c_;
 };
 
 } // namespace actmap::actuation::detail

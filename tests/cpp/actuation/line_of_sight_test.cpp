@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 
 using namespace actmap::actuation;
@@ -40,17 +41,18 @@ actmap::test::TextMap wall_room() {
     return m;
 }
 
-// Eq. 8 under line of sight, brute force: every pixel of L within a, tested with
-// segment_clear (a separating-axis test of each obstacle, unrelated to the sweeps).
-std::vector<std::int32_t> brute_cost(const actmap::grid::OccupancyView& map,
-                                     const ActuationMap& disk, int a) {
+// Eq. 8 under line of sight, brute force, before the + 1: the least distance over every pixel
+// of L within a that sees q, tested with segment_clear (a separating-axis test of each
+// obstacle, unrelated to the sweeps); -1 when none.
+std::vector<std::int32_t> brute_min(const actmap::grid::OccupancyView& map,
+                                    const std::vector<std::int32_t>& distance, int a) {
     std::vector<std::int32_t> out(map.size(), -1);
     for (int r = 0; r < map.rows; ++r) {
         for (int c = 0; c < map.cols; ++c) {
             std::int32_t best = std::numeric_limits<std::int32_t>::max();
             for (int pr = std::max(0, r - a); pr <= std::min(map.rows - 1, r + a); ++pr) {
                 for (int pc = std::max(0, c - a); pc <= std::min(map.cols - 1, c + a); ++pc) {
-                    const std::int32_t d = disk.distance()[pr * map.cols + pc];
+                    const std::int32_t d = distance[pr * map.cols + pc];
                     if (d >= 0 && (pr - r) * (pr - r) + (pc - c) * (pc - c) <= a * a &&
                         d < best && segment_clear(map, pr, pc, r, c)) {
                         best = d;
@@ -58,9 +60,19 @@ std::vector<std::int32_t> brute_cost(const actmap::grid::OccupancyView& map,
                 }
             }
             if (best != std::numeric_limits<std::int32_t>::max()) {
-                out[r * map.cols + c] = best + 1;
+                out[r * map.cols + c] = best;
             }
         }
+    }
+    return out;
+}
+
+// The same as an actuation cost (eq. 8: 1 + the least distance).
+std::vector<std::int32_t> brute_cost(const actmap::grid::OccupancyView& map,
+                                     const ActuationMap& disk, int a) {
+    std::vector<std::int32_t> out = brute_min(map, disk.distance(), a);
+    for (auto& v : out) {
+        v = v >= 0 ? v + 1 : -1;
     }
     return out;
 }
@@ -174,6 +186,76 @@ TEST(LineOfSight, RandomThinWallsMatchBruteForce) {
         }
     }
     EXPECT_GT(checked, 40);
+}
+
+// line_of_sight_min_filter hands only the rim of each visible set to the minimum when the
+// distances have no local minimum and at most one 0 (a BFS from one start, as in every
+// actuation map); other fields must be scanned whole. Two kinds of such fields, each against
+// the brute force: random values (local minima everywhere) and a BFS from several starts (no
+// local minimum, several zeros: a hidden start's twin can lie deep inside a seen area). A
+// distance on an obstacle (outside L, which lies in C_free) is a MapError naming the pixel.
+TEST(LineOfSight, DistanceFieldsOtherThanOneBfsAreExact) {
+    std::mt19937 rng(5);
+    int multi_source = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int rows = 14 + trial % 13;
+        const int cols = 12 + (trial * 5) % 17;
+        const auto m = thin_walls(rng, rows, cols);
+        const auto view = m.view();
+        const int a = 2 + trial % 8;
+        std::vector<std::int32_t> distance(view.size(), -1);
+        const bool through = trial % 3 == 2;
+        if (trial % 3 == 0) {
+            // Values 1..30 and -1 (not in L), no 0: only the local minima rule out the rim.
+            std::uniform_int_distribution<int> value(0, 30);
+            for (std::size_t i = 0; i < distance.size(); ++i) {
+                const int v = value(rng);
+                distance[i] = m.cells[i] != 0 || v == 0 ? -1 : v;
+            }
+        } else {
+            // 8-connected BFS from three random free starts over the free pixels, or from one
+            // over every pixel.
+            std::vector<int> queue;
+            std::uniform_int_distribution<int> pixel(0, rows * cols - 1);
+            // Three tries, or (through) as many as it takes to find a free start.
+            for (int k = 0; through ? queue.empty() : k < 3; ++k) {
+                const int p = pixel(rng);
+                if (m.cells[p] == 0 && distance[p] < 0) {
+                    distance[p] = 0;
+                    queue.push_back(p);
+                }
+            }
+            multi_source += !through && queue.size() >= 2 ? 1 : 0;
+            for (std::size_t head = 0; head < queue.size(); ++head) {
+                const int p = queue[head];
+                for (int dr = -1; dr <= 1; ++dr) {
+                    for (int dc = -1; dc <= 1; ++dc) {
+                        const int r = p / cols + dr;
+                        const int c = p % cols + dc;
+                        if (r >= 0 && r < rows && c >= 0 && c < cols &&
+                            (through || m.cells[r * cols + c] == 0) &&
+                            distance[r * cols + c] < 0) {
+                            distance[r * cols + c] = distance[p] + 1;
+                            queue.push_back(r * cols + c);
+                        }
+                    }
+                }
+            }
+        }
+        if (through) {
+            try {
+                line_of_sight_min_filter(view, distance, a);
+                FAIL() << "trial " << trial << ": a distance on an obstacle was accepted";
+            } catch (const actmap::MapError& e) {
+                EXPECT_NE(std::string(e.what()).find("obstacle pixel ("), std::string::npos);
+            }
+            continue;
+        }
+        const auto want = brute_min(view, distance, a);
+        ASSERT_EQ(line_of_sight_min_filter(view, distance, a), want) << "trial " << trial;
+        ASSERT_EQ(line_of_sight_min_filter(view, distance, a, true), want) << "trial " << trial;
+    }
+    EXPECT_GT(multi_source, 6);
 }
 
 TEST(LineOfSight, WaypointReachSeesTheGoalCentre) {

@@ -47,7 +47,9 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
 /// included). `distance` is row-major over the map (-1 = not in L). The disk minimum's keys
 /// carry the pixel attaining it, packed into 32 bits when the distances leave room, else in
 /// 64 bits; `wide_keys` forces the 64-bit form (the two give the same result; tests use it).
-/// Throws RobotError for a negative radius, MapError for a size mismatch.
+/// Throws RobotError for a negative radius, MapError for a size mismatch or a distance on an
+/// obstacle pixel (L lies in C_free). When `distance` is a BFS from one start (as in every
+/// actuation map: no local minimum, one 0) only the rim of each visible set is scanned.
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys = false);
