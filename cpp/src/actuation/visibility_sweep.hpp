@@ -19,7 +19,7 @@
 // A minimum over a BFS distance needs only the rim of the visible set (pixels with a
 // neighbour outside it; proof in actuation_map.cpp), which `rim_only` hands over instead:
 // the pixel work drops to O(lines x stretches). Obstacle runs are found by jumps along
-// next-obstacle tables, so a line costs its runs, not its length.
+// next-change tables, so a line costs its runs, not its length.
 //
 // Geometry. In quarter coordinates a target is (u, v) with u >= 1 the major-axis offset and
 // -u <= v <= u the minor one; the four quarters cover every offset but (0, 0) (the diagonals
@@ -67,29 +67,34 @@ class VisibilitySweep {
           row_next_(static_cast<std::size_t>(rows) * (cols + 1), 0),
           col_next_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
         blocked_.reserve(16);
-        // The next obstacle at or after each position of each row and column (the line's
-        // length when none): a line's obstacle runs are found by jumps, so a line costs its
-        // runs, not its length (a stretch with one pillar used to be scanned whole).
+        // Per row and column, for each position p, the first position after p where the
+        // line changes between free and obstacle (the line's length when it does not; the
+        // length itself maps to the length): obstacle runs and the gaps between them are
+        // crossed in one jump each, so a line costs its runs, not its length (a stretch with
+        // one pillar, or a wall along the line, used to be scanned pixel by pixel).
         for (int r = 0; r < rows; ++r) {
+            const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
             std::int32_t* next = row_next_.data() + static_cast<std::size_t>(r) * (cols + 1);
             next[cols] = cols;
-            for (int c = cols - 1; c >= 0; --c) {
-                next[c] = occupied[static_cast<std::size_t>(r) * cols + c] != 0 ? c : next[c + 1];
+            next[cols - 1] = cols;
+            for (int c = cols - 2; c >= 0; --c) {
+                next[c] = (o[c] != 0) != (o[c + 1] != 0) ? c + 1 : next[c + 1];
             }
         }
         for (int c = 0; c < cols; ++c) {
             std::int32_t* next = col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
             next[rows] = rows;
+            next[rows - 1] = rows;
         }
         // Columns in tiles of 64, so that the 64 tables being written stay in cache.
         for (int c0 = 0; c0 < cols; c0 += 64) {
             const int c1 = std::min(c0 + 64, cols);
-            for (int r = rows - 1; r >= 0; --r) {
+            for (int r = rows - 2; r >= 0; --r) {
                 const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
                 for (int c = c0; c < c1; ++c) {
                     std::int32_t* next =
                         col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
-                    next[r] = o[c] != 0 ? r : next[r + 1];
+                    next[r] = (o[c] != 0) != (o[c + cols] != 0) ? r + 1 : next[r + 1];
                 }
             }
         }
@@ -389,13 +394,15 @@ class VisibilitySweep {
             const int lo = base - std::min(u + 1, room_neg);
             const int hi = base + std::min(u + 1, room_pos);
             const std::int32_t* next = next_base + static_cast<std::size_t>(line) * next_len;
-            // p <= hi < length, so next[p + 1] exists (next[length] = length).
-            for (int p = next[lo]; p <= hi; p = next[p + 1]) {
-                const int start = p;
-                while (p + 1 <= hi && occ[(p + 1) * pos_step] != 0) {
-                    ++p;
+            // p: a run's first obstacle; next[p]: the free pixel after it (or the length, and
+            // next[length] = length), next[next[p]]: the next run's first obstacle.
+            for (int p = occ[lo * pos_step] != 0 ? lo : next[lo]; p <= hi;) {
+                const int end = next[p];
+                block_run(u, p - base, std::min(end - 1, hi) - base);
+                if (end > hi) {
+                    break;
                 }
-                block_run(u, start - base, p - base);
+                p = next[end];
             }
             if (fully_blocked()) {
                 return rim_only_ && flush(visit, major_row, line, base, nullptr);
@@ -447,8 +454,8 @@ class VisibilitySweep {
     int rows_;
     int cols_;
     const std::uint8_t* occ_;
-    std::vector<std::int32_t> row_next_; // per row: cols + 1 next-obstacle positions
-    std::vector<std::int32_t> col_next_; // per column: rows + 1 next-obstacle positions
+    std::vector<std::int32_t> row_next_; // per row: cols + 1 next-change positions
+    std::vector<std::int32_t> col_next_; // per column: rows + 1 next-change positions
     std::vector<Interval> blocked_;
     bool rim_only_ = false;
     // rim_only: the v-stretches of lines u - 2, u - 1 and u of the quarter being swept.
