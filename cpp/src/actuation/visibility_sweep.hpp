@@ -76,7 +76,7 @@ class VisibilitySweep {
             const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
             std::int32_t* next = row_next_.data() + static_cast<std::size_t>(r) * (cols + 1);
             next[cols] = cols;
-            next[cols - 1] = cols;
+            next[std::max(cols - 1, 0)] = cols;
             for (int c = cols - 2; c >= 0; --c) {
                 next[c] = (o[c] != 0) != (o[c + 1] != 0) ? c + 1 : next[c + 1];
             }
@@ -84,7 +84,7 @@ class VisibilitySweep {
         for (int c = 0; c < cols; ++c) {
             std::int32_t* next = col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
             next[rows] = rows;
-            next[rows - 1] = rows;
+            next[std::max(rows - 1, 0)] = rows;
         }
         // Columns in tiles of 64, so that the 64 tables being written stay in cache.
         for (int c0 = 0; c0 < cols; c0 += 64) {
