@@ -34,14 +34,15 @@ layer l] and m[r, l] >= max(y[r, l], sum of x[r, c] over layer l):
 
 The stops, layers and navigations of any valid plan give a feasible point with T <= its
 makespan, so the optimum (rounded up, the makespan being an integer) is a lower bound. HiGHS
-solves it (``highspy``, interior point with crossover). The **farthest-goal bound** adds what
-the fractional optimum can spread thin: some robot must reach a cell that reaches g and actuate
-there, so makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| + max_g min_{r, c} d_r(c)
-(the length bound is this one alone: the LP with the objective sum m, which would bound the
-navigations, doubles the solve time for a figure no target uses). The reported makespan bound
-is the larger of the two; ``method`` names the one used. Whether the LP is solved depends on
-its size only (at most ``MAX_LP_NONZEROS``), so the same task always gets the same bound; a
-time limit is only a safety net, and a bound is never taken from an unfinished solve.
+solves it (``scipy.optimize.linprog``, interior point with crossover). The **farthest-goal
+bound** adds what the fractional optimum can spread thin: some robot must reach a cell that
+reaches g and actuate there, so makespan >= max_g min_{r, c} (d_r(c) + 1) and length >= |G| +
+max_g min_{r, c} d_r(c) (the length bound is this one alone: the LP with the objective sum m,
+which would bound the navigations, doubles the solve time for a figure no target uses). The
+reported makespan bound is the larger of the two; ``method`` names the one used. Whether the LP
+is solved depends on its size only (at most ``MAX_LP_NONZEROS``), so the same task always gets
+the same bound; a time limit is only a safety net, and a bound is never taken from an
+unfinished solve.
 
 ``tests/python/test_bounds.py`` checks the bounds against exhaustive search over all plans of
 tiny tasks (none beats them, and they are tight on some).
@@ -166,7 +167,11 @@ def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: i
               time_limit: float) -> float | None:
     """Optimum of the module docstring's LP, or None when too large or unsolved within
     ``time_limit`` seconds."""
-    import highspy  # HiGHS itself: scipy.optimize's import alone took longer than most runs
+    # HiGHS through scipy, whose copy prints nothing (highspy's Highs() writes its banner to
+    # stdout, which would corrupt the command line's JSON summary). Imported here, in the bound's
+    # own thread, where its import overlaps the run's other stages.
+    from scipy.optimize import linprog
+    from scipy.sparse import coo_matrix
 
     rows, cols, vals = [], [], []
     n_var = 0
@@ -230,11 +235,8 @@ def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: i
     nnz = sum(len(v) for v in vals)
     if nnz > MAX_LP_NONZEROS or not time_limit > 0:
         return None
-    # Row-wise (CSR) constraint matrix: entries sorted by row.
-    row_of = np.concatenate(rows).astype(np.int64)
-    order = np.argsort(row_of, kind="stable")
-    indptr = np.zeros(n_row + 1, dtype=np.int32)
-    np.cumsum(np.bincount(row_of, minlength=n_row), out=indptr[1:])
+    a_ub = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(n_row, n_var)).tocsr()
     b_ub = np.zeros(n_row)
     b_ub[:n_goals] = -1.0
     upper = np.ones(n_var)
@@ -243,28 +245,11 @@ def _lp_bound(robots: Sequence[RobotGraph], pairs: list, dists: list, n_goals: i
         upper[m] = np.inf
     cost = np.zeros(n_var)
     cost[t_var] = 1.0
-
-    lp = highspy.HighsLp()
-    lp.num_col_, lp.num_row_ = n_var, n_row
-    lp.col_cost_, lp.col_lower_, lp.col_upper_ = cost, np.zeros(n_var), upper
-    lp.row_lower_, lp.row_upper_ = np.full(n_row, -highspy.kHighsInf), b_ub
-    lp.a_matrix_.format_ = highspy.MatrixFormat.kRowwise
-    lp.a_matrix_.start_ = indptr
-    lp.a_matrix_.index_ = np.concatenate(cols).astype(np.int32)[order]
-    lp.a_matrix_.value_ = np.concatenate(vals).astype(np.float64)[order]
-    solver = highspy.Highs()
-    solver.setOptionValue("output_flag", False)
-    solver.setOptionValue("log_to_console", False)
-    solver.setOptionValue("time_limit", float(time_limit))
-    solver.setOptionValue("threads", 1)
-    # Interior point with crossover to an exact vertex (ExtremH: 1.0 s against 2.8 s for dual
-    # simplex); never PDLP, whose first-order optimum is approximate and so proves nothing.
-    solver.setOptionValue("solver", "ipm")
-    solver.passModel(lp)
-    solver.run()
-    if solver.getModelStatus() != highspy.HighsModelStatus.kOptimal:
-        return None
-    return float(solver.getInfo().objective_function_value)
+    # Interior point with crossover to an exact vertex (ExtremH: about 1 s, against 2.8 s for
+    # dual simplex); never PDLP, whose first-order optimum is approximate and so proves nothing.
+    res = linprog(cost, A_ub=a_ub, b_ub=b_ub, bounds=np.stack([np.zeros(n_var), upper], axis=1),
+                  method="highs-ipm", options={"time_limit": float(time_limit), "presolve": True})
+    return float(res.fun) if res.status == 0 else None
 
 
 def lower_bounds(grid: object, *, time_limit: float = 30.0) -> Bounds:
