@@ -160,7 +160,10 @@ the native planner needs about twice LB-EC's time on the routed tasks, so that r
 about 4x LB-EC's wall time and is not deterministic. Its LP (over 150,000 non-zeros) is not
 solved, so its bound is the farthest goal alone and its gap says little. The bound's LP takes
 up to ~2 s (ExtremH), more than a small run's own planning; it runs in a thread beside
-planning, and `times.bounds` in report.json gives its wall time.
+the run from the waypoint grid on, and `times.bounds` in report.json gives its wall time.
+A run without `--warehouse` keeps the committed warehouse row as it was measured (the one in
+the table: earlier on 2026-12-15, before the schedule's speed-up and the bound's early start,
+on a loaded machine); the other rows are from the latest run.
 """
 
 
