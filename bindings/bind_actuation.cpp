@@ -266,6 +266,8 @@ void bind_actuation(py::module_& m) {
                 return w.waypoint_name(checked_int<GridError>(cell, "cell id"));
             },
             py::arg("cell"), "'wp_<cell row>_<cell col>'.")
+        .def("cell_of_name", &WaypointGrid::cell_of_name, py::arg("name"),
+             "The cell id of waypoint_name's 'wp_<row>_<col>' (any case); GridError otherwise.")
         .def(
             "cell_bounds",
             [](const WaypointGrid& w, py::handle cell_id) {

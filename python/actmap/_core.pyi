@@ -175,6 +175,10 @@ class WaypointGrid:
         """
         (r0, r1, c0, c1), half-open pixel bounds of a cell.
         """
+    def cell_of_name(self, name: str) -> int:
+        """
+        The cell id of waypoint_name's 'wp_<row>_<col>' (any case); GridError otherwise.
+        """
     def cell_of_pixel(self, row: typing.Any, col: typing.Any) -> int:
         ...
     def centre_pixel(self, cell: typing.Any) -> tuple[int, int]:

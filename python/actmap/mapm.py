@@ -236,8 +236,7 @@ def _ipc_plan(plan: list[str]) -> str:
 
 def _cell_centre(grid: Any, name: str) -> tuple[int, int]:
     """Centre pixel of waypoint ``wp_<row>_<col>``."""
-    _, i, j = name.split("_")
-    row, col = grid.centre_pixel(int(i) * grid.cell_cols + int(j))
+    row, col = grid.centre_pixel(grid.cell_of_name(name))
     return int(row), int(col)
 
 

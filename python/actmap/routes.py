@@ -55,12 +55,9 @@ class Route:
 
 def _cell_id(grid: Any, name: str) -> int:
     try:
-        prefix, i, j = name.split("_")
-        if prefix != "wp":
-            raise ValueError(name)
-        return int(i) * grid.cell_cols + int(j)
-    except ValueError as err:
-        raise InputError(f"routes: {name!r} is not a waypoint name wp_<row>_<col>") from err
+        return int(grid.cell_of_name(name))  # the naming rule's one parser (C++)
+    except InputError as err:
+        raise InputError(f"routes: {err}") from None
 
 
 def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,

@@ -75,12 +75,9 @@ def _split(action: object) -> list[str]:
 
 def _cell(grid: WaypointGrid, name: str) -> int:
     try:
-        prefix, i, j = name.split("_")
-        if prefix != "wp":
-            raise ValueError(name)
-        return int(i) * grid.cell_cols + int(j)
-    except ValueError as err:
-        raise InputError(f"improve_plan: {name!r} is not a waypoint name wp_<row>_<col>") from err
+        return int(grid.cell_of_name(name))  # the naming rule's one parser (C++)
+    except InputError as err:
+        raise InputError(f"improve_plan: {err}") from None
 
 
 def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], *,

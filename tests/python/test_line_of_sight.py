@@ -297,9 +297,9 @@ def test_scenario_key(tmp_path) -> None:
     scenario = load_scenario(path)
     assert [r.line_of_sight for r in scenario.robots] == [False, False, True]
     path.write_text(text.replace("line_of_sight: true", "line_of_sight: yes please"))
-    with pytest.raises(ScenarioError, match=r"s\.yaml: robot 'scanner': key 'robots\[2\]\.line_of_sight' "
-                                            r"must be "
-                                            r"true or false, got 'yes please'"):
+    with pytest.raises(ScenarioError,
+                       match=r"s\.yaml: robot 'scanner': key 'robots\[2\]\.line_of_sight' "
+                             r"must be true or false, got 'yes please'"):
         load_scenario(path)
     # Every shipped scenario but depot-los keeps the paper's disk (its results unchanged).
     for shipped in sorted((DATA / "scenarios").glob("*.yaml")):

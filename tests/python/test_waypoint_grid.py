@@ -237,3 +237,17 @@ def test_errors() -> None:
         grid.waypoint_name(9)
     with pytest.raises(actmap.GridError, match="outside"):
         grid.centre_pixel(-1)
+
+
+def test_cell_of_name_inverts_waypoint_name_and_refuses_the_rest():
+    """The naming rule is parsed in one place (C++ WaypointGrid::cell_of_name)."""
+    occ = np.zeros((40, 70), dtype=bool)
+    grid = actmap.waypoint_grid(occ, [actmap.actuation_map(occ, 1, (5, 5))], 10)
+    for cell in range(grid.cell_rows * grid.cell_cols):
+        name = grid.waypoint_name(cell)
+        assert grid.cell_of_name(name) == cell
+        assert grid.cell_of_name(name.upper()) == cell  # PDDL names are case-insensitive
+    for bad in ["wp_1", "wp_1_", "wp__2", "xp_1_2", "wp_1_2x", f"wp_{grid.cell_rows}_0",
+                f"wp_0_{grid.cell_cols}", "wp_-1_0", "wp_1_2_3", "wp_" + "9" * 30 + "_0", ""]:
+        with pytest.raises(actmap.GridError, match="not a waypoint name"):
+            grid.cell_of_name(bad)

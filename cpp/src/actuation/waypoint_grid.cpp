@@ -70,6 +70,39 @@ std::string WaypointGrid::waypoint_name(std::int32_t cell) const {
     return "wp_" + std::to_string(cell / cell_cols_) + "_" + std::to_string(cell % cell_cols_);
 }
 
+std::int32_t WaypointGrid::cell_of_name(const std::string& name) const {
+    // The one parser of the naming rule above: "wp_", digits, "_", digits, nothing else.
+    auto fail = [&]() -> std::int32_t {
+        throw GridError("'" + name.substr(0, 60) + (name.size() > 60 ? "...'" : "'") +
+                        " is not a waypoint name wp_<row>_<col> of the " +
+                        std::to_string(cell_rows_) + " x " + std::to_string(cell_cols_) +
+                        " waypoint grid");
+    };
+    if (name.size() < 6 || (name[0] != 'w' && name[0] != 'W') ||
+        (name[1] != 'p' && name[1] != 'P') || name[2] != '_') {
+        return fail();
+    }
+    long long parts[2] = {0, 0};
+    std::size_t i = 3;
+    for (int k = 0; k < 2; ++k) {
+        const std::size_t first = i;
+        while (i < name.size() && name[i] >= '0' && name[i] <= '9' && i - first < 10) {
+            parts[k] = parts[k] * 10 + (name[i] - '0');
+            ++i;
+        }
+        if (i == first || (k == 0 && (i >= name.size() || name[i] != '_'))) {
+            return fail();
+        }
+        if (k == 0) {
+            ++i;
+        }
+    }
+    if (i != name.size() || parts[0] >= cell_rows_ || parts[1] >= cell_cols_) {
+        return fail();
+    }
+    return static_cast<std::int32_t>(parts[0] * cell_cols_ + parts[1]);
+}
+
 namespace {
 
 // The geometry shared by all robots: cell of every pixel row / column, and the goals.

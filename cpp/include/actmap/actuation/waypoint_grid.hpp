@@ -82,6 +82,9 @@ class WaypointGrid {
     std::int32_t cell_of_pixel(int row, int col) const;
     /// "wp_<cell row>_<cell col>"; throws GridError for an id outside the grid.
     std::string waypoint_name(std::int32_t cell) const;
+    /// The cell named `name` (waypoint_name's inverse; PDDL lower-cases names, and "WP_1_2" is
+    /// the same waypoint); throws GridError for anything else, or a cell outside the grid.
+    std::int32_t cell_of_name(const std::string& name) const;
 
   private:
     int spacing_;
