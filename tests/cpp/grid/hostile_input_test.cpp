@@ -3,6 +3,7 @@
 #include "actmap/errors.hpp"
 #include "actmap/grid/map_loader.hpp"
 #include "actmap/grid/occupancy_map.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,21 +18,8 @@ using actmap::grid::OccupancyMap;
 
 namespace {
 
-class HostileYaml : public ::testing::Test {
+class HostileYaml : public TempDir {
   protected:
-    void SetUp() override {
-        dir_ = std::filesystem::temp_directory_path() /
-               ("actmap_hostile_yaml_" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(dir_);
-    }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
-    std::string write(const std::string& name, const std::string& text) {
-        const auto path = (dir_ / name).string();
-        std::ofstream(path, std::ios::binary) << text;
-        return path;
-    }
     // The MapError message of loading `text` as a ROS yaml file (fails when none is thrown).
     std::string error_of(const std::string& name, const std::string& text) {
         try {
@@ -42,7 +30,6 @@ class HostileYaml : public ::testing::Test {
         ADD_FAILURE() << name << ": no MapError thrown";
         return "";
     }
-    std::filesystem::path dir_;
 };
 
 void expect_mentions(const std::string& message, std::initializer_list<std::string> parts) {

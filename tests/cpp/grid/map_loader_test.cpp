@@ -1,5 +1,6 @@
 #include "actmap/errors.hpp"
 #include "actmap/grid/map_loader.hpp"
+#include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,23 +21,6 @@ std::size_t count_obstacles(const actmap::grid::OccupancyMap& map) {
     return static_cast<std::size_t>(std::count(map.occupied().begin(), map.occupied().end(), 1));
 }
 
-class TempDir : public ::testing::Test {
-  protected:
-    void SetUp() override {
-        dir_ = std::filesystem::temp_directory_path() /
-               ("actmap_grid_test_" +
-                std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        std::filesystem::create_directories(dir_);
-    }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
-    std::string write(const std::string& name, const std::string& text) {
-        const auto path = (dir_ / name).string();
-        std::ofstream(path) << text;
-        return path;
-    }
-    std::filesystem::path dir_;
-};
 
 // Expects a MapError whose message contains every one of `parts`.
 template <typename F> void expect_map_error(F&& f, std::initializer_list<std::string> parts) {

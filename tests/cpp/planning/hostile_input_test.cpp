@@ -61,21 +61,12 @@ std::string small_problem(const std::string& goal) {
            "))";
 }
 
-std::string error_of(const std::string& domain, const std::string& problem) {
-    try {
-        read_texts(domain, problem);
-    } catch (const actmap::PddlError& e) {
-        return e.what();
-    }
-    return "";
-}
-
 } // namespace
 
 TEST(HostileInput, HundredThousandNestedAndsInAGoalAreAPddlError) {
     const std::string problem = small_problem(nested_and(100000, "(q a)"));
     std::string message;
-    on_small_stack([&] { message = error_of(small_domain, problem); });
+    on_small_stack([&] { message = pddl_error_of(small_domain, problem); });
     // The 1001st open list (define, :goal, then 999th (and) starts at column 9 + 5 * 998.
     EXPECT_EQ(message, "<problem>:2:4999: parentheses nested deeper than 1000 levels");
 }
@@ -85,7 +76,7 @@ TEST(HostileInput, HundredThousandNestedAndsInAPreconditionAreAPddlError) {
                                "(:action act :parameters (?x) :precondition " +
                                nested_and(100000, "(p ?x)") + " :effect (q ?x)))";
     std::string message;
-    on_small_stack([&] { message = error_of(domain, small_problem("(q a)")); });
+    on_small_stack([&] { message = pddl_error_of(domain, small_problem("(q a)")); });
     EXPECT_NE(message.find("<domain>:2:"), std::string::npos) << message;
     EXPECT_NE(message.find("nested deeper than 1000 levels"), std::string::npos) << message;
 }
@@ -124,39 +115,39 @@ TEST(HostileInput, ASchemaWithThousandsOfPreconditionsGroundsOnASmallStack) {
 }
 
 TEST(HostileInput, ProblemForAnotherDomainIsRefused) {
-    EXPECT_EQ(error_of(small_domain, "(define (problem pr)\n  (:domain other) (:objects a)"
+    EXPECT_EQ(pddl_error_of(small_domain, "(define (problem pr)\n  (:domain other) (:objects a)"
                                      " (:init) (:goal (q a)))"),
               "<problem>:2:12: the problem is for domain 'other' but the domain given is 'd'");
 }
 
 TEST(HostileInput, ProblemWithoutDomainOrGoalIsRefused) {
-    EXPECT_EQ(error_of(small_domain, "(define (problem pr) (:domain d) (:objects a) (:init))"),
+    EXPECT_EQ(pddl_error_of(small_domain, "(define (problem pr) (:domain d) (:objects a) (:init))"),
               "<problem>:1:1: the problem has no (:goal ...)");
-    EXPECT_EQ(error_of(small_domain, "(define (problem pr) (:objects a) (:goal (q a)))"),
+    EXPECT_EQ(pddl_error_of(small_domain, "(define (problem pr) (:objects a) (:goal (q a)))"),
               "<problem>:1:1: the problem has no (:domain NAME)");
 }
 
 TEST(HostileInput, SectionsGivenTwiceAreRefused) {
-    EXPECT_EQ(error_of(small_domain, "(define (problem pr) (:domain d) (:objects a)"
+    EXPECT_EQ(pddl_error_of(small_domain, "(define (problem pr) (:domain d) (:objects a)"
                                      " (:init) (:goal (q a)) (:goal (p a)))"),
               "<problem>:1:69: (:goal ...) given twice");
 }
 
 TEST(HostileInput, DuplicateObjectsAreRefused) {
-    EXPECT_EQ(error_of(small_domain, "(define (problem pr) (:domain d)\n (:objects a b a)"
+    EXPECT_EQ(pddl_error_of(small_domain, "(define (problem pr) (:domain d)\n (:objects a b a)"
                                      " (:init) (:goal (q a)))"),
               "<problem>:2:16: object 'a' declared twice (in :constants or :objects)");
     const std::string with_constant =
         "(define (domain d) (:constants a) (:predicates (p ?x) (q ?x))\n"
         "  (:action act :parameters (?x) :precondition (p ?x) :effect (q ?x)))";
-    EXPECT_EQ(error_of(with_constant, "(define (problem pr) (:domain d)\n (:objects b a)"
+    EXPECT_EQ(pddl_error_of(with_constant, "(define (problem pr) (:domain d)\n (:objects b a)"
                                       " (:init) (:goal (q a)))"),
               "<problem>:2:14: object 'a' declared twice (in :constants or :objects)");
 }
 
 TEST(HostileInput, AHugeTokenIsCutInTheMessage) {
     const std::string token(50 * 1000 * 1000, 'x');
-    const std::string message = error_of(small_domain, small_problem("(" + token + " a)"));
+    const std::string message = pddl_error_of(small_domain, small_problem("(" + token + " a)"));
     EXPECT_LT(message.size(), 200u) << message.substr(0, 300);
     EXPECT_EQ(message, "<problem>:2:10: unknown predicate '" + std::string(60, 'x') +
                            "...' (50000000 characters)");
@@ -165,7 +156,7 @@ TEST(HostileInput, AHugeTokenIsCutInTheMessage) {
 TEST(HostileInput, ACutTokenStaysValidUtf8) {
     // 59 ASCII characters, then a 3-byte character across the 60-byte cut: it goes whole.
     const std::string token = std::string(59, 'x') + "\xe2\x82\xac" + std::string(10, 'y');
-    const std::string message = error_of(small_domain, small_problem("(" + token + " a)"));
+    const std::string message = pddl_error_of(small_domain, small_problem("(" + token + " a)"));
     EXPECT_NE(message.find("'" + std::string(59, 'x') + "...'"), std::string::npos) << message;
     EXPECT_EQ(message.find("\xe2"), std::string::npos) << message;
 }

@@ -25,12 +25,7 @@ std::string domain_with(const std::string& action_body) {
 
 /// The PddlError message for domain/problem texts ("" when no error).
 std::string error_of(const std::string& domain, const std::string& problem = tiny_problem) {
-    try {
-        read_texts(domain, problem);
-    } catch (const actmap::PddlError& e) {
-        return e.what();
-    }
-    return "";
+    return pddl_error_of(domain, problem);
 }
 
 } // namespace

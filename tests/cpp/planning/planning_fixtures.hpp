@@ -1,6 +1,7 @@
 #pragma once
 // Small PDDL texts shared by the planning tests.
 
+#include "actmap/errors.hpp"
 #include "actmap/planning/pddl/read_task.hpp"
 
 #include <fstream>
@@ -82,6 +83,16 @@ inline std::string data_file(const std::string& rel) {
 inline StripsTask read_texts(const std::string& domain, const std::string& problem) {
     return read_task(PddlSource::from_text(domain, "<domain>"),
                      PddlSource::from_text(problem, "<problem>"));
+}
+
+/// The PddlError message of reading the domain/problem texts ("" when no error).
+inline std::string pddl_error_of(const std::string& domain, const std::string& problem) {
+    try {
+        read_texts(domain, problem);
+    } catch (const actmap::PddlError& e) {
+        return e.what();
+    }
+    return "";
 }
 
 /// The whole text of a file (empty if it cannot be read).
