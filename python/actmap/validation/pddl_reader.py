@@ -13,7 +13,7 @@ Declared ``:requirements`` are recorded but not enforced: many benchmark domains
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 
 from .._errors import PddlError
 from .model import (
@@ -73,6 +73,26 @@ class _Reader:
 
     def error(self, line: int, message: str) -> PddlError:
         return pddl_error(self.filename, line, message)
+
+    def conjuncts(self, item: Item, line: int, what: str) -> Iterator[tuple[str, SList]]:
+        """The parts of a formula that are not conjunctions, in text order, each with its head.
+
+        An explicit stack, not recursion: a conjunction nested as deep as the reader allows
+        must not hit Python's recursion limit. '()' is the empty conjunction."""
+        todo: list[tuple[Item, int]] = [(item, line)]
+        while todo:
+            item, line = todo.pop()
+            if isinstance(item, str):
+                raise self.error(line, f"expected {what}, found '{shown(item)}'")
+            if not item:
+                continue
+            head = item[0]
+            if not isinstance(head, str):
+                raise self.error(item.line, "expected a predicate or connective name")
+            if head == "and":
+                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
+                continue
+            yield head, item
 
     def unsupported(self, line: int, what: str) -> PddlError:
         return self.error(line, f"unsupported construct: {what} (the validator reads STRIPS "
@@ -280,21 +300,9 @@ class _DomainReader(_Reader):
         eq: list[tuple[str, str]],
         neq: list[tuple[str, str]],
     ) -> None:
-        # An explicit stack, not recursion: a conjunction nested as deep as the reader allows
-        # must not hit Python's recursion limit. Items are visited in text order.
-        todo: list[tuple[Item, int]] = [(item, line)]
-        while todo:
-            item, line = todo.pop()
-            if isinstance(item, str):
-                raise self.error(line, f"expected a condition, found '{shown(item)}'")
-            if not item:
-                continue  # '()' is the empty conjunction
-            head = item[0]
-            if not isinstance(head, str):
-                raise self.error(item.line, "expected a predicate or connective name")
-            if head == "and":
-                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
-            elif head == "not":
+        parts = self.conjuncts(item, line, "a condition")
+        for head, item in parts:
+            if head == "not":
                 if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
                     raise self.error(item.line, "'not' takes exactly one formula")
                 inner = item[1]
@@ -323,19 +331,9 @@ class _DomainReader(_Reader):
         return self.term(item[1], item.line_of(1)), self.term(item[2], item.line_of(2))
 
     def effect(self, item: Item, line: int, add: list[Atom], delete: list[Atom]) -> None:
-        todo: list[tuple[Item, int]] = [(item, line)]  # no recursion, as in condition()
-        while todo:
-            item, line = todo.pop()
-            if isinstance(item, str):
-                raise self.error(line, f"expected an effect, found '{shown(item)}'")
-            if not item:
-                continue
-            head = item[0]
-            if not isinstance(head, str):
-                raise self.error(item.line, "expected a predicate or connective name")
-            if head == "and":
-                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
-            elif head == "not":
+        parts = self.conjuncts(item, line, "an effect")
+        for head, item in parts:
+            if head == "not":
                 if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
                     raise self.error(item.line, "'not' takes exactly one atom")
                 inner = item[1]
@@ -565,19 +563,8 @@ class _ProblemReader(_Reader):
         return item  # type: ignore[return-value]
 
     def goal(self, item: Item, line: int, checker: _GroundChecker, out: list[Literal]) -> None:
-        todo: list[tuple[Item, int]] = [(item, line)]  # no recursion, as in condition()
-        while todo:
-            item, line = todo.pop()
-            if isinstance(item, str):
-                raise self.error(line, f"expected a goal formula, found '{shown(item)}'")
-            if not item:
-                continue
-            head = item[0]
-            if not isinstance(head, str):
-                raise self.error(item.line, "expected a predicate or connective name")
-            if head == "and":
-                todo.extend((item[i], item.line_of(i)) for i in range(len(item) - 1, 0, -1))
-                continue
+        parts = self.conjuncts(item, line, "a goal formula")
+        for head, item in parts:
             positive = True
             if head == "not":
                 if len(item) != 2 or not isinstance(item[1], SList) or not item[1]:
