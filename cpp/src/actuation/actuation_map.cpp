@@ -11,7 +11,6 @@
 #include <array>
 #include <limits>
 #include <memory>
-#include <set>
 
 namespace actmap::actuation {
 
@@ -43,6 +42,7 @@ namespace {
 std::string who(const RobotModel& robot) { return "robot '" + robot.name + "'"; }
 
 void validate(const grid::OccupancyView& map, const RobotModel& robot, int connectivity) {
+    check_robot_names({robot.name}); // the name rule (robot_model.hpp) at the native entry
     if (map.data == nullptr || map.rows <= 0 || map.cols <= 0) {
         throw MapError(who(robot) + ": the occupancy grid is empty");
     }
@@ -462,12 +462,12 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity) {
-    std::set<std::string> names;
+    std::vector<std::string> names;
+    names.reserve(robots.size());
     for (const auto& robot : robots) {
-        if (!names.insert(robot.name).second) {
-            throw RobotError(who(robot) + ": duplicate robot name");
-        }
+        names.push_back(robot.name);
     }
+    check_robot_names(names); // the rule and unique PDDL names, before any thread starts
     const std::size_t n = robots.size();
     std::vector<std::unique_ptr<ActuationMap>> results(n);
     actmap::detail::parallel_for(n, [&](std::size_t i) {

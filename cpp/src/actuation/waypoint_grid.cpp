@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <set>
 
 namespace actmap::actuation {
 
@@ -342,7 +341,6 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
                         std::to_string(maps.size()) + " actuation maps");
     }
     std::vector<std::string> robot_names;
-    std::set<std::string> seen;
     for (std::size_t i = 0; i < maps.size(); ++i) {
         if (maps[i] == nullptr) {
             throw GridError("actuation map " + std::to_string(i) + " is missing");
@@ -354,11 +352,10 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
                            std::to_string(maps[i]->cols()) + " px but the occupancy grid is " +
                            std::to_string(map.rows) + " x " + std::to_string(map.cols));
         }
-        if (!seen.insert(name).second) {
-            throw RobotError("robot '" + name + "': duplicate robot name");
-        }
         robot_names.push_back(name);
     }
+    // The given names are new ones (renamed): the rule and unique PDDL names again.
+    check_robot_names(robot_names);
     if ((static_cast<long long>(map.rows) + spacing - 1) / spacing *
             ((static_cast<long long>(map.cols) + spacing - 1) / spacing) >
         std::numeric_limits<std::int32_t>::max()) {

@@ -23,11 +23,11 @@
 
 #include "actmap/coverage/coverage_task.hpp"
 
+#include "actmap/actuation/robot_model.hpp"
 #include "actmap/errors.hpp"
 #include "actmap/planning/task/task_builder.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -121,12 +121,6 @@ Csr csr(const std::vector<std::int32_t>& pairs, int n, bool both) {
     g.to.resize(out);
     g.begin = std::move(begin);
     return g;
-}
-
-std::string lower(std::string s) {
-    for (char& c : s)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
 }
 
 // ---- text --------------------------------------------------------------------------------
@@ -302,7 +296,7 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
         check_cell(grid, g, "goal");
     const Csr out = csr(robot.edges, n, true);
     const Csr reach = csr(robot.reach, n, false);
-    const std::string r = lower(robot.name);
+    const std::string r = actuation::pddl_name(robot.name); // how the PDDL reader names it
 
     // The grounder's discovery order (see the top of this file): kind 0 = (at x), 1 = (actuated x).
     std::vector<std::pair<char, std::int32_t>> found{{0, robot.start}};

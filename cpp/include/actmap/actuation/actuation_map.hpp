@@ -70,7 +70,8 @@ class ActuationMap {
     std::vector<std::int32_t> cost_;
 };
 
-/// Computes eq. 1-8 for one robot. Throws RobotError naming the robot when the radius is
+/// Computes eq. 1-8 for one robot. Throws RobotError naming the robot when its name breaks the
+/// rule of robot_model.hpp, the radius is
 /// negative or does not fit the map (2r + 1 > min(H, W)), the actuation radius is negative
 /// (other than -1), connectivity is not 4 or 8, or the start lies outside the image, on an
 /// obstacle or outside C_free; MapError when the map is empty.
@@ -78,8 +79,8 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
                                    int connectivity = 8);
 
 /// Computes several robots' maps in parallel threads (one per robot, at most
-/// std::thread::hardware_concurrency() at a time), in robot order. Duplicate names are a
-/// RobotError; the first failing robot's exception (in robot order) is rethrown after all
+/// std::thread::hardware_concurrency() at a time), in robot order. Names that break the rule
+/// or repeat a PDDL name (robot_model.hpp) are a RobotError; the first failing robot's exception (in robot order) is rethrown after all
 /// threads have joined.
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,

@@ -101,7 +101,8 @@ class WaypointGrid {
 /// Builds the grid for robots' actuation maps over `map` (all of the map's shape), one thread
 /// per robot. `names`, when not empty, renames the robots (one name per map). Throws GridError
 /// when spacing < 1, H * W + spacing >= 2^31 (the cell arithmetic would overflow) or the name
-/// count is wrong, MapError on a shape mismatch, RobotError on duplicate names.
+/// count is wrong, MapError on a shape mismatch, RobotError on a name that breaks the
+/// rule of robot_model.hpp or repeats another's PDDL name.
 WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
                                  const std::vector<const ActuationMap*>& maps, int spacing,
                                  const std::vector<std::string>& names = {});
