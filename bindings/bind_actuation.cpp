@@ -4,6 +4,7 @@
 
 #include "bind.hpp"
 #include "checked_args.hpp"
+#include "robot_model_caster.hpp"
 
 #include "actmap/actuation/actuation_map.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
@@ -22,38 +23,6 @@ using actuation::ActuationMap;
 using actuation::RobotCells;
 using actuation::RobotModel;
 using actuation::WaypointGrid;
-
-// A robot from Python values, each checked (type and 32-bit range) with the robot's name.
-RobotModel make_robot(py::handle name, py::handle radius, py::handle start,
-                      py::handle actuation_radius, py::handle line_of_sight) {
-    if (!py::isinstance<py::str>(name)) {
-        throw RobotError("robot name must be a string, got " + short_repr(name));
-    }
-    RobotModel robot;
-    robot.name = name.cast<std::string>();
-    const std::string who = "robot '" + robot.name + "': ";
-    robot.radius = checked_int<RobotError>(radius, who + "radius");
-    if (!py::isinstance<py::bool_>(line_of_sight)) {
-        throw RobotError(who + "line_of_sight must be True or False, got " +
-                         short_repr(line_of_sight));
-    }
-    robot.line_of_sight = line_of_sight.cast<bool>();
-    if (!py::isinstance<py::sequence>(start) || py::isinstance<py::str>(start) ||
-        py::len(start) != 2) {
-        throw RobotError(who + "start must be a (row, col) pair, got " + short_repr(start));
-    }
-    const auto rc = py::reinterpret_borrow<py::sequence>(start);
-    robot.start_row = checked_int<RobotError>(rc[0], who + "start row");
-    robot.start_col = checked_int<RobotError>(rc[1], who + "start column");
-    if (!actuation_radius.is_none()) {
-        const int act = checked_int<RobotError>(actuation_radius, who + "actuation radius");
-        if (act < 0) {
-            throw RobotError(who + "actuation radius must be >= 0 px, got " + std::to_string(act));
-        }
-        robot.actuation_radius = act;
-    }
-    return robot;
-}
 
 int checked_connectivity(py::handle connectivity) {
     return checked_int<RobotError>(connectivity, "connectivity");
@@ -150,39 +119,29 @@ void bind_actuation(py::module_& m) {
                    ", actuation=" + std::to_string(a.actuation_count()) + ")";
         });
 
+    // Robots arrive as actmap.RobotModel records, converted once (robot_model_caster.hpp).
     m.def(
         "actuation_map",
-        [](py::handle occupied, py::handle radius, py::handle start, py::handle actuation_radius,
-           py::handle connectivity, py::handle name, py::handle line_of_sight) {
-            const RobotModel robot =
-                make_robot(name, radius, start, actuation_radius, line_of_sight);
+        [](py::handle occupied, const RobotModel& robot, py::handle connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "robot '" + robot.name + "': occupied");
             const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
             return actuation::compute_actuation_map(g.view, robot, k);
         },
-        py::arg("occupied"), py::arg("radius"), py::arg("start"),
-        py::arg("actuation_radius") = py::none(), py::arg("connectivity") = 8,
-        py::arg("name") = "robot", py::arg("line_of_sight") = false);
+        py::arg("occupied"), py::arg("robot"), py::arg("connectivity") = 8);
 
     m.def(
         "actuation_maps",
         [](py::handle occupied, py::handle robots, py::handle connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
             if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
-                throw RobotError("actuation_maps: robots must be a sequence of (name, radius, "
-                                 "start, actuation_radius, line_of_sight) tuples, got " +
+                throw RobotError("actuation_maps: robots must be a sequence of actmap.RobotModel, "
+                                 "got " +
                                  short_repr(robots));
             }
             std::vector<RobotModel> models;
             for (const py::handle entry : robots) {
-                if (!py::isinstance<py::tuple>(entry) || py::len(entry) != 5) {
-                    throw RobotError("actuation_maps: expected a (name, radius, start, "
-                                     "actuation_radius, line_of_sight) tuple, got " +
-                                     short_repr(entry));
-                }
-                const auto t = py::reinterpret_borrow<py::tuple>(entry);
-                models.push_back(make_robot(t[0], t[1], t[2], t[3], t[4]));
+                models.push_back(entry.cast<RobotModel>());
             }
             const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
@@ -195,6 +154,9 @@ void bind_actuation(py::module_& m) {
                            "its cell graph, reach pairs (from cell id, goal cell id), and per-goal "
                            "estimated_cost (eq. 9), task_cost and feasible.")
         .def_readonly("name", &RobotCells::name)
+        .def_property_readonly(
+            "pddl_name", [](const RobotCells& r) { return actuation::pddl_name(r.name); },
+            "The robot's PDDL object: its name in lower case, as facts and plans spell it.")
         .def_readonly("start", &RobotCells::start, "Start cell id.")
         .def_property_readonly(
             "cells",

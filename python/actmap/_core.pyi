@@ -6,6 +6,7 @@
 actmap native core (private: use the actmap package)
 """
 from __future__ import annotations
+import actmap
 import collections.abc
 import numpy
 import numpy.typing
@@ -154,6 +155,11 @@ class RobotCells:
     @property
     def name(self) -> str:
         ...
+    @property
+    def pddl_name(self) -> str:
+        """
+        The robot's PDDL object: its name in lower case, as facts and plans spell it.
+        """
     @property
     def reach(self) -> numpy.ndarray:
         ...
@@ -329,7 +335,7 @@ class RobotFacts:
     @property
     def start(self) -> int:
         ...
-def actuation_map(occupied: typing.Any, radius: typing.Any, start: typing.Any, actuation_radius: typing.Any = None, connectivity: typing.Any = 8, name: typing.Any = 'robot', line_of_sight: typing.Any = False) -> ActuationMap:
+def actuation_map(occupied: typing.Any, robot: actmap.RobotModel, connectivity: typing.Any = 8) -> ActuationMap:
     ...
 def actuation_maps(occupied: typing.Any, robots: typing.Any, connectivity: typing.Any = 8) -> list[ActuationMap]:
     ...

@@ -23,9 +23,10 @@ buffers owned by the returned C++ object (no copies); computing releases the GIL
 
 from __future__ import annotations
 
+import math
 import operator
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -35,6 +36,7 @@ from ._core import actuation_map as _actuation_map
 from ._core import actuation_maps as _actuation_maps
 from ._errors import RobotError
 from .occupancy import OccupancyMap
+from .scenario import pddl_name
 
 __all__ = ["ActuationMap", "RobotModel", "actuation_map", "actuation_maps"]
 
@@ -70,19 +72,39 @@ def _grid(occupied: Any) -> Any:
 
 @dataclass(frozen=True)
 class RobotModel:
-    """A robot in pixels: ``radius`` (body), ``start`` ``(row, col)``, ``actuation_radius``
-    (reach; ``None`` means equal to ``radius``, the paper's case) and ``line_of_sight`` (the
-    reach stops at walls; False is the paper's disk)."""
+    """A robot, the one record every stage after loading hands on (the scenario makes it,
+    ``actmap.scenario.Scenario.robot_pixels``; the bindings convert it to the C++ RobotModel).
+
+    Geometry in pixels: ``radius`` (body), ``start`` ``(row, col)``, ``actuation_radius`` (reach;
+    ``None`` means equal to ``radius``, the paper's case) and ``line_of_sight`` (the reach stops
+    at walls; False is the paper's disk). Timing of the schedule: ``speed`` (m/s),
+    ``actuation_time`` (seconds per actuated goal) and ``timing_given`` (the scenario set one of
+    them itself: the makespan strategy then minimises seconds, ``actmap.makespan``).
+    ``radius_m`` is the body radius in metres as the scenario gives it: the schedule keeps
+    exactly that distance between robots, which the pixel radius only rounds (None when the
+    robot was given in pixels only).
+
+    The name follows the project's one name rule (C++ ``actuation/robot_model.hpp``), checked
+    where a scenario is read (``actmap.scenario.check_name``) and by the native entry points
+    (actuation maps, waypoint grid); this record checks only that it is a non-empty string.
+    ``pddl_name`` is the robot's PDDL object, its name in lower case: how facts and plans spell
+    it (PDDL is case-insensitive; the problem text lists the name as given)."""
 
     name: str
     radius: int
     start: tuple[int, int]
     actuation_radius: int | None = None
     line_of_sight: bool = False
+    speed: float = 0.5
+    actuation_time: float = 1.0
+    timing_given: bool = False
+    radius_m: float | None = None
+    pddl_name: str = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
-            raise RobotError(f"robot name must be a non-empty string, got {self.name!r}")
+            raise RobotError(f"robot name must be a non-empty string, got {self.name!r:.60}")
+        object.__setattr__(self, "pddl_name", pddl_name(self.name))
         object.__setattr__(self, "radius", _as_int(self.radius, "radius", self.name))
         object.__setattr__(self, "start", _as_start(self.start, self.name))
         if self.actuation_radius is not None:
@@ -91,10 +113,30 @@ class RobotModel:
                 "actuation_radius",
                 _as_int(self.actuation_radius, "actuation radius", self.name),
             )
-        if not isinstance(self.line_of_sight, (bool, np.bool_)):
-            raise RobotError(f"robot '{self.name}': line_of_sight must be True or False, "
-                             f"got {self.line_of_sight!r}")
-        object.__setattr__(self, "line_of_sight", bool(self.line_of_sight))
+        for key in ("line_of_sight", "timing_given"):
+            value = getattr(self, key)
+            if not isinstance(value, (bool, np.bool_)):
+                raise RobotError(f"robot '{self.name}': {key} must be True or False, "
+                                 f"got {value!r:.60}")
+            object.__setattr__(self, key, bool(value))
+        for key in ("speed", "actuation_time", "radius_m"):
+            value = getattr(self, key)
+            if value is None and key == "radius_m":
+                continue
+            if isinstance(value, bool) or not isinstance(value, (int, float, np.number)):
+                raise RobotError(f"robot '{self.name}': {key} must be a number, got "
+                                 f"{value!r:.60}")
+            number = float(value)
+            if not math.isfinite(number) or (number < 0 if key == "radius_m" else number <= 0):
+                bound = ">= 0" if key == "radius_m" else "> 0"
+                raise RobotError(f"robot '{self.name}': {key} must be finite and {bound}, "
+                                 f"got {value!r:.60}")
+            object.__setattr__(self, key, number)
+
+    @property
+    def effective_actuation_radius(self) -> int:
+        """The reach in effect: ``actuation_radius``, or ``radius`` when it is None."""
+        return self.radius if self.actuation_radius is None else self.actuation_radius
 
 
 def actuation_map(
@@ -121,15 +163,7 @@ def actuation_map(
     """
     robot = RobotModel(name, radius, start, actuation_radius,  # type: ignore[arg-type]
                        line_of_sight)
-    return _actuation_map(
-        _grid(occupied),
-        robot.radius,
-        robot.start,
-        robot.actuation_radius,
-        _as_int(connectivity, "connectivity", name),
-        robot.name,
-        robot.line_of_sight,
-    )
+    return _actuation_map(_grid(occupied), robot, _as_int(connectivity, "connectivity", name))
 
 
 def _as_model(index: int, robot: Any) -> RobotModel:
@@ -163,18 +197,10 @@ def actuation_maps(
 ) -> list[ActuationMap]:
     """Compute several robots' actuation maps in parallel native threads; the result follows
     the order of ``robots`` (each an :class:`RobotModel`, a mapping or a tuple: see
-    ``_as_model``). Duplicate names are a :class:`RobotError`; the first failing robot's error
-    is raised after all threads finished."""
+    ``_as_model``). A name that breaks the name rule, or repeats another robot's name in any
+    case, is a :class:`RobotError` (checked natively, before any thread starts); the first
+    failing robot's error is raised after all threads finished."""
     if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
         raise RobotError(f"actuation_maps: robots must be a sequence of robots, got {robots!r:.60}")
     models = [_as_model(i, robot) for i, robot in enumerate(robots)]
-    seen: set[str] = set()
-    for robot in models:
-        if robot.name in seen:
-            raise RobotError(f"robot '{robot.name}': duplicate robot name")
-        seen.add(robot.name)
-    return _actuation_maps(
-        _grid(occupied),
-        [(r.name, r.radius, r.start, r.actuation_radius, r.line_of_sight) for r in models],
-        _as_int(connectivity, "connectivity", "*"),
-    )
+    return _actuation_maps(_grid(occupied), models, _as_int(connectivity, "connectivity", "*"))

@@ -70,7 +70,7 @@ def write_animation(path: str | Path, result: Any, *, max_frames: int = 150,
     gpix = np.array([goal_px[g] for g in goals], dtype=np.int64).reshape(-1, 2) // step
     makespan = max(schedule.makespan_s, 1e-9)
     count = max(2, min(max_frames, int(np.ceil(makespan)) + 1))
-    radii = {spec.name: spec.radius for spec in result.scenario.robots}
+    radii = {r.name: r.radius_m for r in result.robots}
     yy, xx = np.ogrid[:sh, :sw]
     frames = []
     for t in np.linspace(0.0, makespan, count):

@@ -31,6 +31,7 @@ from . import _core
 from ._core import RobotFacts
 from ._errors import GridError, InputError, RobotError
 from .planning import Task
+from .scenario import name_problem, pddl_name
 from .validation.model import Atom, AtomSet, Literal, Problem
 from .waypoints import RobotCells, WaypointGrid
 
@@ -38,7 +39,6 @@ __all__ = ["CoverageInit", "RobotFacts", "coverage_model", "coverage_problem", "
            "problem_text", "robot_facts", "robot_task", "single_robot_problem",
            "write_problem"]
 
-_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*\Z")
 _WAYPOINT = re.compile(r"wp_[0-9]+_[0-9]+\Z")
 
 
@@ -53,27 +53,15 @@ def _check_grid(grid: object) -> None:
                          f"{type(grid).__name__}")
 
 
-def _check_robot_names(robots: Sequence[RobotCells]) -> None:
-    seen: set[str] = set()
-    for r in robots:
-        if not _NAME.match(r.name):
-            raise RobotError(
-                f"robot '{_shown(r.name)}' (the robot's name in the scenario): not a PDDL name "
-                "(a letter, then letters, digits, '_' or '-')"
-            )
-        if _WAYPOINT.match(r.name):
-            raise RobotError(f"robot '{r.name}': clashes with the waypoint naming scheme")
-        if r.name.lower() in seen:
-            raise RobotError(f"robot '{r.name}': duplicate robot name (PDDL is case-insensitive)")
-        seen.add(r.name.lower())
-
-
+# Robot names need no check here: a grid's robots passed the name rule when the grid was built
+# (C++ check_robot_names, actuation/robot_model.hpp). A problem name follows the same rule.
 def _check_name(name: object) -> str:
-    if not isinstance(name, str) or not _NAME.match(name):
+    if name_problem(name) is not None:
         shown = _shown(name) if isinstance(name, str) else type(name).__name__
         raise GridError(f"problem name '{shown}' (argument name=, the scenario's 'name'): "
-                        "not a PDDL name (a letter, then letters, digits, '_' or '-')")
-    return name
+                        "not a PDDL name (a letter, then letters, digits, '_' or '-'; at most "
+                        "128 characters)")
+    return name  # type: ignore[return-value]
 
 
 def _cells(values: Any) -> np.ndarray:
@@ -129,8 +117,8 @@ class CoverageInit(AtomSet):
     def __init__(self, grid: WaypointGrid, robots: Sequence[Any]) -> None:
         self._rows, self._cols = int(grid.cell_rows), int(grid.cell_cols)
         n = self._rows * self._cols
-        self._index = {r.name.lower(): k for k, r in enumerate(robots)}
-        self._names = [r.name.lower() for r in robots]
+        self._index = {r.pddl_name: k for k, r in enumerate(robots)}
+        self._names = [r.pddl_name for r in robots]
         self._starts = [int(r.start) for r in robots]
         self._edges = [np.asarray(r.edges, dtype=np.int64).reshape(-1, 2) for r in robots]
         self._reach = [np.asarray(r.reach, dtype=np.int64).reshape(-1, 2) for r in robots]
@@ -226,18 +214,16 @@ def _model(grid: WaypointGrid, name: str, robots: Sequence[RobotCells],
         used[np.asarray(r.reach).reshape(-1)] = True
     used[goals] = True
     # PDDL names are case-insensitive and the validator's reader lower-cases them.
-    objects: dict[str, tuple[str, ...]] = {r.name.lower(): ("robot",) for r in robots}
+    objects: dict[str, tuple[str, ...]] = {r.pddl_name: ("robot",) for r in robots}
     objects.update((grid.waypoint_name(int(c)), ("waypoint",)) for c in np.flatnonzero(used))
     goal = tuple(Literal(("actuated", grid.waypoint_name(int(g)))) for g in goals.tolist())
-    return Problem(name.lower(), "coverage", objects, CoverageInit(grid, robots), goal)
+    return Problem(pddl_name(name), "coverage", objects, CoverageInit(grid, robots), goal)
 
 
 def _full(grid: WaypointGrid, name: str) -> tuple[list[RobotCells], np.ndarray]:
     _check_grid(grid)
     _check_name(name)
-    robots = list(grid.robots)
-    _check_robot_names(robots)
-    return robots, _feasible_goals(grid)
+    return list(grid.robots), _feasible_goals(grid)
 
 
 def _all_facts(grid: WaypointGrid) -> list[RobotFacts]:
@@ -371,7 +357,6 @@ def single_robot_problem(
         if not 0 <= index < len(robots):
             raise RobotError(f"robot index {index} outside 0..{len(robots) - 1}")
         cells = robots[index]
-    _check_robot_names([cells])
     all_goals = np.asarray(grid.goals)
     feasible = np.asarray(cells.feasible)
     if goals is None:

@@ -56,18 +56,18 @@ class RoutingTiming:
     actuation_radii: tuple[int, ...] = ()
 
 
-def routing_timing(specs: Any, robots: Any, resolution: float) -> RoutingTiming | None:
-    """The seconds objective's timing for the scenario's ``specs`` (RobotSpecs) and ``robots``
-    (their PixelRobots, both in the grid's order), or None (steps) unless some robot sets
-    ``speed`` or ``actuation_time`` explicitly: the paper's scenarios set neither, and their
-    results stay those of the steps objective."""
-    specs, robots = list(specs), list(robots)
-    if not any(getattr(s, "timing_given", False) for s in specs):
+def routing_timing(robots: Any, resolution: float) -> RoutingTiming | None:
+    """The seconds objective's timing for ``robots`` (the scenario's :class:`actmap.RobotModel`
+    records, in the grid's order), or None (steps) unless some robot's scenario sets ``speed``
+    or ``actuation_time`` explicitly (``timing_given``): the paper's scenarios set neither, and
+    their results stay those of the steps objective."""
+    robots = list(robots)
+    if not any(r.timing_given for r in robots):
         return None
-    return RoutingTiming(tuple(float(s.speed) for s in specs),
-                         tuple(float(s.actuation_time) for s in specs), float(resolution),
+    return RoutingTiming(tuple(float(r.speed) for r in robots),
+                         tuple(float(r.actuation_time) for r in robots), float(resolution),
                          tuple((int(r.start[0]), int(r.start[1])) for r in robots),
-                         tuple(int(r.actuation_radius) for r in robots))
+                         tuple(int(r.effective_actuation_radius) for r in robots))
 
 
 @dataclass(frozen=True)

@@ -38,7 +38,7 @@ import platform
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -63,7 +63,7 @@ from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise_plan
 from .render import RobotLayer, render_map
 from .routes import Route, plan_route, write_routes
-from .scenario import PixelRobot, Scenario, ScenarioError, load_scenario
+from .scenario import Scenario, ScenarioError, load_scenario
 from .schedule import Schedule, build_schedule
 from .tour import TourImprovement, improve_plan
 from .waypoints import waypoint_grid
@@ -177,7 +177,7 @@ class MapmResult:
     grid: Any = field(repr=False)
     maps: list[Any] = field(repr=False)
     occupancy: Any = field(repr=False)
-    robots: list[PixelRobot] = field(repr=False)
+    robots: list[RobotModel] = field(repr=False)
     routes: list[Route] = field(default_factory=list, repr=False)
     schedule: Schedule | None = field(default=None, repr=False)
     animate: bool = False
@@ -765,10 +765,11 @@ class _Timer:
 
 @dataclass
 class _Geometry:
-    """The map, the robots in pixels, their actuation maps and the waypoint grid."""
+    """The map, the robots (the scenario's records, in grid order), their actuation maps and the
+    waypoint grid."""
 
     occupancy: Any
-    robots: list[PixelRobot]
+    robots: list[RobotModel]
     maps: list[Any]
     grid: Any
 
@@ -783,9 +784,7 @@ def _geometry(scenario: Scenario, say: Progress, timer: _Timer | None = None) ->
     say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
         f"{occupancy.occupied.shape[0]} px")
     with _naming(scenario, "key 'robots'"):
-        models = [RobotModel(r.name, r.radius, r.start, r.actuation_radius, r.line_of_sight)
-                  for r in robots]
-        maps = actuation_maps(occupancy.occupied, models)
+        maps = actuation_maps(occupancy.occupied, robots)
     if timer:
         timer.lap("actuation_maps")
     with _naming(scenario, "key 'waypoint_spacing'"):
@@ -825,7 +824,7 @@ class _Planned:
     routing: MakespanRoutes | None = None  # the makespan strategy's routes (stops per robot)
 
 
-def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
+def _plan_centralized(domain: str, problem: str, robots: list[RobotModel],
                       limits: dict[str, Any], say: Progress, timer: _Timer) -> _Planned:
     """The paper's LAMA column: one search over the full task."""
     say("planning", "centralized: one search over the full task")
@@ -852,7 +851,7 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
         say("planning", f"centralized: {_failure_text(failure)}")
     for robot in robots:
         out.agent_plans[robot.name] = [a for a in out.plan
-                                       if a.split()[1] == robot.name.lower()]
+                                       if a.split()[1] == robot.pddl_name]
     out.assigned = _actuated_by(out.plan, robots)
     timer.lap("merge")
     return out
@@ -1008,9 +1007,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
     with ThreadPoolExecutor(max_workers=1) as pool, ThreadPoolExecutor(max_workers=1) as writer:
         # The bounds need only the grid: computed in a thread beside every stage after it.
         # Seconds are minimised (and bounded) only when the scenario times its robots itself.
-        specs = {spec.name: spec for spec in scenario.robots}
-        timing = routing_timing([specs[r.name] for r in geo.robots], geo.robots,
-                                geo.occupancy.resolution)
+        timing = routing_timing(geo.robots, geo.occupancy.resolution)
         pending_bounds = pool.submit(lower_bounds, grid, time_limit=BOUND_TIME_LIMIT,
                                      timing=timing)
         domain = DOMAIN_PATH.read_text()
@@ -1074,8 +1071,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
             "map": str(scenario.map_path),
             "waypoint_spacing": scenario.waypoint_spacing,
             # line_of_sight only where set, so that reports of disk-only teams stay as they were.
-            "robots": [{k: v for k, v in asdict(r).items() if k != "line_of_sight" or v}
-                       for r in geo.robots],
+            "robots": [_robot_config(r) for r in geo.robots],
         },
         "robots": planned.robot_reports,
         "failures": planned.failures,
@@ -1092,6 +1088,18 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
                       routes, timed)
 
 
+def _robot_config(robot: RobotModel) -> dict[str, Any]:
+    """A robot in report.json's ``config.robots``: its geometry in pixels, keys in the order
+    they always had; line_of_sight only where set, so that reports of disk-only teams stay as
+    they were (the timing is the scenario's, reported by the schedule)."""
+    out: dict[str, Any] = {"name": robot.name, "radius": robot.radius,
+                           "actuation_radius": robot.effective_actuation_radius,
+                           "start": list(robot.start)}
+    if robot.line_of_sight:
+        out["line_of_sight"] = True
+    return out
+
+
 def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: bool,
                say: Progress, timer: _Timer) -> tuple[list[Route], Schedule]:
     """The execution layer: routes from the validated per-robot plans (their actions on cell
@@ -1101,18 +1109,18 @@ def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: boo
     say("schedule", "routes in the map frame, timed and deconflicted")
     routes = [plan_route(geo.grid, robot, amap.navigable, planned.agent_plans.get(robot.name, []))
               for robot, amap in zip(geo.robots, geo.maps)]
-    specs = {spec.name: spec for spec in scenario.robots}
-    team = [specs[r.name] for r in geo.robots]
+    team = geo.robots
+    res = float(geo.occupancy.resolution)
     timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.maps],
-                           [s.radius for s in team], [s.speed for s in team],
-                           [s.actuation_time for s in team])
+                           [r.radius * res if r.radius_m is None else r.radius_m for r in team],
+                           [r.speed for r in team], [r.actuation_time for r in team])
     if not timed.ok:
         say("schedule", f"no collision-free schedule: {timed.reason}")
     timer.lap("schedule")
     return routes, timed
 
 
-def _report_execution(report: dict[str, Any], robots: list[PixelRobot], timed: Schedule) -> None:
+def _report_execution(report: dict[str, Any], robots: list[RobotModel], timed: Schedule) -> None:
     """makespan_s, schedule_ok (and its reason) and, merged into each robot's existing entry,
     eta_s, distance_m, wait_s (null when there is no schedule)."""
     report["schedule_ok"] = timed.ok
@@ -1137,8 +1145,7 @@ def _line_of_sight_report(geo: _Geometry, scenario: Scenario, goal_names: list[s
     - ``handed_over``: hidden goals some other robot now covers, goal -> robot.
     """
     seeing = [i for i, r in enumerate(geo.robots) if r.line_of_sight]
-    disk_models = [RobotModel(geo.robots[i].name, geo.robots[i].radius, geo.robots[i].start,
-                              geo.robots[i].actuation_radius) for i in seeing]
+    disk_models = [replace(geo.robots[i], line_of_sight=False) for i in seeing]
     disk_grid = waypoint_grid(geo.occupancy.occupied,
                               actuation_maps(geo.occupancy.occupied, disk_models),
                               scenario.waypoint_spacing, names=[m.name for m in disk_models])
@@ -1176,14 +1183,14 @@ def _search_report(result: Any) -> dict[str, Any]:
     return out
 
 
-def _actuated_by(plan: list[str], robots: list[PixelRobot]) -> dict[str, list[str]]:
+def _actuated_by(plan: list[str], robots: list[RobotModel]) -> dict[str, list[str]]:
     """For a centralized plan: the goals each robot actuated (the implied assignment)."""
-    by_lower = {r.name.lower(): r.name for r in robots}
+    by_pddl = {r.pddl_name: r.name for r in robots}
     out: dict[str, list[str]] = {r.name: [] for r in robots}
     for action in plan:
         parts = action.strip("()").split()
         if parts[0] == "actuate":
-            out[by_lower[parts[1]]].append(parts[3])
+            out[by_pddl[parts[1]]].append(parts[3])
     return {k: sorted(set(v)) for k, v in out.items()}
 
 

@@ -94,8 +94,9 @@ def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
 
 
 def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: Sequence[str]) -> Route:
-    """The route of ``robot`` (a PixelRobot) from its validated plan (IPC action strings)."""
-    name = robot.name.lower()
+    """The route of ``robot`` (an :class:`actmap.RobotModel`) from its validated plan (IPC
+    action strings, which spell the robot by its ``pddl_name``)."""
+    name = robot.pddl_name
     navigable = np.asarray(navigable, dtype=bool)
     stops: list[Stop] = []
     here = tuple(robot.start)
@@ -106,7 +107,7 @@ def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: Sequence[str]
         nonlocal here
         if group_cell is None or not group:
             return
-        for stop in _stand_groups(grid, navigable, robot.actuation_radius, group_cell,
+        for stop in _stand_groups(grid, navigable, robot.effective_actuation_radius, group_cell,
                                   list(group), here):
             if stops and stops[-1].pixel == stop.pixel:  # the robot does not move: one stop
                 stops[-1] = Stop(stop.pixel, stops[-1].goals + stop.goals)

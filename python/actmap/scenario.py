@@ -31,6 +31,23 @@ win silently), nesting at most 32 levels deep. Floats in exponent form without a
 strings in YAML 1.1, are read as numbers, as YAML 1.2 does. ``name`` becomes the PDDL problem
 name and a folder name, so it follows the PDDL rule (a letter, then letters, digits, ``_`` or
 ``-``; at most 128 characters): no separators, no ``..``, never an absolute path.
+
+**Names.** This module is where the project's one name rule (the rule above) is checked in
+Python: the scenario's name, and each robot's name, which also must not be a waypoint name
+``wp_<row>_<col>`` in any case (robots and waypoints are objects of one problem). The native
+entry points that take robots (actuation maps, the waypoint grid) check the same rule once more
+(C++ ``actuation/robot_model.hpp``); every stage in between just uses the names. PDDL is
+case-insensitive, so a name's PDDL object is its lower case (:func:`pddl_name`), carried by the
+robot record as ``RobotModel.pddl_name``: facts and plans spell robots that way, two robots
+whose names agree in it are one (refused here as duplicates), and the name itself, as given,
+is what reports, messages, file names and the problem text's object list show.
+
+**Robots.** ``Scenario.robots`` are the file's robots as written (:class:`RobotSpec`: metres,
+world coordinates). That parse stays because pixels need the loaded map (its resolution, which
+a ROS map carries, and its origin and yaw), while the file is checked whole before any map is
+read. :meth:`Scenario.robot_pixels` converts them once, on the loaded map, into the record every
+later stage uses, :class:`actmap.RobotModel` (pixels, timing, the metre radius the schedule
+keeps between robots).
 """
 
 from __future__ import annotations
@@ -40,15 +57,18 @@ import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import yaml
 
 from ._errors import InputError
 
-__all__ = ["ScenarioError", "RobotSpec", "PixelRobot", "Scenario", "load_scenario",
-           "metres_to_pixels", "check_name", "MAX_SCENARIO_BYTES"]
+if TYPE_CHECKING:
+    from .actuation import RobotModel
+
+__all__ = ["ScenarioError", "RobotSpec", "Scenario", "load_scenario", "metres_to_pixels",
+           "check_name", "name_problem", "pddl_name", "MAX_SCENARIO_BYTES"]
 
 MAX_SCENARIO_BYTES = 1 << 20
 _MAX_DEPTH = 32
@@ -63,7 +83,9 @@ class ScenarioError(InputError):
 
 @dataclass(frozen=True)
 class RobotSpec:
-    """A robot as the scenario file gives it, in metres and world coordinates."""
+    """A robot as the scenario file gives it, in metres and world coordinates: the scenario's
+    parse of its file, turned into an :class:`actmap.RobotModel` by ``Scenario.robot_pixels``
+    (see the module docstring for why it is not one already)."""
 
     name: str
     radius: float
@@ -77,18 +99,6 @@ class RobotSpec:
     timing_given: bool = False
 
 
-@dataclass(frozen=True)
-class PixelRobot:
-    """A robot on a loaded map: radii in pixels, start as a (row, col) pixel, and whether its
-    reach stops at walls (``line_of_sight``)."""
-
-    name: str
-    radius: int
-    actuation_radius: int
-    start: tuple[int, int]
-    line_of_sight: bool = False
-
-
 def metres_to_pixels(metres: float, resolution: float) -> int:
     """``round(metres / resolution)``, halves up, robust to binary fractions (0.6/0.1 -> 6).
     A quotient that is not finite (a huge length over a tiny resolution) raises ScenarioError."""
@@ -99,23 +109,37 @@ def metres_to_pixels(metres: float, resolution: float) -> int:
 
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
+_WAYPOINT = re.compile(r"wp_[0-9]+_[0-9]+", re.IGNORECASE)
 _ROS_SUFFIXES = {".yaml", ".yml"}
+_ASCII_LOWER = str.maketrans("ABCDEFGHIJKLMNOPQRSTUVWXYZ", "abcdefghijklmnopqrstuvwxyz")
+
+
+def name_problem(value: Any) -> str | None:
+    """What keeps ``value`` from being a name (the rule of the module docstring), or None."""
+    if not isinstance(value, str) or not value:
+        return f"must be a non-empty string, got {_short(value)}"
+    if len(value) > _MAX_NAME:
+        return f"is {len(value)} characters long (at most {_MAX_NAME})"
+    if not _NAME.fullmatch(value):
+        return (f"= {_short(value)}: start with a letter, then use letters, digits, '_' or '-' "
+                "(it becomes a PDDL name and a file name: no '/', '\\', '.' or spaces)")
+    return None
 
 
 def check_name(value: Any, what: str) -> str:
     """``value`` if it is a usable name (see the module docstring), else ScenarioError naming
     ``what``. Names become PDDL objects and file or folder names, so this is what keeps a
     scenario's writes inside its output folder."""
-    if not isinstance(value, str) or not value:
-        raise ScenarioError(f"{what} must be a non-empty string, got {_short(value)}")
-    if len(value) > _MAX_NAME:
-        raise ScenarioError(f"{what} is {len(value)} characters long (at most {_MAX_NAME})")
-    if not _NAME.fullmatch(value):
-        raise ScenarioError(
-            f"{what} = {_short(value)}: start with a letter, then use letters, digits, '_' or "
-            "'-' (it becomes a PDDL name and a file name: no '/', '\\', '.' or spaces)"
-        )
+    problem = name_problem(value)
+    if problem is not None:
+        raise ScenarioError(f"{what} {problem}")
     return value
+
+
+def pddl_name(name: str) -> str:
+    """The PDDL object of ``name``: its ASCII lower case (PDDL is case-insensitive), as the
+    native core spells it (C++ ``actuation::pddl_name``)."""
+    return name.translate(_ASCII_LOWER)
 
 
 def _short(value: Any, limit: int = 60) -> str:
@@ -159,9 +183,13 @@ class Scenario:
             )
         return occupancy
 
-    def robot_pixels(self, occupancy: Any) -> list[PixelRobot]:
-        """Robots converted to pixels on ``occupancy``; a start outside the image or on an
-        obstacle, or a radius beyond 2^31 - 1 px, raises ScenarioError naming the robot."""
+    def robot_pixels(self, occupancy: Any) -> list[RobotModel]:
+        """The robots as :class:`actmap.RobotModel` records on ``occupancy`` (pixels, with the
+        file's timing and metre radius): the one conversion of the file's robots. A start
+        outside the image or on an obstacle, or a radius beyond 2^31 - 1 px, raises
+        ScenarioError naming the robot."""
+        from .actuation import RobotModel
+
         res = float(occupancy.resolution)
         occupied = np.asarray(occupancy.occupied)
         rows, cols = occupied.shape
@@ -194,13 +222,14 @@ class Scenario:
                         f"{who}: key 'robots[{index}].{key}': {metres} m at {res} m/px is "
                         f"beyond the largest radius ({_INT32_MAX} px)")
                 radii.append(pixels)
-            out.append(PixelRobot(robot.name, radii[0], radii[1], (row, col),
-                                  robot.line_of_sight))
+            out.append(RobotModel(robot.name, radii[0], (row, col), radii[1],
+                                  robot.line_of_sight, robot.speed, robot.actuation_time,
+                                  robot.timing_given, robot.radius))
         self._check_starts(occupancy, occupied, out)
         return out
 
     def _check_starts(self, occupancy: Any, occupied: np.ndarray,
-                      robots: list[PixelRobot]) -> None:
+                      robots: list[RobotModel]) -> None:
         """A start must be navigable (the robot's pixel disk holds no obstacle and lies inside
         the image, the C_free rule of the actuation maps) and no two robots may overlap there
         (centre distance at least the sum of the radii, in metres, centres at the start pixels
@@ -267,6 +296,10 @@ def _robot(where: str, index: int, entry: Any) -> RobotSpec:
     if isinstance(name, int) and not isinstance(name, bool):
         name = str(name)  # "1r" style names are refused below with the naming rule
     name = check_name(name, f"{where}: key '{key}.name'")
+    if _WAYPOINT.fullmatch(name):
+        raise ScenarioError(f"{where}: key '{key}.name' = {_short(name)}: clashes with the "
+                            "waypoint names wp_<row>_<col> (robots and waypoints are objects of "
+                            "one PDDL problem)")
     radius = _number(where, f"{key}.radius", entry["radius"], positive=False)
     act = entry.get("actuation_radius", radius)
     act = _number(where, f"{key}.actuation_radius", act, positive=False)
@@ -459,7 +492,7 @@ def load_scenario(path: str | Path) -> Scenario:
     seen: set[str] = set()
     for robot in robots:
         # PDDL names are case-insensitive: "R1" and "r1" would be one object.
-        if robot.name.lower() in seen:
+        if pddl_name(robot.name) in seen:
             raise ScenarioError(f"{where}: key 'robots': duplicate robot name '{robot.name}'")
-        seen.add(robot.name.lower())
+        seen.add(pddl_name(robot.name))
     return Scenario(name, map_path, resolution, int(spacing), robots, source.resolve())

@@ -90,7 +90,7 @@ def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], 
     min-makespan routing's, see ``actmap.makespan``): the result is never worse than it either,
     when it actuates every goal the plan does. ``objective`` "makespan" compares candidates by
     parallel steps (navigations + stops) before length."""
-    name = robot.name.lower()
+    name = robot.pddl_name  # how the plan's actions spell the robot
     steps = []
     for action in plan:
         parts = _split(action)

@@ -225,11 +225,23 @@ def test_single_robot_errors(corridor: actmap.WaypointGrid) -> None:
 
 
 def test_robot_names_must_be_pddl_names() -> None:
+    """The name rule is checked where robots enter the native core (actuation maps, and the
+    waypoint grid when it renames them), so no grid, and no problem, ever holds a bad name."""
     occ = np.zeros((9, 9), dtype=bool)
-    for bad in ["has space", "9lives", "wp_1_2"]:
-        grid = actmap.waypoint_grid(occ, [actmap.actuation_map(occ, 1, (4, 4), name=bad)], 3)
-        with pytest.raises(actmap.RobotError, match="robot"):
-            actmap.coverage_problem(grid)
+    good = actmap.actuation_map(occ, 1, (4, 4), name="ok")
+    for bad in ["has space", "9lives", "wp_1_2", "WP_1_2", "x" * 129, "été"]:
+        with pytest.raises(actmap.RobotError, match="robot '"):
+            actmap.actuation_map(occ, 1, (4, 4), name=bad)
+        with pytest.raises(actmap.RobotError, match="robot '"):
+            actmap.actuation_maps(occ, [actmap.RobotModel(bad, 1, (4, 4))])
+        with pytest.raises(actmap.RobotError, match="robot '"):
+            actmap.waypoint_grid(occ, [good], 3, names=[bad])
+    # One case rule: names that differ only in case are one PDDL object, so one robot.
+    with pytest.raises(actmap.RobotError, match="robot 'Ok'.*duplicate"):
+        actmap.actuation_maps(occ, [actmap.RobotModel("ok", 1, (4, 4)),
+                                    actmap.RobotModel("Ok", 1, (4, 4))])
+    with pytest.raises(actmap.RobotError, match="duplicate"):
+        actmap.waypoint_grid(occ, [good, good], 3, names=["Ab", "aB"])
 
 
 def test_generation_scales_to_a_warehouse_map() -> None:

@@ -184,7 +184,7 @@ def test_paper_scenarios_keep_the_steps_objective_and_timed_ones_get_seconds() -
                             ("depot-speeds", "seconds")):
         scenario = load_scenario(SCENARIOS / f"{name}.yaml")
         geo = _geometry(scenario, _silent)
-        timing = routing_timing(scenario.robots, geo.robots, geo.occupancy.resolution)
+        timing = routing_timing(geo.robots, geo.occupancy.resolution)
         assert (timing is not None) == (objective == "seconds"), name
     scenario = load_scenario(SCENARIOS / "depot-speeds.yaml")
     assert all(r.timing_given for r in scenario.robots)
