@@ -48,7 +48,7 @@ def best_plans(grid, max_length: int) -> tuple[int, int, int]:
     number of plans)."""
     text, model = coverage_task(grid)
     del text
-    names = [r.name.lower() for r in grid.robots]
+    names = [r.pddl_name for r in grid.robots]
     wp = grid.waypoint_name
     moves = []
     for robot in grid.robots:

@@ -39,7 +39,7 @@ def test_real_map_scenario_plans_every_feasible_goal_once(name: str, strategy: s
     actuations = [a.strip("()").split() for a in result.plan if a.startswith("(actuate")]
     actuated = [parts[3] for parts in actuations]
     assert sorted(actuated) == sorted(feasible)  # each feasible goal exactly once, nothing else
-    by_robot = {r.name.lower(): r.name for r in result.robots}
+    by_robot = {r.pddl_name: r.name for r in result.robots}
     for parts in actuations:
         assert parts[3] in report["assignment"][by_robot[parts[1]]]
     assert report["plan_length"] == len(result.plan) >= len(feasible)
