@@ -57,7 +57,8 @@ def waypoint_grid(
         GridError: spacing not an integer in [1, 2^31 - 1 - H * W], wrong number of names,
             maps that are not ActuationMap objects.
         MapError: a map's shape differs from ``occupied``.
-        RobotError: duplicate robot names.
+        RobotError: a name that breaks the name rule (actmap.scenario), or two names that agree
+            ignoring case (one PDDL object).
     """
     try:
         spacing = operator.index(spacing) if not isinstance(spacing, bool) else spacing
