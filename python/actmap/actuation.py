@@ -157,9 +157,9 @@ def actuation_map(
 
     Raises:
         MapError: ``occupied`` is not a non-empty 2-D numpy bool array.
-        RobotError: radius < 0 or larger than the map, start outside the image, on an obstacle
-            or outside C_free, connectivity not 4 or 8, line_of_sight not a bool (the message
-            names the robot).
+        RobotError: a name that breaks the name rule (``actmap.scenario``), radius < 0 or
+            larger than the map, start outside the image, on an obstacle or outside C_free,
+            connectivity not 4 or 8, line_of_sight not a bool (the message names the robot).
     """
     robot = RobotModel(name, radius, start, actuation_radius,  # type: ignore[arg-type]
                        line_of_sight)
