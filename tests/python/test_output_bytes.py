@@ -1,13 +1,18 @@
-"""The PDDL files of a run stay byte-identical: problem.pddl and every agents/*.pddl of three
-shipped scenarios hash to the SHA-256 recorded in tests/fixtures/outputs/pddl_sha256.json.
+"""The files of a run stay byte-identical: problem.pddl and every agents/*.pddl of three
+shipped scenarios hash to the SHA-256 recorded in tests/fixtures/outputs/pddl_sha256.json, and
+the files written from the plans (plan.txt, parallel_plan.txt, routes/*.yaml, schedule.json,
+map.png) and report.json's plan-derived keys of five runs (three scenarios, the makespan
+strategy, the centralized search) hash to those in tests/fixtures/outputs/plan_sha256.json.
 
 Each robot's search now runs on a copy of its task pruned to the cells that can matter to it
 (``actmap.mapm.PRUNE_MARGIN``), while the files stay the robots' whole tasks: the bytes are
 checked in the default run and with pruning turned off.
 
-The fixture was recorded from the run's files before the text moved from Python strings to the
-native writer (``python tests/python/test_output_bytes.py --record`` writes it again from
-whatever the code now writes: use it only when a change of the text is intended and said so).
+The PDDL fixture was recorded from the run's files before the text moved from Python strings
+to the native writer, the plan fixture before plans stopped being text inside a run (issue 8:
+they are now structured from the search to the file writers); ``python
+tests/python/test_output_bytes.py --record`` writes both again from whatever the code now
+writes: use it only when a change of the text is intended and said so.
 """
 
 from __future__ import annotations
@@ -21,7 +26,23 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURE = ROOT / "tests" / "fixtures" / "outputs" / "pddl_sha256.json"
+PLAN_FIXTURE = ROOT / "tests" / "fixtures" / "outputs" / "plan_sha256.json"
 SCENARIOS = ("corridor-high", "depot", "depot-los")
+# Runs whose plan-derived outputs are pinned: name -> (scenario, plan_scenario keywords).
+PLAN_RUNS = {
+    "corridor-high": ("corridor-high", {}),
+    "depot": ("depot", {}),
+    "depot-los": ("depot-los", {}),
+    "mutex-low-makespan": ("mutex-low", {"strategy": "makespan"}),
+    "mutex-low-centralized": ("mutex-low", {"centralized": True}),
+}
+# report.json keys that depend on the plans (the rest are times, versions and the config).
+REPORT_KEYS = ("valid", "reason", "plan_length", "makespan", "gap", "goals", "waypoints",
+               "unfeasible_goals", "assignment", "failures", "routing", "robots",
+               "line_of_sight", "schedule_ok", "schedule_reason", "makespan_s",
+               "schedule_priority")
+# Per-key values that are measurements, not results (times, memory).
+UNSTABLE = {"seconds", "search_time", "grounding_time", "parse_time", "peak_memory_kb"}
 
 
 def _hashes(folder: Path) -> dict[str, str]:
@@ -62,14 +83,56 @@ def test_pddl_files_are_byte_identical_with_pruning(name: str, tmp_path: Path) -
     assert _run(name, tmp_path / name) == json.loads(FIXTURE.read_text())[name]
 
 
+def _stable(value: object) -> object:
+    if isinstance(value, dict):
+        return {k: _stable(v) for k, v in value.items() if k not in UNSTABLE}
+    if isinstance(value, list):
+        return [_stable(v) for v in value]
+    return value
+
+
+def _plan_hashes(name: str, out: Path) -> dict[str, str]:
+    """SHA-256 of every file written from the plans, and of report.json's plan-derived keys
+    (canonical JSON, measurements left out)."""
+    import actmap
+
+    scenario, kwargs = PLAN_RUNS[name]
+    result = actmap.plan_scenario(ROOT / "data" / "scenarios" / f"{scenario}.yaml", out_dir=out,
+                                  **kwargs)
+    assert result.valid, result.report["reason"]
+    files = [out / "plan.txt", out / "parallel_plan.txt", out / "schedule.json",
+             out / "map.png", *sorted((out / "routes").glob("*.yaml"))]
+    hashes = {str(f.relative_to(out)): hashlib.sha256(f.read_bytes()).hexdigest()
+              for f in files}
+    report = json.loads((out / "report.json").read_text())
+    assert "line_of_sight" in report or name != "depot-los"
+    keys = {k: _stable(report[k]) for k in REPORT_KEYS if k in report}
+    hashes["report.json (plan-derived keys)"] = hashlib.sha256(
+        json.dumps(keys, sort_keys=True).encode()).hexdigest()
+    return hashes
+
+
+@pytest.mark.parametrize("name", sorted(PLAN_RUNS))
+def test_plan_outputs_are_byte_identical(name: str, tmp_path: Path) -> None:
+    expected = json.loads(PLAN_FIXTURE.read_text())[name]
+    got = _plan_hashes(name, tmp_path / name)
+    assert sorted(got) == sorted(expected)
+    changed = [f for f in expected if got[f] != expected[f]]
+    assert not changed, f"{name}: these outputs differ from the recorded bytes: {changed}"
+
+
 if __name__ == "__main__" and sys.argv[1:] == ["--record"]:
     import tempfile
 
     import actmap.mapm
 
+    default_margin = actmap.mapm.PRUNE_MARGIN
     actmap.mapm.PRUNE_MARGIN = None
 
     with tempfile.TemporaryDirectory() as tmp:
         record = {name: _run(name, Path(tmp) / name) for name in SCENARIOS}
+        actmap.mapm.PRUNE_MARGIN = default_margin  # the plans of a default run
+        plans = {name: _plan_hashes(name, Path(tmp) / f"plan-{name}") for name in PLAN_RUNS}
     FIXTURE.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
-    print(f"wrote {FIXTURE}")
+    PLAN_FIXTURE.write_text(json.dumps(plans, indent=2, sort_keys=True) + "\n")
+    print(f"wrote {FIXTURE} and {PLAN_FIXTURE}")
