@@ -294,7 +294,8 @@ RobotFacts relevant_facts(const actuation::WaypointGrid& grid,
 
 planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
                                          const RobotFacts& robot,
-                                         const std::vector<std::int32_t>& goals) {
+                                         const std::vector<std::int32_t>& goals,
+                                         std::vector<CoverageStep>* operators) {
     const auto t0 = std::chrono::steady_clock::now();
     check_facts(grid, robot);
     const int n = num_cells(grid);
@@ -367,6 +368,8 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
     std::sort(order.begin(), order.end(),
               [&](std::size_t a, std::size_t b) { return names[a] < names[b]; });
     auto facts = [](int f) { return f < 0 ? std::vector<int>{} : std::vector<int>{f}; };
+    if (operators)
+        operators->clear();
     for (std::size_t i : order) {
         const Ground& op = ground[i];
         const int pre = at_fact[op.from];
@@ -378,6 +381,11 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
         } else {
             builder.add_operator(std::move(names[i]), facts(pre), facts(act_fact[op.to]), {});
         }
+        // Operator ids are given in the order of add_operator: the step of this one is next.
+        if (operators)
+            operators->push_back({op.kind == 0 ? CoverageStep::Kind::navigate
+                                               : CoverageStep::Kind::actuate,
+                                  op.from, op.to});
     }
     builder.set_init(start_folded ? std::vector<int>{} : std::vector<int>{at_fact[robot.start]});
     std::vector<int> goal;

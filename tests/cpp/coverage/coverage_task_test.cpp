@@ -124,6 +124,34 @@ TEST(CoverageTask, UnreachableAndEmptyGoals) {
     }
 }
 
+TEST(CoverageTask, EachOperatorsStepNamesItAsTheGridNamesCells) {
+    // The operator table (what a plan of operator ids is read as) and the two sides of the
+    // waypoint naming rule: the task's writer (append_waypoint) and WaypointGrid::waypoint_name
+    // with its inverse cell_of_name give the same names.
+    const WaypointGrid g = make_grid(test::doorway(), {test::robot("Seer", 0, 2, 2, 3),
+                                                       test::robot("b", 1, 5, 10, 1)}, 2);
+    for (std::size_t r = 0; r < g.robots().size(); ++r) {
+        const RobotFacts all = coverage::robot_facts(g.robots()[r]);
+        std::vector<coverage::CoverageStep> steps{{coverage::CoverageStep::Kind::navigate, 7, 7}};
+        const planning::StripsTask task = coverage::build_coverage_task(g, all, g.goals(), &steps);
+        ASSERT_EQ(steps.size(), static_cast<std::size_t>(task.num_operators()));
+        std::string robot = all.name;
+        std::transform(robot.begin(), robot.end(), robot.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        for (int op = 0; op < task.num_operators(); ++op) {
+            const coverage::CoverageStep& s = steps[static_cast<std::size_t>(op)];
+            const bool navigate = s.kind == coverage::CoverageStep::Kind::navigate;
+            EXPECT_EQ(task.operator_name(op), std::string(navigate ? "(navigate " : "(actuate ") +
+                                                  robot + " " + g.waypoint_name(s.a) + " " +
+                                                  g.waypoint_name(s.b) + ")");
+            EXPECT_EQ(g.cell_of_name(g.waypoint_name(s.a)), s.a);
+            EXPECT_EQ(g.cell_of_name(g.waypoint_name(s.b)), s.b);
+        }
+    }
+    for (std::int32_t c = 0; c < g.cell_rows() * g.cell_cols(); ++c)
+        EXPECT_EQ(g.cell_of_name(g.waypoint_name(c)), c);
+}
+
 TEST(CoverageTask, HostileIdsAreGridErrors) {
     const WaypointGrid g = make_grid(test::room9(), {test::robot("r1", 1, 4, 4, 2)}, 3);
     RobotFacts bad = coverage::robot_facts(g.robots()[0]);

@@ -16,10 +16,13 @@
 ///   same fact names, ids and order, the same operators in the same (name) order, the same
 ///   initial state and goal, so the search finds the same plan. Why the orders agree is
 ///   argued in coverage_task.cpp; tests/cpp/coverage/coverage_task_test.cpp and
-///   tests/python/test_coverage_task.py parse the text and compare.
+///   tests/python/test_coverage_task.py parse the text and compare. It can also say what each
+///   of its operators does on the grid (a CoverageStep per operator id), so that a plan of
+///   operator ids becomes cell ids without reading its names back.
 
 #include "actmap/actuation/robot_cells.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
+#include "actmap/coverage/tour_improvement.hpp"
 #include "actmap/planning/task/strips_task.hpp"
 
 #include <cstdint>
@@ -51,11 +54,14 @@ RobotFacts relevant_facts(const actuation::WaypointGrid& grid,
 
 /// The grounded task of the single-robot problem of `robot` with goal (actuated g) for each g
 /// of `goals` (in this order, no duplicates): equal to read_task() of
-/// coverage_problem_text(grid, name, {robot}, goals) with the coverage domain. Throws
-/// GridError for a cell id outside the grid or a repeated goal.
+/// coverage_problem_text(grid, name, {robot}, goals) with the coverage domain. With
+/// `operators`, (*operators)[op] is the step operator `op` makes: (navigate robot a b) is
+/// {navigate, a, b}, (actuate robot a g) is {actuate, a, g}. Throws GridError for a cell id
+/// outside the grid or a repeated goal.
 planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
                                          const RobotFacts& robot,
-                                         const std::vector<std::int32_t>& goals);
+                                         const std::vector<std::int32_t>& goals,
+                                         std::vector<CoverageStep>* operators = nullptr);
 
 /// The PDDL problem `name` of the coverage domain with the robots' facts (not null) and goal
 /// (actuated g) for each g of `goals` (the text actmap.coverage writes). Objects: the robots
