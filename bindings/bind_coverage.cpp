@@ -109,12 +109,28 @@ void bind_coverage(py::module_& m) {
         [](const actuation::WaypointGrid& grid, const coverage::RobotFacts& facts,
            const IntArray& goals) {
             const std::vector<std::int32_t> g = cell_ids(goals, "goals");
-            py::gil_scoped_release release;
-            return std::make_shared<planning::StripsTask>(
-                coverage::build_coverage_task(grid, facts, g));
+            std::vector<coverage::CoverageStep> steps;
+            std::shared_ptr<planning::StripsTask> task;
+            {
+                py::gil_scoped_release release;
+                task = std::make_shared<planning::StripsTask>(
+                    coverage::build_coverage_task(grid, facts, g, &steps));
+            }
+            // What each operator id does, as the plan arrays of improve_coverage_plan.
+            std::vector<std::int32_t> kinds(steps.size()), a(steps.size()), b(steps.size());
+            for (std::size_t i = 0; i < steps.size(); ++i) {
+                kinds[i] = steps[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
+                a[i] = steps[i].a;
+                b[i] = steps[i].b;
+            }
+            const auto n = static_cast<ssize_t>(steps.size());
+            return py::make_tuple(task, to_numpy(std::move(kinds), {n}),
+                                  to_numpy(std::move(a), {n}), to_numpy(std::move(b), {n}));
         },
         py::arg("grid"), py::arg("facts"), py::arg("goals"),
-        "The grounded single-robot coverage task (what parsing and grounding its text gives).");
+        "The grounded single-robot coverage task (what parsing and grounding its text gives) "
+        "and, per operator id, its step: kinds (0 navigate, 1 actuate), a (from or standing "
+        "cell), b (to or goal cell).");
 
     // The Python objects own the facts (the list argument keeps them alive for the call).
     auto facts_list = [](const std::vector<std::shared_ptr<coverage::RobotFacts>>& robots) {

@@ -339,9 +339,9 @@ def coverage_problem_text(grid: WaypointGrid, name: str, robots: collections.abc
     """
     The PDDL problem text of these robots' facts and goals.
     """
-def coverage_task(grid: WaypointGrid, facts: RobotFacts, goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32]) -> StripsTask:
+def coverage_task(grid: WaypointGrid, facts: RobotFacts, goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32]) -> tuple[StripsTask, numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
     """
-    The grounded single-robot coverage task (what parsing and grounding its text gives).
+    The grounded single-robot coverage task (what parsing and grounding its text gives) and, per operator id, its step: kinds (0 navigate, 1 actuate), a (from or standing cell), b (to or goal cell).
     """
 def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, stop_cells: typing.Any = None, stop_goal_offsets: typing.Any = None, stop_goals: typing.Any = None, objective: str = 'length') -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], dict]:
     """

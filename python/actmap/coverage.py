@@ -30,12 +30,13 @@ import numpy as np
 from . import _core
 from ._core import RobotFacts
 from ._errors import GridError, InputError, RobotError
-from .planning import Task
+from .coverage_plan import CoveragePlan
+from .planning import SearchResult, Task
 from .validation.model import Atom, AtomSet, Literal, Problem
-from .waypoints import RobotCells, WaypointGrid
+from .waypoints import RobotCells, WaypointGrid, waypoint_names
 
-__all__ = ["CoverageInit", "RobotFacts", "coverage_model", "coverage_problem", "coverage_task",
-           "problem_text", "robot_facts", "robot_task", "single_robot_problem",
+__all__ = ["CoverageInit", "CoverageTask", "RobotFacts", "coverage_model", "coverage_problem",
+           "coverage_task", "problem_text", "robot_facts", "robot_task", "single_robot_problem",
            "write_problem"]
 
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_\-]*\Z")
@@ -127,8 +128,9 @@ class CoverageInit(AtomSet):
     """
 
     def __init__(self, grid: WaypointGrid, robots: Sequence[Any]) -> None:
-        self._rows, self._cols = int(grid.cell_rows), int(grid.cell_cols)
-        n = self._rows * self._cols
+        self._grid = grid
+        n = int(grid.cell_rows) * int(grid.cell_cols)
+        self._all_names: list[str] | None = None
         self._index = {r.name.lower(): k for k, r in enumerate(robots)}
         self._names = [r.name.lower() for r in robots]
         self._starts = [int(r.start) for r in robots]
@@ -144,20 +146,25 @@ class CoverageInit(AtomSet):
         self._cell_of: dict[str, int] = {}
 
     def _cell(self, name: object) -> int:
-        """The cell id of ``wp_<row>_<col>``, or -1 for anything else."""
+        """The cell id of ``wp_<row>_<col>`` (the grid's ``cell_of_name``, the naming rule's one
+        parser), or -1 for anything else. Atoms come lower-cased from the validator; a name
+        in another case is not one of the problem's waypoint objects."""
         cell = self._cell_of.get(name)  # type: ignore[arg-type]
         if cell is None:
             cell = -1
-            if isinstance(name, str) and _WAYPOINT.match(name):
-                i, j = (int(v) for v in name[3:].split("_"))
-                if i < self._rows and j < self._cols:
-                    cell = i * self._cols + j
+            if isinstance(name, str):
+                try:
+                    cell = int(self._grid.cell_of_name(name))
+                except GridError:
+                    pass
             if len(self._cell_of) < 1_000_000:
                 self._cell_of[name] = cell  # type: ignore[index]
         return cell
 
     def _name(self, cell: int) -> str:
-        return f"wp_{cell // self._cols}_{cell % self._cols}"
+        if self._all_names is None:  # every cell named once, by the grid's rule
+            self._all_names = waypoint_names(self._grid, np.arange(self._n))
+        return self._all_names[cell]
 
     @staticmethod
     def _has(keys: np.ndarray, key: int) -> bool:
@@ -283,13 +290,40 @@ def robot_facts(grid: WaypointGrid, robot: int, goals: Any = None, *,
     return _core.robot_facts(grid, index, _cells(goals), margin)
 
 
-def robot_task(grid: WaypointGrid, facts: RobotFacts, goals: Any) -> Task:
+class CoverageTask(Task):
+    """A single-robot coverage task built from the grid (:func:`robot_task`): a
+    :class:`~actmap.planning.Task` that also knows what each operator does on the grid, so that
+    a plan of its operator ids is read as cell ids (:meth:`plan_of`), not from names."""
+
+    __slots__ = ("grid", "robot", "_kinds", "_a", "_b")
+
+    def __init__(self, core_task: _core.StripsTask, grid: WaypointGrid, robot: int,
+                 kinds: np.ndarray, a: np.ndarray, b: np.ndarray) -> None:
+        super().__init__(core_task)
+        self.grid = grid
+        self.robot = robot  # the robot's index in grid.robots
+        self._kinds, self._a, self._b = kinds, a, b
+
+    def plan_of(self, result: SearchResult) -> CoveragePlan:
+        """The plan of a search of this task (its operator ids) as a :class:`CoveragePlan`."""
+        ops = np.asarray(result.operators, dtype=np.int64)
+        return CoveragePlan.of_robot(self.grid, self.robot, self._kinds[ops], self._a[ops],
+                                     self._b[ops])
+
+
+def robot_task(grid: WaypointGrid, facts: RobotFacts, goals: Any) -> CoverageTask:
     """The grounded single-robot task of ``facts`` with goals ``goals`` (cell ids, no
     repeats), built natively without text (GIL released): the task that parsing and grounding
     :func:`problem_text` with the coverage domain gives, fact for fact and operator for
     operator."""
     _check_grid(grid)
-    return Task(_core.coverage_task(grid, _facts_list([facts])[0], _cells(goals)))
+    facts = _facts_list([facts])[0]
+    index = [k for k, r in enumerate(grid.robots) if r.name == facts.name]
+    if not index:
+        raise RobotError(f"robot '{_shown(facts.name)}': its facts are not of a robot of this "
+                         "grid")
+    core_task, kinds, a, b = _core.coverage_task(grid, facts, _cells(goals))
+    return CoverageTask(core_task, grid, index[0], kinds, a, b)
 
 
 def coverage_task(grid: WaypointGrid, *, name: str = "coverage") -> tuple[str, Problem]:

@@ -26,11 +26,18 @@ plan the robot's final plan is. The search itself runs on a relevance-pruned cop
 planner's relevance analysis would; ``PRUNE_MARGIN``): every plan of that copy is a plan of
 the robot's task, it is solvable whenever the task is, and the stop re-ordering then works on
 the whole cell graph again.
+
+Nor is a plan text during a run: each robot's search gives operator ids, which its task reads
+as cell ids (``CoverageTask.plan_of``); the stop re-ordering, the merge, the validator's input
+(ground steps of action and argument names, not lines to parse), the routes and the map's paths
+take that :class:`~actmap.coverage_plan.CoveragePlan`. Its text is made where it is written
+(plan.txt, parallel_plan.txt) and by the accessors ``MapmResult.plan`` / ``agent_plans``.
 """
 
 from __future__ import annotations
 
 import contextlib
+import functools
 import gc
 import json
 import os
@@ -51,6 +58,7 @@ from .actuation import RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .bounds import Bounds, lower_bounds
 from .coverage import (
+    CoverageTask,
     RobotFacts,
     coverage_model,
     problem_text,
@@ -58,6 +66,7 @@ from .coverage import (
     robot_task,
     write_problem,
 )
+from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
 from .makespan import MakespanRoutes, RoutingTiming, route_min_makespan, routing_timing
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise_plan
@@ -66,7 +75,7 @@ from .routes import Route, plan_route, write_routes
 from .scenario import PixelRobot, Scenario, ScenarioError, load_scenario
 from .schedule import Schedule, build_schedule
 from .tour import TourImprovement, improve_plan
-from .waypoints import waypoint_grid
+from .waypoints import waypoint_grid, waypoint_names
 
 __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_PATH",
            "write_actuation_summary", "plan_assigned", "AssignedPlan", "RobotPlan",
@@ -168,9 +177,11 @@ class MapmResult:
     scenario: Scenario
     config: MapmConfig
     report: dict[str, Any]
-    plan: list[str]
+    #: The merged plan (empty for an invalid run) and each robot's final plan, structured (cell
+    #: ids); ``plan`` and ``agent_plans`` are their text.
+    coverage_plan: CoveragePlan
     parallel_plan: ParallelPlan | None
-    agent_plans: dict[str, list[str]]
+    robot_plans: dict[str, CoveragePlan]
     domain: str
     pddl: _PddlFiles
     assignment: Assignment | None
@@ -198,6 +209,16 @@ class MapmResult:
     def agent_problems(self) -> Mapping[str, str]:
         """Each robot's task as planned (agents/<robot>.pddl), rendered on access."""
         return _AgentTexts(self.pddl)
+
+    @functools.cached_property
+    def plan(self) -> list[str]:
+        """The merged plan's IPC actions (plan.txt without its cost line), rendered once."""
+        return self.coverage_plan.lines()
+
+    @functools.cached_property
+    def agent_plans(self) -> dict[str, list[str]]:
+        """Each robot's final plan as IPC actions, rendered once."""
+        return {name: plan.lines() for name, plan in self.robot_plans.items()}
 
     @property
     def plan_length(self) -> int:
@@ -228,6 +249,7 @@ class MapmResult:
         (folder / "domain.pddl").write_text(self.domain)
         self.pddl.write(folder)
         if self.valid:
+            # The plan's only text: the files (and the accessors above, which they share).
             (folder / "plan.txt").write_text(_ipc_plan(self.plan))
             (folder / "parallel_plan.txt").write_text(
                 "".join(line + "\n" for line in self.parallel_plan_lines()))
@@ -256,10 +278,10 @@ class MapmResult:
         layers = []
         for robot, amap in zip(self.robots, self.maps):
             path = [robot.start]
-            for action in self.agent_plans.get(robot.name, []):
-                parts = action.strip("()").split()
-                if parts[0] == "navigate":
-                    path.append(_cell_centre(self.grid, parts[3]))
+            plan = self.robot_plans.get(robot.name)
+            if plan is not None:  # through the centre of each cell it navigates to
+                path += [_cell_centre(self.grid, int(cell))
+                         for cell in plan.b[plan.kinds == NAVIGATE].tolist()]
             los = self.report.get("line_of_sight", {})
             hidden = los.get("hidden_goals", {}).get(robot.name, [])
             layers.append(RobotLayer(amap.actuation, robot.start, path,
@@ -336,9 +358,9 @@ def _ipc_plan(plan: list[str]) -> str:
     return "".join(a + "\n" for a in plan) + f"; cost = {len(plan)} (unit cost)\n"
 
 
-def _cell_centre(grid: Any, name: str) -> tuple[int, int]:
-    """Centre pixel of waypoint ``wp_<row>_<col>``."""
-    row, col = grid.centre_pixel(grid.cell_of_name(name))
+def _cell_centre(grid: Any, cell: int) -> tuple[int, int]:
+    """Centre pixel of a cell."""
+    row, col = grid.centre_pixel(cell)
     return int(row), int(col)
 
 
@@ -441,8 +463,10 @@ class _OutOfTime(Exception):
 # the benchmark on the authors' own PDDL files (benchmarks/paper/authors) plan through.
 
 #: ``improve(robot, plan, seconds_left)``: a better plan of the same robot's task (see
-#: ``actmap.tour``); ``seconds_left`` is what the time limit leaves (None: no limit).
-Improver = Callable[[str, list[str], float | None], TourImprovement]
+#: ``actmap.tour``), in the form ``plan`` comes in (``RobotPlan.actions``: a CoveragePlan for a
+#: coverage task, IPC action strings for any other); ``seconds_left`` is what the time limit
+#: leaves (None: no limit).
+Improver = Callable[[str, Any, float | None], TourImprovement]
 
 
 @dataclass(frozen=True)
@@ -461,17 +485,26 @@ class RobotFailure:
 @dataclass
 class RobotPlan:
     """One robot's part: its search (None when the time limit was spent before it began), its
-    final plan (the search's, improved when an improver was given; empty unless solved) and
-    the improvement made."""
+    final plan ``actions`` (the search's, improved when an improver was given; empty unless
+    solved) and the improvement made. ``actions`` is structured for a coverage task built from
+    the grid (a :class:`~actmap.coverage_plan.CoveragePlan` of cell ids, read from the
+    search's operator ids); a task read from PDDL text has only its actions' names, kept as IPC
+    strings. ``plan`` is its text either way."""
 
     robot: str
     search: planning.SearchResult | None
-    plan: list[str] = field(default_factory=list)
+    actions: CoveragePlan | list[str] = field(default_factory=list)
     improvement: TourImprovement | None = None
 
     @property
     def solved(self) -> bool:
         return self.search is not None and self.search.status == "solved"
+
+    @property
+    def plan(self) -> list[str]:
+        """The final plan's IPC actions (rendered on each call for a coverage plan)."""
+        actions = self.actions
+        return actions.lines() if isinstance(actions, CoveragePlan) else list(actions)
 
 
 @dataclass
@@ -491,16 +524,23 @@ class PlanCheck:
 
 @dataclass
 class AssignedPlan:
-    """What :func:`plan_assigned` produced. ``plan`` is the merge of the solved robots' plans
-    in robot order; ``check`` is None when some robot failed (nothing is validated then).
-    ``times``: wall seconds of planning, improvement (when it ran), merge, validation and
-    parallelisation (when they ran), disjoint, in that order."""
+    """What :func:`plan_assigned` produced. ``merged`` is the merge of the solved robots' plans
+    in robot order (a CoveragePlan when every robot's is one), ``plan`` its text; ``check`` is
+    None when some robot failed (nothing is validated then). ``times``: wall seconds of
+    planning, improvement (when it ran), merge, validation and parallelisation (when they
+    ran), disjoint, in that order."""
 
     robots: dict[str, RobotPlan]
     failures: list[RobotFailure]
-    plan: list[str]
+    merged: CoveragePlan | list[str]
     check: PlanCheck | None
     times: dict[str, float]
+
+    @property
+    def plan(self) -> list[str]:
+        """The merged plan's IPC actions."""
+        merged = self.merged
+        return merged.lines() if isinstance(merged, CoveragePlan) else list(merged)
 
     @property
     def valid(self) -> bool:
@@ -521,11 +561,14 @@ class AssignedPlan:
 
 def check_plan(domain: validation.Domain | str | os.PathLike[str],
                problem: validation.Problem | str | os.PathLike[str],
-               plan: Sequence[object], *, progress: Progress | None = None) -> PlanCheck:
+               plan: CoveragePlan | Sequence[object], *,
+               progress: Progress | None = None) -> PlanCheck:
     """MAPM lines 4-5: validates ``plan`` on the full task ``(domain, problem)`` with the
-    independent validator, then (when valid) parallelises it. ``domain`` and ``problem`` are
-    the validator's models, or PDDL text or paths read by its reader (PddlError naming the
-    line when malformed). An invalid plan is a normal result."""
+    independent validator, then (when valid) parallelises it. ``plan`` is a
+    :class:`~actmap.coverage_plan.CoveragePlan` (handed to the validator as ground steps:
+    action and argument names) or any plan form ``actmap.validation.as_plan_steps`` reads.
+    ``domain`` and ``problem`` are the validator's models, or PDDL text or paths read by its
+    reader (PddlError naming the line when malformed). An invalid plan is a normal result."""
     say = progress or _silent
     t0 = time.perf_counter()
     say("validation", f"{len(plan)} actions against the full task")
@@ -533,8 +576,8 @@ def check_plan(domain: validation.Domain | str | os.PathLike[str],
                     else validation.parse_domain(domain))
     problem_model = (validation.parse_problem(problem, domain_model)
                      if isinstance(problem, (str, os.PathLike)) else problem)
-    # The plan is read into steps once, for the validator and the parallelisation.
-    steps = validation.as_plan_steps(plan)
+    # The plan becomes the validator's ground steps once, for it and the parallelisation.
+    steps = plan.steps() if isinstance(plan, CoveragePlan) else validation.as_plan_steps(plan)
     with _gc_paused():
         verdict = validation.validate(domain_model, problem_model, steps)
     t1 = time.perf_counter()
@@ -621,26 +664,41 @@ def plan_assigned(
         for name, res in zip(names, results):
             robots[name].search = res
             if res.status == "solved":
-                robots[name].plan = [str(a) for a in res.plan]
+                # A coverage task reads its plan from the operator ids; any other task has
+                # only its operators' names.
+                task = tasks[name]
+                robots[name].actions = (task.plan_of(res) if isinstance(task, CoverageTask)
+                                        else [str(a) for a in res.plan])
             else:
                 failures.append(RobotFailure(name, res.status, res.stats.limit or None))
         left = budget.left()
         if improve is not None and not failures and (left is None or left > 0.0):
             say("improvement", "re-ordering each robot's stops on its cell graph")
-            improved = list(pool.map(lambda name: improve(name, robots[name].plan, left), names))
+            improved = list(pool.map(lambda name: improve(name, robots[name].actions, left),
+                                     names))
             for name, better in zip(names, improved):
-                robots[name].plan = better.plan
+                robots[name].actions = better.plan
                 robots[name].improvement = better
             lap("improvement")
-    plan = [a for name in names for a in robots[name].plan]
+    merged = _merge([robots[name].actions for name in names])
     lap("merge")
     check = None
     if not failures:
-        check = check_plan(domain, problem, plan, progress=say)
+        check = check_plan(domain, problem, merged, progress=say)
         times["validation"] = check.validation_s
         if check.valid:
             times["parallelisation"] = check.parallelisation_s
-    return AssignedPlan(robots, failures, plan, check, times)
+    return AssignedPlan(robots, failures, merged, check, times)
+
+
+def _merge(parts: list[CoveragePlan | list[str]]) -> CoveragePlan | list[str]:
+    """MAPM line 3: the robots' plans one after the other (structured when all are)."""
+    plans = [p for p in parts if isinstance(p, CoveragePlan)]
+    named = [p for p in parts if not isinstance(p, CoveragePlan) and len(p)]
+    if plans and not named and all(p.grid is plans[0].grid for p in plans):
+        return CoveragePlan.concat(plans[0].grid, plans)
+    return [a for part in parts
+            for a in (part.lines() if isinstance(part, CoveragePlan) else part)]
 
 
 def plan_scenario(
@@ -814,8 +872,8 @@ class _Planned:
     """What planning produced: the merged plan, each robot's plan and task, search reports,
     failures, and the goals each robot was given (or, centralized, actuated)."""
 
-    plan: list[str] = field(default_factory=list)
-    agent_plans: dict[str, list[str]] = field(default_factory=dict)
+    plan: CoveragePlan | None = None  # None until planned (empty when planning failed)
+    agent_plans: dict[str, CoveragePlan] = field(default_factory=dict)
     # Per robot: its index in the grid and its goal cells (its task, agents/<robot>.pddl).
     agent_tasks: dict[str, tuple[int, np.ndarray]] = field(default_factory=dict)
     robot_reports: dict[str, dict[str, Any]] = field(default_factory=dict)
@@ -825,9 +883,10 @@ class _Planned:
     routing: MakespanRoutes | None = None  # the makespan strategy's routes (stops per robot)
 
 
-def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
+def _plan_centralized(domain: str, problem: str, grid: Any, robots: list[PixelRobot],
                       limits: dict[str, Any], say: Progress, timer: _Timer) -> _Planned:
-    """The paper's LAMA column: one search over the full task."""
+    """The paper's LAMA column: one search over the full task (read from its PDDL text, so
+    its plan comes as names: read once into a CoveragePlan)."""
     say("planning", "centralized: one search over the full task")
     budget = _Budget(limits["time_limit"])
     task = _from_pddl(domain, problem, budget)
@@ -842,7 +901,7 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
         timer.lap("planning")
         out = _Planned(robot_reports={"centralized": _search_report(result)})
         if result.status == "solved":
-            out.plan = [str(a) for a in result.plan]
+            out.plan = CoveragePlan.from_actions(grid, result.plan)
         elif result.stats.limit == "time":
             out.failures.append(budget.failure(None, "search"))
         else:
@@ -850,9 +909,10 @@ def _plan_centralized(domain: str, problem: str, robots: list[PixelRobot],
                                  "limit": result.stats.limit or None})
     for failure in out.failures:
         say("planning", f"centralized: {_failure_text(failure)}")
-    for robot in robots:
-        out.agent_plans[robot.name] = [a for a in out.plan
-                                       if a.split()[1] == robot.name.lower()]
+    if out.plan is None:
+        out.plan = CoveragePlan.empty(grid)
+    for r, robot in enumerate(robots):
+        out.agent_plans[robot.name] = out.plan.of(r)
     out.assigned = _actuated_by(out.plan, robots)
     timer.lap("merge")
     return out
@@ -922,7 +982,7 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
     if config.improve:
         index = {robots[r].name: r for r in planners}
 
-        def reorder(name: str, plan: list[str], left: float | None) -> TourImprovement:
+        def reorder(name: str, plan: CoveragePlan, left: float | None) -> TourImprovement:
             # The re-ordering has its own 5 s budget per robot; it also stops at the deadline.
             # The routing's stops are one more candidate, compared by parallel steps. On the
             # robot's whole cell graph (its task, agents/<robot>.pddl): shortcuts through cells
@@ -945,7 +1005,8 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
         if part.search is not None:
             out.robot_reports[name] = _search_report(part.search) | {"goals": goals_of[name]}
         if part.solved:
-            out.agent_plans[name] = part.plan
+            assert isinstance(part.actions, CoveragePlan)  # the grid's tasks are CoverageTasks
+            out.agent_plans[name] = part.actions
     for failure in run.failures:
         out.failures.append(budget.failure(failure.robot, "search") if failure.limit == "time"
                             else {"robot": failure.robot, "status": failure.status,
@@ -958,7 +1019,8 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
             out.robot_reports[name]["improvement"] = {
                 "length_before": better.length_before, "length_after": better.length_after,
                 "stops_before": better.stops_before, "stops_after": better.stops_after}
-    out.plan = run.plan
+    out.plan = (run.merged if isinstance(run.merged, CoveragePlan)
+                else CoveragePlan.empty(grid))  # [] when no robot has a plan
     timer.add(run.times)
     if out.failures:
         return out, False, _failures_reason(out.failures), None
@@ -1032,8 +1094,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
                 writes.append(writer.submit(_timed, pddl.write_agents, folder))
 
         if config.centralized:
-            planned = _plan_centralized(domain, pddl.problem_text(), geo.robots, limits, say,
-                                        timer)
+            planned = _plan_centralized(domain, pddl.problem_text(), grid, geo.robots, limits,
+                                        say, timer)
             fixed(planned)
             valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
         else:
@@ -1086,7 +1148,8 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
     if any(r.line_of_sight for r in geo.robots):
         report["line_of_sight"] = _line_of_sight_report(geo, scenario, goal_names,
                                                         planned.assigned)
-    return MapmResult(scenario, config, report, planned.plan if valid else [], schedule,
+    return MapmResult(scenario, config, report,
+                      planned.plan if valid else CoveragePlan.empty(grid), schedule,
                       planned.agent_plans, domain, pddl,
                       planned.assignment, grid, geo.maps, geo.occupancy, geo.robots,
                       routes, timed)
@@ -1099,7 +1162,9 @@ def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: boo
     if not valid:
         return [], Schedule(False, "no valid plan to time")
     say("schedule", "routes in the map frame, timed and deconflicted")
-    routes = [plan_route(geo.grid, robot, amap.navigable, planned.agent_plans.get(robot.name, []))
+    empty = CoveragePlan.empty(geo.grid)
+    routes = [plan_route(geo.grid, robot, amap.navigable,
+                         planned.agent_plans.get(robot.name, empty))
               for robot, amap in zip(geo.robots, geo.maps)]
     specs = {spec.name: spec for spec in scenario.robots}
     team = [specs[r.name] for r in geo.robots]
@@ -1176,15 +1241,14 @@ def _search_report(result: Any) -> dict[str, Any]:
     return out
 
 
-def _actuated_by(plan: list[str], robots: list[PixelRobot]) -> dict[str, list[str]]:
-    """For a centralized plan: the goals each robot actuated (the implied assignment)."""
-    by_lower = {r.name.lower(): r.name for r in robots}
-    out: dict[str, list[str]] = {r.name: [] for r in robots}
-    for action in plan:
-        parts = action.strip("()").split()
-        if parts[0] == "actuate":
-            out[by_lower[parts[1]]].append(parts[3])
-    return {k: sorted(set(v)) for k, v in out.items()}
+def _actuated_by(plan: CoveragePlan, robots: list[PixelRobot]) -> dict[str, list[str]]:
+    """For a centralized plan: the goals each robot actuated (the implied assignment), by
+    name as report.json lists them."""
+    out: dict[str, list[str]] = {}
+    for r, robot in enumerate(robots):
+        goals = np.unique(plan.b[(plan.kinds == ACTUATE) & (plan.robots == r)])
+        out[robot.name] = sorted(waypoint_names(plan.grid, goals))
+    return out
 
 
 def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path, *,

@@ -169,11 +169,14 @@ class SearchStats:
 
 @dataclass(frozen=True)
 class SearchResult:
-    """Outcome of a search: status, plan (ground actions) and statistics."""
+    """Outcome of a search: status, plan (ground actions) and statistics; ``operators`` is the
+    same plan as the task's operator ids (what a coverage task reads its plan from, see
+    ``actmap.coverage.CoverageTask.plan_of``)."""
 
     status: Status
     plan: list[Action]
     stats: SearchStats
+    operators: tuple[int, ...] = ()
 
 
 class Task:
@@ -385,9 +388,10 @@ def _result(task: Task, raw: _core.SearchResult) -> SearchResult:
         limit=s.limit,
         warnings=tuple(s.warnings),
     )
-    names = task._core_task.operator_names
-    plan = [Action.parse(names[op]) for op in raw.plan]
-    return SearchResult(status=raw.status, plan=plan, stats=stats)
+    ops = tuple(raw.plan)
+    name = task._core_task.operator_name  # the plan's names only, not the whole task's
+    plan = [Action.parse(name(op)) for op in ops]
+    return SearchResult(status=raw.status, plan=plan, stats=stats, operators=ops)
 
 
 def solve(

@@ -32,13 +32,16 @@ from typing import Any
 import numpy as np
 
 from ._errors import InputError
+from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
+from .waypoints import waypoint_names
 
 __all__ = ["Stop", "Route", "plan_route", "route_poses", "route_yaml", "write_routes"]
 
 
 @dataclass(frozen=True)
 class Stop:
-    """Where the robot stands (pixel) to actuate ``goals`` (waypoint names), in plan order."""
+    """Where the robot stands (pixel) to actuate ``goals`` (waypoint names, as schedule.json
+    lists them), in plan order."""
 
     pixel: tuple[int, int]
     goals: tuple[str, ...]
@@ -53,82 +56,75 @@ class Route:
     stops: tuple[Stop, ...]
 
 
-def _cell_id(grid: Any, name: str) -> int:
-    try:
-        return int(grid.cell_of_name(name))  # the naming rule's one parser (C++)
-    except InputError as err:
-        raise InputError(f"routes: {err}") from None
-
-
 def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
-                  goals: list[str], came_from: tuple[int, int]) -> list[Stop]:
-    """Stands in ``cell`` covering ``goals`` (greedy set cover, see the module docstring)."""
+                  goals: list[int], came_from: tuple[int, int]) -> list[tuple[tuple[int, int],
+                                                                          list[int]]]:
+    """Stands in ``cell`` covering ``goals`` (cell ids; greedy set cover, see the module
+    docstring): (pixel, goal cells) in order."""
     r0, r1, c0, c1 = grid.cell_bounds(cell)
     rows, cols = np.nonzero(navigable[r0:r1, c0:c1])
     if len(rows) == 0:
         raise InputError(f"routes: the plan stands on {grid.waypoint_name(cell)}, which holds "
                          "no navigable pixel of the robot")
     cand = np.stack([rows + r0, cols + c0], axis=1).astype(np.int64)
-    centres = np.array([grid.centre_pixel(_cell_id(grid, g)) for g in goals], dtype=np.int64)
+    centres = np.array([grid.centre_pixel(g) for g in goals], dtype=np.int64)
     d2 = ((cand[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
     reach = d2 <= radius * radius  # the reach rule of the waypoint grid
     open_goals = np.ones(len(goals), dtype=bool)
-    out: list[Stop] = []
+    out: list[tuple[tuple[int, int], list[int]]] = []
     here = np.asarray(came_from, dtype=np.int64)
     while open_goals.any():
         gain = (reach & open_goals).sum(axis=1)
         best = gain.max()
         if best == 0:
-            missing = [g for g, o in zip(goals, open_goals) if o]
+            missing = waypoint_names(grid, [g for g, o in zip(goals, open_goals) if o])
             raise InputError(f"routes: no pixel of {grid.waypoint_name(cell)} reaches "
                              f"{missing}; the plan does not fit the robot's geometry")
         ties = np.flatnonzero(gain == best)
         near = ((cand[ties] - here) ** 2).sum(axis=1)
         pick = int(ties[int(np.argmin(near))])
         covered = reach[pick] & open_goals
-        out.append(Stop((int(cand[pick, 0]), int(cand[pick, 1])),
-                        tuple(g for g, c in zip(goals, covered) if c)))
+        out.append(((int(cand[pick, 0]), int(cand[pick, 1])),
+                    [g for g, c in zip(goals, covered) if c]))
         open_goals &= ~covered
         here = cand[pick]
     return out
 
 
-def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: Sequence[str]) -> Route:
-    """The route of ``robot`` (a PixelRobot) from its validated plan (IPC action strings)."""
-    name = robot.name.lower()
+def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan) -> Route:
+    """The route of ``robot`` (a PixelRobot) from its validated plan (its actions of a
+    :class:`~actmap.coverage_plan.CoveragePlan` on ``grid``; no other robot's)."""
+    index = [k for k, r in enumerate(grid.robots) if r.name == robot.name]
+    if not isinstance(plan, CoveragePlan) or plan.grid is not grid:
+        raise InputError(f"routes: the plan of '{robot.name}' must be a CoveragePlan of this "
+                         f"grid, got {type(plan).__name__}")
+    if not index or len(plan) and not bool(np.all(plan.robots == index[0])):
+        raise InputError(f"routes: the plan holds actions that are not of '{robot.name}'")
     navigable = np.asarray(navigable, dtype=bool)
-    stops: list[Stop] = []
+    stands: list[tuple[tuple[int, int], list[int]]] = []
     here = tuple(robot.start)
-    group_cell: int | None = None
-    group: list[str] = []
-
-    def flush() -> None:
-        nonlocal here
-        if group_cell is None or not group:
-            return
-        for stop in _stand_groups(grid, navigable, robot.actuation_radius, group_cell,
-                                  list(group), here):
-            if stops and stops[-1].pixel == stop.pixel:  # the robot does not move: one stop
-                stops[-1] = Stop(stop.pixel, stops[-1].goals + stop.goals)
+    # Consecutive actuations from one cell are one group, stood on as one or more stands.
+    kinds, at, goal = plan.kinds.tolist(), plan.a.tolist(), plan.b.tolist()
+    i, n = 0, len(kinds)
+    while i < n:
+        if kinds[i] == NAVIGATE:
+            i += 1
+            continue
+        j = i
+        while j < n and kinds[j] == ACTUATE and at[j] == at[i]:
+            j += 1
+        for pixel, goals in _stand_groups(grid, navigable, robot.actuation_radius, at[i],
+                                          goal[i:j], here):
+            if stands and stands[-1][0] == pixel:  # the robot does not move: one stop
+                stands[-1][1].extend(goals)
             else:
-                stops.append(stop)
-            here = stop.pixel
-
-    for action in plan:
-        parts = str(action).strip().strip("()").lower().split()
-        if len(parts) != 4 or parts[1] != name or parts[0] not in ("navigate", "actuate"):
-            raise InputError(f"routes: {action!r} is not a coverage action of '{robot.name}'")
-        if parts[0] == "actuate":
-            cell = _cell_id(grid, parts[2])
-            if cell != group_cell:
-                flush()
-                group_cell, group = cell, []
-            group.append(parts[3])
-        else:
-            flush()
-            group_cell, group = None, []
-    flush()
-    return Route(robot.name, (int(robot.start[0]), int(robot.start[1])), tuple(stops))
+                stands.append((pixel, goals))
+            here = pixel
+        i = j
+    # The goals' names are what schedule.json lists: made here, once, for all stops.
+    names = iter(waypoint_names(grid, [g for _, goals in stands for g in goals]))
+    stops = tuple(Stop(pixel, tuple(next(names) for _ in goals)) for pixel, goals in stands)
+    return Route(robot.name, (int(robot.start[0]), int(robot.start[1])), stops)
 
 
 def _quaternion(yaw: float) -> list[float]:

@@ -10,13 +10,16 @@ single-robot task, never longer than the search's; the merged plan is validated 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from ._core import improve_coverage_plan as _improve_coverage_plan
 from ._errors import InputError
+from .coverage_plan import CoveragePlan
+from .validation.plan import as_plan_steps
 from .waypoints import RobotCells, WaypointGrid
 
 __all__ = ["OBJECTIVES", "TourImprovement", "improve_named_plan", "improve_plan"]
@@ -24,9 +27,11 @@ __all__ = ["OBJECTIVES", "TourImprovement", "improve_named_plan", "improve_plan"
 
 @dataclass(frozen=True)
 class TourImprovement:
-    """The improved plan and what changed (stops = cells where the robot actuates)."""
+    """The improved plan and what changed (stops = cells where the robot actuates). ``plan``
+    has the form of the plan given: a :class:`~actmap.coverage_plan.CoveragePlan`, or IPC
+    action strings."""
 
-    plan: list[str]
+    plan: Any
     stops_before: int
     stops_after: int
     length_before: int
@@ -38,16 +43,14 @@ OBJECTIVES = ("length", "makespan")
 
 
 def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: int,
-                 steps: Sequence[tuple[int, int, int]], time_limit: float,
-                 render: Callable[[int, int, int], str],
+                 kinds: np.ndarray, a: np.ndarray, b: np.ndarray, time_limit: float,
                  stops: Sequence[tuple[int, Sequence[int]]] | None = None,
-                 objective: str = "length") -> TourImprovement:
-    """The native pass on integer ids; ``steps`` are (kind, a, b), kind 0 = navigate;
-    ``stops`` an extra candidate (cell, goal cells) in visiting order."""
+                 objective: str = "length") -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+    """The native pass on integer ids: a plan of steps (kinds[i], a[i], b[i]), kind 0 =
+    navigate; ``stops`` an extra candidate (cell, goal cells) in visiting order. Returns the
+    improved step arrays and the pass's counters."""
     if objective not in OBJECTIVES:
         raise InputError(f"improve_plan: objective must be one of {OBJECTIVES}, got {objective!r}")
-    kinds, a, b = (np.asarray(column, dtype=np.int32).reshape(-1)
-                   for column in (zip(*steps) if steps else ((), (), ())))
     candidate: dict[str, np.ndarray] = {}
     if stops is not None:
         cells = np.asarray([int(c) for c, _ in stops], dtype=np.int32)
@@ -57,53 +60,44 @@ def _improve_ids(num_cells: int, edges: np.ndarray, reach: np.ndarray, start: in
         goals = np.concatenate(lists) if lists else np.zeros(0, dtype=np.int32)
         candidate = {"stop_cells": cells, "stop_goal_offsets": offsets, "stop_goals": goals}
     try:
-        out_kinds, out_a, out_b, info = _improve_coverage_plan(
-            num_cells, edges, reach, start, kinds, a, b, time_limit, objective=objective,
-            **candidate)
+        return _improve_coverage_plan(num_cells, edges, reach, start, kinds, a, b, time_limit,
+                                      objective=objective, **candidate)
     except ValueError as err:  # std::invalid_argument: a plan or candidate not of this graph
         raise InputError(str(err)) from err
-    improved = [render(k, x, y)
-                for k, x, y in zip(out_kinds.tolist(), out_a.tolist(), out_b.tolist())]
-    return TourImprovement(improved, int(info["stops_before"]), int(info["stops_after"]),
+
+
+def _improvement(plan: Any, info: dict) -> TourImprovement:
+    return TourImprovement(plan, int(info["stops_before"]), int(info["stops_after"]),
                            int(info["length_before"]), int(info["length_after"]),
                            float(info["seconds"]))
 
 
-def _split(action: object) -> list[str]:
-    return str(action).strip().strip("()").lower().split()
-
-
-def _cell(grid: WaypointGrid, name: str) -> int:
-    try:
-        return int(grid.cell_of_name(name))  # the naming rule's one parser (C++)
-    except InputError as err:
-        raise InputError(f"improve_plan: {err}") from None
-
-
-def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], *,
-                 time_limit: float = 5.0,
+def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: CoveragePlan | Sequence[object],
+                 *, time_limit: float = 5.0,
                  stops: Sequence[tuple[int, Sequence[int]]] | None = None,
                  objective: str = "length") -> TourImprovement:
-    """Improves ``plan`` (IPC action strings of one robot of ``grid``) on its cell graph.
+    """Improves ``plan``, one robot's plan of ``grid`` (a
+    :class:`~actmap.coverage_plan.CoveragePlan`, or its IPC action strings: then read once and
+    the improved plan given back as strings), on the robot's cell graph.
 
     ``stops``, (standing cell id, goal cell ids) in visiting order, is one more candidate (the
     min-makespan routing's, see ``actmap.makespan``): the result is never worse than it either,
     when it actuates every goal the plan does. ``objective`` "makespan" compares candidates by
     parallel steps (navigations + stops) before length."""
-    name = robot.name.lower()
-    steps = []
-    for action in plan:
-        parts = _split(action)
-        if len(parts) != 4 or parts[0] not in ("navigate", "actuate") or parts[1] != name:
-            raise InputError(f"improve_plan: {action!r} is not a coverage action of '{robot.name}'")
-        steps.append((0 if parts[0] == "navigate" else 1, _cell(grid, parts[2]),
-                      _cell(grid, parts[3])))
-    names = [grid.waypoint_name(c) for c in range(grid.cell_rows * grid.cell_cols)]
-    verbs = ("navigate", "actuate")
-    return _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach, robot.start,
-                        steps, time_limit,
-                        lambda k, x, y: f"({verbs[k]} {name} {names[x]} {names[y]})",
-                        stops, objective)
+    index = [k for k, r in enumerate(grid.robots) if r.name == robot.name]
+    as_text = not isinstance(plan, CoveragePlan)
+    if as_text:
+        try:
+            plan = CoveragePlan.from_actions(grid, plan)
+        except InputError as err:
+            raise InputError(f"improve_plan: {err}") from None
+    if not index or len(plan) and not bool(np.all(plan.robots == index[0])):
+        raise InputError(f"improve_plan: the plan holds actions that are not of '{robot.name}'")
+    kinds, a, b, info = _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach,
+                                     robot.start, plan.kinds, plan.a, plan.b, time_limit,
+                                     stops, objective)
+    better = CoveragePlan.of_robot(grid, index[0], kinds, a, b)
+    return _improvement(better.lines() if as_text else better, info)
 
 
 def improve_named_plan(
@@ -137,11 +131,14 @@ def improve_named_plan(
     robot_l = robot.lower()
     verb_of = {verbs[0].lower(): 0, verbs[1].lower(): 1}
     steps = []
-    for action in plan:
-        parts = _split(action)
-        if len(parts) != 4 or parts[0] not in verb_of or parts[1] != robot_l:
+    # The plan comes as names (a task read from PDDL): read by the validator's plan reader.
+    for action, step in zip(plan, as_plan_steps(list(plan))):
+        if len(step.args) != 3 or step.name not in verb_of or step.args[0] != robot_l:
             raise InputError(f"improve_named_plan: {action!r} is not an action of '{robot}'")
-        steps.append((verb_of[parts[0]], id_of(parts[2]), id_of(parts[3])))
+        steps.append((verb_of[step.name], id_of(step.args[1]), id_of(step.args[2])))
     names = list(ids)
-    return _improve_ids(len(names), edges, reach, start_id, steps, time_limit,
-                        lambda k, x, y: f"({verbs[k]} {robot_l} {names[x]} {names[y]})")
+    kinds, a, b = (np.asarray(column, dtype=np.int32).reshape(-1)
+                   for column in (zip(*steps) if steps else ((), (), ())))
+    kinds, a, b, info = _improve_ids(len(names), edges, reach, start_id, kinds, a, b, time_limit)
+    return _improvement([f"({verbs[k]} {robot_l} {names[x]} {names[y]})"
+                         for k, x, y in zip(kinds.tolist(), a.tolist(), b.tolist())], info)

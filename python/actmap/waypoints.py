@@ -16,6 +16,12 @@ Per robot (its navigable set L, actuation radius a, connectivity k):
 - ``task_cost[g]`` = 1 + cell-graph steps from the start cell to the nearest cell reaching g:
   the exact optimum for g alone in the generated task, -1 when unfeasible.
 
+Waypoint names: cell ``(i, j)`` is the PDDL object ``wp_<i>_<j>``. The rule is written once, in
+C++ (``WaypointGrid::waypoint_name`` and its inverse ``cell_of_name``; the PDDL writer of
+``coverage_task.cpp`` formats the same names, tested against it): everything in Python names
+cells and reads names through those two (``waypoint_names`` for many cells at once). Inside a
+run cells are ids; names appear only where a file or a report is written.
+
 The design rule, tested: ``estimated_cost[g] >= 0`` iff ``task_cost[g] >= 0`` iff g is
 reachable in the generated PDDL facts. The centre is in A iff some pixel of L lies within a of it
 iff that pixel's cell reaches g; and all cells holding pixels of L are connected to the start
@@ -28,12 +34,14 @@ import operator
 from collections.abc import Iterable, Sequence
 from typing import Any
 
+import numpy as np
+
 from ._core import ActuationMap, RobotCells, WaypointGrid
 from ._core import waypoint_grid as _waypoint_grid
 from ._errors import GridError
 from .occupancy import OccupancyMap
 
-__all__ = ["RobotCells", "WaypointGrid", "waypoint_grid"]
+__all__ = ["RobotCells", "WaypointGrid", "cell_ids", "waypoint_grid", "waypoint_names"]
 
 _INT32_MAX = 2**31 - 1
 
@@ -87,3 +95,36 @@ def _as_list(values: Any, what: str) -> list[Any]:
     if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
         raise GridError(f"waypoint_grid: {what} must be a sequence, got {values!r:.60}")
     return list(values)
+
+
+def waypoint_names(grid: WaypointGrid, cells: Any) -> list[str]:
+    """The names ``wp_<row>_<col>`` of ``cells`` (cell ids, any integer array or sequence), in
+    order: each distinct cell is named once by ``grid.waypoint_name`` (the rule's one writer).
+
+    Raises:
+        GridError: a cell id outside the grid.
+    """
+    ids = np.asarray(cells, dtype=np.int64).reshape(-1)
+    if ids.size == 0:
+        return []
+    distinct, inverse = np.unique(ids, return_inverse=True)
+    names = np.array([grid.waypoint_name(int(c)) for c in distinct.tolist()], dtype=object)
+    return names[inverse].tolist()
+
+
+def cell_ids(grid: WaypointGrid, names: Iterable[str]) -> np.ndarray:
+    """The cell ids (int32) of waypoint names, by ``grid.cell_of_name`` (the rule's one
+    parser), each distinct name read once: for plans and facts that come as text (a plan file,
+    a task read from PDDL).
+
+    Raises:
+        GridError: a name that is not a waypoint of the grid (the message quotes it).
+    """
+    seen: dict[str, int] = {}
+    out = []
+    for name in names:
+        cell = seen.get(name)
+        if cell is None:
+            cell = seen[name] = int(grid.cell_of_name(name))
+        out.append(cell)
+    return np.asarray(out, dtype=np.int32)

@@ -1,0 +1,142 @@
+"""A plan of the coverage domain on a waypoint grid, kept as integers from the search to the files.
+
+The per-robot search returns operator ids; a coverage task (``actmap.coverage.robot_task``)
+knows what each of its operators does on the grid (native: ``build_coverage_task``), so the
+search's plan becomes a :class:`CoveragePlan` of cell ids without any text. The stop
+re-ordering (``actmap.tour``), the merge, the validator's input, the routes and the map's paths
+all read those integers. Text is made only where it is written: ``lines()`` gives the IPC
+actions for plan.txt, parallel_plan.txt and the public accessors of a run
+(``MapmResult.plan``, ``agent_plans``), with the names of ``actmap.waypoints.waypoint_names``.
+
+A plan that comes as text (a centralized search over a task read from PDDL, a user's plan) is
+read once, at that boundary, by :meth:`CoveragePlan.from_actions`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ._errors import InputError
+from .validation.plan import PlanStep, as_plan_steps
+from .waypoints import WaypointGrid, cell_ids, waypoint_names
+
+__all__ = ["ACTIONS", "ACTUATE", "NAVIGATE", "CoveragePlan"]
+
+NAVIGATE, ACTUATE = 0, 1
+#: The coverage domain's action names by kind: ``(navigate r from to)``, ``(actuate r at goal)``.
+ACTIONS = ("navigate", "actuate")
+
+
+def _ids(values: Any) -> np.ndarray:
+    """An int32 copy (the plan's own, frozen below: a caller's array is never frozen)."""
+    return np.array(values, dtype=np.int32).reshape(-1)
+
+
+@dataclass(frozen=True, eq=False)
+class CoveragePlan:
+    """Ground actions of the coverage domain on ``grid``, in plan order: action ``i`` is
+    ``ACTIONS[kinds[i]]`` of robot ``robots[i]`` (its index in ``grid.robots``) from cell
+    ``a[i]`` to cell ``b[i]`` (navigate), or standing on ``a[i]`` actuating goal ``b[i]``
+    (actuate). The arrays are int32, of equal length, and not to be written to."""
+
+    grid: WaypointGrid
+    robots: np.ndarray
+    kinds: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+
+    def __post_init__(self) -> None:
+        arrays = [_ids(v) for v in (self.robots, self.kinds, self.a, self.b)]
+        if len({len(v) for v in arrays}) != 1:
+            raise InputError("CoveragePlan: robots, kinds, a and b must have equal lengths")
+        for name, values in zip(("robots", "kinds", "a", "b"), arrays):
+            values.flags.writeable = False
+            object.__setattr__(self, name, values)
+
+    @classmethod
+    def of_robot(cls, grid: WaypointGrid, robot: int, kinds: Any, a: Any,
+                 b: Any) -> CoveragePlan:
+        """One robot's plan from its step arrays (as ``improve_coverage_plan`` gives them)."""
+        kinds = _ids(kinds)
+        return cls(grid, np.full(len(kinds), robot, dtype=np.int32), kinds, a, b)
+
+    @classmethod
+    def empty(cls, grid: WaypointGrid) -> CoveragePlan:
+        return cls(grid, (), (), (), ())
+
+    @classmethod
+    def concat(cls, grid: WaypointGrid, plans: Iterable[CoveragePlan]) -> CoveragePlan:
+        """The plans one after the other (the merge, MAPM line 3)."""
+        parts = list(plans)
+        if not parts:
+            return cls.empty(grid)
+        return cls(grid, *(np.concatenate([getattr(p, k) for p in parts])
+                           for k in ("robots", "kinds", "a", "b")))
+
+    @classmethod
+    def from_actions(cls, grid: WaypointGrid, actions: Iterable[object]) -> CoveragePlan:
+        """Reads a plan given as ground actions (IPC strings, ``(name, args)`` pairs, the
+        planner's ``Action`` objects): robot names as in ``grid.robots`` (any case), waypoint
+        names through ``grid.cell_of_name``.
+
+        Raises:
+            InputError: an action that is not a coverage action of a robot of the grid, or a
+                waypoint name that is not a cell of it (naming the action).
+        """
+        robot_of = {r.name.lower(): k for k, r in enumerate(grid.robots)}
+        kind_of = {name: k for k, name in enumerate(ACTIONS)}
+        robots, kinds, cells = [], [], []
+        for step in as_plan_steps(list(actions)):
+            if step.name not in kind_of or len(step.args) != 3 or step.args[0] not in robot_of:
+                raise InputError(f"{step} is not a coverage action of a robot of the grid")
+            robots.append(robot_of[step.args[0]])
+            kinds.append(kind_of[step.name])
+            cells.extend(step.args[1:])
+        try:
+            ab = cell_ids(grid, cells).reshape(-1, 2)
+        except ValueError as err:
+            raise InputError(f"coverage plan: {err}") from None
+        return cls(grid, robots, kinds, ab[:, 0], ab[:, 1])
+
+    def __len__(self) -> int:
+        return len(self.kinds)
+
+    def of(self, robot: int) -> CoveragePlan:
+        """The actions of robot ``robot`` (its index in the grid), in order."""
+        keep = self.robots == robot
+        return CoveragePlan(self.grid, self.robots[keep], self.kinds[keep], self.a[keep],
+                            self.b[keep])
+
+    def _names(self) -> tuple[list[str], list[str], list[str]]:
+        robots = [r.name.lower() for r in self.grid.robots]  # PDDL names are lower-cased
+        n = len(self)
+        cells = waypoint_names(self.grid, np.concatenate([self.a, self.b]))
+        return [robots[r] for r in self.robots.tolist()], cells[:n], cells[n:]
+
+    def lines(self) -> list[str]:
+        """The IPC text of each action, ``(navigate r1 wp_0_0 wp_0_1)`` (for the files)."""
+        robots, a, b = self._names()
+        return [f"({ACTIONS[k]} {r} {x} {y})"
+                for k, r, x, y in zip(self.kinds.tolist(), robots, a, b)]
+
+    def steps(self) -> list[PlanStep]:
+        """The actions as the independent validator's ground steps (name, argument names)."""
+        robots, a, b = self._names()
+        return [PlanStep(ACTIONS[k], (r, x, y))
+                for k, r, x, y in zip(self.kinds.tolist(), robots, a, b)]
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, CoveragePlan):
+            return NotImplemented
+        return self.grid is other.grid and all(
+            np.array_equal(getattr(self, k), getattr(other, k))
+            for k in ("robots", "kinds", "a", "b"))
+
+    __hash__ = None  # type: ignore[assignment]  # equal plans may be different objects
+
+    def __repr__(self) -> str:
+        return f"CoveragePlan({len(self)} actions)"
