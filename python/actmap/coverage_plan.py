@@ -31,9 +31,19 @@ NAVIGATE, ACTUATE = 0, 1
 ACTIONS = ("navigate", "actuate")
 
 
-def _ids(values: Any) -> np.ndarray:
+def _ids(values: Any, what: str) -> np.ndarray:
     """An int32 copy (the plan's own, frozen below: a caller's array is never frozen)."""
-    return np.array(values, dtype=np.int32).reshape(-1)
+    if isinstance(values, (str, bytes)):
+        raise InputError(f"CoveragePlan: {what} must be integer ids, got {values!r:.60}")
+    try:
+        array = np.asarray(values)
+        if array.size and array.dtype.kind not in "iu":
+            raise TypeError(array.dtype)
+        if array.size and (array.min() < -(2**31) or array.max() >= 2**31):
+            raise OverflowError  # casting would wrap it silently
+        return np.array(array, dtype=np.int32).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"CoveragePlan: {what} must be integer ids, got {values!r:.60}") from None
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,10 +60,21 @@ class CoveragePlan:
     b: np.ndarray
 
     def __post_init__(self) -> None:
-        arrays = [_ids(v) for v in (self.robots, self.kinds, self.a, self.b)]
+        if not isinstance(self.grid, WaypointGrid):
+            raise InputError(f"CoveragePlan: grid must be a WaypointGrid, got "
+                             f"{type(self.grid).__name__}")
+        names = ("robots", "kinds", "a", "b")
+        arrays = [_ids(getattr(self, k), k) for k in names]
         if len({len(v) for v in arrays}) != 1:
             raise InputError("CoveragePlan: robots, kinds, a and b must have equal lengths")
-        for name, values in zip(("robots", "kinds", "a", "b"), arrays):
+        # Every id is one of the grid's (so that naming a plan never fails half-way).
+        cells = self.grid.cell_rows * self.grid.cell_cols
+        for k, values, limit in zip(names, arrays, (len(self.grid.robots), len(ACTIONS), cells,
+                                                     cells)):
+            if values.size and (values.min() < 0 or values.max() >= limit):
+                bad = int(values[(values < 0) | (values >= limit)][0])
+                raise InputError(f"CoveragePlan: {k} holds {bad}, outside 0..{limit - 1}")
+        for name, values in zip(names, arrays):
             values.flags.writeable = False
             object.__setattr__(self, name, values)
 
@@ -61,7 +82,7 @@ class CoveragePlan:
     def of_robot(cls, grid: WaypointGrid, robot: int, kinds: Any, a: Any,
                  b: Any) -> CoveragePlan:
         """One robot's plan from its step arrays (as ``improve_coverage_plan`` gives them)."""
-        kinds = _ids(kinds)
+        kinds = _ids(kinds, "kinds")
         return cls(grid, np.full(len(kinds), robot, dtype=np.int32), kinds, a, b)
 
     @classmethod

@@ -91,6 +91,8 @@ def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: CoveragePlan | Seq
             plan = CoveragePlan.from_actions(grid, plan)
         except InputError as err:
             raise InputError(f"improve_plan: {err}") from None
+    if plan.grid is not grid:
+        raise InputError("improve_plan: the plan is a CoveragePlan of another waypoint grid")
     if not index or len(plan) and not bool(np.all(plan.robots == index[0])):
         raise InputError(f"improve_plan: the plan holds actions that are not of '{robot.name}'")
     kinds, a, b, info = _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach,

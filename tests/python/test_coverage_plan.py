@@ -100,6 +100,19 @@ def test_a_plan_is_frozen_and_checked(geo) -> None:
     assert len(CoveragePlan.concat(grid, [])) == 0 and CoveragePlan.empty(grid).lines() == []
     with pytest.raises(InputError, match="equal lengths"):
         CoveragePlan(grid, [0], [0, 1], [1, 2], [2, 3])
+    cells = grid.cell_rows * grid.cell_cols
+    for args, message in ((([3], [0], [1], [2]), r"robots holds 3, outside 0\.\.2"),
+                          (([0], [2], [1], [2]), r"kinds holds 2, outside 0\.\.1"),
+                          (([0], [0], [-1], [2]), "a holds -1"),
+                          (([0], [0], [1], [cells]), f"b holds {cells}"),
+                          ((["r1"], [0], [1], [2]), "robots must be integer ids"),
+                          (([0], [0], [1.5], [2]), "a must be integer ids"),
+                          (([0], [0], "wp_0_1", [2]), "a must be integer ids"),
+                          (([0], [0], [1], [2**40]), "b must be integer ids")):
+        with pytest.raises(InputError, match=message):
+            CoveragePlan(grid, *args)
+    with pytest.raises(InputError, match="grid must be a WaypointGrid"):
+        CoveragePlan(None, [], [], [], [])  # type: ignore[arg-type]
 
 
 def test_improvement_and_routes_take_only_the_robots_own_plan(geo) -> None:
@@ -113,6 +126,9 @@ def test_improvement_and_routes_take_only_the_robots_own_plan(geo) -> None:
     assert as_text.plan == better.plan.lines()
     with pytest.raises(InputError, match="not of"):
         improve_plan(grid, grid.robots[0], plan)
+    other = _geometry(load_scenario(SCENARIOS / "mutex-low.yaml"), _silent).grid
+    with pytest.raises(InputError, match="another waypoint grid"):
+        improve_plan(other, other.robots[1], plan)
     robot = geo.robots[1]
     route = plan_route(grid, robot, geo.maps[1].navigable, better.plan)
     assert sum(len(s.goals) for s in route.stops) == int((better.plan.kinds == ACTUATE).sum())
