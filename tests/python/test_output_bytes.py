@@ -1,8 +1,9 @@
 """The files of a run stay byte-identical: problem.pddl and every agents/*.pddl of three
 shipped scenarios hash to the SHA-256 recorded in tests/fixtures/outputs/pddl_sha256.json, and
 the files written from the plans (plan.txt, parallel_plan.txt, routes/*.yaml, schedule.json,
-map.png) and report.json's plan-derived keys of five runs (three scenarios, the makespan
-strategy, the centralized search) hash to those in tests/fixtures/outputs/plan_sha256.json.
+map.png; animation.gif on two) and report.json's plan-derived keys of five runs (three
+scenarios, the makespan strategy, the centralized search) hash to those in
+tests/fixtures/outputs/plan_sha256.json.
 
 Each robot's search now runs on a copy of its task pruned to the cells that can matter to it
 (``actmap.mapm.PRUNE_MARGIN``), while the files stay the robots' whole tasks: the bytes are
@@ -30,8 +31,8 @@ PLAN_FIXTURE = ROOT / "tests" / "fixtures" / "outputs" / "plan_sha256.json"
 SCENARIOS = ("corridor-high", "depot", "depot-los")
 # Runs whose plan-derived outputs are pinned: name -> (scenario, plan_scenario keywords).
 PLAN_RUNS = {
-    "corridor-high": ("corridor-high", {}),
-    "depot": ("depot", {}),
+    "corridor-high": ("corridor-high", {"animate": True}),
+    "depot": ("depot", {"animate": True}),
     "depot-los": ("depot-los", {}),
     "mutex-low-makespan": ("mutex-low", {"strategy": "makespan"}),
     "mutex-low-centralized": ("mutex-low", {"centralized": True}),
@@ -102,6 +103,8 @@ def _plan_hashes(name: str, out: Path) -> dict[str, str]:
     assert result.valid, result.report["reason"]
     files = [out / "plan.txt", out / "parallel_plan.txt", out / "schedule.json",
              out / "map.png", *sorted((out / "routes").glob("*.yaml"))]
+    if kwargs.get("animate"):
+        files.append(out / "animation.gif")
     hashes = {str(f.relative_to(out)): hashlib.sha256(f.read_bytes()).hexdigest()
               for f in files}
     report = json.loads((out / "report.json").read_text())
