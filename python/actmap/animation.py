@@ -59,15 +59,16 @@ def write_animation(path: str | Path, result: Any, *, max_frames: int = 150,
     res = float(occupancy.resolution)
     names = [r.name for r in result.robots]
     colour = {n: _PALETTE[i % len(_PALETTE)].astype(np.uint8) for i, n in enumerate(names)}
-    goal_px = {g: tuple(p) for g, p in result.report["waypoints"].items()}
-    done_at: dict[str, tuple[float, str]] = {}
+    done_at: dict[int, tuple[float, str]] = {}  # goal cell -> (when, by whom) actuated
     for name, segs in schedule.robots.items():
         for seg in segs:
             if seg.kind == "actuate":
                 for g in seg.goals:
                     done_at.setdefault(g, (seg.t1, name))
-    goals = [g for g in goal_px if g not in result.report["unfeasible_goals"]]
-    gpix = np.array([goal_px[g] for g in goals], dtype=np.int64).reshape(-1, 2) // step
+    grid = result.grid
+    feasible = ~np.asarray(grid.unfeasible, dtype=bool)
+    goals = np.asarray(grid.goals)[feasible].tolist()
+    gpix = np.asarray(grid.goal_pixels, dtype=np.int64)[feasible].reshape(-1, 2) // step
     makespan = max(schedule.makespan_s, 1e-9)
     count = max(2, min(max_frames, int(np.ceil(makespan)) + 1))
     radii = {spec.name: spec.radius for spec in result.scenario.robots}

@@ -256,7 +256,8 @@ class MapmResult:
         if self.routes:
             write_routes(folder / "routes", self.routes, self.occupancy)
         if self.schedule is not None and self.schedule.ok:
-            (folder / "schedule.json").write_text(json.dumps(self.schedule.to_json()) + "\n")
+            (folder / "schedule.json").write_text(
+                json.dumps(self.schedule.to_json(self.grid)) + "\n")
         render_map(folder / "map.png", self.occupancy.occupied, self._layers(),
                    [tuple(p) for p in self._unfeasible_pixels()],
                    names=[r.name for r in self.robots])

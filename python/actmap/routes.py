@@ -40,11 +40,11 @@ __all__ = ["Stop", "Route", "plan_route", "route_poses", "route_yaml", "write_ro
 
 @dataclass(frozen=True)
 class Stop:
-    """Where the robot stands (pixel) to actuate ``goals`` (waypoint names, as schedule.json
-    lists them), in plan order."""
+    """Where the robot stands (pixel) to actuate ``goals`` (goal cell ids; schedule.json names
+    them), in plan order."""
 
     pixel: tuple[int, int]
-    goals: tuple[str, ...]
+    goals: tuple[int, ...]
 
 
 @dataclass(frozen=True)
@@ -121,9 +121,7 @@ def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan)
                 stands.append((pixel, goals))
             here = pixel
         i = j
-    # The goals' names are what schedule.json lists: made here, once, for all stops.
-    names = iter(waypoint_names(grid, [g for _, goals in stands for g in goals]))
-    stops = tuple(Stop(pixel, tuple(next(names) for _ in goals)) for pixel, goals in stands)
+    stops = tuple(Stop(pixel, tuple(goals)) for pixel, goals in stands)
     return Route(robot.name, (int(robot.start[0]), int(robot.start[1])), stops)
 
 

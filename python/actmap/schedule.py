@@ -17,6 +17,8 @@ failures); this module turns its knots into segments in the map frame.
                        {"t0": 4.2, "t1": 6.2, "kind": "actuate", "path": [[x, y]],
                         "goals": ["wp_3_4", "wp_3_5"]}, ...]}}
 
+(Inside the run a segment's goals are cell ids; ``Schedule.to_json(grid)`` names them.)
+
 Segments of a robot are contiguous: each starts when and where the previous one ended, the
 first at t = 0 on the start. ``navigate`` drives the polyline at the robot's speed (its pixels
 are navigable for the robot), ``wait`` and ``actuate`` stand still (actuate for
@@ -28,7 +30,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,6 +38,7 @@ import numpy as np
 
 from . import _core
 from .routes import Route
+from .waypoints import waypoint_names
 
 __all__ = ["Segment", "Schedule", "build_schedule"]
 
@@ -48,11 +51,14 @@ class Segment:
     t1: float
     kind: str  # "navigate" | "actuate" | "wait"
     path: tuple[tuple[float, float], ...]
-    goals: tuple[str, ...] = ()
+    goals: tuple[int, ...] = ()  # goal cell ids (named in schedule.json)
 
-    def to_json(self) -> dict[str, Any]:
+    def to_json(self, names: Mapping[int, str] | None = None) -> dict[str, Any]:
+        """The segment's JSON object; ``names`` maps goal cells to waypoint names (without it
+        the goals are written as cell ids)."""
+        goals = [names[g] for g in self.goals] if names is not None else list(self.goals)
         return {"t0": self.t0, "t1": self.t1, "kind": self.kind,
-                "path": [[x, y] for x, y in self.path], "goals": list(self.goals)}
+                "path": [[x, y] for x, y in self.path], "goals": goals}
 
 
 @dataclass
@@ -72,9 +78,15 @@ class Schedule:
         """The end of the last segment (0 when nobody moves)."""
         return max((segs[-1].t1 for segs in self.robots.values() if segs), default=0.0)
 
-    def to_json(self) -> dict[str, Any]:
+    def to_json(self, grid: Any = None) -> dict[str, Any]:
+        """The content of schedule.json: goals by waypoint name when ``grid`` (the run's
+        WaypointGrid) is given, by cell id otherwise. The names are made here, for the file."""
+        names = None
+        if grid is not None:
+            cells = sorted({g for segs in self.robots.values() for s in segs for g in s.goals})
+            names = dict(zip(cells, waypoint_names(grid, cells)))
         return {"frame": "map", "makespan_s": self.makespan_s,
-                "robots": {name: [s.to_json() for s in segs]
+                "robots": {name: [s.to_json(names) for s in segs]
                            for name, segs in self.robots.items()}}
 
     def robot_metrics(self) -> dict[str, dict[str, float]]:

@@ -132,6 +132,10 @@ def test_improvement_and_routes_take_only_the_robots_own_plan(geo) -> None:
     robot = geo.robots[1]
     route = plan_route(grid, robot, geo.maps[1].navigable, better.plan)
     assert sum(len(s.goals) for s in route.stops) == int((better.plan.kinds == ACTUATE).sum())
+    actuated = better.plan.b[better.plan.kinds == ACTUATE].tolist()
+    # Cell ids; a cell's goals may be split over several stands, so compared as sets.
+    assert sorted(g for s in route.stops for g in s.goals) == sorted(actuated)
+    assert all(isinstance(g, int) for s in route.stops for g in s.goals)
     with pytest.raises(InputError, match="not of"):
         plan_route(grid, geo.robots[0], geo.maps[0].navigable, better.plan)
     with pytest.raises(InputError, match="must be a CoveragePlan"):
@@ -187,3 +191,16 @@ def test_a_run_makes_plan_text_only_for_its_files(monkeypatch: pytest.MonkeyPatc
     text = (tmp_path / "out" / "plan.txt").read_text().splitlines()
     assert text[:-1] == result.plan == result.coverage_plan.lines()
     assert result.agent_plans == {name: plan.lines() for name, plan in result.robot_plans.items()}
+
+
+def test_schedule_goals_are_cells_named_only_for_the_file() -> None:
+    result = actmap.plan_scenario(SCENARIOS / "mutex-low.yaml")
+    assert result.schedule is not None and result.schedule.ok
+    segments = [s for segs in result.schedule.robots.values() for s in segs if s.goals]
+    assert segments and all(isinstance(g, int) for s in segments for g in s.goals)
+    as_ids, as_names = result.schedule.to_json(), result.schedule.to_json(result.grid)
+    for robot, segs in as_ids["robots"].items():
+        for by_id, by_name in zip(segs, as_names["robots"][robot]):
+            assert by_name["goals"] == [result.grid.waypoint_name(g) for g in by_id["goals"]]
+            assert {k: v for k, v in by_id.items() if k != "goals"} == {
+                k: v for k, v in by_name.items() if k != "goals"}

@@ -75,6 +75,6 @@ def test_stands_are_navigable_and_reach_their_goals(tmp_path: Path) -> None:
         for stop in route.stops:
             assert nav[stop.pixel]
             for g in stop.goals:
-                gr, gc = result.report["waypoints"][g]
+                gr, gc = result.report["waypoints"][result.grid.waypoint_name(g)]
                 r, c = stop.pixel
                 assert (gr - r) ** 2 + (gc - c) ** 2 <= robot.actuation_radius ** 2
