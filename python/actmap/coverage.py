@@ -13,8 +13,9 @@ id, robots in the given order, facts sorted; the same inputs give byte-identical
 The facts exist once, as the grid's integer arrays (``RobotFacts``, native): the text is
 rendered from them by the native writer (to a string, or straight to a file in blocks), a
 robot's grounded task is built from them without any text (:func:`robot_task`, equal to
-parsing and grounding the text), and the validator's model of the full problem answers
-membership from them (:class:`CoverageInit`) instead of holding millions of tuples.
+parsing and grounding the text; a :class:`CoverageTask`, which reads a plan of its operator
+ids as cell ids), and the validator's model of the full problem answers membership from them
+(:class:`CoverageInit`) instead of holding millions of tuples.
 """
 
 from __future__ import annotations
