@@ -92,8 +92,8 @@ def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
 
 
 def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan) -> Route:
-    """The route of ``robot`` (an :class:`actmap.RobotModel`) from its validated plan (its actions of a
-    :class:`~actmap.coverage_plan.CoveragePlan` on ``grid``; no other robot's)."""
+    """The route of ``robot`` (an :class:`actmap.RobotModel`) from its validated plan (its
+    actions of a :class:`~actmap.coverage_plan.CoveragePlan` on ``grid``; no other robot's)."""
     index = [k for k, r in enumerate(grid.robots) if r.name == robot.name]
     if not isinstance(plan, CoveragePlan) or plan.grid is not grid:
         raise InputError(f"routes: the plan of '{robot.name}' must be a CoveragePlan of this "

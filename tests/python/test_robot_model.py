@@ -14,10 +14,9 @@ import dataclasses
 import json
 from pathlib import Path
 
+import actmap
 import numpy as np
 import pytest
-
-import actmap
 from actmap import _core
 from actmap.scenario import ScenarioError, check_name, load_scenario, name_problem, pddl_name
 
