@@ -2,6 +2,7 @@
 target_sources(actmap_core PRIVATE
   task/strips_task.cpp
   task/task_builder.cpp
+  task/negated_facts.cpp
   pddl/sexpr.cpp
   pddl/pddl_parser.cpp
   pddl/grounder.cpp

@@ -8,5 +8,6 @@ actmap_add_test(test_planning
   landmark_orderings_test.cpp
   mutexes_test.cpp
   search_test.cpp
+  negated_facts_test.cpp
   hostile_input_test.cpp
   stop_test.cpp)

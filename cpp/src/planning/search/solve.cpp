@@ -3,6 +3,7 @@
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
 #include "actmap/planning/heuristics/goal_count_heuristic.hpp"
 #include "actmap/planning/heuristics/landmark_count_heuristic.hpp"
+#include "actmap/planning/task/negated_facts.hpp"
 #include "parallel_for.hpp"
 
 #include <algorithm>
@@ -124,6 +125,10 @@ Landmarks parse_landmarks(const std::string& name) {
 
 SearchResult solve(const StripsTask& task, const SolveOptions& options) {
     validate_limits(options.limits);
+    // The heuristics see negative conditions only through complementary facts (see
+    // negated_facts.hpp); the operators keep their ids, so the plan is one of `task`.
+    if (has_negative_conditions(task))
+        return solve(compile_negative_conditions(task), options);
     if (const char* limit = hit_before_start(options.limits)) {
         SearchResult result;
         result.status = SearchStatus::limit_reached;
