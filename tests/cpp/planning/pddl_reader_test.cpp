@@ -110,6 +110,27 @@ TEST(PddlReader, RefusesNumericConditions) {
               "<domain>:6:18: numeric conditions (>) not supported (STRIPS subset only)");
 }
 
+TEST(PddlReader, RefusesNonDeterministicEffects) {
+    // FOND domains (IPC 2008 FOND track, tireworld) look classical until their effects.
+    EXPECT_EQ(error_of(domain_with("   :effect (and (p ?x) (oneof (q ?x) (not (p ?x))))")),
+              "<domain>:6:24: non-deterministic effects (oneof) not supported (STRIPS subset "
+              "only)");
+}
+
+TEST(PddlReader, RefusesProbabilisticEffects) {
+    EXPECT_EQ(error_of(domain_with("   :effect (probabilistic 0.8 (q ?x))")),
+              "<domain>:6:12: probabilistic effects (probabilistic) not supported (STRIPS subset "
+              "only)");
+}
+
+TEST(PddlReader, OneofIsAnOrdinaryPredicateWhenDeclared) {
+    const std::string d = "(define (domain d) (:predicates (oneof ?x) (q ?x))\n"
+                          "  (:action a :parameters (?x) :precondition (oneof ?x) :effect (q ?x)))";
+    const std::string p = "(define (problem p) (:domain d) (:objects a)\n"
+                          "  (:init (oneof a)) (:goal (q a)))";
+    EXPECT_EQ(read_texts(d, p).num_operators(), 1);
+}
+
 TEST(PddlReader, RefusesDerivedPredicates) {
     const std::string d = "(define (domain d) (:predicates (p ?x) (q ?x))\n"
                           "  (:derived (q ?x) (p ?x)))";

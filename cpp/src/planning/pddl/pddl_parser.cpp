@@ -276,9 +276,14 @@ void Parser::refuse_construct(const SExpr& e, const std::string& h, bool in_effe
         {"preference", "preferences"},
         {"at", "timed literals (at)"},
         {"over", "durative conditions (over)"},
+        // FOND and PPDDL domains (IPC uncertainty tracks) reuse classical files with these.
+        {"oneof", "non-deterministic effects (oneof)"},
+        {"probabilistic", "probabilistic effects (probabilistic)"},
     };
     auto it = what.find(h);
-    if (it != what.end() && (h != "at" || !g_tables->predicates.count("at")))
+    // "at", "oneof" and "probabilistic" are also ordinary names a domain may give a predicate.
+    const bool may_be_predicate = h == "at" || h == "oneof" || h == "probabilistic";
+    if (it != what.end() && (!may_be_predicate || !g_tables->predicates.count(h)))
         fail(e, it->second + " not supported (STRIPS subset only)");
     (void)in_effect;
 }
