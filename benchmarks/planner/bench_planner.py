@@ -13,6 +13,10 @@ without it only actmap-plan runs.
 
     python benchmarks/planner/bench_planner.py [--per-domain 0] [--time-limit 60]
         [--coverage 20x20r2,40x40r3,50x50r4] [--no-fd] [--no-readme]
+
+``--held-out`` runs the held-out table instead (domains nobody here wrote, several with dead
+ends; benchmarks/planner/held-out, see held_out.py), into its own results-held-out.csv and
+README section.
 """
 
 from __future__ import annotations
@@ -288,7 +292,14 @@ def main() -> None:
     parser.add_argument("--no-readme", action="store_true")
     parser.add_argument("--from-csv", type=Path,
                         help="render the tables from a results.csv of an earlier run instead")
+    parser.add_argument("--held-out", action="store_true",
+                        help="the held-out domains (benchmarks/planner/held-out) instead")
     args = parser.parse_args()
+    if args.held_out:
+        from held_out import main as held_out_main
+
+        held_out_main(args.time_limit, not args.no_fd, not args.no_readme, sys.argv[1:])
+        return
     driver = None if args.no_fd or args.from_csv else fd_driver()
     # Without Fast Downward (not installed, or --no-fd), its committed results stay in
     # results.csv and in the tables (labelled), instead of being overwritten with blanks.

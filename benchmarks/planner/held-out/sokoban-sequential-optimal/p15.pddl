@@ -1,0 +1,447 @@
+;; 'from (Original 18)'
+;;
+;; ###########
+;; #  .  #   #
+;; # #.  @   #
+;; #  #..# #######
+;; ##  ## $$ $ $ #
+;;  ##           #
+;;   #############
+
+(define (problem p148-microban-sequential)
+  (:domain sokoban-sequential)
+  (:objects
+    dir-down - direction
+    dir-left - direction
+    dir-right - direction
+    dir-up - direction
+    player-01 - player
+    pos-01-01 - location
+    pos-01-02 - location
+    pos-01-03 - location
+    pos-01-04 - location
+    pos-01-05 - location
+    pos-01-06 - location
+    pos-01-07 - location
+    pos-02-01 - location
+    pos-02-02 - location
+    pos-02-03 - location
+    pos-02-04 - location
+    pos-02-05 - location
+    pos-02-06 - location
+    pos-02-07 - location
+    pos-03-01 - location
+    pos-03-02 - location
+    pos-03-03 - location
+    pos-03-04 - location
+    pos-03-05 - location
+    pos-03-06 - location
+    pos-03-07 - location
+    pos-04-01 - location
+    pos-04-02 - location
+    pos-04-03 - location
+    pos-04-04 - location
+    pos-04-05 - location
+    pos-04-06 - location
+    pos-04-07 - location
+    pos-05-01 - location
+    pos-05-02 - location
+    pos-05-03 - location
+    pos-05-04 - location
+    pos-05-05 - location
+    pos-05-06 - location
+    pos-05-07 - location
+    pos-06-01 - location
+    pos-06-02 - location
+    pos-06-03 - location
+    pos-06-04 - location
+    pos-06-05 - location
+    pos-06-06 - location
+    pos-06-07 - location
+    pos-07-01 - location
+    pos-07-02 - location
+    pos-07-03 - location
+    pos-07-04 - location
+    pos-07-05 - location
+    pos-07-06 - location
+    pos-07-07 - location
+    pos-08-01 - location
+    pos-08-02 - location
+    pos-08-03 - location
+    pos-08-04 - location
+    pos-08-05 - location
+    pos-08-06 - location
+    pos-08-07 - location
+    pos-09-01 - location
+    pos-09-02 - location
+    pos-09-03 - location
+    pos-09-04 - location
+    pos-09-05 - location
+    pos-09-06 - location
+    pos-09-07 - location
+    pos-10-01 - location
+    pos-10-02 - location
+    pos-10-03 - location
+    pos-10-04 - location
+    pos-10-05 - location
+    pos-10-06 - location
+    pos-10-07 - location
+    pos-11-01 - location
+    pos-11-02 - location
+    pos-11-03 - location
+    pos-11-04 - location
+    pos-11-05 - location
+    pos-11-06 - location
+    pos-11-07 - location
+    pos-12-01 - location
+    pos-12-02 - location
+    pos-12-03 - location
+    pos-12-04 - location
+    pos-12-05 - location
+    pos-12-06 - location
+    pos-12-07 - location
+    pos-13-01 - location
+    pos-13-02 - location
+    pos-13-03 - location
+    pos-13-04 - location
+    pos-13-05 - location
+    pos-13-06 - location
+    pos-13-07 - location
+    pos-14-01 - location
+    pos-14-02 - location
+    pos-14-03 - location
+    pos-14-04 - location
+    pos-14-05 - location
+    pos-14-06 - location
+    pos-14-07 - location
+    pos-15-01 - location
+    pos-15-02 - location
+    pos-15-03 - location
+    pos-15-04 - location
+    pos-15-05 - location
+    pos-15-06 - location
+    pos-15-07 - location
+    stone-01 - stone
+    stone-02 - stone
+    stone-03 - stone
+    stone-04 - stone
+  )
+  (:init
+    (IS-GOAL pos-04-02)
+    (IS-GOAL pos-04-03)
+    (IS-GOAL pos-05-04)
+    (IS-GOAL pos-06-04)
+    (IS-NONGOAL pos-01-01)
+    (IS-NONGOAL pos-01-02)
+    (IS-NONGOAL pos-01-03)
+    (IS-NONGOAL pos-01-04)
+    (IS-NONGOAL pos-01-05)
+    (IS-NONGOAL pos-01-06)
+    (IS-NONGOAL pos-01-07)
+    (IS-NONGOAL pos-02-01)
+    (IS-NONGOAL pos-02-02)
+    (IS-NONGOAL pos-02-03)
+    (IS-NONGOAL pos-02-04)
+    (IS-NONGOAL pos-02-05)
+    (IS-NONGOAL pos-02-06)
+    (IS-NONGOAL pos-02-07)
+    (IS-NONGOAL pos-03-01)
+    (IS-NONGOAL pos-03-02)
+    (IS-NONGOAL pos-03-03)
+    (IS-NONGOAL pos-03-04)
+    (IS-NONGOAL pos-03-05)
+    (IS-NONGOAL pos-03-06)
+    (IS-NONGOAL pos-03-07)
+    (IS-NONGOAL pos-04-01)
+    (IS-NONGOAL pos-04-04)
+    (IS-NONGOAL pos-04-05)
+    (IS-NONGOAL pos-04-06)
+    (IS-NONGOAL pos-04-07)
+    (IS-NONGOAL pos-05-01)
+    (IS-NONGOAL pos-05-02)
+    (IS-NONGOAL pos-05-03)
+    (IS-NONGOAL pos-05-05)
+    (IS-NONGOAL pos-05-06)
+    (IS-NONGOAL pos-05-07)
+    (IS-NONGOAL pos-06-01)
+    (IS-NONGOAL pos-06-02)
+    (IS-NONGOAL pos-06-03)
+    (IS-NONGOAL pos-06-05)
+    (IS-NONGOAL pos-06-06)
+    (IS-NONGOAL pos-06-07)
+    (IS-NONGOAL pos-07-01)
+    (IS-NONGOAL pos-07-02)
+    (IS-NONGOAL pos-07-03)
+    (IS-NONGOAL pos-07-04)
+    (IS-NONGOAL pos-07-05)
+    (IS-NONGOAL pos-07-06)
+    (IS-NONGOAL pos-07-07)
+    (IS-NONGOAL pos-08-01)
+    (IS-NONGOAL pos-08-02)
+    (IS-NONGOAL pos-08-03)
+    (IS-NONGOAL pos-08-04)
+    (IS-NONGOAL pos-08-05)
+    (IS-NONGOAL pos-08-06)
+    (IS-NONGOAL pos-08-07)
+    (IS-NONGOAL pos-09-01)
+    (IS-NONGOAL pos-09-02)
+    (IS-NONGOAL pos-09-03)
+    (IS-NONGOAL pos-09-04)
+    (IS-NONGOAL pos-09-05)
+    (IS-NONGOAL pos-09-06)
+    (IS-NONGOAL pos-09-07)
+    (IS-NONGOAL pos-10-01)
+    (IS-NONGOAL pos-10-02)
+    (IS-NONGOAL pos-10-03)
+    (IS-NONGOAL pos-10-04)
+    (IS-NONGOAL pos-10-05)
+    (IS-NONGOAL pos-10-06)
+    (IS-NONGOAL pos-10-07)
+    (IS-NONGOAL pos-11-01)
+    (IS-NONGOAL pos-11-02)
+    (IS-NONGOAL pos-11-03)
+    (IS-NONGOAL pos-11-04)
+    (IS-NONGOAL pos-11-05)
+    (IS-NONGOAL pos-11-06)
+    (IS-NONGOAL pos-11-07)
+    (IS-NONGOAL pos-12-01)
+    (IS-NONGOAL pos-12-02)
+    (IS-NONGOAL pos-12-03)
+    (IS-NONGOAL pos-12-04)
+    (IS-NONGOAL pos-12-05)
+    (IS-NONGOAL pos-12-06)
+    (IS-NONGOAL pos-12-07)
+    (IS-NONGOAL pos-13-01)
+    (IS-NONGOAL pos-13-02)
+    (IS-NONGOAL pos-13-03)
+    (IS-NONGOAL pos-13-04)
+    (IS-NONGOAL pos-13-05)
+    (IS-NONGOAL pos-13-06)
+    (IS-NONGOAL pos-13-07)
+    (IS-NONGOAL pos-14-01)
+    (IS-NONGOAL pos-14-02)
+    (IS-NONGOAL pos-14-03)
+    (IS-NONGOAL pos-14-04)
+    (IS-NONGOAL pos-14-05)
+    (IS-NONGOAL pos-14-06)
+    (IS-NONGOAL pos-14-07)
+    (IS-NONGOAL pos-15-01)
+    (IS-NONGOAL pos-15-02)
+    (IS-NONGOAL pos-15-03)
+    (IS-NONGOAL pos-15-04)
+    (IS-NONGOAL pos-15-05)
+    (IS-NONGOAL pos-15-06)
+    (IS-NONGOAL pos-15-07)
+    (MOVE-DIR pos-01-06 pos-01-07 dir-down)
+    (MOVE-DIR pos-01-07 pos-01-06 dir-up)
+    (MOVE-DIR pos-01-07 pos-02-07 dir-right)
+    (MOVE-DIR pos-02-02 pos-02-03 dir-down)
+    (MOVE-DIR pos-02-02 pos-03-02 dir-right)
+    (MOVE-DIR pos-02-03 pos-02-02 dir-up)
+    (MOVE-DIR pos-02-03 pos-02-04 dir-down)
+    (MOVE-DIR pos-02-04 pos-02-03 dir-up)
+    (MOVE-DIR pos-02-04 pos-03-04 dir-right)
+    (MOVE-DIR pos-02-07 pos-01-07 dir-left)
+    (MOVE-DIR pos-03-02 pos-02-02 dir-left)
+    (MOVE-DIR pos-03-02 pos-04-02 dir-right)
+    (MOVE-DIR pos-03-04 pos-02-04 dir-left)
+    (MOVE-DIR pos-03-04 pos-03-05 dir-down)
+    (MOVE-DIR pos-03-05 pos-03-04 dir-up)
+    (MOVE-DIR pos-03-05 pos-04-05 dir-right)
+    (MOVE-DIR pos-04-02 pos-03-02 dir-left)
+    (MOVE-DIR pos-04-02 pos-04-03 dir-down)
+    (MOVE-DIR pos-04-02 pos-05-02 dir-right)
+    (MOVE-DIR pos-04-03 pos-04-02 dir-up)
+    (MOVE-DIR pos-04-03 pos-05-03 dir-right)
+    (MOVE-DIR pos-04-05 pos-03-05 dir-left)
+    (MOVE-DIR pos-04-05 pos-04-06 dir-down)
+    (MOVE-DIR pos-04-06 pos-04-05 dir-up)
+    (MOVE-DIR pos-04-06 pos-05-06 dir-right)
+    (MOVE-DIR pos-05-02 pos-04-02 dir-left)
+    (MOVE-DIR pos-05-02 pos-05-03 dir-down)
+    (MOVE-DIR pos-05-02 pos-06-02 dir-right)
+    (MOVE-DIR pos-05-03 pos-04-03 dir-left)
+    (MOVE-DIR pos-05-03 pos-05-02 dir-up)
+    (MOVE-DIR pos-05-03 pos-05-04 dir-down)
+    (MOVE-DIR pos-05-03 pos-06-03 dir-right)
+    (MOVE-DIR pos-05-04 pos-05-03 dir-up)
+    (MOVE-DIR pos-05-04 pos-06-04 dir-right)
+    (MOVE-DIR pos-05-06 pos-04-06 dir-left)
+    (MOVE-DIR pos-05-06 pos-06-06 dir-right)
+    (MOVE-DIR pos-06-02 pos-05-02 dir-left)
+    (MOVE-DIR pos-06-02 pos-06-03 dir-down)
+    (MOVE-DIR pos-06-03 pos-05-03 dir-left)
+    (MOVE-DIR pos-06-03 pos-06-02 dir-up)
+    (MOVE-DIR pos-06-03 pos-06-04 dir-down)
+    (MOVE-DIR pos-06-03 pos-07-03 dir-right)
+    (MOVE-DIR pos-06-04 pos-05-04 dir-left)
+    (MOVE-DIR pos-06-04 pos-06-03 dir-up)
+    (MOVE-DIR pos-06-06 pos-05-06 dir-left)
+    (MOVE-DIR pos-06-06 pos-07-06 dir-right)
+    (MOVE-DIR pos-07-03 pos-06-03 dir-left)
+    (MOVE-DIR pos-07-03 pos-08-03 dir-right)
+    (MOVE-DIR pos-07-05 pos-07-06 dir-down)
+    (MOVE-DIR pos-07-05 pos-08-05 dir-right)
+    (MOVE-DIR pos-07-06 pos-06-06 dir-left)
+    (MOVE-DIR pos-07-06 pos-07-05 dir-up)
+    (MOVE-DIR pos-07-06 pos-08-06 dir-right)
+    (MOVE-DIR pos-08-02 pos-08-03 dir-down)
+    (MOVE-DIR pos-08-02 pos-09-02 dir-right)
+    (MOVE-DIR pos-08-03 pos-07-03 dir-left)
+    (MOVE-DIR pos-08-03 pos-08-02 dir-up)
+    (MOVE-DIR pos-08-03 pos-08-04 dir-down)
+    (MOVE-DIR pos-08-03 pos-09-03 dir-right)
+    (MOVE-DIR pos-08-04 pos-08-03 dir-up)
+    (MOVE-DIR pos-08-04 pos-08-05 dir-down)
+    (MOVE-DIR pos-08-05 pos-07-05 dir-left)
+    (MOVE-DIR pos-08-05 pos-08-04 dir-up)
+    (MOVE-DIR pos-08-05 pos-08-06 dir-down)
+    (MOVE-DIR pos-08-05 pos-09-05 dir-right)
+    (MOVE-DIR pos-08-06 pos-07-06 dir-left)
+    (MOVE-DIR pos-08-06 pos-08-05 dir-up)
+    (MOVE-DIR pos-08-06 pos-09-06 dir-right)
+    (MOVE-DIR pos-09-02 pos-08-02 dir-left)
+    (MOVE-DIR pos-09-02 pos-09-03 dir-down)
+    (MOVE-DIR pos-09-02 pos-10-02 dir-right)
+    (MOVE-DIR pos-09-03 pos-08-03 dir-left)
+    (MOVE-DIR pos-09-03 pos-09-02 dir-up)
+    (MOVE-DIR pos-09-03 pos-10-03 dir-right)
+    (MOVE-DIR pos-09-05 pos-08-05 dir-left)
+    (MOVE-DIR pos-09-05 pos-09-06 dir-down)
+    (MOVE-DIR pos-09-05 pos-10-05 dir-right)
+    (MOVE-DIR pos-09-06 pos-08-06 dir-left)
+    (MOVE-DIR pos-09-06 pos-09-05 dir-up)
+    (MOVE-DIR pos-09-06 pos-10-06 dir-right)
+    (MOVE-DIR pos-10-02 pos-09-02 dir-left)
+    (MOVE-DIR pos-10-02 pos-10-03 dir-down)
+    (MOVE-DIR pos-10-03 pos-09-03 dir-left)
+    (MOVE-DIR pos-10-03 pos-10-02 dir-up)
+    (MOVE-DIR pos-10-05 pos-09-05 dir-left)
+    (MOVE-DIR pos-10-05 pos-10-06 dir-down)
+    (MOVE-DIR pos-10-05 pos-11-05 dir-right)
+    (MOVE-DIR pos-10-06 pos-09-06 dir-left)
+    (MOVE-DIR pos-10-06 pos-10-05 dir-up)
+    (MOVE-DIR pos-10-06 pos-11-06 dir-right)
+    (MOVE-DIR pos-11-05 pos-10-05 dir-left)
+    (MOVE-DIR pos-11-05 pos-11-06 dir-down)
+    (MOVE-DIR pos-11-05 pos-12-05 dir-right)
+    (MOVE-DIR pos-11-06 pos-10-06 dir-left)
+    (MOVE-DIR pos-11-06 pos-11-05 dir-up)
+    (MOVE-DIR pos-11-06 pos-12-06 dir-right)
+    (MOVE-DIR pos-12-01 pos-12-02 dir-down)
+    (MOVE-DIR pos-12-01 pos-13-01 dir-right)
+    (MOVE-DIR pos-12-02 pos-12-01 dir-up)
+    (MOVE-DIR pos-12-02 pos-12-03 dir-down)
+    (MOVE-DIR pos-12-02 pos-13-02 dir-right)
+    (MOVE-DIR pos-12-03 pos-12-02 dir-up)
+    (MOVE-DIR pos-12-03 pos-13-03 dir-right)
+    (MOVE-DIR pos-12-05 pos-11-05 dir-left)
+    (MOVE-DIR pos-12-05 pos-12-06 dir-down)
+    (MOVE-DIR pos-12-05 pos-13-05 dir-right)
+    (MOVE-DIR pos-12-06 pos-11-06 dir-left)
+    (MOVE-DIR pos-12-06 pos-12-05 dir-up)
+    (MOVE-DIR pos-12-06 pos-13-06 dir-right)
+    (MOVE-DIR pos-13-01 pos-12-01 dir-left)
+    (MOVE-DIR pos-13-01 pos-13-02 dir-down)
+    (MOVE-DIR pos-13-01 pos-14-01 dir-right)
+    (MOVE-DIR pos-13-02 pos-12-02 dir-left)
+    (MOVE-DIR pos-13-02 pos-13-01 dir-up)
+    (MOVE-DIR pos-13-02 pos-13-03 dir-down)
+    (MOVE-DIR pos-13-02 pos-14-02 dir-right)
+    (MOVE-DIR pos-13-03 pos-12-03 dir-left)
+    (MOVE-DIR pos-13-03 pos-13-02 dir-up)
+    (MOVE-DIR pos-13-03 pos-14-03 dir-right)
+    (MOVE-DIR pos-13-05 pos-12-05 dir-left)
+    (MOVE-DIR pos-13-05 pos-13-06 dir-down)
+    (MOVE-DIR pos-13-05 pos-14-05 dir-right)
+    (MOVE-DIR pos-13-06 pos-12-06 dir-left)
+    (MOVE-DIR pos-13-06 pos-13-05 dir-up)
+    (MOVE-DIR pos-13-06 pos-14-06 dir-right)
+    (MOVE-DIR pos-14-01 pos-13-01 dir-left)
+    (MOVE-DIR pos-14-01 pos-14-02 dir-down)
+    (MOVE-DIR pos-14-01 pos-15-01 dir-right)
+    (MOVE-DIR pos-14-02 pos-13-02 dir-left)
+    (MOVE-DIR pos-14-02 pos-14-01 dir-up)
+    (MOVE-DIR pos-14-02 pos-14-03 dir-down)
+    (MOVE-DIR pos-14-02 pos-15-02 dir-right)
+    (MOVE-DIR pos-14-03 pos-13-03 dir-left)
+    (MOVE-DIR pos-14-03 pos-14-02 dir-up)
+    (MOVE-DIR pos-14-03 pos-15-03 dir-right)
+    (MOVE-DIR pos-14-05 pos-13-05 dir-left)
+    (MOVE-DIR pos-14-05 pos-14-06 dir-down)
+    (MOVE-DIR pos-14-06 pos-13-06 dir-left)
+    (MOVE-DIR pos-14-06 pos-14-05 dir-up)
+    (MOVE-DIR pos-15-01 pos-14-01 dir-left)
+    (MOVE-DIR pos-15-01 pos-15-02 dir-down)
+    (MOVE-DIR pos-15-02 pos-14-02 dir-left)
+    (MOVE-DIR pos-15-02 pos-15-01 dir-up)
+    (MOVE-DIR pos-15-02 pos-15-03 dir-down)
+    (MOVE-DIR pos-15-03 pos-14-03 dir-left)
+    (MOVE-DIR pos-15-03 pos-15-02 dir-up)
+    (at player-01 pos-07-03)
+    (at stone-01 pos-08-05)
+    (at stone-02 pos-09-05)
+    (at stone-03 pos-11-05)
+    (at stone-04 pos-13-05)
+    (clear pos-01-06)
+    (clear pos-01-07)
+    (clear pos-02-02)
+    (clear pos-02-03)
+    (clear pos-02-04)
+    (clear pos-02-07)
+    (clear pos-03-02)
+    (clear pos-03-04)
+    (clear pos-03-05)
+    (clear pos-04-02)
+    (clear pos-04-03)
+    (clear pos-04-05)
+    (clear pos-04-06)
+    (clear pos-05-02)
+    (clear pos-05-03)
+    (clear pos-05-04)
+    (clear pos-05-06)
+    (clear pos-06-02)
+    (clear pos-06-03)
+    (clear pos-06-04)
+    (clear pos-06-06)
+    (clear pos-07-05)
+    (clear pos-07-06)
+    (clear pos-08-02)
+    (clear pos-08-03)
+    (clear pos-08-04)
+    (clear pos-08-06)
+    (clear pos-09-02)
+    (clear pos-09-03)
+    (clear pos-09-06)
+    (clear pos-10-02)
+    (clear pos-10-03)
+    (clear pos-10-05)
+    (clear pos-10-06)
+    (clear pos-11-06)
+    (clear pos-12-01)
+    (clear pos-12-02)
+    (clear pos-12-03)
+    (clear pos-12-05)
+    (clear pos-12-06)
+    (clear pos-13-01)
+    (clear pos-13-02)
+    (clear pos-13-03)
+    (clear pos-13-06)
+    (clear pos-14-01)
+    (clear pos-14-02)
+    (clear pos-14-03)
+    (clear pos-14-05)
+    (clear pos-14-06)
+    (clear pos-15-01)
+    (clear pos-15-02)
+    (clear pos-15-03)
+    (= (total-cost) 0)
+  )
+  (:goal (and
+    (at-goal stone-01)
+    (at-goal stone-02)
+    (at-goal stone-03)
+    (at-goal stone-04)
+  ))
+  (:metric minimize (total-cost))
+)
