@@ -86,6 +86,47 @@ def run_ours(domain: Path, problem: Path, time_limit: float) -> Ours:
                 proc.returncode, error)
 
 
+def _top_level_blocks(text: str) -> list[tuple[int, int]]:
+    """(start, end) of each list directly inside the outer ``(define ...)``, comments skipped."""
+    blocks, depth, start, i = [], 0, 0, 0
+    while i < len(text):
+        c = text[i]
+        if c == ";":
+            i = text.find("\n", i)
+            if i < 0:
+                break
+        elif c == "(":
+            depth += 1
+            if depth == 2:
+                start = i
+        elif c == ")":
+            if depth == 2:
+                blocks.append((start, i + 1))
+            depth -= 1
+        i += 1
+    return blocks
+
+
+def init_before_goal(problem: Path, tmp: Path) -> Path:
+    """The problem with its ``:init`` block moved before ``:goal`` when it comes after it
+    (pddlgym writes them so; Fast Downward's translator accepts only the order of the PDDL
+    grammar, actmap-plan either): a copy in `tmp`, or `problem` itself when already in order."""
+    text = problem.read_text()
+    blocks = _top_level_blocks(text)
+    heads = [text[a + 1:b].split(None, 1)[0].lower() if text[a + 1:b].split() else ""
+             for a, b in blocks]
+    if ":goal" not in heads or ":init" not in heads:
+        return problem
+    g, i = heads.index(":goal"), heads.index(":init")
+    if i < g:
+        return problem
+    (ga, gb), (ia, ib) = blocks[g], blocks[i]
+    swapped = text[:ga] + text[ia:ib] + text[gb:ia] + text[ga:gb] + text[ib:]
+    out = tmp / problem.name
+    out.write_text(swapped)
+    return out
+
+
 def write_csv(rows: list[tuple[str, Ours, Run | None]]) -> None:
     with RESULTS_CSV.open("w", newline="") as out:
         w = csv.writer(out)
@@ -153,13 +194,22 @@ def main(time_limit: float, use_fd: bool, readme: bool, argv: list[str]) -> None
     kept = committed_fd(RESULTS_CSV) if driver is None else {}
     rows: list[tuple[str, Ours, Run | None]] = []
     csv_rows: list[tuple[str, Ours, Run | None]] = []
+    fd_input = tempfile.TemporaryDirectory()
+    swapped = 0
     for name, domain, problem in held_out_cases():
         ours = run_ours(domain, problem, time_limit)
-        fd = run_fd(driver, domain, problem, time_limit) if driver else kept.get(name)
+        fd = None
+        if driver:
+            fd_problem = init_before_goal(problem, Path(fd_input.name))
+            swapped += fd_problem != problem
+            fd = run_fd(driver, domain, fd_problem, time_limit)
+        else:
+            fd = kept.get(name)
         csv_rows.append((name, ours, fd))
         rows.append((name, ours, fd if driver else within(fd, time_limit)))
         print(name, ours.status, f"{ours.run.wall:.2f}", ours.run.length, ours.valid,
               fd and (fd.solved, f"{fd.wall:.2f}", fd.length), flush=True)
+    fd_input.cleanup()
     write_csv(csv_rows)
     with_fd = driver is not None or bool(kept)
     invalid = [n for n, o, _ in rows if o.valid is False]
@@ -174,7 +224,11 @@ def main(time_limit: float, use_fd: bool, readme: bool, argv: list[str]) -> None
         "benchmarks/planner/held-out/SOURCES.md; per task: "
         "benchmarks/planner/results-held-out.csv. Valid = our plans accepted by "
         "actmap.validation (the repository's independent validator). Length ratio = ours / "
-        "FD's per task solved by both, geometric mean per domain."
+        "FD's per task solved by both, geometric mean per domain. Problems that list "
+        "`:goal` before `:init` (pddlgym's) are given to Fast Downward with the two blocks "
+        "swapped, the order its translator requires"
+        + (f" ({swapped} problems here)" if driver else "") + "; actmap-plan reads them as "
+        "they are."
         + (" Fast Downward did not run here: its columns are its rows committed in "
            "results-held-out.csv from an earlier run." if kept else ""),
         "Command: `python benchmarks/planner/bench_planner.py " + " ".join(argv) + "`",
