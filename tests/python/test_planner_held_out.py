@@ -3,6 +3,10 @@ errors for domains outside the STRIPS fragment (FOND, probabilistic), as held-ou
 
 from __future__ import annotations
 
+import importlib
+import sys
+from pathlib import Path
+
 import pytest
 from actmap import PddlError
 from actmap.planning import Task, solve
@@ -70,3 +74,52 @@ def test_outside_the_fragment_is_one_line_naming_the_feature(effect: str, featur
     assert "\n" not in message
     assert message.startswith("<domain>:3:")
     assert f"{feature} not supported" in message
+
+
+def _held_out():
+    """benchmarks/planner/held_out.py as a module (it imports bench_planner beside it)."""
+    root = FIXTURES.parents[1]
+    for folder in (root / "benchmarks", root / "benchmarks" / "planner"):
+        if str(folder) not in sys.path:
+            sys.path.insert(0, str(folder))
+    return importlib.import_module("held_out")
+
+
+def test_held_out_fd_input_puts_init_before_goal(tmp_path: Path) -> None:
+    """pddlgym writes :goal before :init, which Fast Downward's translator refuses; the copy it
+    is given swaps the two blocks and nothing else (comments with parentheses included)."""
+    held_out = _held_out()
+    problem = tmp_path / "p.pddl"
+    problem.write_text("(define (problem p) (:domain d) ; a comment (with parentheses\n"
+                       "  (:objects a b)\n  (:goal (and (q a)))\n  (:init (p a) (p b)))\n")
+    out_dir = tmp_path / "fd"
+    out_dir.mkdir()
+    swapped = held_out.init_before_goal(problem, out_dir)
+    assert swapped != problem
+    text = swapped.read_text()
+    assert text.index("(:init") < text.index("(:goal")
+    assert sorted(text) == sorted(problem.read_text())
+    assert held_out.init_before_goal(swapped, tmp_path) == swapped  # already in order: as is
+
+
+def test_held_out_csv_keeps_fd_rows_and_lists_outside_domains(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    held_out = _held_out()
+    run = held_out.Run
+    rows = [
+        ("snake/p01", held_out.Ours(run(True, 0.05, 25, 192), True, 0), run(True, 0.4, 24, 20)),
+        ("snake/p02", held_out.Ours(run(False, 20.0, None, 9), None, 11), run(True, 1.5, 54, 9)),
+        ("river/problem1", held_out.Ours(run(False, 0.01, None, None), None, 2,
+                                         "x.pddl:20:19: probabilistic effects"), None),
+    ]
+    monkeypatch.setattr(held_out, "RESULTS_CSV", tmp_path / "results-held-out.csv")
+    held_out.write_csv(rows)
+    kept = held_out.committed_fd(tmp_path / "results-held-out.csv")
+    assert kept == {"snake/p01": run(True, 0.4, 24, 20), "snake/p02": run(True, 1.5, 54, 9)}
+    lines = held_out.table(rows, with_fd=True)
+    snake = next(line for line in lines if line.startswith("| snake |"))
+    # 2 tasks, 1 solved by us (valid), 2 by FD, 1 only by FD, none only by us; length 25 / 24.
+    assert snake.split(" | ")[1:7] == ["2", "1", "1", "2", "1", "0"]
+    assert "1.042" in snake
+    assert any(line.startswith("| river | `x.pddl:20:19: probabilistic effects`")
+               for line in lines)
