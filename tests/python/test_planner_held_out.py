@@ -123,3 +123,15 @@ def test_held_out_csv_keeps_fd_rows_and_lists_outside_domains(
     assert "1.042" in snake
     assert any(line.startswith("| river | `x.pddl:20:19: probabilistic effects`")
                for line in lines)
+
+
+@pytest.mark.parametrize(("effect", "feature"), [
+    ("(oneof (q) (not (p)))", "non-deterministic effect 'oneof'"),
+    ("(and (q) (probabilistic 0.5 (not (p))))", "probabilistic effect 'probabilistic'"),
+])
+def test_validator_names_the_feature_outside_the_fragment(effect: str, feature: str) -> None:
+    """The independent validator refuses the same held-out domains naming the construct (it
+    used to call 'oneof' an unknown predicate)."""
+    with pytest.raises(PddlError) as info:
+        validate(DOMAIN.format(effect=effect), PROBLEM, ["(a)"])
+    assert "\n" not in str(info.value) and f"unsupported construct: {feature}" in str(info.value)

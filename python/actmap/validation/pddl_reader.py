@@ -55,6 +55,8 @@ _UNSUPPORTED_EFFECTS = {
     "assign": "numeric effect 'assign'",
     "scale-up": "numeric effect 'scale-up'",
     "scale-down": "numeric effect 'scale-down'",
+    "oneof": "non-deterministic effect 'oneof'",
+    "probabilistic": "probabilistic effect 'probabilistic'",
 }
 _UNSUPPORTED_SECTIONS = {
     ":durative-action": "durative action ':durative-action'",
