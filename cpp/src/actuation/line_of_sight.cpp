@@ -1,7 +1,15 @@
 #include "actmap/actuation/line_of_sight.hpp"
 
+#include "actmap/actuation/morphology.hpp"
+#include "actmap/errors.hpp"
+#include "quadrant_min_filter.hpp"
+#include "visibility_sweep.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cstdint>
+#include <limits>
+#include <string>
 
 namespace actmap::actuation {
 
@@ -54,6 +62,302 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
         }
     }
     return true;
+}
+
+namespace {
+
+// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop (short stretches
+// once the sweep hands over only the rim, so inlined rather than dispatched to an AVX2 clone).
+inline std::uint32_t span_min(const std::uint32_t* __restrict line, int lo, int hi) {
+    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
+    for (int i = lo; i <= hi; ++i) {
+        best = std::min(best, line[i]);
+    }
+    return best;
+}
+
+// True when at most one pixel has distance 0 and every pixel with distance d >= 1 has an
+// 8-neighbour with distance d - 1: a BFS distance (4- or 8-connected) from one start, as
+// every actuation map has.
+bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, int cols) {
+    int zeros = 0;
+    for (int r = 0; r < rows; ++r) {
+        const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+        for (int c = 0; c < cols; ++c) {
+            if (d[c] <= 0) {
+                zeros += d[c] == 0 ? 1 : 0;
+                continue;
+            }
+            bool lower = false;
+            for (int dr = -1; dr <= 1 && !lower; ++dr) {
+                if (r + dr < 0 || r + dr >= rows) {
+                    continue;
+                }
+                const std::int32_t* n = d + static_cast<std::ptrdiff_t>(dr) * cols;
+                for (int dc = -1; dc <= 1; ++dc) {
+                    if (c + dc >= 0 && c + dc < cols && n[c + dc] == d[c] - 1) {
+                        lower = true;
+                        break;
+                    }
+                }
+            }
+            if (!lower) {
+                return false;
+            }
+        }
+    }
+    return zeros <= 1;
+}
+
+} // namespace
+
+// Eq. 8 under line of sight: out(q) = min{distance(p) : p in L, |p - q| <= a, p sees q}, -1
+// when none. A min-filter over keys that carry the pixel attaining the minimum (see the
+// packing below) gives, per q and per closed quarter-plane k of q's disk (up-left, up-right,
+// down-left, down-right: quadrant_min_filter.hpp), the minimum m_k without the visibility
+// condition, a lower bound on what q sees there, and a pixel p_k attaining it. The disk's own
+// minimum is the least m_k.
+// Settled without a sweep (each exact):
+// - no key: nothing of L lies within a, so nothing is seen either;
+// - q an obstacle: q's own square meets every segment from q, nothing sees it;
+// - the disk's p* sees q (no obstacle in their bounding box, by (Box); else one exact walk
+//   along the segment, VisibilitySweep::sees): p* attains the bound. This settles ~95 % of
+//   the pixels of the benchmark's building map at a = 25.
+// For the others, the quadrants in the order of m_k: a quadrant whose p_k sees q is exact
+// (m_k is attained and nothing in it is lower), and then no later quadrant (m >= m_k) can do
+// better; each quadrant before it hides its p_k and is swept alone (visibility_sweep.hpp, its
+// two half-quarters), in that order, unless the best found so far already meets its m_k, and
+// each sweep stops as soon as it reaches its m_k. Why quadrants: behind a wall usually only
+// the quadrants facing the wall hide their minimum, and the viewer's own room (the others,
+// the widest open part of the disk, whose sweep used to cost most) is settled by one test.
+//
+// (Rim) Only the rim of what q sees needs scanning, when the distances are a BFS from one
+// start (checked: without_local_minima). Let E be the set the sweeps would hand over for the
+// whole disk (every seen pixel within a, plus obstacle pixels), so S = E minus obstacles,
+// intersected with L, is the set the minimum runs over, t its minimum, attained at p, and b
+// the result returned. b >= t (only seen pixels are scanned); suppose b > t. Then p lies in
+// no exact quadrant (its m_k <= t would have been returned), nor in one skipped or stopped
+// (its m_k <= t, and b <= m_k), so every quadrant holding p was swept whole. If t = 0, p is
+// the start, the only 0, so it is p_k of its quadrant and was tested and found hidden, a
+// contradiction. If t >= 1, p has an 8-neighbour p' with distance t - 1 (a BFS, 4- or
+// 8-connected, has one: checked for every pixel), so p' is in L, hence free (checked on
+// entry), and not in S (it would beat p), hence not in E (the pixels of E outside S are
+// obstacles or not in L): p has an 8-neighbour outside E. A half-quarter swept in rim_only
+// mode hands over each of its pixels with a neighbour outside E, except that a neighbour
+// across its v = 0 axis counts as inside; such a neighbour exists only for p on the axis,
+// which then lies in the quadrant on the other side as well, swept whole too, whose sweep
+// hands p over (VisibilitySweep::sweep). So p was handed over and b <= t, a contradiction.
+// A sweep scans O(lines x stretches) pixels instead of O(a^2).
+//
+// Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
+// most), plus per swept quadrant O(a) lines of interval work times the blocked intervals per
+// line (few: one per wall or pillar in view), so O(pixels * a) with a bound on the obstacles
+// in view, O(pixels * a^2) at worst (noise). The share of swept pixels, a band behind each
+// wall as wide as a, grows with a on a building map, so the measured time grows faster than
+// a there (benchmarks/README.md).
+std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
+                                                   const std::vector<std::int32_t>& distance,
+                                                   int radius, bool wide_keys) {
+    if (radius < 0) {
+        throw RobotError("actuation radius must be >= 0, got " + std::to_string(radius));
+    }
+    if (distance.size() != map.size()) {
+        throw MapError("line of sight: " + std::to_string(distance.size()) +
+                       " distances for a " + std::to_string(map.rows) + " x " +
+                       std::to_string(map.cols) + " map");
+    }
+    const int rows = map.rows;
+    const int cols = map.cols;
+    const std::size_t size = map.size();
+    // L lies in C_free: an obstacle with a distance would be scanned as a seer (a sweep hands
+    // over obstacle pixels and relies on their -1).
+    for (std::size_t i = 0; i < size; ++i) {
+        if (distance[i] >= 0 && map.data[i] != 0) {
+            throw MapError("line of sight: obstacle pixel (" + std::to_string(i / cols) + ", " +
+                           std::to_string(i % cols) + ") has distance " +
+                           std::to_string(distance[i]) + " (only pixels of L may)");
+        }
+    }
+    constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max(); // -1 as unsigned
+    // The keys carry the seer's position: in full (64-bit keys), or, when the distances leave
+    // room, as (row mod m, col mod m) with m >= 2a + 1 a power of two (32-bit keys, the filter
+    // twice as fast): the seer lies within a of q, so q pins the residues down to one pixel.
+    const int R = std::min(radius, rows + cols);
+    int shift = 0;
+    while ((1 << shift) < 2 * R + 1 && shift < 16) {
+        ++shift;
+    }
+    const std::int32_t max_distance = *std::max_element(distance.begin(), distance.end());
+    const bool packed = !wide_keys && (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
+                        static_cast<std::int64_t>(max_distance) < (1LL << (31 - 2 * shift));
+    const int m = 1 << shift;
+    // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
+    // attaining it; the disk's own minimum is the least of the four.
+    std::array<std::vector<std::int32_t>, 4> quad32;
+    std::array<std::vector<std::int64_t>, 4> quad64;
+    if (packed) {
+        std::vector<std::int32_t> keys(size);
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::size_t i = static_cast<std::size_t>(r) * cols + c;
+                keys[i] = distance[i] >= 0 ? (distance[i] << (2 * shift)) |
+                                                 ((r & (m - 1)) << shift) | (c & (m - 1))
+                                           : -1;
+            }
+        }
+        quad32 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
+    } else {
+        std::vector<std::int64_t> keys(size);
+        for (std::size_t i = 0; i < size; ++i) {
+            keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
+                                             static_cast<std::int64_t>(i)
+                                       : -1;
+        }
+        quad64 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
+    }
+    // Quadrant k's key at q, widened (both forms order as (distance, pixel)); -1 when empty.
+    auto key_of = [&](int k, std::size_t q) -> std::int64_t {
+        return packed ? static_cast<std::int64_t>(quad32[k][q]) : quad64[k][q];
+    };
+    // A key of q's disk -> (value, seer row, seer col).
+    auto decode = [&](std::int64_t key, int r, int c) -> std::array<std::int32_t, 3> {
+        if (packed) {
+            const int tr = static_cast<int>(key >> shift) & (m - 1);
+            const int tc = static_cast<int>(key) & (m - 1);
+            // m is a power of two: & (m - 1) is the residue, negative differences included.
+            return {static_cast<std::int32_t>(key >> (2 * shift)),
+                    r - R + ((tr - (r - R)) & (m - 1)), c - R + ((tc - (c - R)) & (m - 1))};
+        }
+        const auto seer = static_cast<std::size_t>(key & 0xffffffffLL);
+        return {static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(seer / cols),
+                static_cast<std::int32_t>(seer % cols)};
+    };
+    // Summed-area table of obstacles: "any obstacle in a box" in O(1).
+    const std::size_t pc = static_cast<std::size_t>(cols) + 1;
+    std::vector<std::int32_t> sat((static_cast<std::size_t>(rows) + 1) * pc, 0);
+    for (int r = 0; r < rows; ++r) {
+        std::int32_t run = 0;
+        for (int c = 0; c < cols; ++c) {
+            run += map.occupied(r, c) ? 1 : 0;
+            sat[(r + 1) * pc + c + 1] = sat[r * pc + c + 1] + run;
+        }
+    }
+    auto box_clear = [&](int r0, int c0, int r1, int c1) { // inclusive corners, any order
+        const std::size_t a0 = static_cast<std::size_t>(std::min(r0, r1));
+        const std::size_t a1 = static_cast<std::size_t>(std::max(r0, r1)) + 1;
+        const std::size_t b0 = static_cast<std::size_t>(std::min(c0, c1));
+        const std::size_t b1 = static_cast<std::size_t>(std::max(c0, c1)) + 1;
+        return sat[a1 * pc + b1] - sat[a0 * pc + b1] - sat[a1 * pc + b0] + sat[a0 * pc + b0] == 0;
+    };
+    std::vector<int> half(R + 1);
+    for (int d = 0; d <= R; ++d) {
+        half[d] = disk_half_width(R, d);
+    }
+    // The values a visitor scans, as unsigned so that "not in L" (-1) is the largest value
+    // and needs no replacement: row spans read `distance` in place, column spans a
+    // column-major copy (contiguous, so the minimum is a vectorised loop; a column read with a
+    // stride of `cols` took a cache line, and soon a TLB entry, per pixel). The copy is made
+    // in tiles so that both sides stay in cache.
+    const auto* val = reinterpret_cast<const std::uint32_t*>(distance.data());
+    std::vector<std::uint32_t> val_t(size);
+    constexpr int tile = 64;
+    for (int r0 = 0; r0 < rows; r0 += tile) {
+        for (int c0 = 0; c0 < cols; c0 += tile) {
+            for (int c = c0; c < std::min(c0 + tile, cols); ++c) {
+                for (int r = r0; r < std::min(r0 + tile, rows); ++r) {
+                    val_t[static_cast<std::size_t>(c) * rows + r] =
+                        val[static_cast<std::size_t>(r) * cols + c];
+                }
+            }
+        }
+    }
+    const bool rim_only = without_local_minima(distance, rows, cols);
+    detail::VisibilitySweep sweep(map.data, rows, cols);
+    std::vector<std::int32_t> out(size, -1);
+    for (int r = 0; r < rows; ++r) {
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t q = static_cast<std::size_t>(r) * cols + c;
+            if (map.occupied(r, c)) {
+                continue;
+            }
+            // The disk's minimum first (the least quadrant key): most pixels see it.
+            std::int64_t least = -1;
+            for (int k = 0; k < 4; ++k) {
+                const std::int64_t kk = key_of(k, q);
+                least = kk >= 0 && (least < 0 || kk < least) ? kk : least;
+            }
+            if (least < 0) {
+                continue; // nothing of L within a
+            }
+            {
+                const auto [bound, sr, sc] = decode(least, r, c);
+                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                    out[q] = bound;
+                    continue;
+                }
+            }
+            // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
+            std::array<std::int64_t, 4> key{};
+            std::array<int, 4> order{};
+            int n = 0;
+            for (int k = 0; k < 4; ++k) {
+                const std::int64_t kk = key_of(k, q);
+                if (kk < 0) {
+                    continue;
+                }
+                int i = n++;
+                for (; i > 0 && key[i - 1] > kk; --i) {
+                    key[i] = key[i - 1];
+                    order[i] = order[i - 1];
+                }
+                key[i] = kk;
+                order[i] = k;
+            }
+            // A quadrant whose minimum is seen is exact (its bound attained), and then no later
+            // quadrant can do better; one whose minimum is hidden is swept later, unless an
+            // exact one beats its bound. The first test is the whole disk's minimum.
+            std::uint32_t best = none;
+            std::array<int, 4> hidden{};
+            std::array<std::int32_t, 4> hidden_bound{};
+            int n_hidden = 0;
+            // The first quadrant holds the disk's minimum, found hidden above.
+            hidden[0] = order[0];
+            hidden_bound[0] = decode(key[0], r, c)[0];
+            n_hidden = 1;
+            for (int i = 1; i < n; ++i) {
+                const auto [bound, sr, sc] = decode(key[i], r, c);
+                if (static_cast<std::uint32_t>(bound) >= best) {
+                    break;
+                }
+                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                    best = static_cast<std::uint32_t>(bound);
+                    break;
+                }
+                hidden[n_hidden] = order[i];
+                hidden_bound[n_hidden++] = bound;
+            }
+            // Hidden quadrants in the order of their bounds, each until its bound is reached;
+            // one whose bound the best so far already meets cannot improve it.
+            for (int i = 0; i < n_hidden; ++i) {
+                const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
+                if (bound >= best) {
+                    break;
+                }
+                sweep.sweep(
+                    r, c, R, half,
+                    [&](const detail::Span& s) {
+                        const std::uint32_t* line =
+                            s.along_row ? val + static_cast<std::size_t>(s.fixed) * cols
+                                        : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
+                        best = std::min(best, span_min(line, s.lo, s.hi));
+                        return best <= bound;
+                    },
+                    rim_only, detail::VisibilitySweep::quadrant_halves(hidden[i]));
+            }
+            out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
+        }
+    }
+    return out;
 }
 
 } // namespace actmap::actuation

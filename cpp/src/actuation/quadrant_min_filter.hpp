@@ -1,6 +1,6 @@
 #pragma once
 // The disk min-filter of eq. 8 split into the disk's four closed quarter-planes, so that line
-// of sight can certify or skip each quarter of a viewer's disk on its own (actuation_map.cpp).
+// of sight can certify or skip each quarter of a viewer's disk on its own (line_of_sight.cpp).
 //
 // Why. A pixel whose disk minimum lies behind a wall needs a sweep; but behind a wall usually
 // only the quarters facing the wall hide their minimum, while the others (the viewer's own

@@ -15,9 +15,9 @@
 // (contiguous pixels) to a visitor, which scans them (a min, a mark) and may stop the sweep.
 // Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
 // a quarter stops as soon as its whole slope range is blocked (behind a wall nothing is
-// touched). Callers skip the viewers that provably need no sweep (see actuation_map.cpp).
+// touched). Callers skip the viewers that provably need no sweep (see line_of_sight.cpp).
 // A minimum over a BFS distance needs only the rim of the visible set (pixels with a
-// neighbour outside it; proof in actuation_map.cpp), which `rim_only` hands over instead:
+// neighbour outside it; proof in line_of_sight.cpp), which `rim_only` hands over instead:
 // the pixel work drops to O(lines x stretches). Obstacle runs are found by jumps along
 // next-change tables, so a line costs its runs, not its length.
 //
@@ -145,7 +145,7 @@ class VisibilitySweep {
     /// neighbours on opposite sides of the axis do not exist (their v differ by 2), and each
     /// half's sweep knows its own side: an axis pixel with a neighbour outside the seen set
     /// on one side is handed over by that side's sweep. So a caller must sweep the other side
-    /// too whenever an axis pixel could attain its minimum (actuation_map.cpp: the quadrant
+    /// too whenever an axis pixel could attain its minimum (line_of_sight.cpp: the quadrant
     /// beyond holds that pixel, so its bound is no higher).
     template <typename Visit>
     bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit,

@@ -359,7 +359,7 @@ actmap::test::TextMap rooms_and_pillars(std::mt19937& rng, int rows, int cols) {
 
 // Reaches up to 60 px over maps of rooms, pillars and many single-pixel obstacles: every
 // pixel whose disk minimum is hidden goes through the per-quarter certificates and the swept
-// halves of the quarters that hide theirs (actuation_map.cpp), against the brute force, in
+// halves of the quarters that hide theirs (line_of_sight.cpp), against the brute force, in
 // both key widths and both connectivities.
 TEST(LineOfSight, LongReachOverRoomsAndSinglePixelsMatchesBruteForce) {
     std::mt19937 rng(23);
