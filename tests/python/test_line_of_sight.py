@@ -267,6 +267,97 @@ def test_long_reach_over_rooms_and_single_pixels_match_reference(seed: int, a: i
     assert not np.array_equal(np.asarray(los.cost), np.asarray(disk.cost))
 
 
+# ---- stress: long reach, single pixels, reach beyond the map, diagonal walls, corners ------
+# Each against the Fraction reference. They drive the sweep through many shadows at once
+# (several visible stretches per line, where a rim pixel's neighbours lie in different
+# stretches), long shadows that end at the disk's rim, walls seen only through corners, and a
+# reach that the image clips everywhere.
+
+
+def _single_pixels(seed: int, h: int, w: int, density: float) -> np.ndarray:
+    occ = np.random.default_rng(seed).random((h, w)) < density
+    occ[h // 2 - 1: h // 2 + 2, w // 2 - 1: w // 2 + 2] = False  # room for the start
+    return occ
+
+
+def _diagonal_walls(seed: int, h: int, w: int) -> np.ndarray:
+    """1 px diagonal and anti-diagonal walls (their pixels touch only at corners, which
+    block), 2 px thick diagonals with gaps, and a few single pixels."""
+    rng = np.random.default_rng(seed)
+    occ = np.zeros((h, w), dtype=bool)
+    for k in range(8):
+        r, c, n = int(rng.integers(0, h)), int(rng.integers(0, w)), int(rng.integers(8, 30))
+        step = 1 if k % 2 == 0 else -1
+        thick = k % 4 == 3
+        for i in range(n):
+            if thick and i % 9 == 4:
+                continue  # a gap one pixel wide
+            for dr in ((0, 1) if thick else (0,)):
+                rr, cc = r + i + dr, c + step * i
+                if 0 <= rr < h and 0 <= cc < w:
+                    occ[rr, cc] = True
+    for _ in range(10):
+        occ[int(rng.integers(0, h)), int(rng.integers(0, w))] = True
+    occ[h // 2 - 1: h // 2 + 2, w // 2 - 1: w // 2 + 2] = False
+    return occ
+
+
+def _corner_pairs(h: int, w: int) -> np.ndarray:
+    """Pairs of pixels touching only at a corner, both ways, on a lattice, and L-shaped
+    rooms: segments through the touching corners (exact grazes) are blocked, the ones beside
+    them are not."""
+    occ = np.zeros((h, w), dtype=bool)
+    for r in range(3, h - 3, 7):
+        for c in range(3, w - 3, 7):
+            if (r // 7 + c // 7) % 2 == 0:
+                occ[r, c] = occ[r + 1, c + 1] = True
+            else:
+                occ[r, c + 1] = occ[r + 1, c] = True
+    occ[h // 3, : w // 2] = True  # an L-shaped wall: its inner corner faces the start
+    occ[h // 3: 2 * h // 3, w // 2] = True
+    occ[h // 2 - 1: h // 2 + 2, w // 4 - 1: w // 4 + 2] = False
+    return occ
+
+
+def _start_with_room(occ: np.ndarray, radius: int) -> tuple[int, int]:
+    """The pixel nearest the centre where the body fits."""
+    cells = np.argwhere(_fits(occ, radius))
+    centre = np.array(occ.shape) // 2
+    return tuple(int(v) for v in cells[np.argmin(np.abs(cells - centre).sum(axis=1))])
+
+
+@pytest.mark.parametrize(
+    ("kind", "seed", "radius", "a", "connectivity"),
+    [("single", 1, 0, 30, 8), ("single", 2, 1, 24, 4), ("diagonal", 3, 0, 30, 8),
+     ("diagonal", 4, 1, 22, 8), ("corners", 0, 0, 28, 8), ("corners", 0, 1, 17, 4)])
+def test_stress_maps_match_reference(kind: str, seed: int, radius: int, a: int,
+                                     connectivity: int) -> None:
+    occ = {"single": lambda: _single_pixels(seed, 38, 42, 0.05),
+           "diagonal": lambda: _diagonal_walls(seed, 40, 44),
+           "corners": lambda: _corner_pairs(40, 46)}[kind]()
+    disk, los = check_map(occ, radius, _start_with_room(occ, radius), a, connectivity)
+    # Walls do hide something here (the check is not vacuous).
+    assert not np.array_equal(np.asarray(los.cost), np.asarray(disk.cost))
+
+
+def test_reach_beyond_the_map_is_the_whole_image() -> None:
+    # No two pixels of a 16 x 20 image lie 26 px apart (its diagonal is 25.6 px), so every
+    # reach from 26 on is the same rule: a reach of 10^6 (clipped inside the C++) must give
+    # exactly the reference at 26, and so must the image's rows + cols.
+    occ = np.zeros((16, 20), dtype=bool)
+    occ[5, 2:15] = True
+    occ[5:12, 14] = True
+    occ[10, 4] = occ[11, 5] = True  # a corner-touching pair
+    occ[2, 17] = True
+    start = (13, 3)
+    disk, los = check_map(occ, 0, start, 26)
+    for a in (16 + 20, 10**6):
+        far = actmap.actuation_map(occ, 0, start, actuation_radius=a, line_of_sight=True)
+        np.testing.assert_array_equal(np.asarray(far.cost), np.asarray(los.cost))
+    # Behind the wall's far side something stays hidden even with an unlimited reach.
+    assert int(np.count_nonzero(los.actuation)) < int(np.count_nonzero(disk.actuation))
+
+
 # ---- the shipped real maps ------------------------------------------------------------------
 
 REAL_MAPS = ["depot.yaml", "turtlebot3_world.yaml", "lab.png", "longCorridor.png",
