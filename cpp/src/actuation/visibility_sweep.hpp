@@ -492,6 +492,20 @@ class VisibilitySweep {
     // as a rim pixel, and so do pixels next to another quarter (which this one does not know).
     template <typename Visit>
     bool flush(Visit& visit, bool major_row, int line, int u, int base, const Stretches* after) {
+        // The common case, one stretch on each of the three lines (a room, or one shadow
+        // edge), without the loops: the same pieces as below.
+        if (after != nullptr && line_a_.n == 1 && line_b_.n == 1 && after->n == 1) {
+            const auto& a = line_a_.v[0];
+            const auto& b = line_b_.v[0];
+            const auto& c = after->v[0];
+            const int i0 = std::max({a[0], b[0], c[0]}) + 1;
+            const int i1 = std::min({a[1], b[1], c[1]}) - 1;
+            if (i0 > i1) {
+                return hand_over(visit, major_row, line, u, base, b[0], b[1]);
+            }
+            return hand_over(visit, major_row, line, u, base, b[0], i0 - 1) ||
+                   hand_over(visit, major_row, line, u, base, i1 + 1, b[1]);
+        }
         for (int ib = 0; ib < line_b_.n; ++ib) {
             const auto& b = line_b_.v[ib];
             int pos = b[0];
