@@ -337,13 +337,31 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                 hidden_bound[n_hidden++] = bound;
             }
             // Hidden quadrants in the order of their bounds, each until its bound is reached;
-            // one whose bound the best so far already meets cannot improve it.
+            // one whose bound the best so far already meets cannot improve it. A quarter
+            // whose two halves lie in two pending quadrants (two adjacent quadrants facing a
+            // wall: most swept pixels) is swept whole in the first one's sweep, at the cost of
+            // one half (a line costs its intervals, not its width), and the later quadrant
+            // sweeps only what is left. Exact: a half swept whole is never swept again, and a
+            // sweep that stops has met its bound, which no later quadrant's undercuts.
+            unsigned swept_whole = 0;
             for (int i = 0; i < n_hidden; ++i) {
                 const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
                 if (bound >= best) {
                     break;
                 }
-                sweep.sweep(
+                unsigned halves = detail::VisibilitySweep::quadrant_halves(hidden[i]);
+                // Bit b's partner b ^ 1 is the other half of the same quarter.
+                const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
+                for (int j = i + 1; j < n_hidden; ++j) {
+                    if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
+                        halves |= partners & detail::VisibilitySweep::quadrant_halves(hidden[j]);
+                    }
+                }
+                halves &= ~swept_whole;
+                if (halves == 0) {
+                    continue;
+                }
+                const bool stopped = sweep.sweep(
                     r, c, R, half,
                     [&](const detail::Span& s) {
                         const std::uint32_t* line =
@@ -352,7 +370,11 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                         best = std::min(best, span_min(line, s.lo, s.hi));
                         return best <= bound;
                     },
-                    rim_only, detail::VisibilitySweep::quadrant_halves(hidden[i]));
+                    rim_only, halves);
+                if (stopped) {
+                    break; // best <= bound <= every later bound
+                }
+                swept_whole |= halves;
             }
             out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
         }
