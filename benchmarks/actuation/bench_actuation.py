@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import resource
 import subprocess
 import sys
@@ -205,15 +206,18 @@ def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
     return row
 
 
-def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict]) -> str:
+def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
+              load: tuple[float, float]) -> str:
     lines = [
         "",
         "### Line of sight (issue 10)",
         "",
         "Same maps and starts; median wall time, disk and line of sight in the same process",
         "(the ratio is the figure to read: both sides are timed in one process, one after",
-        "the other, so a busy machine slows both alike).",
-        "Algorithm (`cpp/src/actuation/actuation_map.cpp`, `quadrant_min_filter.cpp`,",
+        "the other, so a busy machine slows both alike). Machine load (1-minute load average",
+        f"over {os.cpu_count()} cores) at the start and the end of this run: {load[0]:.1f} / "
+        f"{load[1]:.1f}.",
+        "Algorithm (`cpp/src/actuation/line_of_sight.cpp`, `quadrant_min_filter.cpp`,",
         "`visibility_sweep.hpp`): the disk min-filter split into the disk's four closed",
         "quarter-planes, over keys that carry the pixel attaining each minimum (about two disk",
         "filters of work). A pixel whose disk minimum it sees (O(1) box test, else one exact",
@@ -224,13 +228,16 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict]) -> s
         "has no local minimum, so the best seer has an unseen neighbour (proof in the code).",
         "Why: behind a wall usually only the quarters facing the wall hide their minimum; the",
         "viewer's own room, the widest open part of the disk and the costliest to sweep, is",
-        "settled by one test. Per swept quarter that is still O(a) lines of interval work, and",
-        "the swept pixels are a band behind each wall as wide as a, so on this map the time",
-        "still grows faster than a (the per px x a column; see the growth table). The",
-        "previous algorithm (every quarter of a hidden pixel swept) measured 5.9x at reach 25",
-        "and 20.4x at reach 50 in its own run (git history of this file). Both runs are",
-        "checked: line of sight keeps free, navigable and distance, and never reaches beyond",
-        "the disk.",
+        "settled by one test; two adjacent quarters that hide theirs (a wall in front, most",
+        "swept pixels) sweep their shared quarter-plane once. Cost: filters and certificates",
+        "are O(px x a); a sweep is O(a) lines times the shadow intervals per line (about 0.6",
+        "here), but the swept pixels are a band behind each wall as wide as a, and a swept",
+        "line costs ten times a certificate's step, so on this map the time per px x a grows",
+        "with a (the growth table): the target, linear in px x a at worst, is not met (why,",
+        "and what was tried: below the growth table). The previous algorithm",
+        "(every quarter of a hidden pixel swept) measured 5.9x at reach 25 and 20.4x at reach",
+        "50 in its own run (git history of this file). Both runs are checked: line of sight",
+        "keeps free, navigable and distance, and never reaches beyond the disk.",
         "",
         "| map (px) | robot (body / reach px) | disk | line of sight | ratio "
         "| actuated px (disk -> seen) |",
@@ -266,6 +273,28 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict]) -> s
             lines.append(
                 f"| {r['radius']} | {r['disk_s'] * 1e3:.1f} ms | {r['los_s'] * 1e3:.1f} ms | "
                 f"{r['los_s'] / r['disk_s']:.1f}x | {per:.2f} ns |")
+    lines += [
+        "",
+        "Why the time is not linear in px x a, and what was tried. Every pixel costs O(a)",
+        "(the filters, one certificate walk), and so does a swept one (O(a) lines), but a",
+        "swept line is interval bookkeeping, about 30 ns at reach 100 (2.6 s over 76 M",
+        "lines, counted) against 1-2 ns for a walk step, and the swept pixels, those whose",
+        "disk minimum lies behind a wall, are a band as wide as a (4 % of the pixels at",
+        "reach 25, 11 % at 50, 26 % at 100 on the 1000 px map). Such a pixel's cost is exact",
+        "only once every pixel below it in its disk is shown hidden; every cheap lower bound",
+        "(the disk, a quarter, a row window, a box) still holds those pixels, so only a sweep",
+        "shows it, and a sweep is not shared by neighbours: a shadow's edge on line u moves",
+        "by about u / ou pixels (an obstacle on line ou) when the viewer moves by one. With",
+        "many thin shadows (single pixels spaced about sqrt(a) apart) a line holds O(a)",
+        "intervals, so the worst case is O(px x a^2). Tried in this round, measured by",
+        "instruction counts (cachegrind on the 500 px map, reach 25 / 50 / 100:",
+        "deterministic on a shared machine): the neighbours' seers as a starting bound (no",
+        "gain: both hidden quarters' bounds lie below the answer), one sweep for all hidden",
+        "quarters (+5 %: a later quarter's sweep stops early at its higher bound), sweeps",
+        "batched by half-quarter along a row for the cache (no gain in time), and, kept,",
+        "the quarter-plane shared by two adjacent hidden quarters swept once plus a",
+        "loop-free rim hand-over (-4 %).",
+    ]
     return "\n".join(lines)
 
 
@@ -330,6 +359,7 @@ def main() -> None:
         )
         return json.loads(out.stdout.strip().splitlines()[-1])
 
+    load_start = os.getloadavg()[0]
     rows, long_rows, scaling = [], [], []
     for size in args.sizes:
         repeat = args.repeat if size <= 2000 else 3
@@ -347,7 +377,8 @@ def main() -> None:
     for radius in args.los_radii:
         scaling.append(child("--child-los", args.sizes[0], radius, args.repeat))
     command = "python benchmarks/actuation/bench_actuation.py " + " ".join(sys.argv[1:])
-    section = table(rows, command.strip()) + "\n" + los_table(rows, long_rows, scaling)
+    load = (load_start, os.getloadavg()[0])
+    section = table(rows, command.strip()) + "\n" + los_table(rows, long_rows, scaling, load)
     print(section)
     if not args.no_write:
         write_section(README, "actuation", section)

@@ -152,9 +152,16 @@ bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, i
 // Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
 // most), plus per swept quadrant O(a) lines of interval work times the blocked intervals per
 // line (few: one per wall or pillar in view), so O(pixels * a) with a bound on the obstacles
-// in view, O(pixels * a^2) at worst (noise). The share of swept pixels, a band behind each
-// wall as wide as a, grows with a on a building map, so the measured time grows faster than
-// a there (benchmarks/README.md).
+// in view, O(pixels * a^2) at worst (single pixels about sqrt(a) apart: O(a) thin shadows
+// per line that never merge). Not linear in practice either: a swept line costs about ten
+// certificate steps, and the share of swept pixels, a band behind each wall as wide as a,
+// grows with a on a building map (4 / 11 / 26 % of the benchmark's pixels at a = 25 / 50 /
+// 100), so the time per pixel and per px of reach grows too (benchmarks/README.md, with
+// what was tried). What stands in the way of O(pixels * a) at worst: a swept pixel's value
+// is exact only once every pixel below it in its disk is shown hidden, every cheap lower
+// bound (the disk, a quarter, a row window, a box) still holds those pixels, and a sweep is
+// not shared by neighbouring viewers (a shadow's edge on line u moves by about u / ou pixels,
+// ou the obstacle's line, when the viewer moves by one).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys) {
