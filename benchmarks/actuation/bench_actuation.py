@@ -144,6 +144,21 @@ def timed(fn, repeat: int) -> tuple[float, object]:
     return float(np.median(times)), out
 
 
+def timed_pair(fn_a, fn_b, repeat: int) -> tuple[float, object, float, object]:
+    """Both calls in turn, ``repeat`` times: the least time of each. On a shared machine a
+    burst of load then slows both sides of a ratio alike, and the least time is the run
+    that the others' processes disturbed least."""
+    times_a, times_b, out_a, out_b = [], [], None, None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out_a = fn_a()
+        t1 = time.perf_counter()
+        out_b = fn_b()
+        times_a.append(t1 - t0)
+        times_b.append(time.perf_counter() - t1)
+    return min(times_a), out_a, min(times_b), out_b
+
+
 def measure_line_of_sight(size: int, body: int, radius: int, repeat: int) -> dict:
     """A robot of body radius ``body`` reaching ``radius``: disk and line of sight, same run.
     Line of sight must keep free, navigable, distance and only ever remove actuated pixels."""
@@ -151,10 +166,10 @@ def measure_line_of_sight(size: int, body: int, radius: int, repeat: int) -> dic
 
     occ = building(size, size)
     start = start_pixel(occ, body)
-    disk_s, disk = timed(lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius),
-                         repeat)
-    los_s, los = timed(lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius,
-                                                    line_of_sight=True), repeat)
+    disk_s, disk, los_s, los = timed_pair(
+        lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius),
+        lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius,
+                                     line_of_sight=True), repeat)
     for key in ("free", "navigable", "distance"):
         if not np.array_equal(getattr(los, key), getattr(disk, key)):
             raise SystemExit(f"line of sight changed '{key}' at {size} px")
@@ -212,9 +227,11 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
         "",
         "### Line of sight (issue 10)",
         "",
-        "Same maps and starts; median wall time, disk and line of sight in the same process",
-        "(the ratio is the figure to read: both sides are timed in one process, one after",
-        "the other, so a busy machine slows both alike). Machine load (1-minute load average",
+        "Same maps and starts, disk and line of sight in the same process (the ratio is the",
+        "figure to read). Reach within the body: median wall time, as above. Long reach (and",
+        "the growth table): the least of the repeated calls, disk and line of sight called",
+        "in turn, so that a burst of load on the shared machine slows both sides alike.",
+        "Machine load (1-minute load average",
         f"over {os.cpu_count()} cores) at the start and the end of this run: {load[0]:.1f} / "
         f"{load[1]:.1f}.",
         "Algorithm (`cpp/src/actuation/line_of_sight.cpp`, `quadrant_min_filter.cpp`,",
