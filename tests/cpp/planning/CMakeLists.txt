@@ -4,6 +4,7 @@ actmap_add_test(test_planning
   grounder_test.cpp
   task_builder_test.cpp
   relaxed_costs_test.cpp
+  ff_heuristic_test.cpp
   landmark_test.cpp
   landmark_orderings_test.cpp
   mutexes_test.cpp

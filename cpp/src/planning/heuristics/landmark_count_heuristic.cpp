@@ -20,6 +20,26 @@ LandmarkCountHeuristic::LandmarkCountHeuristic(const StripsTask& task, LandmarkG
         for (int child : graph_.reasonable_children(lm))
             reasonable_.emplace_back(lm, child);
     }
+    // Fact -> landmarks holding it (CSR), the facts of some landmark, the goal landmarks.
+    const int n = task.num_facts();
+    fact_words_ = state_words(n);
+    lm_fact_mask_.assign(static_cast<std::size_t>(fact_words_), 0);
+    lms_of_begin_.assign(n + 1, 0);
+    for (int lm = 0; lm < graph_.size(); ++lm)
+        for (int f : graph_.facts(lm))
+            ++lms_of_begin_[f + 1];
+    for (int f = 0; f < n; ++f)
+        lms_of_begin_[f + 1] += lms_of_begin_[f];
+    lms_of_.assign(lms_of_begin_[n], 0);
+    std::vector<int> fill(lms_of_begin_.begin(), lms_of_begin_.end() - 1);
+    for (int lm = 0; lm < graph_.size(); ++lm)
+        for (int f : graph_.facts(lm)) {
+            lms_of_[fill[f]++] = lm;
+            lm_fact_mask_[f >> 6] |= std::uint64_t(1) << (f & 63);
+        }
+    goal_mask_.assign(words_, 0);
+    for (int lm : goal_landmarks_)
+        set(goal_mask_.data(), lm);
     if (preferred_operators_) {
         successors_ = std::make_unique<SuccessorGenerator>(task);
         future_fact_.assign(task.num_facts(), 0);
@@ -34,13 +54,15 @@ void LandmarkCountHeuristic::notify_state(int state_id, int parent_id, StateView
     base_ = static_cast<std::size_t>(state_id) * stride;
     std::uint64_t* past = bits_.data() + base_;
     std::uint64_t* future = past + words_;
+    // The landmarks true now, from the state's true landmark facts (fewer than the landmarks'
+    // facts on a large task, and word-parallel where the state holds none).
     std::fill(true_now_.begin(), true_now_.end(), 0);
-    for (int lm = 0; lm < graph_.size(); ++lm)
-        for (int f : graph_.facts(lm))
-            if (state.has(f)) {
-                set(true_now_.data(), lm);
-                break;
-            }
+    for (int w = 0; w < fact_words_; ++w)
+        for (std::uint64_t bits = state.words[w] & lm_fact_mask_[w]; bits; bits &= bits - 1) {
+            const int f = w * 64 + __builtin_ctzll(bits);
+            for (int i = lms_of_begin_[f]; i < lms_of_begin_[f + 1]; ++i)
+                set(true_now_.data(), lms_of_[i]);
+        }
     // The bits of a state are written once, when it is first reached (no reopening).
     if (parent_id < 0) {
         for (int w = 0; w < words_; ++w) {
@@ -60,9 +82,8 @@ void LandmarkCountHeuristic::notify_state(int state_id, int parent_id, StateView
             past[w] = parent[w] | true_now_[w];
             future[w] = parent[words_ + w] & ~true_now_[w];
         }
-        for (int lm : goal_landmarks_)
-            if (!test(true_now_.data(), lm))
-                set(future, lm);
+        for (int w = 0; w < words_; ++w)
+            future[w] |= goal_mask_[w] & ~true_now_[w];
         for (const auto& [tail, head] : gn_)
             if (!test(past, head) && !test(true_now_.data(), tail))
                 set(future, tail);

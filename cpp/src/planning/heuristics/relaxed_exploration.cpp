@@ -49,6 +49,10 @@ RelaxedExploration::RelaxedExploration(const StripsTask& task)
         }
         trigger_begin_.push_back(static_cast<int>(triggers_.size()));
     }
+    triggers_mask_.assign(static_cast<std::size_t>(state_words(n)), 0);
+    for (int f = 0; f < n; ++f)
+        if (trigger_begin_[f + 1] > trigger_begin_[f])
+            triggers_mask_[f >> 6] |= std::uint64_t(1) << (f & 63);
     fact_cost_.assign(n, kInf);
     supporter_.assign(n, -1);
     done_.assign(n, 0);
@@ -68,6 +72,7 @@ void RelaxedExploration::start(const std::vector<int>* targets) {
             b.clear();
     queued_ = 0;
     bucket_ = 0;
+    exhausted_ = false;
     if (++stamp_ == 0) { // wrapped: reset the stamped arrays
         std::fill(done_.begin(), done_.end(), 0);
         std::fill(target_.begin(), target_.end(), 0);
@@ -84,10 +89,21 @@ void RelaxedExploration::start(const std::vector<int>* targets) {
     }
 }
 
-void RelaxedExploration::push(int cost, int fact) {
+// The common case (a bucket that exists) stays small enough to be inlined into run().
+inline void RelaxedExploration::push(int cost, int fact) {
+    if (static_cast<std::size_t>(cost) < buckets_.size()) {
+        buckets_[cost].push_back(fact);
+        ++queued_;
+    } else {
+        push_slow(cost, fact);
+    }
+}
+
+void RelaxedExploration::push_slow(int cost, int fact) {
     if (cost < kMaxBucket) {
-        if (static_cast<std::size_t>(cost) >= buckets_.size())
-            buckets_.resize(static_cast<std::size_t>(cost) * 2 + 1);
+        // Never beyond kMaxBucket: the fast path in push() then keeps larger costs in the heap,
+        // which pop() serves only once the buckets are empty.
+        buckets_.resize(std::min<std::size_t>(static_cast<std::size_t>(cost) * 2 + 1, kMaxBucket));
         buckets_[cost].push_back(fact);
         ++queued_;
     } else {
@@ -96,7 +112,7 @@ void RelaxedExploration::push(int cost, int fact) {
     }
 }
 
-bool RelaxedExploration::pop(int& cost, int& fact) {
+inline bool RelaxedExploration::pop(int& cost, int& fact) {
     // Same-cost facts come out last-in first-out, as in Fast Downward's bucket queue: the
     // tie-breaking decides best supporters, and so the relaxed plans, on plateaus.
     if (queued_ > 0) {
@@ -108,8 +124,10 @@ bool RelaxedExploration::pop(int& cost, int& fact) {
         --queued_;
         return true;
     }
-    if (heap_.empty())
+    if (heap_.empty()) {
+        exhausted_ = true;
         return false;
+    }
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     cost = heap_.back().first;
     fact = heap_.back().second;
@@ -181,6 +199,17 @@ void RelaxedExploration::explore(StateView state, RelaxedCostKind kind,
     const int words = state_words(num_facts_);
     for (int w = 0; w < words; ++w) {
         for (std::uint64_t bits = state.words[w]; bits; bits &= bits - 1)
+            seed(w * 64 + __builtin_ctzll(bits));
+    }
+    run(kind);
+}
+
+void RelaxedExploration::explore_triggering(StateView state, RelaxedCostKind kind,
+                                            const std::vector<int>* targets) {
+    start(targets);
+    const int words = state_words(num_facts_);
+    for (int w = 0; w < words; ++w) {
+        for (std::uint64_t bits = state.words[w] & triggers_mask_[w]; bits; bits &= bits - 1)
             seed(w * 64 + __builtin_ctzll(bits));
     }
     run(kind);

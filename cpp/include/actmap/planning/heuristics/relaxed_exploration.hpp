@@ -34,6 +34,13 @@ class RelaxedExploration {
     /// fact has its final cost (costs of facts not yet settled then stay unreachable or
     /// provisional); without, explores everything.
     void explore(StateView state, RelaxedCostKind kind, const std::vector<int>* targets);
+    /// Same, but seeds only the facts of `state` that trigger some operator (see triggers()).
+    /// The other facts never change any other fact's cost or supporter, so the result (costs
+    /// and supporters of the facts that are not true in `state`) is the same for every state
+    /// that agrees with `state` on the triggering facts; facts true in `state` that trigger
+    /// nothing get the cost they would have if false.
+    void explore_triggering(StateView state, RelaxedCostKind kind,
+                            const std::vector<int>* targets);
     /// Same, from an explicit list of true facts.
     void explore(const std::vector<int>& true_facts, RelaxedCostKind kind,
                  const std::vector<int>* targets);
@@ -41,6 +48,16 @@ class RelaxedExploration {
     int cost(int fact) const;
     /// The operator that reached `fact` at its cost (-1 for facts true in the start state).
     int supporter(int fact) const { return supporter_[fact]; }
+    /// True when the last explore() gave `fact` its final cost (it was taken out of the queue,
+    /// or seeded at cost 0): then its supporter is final too, and so are those of the
+    /// preconditions of its supporter.
+    bool settled(int fact) const { return done_[fact] == stamp_ || fact_cost_[fact] == 0; }
+    /// True when the last explore() ran until nothing was left to reach (no early stop), so
+    /// that every fact not settled is unreachable.
+    bool exhausted() const { return exhausted_; }
+    /// Bit set over the facts (state_words() words): facts that are a precondition of some
+    /// operator with add effects, the only facts whose truth changes other facts' costs.
+    const std::vector<std::uint64_t>& triggers() const { return triggers_mask_; }
     /// Extracts the FF relaxed plan for `goals` from the best supporters (every goal must be
     /// reachable); appends its operators to `plan` (if given) and returns their number.
     int relaxed_plan(const int* goals, int num_goals, std::vector<int>* plan);
@@ -57,6 +74,7 @@ class RelaxedExploration {
     void run(RelaxedCostKind kind);
     void relax(int op, int cost);
     void push(int cost, int fact);
+    void push_slow(int cost, int fact);
     bool pop(int& cost, int& fact);
 
     /// One operator in a fact's precondition-of list. Most operators of grounded tasks have
@@ -81,7 +99,9 @@ class RelaxedExploration {
     std::vector<int> no_pre_ops_;
     std::vector<int> fact_cost_, supporter_;
     std::vector<std::uint32_t> done_, target_, fact_mark_, op_mark_;
+    std::vector<std::uint64_t> triggers_mask_;
     std::uint32_t stamp_ = 0, mark_stamp_ = 0;
+    bool exhausted_ = false;
     int targets_left_ = 0;
     std::vector<std::vector<int>> buckets_; // bucket queue for small costs
     int bucket_ = 0;
