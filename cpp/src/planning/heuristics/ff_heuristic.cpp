@@ -151,15 +151,12 @@ int FFHeuristic::lookup(StateView state) {
         for (int g : open_goals_)
             if (exploration_.cost(g) == RelaxedExploration::unreachable)
                 return dead_end;
-        plan_.clear();
-        const int h = exploration_.relaxed_plan(open_goals_.data(),
-                                                static_cast<int>(open_goals_.size()), &plan_);
-        add_preferred(state);
-        return h;
+    } else {
+        ++hits_;
+        if (dead)
+            return dead_end;
     }
-    ++hits_;
-    if (dead)
-        return dead_end;
+    // The relaxed plan from the entry, also right after exploring (its walk is the cheaper).
     const std::size_t base = std::size_t(entry) * task_.num_facts();
     if (width_ == 1)
         return plan_from(codes_.data() + base); // preferred operators included
