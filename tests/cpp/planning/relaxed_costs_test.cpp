@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <string>
+
 using namespace actmap::planning;
 
 namespace {
@@ -72,4 +76,80 @@ TEST(RelaxedCosts, OneExplorationEqualsOneFFRunPerGoal) {
         EXPECT_EQ(single.relaxed_plan(one.data(), 1, nullptr), all[k]) << k;
     }
     EXPECT_EQ(all[n * n - 1], 2 * (n - 1)); // the far corner: Manhattan distance
+}
+
+namespace {
+// h_add / h_max by naive fixpoint iteration (order-free), -1 for unreachable facts.
+std::vector<int> naive_costs(const StripsTask& t, const std::vector<int>& init, bool add) {
+    std::vector<long long> cost(t.num_facts(), -1);
+    for (int f : init)
+        cost[f] = 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int op = 0; op < t.num_operators(); ++op) {
+            long long c = 0;
+            bool ok = true;
+            for (int p : t.preconditions(op)) {
+                if (cost[p] < 0) {
+                    ok = false;
+                    break;
+                }
+                c = add ? c + cost[p] : std::max(c, cost[p]);
+            }
+            if (!ok)
+                continue;
+            for (int f : t.add_effects(op))
+                if (cost[f] < 0 || c + 1 < cost[f]) {
+                    cost[f] = c + 1;
+                    changed = true;
+                }
+        }
+    }
+    return std::vector<int>(cost.begin(), cost.end());
+}
+} // namespace
+
+TEST(RelaxedCosts, ExplorationEqualsNaiveFixpointWithSinkFacts) {
+    // Random tasks where a third of the facts trigger nothing (they are settled as soon as they
+    // are reached, without the queue): every cost equals the fixpoint's, with and without
+    // targets, and every settled fact's supporter achieves it at its cost.
+    for (unsigned seed = 0; seed < 60; ++seed) {
+        std::mt19937 rng(seed);
+        const int n = 24, sources = 16;
+        TaskBuilder b;
+        for (int f = 0; f < n; ++f)
+            b.add_fact("f" + std::to_string(f));
+        for (int op = 0; op < 40; ++op) {
+            std::vector<int> pre, add;
+            for (int k = rng() % 3; k > 0; --k)
+                pre.push_back(static_cast<int>(rng() % sources));
+            for (int k = 1 + rng() % 2; k > 0; --k)
+                add.push_back(static_cast<int>(rng() % n));
+            b.add_operator("op" + std::to_string(op), pre, add, {});
+        }
+        b.set_init({0});
+        b.set_goal({n - 1});
+        const StripsTask t = b.build();
+        for (bool add : {true, false}) {
+            const RelaxedCostKind kind = add ? RelaxedCostKind::add : RelaxedCostKind::max;
+            const std::vector<int> want = naive_costs(t, t.init(), add);
+            RelaxedExploration e(t);
+            e.explore(t.init(), kind, nullptr);
+            for (int f = 0; f < n; ++f) {
+                ASSERT_EQ(e.cost(f), want[f]) << "seed " << seed << " fact " << f;
+                if (want[f] <= 0)
+                    continue;
+                const int op = e.supporter(f);
+                ASSERT_GE(op, 0);
+                long long c = 0;
+                for (int p : t.preconditions(op))
+                    c = add ? c + want[p] : std::max<long long>(c, want[p]);
+                EXPECT_EQ(c + 1, want[f]) << "seed " << seed << " fact " << f;
+            }
+            const std::vector<int> targets = {n - 1, n - 2, static_cast<int>(seed % n)};
+            e.explore(t.init(), kind, &targets);
+            for (int f : targets)
+                EXPECT_EQ(e.cost(f), want[f]) << "seed " << seed << " target " << f;
+        }
+    }
 }

@@ -43,8 +43,9 @@ RelaxedExploration::RelaxedExploration(const StripsTask& task)
             if (num_add == 0)
                 continue;
             const int num_pre = pre_begin_[op + 1] - pre_begin_[op];
-            const int kind =
-                num_pre > 1 ? kMultiPre : (num_add == 1 ? add_[add_begin_[op]] : kSinglePre);
+            int kind = num_pre > 1 ? kMultiPre : (num_add == 1 ? add_[add_begin_[op]] : kSinglePre);
+            if (kind >= 0 && task.operators_with_precondition(kind).empty())
+                kind = kSinkBase - kind; // its add triggers nothing: settled when reached
             triggers_.push_back(Trigger{op, kind});
         }
         trigger_begin_.push_back(static_cast<int>(triggers_.size()));
@@ -180,6 +181,18 @@ void RelaxedExploration::run(RelaxedCostKind kind) {
                     fact_cost[t.add] = next;
                     supporter_[t.add] = t.op;
                     push(next, t.add);
+                }
+            } else if (t.add <= kSinkBase) {
+                // A fact that triggers nothing, reached at the least cost any fact can still
+                // get (c + 1, c being the smallest in the queue): final now, so it is settled
+                // without a round trip through the queue (the others' order is unchanged).
+                const int g = kSinkBase - t.add;
+                if (next < fact_cost[g]) {
+                    fact_cost[g] = next;
+                    supporter_[g] = t.op;
+                    done_[g] = stamp_;
+                    if (target_[g] == stamp_ && --targets_left_ == 0)
+                        return;
                 }
             } else if (t.add == kSinglePre) {
                 relax(t.op, next);

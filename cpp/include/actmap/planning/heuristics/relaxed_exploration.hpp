@@ -82,10 +82,11 @@ class RelaxedExploration {
     /// the add effect itself and the exploration touches nothing else.
     struct Trigger {
         int op;
-        int add; // the single add effect, or kSinglePre / kMultiPre
+        int add; // the single add effect, or kSinglePre / kMultiPre, or kSinkBase - add
     };
     static constexpr int kSinglePre = -1; // one precondition, several add effects
     static constexpr int kMultiPre = -2;  // several preconditions: counted in ops_
+    static constexpr int kSinkBase = -3;  // kSinkBase - f: the single add f triggers nothing
 
     const StripsTask& task_;
     int num_facts_;
