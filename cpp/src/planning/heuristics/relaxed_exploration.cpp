@@ -43,12 +43,17 @@ RelaxedExploration::RelaxedExploration(const StripsTask& task)
             if (num_add == 0)
                 continue;
             const int num_pre = pre_begin_[op + 1] - pre_begin_[op];
-            const int kind =
-                num_pre > 1 ? kMultiPre : (num_add == 1 ? add_[add_begin_[op]] : kSinglePre);
+            int kind = num_pre > 1 ? kMultiPre : (num_add == 1 ? add_[add_begin_[op]] : kSinglePre);
+            if (kind >= 0 && task.operators_with_precondition(kind).empty())
+                kind = kSinkBase - kind; // its add triggers nothing: settled when reached
             triggers_.push_back(Trigger{op, kind});
         }
         trigger_begin_.push_back(static_cast<int>(triggers_.size()));
     }
+    triggers_mask_.assign(static_cast<std::size_t>(state_words(n)), 0);
+    for (int f = 0; f < n; ++f)
+        if (trigger_begin_[f + 1] > trigger_begin_[f])
+            triggers_mask_[f >> 6] |= std::uint64_t(1) << (f & 63);
     fact_cost_.assign(n, kInf);
     supporter_.assign(n, -1);
     done_.assign(n, 0);
@@ -68,6 +73,7 @@ void RelaxedExploration::start(const std::vector<int>* targets) {
             b.clear();
     queued_ = 0;
     bucket_ = 0;
+    exhausted_ = false;
     if (++stamp_ == 0) { // wrapped: reset the stamped arrays
         std::fill(done_.begin(), done_.end(), 0);
         std::fill(target_.begin(), target_.end(), 0);
@@ -84,10 +90,21 @@ void RelaxedExploration::start(const std::vector<int>* targets) {
     }
 }
 
-void RelaxedExploration::push(int cost, int fact) {
+// The common case (a bucket that exists) stays small enough to be inlined into run().
+inline void RelaxedExploration::push(int cost, int fact) {
+    if (static_cast<std::size_t>(cost) < buckets_.size()) {
+        buckets_[cost].push_back(fact);
+        ++queued_;
+    } else {
+        push_slow(cost, fact);
+    }
+}
+
+void RelaxedExploration::push_slow(int cost, int fact) {
     if (cost < kMaxBucket) {
-        if (static_cast<std::size_t>(cost) >= buckets_.size())
-            buckets_.resize(static_cast<std::size_t>(cost) * 2 + 1);
+        // Never beyond kMaxBucket: the fast path in push() then keeps larger costs in the heap,
+        // which pop() serves only once the buckets are empty.
+        buckets_.resize(std::min<std::size_t>(static_cast<std::size_t>(cost) * 2 + 1, kMaxBucket));
         buckets_[cost].push_back(fact);
         ++queued_;
     } else {
@@ -96,7 +113,7 @@ void RelaxedExploration::push(int cost, int fact) {
     }
 }
 
-bool RelaxedExploration::pop(int& cost, int& fact) {
+inline bool RelaxedExploration::pop(int& cost, int& fact) {
     // Same-cost facts come out last-in first-out, as in Fast Downward's bucket queue: the
     // tie-breaking decides best supporters, and so the relaxed plans, on plateaus.
     if (queued_ > 0) {
@@ -108,8 +125,10 @@ bool RelaxedExploration::pop(int& cost, int& fact) {
         --queued_;
         return true;
     }
-    if (heap_.empty())
+    if (heap_.empty()) {
+        exhausted_ = true;
         return false;
+    }
     std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
     cost = heap_.back().first;
     fact = heap_.back().second;
@@ -163,6 +182,18 @@ void RelaxedExploration::run(RelaxedCostKind kind) {
                     supporter_[t.add] = t.op;
                     push(next, t.add);
                 }
+            } else if (t.add <= kSinkBase) {
+                // A fact that triggers nothing, reached at the least cost any fact can still
+                // get (c + 1, c being the smallest in the queue): final now, so it is settled
+                // without a round trip through the queue (the others' order is unchanged).
+                const int g = kSinkBase - t.add;
+                if (next < fact_cost[g]) {
+                    fact_cost[g] = next;
+                    supporter_[g] = t.op;
+                    done_[g] = stamp_;
+                    if (target_[g] == stamp_ && --targets_left_ == 0)
+                        return;
+                }
             } else if (t.add == kSinglePre) {
                 relax(t.op, next);
             } else {
@@ -181,6 +212,17 @@ void RelaxedExploration::explore(StateView state, RelaxedCostKind kind,
     const int words = state_words(num_facts_);
     for (int w = 0; w < words; ++w) {
         for (std::uint64_t bits = state.words[w]; bits; bits &= bits - 1)
+            seed(w * 64 + __builtin_ctzll(bits));
+    }
+    run(kind);
+}
+
+void RelaxedExploration::explore_triggering(StateView state, RelaxedCostKind kind,
+                                            const std::vector<int>* targets) {
+    start(targets);
+    const int words = state_words(num_facts_);
+    for (int w = 0; w < words; ++w) {
+        for (std::uint64_t bits = state.words[w] & triggers_mask_[w]; bits; bits &= bits - 1)
             seed(w * 64 + __builtin_ctzll(bits));
     }
     run(kind);
