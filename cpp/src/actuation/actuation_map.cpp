@@ -77,17 +77,19 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
     }
 }
 
-} // namespace
-
-ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
-                                   int connectivity) {
+// One robot's map; `squared_distance` is the map's squared EDT when the caller computed it
+// once for several robots (it does not depend on the robot), else null.
+ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot,
+                         int connectivity, const std::vector<std::int32_t>* squared_distance) {
     validate(map, robot, connectivity);
     const int rows = map.rows;
     const int cols = map.cols;
     const std::size_t size = map.size();
 
     // Eq. 1-2: C_free by the exact squared EDT.
-    std::vector<std::uint8_t> free = free_configuration_space(map, robot.radius);
+    std::vector<std::uint8_t> free = squared_distance
+                                         ? free_configuration_space(*squared_distance, robot.radius)
+                                         : free_configuration_space(map, robot.radius);
     const std::size_t start = static_cast<std::size_t>(robot.start_row) * cols + robot.start_col;
     if (free[start] == 0) {
         throw RobotError(who(robot) + ": start (" + std::to_string(robot.start_row) + ", " +
@@ -159,6 +161,13 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
                         std::move(actuation), std::move(distance), std::move(cost));
 }
 
+} // namespace
+
+ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
+                                   int connectivity) {
+    return compute_one(map, robot, connectivity, nullptr);
+}
+
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity) {
@@ -169,10 +178,19 @@ std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
     }
     check_robot_names(names); // the rule and unique PDDL names, before any thread starts
     const std::size_t n = robots.size();
+    // The squared EDT is the same for every robot: computed once (a quarter of a robot's time
+    // on a building map), unless the map is one validate() refuses, whose errors stay per robot.
+    std::vector<std::int32_t> squared_distance;
+    const bool share = n > 1 && map.data != nullptr && map.rows > 0 && map.cols > 0 &&
+                       (static_cast<long long>(map.rows) + 2) * (static_cast<long long>(map.cols) + 2) <
+                           (1LL << 32);
+    if (share) {
+        squared_distance = squared_distance_to_obstacles(map);
+    }
     std::vector<std::unique_ptr<ActuationMap>> results(n);
     actmap::detail::parallel_for(n, [&](std::size_t i) {
-        results[i] =
-            std::make_unique<ActuationMap>(compute_actuation_map(map, robots[i], connectivity));
+        results[i] = std::make_unique<ActuationMap>(
+            compute_one(map, robots[i], connectivity, share ? &squared_distance : nullptr));
     });
     std::vector<ActuationMap> out;
     out.reserve(n);

@@ -162,11 +162,18 @@ std::vector<std::uint8_t> free_configuration_space(const grid::OccupancyView& ma
     if (radius < 0) {
         throw RobotError("radius must be >= 0, got " + std::to_string(radius));
     }
-    const std::vector<std::int32_t> d2 = squared_distance_to_obstacles(map);
+    return free_configuration_space(squared_distance_to_obstacles(map), radius);
+}
+
+std::vector<std::uint8_t> free_configuration_space(const std::vector<std::int32_t>& squared_distance,
+                                                   int radius) {
+    if (radius < 0) {
+        throw RobotError("radius must be >= 0, got " + std::to_string(radius));
+    }
     const long long r2 = static_cast<long long>(radius) * radius;
-    std::vector<std::uint8_t> free(d2.size());
-    for (std::size_t i = 0; i < d2.size(); ++i) {
-        free[i] = d2[i] > r2 ? 1 : 0;
+    std::vector<std::uint8_t> free(squared_distance.size());
+    for (std::size_t i = 0; i < squared_distance.size(); ++i) {
+        free[i] = squared_distance[i] > r2 ? 1 : 0;
     }
     return free;
 }

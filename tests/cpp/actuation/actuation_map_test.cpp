@@ -132,6 +132,10 @@ TEST(ActuationMaps, ParallelMatchesSequentialAndCarriesErrors) {
         EXPECT_EQ(maps[i].robot().name, robots[i].name);
         EXPECT_EQ(maps[i].cost(), one.cost());
         EXPECT_EQ(maps[i].distance(), one.distance());
+        // The robots share one distance transform: C_free must still be each robot's own.
+        EXPECT_EQ(maps[i].free(), one.free());
+        EXPECT_EQ(maps[i].navigable(), one.navigable());
+        EXPECT_EQ(maps[i].actuation(), one.actuation());
     }
     auto bad = robots;
     bad[2] = robot("stuck", 1, 4, 7);

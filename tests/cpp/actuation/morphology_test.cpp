@@ -1,5 +1,6 @@
 #include "actmap/actuation/morphology.hpp"
 
+#include "actmap/errors.hpp"
 #include "test_maps.hpp"
 
 #include <gtest/gtest.h>
@@ -119,4 +120,11 @@ TEST(Morphology, FreeSpaceOfTheRoom) {
     EXPECT_EQ(count(2), 9);  // rows/cols 3..5
     EXPECT_EQ(count(3), 1);  // only the centre (distance 4)
     EXPECT_EQ(count(4), 0);
+    // From a shared distance transform: the same C_free for every radius.
+    const auto d2 = squared_distance_to_obstacles(room.view());
+    for (int radius = 0; radius <= 5; ++radius) {
+        EXPECT_EQ(free_configuration_space(d2, radius), free_configuration_space(room.view(), radius))
+            << "radius " << radius;
+    }
+    EXPECT_THROW(free_configuration_space(d2, -1), actmap::RobotError);
 }
