@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -41,6 +42,8 @@ struct Context {
     Csr reach_from;         ///< cell -> goals it reaches
     Csr reach_to;           ///< goal -> cells that reach it
     std::vector<char> goal; ///< goal[g]: g is actuated by the input plan
+    std::vector<std::int32_t> start_dist; ///< breadth-first distances from the start (-1: unreachable)
+    std::size_t reachable = 0;            ///< cells reachable from the start
     TourOptions options;
 };
 
@@ -86,8 +89,7 @@ std::vector<Stop> stops_of_plan(Context& ctx, const std::vector<CoverageStep>& p
 /// The alternative stop set: greedy set cover of the goals over every cell reachable from the
 /// start (the start first, since standing there costs no navigation), lazily re-evaluated.
 std::vector<Stop> greedy_cover(const Context& ctx) {
-    std::vector<std::int32_t> dist(static_cast<std::size_t>(ctx.n)), queue;
-    bfs(ctx.adjacency, ctx.start, dist.data(), queue, nullptr);
+    const std::vector<std::int32_t>& dist = ctx.start_dist;
     std::vector<char> covered(static_cast<std::size_t>(ctx.n), 0);
     std::vector<Stop> stops;
     auto take = [&](std::int32_t cell) {
@@ -185,11 +187,33 @@ std::vector<Stop> drop_redundant(const Context& ctx, std::vector<Stop> stops) {
     return out;
 }
 
+using Clock = std::chrono::steady_clock;
+
+/// Up to how many stop-to-cell pairs (stops x cells the robot reaches) the distances between
+/// the stops are a full matrix, one breadth-first search per stop, and the order is improved
+/// by the exhaustive 2-opt/Or-opt of detail::improve_open_path; beyond it, by the same moves
+/// on neighbour lists (detail::improve_open_path_near). Measured: every robot of the paper's
+/// six problems and of data/scenarios lies below 1.1 M pairs (at most 761 stops); the robots
+/// of the 3000 x 3000 px building (benchmarks/scale building-20) lie at 8.4-114 M, where the
+/// matrix took 0.7-9 s a robot and the exhaustive passes did not finish in 5 s.
+constexpr double kMatrixPairs = 4.0e6;
+/// Nearest stops per stop in the neighbour lists.
+constexpr std::size_t kNeighbours = 16;
+/// Longest segment an Or-opt move of the neighbour-list search moves. Measured on the
+/// building's 20 robots (plan length after the pass, all robots; one thread): neighbours 10
+/// and segments of 3, as the exhaustive search: 83,960 (today's exhaustive search: 82,435);
+/// segments of 12: 82,729; 16 neighbours, segments of 24: 82,381 in 3.3 s.
+constexpr std::int32_t kSegment = 24;
+
 /// Steps 3-4: orders the stops as an open path from the start (nearest neighbour first when
 /// asked, else in the given order; then 2-opt/Or-opt) and rebuilds the plan along shortest
-/// paths, each stop's actuations on arrival.
-Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_first,
-            double seconds) {
+/// paths, each stop's actuations on arrival. The neighbour-list search starts from the
+/// nearest-neighbour order unless `keep_order` (the caller's candidate): its local moves do
+/// not repair the long jumps of the search's order (measured on the building: 83,960 actions
+/// from the search's order, 83,322 from nearest neighbour). `seconds` bounds the local search,
+/// `deadline` the whole call: past it no route is returned (the caller keeps what it has).
+std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_first,
+                           bool keep_order, double seconds, Clock::time_point deadline) {
     std::vector<std::int32_t> node_cell{ctx.start};
     std::vector<const std::vector<std::int32_t>*> node_goals{nullptr};
     for (const Stop& stop : stops) {
@@ -201,54 +225,98 @@ Route route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_fir
         node_goals.push_back(&stop.goals);
     }
     const std::size_t nodes = node_cell.size();
-    std::vector<std::int32_t> dist(nodes * nodes);
-    std::vector<std::int32_t> cell_dist(static_cast<std::size_t>(ctx.n), -1), queue;
-    // Each search stops once it has found every stop's cell (detail::bfs_until: exact).
-    std::vector<char> is_node(static_cast<std::size_t>(ctx.n), 0);
-    std::size_t node_cells = 0;
     for (const std::int32_t c : node_cell)
-        if (!is_node[c]) {
-            is_node[c] = 1;
-            ++node_cells;
-        }
-    for (std::size_t u = 0; u < nodes; ++u) {
-        detail::bfs_until(ctx.adjacency, node_cell[u], cell_dist.data(), queue, nullptr,
-                          is_node.data(), node_cells);
-        for (std::size_t v = 0; v < nodes; ++v) {
-            if (cell_dist[node_cell[v]] < 0)
-                throw std::invalid_argument("improve_coverage_plan: a stop is unreachable");
-            dist[u * nodes + v] = cell_dist[node_cell[v]];
-        }
-        detail::reset_bfs(cell_dist.data(), queue);
-    }
+        if (ctx.start_dist[c] < 0)
+            throw std::invalid_argument("improve_coverage_plan: a stop is unreachable");
+    // The local search's own limit starts when it does (after the distances).
+    auto search_deadline = [&] {
+        return std::min(deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(seconds)));
+    };
+    std::vector<std::int32_t> cell_dist(static_cast<std::size_t>(ctx.n), -1), queue;
     std::vector<std::int32_t> order(nodes);
     for (std::size_t u = 0; u < nodes; ++u)
         order[u] = static_cast<std::int32_t>(u);
-    if (nearest_first) {
-        std::vector<char> placed(nodes, 0);
-        placed[0] = 1;
-        for (std::size_t i = 1; i < nodes; ++i) {
-            const std::size_t from = static_cast<std::size_t>(order[i - 1]);
-            std::int32_t best = -1;
-            for (std::size_t v = 1; v < nodes; ++v)
-                if (!placed[v] &&
-                    (best < 0 ||
-                     dist[from * nodes + v] < dist[from * nodes + static_cast<std::size_t>(best)]))
-                    best = static_cast<std::int32_t>(v);
-            order[i] = best;
-            placed[static_cast<std::size_t>(best)] = 1;
+    if (static_cast<double>(nodes) * ctx.reachable <= kMatrixPairs) {
+        std::vector<std::int32_t> dist(nodes * nodes);
+        // Each search stops once it has found every stop's cell (detail::bfs_until: exact).
+        std::vector<char> is_node(static_cast<std::size_t>(ctx.n), 0);
+        std::size_t node_cells = 0;
+        for (const std::int32_t c : node_cell)
+            if (!is_node[c]) {
+                is_node[c] = 1;
+                ++node_cells;
+            }
+        for (std::size_t u = 0; u < nodes; ++u) {
+            if ((u & 63) == 63 && Clock::now() > deadline)
+                return std::nullopt;
+            detail::bfs_until(ctx.adjacency, node_cell[u], cell_dist.data(), queue, nullptr,
+                              is_node.data(), node_cells);
+            for (std::size_t v = 0; v < nodes; ++v)
+                dist[u * nodes + v] = cell_dist[node_cell[v]];
+            detail::reset_bfs(cell_dist.data(), queue);
         }
-    }
-    if (nodes > 2) {
-        const auto deadline = std::chrono::steady_clock::now() +
-                              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(seconds));
-        detail::improve_open_path(
-            order,
-            [&](std::int32_t a, std::int32_t b) {
-                return dist[static_cast<std::size_t>(a) * nodes + static_cast<std::size_t>(b)];
-            },
-            ctx.options.max_passes, deadline);
+        if (nearest_first) {
+            std::vector<char> placed(nodes, 0);
+            placed[0] = 1;
+            for (std::size_t i = 1; i < nodes; ++i) {
+                const std::size_t from = static_cast<std::size_t>(order[i - 1]);
+                std::int32_t best = -1;
+                for (std::size_t v = 1; v < nodes; ++v)
+                    if (!placed[v] &&
+                        (best < 0 || dist[from * nodes + v] <
+                                         dist[from * nodes + static_cast<std::size_t>(best)]))
+                        best = static_cast<std::int32_t>(v);
+                order[i] = best;
+                placed[static_cast<std::size_t>(best)] = 1;
+            }
+        }
+        if (nodes > 2)
+            detail::improve_open_path(
+                order,
+                [&](std::int32_t a, std::int32_t b) {
+                    return dist[static_cast<std::size_t>(a) * nodes + static_cast<std::size_t>(b)];
+                },
+                ctx.options.max_passes, search_deadline());
+    } else {
+        detail::NodeDistances near(ctx.adjacency, node_cell, kNeighbours);
+        if (Clock::now() > deadline)
+            return std::nullopt;
+        if (nearest_first || !keep_order) {
+            // The nearest unplaced stop: from the neighbour list when one is left there,
+            // else by a search that stops at the first unplaced stop's cell.
+            std::vector<char> unplaced(static_cast<std::size_t>(ctx.n), 0);
+            std::vector<std::int32_t> node_of_cell(static_cast<std::size_t>(ctx.n), -1);
+            for (std::size_t v = 1; v < nodes; ++v) {
+                unplaced[node_cell[v]] = 1;
+                node_of_cell[node_cell[v]] = static_cast<std::int32_t>(v);
+            }
+            for (std::size_t i = 1; i < nodes; ++i) {
+                const std::int32_t from = order[i - 1];
+                std::int32_t best = -1;
+                for (auto nb = near.near_begin(from); nb != near.near_end(from); ++nb)
+                    if (unplaced[node_cell[nb->node]]) {
+                        best = nb->node;
+                        break; // nearest first
+                    }
+                if (best < 0) {
+                    detail::bfs_until(ctx.adjacency, node_cell[from], cell_dist.data(), queue,
+                                      nullptr, unplaced.data(), 1);
+                    // The search ends after the layer's cell that found one: the first
+                    // unplaced cell in its queue is the nearest.
+                    for (const std::int32_t c : queue)
+                        if (unplaced[c]) {
+                            best = node_of_cell[c];
+                            break;
+                        }
+                    detail::reset_bfs(cell_dist.data(), queue);
+                }
+                order[i] = best;
+                unplaced[node_cell[best]] = 0;
+            }
+        }
+        detail::improve_open_path_near(order, near, kSegment, ctx.options.max_passes,
+                                       search_deadline());
     }
 
     Route out;
@@ -299,8 +367,7 @@ bool better_than(TourObjective objective, std::size_t length, int stops, std::si
 /// is not used (nullopt-like: an empty vector and `usable` false).
 std::vector<Stop> candidate_stops(const Context& ctx, const std::vector<Stop>& candidate,
                                   bool& usable) {
-    std::vector<std::int32_t> dist(static_cast<std::size_t>(ctx.n)), queue;
-    bfs(ctx.adjacency, ctx.start, dist.data(), queue, nullptr);
+    const std::vector<std::int32_t>& dist = ctx.start_dist;
     std::vector<char> seen(static_cast<std::size_t>(ctx.n), 0);
     std::vector<Stop> out;
     for (const Stop& stop : candidate) {
@@ -366,6 +433,12 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     }
     ctx.reach_to = build_csr(n, reversed, false);
     ctx.goal.assign(static_cast<std::size_t>(n), 0);
+    ctx.start_dist.resize(static_cast<std::size_t>(n));
+    {
+        std::vector<std::int32_t> queue;
+        bfs(ctx.adjacency, ctx.start, ctx.start_dist.data(), queue, nullptr);
+        ctx.reachable = queue.size();
+    }
     ctx.options = options;
 
     // Candidate stop sets, each pruned, ordered and routed: the search's own stops (in its
@@ -376,13 +449,23 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     bool use_candidate = false;
     const std::vector<Stop> given =
         candidate ? candidate_stops(ctx, *candidate, use_candidate) : std::vector<Stop>{};
+    // The time limit bounds the whole pass: each candidate's local search gets its share, and
+    // a candidate still being measured out at the deadline is dropped (the input plan is
+    // the fallback, so the result is never worse than it).
     const double share = options.time_limit / (use_candidate ? 3 : 2);
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(options.time_limit));
     std::vector<Route> routes;
-    routes.push_back(route(ctx, drop_redundant(ctx, found), false, share));
-    routes.push_back(route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, share));
-    if (use_candidate)
-        routes.push_back(route(ctx, drop_redundant(ctx, given), false, share));
-    const Route* best = &routes[0];
+    auto add = [&](std::optional<Route> r) {
+        if (r)
+            routes.push_back(std::move(*r));
+    };
+    add(route(ctx, drop_redundant(ctx, found), false, false, share, deadline));
+    if (Clock::now() <= deadline)
+        add(route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, false, share, deadline));
+    if (use_candidate && Clock::now() <= deadline)
+        add(route(ctx, drop_redundant(ctx, given), false, true, share, deadline));
+    const Route* best = routes.empty() ? nullptr : &routes[0];
     for (const Route& r : routes)
         if (better_than(options.objective, r.plan.size(), r.stops, best->plan.size(), best->stops))
             best = &r;
@@ -392,8 +475,8 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     for (std::size_t s = 0; s < plan.size(); ++s)
         runs += plan[s].kind == CoverageStep::Kind::actuate &&
                 (s == 0 || plan[s - 1].kind != CoverageStep::Kind::actuate);
-    const bool better =
-        better_than(options.objective, best->plan.size(), best->stops, plan.size(), runs);
+    const bool better = best != nullptr && better_than(options.objective, best->plan.size(),
+                                                       best->stops, plan.size(), runs);
     if (stats) {
         stats->stops_before = stops_before;
         stats->stops_after = better ? best->stops : stops_before;
