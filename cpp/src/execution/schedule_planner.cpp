@@ -24,8 +24,8 @@ using detail::ObstacleIndex;
 // them; the extra micro-pixel absorbs rounding in the interval arithmetic.
 const double kMargin = std::sqrt(2.0) / 2.0 + 1e-6;
 const double kSqrt2 = std::sqrt(2.0);
-// Expansions of a longer windowed round (not the first) after which the leg goes straight to
-// the unbounded window (Planner::leg).
+// Expansions of a failed longer windowed round (not the first) after which the leg goes
+// straight to the unbounded window (Planner::leg).
 constexpr std::size_t kFloodBeforeUnbounded = 1000000;
 constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
 constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
@@ -321,11 +321,10 @@ class Planner {
             const std::size_t expansions_before = expansions_;
             bool clipped = false;
             const std::size_t cap =
-                round == 0   ? std::min(max_expansions_,
-                                        std::max<std::size_t>(50000, static_cast<std::size_t>(
-                                                                         200.0 * travel * robot_.speed)))
-                : round < 3 ? std::min(max_expansions_, kFloodBeforeUnbounded)
-                            : max_expansions_;
+                round == 0 ? std::min(max_expansions_,
+                                      std::max<std::size_t>(50000, static_cast<std::size_t>(
+                                                                       200.0 * travel * robot_.speed)))
+                           : max_expansions_;
             LegOutcome out = search(from, t0, goal, stay, hi, cap, clipped, after);
             if (round + 1 - first_round >= rounds && !out.ok) {
                 return out;
@@ -333,9 +332,11 @@ class Planner {
             if (out.ok || out.out_of_time || !clipped || hi == kForever) {
                 return out;
             }
-            // A leg whose longer window takes a flood of this size (a good part of the map)
-            // is searched once, unbounded, rather than flooded again at 4 and 16 times the
-            // window first: the leg's outcome is the unbounded search's either way.
+            // A longer window that a flood of this size (a good part of the map) could not
+            // cross is not flooded again at 16 times the window: the leg is searched once,
+            // unbounded, whose outcome it takes anyway. (Capping the windowed rounds at this
+            // size instead made a later building-20 input slower: legs that a 4x window solved
+            // with more than 1 M expansions went unbounded, 6.4 M -> 7.4 M expansions.)
             // building-20: a robot waiting 4,300 s for its last stand flooded 3.8 M and 4.6 M
             // states in the two longer windows before the unbounded search's 5.4 M (three
             // quarters of the schedule's 18 M expansions).
