@@ -98,11 +98,20 @@ def improve_plan(grid: WaypointGrid, robot: RobotCells, plan: Sequence[object], 
             raise InputError(f"improve_plan: {action!r} is not a coverage action of '{robot.name}'")
         steps.append((0 if parts[0] == "navigate" else 1, _cell(grid, parts[2]),
                       _cell(grid, parts[3])))
-    names = [grid.waypoint_name(c) for c in range(grid.cell_rows * grid.cell_cols)]
+    # Names of the cells the improved plan uses only (a building's robot has ~6,000 actions
+    # on a 46,000-cell grid: naming every cell cost 20-30 ms a robot under the GIL).
+    names: dict[int, str] = {}
+
+    def name_of(cell: int) -> str:
+        text = names.get(cell)
+        if text is None:
+            text = names[cell] = grid.waypoint_name(cell)
+        return text
+
     verbs = ("navigate", "actuate")
     return _improve_ids(grid.cell_rows * grid.cell_cols, robot.edges, robot.reach, robot.start,
                         steps, time_limit,
-                        lambda k, x, y: f"({verbs[k]} {name} {names[x]} {names[y]})",
+                        lambda k, x, y: f"({verbs[k]} {name} {name_of(x)} {name_of(y)})",
                         stops, objective)
 
 
