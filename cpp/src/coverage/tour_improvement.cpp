@@ -192,11 +192,12 @@ using Clock = std::chrono::steady_clock;
 /// Up to how many stop-to-cell pairs (stops x cells the robot reaches) the distances between
 /// the stops are a full matrix, one breadth-first search per stop, and the order is improved
 /// by the exhaustive 2-opt/Or-opt of detail::improve_open_path; beyond it, by the same moves
-/// on neighbour lists (detail::improve_open_path_near). Measured: every robot of the paper's
-/// six problems and of data/scenarios lies below 1.1 M pairs (at most 761 stops); the robots
+/// on neighbour lists (detail::improve_open_path_near). Measured (stops of the search's plan x
+/// reachable cells): every robot of the paper's six problems and of data/scenarios lies below
+/// 1.1 M pairs (at most 761 stops), warehouse-10's about 5.4 M (those stay exact); the robots
 /// of the 3000 x 3000 px building (benchmarks/scale building-20) lie at 8.4-114 M, where the
 /// matrix took 0.7-9 s a robot and the exhaustive passes did not finish in 5 s.
-constexpr double kMatrixPairs = 4.0e6;
+constexpr double kMatrixPairs = 8.0e6;
 /// Nearest stops per stop in the neighbour lists.
 constexpr std::size_t kNeighbours = 16;
 /// Longest segment an Or-opt move of the neighbour-list search moves. Measured on the
