@@ -7,6 +7,7 @@
 #include "robot_model_caster.hpp"
 
 #include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/line_of_sight.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
 #include "actmap/errors.hpp"
 
@@ -270,6 +271,44 @@ void bind_actuation(py::module_& m) {
                    std::to_string(w.cell_cols()) + ", goals=" + std::to_string(w.goals().size()) +
                    ", robots=" + std::to_string(w.robots().size()) + ")";
         });
+
+    // The line-of-sight rule for given pixel pairs (routes choose stands that see their goals).
+    m.def(
+        "segments_clear",
+        [](py::handle occupied,
+           const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& from,
+           const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& to) {
+            const BoolGrid g = checked_bool_grid(occupied, "segments_clear: occupied");
+            if (from.ndim() != 2 || from.shape(1) != 2 || to.ndim() != 2 || to.shape(1) != 2 ||
+                from.shape(0) != to.shape(0)) {
+                throw InputError("segments_clear: from and to must be (n, 2) arrays of "
+                                 "(row, col) pixels of equal length");
+            }
+            const auto n = static_cast<std::size_t>(from.shape(0));
+            const std::int64_t* a = from.data();
+            const std::int64_t* b = to.data();
+            auto inside = [&](std::int64_t r, std::int64_t c) {
+                return r >= 0 && c >= 0 && r < g.view.rows && c < g.view.cols;
+            };
+            py::array_t<bool> out(static_cast<py::ssize_t>(n));
+            bool* o = out.mutable_data();
+            {
+                py::gil_scoped_release release;
+                for (std::size_t i = 0; i < n; ++i) {
+                    const std::int64_t r0 = a[2 * i], c0 = a[2 * i + 1];
+                    const std::int64_t r1 = b[2 * i], c1 = b[2 * i + 1];
+                    o[i] = inside(r0, c0) && inside(r1, c1) &&
+                           actuation::segment_clear(g.view, static_cast<int>(r0),
+                                                    static_cast<int>(c0), static_cast<int>(r1),
+                                                    static_cast<int>(c1));
+                }
+            }
+            return out;
+        },
+        py::arg("occupied"), py::arg("from_pixels"), py::arg("to_pixels"),
+        "Per pair i: whether pixel from_pixels[i] sees to_pixels[i] (actmap line of sight: no "
+        "obstacle pixel's closed square meets the segment between the centres); pixels outside "
+        "the image see nothing.");
 
     m.def(
         "waypoint_grid",

@@ -1173,7 +1173,7 @@ def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: boo
     say("schedule", "routes in the map frame, timed and deconflicted")
     empty = CoveragePlan.empty(geo.grid)
     routes = [plan_route(geo.grid, robot, amap.navigable,
-                         planned.agent_plans.get(robot.name, empty))
+                         planned.agent_plans.get(robot.name, empty), geo.occupancy.occupied)
               for robot, amap in zip(geo.robots, geo.maps)]
     team = geo.robots
     res = float(geo.occupancy.resolution)

@@ -4,7 +4,8 @@ A robot's validated plan is a sequence of ``(navigate r from to)`` and ``(actuat
 actions on waypoint cells. Its **stops** are where it actuates: consecutive actuations from one
 cell form one stop. A cell is ``spacing`` pixels wide, so a stop is given a real **stand**: a
 pixel of the cell that the robot can stand on (its navigable set L, its disk clear of
-obstacles) within its actuation radius of every goal actuated there. When no single pixel of
+obstacles) within its actuation radius of every goal actuated there (and, for a robot whose
+reach stops at walls, seeing it: the line-of-sight rule). When no single pixel of
 the cell reaches them all, the stop is split over several stands (greedy cover: the pixel
 reaching the most goals still open, the nearest to where the robot comes from on ties). The
 plan's stops, their order and goals are kept as they are; only how the robot drives between
@@ -31,6 +32,7 @@ from typing import Any
 
 import numpy as np
 
+from . import _core
 from ._errors import InputError
 from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
 from .waypoints import waypoint_names
@@ -57,10 +59,12 @@ class Route:
 
 
 def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
-                  goals: list[int], came_from: tuple[int, int]) -> list[tuple[tuple[int, int],
-                                                                          list[int]]]:
+                  goals: list[int], came_from: tuple[int, int],
+                  occupied: np.ndarray | None = None) -> list[tuple[tuple[int, int], list[int]]]:
     """Stands in ``cell`` covering ``goals`` (cell ids; greedy set cover, see the module
-    docstring): (pixel, goal cells) in order."""
+    docstring): (pixel, goal cells) in order. With ``occupied`` (a robot whose reach stops at
+    walls) a stand reaches a goal only when it also sees the goal's centre, the waypoint grid's
+    rule for such robots."""
     r0, r1, c0, c1 = grid.cell_bounds(cell)
     rows, cols = np.nonzero(navigable[r0:r1, c0:c1])
     if len(rows) == 0:
@@ -70,6 +74,10 @@ def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
     centres = np.array([grid.centre_pixel(g) for g in goals], dtype=np.int64)
     d2 = ((cand[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
     reach = d2 <= radius * radius  # the reach rule of the waypoint grid
+    if occupied is not None:
+        pairs = np.argwhere(reach)
+        seen = _core.segments_clear(occupied, cand[pairs[:, 0]], centres[pairs[:, 1]])
+        reach[pairs[:, 0], pairs[:, 1]] = seen
     open_goals = np.ones(len(goals), dtype=bool)
     out: list[tuple[tuple[int, int], list[int]]] = []
     here = np.asarray(came_from, dtype=np.int64)
@@ -91,9 +99,12 @@ def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
     return out
 
 
-def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan) -> Route:
+def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan,
+               occupied: np.ndarray | None = None) -> Route:
     """The route of ``robot`` (an :class:`actmap.RobotModel`) from its validated plan (its
-    actions of a :class:`~actmap.coverage_plan.CoveragePlan` on ``grid``; no other robot's)."""
+    actions of a :class:`~actmap.coverage_plan.CoveragePlan` on ``grid``; no other robot's).
+    A robot with ``line_of_sight`` and a reach beyond its body needs the map's ``occupied``
+    grid: its stands must see their goals."""
     index = [k for k, r in enumerate(grid.robots) if r.name == robot.name]
     if not isinstance(plan, CoveragePlan) or plan.grid is not grid:
         raise InputError(f"routes: the plan of '{robot.name}' must be a CoveragePlan of this "
@@ -101,6 +112,14 @@ def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan)
     if not index or len(plan) and not bool(np.all(plan.robots == index[0])):
         raise InputError(f"routes: the plan holds actions that are not of '{robot.name}'")
     navigable = np.asarray(navigable, dtype=bool)
+    reach = robot.effective_actuation_radius
+    # Within the body line of sight changes nothing (the Body lemma, line_of_sight.hpp).
+    sight = None
+    if robot.line_of_sight and reach > robot.radius:
+        if occupied is None:
+            raise InputError(f"routes: '{robot.name}' has line_of_sight: its stands need the "
+                             "map's occupied grid (plan_route(..., occupied=...))")
+        sight = np.asarray(occupied, dtype=bool)
     stands: list[tuple[tuple[int, int], list[int]]] = []
     here = tuple(robot.start)
     # Consecutive actuations from one cell are one group, stood on as one or more stands.
@@ -113,8 +132,8 @@ def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan)
         j = i
         while j < n and kinds[j] == ACTUATE and at[j] == at[i]:
             j += 1
-        for pixel, goals in _stand_groups(grid, navigable, robot.effective_actuation_radius, at[i],
-                                          goal[i:j], here):
+        for pixel, goals in _stand_groups(grid, navigable, reach, at[i], goal[i:j], here,
+                                          sight):
             if stands and stands[-1][0] == pixel:  # the robot does not move: one stop
                 stands[-1][1].extend(goals)
             else:

@@ -5,13 +5,15 @@ resolution (numpy, not the library's), each robot's navigable set from a scipy E
 connected-component labelling, positions along segments by its own interpolation. It samples
 every schedule finely (every 0.05 s and at every segment boundary) and asserts what the issue
 pins: no overlap, navigable paths, contiguous segments, every feasible goal actuated within the
-actuation radius from where the robot stands, durations from speed and actuation time.
+actuation radius from where the robot stands (and seen from there, for a robot with line of
+sight: the rule's definition, exact), durations from speed and actuation time.
 """
 
 from __future__ import annotations
 
 import json
 import math
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
@@ -51,6 +53,32 @@ def navigable_set(occupied: np.ndarray, radius_px: int, start: tuple[int, int]) 
     labels, _ = ndimage.label(free, structure=np.ones((3, 3)))
     assert labels[start] > 0, f"start {start} not in C_free"
     return labels == labels[start]
+
+
+def sees(occupied: np.ndarray, p: tuple[int, int], q: tuple[int, int]) -> bool:
+    """The pinned line-of-sight rule, by its definition: no obstacle pixel's closed unit square
+    meets the segment between the centres of p and q (only obstacles in their bounding box can),
+    each tested exactly with Fraction (Liang-Barsky)."""
+    (r0, c0), (r1, c1) = p, q
+    box = occupied[min(r0, r1):max(r0, r1) + 1, min(c0, c1):max(c0, c1) + 1]
+    for dr, dc in np.argwhere(box):
+        r, c = int(dr) + min(r0, r1), int(dc) + min(c0, c1)
+        lo, hi, meets = Fraction(0), Fraction(1), True
+        for start, delta, a, b in ((r0, r1 - r0, Fraction(2 * r - 1, 2), Fraction(2 * r + 1, 2)),
+                                   (c0, c1 - c0, Fraction(2 * c - 1, 2), Fraction(2 * c + 1, 2))):
+            if delta == 0:
+                if not a <= start <= b:
+                    meets = False
+                    break
+                continue
+            t0, t1 = (a - start) / delta, (b - start) / delta
+            lo, hi = max(lo, min(t0, t1)), min(hi, max(t0, t1))
+            if lo > hi:
+                meets = False
+                break
+        if meets:
+            return False
+    return True
 
 
 def _position(segments: list[dict], t: np.ndarray) -> np.ndarray:
@@ -139,6 +167,8 @@ def check_run(folder: Path, scenario: Any, occ: Any) -> dict:
                         gr, gc = report["waypoints"][g]
                         reach = px["actuation_radius"]
                         assert (gr - r) ** 2 + (gc - c) ** 2 <= reach * reach, (name, g)
+                        if spec.line_of_sight:
+                            assert sees(occupied, (r, c), (gr, gc)), (name, "hidden", g)
                         actuated.add(g)
                     if not seen_stands or not np.allclose(seen_stands[-1], pts[0], atol=TOL):
                         seen_stands.append(tuple(pts[0]))

@@ -477,3 +477,44 @@ def test_depot_planned_with_and_without_line_of_sight(tmp_path) -> None:
         np.testing.assert_array_equal(picture[r - 3, c], colour)
     pictures = [(tmp_path / run / "map.png").read_bytes() for run in ("los", "disk")]
     assert pictures[0] != pictures[1]
+
+
+def test_segments_clear_is_the_rule_for_given_pairs() -> None:
+    """The routes' visibility test (``_core.segments_clear``) agrees with the reference on
+    random thin-wall maps, pixels outside the image seeing nothing."""
+    from actmap import _core
+
+    rng = np.random.default_rng(7)
+    for _ in range(4):
+        occ = rng.random((30, 40)) < 0.08
+        occ[:, 19] = True
+        occ[10:13, 19] = False  # a door in a 1 px wall
+        a = np.stack([rng.integers(0, 30, 300), rng.integers(0, 40, 300)], axis=1)
+        b = np.stack([rng.integers(0, 30, 300), rng.integers(0, 40, 300)], axis=1)
+        got = _core.segments_clear(occ, a, b)
+        want = [reference_sees(occ, tuple(p), tuple(q)) for p, q in zip(a.tolist(), b.tolist())]
+        assert got.tolist() == want
+    assert _core.segments_clear(occ, [[0, 0], [-1, 0]], [[0, 40], [0, 0]]).tolist() == [False,
+                                                                                        False]
+    with pytest.raises(actmap.InputError):
+        _core.segments_clear(occ, [[0, 0]], [[1, 1], [2, 2]])
+
+
+def test_stands_of_a_line_of_sight_robot_see_their_goals() -> None:
+    """A stand within the reach of a goal but behind a wall would not actuate it: the routes of
+    a robot with line of sight stand where they see each goal (the reference), and need the
+    map's occupied grid to do so."""
+    from actmap.routes import plan_route
+
+    result = plan_scenario(DATA / "scenarios" / "depot-los.yaml", strategy="lb")
+    occ = np.asarray(result.occupancy.occupied)
+    index = [r.name for r in result.robots].index("scanner")
+    robot = result.robots[index]
+    route = next(r for r in result.routes if r.robot == "scanner")
+    pairs = [(stop.pixel, tuple(int(v) for v in result.grid.centre_pixel(g)))
+             for stop in route.stops for g in stop.goals]
+    assert len(pairs) > 100
+    assert all(reference_sees(occ, p, q) for p, q in pairs)
+    with pytest.raises(actmap.InputError, match="line_of_sight"):
+        plan_route(result.grid, robot, result.maps[index].navigable,
+                   result.robot_plans["scanner"])
