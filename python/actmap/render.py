@@ -157,12 +157,18 @@ def _blended(occ: np.ndarray, masks: Sequence[np.ndarray]) -> np.ndarray:
     ``0.55 * pixel + 0.45 * colour``. A pixel's colour depends only on its obstacle bit and the
     set of masks holding it, so each distinct combination is blended once (same float
     operations, same result) and the picture is one table look-up."""
-    code = occ.astype(np.int64)
+    wide = np.int32 if len(masks) <= 30 else np.int64  # half the memory traffic when it fits
+    code = occ.astype(wide)
     for i, mask in enumerate(masks):
-        code |= np.asarray(mask, dtype=bool).astype(np.int64) << (i + 1)
+        code |= np.asarray(mask, dtype=bool).astype(wide) << wide(i + 1)
     if len(masks) <= 16:  # the codes index the table directly (at most 2^17 rows)
         present = np.flatnonzero(np.bincount(code.ravel()))
         rows, index = present, code
+    elif len(masks) <= 22:  # codes < 2^23: a dense renumbering, no sort of every pixel
+        present = np.flatnonzero(np.bincount(code.ravel()))
+        renumber = np.zeros(int(present[-1]) + 1, dtype=np.int32)
+        renumber[present] = np.arange(len(present), dtype=np.int32)
+        rows, index = np.arange(len(present)), renumber[code]
     else:
         present, inverse = np.unique(code, return_inverse=True)
         rows, index = np.arange(len(present)), inverse.reshape(occ.shape)

@@ -58,7 +58,7 @@ def _random_case(seed: int, robots: int) -> tuple[np.ndarray, list[RobotLayer], 
     return occ, layers, unfeasible
 
 
-@pytest.mark.parametrize("robots", [0, 1, 4, 12, 18])
+@pytest.mark.parametrize("robots", [0, 1, 4, 12, 18, 24, 32])
 @pytest.mark.parametrize("seed", range(6))
 def test_render_matches_reference(seed: int, robots: int) -> None:
     occ, layers, unfeasible = _random_case(seed * 31 + robots, robots)
