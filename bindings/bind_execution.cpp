@@ -4,11 +4,15 @@
 #include "bind.hpp"
 
 #include "actmap/errors.hpp"
+#include "actmap/actuation/waypoint_grid.hpp"
+#include "actmap/execution/route_stands.hpp"
 #include "actmap/execution/schedule_planner.hpp"
 
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -22,6 +26,54 @@ using FloatArray = py::array_t<double, py::array::c_style | py::array::forcecast
 } // namespace
 
 void bind_execution(py::module_& m) {
+    m.def(
+        "route_stands",
+        [](const actuation::WaypointGrid& grid, py::handle navigable, int radius,
+           std::pair<int, int> start, const IntArray& kinds, const IntArray& a, const IntArray& b,
+           py::handle occupied) {
+            const BoolGrid nav = checked_bool_grid(navigable, "route_stands: navigable");
+            if (nav.view.rows != grid.rows() || nav.view.cols != grid.cols())
+                throw InputError("route_stands: navigable mask of another shape than the grid");
+            std::optional<BoolGrid> sight;
+            if (!occupied.is_none()) {
+                sight = checked_bool_grid(occupied, "route_stands: occupied");
+                if (sight->view.rows != grid.rows() || sight->view.cols != grid.cols())
+                    throw InputError("route_stands: occupied grid of another shape than the grid");
+            }
+            const std::vector<std::int32_t> k(kinds.data(), kinds.data() + kinds.size()),
+                from(a.data(), a.data() + a.size()), to(b.data(), b.data() + b.size());
+            std::vector<execution::Stand> stands;
+            {
+                py::gil_scoped_release release;
+                stands = execution::route_stands(grid, nav.view.data,
+                                                 sight ? &sight->view : nullptr, radius,
+                                                 start.first, start.second, k, from, to);
+            }
+            IntArray pixels({static_cast<py::ssize_t>(stands.size()), py::ssize_t{2}});
+            IntArray offsets(static_cast<py::ssize_t>(stands.size() + 1));
+            std::size_t total = 0;
+            for (const auto& s : stands)
+                total += s.goals.size();
+            IntArray goals(static_cast<py::ssize_t>(total));
+            auto* p = pixels.mutable_data();
+            auto* o = offsets.mutable_data();
+            auto* g = goals.mutable_data();
+            o[0] = 0;
+            std::size_t at = 0;
+            for (std::size_t i = 0; i < stands.size(); ++i) {
+                p[2 * i] = stands[i].row;
+                p[2 * i + 1] = stands[i].col;
+                for (const std::int32_t goal : stands[i].goals)
+                    g[at++] = goal;
+                o[i + 1] = static_cast<std::int32_t>(at);
+            }
+            return py::make_tuple(pixels, offsets, goals);
+        },
+        py::arg("grid"), py::arg("navigable"), py::arg("radius"), py::arg("start"),
+        py::arg("kinds"), py::arg("a"), py::arg("b"), py::arg("occupied") = py::none(),
+        "A route's stands (execution/route_stands.hpp): (pixels (n, 2), goal offsets (n + 1), "
+        "goal cells), from one robot's plan arrays (kind 0 navigate, 1 actuate).");
+
     m.def(
         "plan_schedule",
         [](const std::vector<py::dict>& robots, double time_limit, int max_orders) {

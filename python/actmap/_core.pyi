@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'coverage_problem_text', 'coverage_task', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'segments_clear', 'solve', 'solve_many', 'start_distances', 'waypoint_grid', 'write_coverage_problem']
+__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'coverage_problem_text', 'coverage_task', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_many', 'start_distances', 'waypoint_grid', 'write_coverage_problem']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -380,6 +380,10 @@ def robot_facts(grid: WaypointGrid, robot: typing.SupportsInt | typing.SupportsI
 def route_min_makespan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], reach: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], starts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 20000, stall_iterations: typing.SupportsInt | typing.SupportsIndex = 3000, target_makespan: typing.SupportsInt | typing.SupportsIndex = 0, seed: typing.SupportsInt | typing.SupportsIndex = 1, distance_memory: typing.SupportsInt | typing.SupportsIndex = 268435456, edge_costs: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]] = [], stop_costs: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], goal_costs: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> tuple[list, dict]:
     """
     Min-makespan routes for all robots (see makespan_routing.hpp): per robot a tuple (stop cells, goal offsets, goal cells, navigations, cost), and statistics. Optional cost model, one entry per robot: edge_costs (one per edge row), stop_costs, goal_costs; without it a robot's cost is its parallel steps.
+    """
+def route_stands(grid: WaypointGrid, navigable: typing.Any, radius: typing.SupportsInt | typing.SupportsIndex, start: tuple[typing.SupportsInt | typing.SupportsIndex, typing.SupportsInt | typing.SupportsIndex], kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], occupied: typing.Any = None) -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
+    """
+    A route's stands (execution/route_stands.hpp): (pixels (n, 2), goal offsets (n + 1), goal cells), from one robot's plan arrays (kind 0 navigate, 1 actuate).
     """
 def segments_clear(occupied: typing.Any, from_pixels: typing.Annotated[numpy.typing.ArrayLike, numpy.int64], to_pixels: typing.Annotated[numpy.typing.ArrayLike, numpy.int64]) -> numpy.typing.NDArray[numpy.bool]:
     """

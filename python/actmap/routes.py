@@ -34,8 +34,7 @@ import numpy as np
 
 from . import _core
 from ._errors import InputError
-from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
-from .waypoints import waypoint_names
+from .coverage_plan import ACTUATE, CoveragePlan
 
 __all__ = ["Stop", "Route", "plan_route", "route_poses", "route_yaml", "write_routes"]
 
@@ -56,47 +55,6 @@ class Route:
     robot: str
     start: tuple[int, int]
     stops: tuple[Stop, ...]
-
-
-def _stand_groups(grid: Any, navigable: np.ndarray, radius: int, cell: int,
-                  goals: list[int], came_from: tuple[int, int],
-                  occupied: np.ndarray | None = None) -> list[tuple[tuple[int, int], list[int]]]:
-    """Stands in ``cell`` covering ``goals`` (cell ids; greedy set cover, see the module
-    docstring): (pixel, goal cells) in order. With ``occupied`` (a robot whose reach stops at
-    walls) a stand reaches a goal only when it also sees the goal's centre, the waypoint grid's
-    rule for such robots."""
-    r0, r1, c0, c1 = grid.cell_bounds(cell)
-    rows, cols = np.nonzero(navigable[r0:r1, c0:c1])
-    if len(rows) == 0:
-        raise InputError(f"routes: the plan stands on {grid.waypoint_name(cell)}, which holds "
-                         "no navigable pixel of the robot")
-    cand = np.stack([rows + r0, cols + c0], axis=1).astype(np.int64)
-    centres = np.array([grid.centre_pixel(g) for g in goals], dtype=np.int64)
-    d2 = ((cand[:, None, :] - centres[None, :, :]) ** 2).sum(axis=2)
-    reach = d2 <= radius * radius  # the reach rule of the waypoint grid
-    if occupied is not None:
-        pairs = np.argwhere(reach)
-        seen = _core.segments_clear(occupied, cand[pairs[:, 0]], centres[pairs[:, 1]])
-        reach[pairs[:, 0], pairs[:, 1]] = seen
-    open_goals = np.ones(len(goals), dtype=bool)
-    out: list[tuple[tuple[int, int], list[int]]] = []
-    here = np.asarray(came_from, dtype=np.int64)
-    while open_goals.any():
-        gain = (reach & open_goals).sum(axis=1)
-        best = gain.max()
-        if best == 0:
-            missing = waypoint_names(grid, [g for g, o in zip(goals, open_goals) if o])
-            raise InputError(f"routes: no pixel of {grid.waypoint_name(cell)} reaches "
-                             f"{missing}; the plan does not fit the robot's geometry")
-        ties = np.flatnonzero(gain == best)
-        near = ((cand[ties] - here) ** 2).sum(axis=1)
-        pick = int(ties[int(np.argmin(near))])
-        covered = reach[pick] & open_goals
-        out.append(((int(cand[pick, 0]), int(cand[pick, 1])),
-                    [g for g, c in zip(goals, covered) if c]))
-        open_goals &= ~covered
-        here = cand[pick]
-    return out
 
 
 def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan,
@@ -120,27 +78,13 @@ def plan_route(grid: Any, robot: Any, navigable: np.ndarray, plan: CoveragePlan,
             raise InputError(f"routes: '{robot.name}' has line_of_sight: its stands need the "
                              "map's occupied grid (plan_route(..., occupied=...))")
         sight = np.asarray(occupied, dtype=bool)
-    stands: list[tuple[tuple[int, int], list[int]]] = []
-    here = tuple(robot.start)
-    # Consecutive actuations from one cell are one group, stood on as one or more stands.
-    kinds, at, goal = plan.kinds.tolist(), plan.a.tolist(), plan.b.tolist()
-    i, n = 0, len(kinds)
-    while i < n:
-        if kinds[i] == NAVIGATE:
-            i += 1
-            continue
-        j = i
-        while j < n and kinds[j] == ACTUATE and at[j] == at[i]:
-            j += 1
-        for pixel, goals in _stand_groups(grid, navigable, reach, at[i], goal[i:j], here,
-                                          sight):
-            if stands and stands[-1][0] == pixel:  # the robot does not move: one stop
-                stands[-1][1].extend(goals)
-            else:
-                stands.append((pixel, goals))
-            here = pixel
-        i = j
-    stops = tuple(Stop(pixel, tuple(goals)) for pixel, goals in stands)
+    # The greedy cover of the module docstring, stop by stop (native: execution/route_stands).
+    kinds = np.where(plan.kinds == ACTUATE, 1, 0).astype(np.int32)
+    pixels, offsets, goals = _core.route_stands(grid, navigable, reach, tuple(robot.start),
+                                                kinds, plan.a, plan.b, sight)
+    goal_list, bounds = goals.tolist(), offsets.tolist()
+    stops = tuple(Stop((row, col), tuple(goal_list[bounds[k]:bounds[k + 1]]))
+                  for k, (row, col) in enumerate(pixels.tolist()))
     return Route(robot.name, (int(robot.start[0]), int(robot.start[1])), stops)
 
 

@@ -2,4 +2,5 @@
 # pixel grids (listed explicitly).
 target_sources(actmap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/obstacle_index.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/route_stands.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/schedule_planner.cpp)
