@@ -44,7 +44,7 @@ import os
 import platform
 import time
 from collections.abc import Callable, Iterator, Mapping, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -115,7 +115,12 @@ _TIMES_INCLUDE = {
     "stages": "map_load, actuation_maps, waypoint_grid, task_generation (the validator's model "
               "and each robot's grounded task, built from the grid without text), assignment, "
               "planning (search), improvement, merge, validation, parallelisation, "
-              "waiting_for_bounds, schedule: wall clock of each, disjoint laps of the total",
+              "waiting_for_schedule, waiting_for_bounds: wall clock of each, disjoint laps of "
+              "the total",
+    "schedule": "routes and the timed schedule (routes + SIPP + segments), its own wall time: "
+                "it starts once the robots' plans are merged and runs beside validation and "
+                "parallelisation, overlapping them (waiting_for_schedule is the lap after them; "
+                "a centralized run times it as a lap instead)",
     "bounds": "the lower bounds' own wall time: computed in a thread beside the stages, so it "
               "overlaps them and is not one of the laps",
 }
@@ -600,12 +605,17 @@ def plan_assigned(
     improve: Improver | None = None,
     stop: planning.StopToken | None = None,
     progress: Progress | None = None,
+    on_merged: Callable[[dict[str, CoveragePlan | list[str]]], None] | None = None,
 ) -> AssignedPlan:
     """MAPM lines 2-5 on given assignments: plans each robot's task (``tasks``: robot name ->
     its single-robot ``planning.Task``, in robot order) in parallel native threads, optionally
     improves each plan (``improve``, run in threads once every robot is solved), merges the
     plans by concatenation in robot order, validates the merge against the full task
     (``domain`` and ``problem``, as in :func:`check_plan`) and parallelises it.
+
+    ``on_merged(plans)`` (robot name -> final plan), when given, is called once every robot
+    is solved (and improved), before validation: work that needs only the plans can start
+    beside it (a run times its schedule there); it is not called when a robot failed.
 
     ``time_limit`` (seconds, >= 0; 0 means already spent: no robot searches) is one deadline
     for every search and the improvement; ``max_expansions`` bounds each search; ``stop`` ends
@@ -685,6 +695,8 @@ def plan_assigned(
     lap("merge")
     check = None
     if not failures:
+        if on_merged is not None:
+            on_merged({name: robots[name].actions for name in names})
         check = check_plan(domain, problem, merged, progress=say)
         times["validation"] = check.validation_s
         if check.valid:
@@ -921,6 +933,7 @@ def _plan_centralized(domain: str, problem: str, grid: Any, robots: list[RobotMo
 def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_model: Any,
                     limits: dict[str, Any], say: Progress, timer: _Timer,
                     timing: RoutingTiming | None, fixed: Callable[[_Planned], None],
+                    on_merged: Callable[[dict[str, Any]], None] | None = None,
                     ) -> tuple[_Planned, bool, str, ParallelPlan | None]:
     """MAPM lines 1-5: assignment and each robot's (pruned) task from the grid, then
     ``plan_assigned`` (per-robot planning in threads, unless turned off the stop re-ordering,
@@ -999,7 +1012,7 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
 
     run = plan_assigned(domain, {robots[r].name: built[r][1] for r in planners}, problem_model,
                         time_limit=budget.left(), max_expansions=limits["max_expansions"],
-                        improve=improve, stop=budget.stop, progress=say)
+                        improve=improve, stop=budget.stop, progress=say, on_merged=on_merged)
     goals_of = {robots[r].name: len(assignment.goals_of[r]) for r in planners}
     for name, part in run.robots.items():
         if part.search is not None:
@@ -1067,7 +1080,9 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
     grid = geo.grid
     goal_names = [grid.waypoint_name(int(c)) for c in grid.goals]
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
-    with ThreadPoolExecutor(max_workers=1) as pool, ThreadPoolExecutor(max_workers=1) as writer:
+    early: list[Future[tuple[list[Route], Schedule, float]]] = []
+    with ThreadPoolExecutor(max_workers=1) as pool, ThreadPoolExecutor(max_workers=1) as writer, \
+            ThreadPoolExecutor(max_workers=1) as timer_pool:
         # The bounds need only the grid: computed in a thread beside every stage after it.
         # Seconds are minimised (and bounded) only when the scenario times its robots itself.
         timing = routing_timing(geo.robots, geo.occupancy.resolution)
@@ -1097,20 +1112,43 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
             fixed(planned)
             valid, reason, schedule = _check(domain, problem_model, planned, say, timer)
         else:
+            # The schedule needs only the robots' plans: it starts (native, without the GIL)
+            # as soon as they are merged and runs beside their validation; it is used only
+            # when the merge is valid (an invalid one's schedule is dropped).
+            def on_merged(plans: dict[str, Any]) -> None:
+                say("schedule", "routes in the map frame, timed and deconflicted (beside the "
+                    "validation)")
+                early.append(timer_pool.submit(_timed_schedule, geo, plans))
+
             planned, valid, reason, schedule = _plan_per_robot(
-                config, geo, domain, problem_model, limits, say, timer, timing, fixed)
-        routes, timed = _execution(scenario, geo, planned, valid, say, timer)
+                config, geo, domain, problem_model, limits, say, timer, timing, fixed,
+                on_merged)
+            schedule_seconds = 0.0
+            if early and valid:
+                routes, timed, schedule_seconds = early[0].result()
+            elif early:
+                routes, timed = [], Schedule(False, "no valid plan to time")
+        if not early:
+            routes, timed = _execution(scenario, geo, planned, valid, say, timer)
+        else:
+            if not timed.ok:
+                say("schedule", f"no collision-free schedule: {timed.reason}")
+            # The lap is the wait after validation; times.schedule stays the schedule's own
+            # wall time (routes + SIPP + segments), overlapping validation and parallelisation.
+            timer.lap("waiting_for_schedule")
         pddl_seconds = sum(w.result() for w in writes)  # re-raises a failed write
         pddl.written_into = folder
         timer.lap("write")
         bounds: Bounds = pending_bounds.result()
     timer.lap("waiting_for_bounds")
     times = timer.times
+    if early:
+        times["schedule"] = schedule_seconds
     if folder is not None:
         times["pddl_write"] = pddl_seconds  # its own wall time, overlapping the stages above
     times["bounds"] = bounds.seconds  # its own wall time, overlapping the stages above
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement",
-                "schedule"):
+                "schedule", "waiting_for_schedule"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
 
@@ -1171,19 +1209,35 @@ def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: boo
     if not valid:
         return [], Schedule(False, "no valid plan to time")
     say("schedule", "routes in the map frame, timed and deconflicted")
+    routes, timed = _routes_and_schedule(geo, planned.agent_plans)
+    if not timed.ok:
+        say("schedule", f"no collision-free schedule: {timed.reason}")
+    timer.lap("schedule")
+    return routes, timed
+
+
+def _routes_and_schedule(geo: _Geometry, plans: Mapping[str, Any]) -> tuple[list[Route],
+                                                                             Schedule]:
+    """Each robot's route from its plan (an empty one when it has none), then their timed
+    collision-free schedule."""
     empty = CoveragePlan.empty(geo.grid)
-    routes = [plan_route(geo.grid, robot, amap.navigable,
-                         planned.agent_plans.get(robot.name, empty), geo.occupancy.occupied)
+    routes = [plan_route(geo.grid, robot, amap.navigable, plans.get(robot.name, empty),
+                         geo.occupancy.occupied)
               for robot, amap in zip(geo.robots, geo.maps)]
     team = geo.robots
     res = float(geo.occupancy.resolution)
     timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.maps],
                            [r.radius * res if r.radius_m is None else r.radius_m for r in team],
                            [r.speed for r in team], [r.actuation_time for r in team])
-    if not timed.ok:
-        say("schedule", f"no collision-free schedule: {timed.reason}")
-    timer.lap("schedule")
     return routes, timed
+
+
+def _timed_schedule(geo: _Geometry, plans: Mapping[str, Any]) -> tuple[list[Route], Schedule,
+                                                                        float]:
+    """_routes_and_schedule and its wall time (run in a thread beside the validation)."""
+    t = time.perf_counter()
+    routes, timed = _routes_and_schedule(geo, plans)
+    return routes, timed, time.perf_counter() - t
 
 
 def _report_execution(report: dict[str, Any], robots: list[RobotModel], timed: Schedule) -> None:

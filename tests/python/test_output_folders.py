@@ -346,9 +346,9 @@ def test_report_times_include_writing_and_say_so(tmp_path):
     report = json.loads((tmp_path / "o" / "report.json").read_text())
     times = report["times"]
     assert times["write"] > 0
-    # The stages and the writing are disjoint laps inside the total (the bounds and the PDDL
-    # writer run in threads beside them, and say so).
-    beside = ("bounds", "pddl_write")
+    # The stages and the writing are disjoint laps inside the total (the bounds, the PDDL
+    # writer and the schedule run in threads beside them, and say so).
+    beside = ("bounds", "pddl_write", "schedule")
     assert times["total"] >= sum(v for k, v in times.items() if k not in ("total", *beside))
     assert all("overlap" in report["times_include"][k] for k in beside)
     assert json.loads(proc.stdout)["total_time_s"] == round(times["total"], 3)
