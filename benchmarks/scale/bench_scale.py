@@ -201,8 +201,10 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str]) -> s
         "scenarios in data/scenarios, LB-EC once each. Times in seconds from report.json "
         "`times` (in-process laps; GA = map load + actuation maps + waypoint grid + task "
         "generation + assignment; bounds runs in a thread beside the laps and is not one of "
-        "them); wall = the whole `actmap run` process (interpreter start, imports and writing "
-        "the folder with map.png included); RSS = peak resident memory of that process "
+        "them; schedule is its own wall time from the merge of the robots' plans on, beside "
+        "validation and parallel, which it overlaps); wall = the whole `actmap run` process "
+        "(interpreter start, imports and writing the folder with map.png included); RSS = "
+        "peak resident memory of that process "
         "(`os.wait4`); schedule ok = report.json `schedule_ok`.",
         "",
         "| scenario | config | map (px) | robots | goals | plan length | makespan | map load | "
