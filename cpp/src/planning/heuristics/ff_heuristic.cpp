@@ -1,4 +1,5 @@
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
+#include "actmap/planning/task/state_view.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -10,17 +11,6 @@ constexpr int kMinEntries = 64; // fewer would hardly ever hit: no cache
 // After this many evaluations the cache stays on only if at least 1 in kMinHitRatio hit.
 constexpr long long kTrialEvaluations = 2000;
 constexpr long long kMinHitRatio = 10;
-
-std::uint64_t hash_words(const std::uint64_t* w, int n) {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (int i = 0; i < n; ++i) {
-        std::uint64_t k = w[i] * 0xff51afd7ed558ccdull;
-        k ^= k >> 33;
-        h = (h ^ k) * 0xc4ceb9fe1a85ec53ull;
-        h ^= h >> 29;
-    }
-    return h;
-}
 } // namespace
 
 // The default budget holds a few thousand entries of a coverage task of 6,000 facts (about as

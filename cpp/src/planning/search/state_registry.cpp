@@ -9,14 +9,7 @@ StateRegistry::StateRegistry(int num_facts)
     : words_(std::max(1, state_words(num_facts))), table_(1024, -1) {}
 
 std::uint64_t StateRegistry::hash(const std::uint64_t* packed) const {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (int i = 0; i < words_; ++i) {
-        std::uint64_t k = packed[i] * 0xff51afd7ed558ccdull;
-        k ^= k >> 33;
-        h = (h ^ k) * 0xc4ceb9fe1a85ec53ull;
-        h ^= h >> 29;
-    }
-    return h;
+    return hash_words(packed, words_);
 }
 
 void StateRegistry::grow() {
