@@ -178,6 +178,18 @@ def _geomean(values: list[float]) -> float:
     return math.exp(sum(math.log(v) for v in values) / len(values))
 
 
+def comparison_cells(both: list[tuple[Run, Run]]) -> list[str]:
+    """The six comparison cells of a domain's row over the tasks both planners solved (ours,
+    FD): summed wall times, summed lengths, geometric-mean and worst length ratio ("-" when
+    there are none)."""
+    if not both:
+        return ["-"] * 6
+    ratios = [(o.length or 0) / f.length for o, f in both]
+    return [f"{sum(o.wall for o, _ in both):.2f}", f"{sum(f.wall for _, f in both):.2f}",
+            str(sum(o.length or 0 for o, _ in both)), str(sum(f.length for _, f in both)),
+            f"{_geomean(ratios):.3f}", f"{max(ratios):.2f}"]
+
+
 def domain_table(rows: list[tuple[str, Run, Run | None]], with_fd: bool) -> list[str]:
     """One line per IPC domain: tasks solved by each planner, summed wall time and summed plan
     length over the tasks both solved, and the geometric means of the per-task ratios."""
@@ -192,7 +204,6 @@ def domain_table(rows: list[tuple[str, Run, Run | None]], with_fd: bool) -> list
     total = [0, 0, 0, 0]
     for domain, pairs in by_domain.items():
         both = [(o, f) for o, f in pairs if o.solved and f and f.solved and f.length]
-        ratios = [(o.length or 0) / f.length for o, f in both]
         solved_ours = sum(o.solved for o, _ in pairs)
         solved_fd = sum(bool(f and f.solved) for _, f in pairs)
         only_fd = sum(bool(f and f.solved) and not o.solved for o, f in pairs)
@@ -200,12 +211,7 @@ def domain_table(rows: list[tuple[str, Run, Run | None]], with_fd: bool) -> list
                  total[3] + only_fd]
         cells = [domain, str(len(pairs)), str(solved_ours),
                  str(solved_fd) if with_fd else "-", str(only_fd) if with_fd else "-"]
-        if both:
-            cells += [f"{sum(o.wall for o, _ in both):.2f}", f"{sum(f.wall for _, f in both):.2f}",
-                      str(sum(o.length or 0 for o, _ in both)), str(sum(f.length for _, f in both)),
-                      f"{_geomean(ratios):.3f}", f"{max(ratios):.2f}"]
-        else:
-            cells += ["-"] * 6
+        cells += comparison_cells(both)
         lines.append("| " + " | ".join(cells) + " |")
     lines.append(f"| all | {total[0]} | {total[1]} | {total[2] if with_fd else '-'} | "
                  f"{total[3] if with_fd else '-'} | | | | | | |")

@@ -25,7 +25,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from actmap_plan import PlannerRun as Run  # noqa: E402
 from actmap_plan import actmap_plan_binary  # noqa: E402
-from bench_planner import _geomean, _natural, committed_fd, run_fd, within  # noqa: E402
+from bench_planner import _natural, committed_fd, comparison_cells, run_fd, within  # noqa: E402
 from report import machine, write_section  # noqa: E402
 
 HELD_OUT = ROOT / "benchmarks" / "planner" / "held-out"
@@ -159,7 +159,6 @@ def table(rows: list[tuple[str, Ours, Run | None]], with_fd: bool) -> list[str]:
                             f"{fd_solved}/{len(pairs)}" if with_fd else "-"))
             continue
         both = [(o.run, f) for o, f in pairs if o.run.solved and f and f.solved and f.length]
-        ratios = [(o.length or 0) / f.length for o, f in both]
         solved = sum(o.run.solved for o, _ in pairs)
         valid = sum(bool(o.valid) for o, _ in pairs)
         fd = sum(bool(f and f.solved) for _, f in pairs)
@@ -170,12 +169,7 @@ def table(rows: list[tuple[str, Ours, Run | None]], with_fd: bool) -> list[str]:
         cells = [domain, str(len(pairs)), str(solved), str(valid),
                  str(fd) if with_fd else "-", str(only_fd) if with_fd else "-",
                  str(only_ours) if with_fd else "-"]
-        if both:
-            cells += [f"{sum(o.wall for o, _ in both):.2f}", f"{sum(f.wall for _, f in both):.2f}",
-                      str(sum(o.length or 0 for o, _ in both)), str(sum(f.length for _, f in both)),
-                      f"{_geomean(ratios):.3f}", f"{max(ratios):.2f}"]
-        else:
-            cells += ["-"] * 6
+        cells += comparison_cells(both)
         lines.append("| " + " | ".join(cells) + " |")
     lines.append(f"| all | {total[0]} | {total[1]} | {total[2]} | "
                  f"{total[3] if with_fd else '-'} | {total[4] if with_fd else '-'} | | | | | | | |")
