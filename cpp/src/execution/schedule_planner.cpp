@@ -363,6 +363,16 @@ class Planner {
                 return out; // not safe where it stands (cannot happen for a planned knot)
             }
         }
+        if (goal >= 0 && !goal_can_end_leg(goal, stay, hi, after)) {
+            // No safe interval of the goal in this window lets the leg end there, so no path
+            // can, and the search would only flood every (pixel, interval) it reaches before
+            // giving up: on building-20 a robot driving back to its start, whose way stays
+            // taken for 1,100 s, flooded 4.3 M states in its first two windows before a longer
+            // one found the way (a third of the schedule's search). A longer window may hold
+            // such an interval.
+            clipped = hi != kForever;
+            return out;
+        }
         nodes_.push_back({from, 0, t0, t0, -1});
         set_best(cache_.slot(from), t0);
         open_.push({t0 + heuristic(from), t0, 0});
@@ -464,6 +474,27 @@ class Planner {
             }
         }
         return out;
+    }
+
+    // Whether some safe interval of the goal in the current window [t0, hi] lets a robot
+    // arriving in it end the leg: the test `search` applies on reaching the goal (for a finite
+    // stay, an interval at least that long; for good, one without end, or one the window cut
+    // whose pixel stays safe after it).
+    bool goal_can_end_leg(std::int32_t goal, double stay, double hi, double after) {
+        int count = 0;
+        const Interval* at_goal = cache_.get(goal, count);
+        for (int i = 0; i < count; ++i) {
+            const Interval& iv = at_goal[i];
+            if (iv.end <= after) {
+                continue;
+            }
+            if (stay == kForever ? iv.end == kForever ||
+                                       (iv.end == hi && hi != kForever && safe_from(goal, hi))
+                                 : iv.end - iv.begin >= stay) {
+                return true;
+            }
+        }
+        return false;
     }
 
     struct Entry {

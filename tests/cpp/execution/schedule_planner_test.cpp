@@ -264,3 +264,24 @@ TEST(SchedulePlanner, ALongWaitOutgrowsTheFirstTimeWindow) {
     const Timeline& tb = result.timelines[1];
     EXPECT_GT(tb.knots[static_cast<std::size_t>(tb.arrivals[0])].time, 600.0);
 }
+
+TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsNotSearchedInThem) {
+    // An open 40 x 40 room. a starts on b's only stand and actuates there for 2,000 s, far
+    // beyond b's first three time windows (about 70, 290 and 1,150 s). No safe interval of b's
+    // goal can end b's leg inside them, so they are skipped instead of searched: searching
+    // each one floods the room's states and gives up. What is left is the unbounded search's
+    // one flood (every state b reaches before the goal frees up), so the schedule expands no
+    // more than about one state per pixel and interval; with the windows searched it expanded
+    // four floods.
+    const Grid g(std::vector<std::string>(40, std::string(40, '.')));
+    auto a = robot(g, "a", g.id(20, 20), {g.id(20, 20), g.id(2, 2)}, 1.0);
+    a.dwell = {2000.0, 1.0};
+    const auto b = robot(g, "b", g.id(37, 37), {g.id(20, 20)}, 1.0);
+    const std::vector<ExecutionRobot> robots = {a, b};
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+    EXPECT_EQ(result.priority, (std::vector<int>{0, 1}));
+    const Timeline& tb = result.timelines[1];
+    EXPECT_GT(tb.knots[static_cast<std::size_t>(tb.arrivals[0])].time, 2000.0);
+    EXPECT_LT(result.expansions, 2u * g.mask.size());
+}
