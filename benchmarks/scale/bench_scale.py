@@ -10,12 +10,17 @@ a loading dock with square pillars, a few pallets) with 4, 10, 20 and 40 robots,
 time and peak RSS (``os.wait4``) are measured, and whose report.json gives the per-phase times,
 plan length, makespan and goal count.
 
+Growth (issue 11: every phase at most linear in robots x cells): each phase's time per robot x
+waypoint cell along two series, the warehouse fleets (robots grow, the map stays) and 20 robots
+on the office building at three sides (cells grow, the fleet rule stays; the two smaller
+buildings are generated into the run's folder, ``--no-growth`` skips them).
+
 Writes the table into benchmarks/README.md between ``<!-- scale:begin -->`` and
 ``<!-- scale:end -->`` (appending the section if it is missing); a partial run (``--fleets``,
 ``--no-scenarios``) does not write, so that it never replaces rows it did not measure.
 
 Usage: python benchmarks/scale/bench_scale.py [--fleets warehouse-40 ...] [--configs LB-EC BC-EC]
-       [--no-scenarios] [--keep DIR] [--no-write]
+       [--no-scenarios] [--no-growth] [--keep DIR] [--no-write]
 """
 
 from __future__ import annotations
@@ -186,7 +191,8 @@ def _verdicts(results: dict[str, dict[str, Any]]) -> list[str]:
     return lines
 
 
-def table(rows: list[str], command: str, total: float, verdicts: list[str]) -> str:
+def table(rows: list[str], command: str, total: float, verdicts: list[str],
+          growth: list[str]) -> str:
     """The README section (without markers)."""
     return "\n".join([
         "## Scale: MAPM end to end on fleets of 4-40 robots, real maps and the paper's maps",
@@ -217,6 +223,17 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str]) -> s
         "Targets (issue 11):",
         *verdicts,
         "",
+        "### Growth: each phase's time per robot x cell",
+        "",
+        "Microseconds of each phase (report.json `times`, as above) per robot x waypoint cell. "
+        "Series `robots`: the warehouse fleets (one map, 4 to 40 robots). Series `cells`: "
+        "20 robots on the office building at sides "
+        + ", ".join(f"{s}" for s in BUILDING_SIDES) + " and 3000 px (make_scenarios.building "
+        "and its fleet rule; the smaller ones generated into the run's folder, the last the "
+        "shipped building-20 above).",
+        "",
+        *growth,
+        "",
         f"Whole benchmark: {total:.1f} s wall.",
     ])
 
@@ -233,6 +250,57 @@ def _scenario_resolution(path: str) -> float | None:
 
 
 FLEETS = ("warehouse-4", "warehouse-10", "warehouse-20", "warehouse-40", "building-20")
+# The cells series: the office building of make_scenarios.building at smaller sides, the same
+# 20-robot fleet rule, generated into the run's folder (deterministic); the shipped 3000 px
+# building-20 is its last row.
+BUILDING_SIDES = (1500, 2121)
+GROWTH_PHASES = (("actuation_maps", "actuation"), ("waypoint_grid", "grid"),
+                 ("task_generation", "task gen"), ("assignment", "assign"),
+                 ("planning", "planning"), ("improvement", "stop re-ordering"),
+                 ("validation", "validation"), ("parallelisation", "parallel"),
+                 ("schedule", "schedule"), ("write", "write"))
+
+
+def building_series(folder: Path) -> list[tuple[str, Path]]:
+    """The smaller buildings of the cells series as (label, scenario path)."""
+    from make_scenarios import building, write_map_and_fleets
+
+    out = []
+    for side in BUILDING_SIDES:
+        written = write_map_and_fleets(folder, f"building{side}", building(side, side), (20,))
+        out.append((f"building{side}-20", written[-1]))
+    return out
+
+
+def growth_table(series: dict[str, list[tuple[str, dict[str, Any]]]]) -> list[str]:
+    """Each phase's time per robot x cell (cells = waypoint cells of the grid) along the two
+    series: constant down a column when the phase is linear in robots x cells, growing when
+    it is worse; then, per phase, the largest growth from a series' first row to a later one."""
+    head = " | ".join(label for _, label in GROWTH_PHASES)
+    lines = [f"| series | run | robots | cells | {head} |",
+             "|---|---|---|---|" + "---|" * len(GROWTH_PHASES)]
+    worst: dict[str, tuple[float, str]] = {}
+    for axis, runs in series.items():
+        first: dict[str, float] = {}
+        for label, res in runs:
+            rep = res["report"]
+            robots, cells = len(rep["config"]["robots"]), len(rep["waypoints"])
+            cells_x_robots = robots * cells
+            per = {key: rep["times"].get(key, 0.0) / cells_x_robots * 1e6
+                   for key, _ in GROWTH_PHASES}
+            lines.append(f"| {axis} | {label} | {robots} | {cells:,} | "
+                         + " | ".join(f"{per[key]:.2f}" for key, _ in GROWTH_PHASES) + " |")
+            for key, name in GROWTH_PHASES:
+                if key not in first:
+                    first[key] = per[key]
+                elif first[key] > 0:
+                    growth = per[key] / first[key]
+                    if growth > worst.get(name, (0.0, ""))[0]:
+                        worst[name] = (growth, f"{axis}: {runs[0][0]} -> {label}")
+    lines += ["", "Largest growth of a phase's time per robot x cell from a series' first run "
+              "(1.00 or less: at most linear):",
+              *(f"- {name}: {g:.2f}x ({where})" for name, (g, where) in worst.items())]
+    return lines
 
 
 def main() -> None:
@@ -244,6 +312,8 @@ def main() -> None:
     parser.add_argument("--no-scenarios", action="store_true",
                         help="only the fleets, not the shipped scenarios of data/scenarios")
     parser.add_argument("--keep", metavar="DIR", help="keep the run folders in DIR")
+    parser.add_argument("--no-growth", action="store_true",
+                        help="skip the cells series (smaller buildings with 20 robots)")
     parser.add_argument("--no-write", action="store_true", help="do not edit benchmarks/README.md")
     args = parser.parse_args()
     command = "python benchmarks/scale/bench_scale.py" + "".join(
@@ -262,6 +332,17 @@ def main() -> None:
                     results[name] = res
                 rows.append(_row(name, config, _shape(res["report"]), res))
                 print(rows[-1], flush=True)
+        series: dict[str, list[tuple[str, dict[str, Any]]]] = {
+            "robots": [(n, results[n]) for n in FLEETS[:4] if n in results]}
+        if not args.no_growth:
+            cells = []
+            for label, path in building_series(work / "series"):
+                res = run(path, CONFIGS["LB-EC"], work / f"{label}-LB-EC")
+                cells.append((label, res))
+                print(_row(label, "LB-EC", _shape(res["report"]), res), flush=True)
+            if "building-20" in results:
+                cells.append(("building-20", results["building-20"]))
+            series["cells"] = cells
         if not args.no_scenarios:
             for name in (*REAL, *PAPER):
                 path = SCENARIOS / f"{name}.yaml"
@@ -269,13 +350,13 @@ def main() -> None:
                 rows.append(_row(name, "LB-EC", _shape(res["report"]), res))
                 print(rows[-1], flush=True)
     total = time.perf_counter() - t0
-    section = table(rows, command, total, _verdicts(results))
+    section = table(rows, command, total, _verdicts(results), growth_table(series))
     print(section)
     if not args.no_write:
-        if set(args.fleets) != set(FLEETS) or args.no_scenarios:
-            sys.exit("not writing benchmarks/README.md: a partial run (--fleets or "
-                     "--no-scenarios) must not replace the committed rows it skipped; "
-                     "use --no-write")
+        if set(args.fleets) != set(FLEETS) or args.no_scenarios or args.no_growth:
+            sys.exit("not writing benchmarks/README.md: a partial run (--fleets, "
+                     "--no-scenarios or --no-growth) must not replace the committed rows it "
+                     "skipped; use --no-write")
         write_section(README, "scale", section)
 
 
