@@ -21,4 +21,5 @@ target_sources(actmap_core PRIVATE
   search/successor_generator.cpp
   search/alternation_open_list.cpp
   search/lazy_greedy_search.cpp
+  search/impossible_operators.cpp
   search/solve.cpp)

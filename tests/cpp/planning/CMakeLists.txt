@@ -11,4 +11,5 @@ actmap_add_test(test_planning
   search_test.cpp
   negated_facts_test.cpp
   hostile_input_test.cpp
-  stop_test.cpp)
+  stop_test.cpp
+  impossible_operators_test.cpp)

@@ -84,7 +84,7 @@ class Reachability {
 
 } // namespace
 
-LandmarkGraph::LandmarkGraph(const StripsTask& task) {
+LandmarkGraph::LandmarkGraph(const StripsTask& task, const Mutexes* mutexes) {
     const int n = task.num_facts();
     std::vector<char> in_init(n, 0);
     for (int f : task.init())
@@ -308,7 +308,12 @@ LandmarkGraph::LandmarkGraph(const StripsTask& task) {
         }
     }
 
-    add_reasonable_orderings(task, ach_begin, ach);
+    if (mutexes) {
+        add_reasonable_orderings(task, ach_begin, ach, *mutexes);
+    } else {
+        const Mutexes own(task);
+        add_reasonable_orderings(task, ach_begin, ach, own);
+    }
 
     of_fact_begin_.assign(n + 1, 0);
     for (int f : facts_)
@@ -324,7 +329,8 @@ LandmarkGraph::LandmarkGraph(const StripsTask& task) {
 
 void LandmarkGraph::add_reasonable_orderings(const StripsTask& task,
                                              const std::vector<int>& ach_begin,
-                                             const std::vector<int>& ach) {
+                                             const std::vector<int>& ach,
+                                             const Mutexes& mutexes) {
     const int n = task.num_facts();
     std::vector<int> fact_lm(n, -1); // fact landmark of each fact, or -1
     for (int lm = 0; lm < size(); ++lm)
@@ -334,7 +340,6 @@ void LandmarkGraph::add_reasonable_orderings(const StripsTask& task,
     // b holds destroys b): a and b are mutex, or all achievers of a add some e mutex with b,
     // or all achievers of a delete b (Fast Downward's conditions 1 and 2; the third is the
     // STRIPS form of 2 where the deleted fact has no mutex partner among the effects).
-    const Mutexes mutexes(task);
     std::vector<int> lm_facts; // the facts of the fact landmarks
     for (int f = 0; f < n; ++f)
         if (fact_lm[f] >= 0)

@@ -3,6 +3,8 @@
 #include "actmap/planning/heuristics/ff_heuristic.hpp"
 #include "actmap/planning/heuristics/goal_count_heuristic.hpp"
 #include "actmap/planning/heuristics/landmark_count_heuristic.hpp"
+#include "actmap/planning/heuristics/mutexes.hpp"
+#include "actmap/planning/search/impossible_operators.hpp"
 #include "actmap/planning/task/negated_facts.hpp"
 #include "parallel_for.hpp"
 
@@ -32,7 +34,8 @@ const char* hit_before_start(const SearchLimits& limits) {
 // it stalls (depot p12: a crate stacked on one that must still move) gets a search that goes
 // for the next landmark; taking turns bounds the loss to half the time from then on.
 // The limits cover both: one deadline, the expansions and memory of the two together.
-SearchResult solve_with_second_search(const StripsTask& task, const SolveOptions& options) {
+SearchResult solve_with_second_search(const StripsTask& task, const SolveOptions& options,
+                                      LandmarkGraph graph) {
     using clock = std::chrono::steady_clock;
     const auto start = clock::now();
     SearchLimits each = options.limits;
@@ -47,7 +50,6 @@ SearchResult solve_with_second_search(const StripsTask& task, const SolveOptions
     const long long max_expansions = options.limits.max_expansions;
     const std::size_t memory_bytes = options.limits.memory_limit_mb * 1024 * 1024;
 
-    LandmarkGraph graph(task);
     FFHeuristic ff(task);
     LandmarkCountHeuristic lm(task, graph, false);
     LazyGreedySearch first(task, {&ff, &lm}, each, options.search);
@@ -110,6 +112,30 @@ SearchResult solve_with_second_search(const StripsTask& task, const SolveOptions
     }
 }
 
+// lama-first (or the second search beside it) on `task`; `graph` is its landmark graph when
+// options.landmarks is full.
+SearchResult run_search(const StripsTask& task, const SolveOptions& options,
+                        std::optional<LandmarkGraph> graph) {
+    const bool two_searches = options.second_search_after > 0 &&
+                              options.landmarks == Landmarks::full &&
+                              !options.landmark_preferred && options.search.use_preferred;
+    if (!two_searches) {
+        FFHeuristic ff(task);
+        std::vector<Heuristic*> heuristics{&ff};
+        std::unique_ptr<Heuristic> landmarks;
+        if (options.landmarks == Landmarks::goals)
+            landmarks = std::make_unique<GoalCountHeuristic>(task);
+        else if (options.landmarks == Landmarks::full)
+            landmarks = std::make_unique<LandmarkCountHeuristic>(task, std::move(*graph),
+                                                                 options.landmark_preferred);
+        if (landmarks)
+            heuristics.push_back(landmarks.get());
+        LazyGreedySearch search(task, heuristics, options.limits, options.search);
+        return search.search();
+    }
+    return solve_with_second_search(task, options, std::move(*graph));
+}
+
 } // namespace
 
 Landmarks parse_landmarks(const std::string& name) {
@@ -138,23 +164,25 @@ SearchResult solve(const StripsTask& task, const SolveOptions& options) {
         result.stats.warnings = task.warnings();
         return result;
     }
-    const bool two_searches = options.second_search_after > 0 &&
-                              options.landmarks == Landmarks::full &&
-                              !options.landmark_preferred && options.search.use_preferred;
-    if (!two_searches) {
-        FFHeuristic ff(task);
-        std::vector<Heuristic*> heuristics{&ff};
-        std::unique_ptr<Heuristic> landmarks;
-        if (options.landmarks == Landmarks::goals)
-            landmarks = std::make_unique<GoalCountHeuristic>(task);
-        else if (options.landmarks == Landmarks::full)
-            landmarks = std::make_unique<LandmarkCountHeuristic>(task, options.landmark_preferred);
-        if (landmarks)
-            heuristics.push_back(landmarks.get());
-        LazyGreedySearch search(task, heuristics, options.limits, options.search);
-        return search.search();
-    }
-    return solve_with_second_search(task, options);
+    // Operators with mutex preconditions are left out (see impossible_operators.hpp): the
+    // same search space, a relaxation (FF, landmarks) without them; the plan is mapped back
+    // to the operators of `task`. The mutexes also serve the landmark graph's reasonable
+    // orderings, and are freed before the search.
+    auto mutexes = std::make_unique<Mutexes>(task);
+    std::vector<int> kept;
+    std::optional<StripsTask> pruned;
+    if (const std::vector<int> drop = impossible_operators(task, *mutexes); !drop.empty())
+        pruned.emplace(without_operators(task, drop, kept));
+    const StripsTask& t = pruned ? *pruned : task;
+    std::optional<LandmarkGraph> graph;
+    if (options.landmarks == Landmarks::full)
+        graph.emplace(t, mutexes.get());
+    mutexes.reset();
+    SearchResult result = run_search(t, options, std::move(graph));
+    if (pruned)
+        for (int& op : result.plan)
+            op = kept[op];
+    return result;
 }
 
 std::vector<SearchResult> solve_many(const std::vector<const StripsTask*>& tasks,

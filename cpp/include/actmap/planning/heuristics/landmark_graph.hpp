@@ -36,6 +36,7 @@
 /// Whether a landmark has any first achiever also feeds the landmark-count heuristic's dead-end
 /// test (a future landmark that is not past and has none).
 
+#include "actmap/planning/heuristics/mutexes.hpp"
 #include "actmap/planning/task/strips_task.hpp"
 
 #include <vector>
@@ -45,8 +46,10 @@ namespace actmap::planning {
 /// Landmarks, their greedy-necessary and reasonable orderings, and which have achievers.
 class LandmarkGraph {
   public:
-    /// Builds the graph for `task`.
-    explicit LandmarkGraph(const StripsTask& task);
+    /// Builds the graph for `task`. The reasonable orderings use `mutexes` when given (they
+    /// must be of `task`, or of a task with the same facts and reachable states, e.g. one
+    /// without_operators() left out impossible operators of), otherwise computed here.
+    explicit LandmarkGraph(const StripsTask& task, const Mutexes* mutexes = nullptr);
     /// Number of landmarks.
     int size() const { return static_cast<int>(facts_begin_.size()) - 1; }
     /// The facts of landmark i (any one of them achieves it).
@@ -81,7 +84,7 @@ class LandmarkGraph {
 
   private:
     void add_reasonable_orderings(const StripsTask& task, const std::vector<int>& ach_begin,
-                                  const std::vector<int>& ach);
+                                  const std::vector<int>& ach, const Mutexes& mutexes);
 
     std::vector<int> facts_begin_{0}, facts_;
     std::vector<char> is_goal_, initially_true_, has_achiever_, has_first_achiever_;
