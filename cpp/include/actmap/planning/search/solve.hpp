@@ -41,7 +41,9 @@ struct SolveOptions {
     long long second_search_after = 1000;
 };
 
-/// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits. Throws
+/// Solves `task` with lazy GBFS, FF (+ goal landmarks) under the given limits. Operators whose
+/// preconditions are mutex are left out first (impossible_operators.hpp: the same reachable
+/// states, a better-informed relaxation); the plan names operators of `task`. Throws
 /// actmap::InputError for unusable limits (see validate_limits).
 SearchResult solve(const StripsTask& task, const SolveOptions& options = {});
 
