@@ -12,6 +12,8 @@ std::vector<int> impossible_operators(const StripsTask& task, const Mutexes& mut
         return out;
     for (int op = 0; op < task.num_operators(); ++op) {
         const IdRange pre = task.preconditions(op);
+        if (pre.size() < 2) // most operators of a coverage task (a robot's position only)
+            continue;
         bool conflict = false;
         for (const int* a = pre.begin(); a != pre.end() && !conflict; ++a)
             for (const int* b = a + 1; b != pre.end(); ++b)
