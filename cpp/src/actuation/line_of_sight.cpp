@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -66,47 +67,45 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
 
 namespace {
 
-// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop (short stretches
-// once the sweep hands over only the rim, so inlined rather than dispatched to an AVX2 clone).
-inline std::uint32_t span_min(const std::uint32_t* __restrict line, int lo, int hi) {
-    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
-    for (int i = lo; i <= hi; ++i) {
-        best = std::min(best, line[i]);
-    }
-    return best;
-}
-
-// True when at most one pixel has distance 0 and every pixel with distance d >= 1 has an
-// 8-neighbour with distance d - 1: a BFS distance (4- or 8-connected) from one start, as
-// every actuation map has.
-bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, int cols) {
-    int zeros = 0;
-    for (int r = 0; r < rows; ++r) {
-        const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
-        for (int c = 0; c < cols; ++c) {
-            if (d[c] <= 0) {
-                zeros += d[c] == 0 ? 1 : 0;
-                continue;
-            }
-            bool lower = false;
-            for (int dr = -1; dr <= 1 && !lower; ++dr) {
-                if (r + dr < 0 || r + dr >= rows) {
-                    continue;
-                }
-                const std::int32_t* n = d + static_cast<std::ptrdiff_t>(dr) * cols;
-                for (int dc = -1; dc <= 1; ++dc) {
-                    if (c + dc >= 0 && c + dc < cols && n[c + dc] == d[c] - 1) {
-                        lower = true;
-                        break;
-                    }
-                }
-            }
-            if (!lower) {
-                return false;
-            }
+// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop. In vectors of 8
+// lanes, the last one overlapping the one before (a minimum does not mind), so that a stretch
+// of 8 or more has no scalar tail; also built for AVX2 (native 8-lane unsigned 32-bit min,
+// which SSE2, the baseline, lacks) and picked at load time.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define ACTMAP_SPAN_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ACTMAP_SPAN_CLONES
+#endif
+using u32x8 = std::uint32_t __attribute__((vector_size(32)));
+#if defined(__clang__)
+#define shuffle8(v, ...) __builtin_shufflevector(v, v, __VA_ARGS__)
+#else
+#define shuffle8(v, ...) __builtin_shuffle(v, u32x8{__VA_ARGS__})
+#endif
+ACTMAP_SPAN_CLONES
+std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
+    const std::uint32_t* p = line + lo;
+    const int n = hi - lo + 1;
+    if (n < 8) {
+        std::uint32_t best = p[0];
+        for (int i = 1; i < n; ++i) {
+            best = std::min(best, p[i]);
         }
+        return best;
     }
-    return zeros <= 1;
+    u32x8 m;
+    std::memcpy(&m, p + n - 8, sizeof m);
+    for (int i = 0; i + 8 < n; i += 8) {
+        u32x8 x;
+        std::memcpy(&x, p + i, sizeof x);
+        m = x < m ? x : m;
+    }
+    // Lanes folded in halves: 8 -> 4 -> 2 -> 1.
+    const u32x8 m4 = shuffle8(m, 4, 5, 6, 7, 0, 1, 2, 3);
+    m = m4 < m ? m4 : m;
+    const u32x8 m2 = shuffle8(m, 2, 3, 0, 1, 6, 7, 4, 5);
+    m = m2 < m ? m2 : m;
+    return std::min(static_cast<std::uint32_t>(m[0]), static_cast<std::uint32_t>(m[1]));
 }
 
 } // namespace
@@ -131,23 +130,9 @@ bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, i
 // the quadrants facing the wall hide their minimum, and the viewer's own room (the others,
 // the widest open part of the disk, whose sweep used to cost most) is settled by one test.
 //
-// (Rim) Only the rim of what q sees needs scanning, when the distances are a BFS from one
-// start (checked: without_local_minima). Let E be the set the sweeps would hand over for the
-// whole disk (every seen pixel within a, plus obstacle pixels), so S = E minus obstacles,
-// intersected with L, is the set the minimum runs over, t its minimum, attained at p, and b
-// the result returned. b >= t (only seen pixels are scanned); suppose b > t. Then p lies in
-// no exact quadrant (its m_k <= t would have been returned), nor in one skipped or stopped
-// (its m_k <= t, and b <= m_k), so every quadrant holding p was swept whole. If t = 0, p is
-// the start, the only 0, so it is p_k of its quadrant and was tested and found hidden, a
-// contradiction. If t >= 1, p has an 8-neighbour p' with distance t - 1 (a BFS, 4- or
-// 8-connected, has one: checked for every pixel), so p' is in L, hence free (checked on
-// entry), and not in S (it would beat p), hence not in E (the pixels of E outside S are
-// obstacles or not in L): p has an 8-neighbour outside E. A half-quarter swept in rim_only
-// mode hands over each of its pixels with a neighbour outside E, except that a neighbour
-// across its v = 0 axis counts as inside; such a neighbour exists only for p on the axis,
-// which then lies in the quadrant on the other side as well, swept whole too, whose sweep
-// hands p over (VisibilitySweep::sweep). So p was handed over and b <= t, a contradiction.
-// A sweep scans O(lines x stretches) pixels instead of O(a^2).
+// Each sweep hands over every stretch it sees, and the visitor takes their minimum in
+// vectors of 8 (span_min): exact for any distance field, and cheaper than handing over only
+// the rim of the visible set, which an earlier version did (benchmarks/README.md).
 //
 // Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
 // most), plus per swept quadrant O(a) lines of interval work times the blocked intervals per
@@ -278,7 +263,6 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             }
         }
     }
-    const bool rim_only = without_local_minima(distance, rows, cols);
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
     for (int r = 0; r < rows; ++r) {
@@ -377,7 +361,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                         best = std::min(best, span_min(line, s.lo, s.hi));
                         return best <= bound;
                     },
-                    rim_only, halves);
+                    halves);
                 if (stopped) {
                     break; // best <= bound <= every later bound
                 }

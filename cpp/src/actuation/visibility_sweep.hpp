@@ -16,10 +16,11 @@
 // Cost per viewer: O(runs) interval work plus the visible pixels themselves, at most O(a^2);
 // a quarter stops as soon as its whole slope range is blocked (behind a wall nothing is
 // touched). Callers skip the viewers that provably need no sweep (see line_of_sight.cpp).
-// A minimum over a BFS distance needs only the rim of the visible set (pixels with a
-// neighbour outside it; proof in line_of_sight.cpp), which `rim_only` hands over instead:
-// the pixel work drops to O(lines x stretches). Obstacle runs are found by jumps along
-// next-change tables, so a line costs its runs, not its length.
+// Each visible stretch is handed over whole: a visitor taking a minimum scans it in vectors
+// of 8 (line_of_sight.cpp), a few instructions per stretch, less than working out which of
+// its pixels could be skipped (an earlier version handed over only the rim of the visible
+// set, and took 20 % more instructions at reach 25, 28 % more at reach 50). Obstacle runs
+// are found by jumps along next-change tables, so a line costs its runs, not its length.
 //
 // Geometry. In quarter coordinates a target is (u, v) with u >= 1 the major-axis offset and
 // -u <= v <= u the minor one; the four quarters cover every offset but (0, 0) (the diagonals
@@ -125,32 +126,16 @@ class VisibilitySweep {
     /// when stopped. `half` holds disk_half_width(radius, d) for d = 0..radius. A viewer on
     /// an obstacle sees nothing.
     ///
-    /// With `rim_only`, the visitor gets only part of that set E: every pixel of E with an
-    /// 8-neighbour outside E is handed over, the others may be left out (the pixels whose
-    /// 3 x 3 block lies in E within one quarter, which is cheap to see: a line is handed over
-    /// once the next one is known). For a minimum over a distance field without local minima
-    /// that is enough (see line_of_sight_min_filter), and a quarter then costs O(lines x
-    /// intervals), not O(pixels).
-    ///
     /// `halves` restricts the sweep to some half-quarters: bit 2 * side covers the minor
     /// offsets v <= 0 of quarter `side`, bit 2 * side + 1 those with v >= 0 (sides: 0 rows
     /// below, 1 rows above, 2 columns right, 3 columns left; v is the column offset for 0 and
     /// 1, the row offset for 2 and 3). What a restricted sweep hands over is what the full
     /// one would, within the halves (runs on the other side of v = 0 block only slopes of
-    /// their own sign), plus, with rim_only, the pixels at v = 0 (its new edge).
-    /// `quadrant_halves` gives the two halves that tile one closed quarter-plane of the disk.
-    ///
-    /// rim_only with one half of a quarter alone: its v = 0 edge (an axis through the viewer)
-    /// is not made rim by the sweep. The axis pixels belong to both halves beside it, two
-    /// neighbours on opposite sides of the axis do not exist (their v differ by 2), and each
-    /// half's sweep knows its own side: an axis pixel with a neighbour outside the seen set
-    /// on one side is handed over by that side's sweep. So a caller must sweep the other side
-    /// too whenever an axis pixel could attain its minimum (line_of_sight.cpp: the quadrant
-    /// beyond holds that pixel, so its bound is no higher).
+    /// their own sign). `quadrant_halves` gives the two halves that tile one closed
+    /// quarter-plane of the disk.
     template <typename Visit>
     bool sweep(int row, int col, int radius, const std::vector<int>& half, Visit&& visit,
-               bool rim_only = false, unsigned halves = all_halves) {
-        rim_only_ = rim_only;
+               unsigned halves = all_halves) {
         halves_ = halves;
         if (occupied(row, col)) {
             return false;
@@ -268,19 +253,6 @@ class VisibilitySweep {
         End lo;
         End hi;
     };
-    // The visible v-stretches [v0, v1] of one line, in order; storage is reused between lines.
-    struct Stretches {
-        std::vector<std::array<int, 2>> v;
-        int n = 0;
-        void clear() { n = 0; }
-        void push(int v0, int v1) {
-            if (n == static_cast<int>(v.size())) {
-                v.resize(v.size() * 2 + 4);
-            }
-            v[n++] = {v0, v1};
-        }
-    };
-
     // Adds [lo, hi] (for the lines from u on) to the sorted, disjoint list of closed
     // intervals, merging overlaps. The merged ends keep their stepped state, and a new end is
     // started (its one division) only when it survives the merge: a wall seen across the
@@ -372,21 +344,12 @@ class VisibilitySweep {
         // left out of the sweep is room 0 on its side (nothing beyond v = 0 is looked at).
         const int room_pos = want_pos ? length - 1 - base : 0;
         const int room_neg = want_neg ? base : 0;
-        // One half alone: the stretches that reach v = 0 are stored one pixel longer (beyond
-        // the edge), so that an edge pixel is rim only when this side's shadows or the disk
-        // make it so (see sweep); visits are clipped to the half (hand_over), so the pixel
-        // beyond is never scanned.
-        const bool extend_pos = rim_only_ && !want_pos;
-        const bool extend_neg = rim_only_ && !want_neg;
-        clip_lo_ = want_neg ? -length : 0;
-        clip_hi_ = want_pos ? length : 0;
+        // The lines that lie in the image: u = 1 .. last.
+        const int last = std::min(radius, sm > 0 ? n_lines - 1 - line0 : line0);
         const std::int32_t* next_base = major_row ? row_next_.data() : col_next_.data();
         const std::size_t next_len = static_cast<std::size_t>(length) + 1;
+        const int* half_width = half.data();
         blocked_.clear();
-        // rim_only: the viewer's own line counts as seeing nothing (a conservative start).
-        line_a_.clear();
-        line_b_.clear();
-        line_c_.clear();
         // The viewer's own line: (0, +-1) block the diagonals s = +-1 by their corners.
         const std::uint8_t* own = occ_ + line0 * line_step;
         if (room_pos >= 1 && own[(base + 1) * pos_step] != 0) {
@@ -395,74 +358,44 @@ class VisibilitySweep {
         if (room_neg >= 1 && own[(base - 1) * pos_step] != 0) {
             block(Frac{-1, 1}, Frac{-1, 1}, 1); // [-1, -1]: the lower end is open
         }
-        for (int u = 1; u <= radius; ++u) {
+        for (int u = 1; u <= last; ++u) {
             const int line = line0 + sm * u;
-            if (line < 0 || line >= n_lines) {
-                return rim_only_ && flush(visit, major_row, line - sm, u - 1, base, nullptr);
-            }
             const std::uint8_t* occ = occ_ + line * line_step; // position p at occ[p * pos_step]
-            const int vpos = std::min({u, half[u], room_pos});
-            const int vneg = std::min({u, half[u], room_neg});
-            // (u, +-(u - 1)) touch the diagonal targets (u, +-u) at a corner.
-            const bool diag_pos = vpos == u && occ[(base + u - 1) * pos_step] != 0;
-            const bool diag_neg = vneg == u && occ[(base - u + 1) * pos_step] != 0;
+            const int vpos = std::min({u, half_width[u], room_pos});
+            const int vneg = std::min({u, half_width[u], room_neg});
+            // (u, +-(u - 1)) touch the diagonal targets (u, +-u) at a corner: only the line's
+            // first pixel can be -u, only its last u.
+            const int v_first =
+                vneg == u && occ[(base - u + 1) * pos_step] != 0 ? -u + 1 : -vneg;
+            const int v_last = vpos == u && occ[(base + u - 1) * pos_step] != 0 ? u - 1 : vpos;
             auto emit = [&](int v0, int v1) {
-                if (diag_neg && v0 == -u) {
-                    ++v0; // only the row's first pixel can be -u
-                }
-                if (diag_pos && v1 == u) {
-                    --v1; // only the row's last pixel can be u
-                }
-                if (v0 > v1) {
-                    return false;
-                }
-                if (rim_only_) { // handed over once line u + 1 is known
-                    // A stretch reaching v = 0 of a half alone goes one pixel beyond it (see
-                    // sweep). Not so at the diagonals |v| = u: a diagonal of pixels does not
-                    // separate its sides (the pixels (u, -u + 1) and (u - 1, -u) are
-                    // neighbours), so the pixels next to it stay rim.
-                    line_c_.push(extend_neg && v0 == 0 ? -1 : v0, extend_pos && v1 == 0 ? 1 : v1);
-                    return false;
-                }
-                return visit(Span{major_row, line, base + v0, base + v1});
+                v0 = std::max(v0, v_first);
+                v1 = std::min(v1, v_last);
+                return v0 <= v1 && visit(Span{major_row, line, base + v0, base + v1});
             };
-            // Visible v: [-vneg, vpos] minus the blocked intervals (sorted by slope).
+            // Visible v: [-vneg, vpos] minus the blocked intervals (sorted by slope); each
+            // interval is then stepped to line u + 1.
             int v = -vneg;
-            for (const auto& iv : blocked_) {
-                if (v > vpos) {
-                    break;
+            for (auto& iv : blocked_) {
+                if (v <= vpos) {
+                    const std::int64_t b0 =
+                        iv.lo.open ? -u : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
+                    const std::int64_t b1 = iv.hi.open ? u : iv.hi.f;
+                    if (b0 <= b1 && b1 >= v) {
+                        if (emit(v, static_cast<int>(std::min<std::int64_t>(b0 - 1, vpos)))) {
+                            return true;
+                        }
+                        v = static_cast<int>(std::max<std::int64_t>(v, b1 + 1));
+                    }
                 }
-                const std::int64_t b0 = iv.lo.open ? -u : iv.lo.f + (iv.lo.rem > 0 ? 1 : 0);
-                const std::int64_t b1 = iv.hi.open ? u : iv.hi.f;
-                if (b0 > b1 || b1 < v) {
-                    continue;
-                }
-                if (emit(v, static_cast<int>(std::min<std::int64_t>(b0 - 1, vpos)))) {
-                    return true;
-                }
-                v = static_cast<int>(std::max<std::int64_t>(v, b1 + 1));
+                iv.lo.step();
+                iv.hi.step();
             }
             if (v <= vpos && emit(v, vpos)) {
                 return true;
             }
-            if (rim_only_) {
-                // Line u - 1 between lines u - 2 and u, then shift the three lines by one.
-                if (flush(visit, major_row, line - sm, u - 1, base, &line_c_)) {
-                    return true;
-                }
-                // Rotates the three buffers (their storage stays allocated).
-                std::swap(line_a_.v, line_b_.v);
-                std::swap(line_a_.n, line_b_.n);
-                std::swap(line_b_.v, line_c_.v);
-                std::swap(line_b_.n, line_c_.n);
-                line_c_.clear();
-            }
-            if (u == radius) {
-                return rim_only_ && flush(visit, major_row, line, u, base, nullptr);
-            }
-            for (auto& iv : blocked_) {
-                iv.lo.step();
-                iv.hi.step();
+            if (u == last) {
+                return false;
             }
             // This line's obstacle runs with |v| <= u + 1 block the lines beyond.
             const int lo = base - std::min(u + 1, room_neg);
@@ -479,73 +412,10 @@ class VisibilitySweep {
                 p = next[end];
             }
             if (fully_blocked(want_neg, want_pos)) {
-                return rim_only_ && flush(visit, major_row, line, u, base, nullptr);
+                return false;
             }
         }
         return false;
-    }
-
-    // rim_only: hands over line_b_ (the v-stretches of image line `line`), less the pixels
-    // whose 3 x 3 block lies in line_a_ (the line before, nearer the viewer), line_b_ and
-    // `after` (the line beyond; null when nothing beyond is seen). Conservative: stretches
-    // are intersected one pair at a time, so a pixel where two touching stretches meet counts
-    // as a rim pixel, and so do pixels next to another quarter (which this one does not know).
-    template <typename Visit>
-    bool flush(Visit& visit, bool major_row, int line, int u, int base, const Stretches* after) {
-        // The common case, one stretch on each of the three lines (a room, or one shadow
-        // edge), without the loops: the same pieces as below.
-        if (after != nullptr && line_a_.n == 1 && line_b_.n == 1 && after->n == 1) {
-            const auto& a = line_a_.v[0];
-            const auto& b = line_b_.v[0];
-            const auto& c = after->v[0];
-            const int i0 = std::max({a[0], b[0], c[0]}) + 1;
-            const int i1 = std::min({a[1], b[1], c[1]}) - 1;
-            if (i0 > i1) {
-                return hand_over(visit, major_row, line, u, base, b[0], b[1]);
-            }
-            return hand_over(visit, major_row, line, u, base, b[0], i0 - 1) ||
-                   hand_over(visit, major_row, line, u, base, i1 + 1, b[1]);
-        }
-        for (int ib = 0; ib < line_b_.n; ++ib) {
-            const auto& b = line_b_.v[ib];
-            int pos = b[0];
-            if (after != nullptr) {
-                for (int ia = 0; ia < line_a_.n; ++ia) {
-                    const auto& a = line_a_.v[ia];
-                    const int s1 = std::max(b[0], a[0]);
-                    const int e1 = std::min(b[1], a[1]);
-                    if (s1 > e1) {
-                        continue;
-                    }
-                    for (int ic = 0; ic < after->n; ++ic) {
-                        const auto& c = after->v[ic];
-                        const int i0 = std::max(s1, c[0]) + 1; // the interior of the overlap
-                        const int i1 = std::min(e1, c[1]) - 1;
-                        if (i0 > i1) {
-                            continue;
-                        }
-                        if (hand_over(visit, major_row, line, u, base, pos, i0 - 1)) {
-                            return true;
-                        }
-                        pos = i1 + 1;
-                    }
-                }
-            }
-            if (hand_over(visit, major_row, line, u, base, pos, b[1])) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    // Visits the v-stretch [v0, v1] of image line `line` (line u of the quarter), clipped to
-    // the swept halves (the pixel beyond v = 0 that a stretch may carry is not scanned).
-    template <typename Visit>
-    bool hand_over(Visit& visit, bool major_row, int line, int u, int base, int v0,
-                   int v1) const {
-        v0 = std::max({v0, clip_lo_, -u});
-        v1 = std::min({v1, clip_hi_, u}); // |v| <= u holds already: a safety net
-        return v0 <= v1 && visit(Span{major_row, line, base + v0, base + v1});
     }
 
     int rows_;
@@ -554,14 +424,7 @@ class VisibilitySweep {
     std::vector<std::int32_t> row_next_; // per row: cols + 1 next-change positions
     std::vector<std::int32_t> col_next_; // per column: rows + 1 next-change positions
     std::vector<Interval> blocked_;
-    bool rim_only_ = false;
     unsigned halves_ = all_halves;
-    int clip_lo_ = 0; // the swept halves' v range, for hand_over
-    int clip_hi_ = 0;
-    // rim_only: the v-stretches of lines u - 2, u - 1 and u of the quarter being swept.
-    Stretches line_a_;
-    Stretches line_b_;
-    Stretches line_c_;
 };
 
 } // namespace actmap::actuation::detail

@@ -188,12 +188,11 @@ TEST(LineOfSight, RandomThinWallsMatchBruteForce) {
     EXPECT_GT(checked, 40);
 }
 
-// line_of_sight_min_filter hands only the rim of each visible set to the minimum when the
-// distances have no local minimum and at most one 0 (a BFS from one start, as in every
-// actuation map); other fields must be scanned whole. Two kinds of such fields, each against
-// the brute force: random values (local minima everywhere) and a BFS from several starts (no
-// local minimum, several zeros: a hidden start's twin can lie deep inside a seen area). A
-// distance on an obstacle (outside L, which lies in C_free) is a MapError naming the pixel.
+// line_of_sight_min_filter is exact for distance fields other than a BFS from one start (the
+// only kind an actuation map gives it). Two kinds of such fields, each against the brute
+// force: random values (local minima everywhere) and a BFS from several starts (no local
+// minimum, several zeros: a hidden start's twin can lie deep inside a seen area). A distance
+// on an obstacle (outside L, which lies in C_free) is a MapError naming the pixel.
 TEST(LineOfSight, DistanceFieldsOtherThanOneBfsAreExact) {
     std::mt19937 rng(5);
     int multi_source = 0;

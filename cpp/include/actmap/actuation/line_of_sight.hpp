@@ -50,8 +50,8 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
 /// same result; tests use it), settle most pixels by one visibility test, and a quarter that
 /// hides its minimum is swept exactly.
 /// Throws RobotError for a negative radius, MapError for a size mismatch or a distance on an
-/// obstacle pixel (L lies in C_free). When `distance` is a BFS from one start (as in every
-/// actuation map: no local minimum, one 0) only the rim of each visible set is scanned.
+/// obstacle pixel (L lies in C_free). Any distance field is exact (a BFS from one start, as
+/// in every actuation map, is not required).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys = false);
