@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
+#include <type_traits>
 
 namespace actmap::actuation {
 
@@ -180,54 +182,55 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
         ++shift;
     }
     const std::int32_t max_distance = *std::max_element(distance.begin(), distance.end());
+    // Every key stays below INT32_MAX, the filter's "none": distances < 2^(31 - 2 shift) - 1.
     const bool packed = !wide_keys && (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
-                        static_cast<std::int64_t>(max_distance) < (1LL << (31 - 2 * shift));
+                        static_cast<std::int64_t>(max_distance) + 1 < (1LL << (31 - 2 * shift));
     const int m = 1 << shift;
     // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
-    // attaining it; the disk's own minimum is the least of the four.
+    // attaining it; the disk's own minimum is the least of the four. The keys are built
+    // without a zero fill first (every entry is written).
     std::array<std::vector<std::int32_t>, 4> quad32;
     std::array<std::vector<std::int64_t>, 4> quad64;
     if (packed) {
-        std::vector<std::int32_t> keys(size);
+        const std::unique_ptr<std::int32_t[]> keys(new std::int32_t[size]);
         for (int r = 0; r < rows; ++r) {
+            const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+            std::int32_t* k = keys.get() + static_cast<std::size_t>(r) * cols;
+            const std::int32_t row_bits = (r & (m - 1)) << shift;
             for (int c = 0; c < cols; ++c) {
-                const std::size_t i = static_cast<std::size_t>(r) * cols + c;
-                keys[i] = distance[i] >= 0 ? (distance[i] << (2 * shift)) |
-                                                 ((r & (m - 1)) << shift) | (c & (m - 1))
-                                           : -1;
+                k[c] = d[c] >= 0 ? (d[c] << (2 * shift)) | row_bits | (c & (m - 1)) : -1;
             }
         }
-        quad32 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
+        quad32 = detail::quadrant_min_filter(keys.get(), rows, cols, R);
     } else {
-        std::vector<std::int64_t> keys(size);
+        const std::unique_ptr<std::int64_t[]> keys(new std::int64_t[size]);
         for (std::size_t i = 0; i < size; ++i) {
             keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
                                              static_cast<std::int64_t>(i)
                                        : -1;
         }
-        quad64 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
+        quad64 = detail::quadrant_min_filter(keys.get(), rows, cols, R);
     }
-    // Quadrant k's key at q, widened (both forms order as (distance, pixel)); -1 when empty.
-    auto key_of = [&](int k, std::size_t q) -> std::int64_t {
-        return packed ? static_cast<std::int64_t>(quad32[k][q]) : quad64[k][q];
+    // A key of q's disk -> (value, seer row, seer col), for each form.
+    auto decode32 = [&](std::int32_t key, int r, int c) -> std::array<std::int32_t, 3> {
+        const int tr = (key >> shift) & (m - 1);
+        const int tc = key & (m - 1);
+        // m is a power of two: & (m - 1) is the residue, negative differences included.
+        return {key >> (2 * shift), r - R + ((tr - (r - R)) & (m - 1)),
+                c - R + ((tc - (c - R)) & (m - 1))};
     };
-    // A key of q's disk -> (value, seer row, seer col).
-    auto decode = [&](std::int64_t key, int r, int c) -> std::array<std::int32_t, 3> {
-        if (packed) {
-            const int tr = static_cast<int>(key >> shift) & (m - 1);
-            const int tc = static_cast<int>(key) & (m - 1);
-            // m is a power of two: & (m - 1) is the residue, negative differences included.
-            return {static_cast<std::int32_t>(key >> (2 * shift)),
-                    r - R + ((tr - (r - R)) & (m - 1)), c - R + ((tc - (c - R)) & (m - 1))};
-        }
+    auto decode64 = [&](std::int64_t key, int, int) -> std::array<std::int32_t, 3> {
         const auto seer = static_cast<std::size_t>(key & 0xffffffffLL);
         return {static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(seer / cols),
                 static_cast<std::int32_t>(seer % cols)};
     };
     // Summed-area table of obstacles: "any obstacle in a box" in O(1).
     const std::size_t pc = static_cast<std::size_t>(cols) + 1;
-    std::vector<std::int32_t> sat((static_cast<std::size_t>(rows) + 1) * pc, 0);
+    const std::unique_ptr<std::int32_t[]> sat(
+        new std::int32_t[(static_cast<std::size_t>(rows) + 1) * pc]);
+    std::fill(sat.get(), sat.get() + pc, 0); // row 0; column 0 below
     for (int r = 0; r < rows; ++r) {
+        sat[(r + 1) * pc] = 0;
         std::int32_t run = 0;
         for (int c = 0; c < cols; ++c) {
             run += map.occupied(r, c) ? 1 : 0;
@@ -251,7 +254,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     // stride of `cols` took a cache line, and soon a TLB entry, per pixel). The copy is made
     // in tiles so that both sides stay in cache.
     const auto* val = reinterpret_cast<const std::uint32_t*>(distance.data());
-    std::vector<std::uint32_t> val_t(size);
+    const std::unique_ptr<std::uint32_t[]> val_t(new std::uint32_t[size]); // all written
     constexpr int tile = 64;
     for (int r0 = 0; r0 < rows; r0 += tile) {
         for (int c0 = 0; c0 < cols; c0 += tile) {
@@ -265,110 +268,119 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     }
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
-    for (int r = 0; r < rows; ++r) {
-        for (int c = 0; c < cols; ++c) {
-            const std::size_t q = static_cast<std::size_t>(r) * cols + c;
-            if (map.occupied(r, c)) {
-                continue;
-            }
-            // The disk's minimum first (the least quadrant key): most pixels see it.
-            std::int64_t least = -1;
-            for (int k = 0; k < 4; ++k) {
-                const std::int64_t kk = key_of(k, q);
-                least = kk >= 0 && (least < 0 || kk < least) ? kk : least;
-            }
-            if (least < 0) {
-                continue; // nothing of L within a
-            }
-            {
-                const auto [bound, sr, sc] = decode(least, r, c);
-                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
-                    out[q] = bound;
+    // The same loop for both key forms (a template: no branch on the form per pixel).
+    auto settle = [&](const auto& quad, auto&& decode) {
+        using Key = typename std::decay_t<decltype(quad[0])>::value_type;
+        constexpr Key empty = std::numeric_limits<Key>::max(); // the filter's "none"
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < cols; ++c) {
+                const std::size_t q = static_cast<std::size_t>(r) * cols + c;
+                if (map.occupied(r, c)) {
                     continue;
                 }
-            }
-            // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
-            std::array<std::int64_t, 4> key{};
-            std::array<int, 4> order{};
-            int n = 0;
-            for (int k = 0; k < 4; ++k) {
-                const std::int64_t kk = key_of(k, q);
-                if (kk < 0) {
-                    continue;
+                // The disk's minimum first (the least quadrant key): most pixels see it.
+                const Key least = std::min(std::min(quad[0][q], quad[1][q]),
+                                           std::min(quad[2][q], quad[3][q]));
+                if (least == empty) {
+                    continue; // nothing of L within a
                 }
-                int i = n++;
-                for (; i > 0 && key[i - 1] > kk; --i) {
-                    key[i] = key[i - 1];
-                    order[i] = order[i - 1];
-                }
-                key[i] = kk;
-                order[i] = k;
-            }
-            // A quadrant whose minimum is seen is exact (its bound attained), and then no later
-            // quadrant can do better; one whose minimum is hidden is swept later, unless an
-            // exact one beats its bound. The first test is the whole disk's minimum.
-            std::uint32_t best = none;
-            std::array<int, 4> hidden{};
-            std::array<std::int32_t, 4> hidden_bound{};
-            int n_hidden = 0;
-            // The first quadrant holds the disk's minimum, found hidden above.
-            hidden[0] = order[0];
-            hidden_bound[0] = decode(key[0], r, c)[0];
-            n_hidden = 1;
-            for (int i = 1; i < n; ++i) {
-                const auto [bound, sr, sc] = decode(key[i], r, c);
-                if (static_cast<std::uint32_t>(bound) >= best) {
-                    break;
-                }
-                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
-                    best = static_cast<std::uint32_t>(bound);
-                    break;
-                }
-                hidden[n_hidden] = order[i];
-                hidden_bound[n_hidden++] = bound;
-            }
-            // Hidden quadrants in the order of their bounds, each until its bound is reached;
-            // one whose bound the best so far already meets cannot improve it. A quarter
-            // whose two halves lie in two pending quadrants (two adjacent quadrants facing a
-            // wall: most swept pixels) is swept whole in the first one's sweep, at the cost of
-            // one half (a line costs its intervals, not its width), and the later quadrant
-            // sweeps only what is left. Exact: a half swept whole is never swept again, and a
-            // sweep that stops has met its bound, which no later quadrant's undercuts.
-            unsigned swept_whole = 0;
-            for (int i = 0; i < n_hidden; ++i) {
-                const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
-                if (bound >= best) {
-                    break;
-                }
-                unsigned halves = detail::VisibilitySweep::quadrant_halves(hidden[i]);
-                // Bit b's partner b ^ 1 is the other half of the same quarter.
-                const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
-                for (int j = i + 1; j < n_hidden; ++j) {
-                    if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
-                        halves |= partners & detail::VisibilitySweep::quadrant_halves(hidden[j]);
+                {
+                    const auto [bound, sr, sc] = decode(least, r, c);
+                    if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                        out[q] = bound;
+                        continue;
                     }
                 }
-                halves &= ~swept_whole;
-                if (halves == 0) {
-                    continue;
+                // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
+                std::array<Key, 4> key{};
+                std::array<int, 4> order{};
+                int n = 0;
+                for (int k = 0; k < 4; ++k) {
+                    const Key kk = quad[k][q];
+                    if (kk == empty) {
+                        continue;
+                    }
+                    int i = n++;
+                    for (; i > 0 && key[i - 1] > kk; --i) {
+                        key[i] = key[i - 1];
+                        order[i] = order[i - 1];
+                    }
+                    key[i] = kk;
+                    order[i] = k;
                 }
-                const bool stopped = sweep.sweep(
-                    r, c, R, half,
-                    [&](const detail::Span& s) {
-                        const std::uint32_t* line =
-                            s.along_row ? val + static_cast<std::size_t>(s.fixed) * cols
-                                        : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
-                        best = std::min(best, span_min(line, s.lo, s.hi));
-                        return best <= bound;
-                    },
-                    halves);
-                if (stopped) {
-                    break; // best <= bound <= every later bound
+                // A quadrant whose minimum is seen is exact (its bound attained), and then no later
+                // quadrant can do better; one whose minimum is hidden is swept later, unless an
+                // exact one beats its bound. The first test is the whole disk's minimum.
+                std::uint32_t best = none;
+                std::array<int, 4> hidden{};
+                std::array<std::int32_t, 4> hidden_bound{};
+                int n_hidden = 0;
+                // The first quadrant holds the disk's minimum, found hidden above.
+                hidden[0] = order[0];
+                hidden_bound[0] = decode(key[0], r, c)[0];
+                n_hidden = 1;
+                for (int i = 1; i < n; ++i) {
+                    const auto [bound, sr, sc] = decode(key[i], r, c);
+                    if (static_cast<std::uint32_t>(bound) >= best) {
+                        break;
+                    }
+                    if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                        best = static_cast<std::uint32_t>(bound);
+                        break;
+                    }
+                    hidden[n_hidden] = order[i];
+                    hidden_bound[n_hidden++] = bound;
                 }
-                swept_whole |= halves;
+                // Hidden quadrants in the order of their bounds, each until its bound is reached;
+                // one whose bound the best so far already meets cannot improve it. A quarter
+                // whose two halves lie in two pending quadrants (two adjacent quadrants facing a
+                // wall: most swept pixels) is swept whole in the first one's sweep, at the cost of
+                // one half (a line costs its intervals, not its width), and the later quadrant
+                // sweeps only what is left. Exact: a half swept whole is never swept again, and a
+                // sweep that stops has met its bound, which no later quadrant's undercuts.
+                unsigned swept_whole = 0;
+                for (int i = 0; i < n_hidden; ++i) {
+                    const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
+                    if (bound >= best) {
+                        break;
+                    }
+                    unsigned halves = detail::VisibilitySweep::quadrant_halves(hidden[i]);
+                    // Bit b's partner b ^ 1 is the other half of the same quarter.
+                    const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
+                    for (int j = i + 1; j < n_hidden; ++j) {
+                        if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
+                            halves |= partners &
+                                      detail::VisibilitySweep::quadrant_halves(hidden[j]);
+                        }
+                    }
+                    halves &= ~swept_whole;
+                    if (halves == 0) {
+                        continue;
+                    }
+                    const bool stopped = sweep.sweep(
+                        r, c, R, half,
+                        [&](const detail::Span& s) {
+                            const std::uint32_t* line =
+                                s.along_row
+                                    ? val + static_cast<std::size_t>(s.fixed) * cols
+                                    : val_t.get() + static_cast<std::size_t>(s.fixed) * rows;
+                            best = std::min(best, span_min(line, s.lo, s.hi));
+                            return best <= bound;
+                        },
+                        halves);
+                    if (stopped) {
+                        break; // best <= bound <= every later bound
+                    }
+                    swept_whole |= halves;
+                }
+                out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
             }
-            out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
         }
+    };
+    if (packed) {
+        settle(quad32, decode32);
+    } else {
+        settle(quad64, decode64);
     }
     return out;
 }

@@ -126,13 +126,6 @@ std::array<std::vector<T>, 4> quadrant_impl(const T* values, int rows, int cols,
             }
         }
     }
-    for (auto& o : out) {
-        for (auto& v : o) {
-            if (v == inf) {
-                v = -1;
-            }
-        }
-    }
     return out;
 }
 

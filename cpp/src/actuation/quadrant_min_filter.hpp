@@ -20,8 +20,10 @@ namespace actmap::actuation::detail {
 enum Quadrant : int { up_left = 0, up_right = 1, down_left = 2, down_right = 3 };
 
 /// out[k][q] = min{values[p] : values[p] >= 0, |p - q| <= radius, p in quarter k of q's
-/// disk}, -1 when there is none (values < 0 are absent). radius >= 0; a radius beyond the
-/// image behaves like rows + cols. O(pixels x radius), vectorised like disk_min_filter.
+/// disk}, the type's maximum when there is none (values < 0 are absent; a caller's keys stay
+/// below the maximum, and then a minimum over quarters needs no test for "none"). radius >= 0;
+/// a radius beyond the image behaves like rows + cols. O(pixels x radius), vectorised like
+/// disk_min_filter.
 std::array<std::vector<std::int32_t>, 4> quadrant_min_filter(const std::int32_t* values,
                                                              int rows, int cols, int radius);
 /// The same over 64-bit keys.

@@ -45,6 +45,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 namespace actmap::actuation::detail {
@@ -65,17 +66,18 @@ class VisibilitySweep {
   public:
     VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
         : rows_(rows), cols_(cols), occ_(occupied),
-          row_next_(static_cast<std::size_t>(rows) * (cols + 1), 0),
-          col_next_(static_cast<std::size_t>(cols) * (rows + 1), 0) {
+          row_next_(new std::int32_t[static_cast<std::size_t>(rows) * (cols + 1)]),
+          col_next_(new std::int32_t[static_cast<std::size_t>(cols) * (rows + 1)]) {
         blocked_.reserve(16);
         // Per row and column, for each position p, the first position after p where the
         // line changes between free and obstacle (the line's length when it does not; the
         // length itself maps to the length): obstacle runs and the gaps between them are
         // crossed in one jump each, so a line costs its runs, not its length (a stretch with
-        // one pillar, or a wall along the line, used to be scanned pixel by pixel).
+        // one pillar, or a wall along the line, used to be scanned pixel by pixel). Every
+        // entry is written below, so the tables are allocated without a zero fill.
         for (int r = 0; r < rows; ++r) {
             const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
-            std::int32_t* next = row_next_.data() + static_cast<std::size_t>(r) * (cols + 1);
+            std::int32_t* next = row_next_.get() + static_cast<std::size_t>(r) * (cols + 1);
             next[cols] = cols;
             next[std::max(cols - 1, 0)] = cols;
             for (int c = cols - 2; c >= 0; --c) {
@@ -83,7 +85,7 @@ class VisibilitySweep {
             }
         }
         for (int c = 0; c < cols; ++c) {
-            std::int32_t* next = col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
+            std::int32_t* next = col_next_.get() + static_cast<std::size_t>(c) * (rows + 1);
             next[rows] = rows;
             next[std::max(rows - 1, 0)] = rows;
         }
@@ -94,7 +96,7 @@ class VisibilitySweep {
                 const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
                 for (int c = c0; c < c1; ++c) {
                     std::int32_t* next =
-                        col_next_.data() + static_cast<std::size_t>(c) * (rows + 1);
+                        col_next_.get() + static_cast<std::size_t>(c) * (rows + 1);
                     next[r] = (o[c] != 0) != (o[c + cols] != 0) ? r + 1 : next[r + 1];
                 }
             }
@@ -346,7 +348,7 @@ class VisibilitySweep {
         const int room_neg = want_neg ? base : 0;
         // The lines that lie in the image: u = 1 .. last.
         const int last = std::min(radius, sm > 0 ? n_lines - 1 - line0 : line0);
-        const std::int32_t* next_base = major_row ? row_next_.data() : col_next_.data();
+        const std::int32_t* next_base = major_row ? row_next_.get() : col_next_.get();
         const std::size_t next_len = static_cast<std::size_t>(length) + 1;
         const int* half_width = half.data();
         blocked_.clear();
@@ -421,8 +423,8 @@ class VisibilitySweep {
     int rows_;
     int cols_;
     const std::uint8_t* occ_;
-    std::vector<std::int32_t> row_next_; // per row: cols + 1 next-change positions
-    std::vector<std::int32_t> col_next_; // per column: rows + 1 next-change positions
+    std::unique_ptr<std::int32_t[]> row_next_; // per row: cols + 1 next-change positions
+    std::unique_ptr<std::int32_t[]> col_next_; // per column: rows + 1 next-change positions
     std::vector<Interval> blocked_;
     unsigned halves_ = all_halves;
 };
