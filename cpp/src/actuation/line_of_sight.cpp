@@ -186,31 +186,6 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     const bool packed = !wide_keys && (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
                         static_cast<std::int64_t>(max_distance) + 1 < (1LL << (31 - 2 * shift));
     const int m = 1 << shift;
-    // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
-    // attaining it; the disk's own minimum is the least of the four. The keys are built
-    // without a zero fill first (every entry is written).
-    std::array<std::vector<std::int32_t>, 4> quad32;
-    std::array<std::vector<std::int64_t>, 4> quad64;
-    if (packed) {
-        const std::unique_ptr<std::int32_t[]> keys(new std::int32_t[size]);
-        for (int r = 0; r < rows; ++r) {
-            const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
-            std::int32_t* k = keys.get() + static_cast<std::size_t>(r) * cols;
-            const std::int32_t row_bits = (r & (m - 1)) << shift;
-            for (int c = 0; c < cols; ++c) {
-                k[c] = d[c] >= 0 ? (d[c] << (2 * shift)) | row_bits | (c & (m - 1)) : -1;
-            }
-        }
-        quad32 = detail::quadrant_min_filter(keys.get(), rows, cols, R);
-    } else {
-        const std::unique_ptr<std::int64_t[]> keys(new std::int64_t[size]);
-        for (std::size_t i = 0; i < size; ++i) {
-            keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
-                                             static_cast<std::int64_t>(i)
-                                       : -1;
-        }
-        quad64 = detail::quadrant_min_filter(keys.get(), rows, cols, R);
-    }
     // A key of q's disk -> (value, seer row, seer col), for each form.
     auto decode32 = [&](std::int32_t key, int r, int c) -> std::array<std::int32_t, 3> {
         const int tr = (key >> shift) & (m - 1);
@@ -268,119 +243,142 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     }
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
-    // The same loop for both key forms (a template: no branch on the form per pixel).
-    auto settle = [&](const auto& quad, auto&& decode) {
-        using Key = typename std::decay_t<decltype(quad[0])>::value_type;
+    // One image row r of viewers, given the row's four quarter minima (quad[k][c]); the same
+    // code for both key forms (a template: no branch on the form per pixel).
+    auto settle = [&](int r, const auto& quad, auto&& decode) {
+        using Key = std::remove_const_t<std::remove_pointer_t<std::decay_t<decltype(quad[0])>>>;
         constexpr Key empty = std::numeric_limits<Key>::max(); // the filter's "none"
-        for (int r = 0; r < rows; ++r) {
-            for (int c = 0; c < cols; ++c) {
-                const std::size_t q = static_cast<std::size_t>(r) * cols + c;
-                if (map.occupied(r, c)) {
+        for (int c = 0; c < cols; ++c) {
+            const std::size_t q = static_cast<std::size_t>(r) * cols + c;
+            if (map.occupied(r, c)) {
+                continue;
+            }
+            // The disk's minimum first (the least quadrant key): most pixels see it.
+            const Key least = std::min(std::min(quad[0][c], quad[1][c]),
+                                       std::min(quad[2][c], quad[3][c]));
+            if (least == empty) {
+                continue; // nothing of L within a
+            }
+            {
+                const auto [bound, sr, sc] = decode(least, r, c);
+                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                    out[q] = bound;
                     continue;
                 }
-                // The disk's minimum first (the least quadrant key): most pixels see it.
-                const Key least = std::min(std::min(quad[0][q], quad[1][q]),
-                                           std::min(quad[2][q], quad[3][q]));
-                if (least == empty) {
-                    continue; // nothing of L within a
-                }
-                {
-                    const auto [bound, sr, sc] = decode(least, r, c);
-                    if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
-                        out[q] = bound;
-                        continue;
-                    }
-                }
-                // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
-                std::array<Key, 4> key{};
-                std::array<int, 4> order{};
-                int n = 0;
-                for (int k = 0; k < 4; ++k) {
-                    const Key kk = quad[k][q];
-                    if (kk == empty) {
-                        continue;
-                    }
-                    int i = n++;
-                    for (; i > 0 && key[i - 1] > kk; --i) {
-                        key[i] = key[i - 1];
-                        order[i] = order[i - 1];
-                    }
-                    key[i] = kk;
-                    order[i] = k;
-                }
-                // A quadrant whose minimum is seen is exact (its bound attained), and then no later
-                // quadrant can do better; one whose minimum is hidden is swept later, unless an
-                // exact one beats its bound. The first test is the whole disk's minimum.
-                std::uint32_t best = none;
-                std::array<int, 4> hidden{};
-                std::array<std::int32_t, 4> hidden_bound{};
-                int n_hidden = 0;
-                // The first quadrant holds the disk's minimum, found hidden above.
-                hidden[0] = order[0];
-                hidden_bound[0] = decode(key[0], r, c)[0];
-                n_hidden = 1;
-                for (int i = 1; i < n; ++i) {
-                    const auto [bound, sr, sc] = decode(key[i], r, c);
-                    if (static_cast<std::uint32_t>(bound) >= best) {
-                        break;
-                    }
-                    if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
-                        best = static_cast<std::uint32_t>(bound);
-                        break;
-                    }
-                    hidden[n_hidden] = order[i];
-                    hidden_bound[n_hidden++] = bound;
-                }
-                // Hidden quadrants in the order of their bounds, each until its bound is reached;
-                // one whose bound the best so far already meets cannot improve it. A quarter
-                // whose two halves lie in two pending quadrants (two adjacent quadrants facing a
-                // wall: most swept pixels) is swept whole in the first one's sweep, at the cost of
-                // one half (a line costs its intervals, not its width), and the later quadrant
-                // sweeps only what is left. Exact: a half swept whole is never swept again, and a
-                // sweep that stops has met its bound, which no later quadrant's undercuts.
-                unsigned swept_whole = 0;
-                for (int i = 0; i < n_hidden; ++i) {
-                    const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
-                    if (bound >= best) {
-                        break;
-                    }
-                    unsigned halves = detail::VisibilitySweep::quadrant_halves(hidden[i]);
-                    // Bit b's partner b ^ 1 is the other half of the same quarter.
-                    const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
-                    for (int j = i + 1; j < n_hidden; ++j) {
-                        if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
-                            halves |= partners &
-                                      detail::VisibilitySweep::quadrant_halves(hidden[j]);
-                        }
-                    }
-                    halves &= ~swept_whole;
-                    if (halves == 0) {
-                        continue;
-                    }
-                    const bool stopped = sweep.sweep(
-                        r, c, R, half,
-                        [&](const detail::Span& s) {
-                            const std::uint32_t* line =
-                                s.along_row
-                                    ? val + static_cast<std::size_t>(s.fixed) * cols
-                                    : val_t.get() + static_cast<std::size_t>(s.fixed) * rows;
-                            best = std::min(best, span_min(line, s.lo, s.hi));
-                            return best <= bound;
-                        },
-                        halves);
-                    if (stopped) {
-                        break; // best <= bound <= every later bound
-                    }
-                    swept_whole |= halves;
-                }
-                out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
             }
+            // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
+            std::array<Key, 4> key{};
+            std::array<int, 4> order{};
+            int n = 0;
+            for (int k = 0; k < 4; ++k) {
+                const Key kk = quad[k][c];
+                if (kk == empty) {
+                    continue;
+                }
+                int i = n++;
+                for (; i > 0 && key[i - 1] > kk; --i) {
+                    key[i] = key[i - 1];
+                    order[i] = order[i - 1];
+                }
+                key[i] = kk;
+                order[i] = k;
+            }
+            // A quadrant whose minimum is seen is exact (its bound attained), and then no later
+            // quadrant can do better; one whose minimum is hidden is swept later, unless an
+            // exact one beats its bound. The first test is the whole disk's minimum.
+            std::uint32_t best = none;
+            std::array<int, 4> hidden{};
+            std::array<std::int32_t, 4> hidden_bound{};
+            int n_hidden = 0;
+            // The first quadrant holds the disk's minimum, found hidden above.
+            hidden[0] = order[0];
+            hidden_bound[0] = decode(key[0], r, c)[0];
+            n_hidden = 1;
+            for (int i = 1; i < n; ++i) {
+                const auto [bound, sr, sc] = decode(key[i], r, c);
+                if (static_cast<std::uint32_t>(bound) >= best) {
+                    break;
+                }
+                if (box_clear(r, c, sr, sc) || sweep.sees(r, c, sr, sc)) {
+                    best = static_cast<std::uint32_t>(bound);
+                    break;
+                }
+                hidden[n_hidden] = order[i];
+                hidden_bound[n_hidden++] = bound;
+            }
+            // Hidden quadrants in the order of their bounds, each until its bound is reached;
+            // one whose bound the best so far already meets cannot improve it. A quarter
+            // whose two halves lie in two pending quadrants (two adjacent quadrants facing a
+            // wall: most swept pixels) is swept whole in the first one's sweep, at the cost of
+            // one half (a line costs its intervals, not its width), and the later quadrant
+            // sweeps only what is left. Exact: a half swept whole is never swept again, and a
+            // sweep that stops has met its bound, which no later quadrant's undercuts.
+            unsigned swept_whole = 0;
+            for (int i = 0; i < n_hidden; ++i) {
+                const auto bound = static_cast<std::uint32_t>(hidden_bound[i]);
+                if (bound >= best) {
+                    break;
+                }
+                unsigned halves = detail::VisibilitySweep::quadrant_halves(hidden[i]);
+                // Bit b's partner b ^ 1 is the other half of the same quarter.
+                const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
+                for (int j = i + 1; j < n_hidden; ++j) {
+                    if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
+                        halves |= partners &
+                                  detail::VisibilitySweep::quadrant_halves(hidden[j]);
+                    }
+                }
+                halves &= ~swept_whole;
+                if (halves == 0) {
+                    continue;
+                }
+                const bool stopped = sweep.sweep(
+                    r, c, R, half,
+                    [&](const detail::Span& s) {
+                        const std::uint32_t* line =
+                            s.along_row
+                                ? val + static_cast<std::size_t>(s.fixed) * cols
+                                : val_t.get() + static_cast<std::size_t>(s.fixed) * rows;
+                        best = std::min(best, span_min(line, s.lo, s.hi));
+                        return best <= bound;
+                    },
+                    halves);
+                if (stopped) {
+                    break; // best <= bound <= every later bound
+                }
+                swept_whole |= halves;
+            }
+            out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
         }
     };
+    // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
+    // attaining it (the disk's own minimum is the least of the four), row by row as the
+    // filter completes them. The keys are built without a zero fill (every entry is written).
     if (packed) {
-        settle(quad32, decode32);
+        const std::unique_ptr<std::int32_t[]> keys(new std::int32_t[size]);
+        for (int r = 0; r < rows; ++r) {
+            const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+            std::int32_t* k = keys.get() + static_cast<std::size_t>(r) * cols;
+            const std::int32_t row_bits = (r & (m - 1)) << shift;
+            for (int c = 0; c < cols; ++c) {
+                k[c] = d[c] >= 0 ? (d[c] << (2 * shift)) | row_bits | (c & (m - 1)) : -1;
+            }
+        }
+        detail::quadrant_min_filter(keys.get(), rows, cols, R,
+                                    [&](int r, const std::array<const std::int32_t*, 4>& quad) {
+                                        settle(r, quad, decode32);
+                                    });
     } else {
-        settle(quad64, decode64);
+        const std::unique_ptr<std::int64_t[]> keys(new std::int64_t[size]);
+        for (std::size_t i = 0; i < size; ++i) {
+            keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
+                                             static_cast<std::int64_t>(i)
+                                       : -1;
+        }
+        detail::quadrant_min_filter(keys.get(), rows, cols, R,
+                                    [&](int r, const std::array<const std::int64_t*, 4>& quad) {
+                                        settle(r, quad, decode64);
+                                    });
     }
     return out;
 }

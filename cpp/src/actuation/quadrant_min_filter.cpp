@@ -3,7 +3,9 @@
 #include "actmap/actuation/morphology.hpp"
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <vector>
 
 namespace actmap::actuation::detail {
 
@@ -61,16 +63,30 @@ void fold(std::int64_t* ol, std::int64_t* orr, const std::int64_t* l, const std:
 // The structure of disk_min_filter: per source row, the disk's rows from the widest offset
 // d = R (half-width 0) inwards, widths only growing; a row's left-anchored minimum feeds the
 // left quarters of the pixels d rows below (up-left: the source lies above them) and above
-// (down-left), the right-anchored one the right quarters.
-template <typename T>
-std::array<std::vector<T>, 4> quadrant_impl(const T* values, int rows, int cols, int radius) {
+// (down-left), the right-anchored one the right quarters. Target row t takes sources
+// t - R .. t + R: it enters the ring (filled with "none") when source t - R is reached, and is
+// complete, handed over and its slot reused once source t + R is folded in.
+template <typename T, typename OnRow>
+void quadrant_impl(const T* values, int rows, int cols, int radius, const OnRow& on_row) {
     constexpr T inf = std::numeric_limits<T>::max();
-    const std::size_t size = static_cast<std::size_t>(rows) * cols;
-    std::array<std::vector<T>, 4> out;
-    for (auto& o : out) {
-        o.assign(size, inf);
-    }
     const int R = std::min(radius, rows + cols);
+    // Slots for the rows t - R .. t + R around a source row: min(2R + 1, rows) suffice.
+    const int slots = static_cast<int>(std::min<long long>(2LL * R + 1, rows));
+    std::array<std::vector<T>, 4> ring;
+    for (auto& o : ring) {
+        o.resize(static_cast<std::size_t>(slots) * cols);
+    }
+    auto slot = [&](int k, int t) {
+        return ring[k].data() + static_cast<std::size_t>(t % slots) * cols;
+    };
+    auto enter = [&](int t) {
+        for (int k = 0; k < 4; ++k) {
+            std::fill(slot(k, t), slot(k, t) + cols, inf);
+        }
+    };
+    auto complete = [&](int t) {
+        on_row(t, std::array<const T*, 4>{slot(0, t), slot(1, t), slot(2, t), slot(3, t)});
+    };
     std::vector<int> half_width(R + 1);
     for (int d = 0; d <= R; ++d) {
         half_width[d] = disk_half_width(R, d);
@@ -78,7 +94,13 @@ std::array<std::vector<T>, 4> quadrant_impl(const T* values, int rows, int cols,
     // Four row buffers with one INF pixel of padding on each side.
     std::vector<T> l_buf(cols + 2, inf), r_buf(cols + 2, inf), nl_buf(cols + 2, inf),
         nr_buf(cols + 2, inf);
+    for (int t = 0; t <= std::min(R, rows - 1); ++t) {
+        enter(t); // the rows whose first source, t - R, lies above the image
+    }
     for (int row = 0; row < rows; ++row) {
+        if (row > 0 && row + R < rows) {
+            enter(row + R);
+        }
         const T* in = values + static_cast<std::size_t>(row) * cols;
         int lo = cols;
         int hi = -1;
@@ -88,57 +110,60 @@ std::array<std::vector<T>, 4> quadrant_impl(const T* values, int rows, int cols,
                 hi = c;
             }
         }
-        if (hi < 0) {
-            continue;
+        if (hi >= 0) {
+            const int span_lo = std::max(0, lo - R);
+            const int span_hi = std::min(cols - 1, hi + R);
+            T* l = l_buf.data() + 1;
+            T* r = r_buf.data() + 1;
+            T* nl = nl_buf.data() + 1;
+            T* nr = nr_buf.data() + 1;
+            for (T* b : {l, r, nl, nr}) {
+                b[span_lo - 1] = inf;
+                b[span_hi + 1] = inf;
+            }
+            for (int c = span_lo; c <= span_hi; ++c) {
+                l[c] = r[c] = in[c] >= 0 ? in[c] : inf;
+            }
+            int width = 0;
+            for (int d = R; d >= 0; --d) {
+                if (row - d < 0 && row + d >= rows) {
+                    continue;
+                }
+                while (width < half_width[d]) {
+                    grow(l, r, nl, nr, span_lo, span_hi);
+                    std::swap(l, nl);
+                    std::swap(r, nr);
+                    ++width;
+                }
+                if (row + d < rows) {
+                    fold(slot(up_left, row + d), slot(up_right, row + d), l, r, span_lo,
+                         span_hi);
+                }
+                if (row - d >= 0) {
+                    fold(slot(down_left, row - d), slot(down_right, row - d), l, r, span_lo,
+                         span_hi);
+                }
+            }
         }
-        const int span_lo = std::max(0, lo - R);
-        const int span_hi = std::min(cols - 1, hi + R);
-        T* l = l_buf.data() + 1;
-        T* r = r_buf.data() + 1;
-        T* nl = nl_buf.data() + 1;
-        T* nr = nr_buf.data() + 1;
-        for (T* b : {l, r, nl, nr}) {
-            b[span_lo - 1] = inf;
-            b[span_hi + 1] = inf;
-        }
-        for (int c = span_lo; c <= span_hi; ++c) {
-            l[c] = r[c] = in[c] >= 0 ? in[c] : inf;
-        }
-        int width = 0;
-        for (int d = R; d >= 0; --d) {
-            if (row - d < 0 && row + d >= rows) {
-                continue;
-            }
-            while (width < half_width[d]) {
-                grow(l, r, nl, nr, span_lo, span_hi);
-                std::swap(l, nl);
-                std::swap(r, nr);
-                ++width;
-            }
-            if (row + d < rows) {
-                const std::size_t t = static_cast<std::size_t>(row + d) * cols;
-                fold(out[up_left].data() + t, out[up_right].data() + t, l, r, span_lo, span_hi);
-            }
-            if (row - d >= 0) {
-                const std::size_t t = static_cast<std::size_t>(row - d) * cols;
-                fold(out[down_left].data() + t, out[down_right].data() + t, l, r, span_lo,
-                     span_hi);
-            }
+        if (row - R >= 0) {
+            complete(row - R); // its last source, row, is folded in
         }
     }
-    return out;
+    for (int t = std::max(0, rows - R); t < rows; ++t) {
+        complete(t); // the rows whose last source lies below the image
+    }
 }
 
 } // namespace
 
-std::array<std::vector<std::int32_t>, 4> quadrant_min_filter(const std::int32_t* values,
-                                                             int rows, int cols, int radius) {
-    return quadrant_impl(values, rows, cols, radius);
+void quadrant_min_filter(const std::int32_t* values, int rows, int cols, int radius,
+                         const QuadrantRow32& on_row) {
+    quadrant_impl(values, rows, cols, radius, on_row);
 }
 
-std::array<std::vector<std::int64_t>, 4> quadrant_min_filter(const std::int64_t* values,
-                                                             int rows, int cols, int radius) {
-    return quadrant_impl(values, rows, cols, radius);
+void quadrant_min_filter(const std::int64_t* values, int rows, int cols, int radius,
+                         const QuadrantRow64& on_row) {
+    quadrant_impl(values, rows, cols, radius, on_row);
 }
 
 } // namespace actmap::actuation::detail

@@ -10,7 +10,7 @@
 
 #include <array>
 #include <cstdint>
-#include <vector>
+#include <functional>
 
 namespace actmap::actuation::detail {
 
@@ -19,15 +19,22 @@ namespace actmap::actuation::detail {
 /// belong to two quarters, the centre to all four.
 enum Quadrant : int { up_left = 0, up_right = 1, down_left = 2, down_right = 3 };
 
-/// out[k][q] = min{values[p] : values[p] >= 0, |p - q| <= radius, p in quarter k of q's
-/// disk}, the type's maximum when there is none (values < 0 are absent; a caller's keys stay
-/// below the maximum, and then a minimum over quarters needs no test for "none"). radius >= 0;
-/// a radius beyond the image behaves like rows + cols. O(pixels x radius), vectorised like
-/// disk_min_filter.
-std::array<std::vector<std::int32_t>, 4> quadrant_min_filter(const std::int32_t* values,
-                                                             int rows, int cols, int radius);
+/// The minima by rows: for each image row t in order, on_row(t, quarters) with quarters[k]
+/// pointing at the row's `cols` values of quarter k, out[k][t * cols + c] = min{values[p] :
+/// values[p] >= 0, |p - q| <= radius, p in quarter k of q's disk} for q = (t, c), the type's
+/// maximum when there is none (values < 0 are absent; a caller's keys stay below the
+/// maximum, and then a minimum over quarters needs no test for "none"). The rows live in a
+/// ring of 2 radius + 1 rows per quarter (a row is complete once the source row radius
+/// below it is folded in), valid during the call only: 4 x (2a + 1) rows instead of four
+/// full images, which stay in cache for the caller, who reads each row right after it is
+/// made, and need no fresh pages. radius >= 0; a radius beyond the image behaves like
+/// rows + cols. O(pixels x radius), vectorised like disk_min_filter.
+using QuadrantRow32 = std::function<void(int, const std::array<const std::int32_t*, 4>&)>;
+using QuadrantRow64 = std::function<void(int, const std::array<const std::int64_t*, 4>&)>;
+void quadrant_min_filter(const std::int32_t* values, int rows, int cols, int radius,
+                         const QuadrantRow32& on_row);
 /// The same over 64-bit keys.
-std::array<std::vector<std::int64_t>, 4> quadrant_min_filter(const std::int64_t* values,
-                                                             int rows, int cols, int radius);
+void quadrant_min_filter(const std::int64_t* values, int rows, int cols, int radius,
+                         const QuadrantRow64& on_row);
 
 } // namespace actmap::actuation::detail

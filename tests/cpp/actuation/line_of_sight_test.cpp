@@ -400,3 +400,36 @@ TEST(LineOfSight, LongReachOverRoomsAndSinglePixelsMatchesBruteForce) {
     }
     EXPECT_GE(checked, 10);
 }
+
+// Maps of 1 to 6 rows or columns, reaches from 0 to beyond rows + cols (where the disk is
+// clamped): the quarter minima come row by row from a ring of 2a + 1 rows, or of every row
+// when the map is lower than that, and each row must be complete and in order when its
+// viewers are settled. Random obstacles and random distances (-1 = not in L), both key
+// widths, against the brute force.
+TEST(LineOfSight, ThinAndTinyMapsAtEveryReachMatchBruteForce) {
+    std::mt19937 rng(31);
+    std::uniform_int_distribution<int> coin(0, 3), value(-1, 12);
+    int compared = 0;
+    for (int rows = 1; rows <= 6; ++rows) {
+        for (const int cols : {1, 2, 5, 9}) {
+            for (int a = 0; a <= rows + cols + 2; ++a) {
+                actmap::test::TextMap m;
+                m.rows = rows;
+                m.cols = cols;
+                m.cells.resize(static_cast<std::size_t>(rows) * cols);
+                std::vector<std::int32_t> distance(m.cells.size());
+                for (std::size_t i = 0; i < m.cells.size(); ++i) {
+                    m.cells[i] = coin(rng) == 0 ? 1 : 0;
+                    distance[i] = m.cells[i] != 0 ? -1 : value(rng);
+                }
+                const auto want = brute_min(m.view(), distance, a);
+                ASSERT_EQ(line_of_sight_min_filter(m.view(), distance, a), want)
+                    << rows << " x " << cols << ", reach " << a;
+                ASSERT_EQ(line_of_sight_min_filter(m.view(), distance, a, true), want)
+                    << rows << " x " << cols << ", reach " << a;
+                compared += std::any_of(want.begin(), want.end(), [](int v) { return v >= 0; });
+            }
+        }
+    }
+    EXPECT_GT(compared, 200);
+}
