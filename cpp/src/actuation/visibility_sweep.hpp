@@ -259,12 +259,17 @@ class VisibilitySweep {
     // intervals, merging overlaps. The merged ends keep their stepped state, and a new end is
     // started (its one division) only when it survives the merge: a wall seen across the
     // lines adds a run per line that mostly falls inside what is already blocked.
-    void block(const Frac& lo_value, const Frac& hi_value, int u) {
+    // Returns false when nothing changed ([lo, hi] lies inside one interval: the common case
+    // of a wall seen across the lines).
+    bool block(const Frac& lo_value, const Frac& hi_value, int u) {
         auto& list = blocked_;
         const std::size_t size = list.size();
         std::size_t i = 0;
         while (i < size && less(list[i].hi.value, lo_value)) {
             ++i;
+        }
+        if (i < size && !less(lo_value, list[i].lo.value) && !less(list[i].hi.value, hi_value)) {
+            return false;
         }
         std::size_t j = i;
         while (j < size && !less(hi_value, list[j].lo.value)) {
@@ -293,7 +298,7 @@ class VisibilitySweep {
                 list[k] = list[k - 1];
             }
             list[i] = merged;
-            return;
+            return true;
         }
         list[i] = merged; // intervals i..j-1 become one
         if (j > i + 1) {
@@ -302,15 +307,17 @@ class VisibilitySweep {
             }
             list.resize(size - (j - i - 1));
         }
+        return true;
     }
 
-    // An obstacle run v1..v2 of line ou blocks [lo(v1), hi(v2)] for the lines from ou + 1 on.
-    void block_run(int ou, int v1, int v2) {
+    // An obstacle run v1..v2 of line ou blocks [lo(v1), hi(v2)] for the lines from ou + 1 on;
+    // false when that was blocked already.
+    bool block_run(int ou, int v1, int v2) {
         const Frac lo_value = 2LL * v1 - 1 >= 0 ? Frac{2LL * v1 - 1, 2LL * ou + 1}
                                                 : Frac{2LL * v1 - 1, 2LL * ou - 1};
         const Frac hi_value = 2LL * v2 + 1 >= 0 ? Frac{2LL * v2 + 1, 2LL * ou - 1}
                                                 : Frac{2LL * v2 + 1, 2LL * ou + 1};
-        block(lo_value, hi_value, ou + 1);
+        return block(lo_value, hi_value, ou + 1);
     }
 
     // Every slope of the swept halves is blocked: [-1, 1], or [-1, 0] / [0, 1] for one half
@@ -405,15 +412,16 @@ class VisibilitySweep {
             const std::int32_t* next = next_base + static_cast<std::size_t>(line) * next_len;
             // p: a run's first obstacle; next[p]: the free pixel after it (or the length, and
             // next[length] = length), next[next[p]]: the next run's first obstacle.
+            bool grew = false; // only a change can block the last slopes
             for (int p = occ[lo * pos_step] != 0 ? lo : next[lo]; p <= hi;) {
                 const int end = next[p];
-                block_run(u, p - base, std::min(end - 1, hi) - base);
+                grew |= block_run(u, p - base, std::min(end - 1, hi) - base);
                 if (end > hi) {
                     break;
                 }
                 p = next[end];
             }
-            if (fully_blocked(want_neg, want_pos)) {
+            if (grew && fully_blocked(want_neg, want_pos)) {
                 return false;
             }
         }
