@@ -158,6 +158,9 @@ class VisibilitySweep {
     /// y in [i - 1/2, i + 1/2] clipped to [0, u], spans x in [v(2i - 1)/(2u), v(2i + 1)/(2u)]
     /// (clipped likewise), so it meets the squares of minor indices
     /// ceil((v(2i - 1) - u) / (2u)) .. floor((v(2i + 1) + u) / (2u)) (0 at i = 0, v at i = u).
+    /// Those lie in [0, v] (the first is >= ceil(-1/2) = 0 for i >= 1, the second <=
+    /// floor(v + 1/2) = v for i <= u - 1), so the squares walked lie between the two pixels'
+    /// positions, in the image: both pixels must be in the image, and no bound is tested.
     bool sees(int r0, int c0, int r1, int c1) const {
         const int dr = r1 - r0;
         const int dc = c1 - c0;
@@ -166,7 +169,6 @@ class VisibilitySweep {
         const int v = major_row ? std::abs(dc) : std::abs(dr);
         const int su = (major_row ? dr : dc) < 0 ? -1 : 1;
         const int sv = (major_row ? dc : dr) < 0 ? -1 : 1;
-        const int length = major_row ? cols_ : rows_;
         const int line0 = major_row ? r0 : c0;
         const int base = major_row ? c0 : r0;
         const std::ptrdiff_t line_step = major_row ? cols_ : 1; // next line
@@ -188,10 +190,10 @@ class VisibilitySweep {
         for (int i = 0; i <= u; ++i) {
             const std::int64_t jmin = i == 0 ? 0 : lo_q + (lo_r > 0 ? 1 : 0);
             const std::int64_t jmax = i == u ? v : hi_q;
-            const std::uint8_t* line = occ_ + (line0 + su * i) * line_step;
+            const std::uint8_t* line = occ_ + (line0 + su * i) * line_step + base * pos_step;
+            const std::ptrdiff_t step_j = sv * pos_step;
             for (std::int64_t j = jmin; j <= jmax; ++j) {
-                const std::int64_t pos = base + sv * j;
-                if (pos >= 0 && pos < length && line[pos * pos_step] != 0) {
+                if (line[j * step_j] != 0) {
                     return false;
                 }
             }
