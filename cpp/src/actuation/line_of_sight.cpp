@@ -140,11 +140,11 @@ std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
 // most), plus per swept quadrant O(a) lines of interval work times the blocked intervals per
 // line (few: one per wall or pillar in view), so O(pixels * a) with a bound on the obstacles
 // in view, O(pixels * a^2) at worst (single pixels about sqrt(a) apart: O(a) thin shadows
-// per line that never merge). Not linear in practice either: a swept line costs about ten
-// certificate steps, and the share of swept pixels, a band behind each wall as wide as a,
-// grows with a on a building map (4 / 11 / 26 % of the benchmark's pixels at a = 25 / 50 /
-// 100), so the time per pixel and per px of reach grows too (benchmarks/README.md, with
-// what was tried). What stands in the way of O(pixels * a) at worst: a swept pixel's value
+// per line that never merge). Not linear in practice either: a swept line costs about 200
+// instructions at a = 25, tens of certificate steps, and the share of swept pixels, a band
+// behind each wall as wide as a, grows with a on a building map (1.2 / 4.5 / 11 / 26 % of
+// the benchmark's pixels at a = 12 / 25 / 50 / 100), so the time per pixel and per px of
+// reach grows too (benchmarks/README.md, with what was tried). What stands in the way of O(pixels * a) at worst: a swept pixel's value
 // is exact only once every pixel below it in its disk is shown hidden, every cheap lower
 // bound (the disk, a quarter, a row window, a box) still holds those pixels, and a sweep is
 // not shared by neighbouring viewers (a shadow's edge on line u moves by about u / ou pixels,
