@@ -340,6 +340,19 @@ def test_stress_maps_match_reference(kind: str, seed: int, radius: int, a: int,
     assert not np.array_equal(np.asarray(los.cost), np.asarray(disk.cost))
 
 
+@pytest.mark.parametrize(("shape", "start", "a"),
+                         [((9, 80), (0, 0), 20), ((80, 9), (79, 8), 24), ((5, 60), (4, 30), 26)])
+def test_strips_with_the_robot_at_the_edge_match_reference(shape: tuple[int, int],
+                                                           start: tuple[int, int],
+                                                           a: int) -> None:
+    # Maps lower or narrower than the reach (the quarter minima then come from a ring of
+    # every row, not of 2a + 1), single-pixel obstacles, the robot on the image's border.
+    occ = np.random.default_rng(sum(shape) + a).random(shape) < 0.04
+    occ[start] = False
+    disk, los = check_map(occ, 0, start, a)
+    assert not np.array_equal(np.asarray(los.cost), np.asarray(disk.cost))
+
+
 def test_reach_beyond_the_map_is_the_whole_image() -> None:
     # No two pixels of a 16 x 20 image lie 26 px apart (its diagonal is 25.6 px), so every
     # reach from 26 on is the same rule: a reach of 10^6 (clipped inside the C++) must give
