@@ -72,22 +72,26 @@ namespace {
 // min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop. In vectors of 8
 // lanes, the last one overlapping the one before (a minimum does not mind), so that a stretch
 // of 8 or more has no scalar tail; also built for AVX2 (native 8-lane unsigned 32-bit min,
-// which SSE2, the baseline, lacks) and picked at load time.
+// which SSE2, the baseline, lacks) and picked at load time. The vectors are GCC / Clang
+// vector extensions; other compilers get the plain loop.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define ACTMAP_SPAN_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define ACTMAP_SPAN_CLONES
 #endif
+#if defined(__GNUC__)
 using u32x8 = std::uint32_t __attribute__((vector_size(32)));
 #if defined(__clang__)
-#define shuffle8(v, ...) __builtin_shufflevector(v, v, __VA_ARGS__)
+#define ACTMAP_SHUFFLE8(v, ...) __builtin_shufflevector(v, v, __VA_ARGS__)
 #else
-#define shuffle8(v, ...) __builtin_shuffle(v, u32x8{__VA_ARGS__})
+#define ACTMAP_SHUFFLE8(v, ...) __builtin_shuffle(v, u32x8{__VA_ARGS__})
+#endif
 #endif
 ACTMAP_SPAN_CLONES
 std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
     const std::uint32_t* p = line + lo;
     const int n = hi - lo + 1;
+#if defined(__GNUC__)
     if (n < 8) {
         std::uint32_t best = p[0];
         for (int i = 1; i < n; ++i) {
@@ -103,11 +107,18 @@ std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
         m = x < m ? x : m;
     }
     // Lanes folded in halves: 8 -> 4 -> 2 -> 1.
-    const u32x8 m4 = shuffle8(m, 4, 5, 6, 7, 0, 1, 2, 3);
+    const u32x8 m4 = ACTMAP_SHUFFLE8(m, 4, 5, 6, 7, 0, 1, 2, 3);
     m = m4 < m ? m4 : m;
-    const u32x8 m2 = shuffle8(m, 2, 3, 0, 1, 6, 7, 4, 5);
+    const u32x8 m2 = ACTMAP_SHUFFLE8(m, 2, 3, 0, 1, 6, 7, 4, 5);
     m = m2 < m ? m2 : m;
     return std::min(static_cast<std::uint32_t>(m[0]), static_cast<std::uint32_t>(m[1]));
+#else
+    std::uint32_t best = p[0];
+    for (int i = 1; i < n; ++i) {
+        best = std::min(best, p[i]);
+    }
+    return best;
+#endif
 }
 
 } // namespace
@@ -144,11 +155,12 @@ std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
 // instructions at a = 25, tens of certificate steps, and the share of swept pixels, a band
 // behind each wall as wide as a, grows with a on a building map (1.2 / 4.5 / 11 / 26 % of
 // the benchmark's pixels at a = 12 / 25 / 50 / 100), so the time per pixel and per px of
-// reach grows too (benchmarks/README.md, with what was tried). What stands in the way of O(pixels * a) at worst: a swept pixel's value
-// is exact only once every pixel below it in its disk is shown hidden, every cheap lower
-// bound (the disk, a quarter, a row window, a box) still holds those pixels, and a sweep is
-// not shared by neighbouring viewers (a shadow's edge on line u moves by about u / ou pixels,
-// ou the obstacle's line, when the viewer moves by one).
+// reach grows too (benchmarks/README.md, with what was tried). What stands in the way of
+// O(pixels * a) at worst: a swept pixel's value is exact only once every pixel below it in
+// its disk is shown hidden, every cheap lower bound (the disk, a quarter, a row window, a
+// box) still holds those pixels, and a sweep is not shared by neighbouring viewers (a
+// shadow's edge on line u moves by about u / ou pixels, ou the obstacle's line, when the
+// viewer moves by one).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys) {
