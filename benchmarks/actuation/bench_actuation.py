@@ -324,11 +324,12 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
         "grows is the number of swept lines: 2.5 M at reach 25, 64 M at reach 100 on the",
         "1000 px map, counted, 5.8 times the swept pixels with 4.4 times the lines each);",
         "tried and dropped: short stretches scanned inline instead of by the vector call",
-        "(+3 %). Earlier rounds: the neighbours' seers as a starting bound (no gain: both",
-        "hidden quarters' bounds lie below the answer), one sweep for all hidden quarters",
-        "(+5 %: a later quarter's sweep stops early at its higher bound), sweeps batched by",
-        "half-quarter along a row for the cache (no gain in time), and, kept, the",
-        "quarter-plane shared by two adjacent hidden quarters swept once.",
+        "(+3 %), the keys made row by row as the filter asks for them instead of as an image",
+        "(+1 %, no clear gain in time). Earlier rounds: the neighbours' seers as a starting",
+        "bound (no gain: both hidden quarters' bounds lie below the answer), one sweep for",
+        "all hidden quarters (+5 %: a later quarter's sweep stops early at its higher",
+        "bound), sweeps batched by half-quarter along a row for the cache (no gain in time),",
+        "and, kept, the quarter-plane shared by two adjacent hidden quarters swept once.",
     ]
     return "\n".join(lines)
 
