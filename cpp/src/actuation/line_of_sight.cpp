@@ -8,8 +8,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
+#include <type_traits>
 
 namespace actmap::actuation {
 
@@ -66,47 +69,56 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
 
 namespace {
 
-// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop (short stretches
-// once the sweep hands over only the rim, so inlined rather than dispatched to an AVX2 clone).
-inline std::uint32_t span_min(const std::uint32_t* __restrict line, int lo, int hi) {
-    std::uint32_t best = std::numeric_limits<std::uint32_t>::max();
-    for (int i = lo; i <= hi; ++i) {
-        best = std::min(best, line[i]);
+// min(line[lo..hi]) (lo <= hi) over contiguous memory: the sweep's inner loop. In vectors of 8
+// lanes, the last one overlapping the one before (a minimum does not mind), so that a stretch
+// of 8 or more has no scalar tail; also built for AVX2 (native 8-lane unsigned 32-bit min,
+// which SSE2, the baseline, lacks) and picked at load time. The vectors are GCC / Clang
+// vector extensions; other compilers get the plain loop.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define ACTMAP_SPAN_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ACTMAP_SPAN_CLONES
+#endif
+#if defined(__GNUC__)
+using u32x8 = std::uint32_t __attribute__((vector_size(32)));
+#if defined(__clang__)
+#define ACTMAP_SHUFFLE8(v, ...) __builtin_shufflevector(v, v, __VA_ARGS__)
+#else
+#define ACTMAP_SHUFFLE8(v, ...) __builtin_shuffle(v, u32x8{__VA_ARGS__})
+#endif
+#endif
+ACTMAP_SPAN_CLONES
+std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
+    const std::uint32_t* p = line + lo;
+    const int n = hi - lo + 1;
+#if defined(__GNUC__)
+    if (n < 8) {
+        std::uint32_t best = p[0];
+        for (int i = 1; i < n; ++i) {
+            best = std::min(best, p[i]);
+        }
+        return best;
+    }
+    u32x8 m;
+    std::memcpy(&m, p + n - 8, sizeof m);
+    for (int i = 0; i + 8 < n; i += 8) {
+        u32x8 x;
+        std::memcpy(&x, p + i, sizeof x);
+        m = x < m ? x : m;
+    }
+    // Lanes folded in halves: 8 -> 4 -> 2 -> 1.
+    const u32x8 m4 = ACTMAP_SHUFFLE8(m, 4, 5, 6, 7, 0, 1, 2, 3);
+    m = m4 < m ? m4 : m;
+    const u32x8 m2 = ACTMAP_SHUFFLE8(m, 2, 3, 0, 1, 6, 7, 4, 5);
+    m = m2 < m ? m2 : m;
+    return std::min(static_cast<std::uint32_t>(m[0]), static_cast<std::uint32_t>(m[1]));
+#else
+    std::uint32_t best = p[0];
+    for (int i = 1; i < n; ++i) {
+        best = std::min(best, p[i]);
     }
     return best;
-}
-
-// True when at most one pixel has distance 0 and every pixel with distance d >= 1 has an
-// 8-neighbour with distance d - 1: a BFS distance (4- or 8-connected) from one start, as
-// every actuation map has.
-bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, int cols) {
-    int zeros = 0;
-    for (int r = 0; r < rows; ++r) {
-        const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
-        for (int c = 0; c < cols; ++c) {
-            if (d[c] <= 0) {
-                zeros += d[c] == 0 ? 1 : 0;
-                continue;
-            }
-            bool lower = false;
-            for (int dr = -1; dr <= 1 && !lower; ++dr) {
-                if (r + dr < 0 || r + dr >= rows) {
-                    continue;
-                }
-                const std::int32_t* n = d + static_cast<std::ptrdiff_t>(dr) * cols;
-                for (int dc = -1; dc <= 1; ++dc) {
-                    if (c + dc >= 0 && c + dc < cols && n[c + dc] == d[c] - 1) {
-                        lower = true;
-                        break;
-                    }
-                }
-            }
-            if (!lower) {
-                return false;
-            }
-        }
-    }
-    return zeros <= 1;
+#endif
 }
 
 } // namespace
@@ -131,37 +143,24 @@ bool without_local_minima(const std::vector<std::int32_t>& distance, int rows, i
 // the quadrants facing the wall hide their minimum, and the viewer's own room (the others,
 // the widest open part of the disk, whose sweep used to cost most) is settled by one test.
 //
-// (Rim) Only the rim of what q sees needs scanning, when the distances are a BFS from one
-// start (checked: without_local_minima). Let E be the set the sweeps would hand over for the
-// whole disk (every seen pixel within a, plus obstacle pixels), so S = E minus obstacles,
-// intersected with L, is the set the minimum runs over, t its minimum, attained at p, and b
-// the result returned. b >= t (only seen pixels are scanned); suppose b > t. Then p lies in
-// no exact quadrant (its m_k <= t would have been returned), nor in one skipped or stopped
-// (its m_k <= t, and b <= m_k), so every quadrant holding p was swept whole. If t = 0, p is
-// the start, the only 0, so it is p_k of its quadrant and was tested and found hidden, a
-// contradiction. If t >= 1, p has an 8-neighbour p' with distance t - 1 (a BFS, 4- or
-// 8-connected, has one: checked for every pixel), so p' is in L, hence free (checked on
-// entry), and not in S (it would beat p), hence not in E (the pixels of E outside S are
-// obstacles or not in L): p has an 8-neighbour outside E. A half-quarter swept in rim_only
-// mode hands over each of its pixels with a neighbour outside E, except that a neighbour
-// across its v = 0 axis counts as inside; such a neighbour exists only for p on the axis,
-// which then lies in the quadrant on the other side as well, swept whole too, whose sweep
-// hands p over (VisibilitySweep::sweep). So p was handed over and b <= t, a contradiction.
-// A sweep scans O(lines x stretches) pixels instead of O(a^2).
+// Each sweep hands over every stretch it sees, and the visitor takes their minimum in
+// vectors of 8 (span_min): exact for any distance field, and cheaper than handing over only
+// the rim of the visible set, which an earlier version did (benchmarks/README.md).
 //
 // Cost: O(pixels * a) for the filter and the certificates (an O(1) box test, an O(a) walk at
 // most), plus per swept quadrant O(a) lines of interval work times the blocked intervals per
 // line (few: one per wall or pillar in view), so O(pixels * a) with a bound on the obstacles
 // in view, O(pixels * a^2) at worst (single pixels about sqrt(a) apart: O(a) thin shadows
-// per line that never merge). Not linear in practice either: a swept line costs about ten
-// certificate steps, and the share of swept pixels, a band behind each wall as wide as a,
-// grows with a on a building map (4 / 11 / 26 % of the benchmark's pixels at a = 25 / 50 /
-// 100), so the time per pixel and per px of reach grows too (benchmarks/README.md, with
-// what was tried). What stands in the way of O(pixels * a) at worst: a swept pixel's value
-// is exact only once every pixel below it in its disk is shown hidden, every cheap lower
-// bound (the disk, a quarter, a row window, a box) still holds those pixels, and a sweep is
-// not shared by neighbouring viewers (a shadow's edge on line u moves by about u / ou pixels,
-// ou the obstacle's line, when the viewer moves by one).
+// per line that never merge). Not linear in practice either: a swept line costs about 200
+// instructions at a = 25, tens of certificate steps, and the share of swept pixels, a band
+// behind each wall as wide as a, grows with a on a building map (1.2 / 4.5 / 11 / 26 % of
+// the benchmark's pixels at a = 12 / 25 / 50 / 100), so the time per pixel and per px of
+// reach grows too (benchmarks/README.md, with what was tried). What stands in the way of
+// O(pixels * a) at worst: a swept pixel's value is exact only once every pixel below it in
+// its disk is shown hidden, every cheap lower bound (the disk, a quarter, a row window, a
+// box) still holds those pixels, and a sweep is not shared by neighbouring viewers (a
+// shadow's edge on line u moves by about u / ou pixels, ou the obstacle's line, when the
+// viewer moves by one).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
                                                    int radius, bool wide_keys) {
@@ -195,54 +194,30 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
         ++shift;
     }
     const std::int32_t max_distance = *std::max_element(distance.begin(), distance.end());
+    // Every key stays below INT32_MAX, the filter's "none": distances < 2^(31 - 2 shift) - 1.
     const bool packed = !wide_keys && (1 << shift) >= 2 * R + 1 && 2 * shift <= 24 &&
-                        static_cast<std::int64_t>(max_distance) < (1LL << (31 - 2 * shift));
+                        static_cast<std::int64_t>(max_distance) + 1 < (1LL << (31 - 2 * shift));
     const int m = 1 << shift;
-    // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
-    // attaining it; the disk's own minimum is the least of the four.
-    std::array<std::vector<std::int32_t>, 4> quad32;
-    std::array<std::vector<std::int64_t>, 4> quad64;
-    if (packed) {
-        std::vector<std::int32_t> keys(size);
-        for (int r = 0; r < rows; ++r) {
-            for (int c = 0; c < cols; ++c) {
-                const std::size_t i = static_cast<std::size_t>(r) * cols + c;
-                keys[i] = distance[i] >= 0 ? (distance[i] << (2 * shift)) |
-                                                 ((r & (m - 1)) << shift) | (c & (m - 1))
-                                           : -1;
-            }
-        }
-        quad32 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
-    } else {
-        std::vector<std::int64_t> keys(size);
-        for (std::size_t i = 0; i < size; ++i) {
-            keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
-                                             static_cast<std::int64_t>(i)
-                                       : -1;
-        }
-        quad64 = detail::quadrant_min_filter(keys.data(), rows, cols, R);
-    }
-    // Quadrant k's key at q, widened (both forms order as (distance, pixel)); -1 when empty.
-    auto key_of = [&](int k, std::size_t q) -> std::int64_t {
-        return packed ? static_cast<std::int64_t>(quad32[k][q]) : quad64[k][q];
+    // A key of q's disk -> (value, seer row, seer col), for each form.
+    auto decode32 = [&](std::int32_t key, int r, int c) -> std::array<std::int32_t, 3> {
+        const int tr = (key >> shift) & (m - 1);
+        const int tc = key & (m - 1);
+        // m is a power of two: & (m - 1) is the residue, negative differences included.
+        return {key >> (2 * shift), r - R + ((tr - (r - R)) & (m - 1)),
+                c - R + ((tc - (c - R)) & (m - 1))};
     };
-    // A key of q's disk -> (value, seer row, seer col).
-    auto decode = [&](std::int64_t key, int r, int c) -> std::array<std::int32_t, 3> {
-        if (packed) {
-            const int tr = static_cast<int>(key >> shift) & (m - 1);
-            const int tc = static_cast<int>(key) & (m - 1);
-            // m is a power of two: & (m - 1) is the residue, negative differences included.
-            return {static_cast<std::int32_t>(key >> (2 * shift)),
-                    r - R + ((tr - (r - R)) & (m - 1)), c - R + ((tc - (c - R)) & (m - 1))};
-        }
+    auto decode64 = [&](std::int64_t key, int, int) -> std::array<std::int32_t, 3> {
         const auto seer = static_cast<std::size_t>(key & 0xffffffffLL);
         return {static_cast<std::int32_t>(key >> 32), static_cast<std::int32_t>(seer / cols),
                 static_cast<std::int32_t>(seer % cols)};
     };
     // Summed-area table of obstacles: "any obstacle in a box" in O(1).
     const std::size_t pc = static_cast<std::size_t>(cols) + 1;
-    std::vector<std::int32_t> sat((static_cast<std::size_t>(rows) + 1) * pc, 0);
+    const std::unique_ptr<std::int32_t[]> sat(
+        new std::int32_t[(static_cast<std::size_t>(rows) + 1) * pc]);
+    std::fill(sat.get(), sat.get() + pc, 0); // row 0; column 0 below
     for (int r = 0; r < rows; ++r) {
+        sat[(r + 1) * pc] = 0;
         std::int32_t run = 0;
         for (int c = 0; c < cols; ++c) {
             run += map.occupied(r, c) ? 1 : 0;
@@ -266,7 +241,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     // stride of `cols` took a cache line, and soon a TLB entry, per pixel). The copy is made
     // in tiles so that both sides stay in cache.
     const auto* val = reinterpret_cast<const std::uint32_t*>(distance.data());
-    std::vector<std::uint32_t> val_t(size);
+    const std::unique_ptr<std::uint32_t[]> val_t(new std::uint32_t[size]); // all written
     constexpr int tile = 64;
     for (int r0 = 0; r0 < rows; r0 += tile) {
         for (int c0 = 0; c0 < cols; c0 += tile) {
@@ -278,22 +253,22 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             }
         }
     }
-    const bool rim_only = without_local_minima(distance, rows, cols);
     detail::VisibilitySweep sweep(map.data, rows, cols);
     std::vector<std::int32_t> out(size, -1);
-    for (int r = 0; r < rows; ++r) {
+    // One image row r of viewers, given the row's four quarter minima (quad[k][c]); the same
+    // code for both key forms (a template: no branch on the form per pixel).
+    auto settle = [&](int r, const auto& quad, auto&& decode) {
+        using Key = std::remove_const_t<std::remove_pointer_t<std::decay_t<decltype(quad[0])>>>;
+        constexpr Key empty = std::numeric_limits<Key>::max(); // the filter's "none"
         for (int c = 0; c < cols; ++c) {
             const std::size_t q = static_cast<std::size_t>(r) * cols + c;
             if (map.occupied(r, c)) {
                 continue;
             }
             // The disk's minimum first (the least quadrant key): most pixels see it.
-            std::int64_t least = -1;
-            for (int k = 0; k < 4; ++k) {
-                const std::int64_t kk = key_of(k, q);
-                least = kk >= 0 && (least < 0 || kk < least) ? kk : least;
-            }
-            if (least < 0) {
+            const Key least = std::min(std::min(quad[0][c], quad[1][c]),
+                                       std::min(quad[2][c], quad[3][c]));
+            if (least == empty) {
                 continue; // nothing of L within a
             }
             {
@@ -304,12 +279,12 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                 }
             }
             // The non-empty quadrants in the order of their keys (insertion sort of <= 4).
-            std::array<std::int64_t, 4> key{};
+            std::array<Key, 4> key{};
             std::array<int, 4> order{};
             int n = 0;
             for (int k = 0; k < 4; ++k) {
-                const std::int64_t kk = key_of(k, q);
-                if (kk < 0) {
+                const Key kk = quad[k][c];
+                if (kk == empty) {
                     continue;
                 }
                 int i = n++;
@@ -361,7 +336,8 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                 const unsigned partners = ((halves & 0x55u) << 1) | ((halves & 0xaau) >> 1);
                 for (int j = i + 1; j < n_hidden; ++j) {
                     if (static_cast<std::uint32_t>(hidden_bound[j]) < best) {
-                        halves |= partners & detail::VisibilitySweep::quadrant_halves(hidden[j]);
+                        halves |= partners &
+                                  detail::VisibilitySweep::quadrant_halves(hidden[j]);
                     }
                 }
                 halves &= ~swept_whole;
@@ -372,12 +348,13 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
                     r, c, R, half,
                     [&](const detail::Span& s) {
                         const std::uint32_t* line =
-                            s.along_row ? val + static_cast<std::size_t>(s.fixed) * cols
-                                        : val_t.data() + static_cast<std::size_t>(s.fixed) * rows;
+                            s.along_row
+                                ? val + static_cast<std::size_t>(s.fixed) * cols
+                                : val_t.get() + static_cast<std::size_t>(s.fixed) * rows;
                         best = std::min(best, span_min(line, s.lo, s.hi));
                         return best <= bound;
                     },
-                    rim_only, halves);
+                    halves);
                 if (stopped) {
                     break; // best <= bound <= every later bound
                 }
@@ -385,6 +362,35 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             }
             out[q] = best == none ? -1 : static_cast<std::int32_t>(best);
         }
+    };
+    // The disk minimum per closed quarter-plane (quadrant_min_filter.hpp), with the pixel
+    // attaining it (the disk's own minimum is the least of the four), row by row as the
+    // filter completes them. The keys are built without a zero fill (every entry is written).
+    if (packed) {
+        const std::unique_ptr<std::int32_t[]> keys(new std::int32_t[size]);
+        for (int r = 0; r < rows; ++r) {
+            const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
+            std::int32_t* k = keys.get() + static_cast<std::size_t>(r) * cols;
+            const std::int32_t row_bits = (r & (m - 1)) << shift;
+            for (int c = 0; c < cols; ++c) {
+                k[c] = d[c] >= 0 ? (d[c] << (2 * shift)) | row_bits | (c & (m - 1)) : -1;
+            }
+        }
+        detail::quadrant_min_filter(keys.get(), rows, cols, R,
+                                    [&](int r, const std::array<const std::int32_t*, 4>& quad) {
+                                        settle(r, quad, decode32);
+                                    });
+    } else {
+        const std::unique_ptr<std::int64_t[]> keys(new std::int64_t[size]);
+        for (std::size_t i = 0; i < size; ++i) {
+            keys[i] = distance[i] >= 0 ? (static_cast<std::int64_t>(distance[i]) << 32) |
+                                             static_cast<std::int64_t>(i)
+                                       : -1;
+        }
+        detail::quadrant_min_filter(keys.get(), rows, cols, R,
+                                    [&](int r, const std::array<const std::int64_t*, 4>& quad) {
+                                        settle(r, quad, decode64);
+                                    });
     }
     return out;
 }
