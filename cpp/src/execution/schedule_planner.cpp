@@ -316,6 +316,35 @@ class Planner {
             travel = d / robot_.speed;
         }
         const double window = 2.0 * travel + (stay == kForever ? 0.0 : stay) + 30.0;
+        if (goal >= 0 && goal != from && first_round == 0) {
+            // The goal can end the leg only from `ready` on. When that is past the first
+            // window, the search from t0 floods every state it can reach in the meantime
+            // (building-20: 4.5 M states, a third of the schedule's search, for a robot whose
+            // start, where it parks, lies in another robot's way for 1,200 s). First try
+            // waiting where it stands and leaving in time to arrive at `ready`. No plan enters
+            // the goal before ready + 1 / speed (one step into the interval), so an arrival
+            // within `slack` of ready (a diagonal step, or 1 % of the leg's wait if longer) is
+            // at most that much later than the best, and is kept (building-20: 2.7 s late on
+            // a 1,242 s leg). Traffic on the way makes a try late; the next one leaves that
+            // much earlier (at most three tries, each a search over a few seconds of slack).
+            const double ready = goal_ready(goal, t0, stay, after);
+            const double until = safe_until(from, t0);
+            double depart = ready - travel;
+            const double slack = std::max(kSqrt2 / robot_.speed, 0.01 * (ready - t0));
+            for (int attempt = 0; attempt < 3 && ready != kForever && ready > t0 + window &&
+                                  depart > t0 && until >= depart;
+                 ++attempt) {
+                LegOutcome late = leg(from, depart, goal, stay, 0, 4, after);
+                if (!late.ok) {
+                    break;
+                }
+                if (late.arrival <= ready + slack + 1e-9) {
+                    late.knots.insert(late.knots.begin(), Knot{from, depart}); // waited
+                    return late;
+                }
+                depart -= late.arrival - ready;
+            }
+        }
         for (int round = first_round;; ++round) {
             const double hi = round < 3 ? t0 + window * std::pow(4.0, round) : kForever;
             const std::size_t expansions_before = expansions_;
@@ -474,6 +503,23 @@ class Planner {
             }
         }
         return out;
+    }
+
+    // The earliest time from which the goal can end a leg that begins at t0: the begin of its
+    // first safe interval, over all time, that passes goal_can_end_leg's test without a
+    // window; kForever when none does.
+    double goal_ready(std::int32_t goal, double t0, double stay, double after) {
+        cache_.reset(t0, kForever);
+        int count = 0;
+        const Interval* at_goal = cache_.get(goal, count);
+        for (int i = 0; i < count; ++i) {
+            const Interval& iv = at_goal[i];
+            if (iv.end > after &&
+                (stay == kForever ? iv.end == kForever : iv.end - iv.begin >= stay)) {
+                return iv.begin;
+            }
+        }
+        return kForever;
     }
 
     // Whether some safe interval of the goal in the current window [t0, hi] lets a robot

@@ -265,14 +265,14 @@ TEST(SchedulePlanner, ALongWaitOutgrowsTheFirstTimeWindow) {
     EXPECT_GT(tb.knots[static_cast<std::size_t>(tb.arrivals[0])].time, 600.0);
 }
 
-TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsNotSearchedInThem) {
+TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsReachedByWaitingWhereTheRobotStands) {
     // An open 40 x 40 room. a starts on b's only stand and actuates there for 2,000 s, far
-    // beyond b's first three time windows (about 70, 290 and 1,150 s). No safe interval of b's
-    // goal can end b's leg inside them, so they are skipped instead of searched: searching
-    // each one floods the room's states and gives up. What is left is the unbounded search's
-    // one flood (every state b reaches before the goal frees up), so the schedule expands no
-    // more than about one state per pixel and interval; with the windows searched it expanded
-    // four floods.
+    // beyond b's first time windows (about 70, 290 and 1,150 s); then it drives off to (2, 2)
+    // at 1 px/s, so the stand is free for b from about t = 2,002.7 s. Searching b's leg from
+    // t = 0 floods every state of the room it reaches by then (6,361 expansions with every
+    // window searched, 1,606 with the windows that cannot hold the goal skipped). b waits on
+    // its start instead and leaves in time: a search over the last seconds, whose arrival is
+    // within 1 % of the wait of the earliest possible one.
     const Grid g(std::vector<std::string>(40, std::string(40, '.')));
     auto a = robot(g, "a", g.id(20, 20), {g.id(20, 20), g.id(2, 2)}, 1.0);
     a.dwell = {2000.0, 1.0};
@@ -282,6 +282,12 @@ TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsNotSearchedInThem) {
     expect_valid(g, robots, result);
     EXPECT_EQ(result.priority, (std::vector<int>{0, 1}));
     const Timeline& tb = result.timelines[1];
-    EXPECT_GT(tb.knots[static_cast<std::size_t>(tb.arrivals[0])].time, 2000.0);
-    EXPECT_LT(result.expansions, 2u * g.mask.size());
+    const double arrival = tb.knots[static_cast<std::size_t>(tb.arrivals[0])].time;
+    EXPECT_GT(arrival, 2000.0);
+    EXPECT_LT(arrival, 2002.7 + 1.0 + 0.01 * 2002.7);
+    // b stood on its start until it left: its first knot after t = 0 is there.
+    ASSERT_GE(tb.knots.size(), 2u);
+    EXPECT_EQ(tb.knots[1].pixel, g.id(37, 37));
+    EXPECT_GT(tb.knots[1].time, 1900.0);
+    EXPECT_LT(result.expansions, 10u * 40u); // a few times the 24 px path, not the room
 }
