@@ -316,35 +316,6 @@ class Planner {
             travel = d / robot_.speed;
         }
         const double window = 2.0 * travel + (stay == kForever ? 0.0 : stay) + 30.0;
-        if (goal >= 0 && goal != from && first_round == 0) {
-            // The goal can end the leg only from `ready` on. When that is past the first
-            // window, the search from t0 floods every state it can reach in the meantime
-            // (building-20: 4.5 M states, a third of the schedule's search, for a robot whose
-            // start, where it parks, lies in another robot's way for 1,200 s). First try
-            // waiting where it stands and leaving in time to arrive at `ready`. No plan enters
-            // the goal before ready + 1 / speed (one step into the interval), so an arrival
-            // within `slack` of ready (a diagonal step, or 1 % of the leg's wait if longer) is
-            // at most that much later than the best, and is kept (building-20: 2.7 s late on
-            // a 1,242 s leg). Traffic on the way makes a try late; the next one leaves that
-            // much earlier (at most three tries, each a search over a few seconds of slack).
-            const double ready = goal_ready(goal, t0, stay, after);
-            const double until = safe_until(from, t0);
-            double depart = ready - travel;
-            const double slack = std::max(kSqrt2 / robot_.speed, 0.01 * (ready - t0));
-            for (int attempt = 0; attempt < 3 && ready != kForever && ready > t0 + window &&
-                                  depart > t0 && until >= depart;
-                 ++attempt) {
-                LegOutcome late = leg(from, depart, goal, stay, 0, 4, after);
-                if (!late.ok) {
-                    break;
-                }
-                if (late.arrival <= ready + slack + 1e-9) {
-                    late.knots.insert(late.knots.begin(), Knot{from, depart}); // waited
-                    return late;
-                }
-                depart -= late.arrival - ready;
-            }
-        }
         for (int round = first_round;; ++round) {
             const double hi = round < 3 ? t0 + window * std::pow(4.0, round) : kForever;
             const std::size_t expansions_before = expansions_;
@@ -355,6 +326,12 @@ class Planner {
                                                                        200.0 * travel * robot_.speed)))
                            : max_expansions_;
             LegOutcome out = search(from, t0, goal, stay, hi, cap, clipped, after);
+            if (round == 0 && goal_unavailable_ && goal != from) {
+                LegOutcome late = wait_then_go(from, t0, goal, stay, travel, window, after);
+                if (late.ok) {
+                    return late;
+                }
+            }
             if (round + 1 - first_round >= rounds && !out.ok) {
                 return out;
             }
@@ -382,6 +359,7 @@ class Planner {
         nodes_.clear();
         open_ = {};
         cache_.reset(t0, hi);
+        goal_unavailable_ = false;
         auto heuristic = [&](std::int32_t p) {
             return goal < 0 ? 0.0 : distance_(p) / robot_.speed;
         };
@@ -392,7 +370,8 @@ class Planner {
                 return out; // not safe where it stands (cannot happen for a planned knot)
             }
         }
-        if (goal >= 0 && !goal_can_end_leg(goal, stay, hi, after)) {
+        goal_unavailable_ = goal >= 0 && !goal_can_end_leg(goal, stay, hi, after);
+        if (goal_unavailable_) {
             // No safe interval of the goal in this window lets the leg end there, so no path
             // can, and the search would only flood every (pixel, interval) it reaches before
             // giving up: on building-20 a robot driving back to its start, whose way stays
@@ -505,6 +484,38 @@ class Planner {
         return out;
     }
 
+    // Called when no safe interval of the goal in the leg's first window can end it. The goal
+    // can end the leg only from `ready` on, and the search from t0 would flood every state it
+    // can reach in the meantime (building-20: 4.5 M states, a third of the schedule's search,
+    // for a robot whose start, where it parks, lies in another robot's way for 1,200 s). This
+    // tries waiting where the robot stands and leaving in time to arrive at `ready`. No plan
+    // enters the goal before ready + 1 / speed (one step into the interval), so an arrival
+    // within `slack` of ready (a diagonal step, or 1 % of the leg's wait if longer) is at most
+    // that much later than the best, and is kept (building-20: 2.7 s late on a 1,242 s leg).
+    // Traffic on the way makes a try late; the next one leaves that much earlier (at most
+    // three tries, each a search over a few seconds of slack). Not ok: search as before.
+    LegOutcome wait_then_go(std::int32_t from, double t0, std::int32_t goal, double stay,
+                            double travel, double window, double after) {
+        const double ready = goal_ready(goal, t0, stay, after);
+        const double until = safe_until(from, t0);
+        double depart = ready - travel;
+        const double slack = std::max(kSqrt2 / robot_.speed, 0.01 * (ready - t0));
+        for (int attempt = 0; attempt < 3 && ready != kForever && ready > t0 + window &&
+                              depart > t0 && until >= depart;
+             ++attempt) {
+            LegOutcome late = leg(from, depart, goal, stay, 0, 4, after);
+            if (!late.ok) {
+                break;
+            }
+            if (late.arrival <= ready + slack + 1e-9) {
+                late.knots.insert(late.knots.begin(), Knot{from, depart}); // waited
+                return late;
+            }
+            depart -= late.arrival - ready;
+        }
+        return {};
+    }
+
     // The earliest time from which the goal can end a leg that begins at t0: the begin of its
     // first safe interval, over all time, that passes goal_can_end_leg's test without a
     // window; kForever when none does.
@@ -588,6 +599,7 @@ class Planner {
     std::size_t& expansions_;
     std::vector<Node> nodes_;
     std::priority_queue<Entry> open_;
+    bool goal_unavailable_ = false; // the last search's window held no way to end its leg
 };
 
 
