@@ -48,11 +48,7 @@ StripsTask without_operators(const StripsTask& task, const std::vector<int>& dro
                              {neg.begin(), neg.end()});
         kept.push_back(op);
     }
-    for (const std::string& w : task.warnings())
-        builder.add_warning(w);
-    StripsTask out = builder.build();
-    out.set_times(task.parse_time(), task.grounding_time());
-    return out;
+    return builder.build_like(task);
 }
 
 } // namespace actmap::planning

@@ -74,11 +74,7 @@ StripsTask compile_negative_conditions(const StripsTask& task) {
     for (int f : task.negative_goal())
         goal.push_back(complement[f]);
     builder.set_goal(std::move(goal));
-    for (const std::string& w : task.warnings())
-        builder.add_warning(w);
-    StripsTask out = builder.build();
-    out.set_times(task.parse_time(), task.grounding_time());
-    return out;
+    return builder.build_like(task);
 }
 
 } // namespace actmap::planning

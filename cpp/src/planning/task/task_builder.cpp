@@ -90,4 +90,12 @@ StripsTask TaskBuilder::build() {
     return out;
 }
 
+StripsTask TaskBuilder::build_like(const StripsTask& source) {
+    for (const std::string& w : source.warnings())
+        add_warning(w);
+    StripsTask out = build();
+    out.set_times(source.parse_time(), source.grounding_time());
+    return out;
+}
+
 } // namespace actmap::planning

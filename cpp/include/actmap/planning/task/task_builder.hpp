@@ -30,6 +30,9 @@ class TaskBuilder {
     /// Checks every fact id and name and returns the task; throws actmap::InputError (a
     /// std::invalid_argument) naming the offending operator or fact. The builder is left empty.
     StripsTask build();
+    /// build() for a rewrite of `source` (a task derived from it fact by fact): the result
+    /// also carries `source`'s warnings and parse and grounding times.
+    StripsTask build_like(const StripsTask& source);
 
   private:
     StripsTask task_;
