@@ -1,14 +1,17 @@
-// Bindings of actmap::coverage: conversion only.
+// Bindings of actmap::coverage: conversion only (long calls through interruptible.hpp).
 
 #include "bind.hpp"
+#include "interruptible.hpp"
 
 #include "actmap/coverage/coverage_task.hpp"
+#include "actmap/coverage/goal_agenda.hpp"
 #include "actmap/coverage/makespan_routing.hpp"
 #include "actmap/coverage/tour_improvement.hpp"
 #include "actmap/errors.hpp"
 
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -89,7 +92,7 @@ void bind_coverage(py::module_& m) {
     m.def(
         "robot_facts",
         [](const actuation::WaypointGrid& grid, long long robot, const py::object& goals,
-           int margin) {
+           int margin, std::int32_t start) {
             const actuation::RobotCells& cells = robot_of(grid, robot);
             if (goals.is_none())
                 return std::make_shared<coverage::RobotFacts>(coverage::robot_facts(cells));
@@ -98,11 +101,12 @@ void bind_coverage(py::module_& m) {
             const std::vector<std::int32_t> g = cell_ids(goals.cast<IntArray>(), "goals");
             py::gil_scoped_release release;
             return std::make_shared<coverage::RobotFacts>(
-                coverage::relevant_facts(grid, cells, g, margin));
+                coverage::relevant_facts(grid, cells, g, margin, start));
         },
         py::arg("grid"), py::arg("robot"), py::arg("goals") = py::none(), py::arg("margin") = 0,
-        "A robot's facts: all of them (goals None), or those relevant to `goals` (see "
-        "coverage_task.hpp).");
+        py::arg("start") = -1,
+        "A robot's facts: all of them (goals None), or those relevant to `goals` from `start` "
+        "(-1: the robot's start; see coverage_task.hpp).");
 
     m.def(
         "coverage_task",
@@ -172,6 +176,80 @@ void bind_coverage(py::module_& m) {
         },
         py::arg("path"), py::arg("grid"), py::arg("name"), py::arg("robots"), py::arg("goals"),
         "Writes coverage_problem_text(...) to `path` in blocks.");
+
+    py::class_<coverage::GoalAgenda, std::shared_ptr<coverage::GoalAgenda>>(
+        m, "GoalAgenda", "One robot's goals in parts, planned one after the other (goal_agenda.hpp).")
+        .def_readonly("robot", &coverage::GoalAgenda::robot)
+        .def_readonly("margin", &coverage::GoalAgenda::margin)
+        .def_property_readonly("parts", [](const coverage::GoalAgenda& agenda) {
+            py::list out;
+            for (const std::vector<std::int32_t>& part : agenda.parts)
+                out.append(to_numpy(std::vector<std::int32_t>(part),
+                                    {static_cast<ssize_t>(part.size())}));
+            return out;
+        });
+    m.def(
+        "goal_agenda",
+        [](const actuation::WaypointGrid& grid, long long robot, const IntArray& goals,
+           int part_goals, int margin) {
+            robot_of(grid, robot); // checks the index
+            const std::vector<std::int32_t> g = cell_ids(goals, "goals");
+            py::gil_scoped_release release;
+            return std::make_shared<coverage::GoalAgenda>(
+                coverage::goal_agenda(grid, static_cast<int>(robot), g, part_goals, margin));
+        },
+        py::arg("grid"), py::arg("robot"), py::arg("goals"), py::arg("part_goals"),
+        py::arg("margin") = 0, "The goal agenda of a robot's goals (see goal_agenda.hpp).");
+    m.def(
+        "solve_agendas",
+        [](const actuation::WaypointGrid& grid,
+           const std::vector<std::shared_ptr<coverage::GoalAgenda>>& agendas, double time_limit,
+           long long max_expansions, std::size_t memory_mb, bool preferred,
+           const std::string& landmarks, const StopTokenPtr& token) {
+            planning::SolveOptions o =
+                make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
+            planning::validate_limits(o.limits);
+            // The time limit bounds the whole call: agendas waiting for a free thread share it.
+            if (time_limit > 0.0 && time_limit < 1e9)
+                o.limits.deadline = std::chrono::steady_clock::now() +
+                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                        std::chrono::duration<double>(time_limit));
+            std::vector<coverage::GoalAgenda> list;
+            for (const auto& agenda : agendas) {
+                if (!agenda)
+                    throw std::invalid_argument("agendas must be GoalAgenda objects, not None");
+                list.push_back(*agenda);
+            }
+            // The worker reads the grid, which the caller's arguments keep alive: after a stop
+            // each agenda ends at its next part (a search polls the flag, a part's task is
+            // built in milliseconds), well within run_interruptible's grace period.
+            const actuation::WaypointGrid* g = &grid;
+            std::vector<coverage::AgendaPlan> plans =
+                run_interruptible(token, [g, list, o](const std::atomic<bool>* stop) mutable {
+                    o.limits.stop = stop;
+                    return coverage::solve_agendas(*g, list, o);
+                });
+            py::list out;
+            for (coverage::AgendaPlan& plan : plans) {
+                const auto n = static_cast<ssize_t>(plan.steps.size());
+                std::vector<std::int32_t> kinds(plan.steps.size()), a(plan.steps.size()),
+                    b(plan.steps.size());
+                for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+                    kinds[i] = plan.steps[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
+                    a[i] = plan.steps[i].a;
+                    b[i] = plan.steps[i].b;
+                }
+                out.append(py::make_tuple(std::move(plan.search), to_numpy(std::move(kinds), {n}),
+                                          to_numpy(std::move(a), {n}), to_numpy(std::move(b), {n}),
+                                          plan.parts_planned));
+            }
+            return out;
+        },
+        py::arg("grid"), py::arg("agendas"), py::arg("time_limit"), py::arg("max_expansions"),
+        py::arg("memory_limit_mb"), py::arg("preferred"), py::arg("landmarks"),
+        py::arg("stop") = nullptr,
+        "Plans every agenda in parallel native threads: per agenda (search result, kinds, a, b, "
+        "parts planned), the plan as step arrays (0 navigate, 1 actuate).");
 
     m.def(
         "improve_coverage_plan",

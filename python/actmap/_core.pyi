@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'coverage_problem_text', 'coverage_task', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_many', 'start_distances', 'waypoint_grid', 'write_coverage_problem']
+__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'write_coverage_problem']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -335,6 +335,19 @@ class RobotFacts:
     @property
     def start(self) -> int:
         ...
+class GoalAgenda:
+    """
+    One robot's goals in parts, planned one after the other (goal_agenda.hpp).
+    """
+    @property
+    def margin(self) -> int:
+        ...
+    @property
+    def parts(self) -> list:
+        ...
+    @property
+    def robot(self) -> int:
+        ...
 def actuation_map(occupied: typing.Any, robot: actmap.RobotModel, connectivity: typing.Any = 8) -> ActuationMap:
     ...
 def actuation_maps(occupied: typing.Any, robots: typing.Any, connectivity: typing.Any = 8) -> list[ActuationMap]:
@@ -348,6 +361,10 @@ def coverage_problem_text(grid: WaypointGrid, name: str, robots: collections.abc
 def coverage_task(grid: WaypointGrid, facts: RobotFacts, goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32]) -> tuple[StripsTask, numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32]]:
     """
     The grounded single-robot coverage task (what parsing and grounding its text gives) and, per operator id, its step: kinds (0 navigate, 1 actuate), a (from or standing cell), b (to or goal cell).
+    """
+def goal_agenda(grid: WaypointGrid, robot: typing.SupportsInt | typing.SupportsIndex, goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], part_goals: typing.SupportsInt | typing.SupportsIndex, margin: typing.SupportsInt | typing.SupportsIndex = 0) -> GoalAgenda:
+    """
+    The goal agenda of a robot's goals (see goal_agenda.hpp).
     """
 def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, stop_cells: typing.Any = None, stop_goal_offsets: typing.Any = None, stop_goals: typing.Any = None, objective: str = 'length') -> tuple[numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], numpy.typing.NDArray[numpy.int32], dict]:
     """
@@ -373,9 +390,9 @@ def relaxed_costs(task: StripsTask, kind: str, facts: collections.abc.Sequence[t
     ...
 def relaxed_plan_costs(task: StripsTask, facts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:
     ...
-def robot_facts(grid: WaypointGrid, robot: typing.SupportsInt | typing.SupportsIndex, goals: typing.Any = None, margin: typing.SupportsInt | typing.SupportsIndex = 0) -> RobotFacts:
+def robot_facts(grid: WaypointGrid, robot: typing.SupportsInt | typing.SupportsIndex, goals: typing.Any = None, margin: typing.SupportsInt | typing.SupportsIndex = 0, start: typing.SupportsInt | typing.SupportsIndex = -1) -> RobotFacts:
     """
-    A robot's facts: all of them (goals None), or those relevant to `goals` (see coverage_task.hpp).
+    A robot's facts: all of them (goals None), or those relevant to `goals` from `start` (-1: the robot's start; see coverage_task.hpp).
     """
 def route_min_makespan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], reach: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], starts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 20000, stall_iterations: typing.SupportsInt | typing.SupportsIndex = 3000, target_makespan: typing.SupportsInt | typing.SupportsIndex = 0, seed: typing.SupportsInt | typing.SupportsIndex = 1, distance_memory: typing.SupportsInt | typing.SupportsIndex = 268435456, edge_costs: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]] = [], stop_costs: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = [], goal_costs: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> tuple[list, dict]:
     """
@@ -391,6 +408,10 @@ def segments_clear(occupied: typing.Any, from_pixels: typing.Annotated[numpy.typ
     """
 def solve(task: StripsTask, time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken = None) -> SearchResult:
     ...
+def solve_agendas(grid: WaypointGrid, agendas: collections.abc.Sequence[GoalAgenda], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken = None) -> list:
+    """
+    Plans every agenda in parallel native threads: per agenda (search result, kinds, a, b, parts planned), the plan as step arrays (0 navigate, 1 actuate).
+    """
 def solve_many(tasks: collections.abc.Sequence[StripsTask], time_limit: typing.SupportsFloat | typing.SupportsIndex, max_expansions: typing.SupportsInt | typing.SupportsIndex, memory_limit_mb: typing.SupportsInt | typing.SupportsIndex, preferred: bool, landmarks: str, stop: StopToken = None) -> list[SearchResult]:
     ...
 def start_distances(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.int32]], starts: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]) -> numpy.typing.NDArray[numpy.int32]:

@@ -4,7 +4,8 @@
 
     map + robots ─▶ actuation maps ─▶ waypoint grid (EC table, unfeasible goals, per-robot graph)
                  ─▶ goal assignment (LB | BC over am | relaxed | hadd costs)        line 1
-                 ─▶ per-robot planning (native GBFS, robots in parallel threads)     line 2
+                 ─▶ per-robot planning (native GBFS, robots in parallel threads,     line 2
+                    each robot's goals in parts of nearby goals: a goal agenda)
                  ─▶ merge (concatenation)                                            line 3
                  ─▶ validation (independent Python validator, full MAP task)         line 4
                  ─▶ parallelisation (partial order, earliest steps)                  line 5
@@ -22,13 +23,15 @@ the validator's model of the full task answers from the grid's arrays. The PDDL 
 written natively from the same facts (in a thread beside the run), so outside tools (VAL,
 Fast Downward) check and re-solve the same tasks: ``problem.pddl`` is the full task the merged
 plan is validated on, ``agents/<robot>.pddl`` the robot's task on its whole cell graph, whose
-plan the robot's final plan is. The search itself runs on a relevance-pruned copy of it (as a
-planner's relevance analysis would; ``PRUNE_MARGIN``): every plan of that copy is a plan of
-the robot's task, it is solvable whenever the task is, and the stop re-ordering then works on
-the whole cell graph again.
+plan the robot's final plan is. The search itself runs on the robot's goal agenda
+(:mod:`actmap.goal_agenda`): its goals in parts of at most ``goal_agenda.PART_GOALS`` nearby
+goals, each planned from where the last ended, on a relevance-pruned copy of the task (as a
+planner's relevance analysis would; ``PRUNE_MARGIN``): the parts' plans one after the other
+are a plan of the robot's task, found whenever the task is solvable, and the stop re-ordering
+then works on the whole cell graph again.
 
-Nor is a plan text during a run: each robot's search gives operator ids, which its task reads
-as cell ids (``CoverageTask.plan_of``); the stop re-ordering, the merge, the validator's input
+Nor is a plan text during a run: each part's search gives operator ids, which its task reads
+as cell ids (natively, ``solve_agendas``; ``CoverageTask.plan_of`` for a task); the stop re-ordering, the merge, the validator's input
 (ground steps of action and argument names, not lines to parse), the routes and the map's paths
 take that :class:`~actmap.coverage_plan.CoveragePlan`. Its text is made where it is written
 (plan.txt, parallel_plan.txt) and by the accessors ``MapmResult.plan`` / ``agent_plans``.
@@ -51,7 +54,7 @@ from typing import Any
 
 import numpy as np
 
-from . import planning, validation
+from . import goal_agenda, planning, validation
 from ._core import __version__
 from ._errors import InputError, PlanningError
 from .actuation import RobotModel, actuation_maps
@@ -67,6 +70,7 @@ from .coverage import (
     write_problem,
 )
 from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
+from .goal_agenda import AgendaResult, GoalAgenda, solve_agendas
 from .makespan import MakespanRoutes, RoutingTiming, route_min_makespan, routing_timing
 from .output_dir import StagedOutput
 from .parallel_plan import ParallelPlan, parallelise_plan
@@ -490,7 +494,8 @@ class RobotFailure:
 
 @dataclass
 class RobotPlan:
-    """One robot's part: its search (None when the time limit was spent before it began), its
+    """One robot's part: its search (an AgendaResult for a goal agenda; None when the time
+    limit was spent before it began), its
     final plan ``actions`` (the search's, improved when an improver was given; empty unless
     solved) and the improvement made. ``actions`` is structured for a coverage task built from
     the grid (a :class:`~actmap.coverage_plan.CoveragePlan` of cell ids, read from the
@@ -498,7 +503,7 @@ class RobotPlan:
     strings. ``plan`` is its text either way."""
 
     robot: str
-    search: planning.SearchResult | None
+    search: planning.SearchResult | AgendaResult | None
     actions: CoveragePlan | list[str] = field(default_factory=list)
     improvement: TourImprovement | None = None
 
@@ -597,7 +602,7 @@ def check_plan(domain: validation.Domain | str | os.PathLike[str],
 
 def plan_assigned(
     domain: validation.Domain | str | os.PathLike[str],
-    tasks: Mapping[str, planning.Task],
+    tasks: Mapping[str, planning.Task | GoalAgenda],
     problem: validation.Problem | str | os.PathLike[str],
     *,
     time_limit: float | None = None,
@@ -608,7 +613,9 @@ def plan_assigned(
     on_merged: Callable[[dict[str, CoveragePlan | list[str]]], None] | None = None,
 ) -> AssignedPlan:
     """MAPM lines 2-5 on given assignments: plans each robot's task (``tasks``: robot name ->
-    its single-robot ``planning.Task``, in robot order) in parallel native threads, optionally
+    its single-robot ``planning.Task``, or a coverage robot's
+    :class:`~actmap.goal_agenda.GoalAgenda`, in robot order) in parallel native threads
+    (tasks and agendas, when both are given, one kind after the other), optionally
     improves each plan (``improve``, run in threads once every robot is solved), merges the
     plans by concatenation in robot order, validates the merge against the full task
     (``domain`` and ``problem``, as in :func:`check_plan`) and parallelises it.
@@ -630,9 +637,12 @@ def plan_assigned(
         raise InputError(f"plan_assigned: tasks must be a mapping of robot name -> "
                          f"actmap.planning.Task, got {tasks!r:.60}")
     for robot, task in tasks.items():
-        if not isinstance(task, planning.Task):
-            raise InputError(f"plan_assigned: tasks[{robot!r}] must be an actmap.planning.Task, "
-                             f"got {type(task).__name__}")
+        if not isinstance(task, (planning.Task, GoalAgenda)):
+            raise InputError(f"plan_assigned: tasks[{robot!r}] must be an actmap.planning.Task "
+                             f"or an actmap.goal_agenda.GoalAgenda, got {type(task).__name__}")
+    agendas = [name for name, task in tasks.items() if isinstance(task, GoalAgenda)]
+    if any(tasks[name].grid is not tasks[agendas[0]].grid for name in agendas):
+        raise InputError("plan_assigned: the goal agendas must all be of one grid")
     if time_limit is not None and (isinstance(time_limit, bool)
                                    or not isinstance(time_limit, (int, float))
                                    or not time_limit >= 0):
@@ -664,24 +674,33 @@ def plan_assigned(
     with ThreadPoolExecutor(max_workers=max(1, len(names))) as pool, \
             budget.stopping_on_interrupt():
         left = budget.left()
+        results: dict[str, planning.SearchResult | AgendaResult] = {}
         if names and left is not None and left <= 0.0:
             failures.extend(RobotFailure(name, "limit_reached", "time") for name in names)
-            results = []
         else:
-            results = planning.solve_many(
-                list(tasks.values()), time_limit=left, max_expansions=max_expansions,
-                stop=budget.stop) if names else []
+            plain = [name for name in names if name not in set(agendas)]
+            if plain:
+                results.update(zip(plain, planning.solve_many(
+                    [tasks[name] for name in plain], time_limit=left,
+                    max_expansions=max_expansions, stop=budget.stop)))
+            if agendas:
+                results.update(zip(agendas, solve_agendas(
+                    [tasks[name] for name in agendas], time_limit=budget.left(),
+                    max_expansions=max_expansions, stop=budget.stop)))
         lap("planning")
-        for name, res in zip(names, results):
+        for name in names if results else []:
+            res = results[name]
             robots[name].search = res
-            if res.status == "solved":
+            if res.status != "solved":
+                failures.append(RobotFailure(name, res.status, res.stats.limit or None))
+            elif isinstance(res, AgendaResult):
+                robots[name].actions = res.plan
+            else:
                 # A coverage task reads its plan from the operator ids; any other task has
                 # only its operators' names.
                 task = tasks[name]
                 robots[name].actions = (task.plan_of(res) if isinstance(task, CoverageTask)
                                         else [str(a) for a in res.plan])
-            else:
-                failures.append(RobotFailure(name, res.status, res.stats.limit or None))
         left = budget.left()
         if improve is not None and not failures and (left is None or left > 0.0):
             say("improvement", "re-ordering each robot's stops on its cell graph")
@@ -970,17 +989,19 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
     planners = list(assignment.planning_robots)
     planning_set = set(planners)
 
-    def build(r: int) -> tuple[np.ndarray, planning.Task | None]:
+    def build(r: int) -> tuple[np.ndarray, GoalAgenda | None]:
         goals = np.unique(goal_ids[list(assignment.goals_of[r])]).astype(np.int32)
         if r not in planning_set:
             return goals, None
-        # The search's copy of the robot's task: pruned to what can matter to its goals (see
-        # PRUNE_MARGIN; every plan of it is a plan of the robot's task).
-        facts = robot_facts(grid, r, goals, margin=PRUNE_MARGIN)
-        return goals, robot_task(grid, facts, goals)
+        # What the search plans: the robot's goals in parts of nearby goals (a goal agenda:
+        # one part when it has at most PART_GOALS), each part's task pruned to what can matter
+        # to it (see PRUNE_MARGIN; every plan of it is a plan of the robot's task). The parts'
+        # tasks are built as they are planned, in the planning phase.
+        return goals, GoalAgenda(grid, r, goals, part_goals=goal_agenda.PART_GOALS,
+                                 margin=PRUNE_MARGIN)
 
     # Every robot's task is written (agents/<robot>.pddl); robots without goals get an empty
-    # goal and do not plan. Pruning and building release the GIL: a thread per core.
+    # goal and do not plan. The agendas release the GIL: a thread per core.
     with ThreadPoolExecutor(max_workers=max(1, min(len(robots), os.cpu_count() or 1))) as pool:
         built = list(pool.map(build, range(len(robots))))
     for r, (robot, (goals, _)) in enumerate(zip(robots, built)):
@@ -1017,6 +1038,8 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
     for name, part in run.robots.items():
         if part.search is not None:
             out.robot_reports[name] = _search_report(part.search) | {"goals": goals_of[name]}
+            if isinstance(part.search, AgendaResult) and part.search.parts > 1:
+                out.robot_reports[name]["agenda_parts"] = part.search.parts
         if part.solved:
             assert isinstance(part.actions, CoveragePlan)  # the grid's tasks are CoverageTasks
             out.agent_plans[name] = part.actions

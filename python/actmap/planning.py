@@ -353,9 +353,11 @@ def _ints(values: object) -> list[int]:
     return out
 
 
-def _limits(
+def checked_limits(
     time_limit: float | None, max_expansions: int | None, memory_limit_mb: int | None
 ) -> tuple[float, int, int]:
+    """The limits as the native calls take them (0: no limit); raises InputError naming a
+    wrong one."""
     return (
         0.0 if time_limit is None else _seconds("time_limit", time_limit),
         0 if max_expansions is None else _count("max_expansions", max_expansions, _MAX_COUNT),
@@ -374,9 +376,11 @@ def _search_options(preferred_operators: object, landmarks: object) -> tuple[boo
     return preferred_operators, landmarks
 
 
-def _result(task: Task, raw: _core.SearchResult) -> SearchResult:
+def search_stats(raw: _core.SearchResult) -> SearchStats:
+    """The counters of a native search result (also of a goal agenda's, see
+    :mod:`actmap.goal_agenda`)."""
     s = raw.stats
-    stats = SearchStats(
+    return SearchStats(
         expansions=s.expansions,
         evaluations=s.evaluations,
         generated=s.generated,
@@ -388,6 +392,10 @@ def _result(task: Task, raw: _core.SearchResult) -> SearchResult:
         limit=s.limit,
         warnings=tuple(s.warnings),
     )
+
+
+def _result(task: Task, raw: _core.SearchResult) -> SearchResult:
+    stats = search_stats(raw)
     ops = tuple(raw.plan)
     name = task._core_task.operator_name  # the plan's names only, not the whole task's
     plan = [Action.parse(name(op)) for op in ops]
@@ -417,7 +425,7 @@ def solve(
         InputError: a wrong argument type or out-of-range limit, naming the argument.
     """
     _task("task", task)
-    t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
+    t, e, m = checked_limits(time_limit, max_expansions, memory_limit_mb)
     pref, lm = _search_options(preferred_operators, landmarks)
     raw = _core.solve(task._core_task, t, e, m, pref, lm, _stop(stop))
     return _result(task, raw)
@@ -443,7 +451,7 @@ def solve_many(
         raise InputError(f"tasks must be a sequence of actmap.planning.Task, got "
                          f"{_type_name(tasks)}")
     tasks = [_task(f"tasks[{i}]", task) for i, task in enumerate(tasks)]
-    t, e, m = _limits(time_limit, max_expansions, memory_limit_mb)
+    t, e, m = checked_limits(time_limit, max_expansions, memory_limit_mb)
     pref, lm = _search_options(preferred_operators, landmarks)
     raws = _core.solve_many([task._core_task for task in tasks], t, e, m, pref, lm, _stop(stop))
     return [_result(task, raw) for task, raw in zip(tasks, raws)]

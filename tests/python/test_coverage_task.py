@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 from actmap import planning
 from actmap.coverage import problem_text, robot_facts, robot_task
+from actmap.goal_agenda import GoalAgenda, solve_agendas
 from conftest import DATA, building
 
 DOMAIN = (DATA / "domains" / "coverage.pddl").read_text()
@@ -114,7 +115,8 @@ def test_hostile_arguments_are_typed_errors() -> None:
 
 def test_a_run_writes_each_robots_task_and_plans_it(tmp_path: Path) -> None:
     """agents/<robot>.pddl is the robot's task (its whole cell graph, its goals); its final plan
-    is a plan of it, and so is the plan the search found on the pruned copy."""
+    is a plan of it, and so is the plan the search found on the pruned copies of its goal
+    agenda's parts."""
     result = actmap.plan_scenario(DATA / "scenarios" / "depot-los.yaml", out_dir=tmp_path / "o",
                                   improve=False)
     assert result.valid
@@ -127,8 +129,12 @@ def test_a_run_writes_each_robots_task_and_plans_it(tmp_path: Path) -> None:
             assert actmap.validate(DOMAIN, text, result.agent_plans[name]).valid
             pruned = robot_facts(grid, index, goals, margin=actmap.mapm.PRUNE_MARGIN)
             assert len(pruned.edges) < len(grid.robots[index].edges)
-            searched = planning.solve(robot_task(grid, pruned, goals))
-            assert [str(a) for a in searched.plan] == result.agent_plans[name]
+            agenda = GoalAgenda(grid, index, goals, margin=actmap.mapm.PRUNE_MARGIN)
+            (searched,) = solve_agendas([agenda])
+            assert searched.plan.lines() == result.agent_plans[name]
+            if len(agenda.parts) == 1:
+                one = planning.solve(robot_task(grid, pruned, goals))
+                assert [str(a) for a in one.plan] == result.agent_plans[name]
 
 
 def test_coverage_init_answers_as_the_parsed_init() -> None:

@@ -62,17 +62,17 @@ def test_ctrl_c_stops_a_native_call(mode: str) -> None:
 
 
 def test_ctrl_c_stops_actmap_run(tmp_path: Path) -> None:
-    # Corridor at spacing 3: about 9 s of per-robot search in pool threads (spacing 5 took 8 s
-    # when the tasks were parsed and grounded from text; built from the grid it takes 1 s).
+    # Corridor at spacing 2: about 3 s of per-robot search in native threads (spacing 3 took
+    # 9 s before each robot's goals were planned in parts, and takes 1 s since).
     scenario = (ROOT / "data" / "scenarios" / "corridor-low.yaml").read_text()
     scenario = scenario.replace("../maps/", str(ROOT / "data" / "maps") + "/")
-    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 3")
+    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 2")
     path = tmp_path / "corridor-3.yaml"
     path.write_text(scenario)
     actmap = Path(sys.executable).parent / "actmap"
     code, seconds, output = interrupt(
         [str(actmap), "run", str(path), "--out", str(tmp_path / "out"), "--time-limit", "60"],
-        "planning:", after=1.5, stderr=True)
+        "planning:", after=0.5, stderr=True)
     # The command line turns KeyboardInterrupt into its own message and exit code 130.
     assert code == 130, output
     assert "actmap run: interrupted" in output, output

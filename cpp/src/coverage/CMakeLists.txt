@@ -1,7 +1,9 @@
 # Sources of the coverage part of actmap_core: passes over one robot's waypoint graph that know
 # neither the geometry nor the planner, and the one adapter that knows both (coverage_task:
-# the grounded task and its PDDL text straight from the waypoint grid). Listed explicitly.
+# the grounded task and its PDDL text straight from the waypoint grid; goal_agenda: a robot's
+# goals planned in parts). Listed explicitly.
 target_sources(actmap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/tour_improvement.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/makespan_routing.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/coverage_task.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/coverage_task.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/goal_agenda.cpp)

@@ -234,55 +234,118 @@ RobotFacts robot_facts(const actuation::RobotCells& robot) {
 // Dropping the reach pairs to other goals removes only actuations of facts no goal asks for.
 RobotFacts relevant_facts(const actuation::WaypointGrid& grid,
                           const actuation::RobotCells& robot,
-                          const std::vector<std::int32_t>& goals, int margin) {
-    RobotFacts all = robot_facts(robot);
-    check_facts(grid, all);
+                          const std::vector<std::int32_t>& goals, int margin,
+                          std::int32_t start) {
+    return RelevantFacts(grid, robot)(goals, margin, start);
+}
+
+RelevantFacts::RelevantFacts(const actuation::WaypointGrid& grid,
+                             const actuation::RobotCells& robot)
+    : grid_(&grid), robot_(&robot) {
+    check_facts(grid, robot_facts(robot));
     const int n = num_cells(grid);
-    std::vector<char> is_goal(static_cast<std::size_t>(n), 0);
-    for (std::int32_t g : goals) {
+    Csr adj = csr(robot.edges, n, true);
+    adj_begin_ = std::move(adj.begin);
+    adj_to_ = std::move(adj.to);
+    // Reach pairs by goal: (goal, from) pairs, so that each goal's cells come in reach order.
+    std::vector<std::int32_t> by_goal;
+    by_goal.reserve(robot.reach.size());
+    for (std::size_t i = 0; i < robot.reach.size(); i += 2)
+        by_goal.insert(by_goal.end(), {robot.reach[i + 1], robot.reach[i]});
+    Csr reach = csr(by_goal, n, false);
+    reach_begin_ = std::move(reach.begin);
+    reach_from_ = std::move(reach.to);
+}
+
+RobotFacts RelevantFacts::operator()(const std::vector<std::int32_t>& goals, int margin,
+                                     std::int32_t start) const {
+    const actuation::WaypointGrid& grid = *grid_;
+    const actuation::RobotCells& robot = *robot_;
+    if (start >= 0) {
+        check_cell(grid, start, "start");
+        if (!std::binary_search(robot.cells.begin(), robot.cells.end(), start))
+            throw GridError("robot '" + robot.name.substr(0, 60) + "': start cell " +
+                            std::to_string(start) + " is not on its cell graph");
+    } else {
+        start = robot.start;
+    }
+    const int n = num_cells(grid);
+    for (std::int32_t g : goals)
         check_cell(grid, g, "goal");
-        is_goal[g] = 1;
-    }
-    const Csr adj = csr(all.edges, n, true);
-    std::vector<std::int32_t> parent(static_cast<std::size_t>(n), -2); // -2: not reached
-    std::vector<std::int32_t> queue{all.start};
-    parent[all.start] = -1;
-    for (std::size_t i = 0; i < queue.size(); ++i)
-        for (const std::int32_t* t = adj.from_begin(queue[i]); t != adj.from_end(queue[i]); ++t)
-            if (parent[*t] == -2) {
-                parent[*t] = queue[i];
-                queue.push_back(*t);
+    std::vector<std::int32_t> goal_cells(goals); // each once
+    std::sort(goal_cells.begin(), goal_cells.end());
+    goal_cells.erase(std::unique(goal_cells.begin(), goal_cells.end()), goal_cells.end());
+    // The cells reaching a goal (targets of the search below), each once.
+    std::vector<char> is_target(static_cast<std::size_t>(n), 0);
+    std::size_t targets = 0;
+    for (std::int32_t g : goal_cells)
+        for (int k = reach_begin_[g]; k < reach_begin_[g + 1]; ++k)
+            if (!is_target[reach_from_[k]]) {
+                is_target[reach_from_[k]] = 1;
+                ++targets;
             }
+    // Breadth-first tree from the start, in neighbour order, until every target is found (a
+    // cell's parent is fixed when it is found, so stopping early changes no tree path).
+    std::vector<std::int32_t> parent(static_cast<std::size_t>(n), -2); // -2: not reached
+    std::vector<std::int32_t> queue{start};
+    parent[start] = -1;
+    if (is_target[start])
+        --targets;
+    for (std::size_t i = 0; i < queue.size() && targets > 0; ++i)
+        for (int k = adj_begin_[queue[i]]; k < adj_begin_[queue[i] + 1]; ++k) {
+            const std::int32_t t = adj_to_[k];
+            if (parent[t] == -2) {
+                parent[t] = queue[i];
+                queue.push_back(t);
+                if (is_target[t])
+                    --targets;
+            }
+        }
     std::vector<char> keep(static_cast<std::size_t>(n), 0);
-    keep[all.start] = 1;
-    for (std::size_t i = 0; i < all.reach.size(); i += 2) {
-        std::int32_t x = all.reach[i];
-        if (!is_goal[all.reach[i + 1]] || parent[x] == -2)
-            continue;
-        for (; x >= 0 && !keep[x]; x = parent[x])
-            keep[x] = 1;
-    }
-    std::vector<std::int32_t> frontier;
-    for (int c = 0; c < n; ++c)
-        if (keep[c])
-            frontier.push_back(c);
+    std::vector<std::int32_t> kept{start};
+    keep[start] = 1;
+    for (std::int32_t g : goal_cells)
+        for (int k = reach_begin_[g]; k < reach_begin_[g + 1]; ++k) {
+            std::int32_t x = reach_from_[k];
+            if (parent[x] == -2)
+                continue;
+            for (; x >= 0 && !keep[x]; x = parent[x]) {
+                keep[x] = 1;
+                kept.push_back(x);
+            }
+        }
+    std::vector<std::int32_t> frontier = kept;
     for (int step = 0; step < margin && !frontier.empty(); ++step) {
         std::vector<std::int32_t> next;
         for (std::int32_t c : frontier)
-            for (const std::int32_t* t = adj.from_begin(c); t != adj.from_end(c); ++t)
-                if (!keep[*t]) {
-                    keep[*t] = 1;
-                    next.push_back(*t);
+            for (int k = adj_begin_[c]; k < adj_begin_[c + 1]; ++k)
+                if (!keep[adj_to_[k]]) {
+                    keep[adj_to_[k]] = 1;
+                    next.push_back(adj_to_[k]);
                 }
+        kept.insert(kept.end(), next.begin(), next.end());
         frontier = std::move(next);
     }
-    RobotFacts out{all.name, all.start, {}, {}};
-    for (std::size_t i = 0; i < all.edges.size(); i += 2)
-        if (keep[all.edges[i]] && keep[all.edges[i + 1]])
-            out.edges.insert(out.edges.end(), {all.edges[i], all.edges[i + 1]});
-    for (std::size_t i = 0; i < all.reach.size(); i += 2)
-        if (keep[all.reach[i]] && is_goal[all.reach[i + 1]])
-            out.reach.insert(out.reach.end(), {all.reach[i], all.reach[i + 1]});
+    // The kept edges and reach pairs, ascending as in the robot's lists (which are).
+    std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+    for (std::int32_t c : kept)
+        for (int k = adj_begin_[c]; k < adj_begin_[c + 1]; ++k)
+            if (adj_to_[k] > c && keep[adj_to_[k]])
+                pairs.emplace_back(c, adj_to_[k]);
+    std::sort(pairs.begin(), pairs.end());
+    RobotFacts out{robot.name, start, {}, {}};
+    out.edges.reserve(2 * pairs.size());
+    for (const auto& [a, b] : pairs)
+        out.edges.insert(out.edges.end(), {a, b});
+    pairs.clear();
+    for (std::int32_t g : goal_cells)
+        for (int k = reach_begin_[g]; k < reach_begin_[g + 1]; ++k)
+            if (keep[reach_from_[k]])
+                pairs.emplace_back(reach_from_[k], g);
+    std::sort(pairs.begin(), pairs.end());
+    out.reach.reserve(2 * pairs.size());
+    for (const auto& [from, g] : pairs)
+        out.reach.insert(out.reach.end(), {from, g});
     return out;
 }
 

@@ -47,10 +47,34 @@ RobotFacts robot_facts(const actuation::RobotCells& robot);
 /// within `margin` cell-graph steps of those, the edges among the kept cells and the reach
 /// pairs from kept cells to the goals. Every plan of the pruned task is a plan of the full
 /// one, and the pruned task is solvable whenever the full one is (argued in the .cpp).
-/// Throws GridError for a cell id outside the grid.
+/// `start` (a cell of the robot's graph; -1: the robot's own start) is where the robot stands
+/// in the pruned task, as when a goal agenda plans the goals from where the last part ended.
+/// Throws GridError for a cell id outside the grid or a start not on the robot's graph.
 RobotFacts relevant_facts(const actuation::WaypointGrid& grid,
                           const actuation::RobotCells& robot,
-                          const std::vector<std::int32_t>& goals, int margin);
+                          const std::vector<std::int32_t>& goals, int margin,
+                          std::int32_t start = -1);
+
+/// relevant_facts() of one robot for many goal sets (a goal agenda's parts): its cell graph
+/// and its reach pairs by goal are indexed once (O(robot facts)); then a goal set costs what
+/// its breadth-first search visits (it ends once every cell reaching a goal is found) and the
+/// facts it keeps, not the robot's whole graph. Reads `grid` and `robot`, which must outlive
+/// it; relies on RobotCells' edges and reach pairs being ascending, as the grid makes them.
+class RelevantFacts {
+public:
+    RelevantFacts(const actuation::WaypointGrid& grid, const actuation::RobotCells& robot);
+    /// relevant_facts(grid, robot, goals, margin, start), the same facts in the same order.
+    RobotFacts operator()(const std::vector<std::int32_t>& goals, int margin,
+                          std::int32_t start = -1) const;
+
+private:
+    const actuation::WaypointGrid* grid_;
+    const actuation::RobotCells* robot_;
+    std::vector<int> adj_begin_;          ///< cell -> its neighbours, both directions (CSR)
+    std::vector<std::int32_t> adj_to_;
+    std::vector<int> reach_begin_;        ///< goal cell -> the cells reaching it (CSR)
+    std::vector<std::int32_t> reach_from_;
+};
 
 /// The grounded task of the single-robot problem of `robot` with goal (actuated g) for each g
 /// of `goals` (in this order, no duplicates): equal to read_task() of

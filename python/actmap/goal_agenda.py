@@ -1,0 +1,133 @@
+"""A coverage robot's goals planned in parts of nearby goals, one part after the other: FF's
+goal agenda (Koehler & Hoffmann, JAIR 2000), ordered by where the goals lie.
+
+One search over all of a robot's goals evaluates every state against every open goal, so its
+time grows with the square of the robot's share of the building; a part's task holds only
+what matters to its own goals, so a robot costs about its goals x ``part_goals``. Each part
+is planned from the cell where the previous part's plan ended, and the parts' plans one after
+the other are a plan of the robot's whole task (why: ``goal_agenda.hpp``). A robot with at
+most ``part_goals`` goals has one part: the task and the plan of one search.
+
+``GoalAgenda(grid, robot, goals)`` makes the agenda (native, GIL released);
+:func:`solve_agendas` plans several in parallel native threads under one deadline, and
+:func:`actmap.mapm.plan_assigned` takes agendas in place of tasks.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from . import _core, planning
+from ._errors import InputError
+from .coverage_plan import CoveragePlan
+from .waypoints import WaypointGrid
+
+__all__ = ["AgendaResult", "GoalAgenda", "PART_GOALS", "solve_agendas"]
+
+#: Goals per part. Measured (planning phase wall time; final plan length, after the stop
+#: re-ordering) on benchmarks/scale's office building with 20 robots at 1500 / 2121 / 3000 px
+#: (up to 600 / 1,500 / 2,500 goals a robot): one part per robot 0.99 / 7.77 / 10.68 s; parts
+#: of 256 goals 0.52 / 1.83 / 2.30 s; 128: 0.44 / 1.20 / 1.60 s; 64: 0.34 / 0.87 / 1.24 s;
+#: 32: 0.31 / 0.72 / 1.29 s (building the parts' tasks then weighs most). Plans stay within
+#: 0.7 % of one part's (22,279 / 51,578 / 82,372 actions; 64: 22,363 / 51,875 / 82,579) and the
+#: makespans are the same; on the paper's problems and depot, 8,927 actions against 8,936.
+PART_GOALS = 64
+
+
+class GoalAgenda:
+    """Robot ``robot``'s goals (cell ids of ``grid``, no repeats) in parts of at most
+    ``part_goals``, in planning order (see ``goal_agenda.hpp``); each part's task is pruned
+    with ``margin`` as :func:`actmap.coverage.robot_facts` (None: the robot's whole cell
+    graph)."""
+
+    __slots__ = ("grid", "robot", "_core")
+
+    def __init__(self, grid: WaypointGrid, robot: int, goals: Any, *,
+                 part_goals: int = PART_GOALS, margin: int | None = 0) -> None:
+        if not isinstance(grid, WaypointGrid):
+            raise InputError(f"grid must be an actmap.WaypointGrid, got {type(grid).__name__}")
+        for name, value, least in (("robot", robot, 0), ("part_goals", part_goals, 1),
+                                   ("margin", 0 if margin is None else margin, 0)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < least:
+                raise InputError(f"{name} must be an integer >= {least}, got {value!r:.60}")
+        if robot >= len(grid.robots):
+            raise InputError(f"robot must be an index below {len(grid.robots)}, got {robot}")
+        cells = np.asarray(goals)
+        if cells.ndim != 1 or (cells.size and not np.issubdtype(cells.dtype, np.integer)):
+            raise InputError("goals must be a 1-D sequence of cell ids")
+        if np.unique(cells).size != cells.size:
+            raise InputError("goals must not repeat a cell")
+        self.grid = grid
+        self.robot = robot
+        self._core = _core.goal_agenda(grid, robot, cells.astype(np.int32), part_goals,
+                                       -1 if margin is None else margin)
+
+    @property
+    def parts(self) -> list[np.ndarray]:
+        """The goals of each part (cell ids), in planning order."""
+        return list(self._core.parts)
+
+    @property
+    def margin(self) -> int | None:
+        margin = int(self._core.margin)
+        return None if margin < 0 else margin
+
+    def __repr__(self) -> str:
+        sizes = [len(p) for p in self._core.parts]
+        return f"GoalAgenda(robot={self.robot}, parts={len(sizes)}, goals={sum(sizes)})"
+
+
+@dataclass(frozen=True)
+class AgendaResult:
+    """What planning an agenda gave: ``status`` and ``stats`` as a search's
+    (:class:`actmap.planning.SearchStats`: the parts' counters summed, their building time as
+    ``grounding_time``, the largest peak memory; the status and limit of the first part that
+    found no plan), ``plan`` the robot's plan (empty unless solved), ``parts`` the agenda's
+    parts and ``parts_planned`` how many of them found a plan."""
+
+    status: planning.Status
+    stats: planning.SearchStats
+    plan: CoveragePlan
+    parts: int
+    parts_planned: int
+
+
+def solve_agendas(agendas: Sequence[GoalAgenda], *, time_limit: float | None = None,
+                  max_expansions: int | None = None, memory_limit_mb: int | None = None,
+                  stop: planning.StopToken | None = None) -> list[AgendaResult]:
+    """Plans every agenda (all of one grid) in parallel native threads; results in order.
+
+    ``time_limit`` bounds the whole call, ``max_expansions`` each agenda (its parts'
+    expansions summed), ``memory_limit_mb`` each part's search; ``stop`` and Ctrl-C end them as
+    in :func:`actmap.planning.solve_many`. The search is lama-first's, as there.
+
+    Raises:
+        InputError: a wrong argument, naming it.
+    """
+    if isinstance(agendas, (str, bytes)) or not isinstance(agendas, Iterable):
+        raise InputError(f"agendas must be a sequence of GoalAgenda, got "
+                         f"{type(agendas).__name__}")
+    agendas = list(agendas)
+    for i, agenda in enumerate(agendas):
+        if not isinstance(agenda, GoalAgenda):
+            raise InputError(f"agendas[{i}] must be a GoalAgenda, got {type(agenda).__name__}")
+        if agenda.grid is not agendas[0].grid:
+            raise InputError(f"agendas[{i}] is of another grid than agendas[0]")
+    if stop is not None and not isinstance(stop, planning.StopToken):
+        raise InputError(f"stop must be an actmap.planning.StopToken or None, got "
+                         f"{type(stop).__name__}")
+    t, e, m = planning.checked_limits(time_limit, max_expansions, memory_limit_mb)
+    if not agendas:
+        return []
+    grid = agendas[0].grid
+    raws = _core.solve_agendas(grid, [a._core for a in agendas], t, e, m, True, "full", stop)
+    out = []
+    for agenda, (raw, kinds, a, b, planned) in zip(agendas, raws):
+        out.append(AgendaResult(status=raw.status, stats=planning.search_stats(raw),
+                                plan=CoveragePlan.of_robot(grid, agenda.robot, kinds, a, b),
+                                parts=len(agenda._core.parts), parts_planned=int(planned)))
+    return out
