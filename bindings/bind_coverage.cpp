@@ -178,7 +178,8 @@ void bind_coverage(py::module_& m) {
         "Writes coverage_problem_text(...) to `path` in blocks.");
 
     py::class_<coverage::GoalAgenda, std::shared_ptr<coverage::GoalAgenda>>(
-        m, "GoalAgenda", "One robot's goals in parts, planned one after the other (goal_agenda.hpp).")
+        m, "GoalAgenda",
+        "One robot's goals in parts, planned one after the other (goal_agenda.hpp).")
         .def_readonly("robot", &coverage::GoalAgenda::robot)
         .def_readonly("margin", &coverage::GoalAgenda::margin)
         .def_property_readonly("parts", [](const coverage::GoalAgenda& agenda) {

@@ -121,8 +121,9 @@ auto run_interruptible(const StopTokenPtr& token, F fn)
 }
 
 /// The SolveOptions of the Python API's arguments (limits as given; validated by the caller).
-inline planning::SolveOptions make_options(double time_limit, long long max_expansions, std::size_t memory_mb,
-                          bool preferred, const std::string& landmarks) {
+inline planning::SolveOptions make_options(double time_limit, long long max_expansions,
+                                           std::size_t memory_mb, bool preferred,
+                                           const std::string& landmarks) {
     planning::SolveOptions o;
     o.limits.time_limit = time_limit;
     o.limits.max_expansions = max_expansions;

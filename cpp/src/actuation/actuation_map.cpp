@@ -3,6 +3,7 @@
 #include "actmap/actuation/line_of_sight.hpp"
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
+#include "huge_pages.hpp"
 #include "parallel_for.hpp"
 
 #include <algorithm>
@@ -102,12 +103,15 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     // side, so neighbour lookups need no bounds checks: -2 blocked, -1 free and unvisited,
     // >= 0 the BFS distance.
     const int pcols = cols + 2;
-    std::vector<std::int32_t> state(static_cast<std::size_t>(rows + 2) * pcols, -2);
+    std::vector<std::int32_t> state =
+        actmap::detail::pixel_buffer<std::int32_t>(static_cast<std::size_t>(rows + 2) * pcols, -2);
+    std::size_t n_free = 0;
     for (int r = 0; r < rows; ++r) {
         const std::uint8_t* f = free.data() + static_cast<std::size_t>(r) * cols;
         std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
         for (int c = 0; c < cols; ++c) {
             s[c] = f[c] != 0 ? -1 : -2;
+            n_free += f[c] != 0;
         }
     }
     const std::ptrdiff_t p = pcols;
@@ -115,7 +119,7 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     const std::ptrdiff_t offsets4[] = {-p, -1, 1, p};
     const std::ptrdiff_t* offsets = connectivity == 8 ? offsets8 : offsets4;
     const int n_offsets = connectivity;
-    std::vector<std::uint32_t> queue;
+    std::vector<std::uint32_t> queue = actmap::detail::pixel_queue<std::uint32_t>(n_free);
     const auto pstart = static_cast<std::uint32_t>((robot.start_row + 1) * p + robot.start_col + 1);
     state[pstart] = 0;
     queue.push_back(pstart);
@@ -132,8 +136,8 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     }
     std::vector<std::uint32_t>().swap(queue);
 
-    std::vector<std::int32_t> distance(size);
-    std::vector<std::uint8_t> navigable(size);
+    std::vector<std::int32_t> distance = actmap::detail::pixel_buffer<std::int32_t>(size);
+    std::vector<std::uint8_t> navigable = actmap::detail::pixel_buffer<std::uint8_t>(size);
     for (int r = 0; r < rows; ++r) {
         const std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
         std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
@@ -152,7 +156,7 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     std::vector<std::int32_t> cost = robot.line_of_sight && reach > robot.radius
                                          ? line_of_sight_min_filter(map, distance, reach)
                                          : disk_min_filter(distance.data(), rows, cols, reach);
-    std::vector<std::uint8_t> actuation(size);
+    std::vector<std::uint8_t> actuation = actmap::detail::pixel_buffer<std::uint8_t>(size);
     for (std::size_t i = 0; i < size; ++i) {
         actuation[i] = cost[i] >= 0 ? 1 : 0;
         cost[i] = cost[i] >= 0 ? cost[i] + 1 : -1;

@@ -2,6 +2,7 @@
 
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
+#include "huge_pages.hpp"
 #include "quadrant_min_filter.hpp"
 #include "visibility_sweep.hpp"
 
@@ -254,7 +255,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
         }
     }
     detail::VisibilitySweep sweep(map.data, rows, cols);
-    std::vector<std::int32_t> out(size, -1);
+    std::vector<std::int32_t> out = actmap::detail::pixel_buffer<std::int32_t>(size, -1);
     // One image row r of viewers, given the row's four quarter minima (quad[k][c]); the same
     // code for both key forms (a template: no branch on the form per pixel).
     auto settle = [&](int r, const auto& quad, auto&& decode) {

@@ -1,6 +1,7 @@
 #include "actmap/actuation/morphology.hpp"
 
 #include "actmap/errors.hpp"
+#include "huge_pages.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,7 +114,7 @@ std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyVie
     check_view(map);
     const int rows = map.rows;
     const int cols = map.cols;
-    std::vector<std::int32_t> out(map.size());
+    std::vector<std::int32_t> out = actmap::detail::pixel_buffer<std::int32_t>(map.size());
     // Column pass: vertical distance to the nearest obstacle in the same column, counting the
     // rows just above and below the image as obstacles. Row by row, so memory is read in order.
     for (int r = 0; r < rows; ++r) {
@@ -171,7 +172,8 @@ std::vector<std::uint8_t> free_configuration_space(const std::vector<std::int32_
         throw RobotError("radius must be >= 0, got " + std::to_string(radius));
     }
     const long long r2 = static_cast<long long>(radius) * radius;
-    std::vector<std::uint8_t> free(squared_distance.size());
+    std::vector<std::uint8_t> free =
+        actmap::detail::pixel_buffer<std::uint8_t>(squared_distance.size());
     for (std::size_t i = 0; i < squared_distance.size(); ++i) {
         free[i] = squared_distance[i] > r2 ? 1 : 0;
     }
@@ -187,7 +189,7 @@ std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int rad
     }
     constexpr T inf = std::numeric_limits<T>::max();
     const std::size_t size = static_cast<std::size_t>(rows) * cols;
-    std::vector<T> out(size, inf);
+    std::vector<T> out = actmap::detail::pixel_buffer<T>(size, inf);
     // A disk wider than the image behaves like one as wide as the image.
     const int big = rows + cols;
     const int R = std::min(radius, big);

@@ -3,6 +3,7 @@
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
 #include "visibility_sweep.hpp"
+#include "huge_pages.hpp"
 #include "parallel_for.hpp"
 
 #include <algorithm>
@@ -187,7 +188,8 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
 
     // Reach: per-row prefix counts of L make "any pixel of L in this row segment" O(1).
     const std::size_t pc = static_cast<std::size_t>(cols) + 1;
-    std::vector<std::int32_t> prefix(static_cast<std::size_t>(rows) * pc);
+    std::vector<std::int32_t> prefix =
+        actmap::detail::pixel_buffer<std::int32_t>(static_cast<std::size_t>(rows) * pc);
     for (int r = 0; r < rows; ++r) {
         const std::uint8_t* row = nav + static_cast<std::size_t>(r) * cols;
         std::int32_t* p = prefix.data() + r * pc;

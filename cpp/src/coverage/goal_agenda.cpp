@@ -59,7 +59,8 @@ std::vector<int> path_order(const Point& start, const std::vector<Point>& centro
     for (int k = 0; k < m; ++k) {
         int best = -1;
         for (int i = 0; i < m; ++i)
-            if (!used[i] && (best < 0 || distance(at, centroids[i]) < distance(at, centroids[best])))
+            if (!used[i] &&
+                (best < 0 || distance(at, centroids[i]) < distance(at, centroids[best])))
                 best = i;
         used[best] = 1;
         order.push_back(best);
@@ -118,8 +119,7 @@ GoalAgenda goal_agenda(const actuation::WaypointGrid& grid, int robot,
         throw GridError("robot index " + std::to_string(robot) + " outside 0.." +
                         std::to_string(n_robots - 1));
     if (part_goals < 1)
-        throw InputError("goal agenda: part_goals must be >= 1, got " +
-                         std::to_string(part_goals));
+        throw InputError("goal agenda: part_goals must be >= 1, got " + std::to_string(part_goals));
     if (margin < -1)
         throw InputError("goal agenda: margin must be >= 0, or -1 for the whole cell graph, got " +
                          std::to_string(margin));
@@ -237,9 +237,8 @@ std::vector<AgendaPlan> solve_agendas(const actuation::WaypointGrid& grid,
                                       const planning::SolveOptions& options) {
     planning::validate_limits(options.limits);
     std::vector<AgendaPlan> out(agendas.size());
-    actmap::detail::parallel_for(agendas.size(), [&](std::size_t i) {
-        out[i] = solve_agenda(grid, agendas[i], options);
-    });
+    actmap::detail::parallel_for(
+        agendas.size(), [&](std::size_t i) { out[i] = solve_agenda(grid, agendas[i], options); });
     return out;
 }
 

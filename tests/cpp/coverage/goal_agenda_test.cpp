@@ -56,8 +56,8 @@ test::TextMap offices(unsigned seed) {
 }
 
 WaypointGrid office_grid(unsigned seed) {
-    return make_grid(offices(seed), {test::robot("small", 0, 20, 3, 2),
-                                     test::robot("wide", 1, 20, 3, 3)}, 2);
+    return make_grid(offices(seed),
+                     {test::robot("small", 0, 20, 3, 2), test::robot("wide", 1, 20, 3, 3)}, 2);
 }
 
 std::vector<std::int32_t> feasible_goals(const WaypointGrid& g, std::size_t r) {
@@ -71,8 +71,7 @@ std::vector<std::int32_t> feasible_goals(const WaypointGrid& g, std::size_t r) {
 // The pruning as it was first written: a breadth-first tree over the whole graph, then a scan
 // of every edge and reach pair of the robot.
 RobotFacts reference_facts(const WaypointGrid& grid, const actuation::RobotCells& robot,
-                           const std::vector<std::int32_t>& goals, int margin,
-                           std::int32_t start) {
+                           const std::vector<std::int32_t>& goals, int margin, std::int32_t start) {
     const int n = grid.cell_rows() * grid.cell_cols();
     std::vector<std::vector<std::int32_t>> adj(static_cast<std::size_t>(n));
     for (std::size_t i = 0; i < robot.edges.size(); i += 2) {
@@ -154,8 +153,8 @@ TEST(GoalAgenda, IndexedPruningKeepsTheReferenceFactsFromAnyStart) {
             std::vector<std::int32_t> goals = feasible_goals(g, r);
             for (int trial = 0; trial < 6; ++trial) {
                 std::shuffle(goals.begin(), goals.end(), rng);
-                const std::vector<std::int32_t> some(goals.begin(),
-                                                     goals.begin() + (trial * 7 + 1) % goals.size());
+                const std::vector<std::int32_t> some(
+                    goals.begin(), goals.begin() + (trial * 7 + 1) % goals.size());
                 const std::int32_t start =
                     trial == 0 ? robot.start : robot.cells[rng() % robot.cells.size()];
                 for (int margin : {0, 1, 3}) {
@@ -167,8 +166,8 @@ TEST(GoalAgenda, IndexedPruningKeepsTheReferenceFactsFromAnyStart) {
                     EXPECT_EQ(got.start, want.start);
                     EXPECT_EQ(got.edges, want.edges);
                     EXPECT_EQ(got.reach, want.reach);
-                    const RobotFacts plain = coverage::relevant_facts(g, robot, some, margin,
-                                                                      trial == 0 ? -1 : start);
+                    const RobotFacts plain =
+                        coverage::relevant_facts(g, robot, some, margin, trial == 0 ? -1 : start);
                     EXPECT_EQ(plain.edges, want.edges);
                     EXPECT_EQ(plain.reach, want.reach);
                 }
@@ -189,7 +188,8 @@ TEST(GoalAgenda, PartsPartitionTheGoalsAndFewGoalsStayOnePart) {
         ASSERT_EQ(whole.parts.size(), 1u);
         EXPECT_EQ(whole.parts[0], goals);
         for (int k : {1, 5, 16, 40}) {
-            const coverage::GoalAgenda agenda = coverage::goal_agenda(g, static_cast<int>(r), goals, k);
+            const coverage::GoalAgenda agenda =
+                coverage::goal_agenda(g, static_cast<int>(r), goals, k);
             const std::size_t m = (n + k - 1) / k;
             ASSERT_EQ(agenda.parts.size(), m) << k;
             std::vector<std::int32_t> all;
@@ -219,9 +219,9 @@ TEST(GoalAgenda, PartsPlannedInTurnAreAPlanOfTheRobotsWholeTask) {
                 for (int margin : {0, 2, -1}) {
                     if (margin != 0 && k == 1)
                         continue; // a part per goal: the whole graph each time is slow
-                    SCOPED_TRACE("seed " + std::to_string(seed) + " robot " +
-                                 g.robots()[r].name + " part_goals " + std::to_string(k) +
-                                 " margin " + std::to_string(margin));
+                    SCOPED_TRACE("seed " + std::to_string(seed) + " robot " + g.robots()[r].name +
+                                 " part_goals " + std::to_string(k) + " margin " +
+                                 std::to_string(margin));
                     const coverage::GoalAgenda agenda =
                         coverage::goal_agenda(g, static_cast<int>(r), goals, k, margin);
                     const coverage::AgendaPlan plan = coverage::solve_agenda(g, agenda);

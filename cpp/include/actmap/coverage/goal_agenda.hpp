@@ -31,8 +31,8 @@ namespace actmap::coverage {
 
 /// One robot's goals in agenda order.
 struct GoalAgenda {
-    int robot = -1;                                ///< index in grid.robots()
-    std::vector<std::vector<std::int32_t>> parts;  ///< goal cell ids, planned in this order
+    int robot = -1;                               ///< index in grid.robots()
+    std::vector<std::vector<std::int32_t>> parts; ///< goal cell ids, planned in this order
     int margin = 0; ///< relevant_facts' margin for each part; -1: the robot's whole cell graph
 };
 
@@ -44,7 +44,7 @@ struct AgendaPlan {
     planning::SearchResult search; ///< status, stats; plan left empty (operator ids differ
                                    ///< between the parts' tasks: `steps` is the plan)
     std::vector<CoverageStep> steps;
-    int parts_planned = 0;         ///< parts whose search found a plan
+    int parts_planned = 0; ///< parts whose search found a plan
 };
 
 /// The agenda of `goals` (cell ids of goals of robot `robot`, no repeats): one part, the goals
