@@ -355,17 +355,37 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
                                          std::vector<CoverageStep>* operators) {
     const auto t0 = std::chrono::steady_clock::now();
     check_facts(grid, robot);
-    const int n = num_cells(grid);
     for (std::int32_t g : goals)
         check_cell(grid, g, "goal");
-    const Csr out = csr(robot.edges, n, true);
-    const Csr reach = csr(robot.reach, n, false);
+    // Local ids: the cells the facts and goals mention, ascending, so that the work and memory
+    // follow the task, not the grid (a goal agenda builds many small tasks on one large grid).
+    // The order is the cells', so every walk below visits them as it would by cell id.
+    std::vector<std::int32_t> cells{robot.start};
+    cells.reserve(1 + robot.edges.size() + robot.reach.size() + goals.size());
+    cells.insert(cells.end(), robot.edges.begin(), robot.edges.end());
+    cells.insert(cells.end(), robot.reach.begin(), robot.reach.end());
+    cells.insert(cells.end(), goals.begin(), goals.end());
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    const int m = static_cast<int>(cells.size());
+    auto local = [&cells](std::int32_t c) {
+        return static_cast<std::int32_t>(std::lower_bound(cells.begin(), cells.end(), c) -
+                                         cells.begin());
+    };
+    std::vector<std::int32_t> local_pairs(robot.edges.size());
+    std::transform(robot.edges.begin(), robot.edges.end(), local_pairs.begin(), local);
+    const Csr out = csr(local_pairs, m, true);
+    local_pairs.resize(robot.reach.size());
+    std::transform(robot.reach.begin(), robot.reach.end(), local_pairs.begin(), local);
+    const Csr reach = csr(local_pairs, m, false);
+    std::vector<std::int32_t>().swap(local_pairs);
     const std::string r = actuation::pddl_name(robot.name); // how the PDDL reader names it
+    const std::int32_t start = local(robot.start);
 
     // The grounder's discovery order (see the top of this file): kind 0 = (at x), 1 = (actuated x).
-    std::vector<std::pair<char, std::int32_t>> found{{0, robot.start}};
-    std::vector<char> at_seen(static_cast<std::size_t>(n), 0), act_seen(at_seen);
-    at_seen[robot.start] = 1;
+    std::vector<std::pair<char, std::int32_t>> found{{0, start}};
+    std::vector<char> at_seen(static_cast<std::size_t>(m), 0), act_seen(at_seen);
+    at_seen[start] = 1;
     for (std::size_t i = 0; i < found.size(); ++i) {
         if (found[i].first != 0)
             continue;
@@ -382,15 +402,15 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
             }
     }
     // (at r start) is always true when no navigate leaves the start: folded away.
-    const bool start_folded = out.from_begin(robot.start) == out.from_end(robot.start);
+    const bool start_folded = out.from_begin(start) == out.from_end(start);
     planning::TaskBuilder builder;
-    std::vector<int> at_fact(static_cast<std::size_t>(n), -1), act_fact(at_fact);
+    std::vector<int> at_fact(static_cast<std::size_t>(m), -1), act_fact(at_fact);
     for (std::size_t i = 0; i < found.size(); ++i) {
         const auto [kind, cell] = found[i];
         if (i == 0 && start_folded)
             continue;
         std::string name = kind == 0 ? "(at " + r + " " : "(actuated ";
-        append_waypoint(name, grid, cell);
+        append_waypoint(name, grid, cells[cell]);
         name += ')';
         (kind == 0 ? at_fact : act_fact)[cell] = builder.add_fact(std::move(name));
     }
@@ -415,9 +435,9 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
         s = ground[i].kind == 0 ? "(navigate " : "(actuate ";
         s += r;
         s += ' ';
-        append_waypoint(s, grid, ground[i].from);
+        append_waypoint(s, grid, cells[ground[i].from]);
         s += ' ';
-        append_waypoint(s, grid, ground[i].to);
+        append_waypoint(s, grid, cells[ground[i].to]);
         s += ')';
     }
     std::vector<std::size_t> order(ground.size());
@@ -442,18 +462,19 @@ planning::StripsTask build_coverage_task(const actuation::WaypointGrid& grid,
         if (operators)
             operators->push_back({op.kind == 0 ? CoverageStep::Kind::navigate
                                                : CoverageStep::Kind::actuate,
-                                  op.from, op.to});
+                                  cells[op.from], cells[op.to]});
     }
-    builder.set_init(start_folded ? std::vector<int>{} : std::vector<int>{at_fact[robot.start]});
+    builder.set_init(start_folded ? std::vector<int>{} : std::vector<int>{at_fact[start]});
     std::vector<int> goal;
-    std::vector<char> in_goal(static_cast<std::size_t>(n), 0);
+    std::vector<char> in_goal(static_cast<std::size_t>(m), 0);
     for (std::int32_t g : goals) {
-        if (in_goal[g])
+        const std::int32_t l = local(g);
+        if (in_goal[l])
             throw GridError("goal " + waypoint(grid, g) + " listed twice");
-        in_goal[g] = 1;
-        if (act_fact[g] < 0) // nothing achieves it: a fact without achievers
-            act_fact[g] = builder.add_fact("(actuated " + waypoint(grid, g) + ")");
-        goal.push_back(act_fact[g]);
+        in_goal[l] = 1;
+        if (act_fact[l] < 0) // nothing achieves it: a fact without achievers
+            act_fact[l] = builder.add_fact("(actuated " + waypoint(grid, g) + ")");
+        goal.push_back(act_fact[l]);
     }
     builder.set_goal(std::move(goal));
     planning::StripsTask task = builder.build();
