@@ -6,7 +6,7 @@ time grows with the square of the robot's share of the building; a part's task h
 what matters to its own goals, so a robot costs about its goals x ``part_goals``. Each part
 is planned from the cell where the previous part's plan ended, and the parts' plans one after
 the other are a plan of the robot's whole task (why: ``goal_agenda.hpp``). A robot with at
-most ``part_goals`` goals has one part: the task and the plan of one search.
+most ``WHOLE_GOALS`` goals (by default) has one part: the task and the plan of one search.
 
 ``GoalAgenda(grid, robot, goals)`` makes the agenda (native, GIL released);
 :func:`solve_agendas` plans several in parallel native threads under one deadline, and
@@ -26,7 +26,7 @@ from ._errors import InputError
 from .coverage_plan import CoveragePlan
 from .waypoints import WaypointGrid
 
-__all__ = ["AgendaResult", "GoalAgenda", "PART_GOALS", "solve_agendas"]
+__all__ = ["AgendaResult", "GoalAgenda", "PART_GOALS", "WHOLE_GOALS", "solve_agendas"]
 
 #: Goals per part. Measured (planning phase wall time; final plan length, after the stop
 #: re-ordering) on benchmarks/scale's office building with 20 robots at 1500 / 2121 / 3000 px
@@ -37,20 +37,29 @@ __all__ = ["AgendaResult", "GoalAgenda", "PART_GOALS", "solve_agendas"]
 #: makespans are the same; on the paper's problems and depot, 8,927 actions against 8,936.
 PART_GOALS = 64
 
+#: A robot with at most this many goals is planned in one part (one search), by default. One
+#: search over a few hundred goals takes well under a second and its plan, before the stop
+#: re-ordering, is the better: on the paper's six problems (at most 493 goals a robot), parts of
+#: 64 made those plans 0-18 % longer (extremities-high LB-EC without re-ordering: 4,147
+#: actions against 3,512) and the final ones 0-0.3 % longer or shorter.
+WHOLE_GOALS = 512
+
 
 class GoalAgenda:
     """Robot ``robot``'s goals (cell ids of ``grid``, no repeats) in parts of at most
-    ``part_goals``, in planning order (see ``goal_agenda.hpp``); each part's task is pruned
-    with ``margin`` as :func:`actmap.coverage.robot_facts` (None: the robot's whole cell
-    graph)."""
+    ``part_goals``, in planning order (see ``goal_agenda.hpp``); by default (None) one part
+    for at most ``WHOLE_GOALS`` goals, else parts of ``PART_GOALS`` (the module's values when
+    the agenda is made). Each part's task is pruned with ``margin`` as
+    :func:`actmap.coverage.robot_facts` (None: the robot's whole cell graph)."""
 
     __slots__ = ("grid", "robot", "_core")
 
     def __init__(self, grid: WaypointGrid, robot: int, goals: Any, *,
-                 part_goals: int = PART_GOALS, margin: int | None = 0) -> None:
+                 part_goals: int | None = None, margin: int | None = 0) -> None:
         if not isinstance(grid, WaypointGrid):
             raise InputError(f"grid must be an actmap.WaypointGrid, got {type(grid).__name__}")
-        for name, value, least in (("robot", robot, 0), ("part_goals", part_goals, 1),
+        for name, value, least in (("robot", robot, 0),
+                                   ("part_goals", 1 if part_goals is None else part_goals, 1),
                                    ("margin", 0 if margin is None else margin, 0)):
             if isinstance(value, bool) or not isinstance(value, int) or value < least:
                 raise InputError(f"{name} must be an integer >= {least}, got {value!r:.60}")
@@ -61,6 +70,8 @@ class GoalAgenda:
             raise InputError("goals must be a 1-D sequence of cell ids")
         if np.unique(cells).size != cells.size:
             raise InputError("goals must not repeat a cell")
+        if part_goals is None:
+            part_goals = max(1, cells.size) if cells.size <= WHOLE_GOALS else PART_GOALS
         self.grid = grid
         self.robot = robot
         self._core = _core.goal_agenda(grid, robot, cells.astype(np.int32), part_goals,

@@ -24,8 +24,8 @@ written natively from the same facts (in a thread beside the run), so outside to
 Fast Downward) check and re-solve the same tasks: ``problem.pddl`` is the full task the merged
 plan is validated on, ``agents/<robot>.pddl`` the robot's task on its whole cell graph, whose
 plan the robot's final plan is. The search itself runs on the robot's goal agenda
-(:mod:`actmap.goal_agenda`): its goals in parts of at most ``goal_agenda.PART_GOALS`` nearby
-goals, each planned from where the last ended, on a relevance-pruned copy of the task (as a
+(:mod:`actmap.goal_agenda`): its goals in parts of nearby goals (one part for a few hundred),
+each planned from where the last ended, on a relevance-pruned copy of the task (as a
 planner's relevance analysis would; ``PRUNE_MARGIN``): the parts' plans one after the other
 are a plan of the robot's task, found whenever the task is solvable, and the stop re-ordering
 then works on the whole cell graph again.
@@ -54,7 +54,7 @@ from typing import Any
 
 import numpy as np
 
-from . import goal_agenda, planning, validation
+from . import planning, validation
 from ._core import __version__
 from ._errors import InputError, PlanningError
 from .actuation import RobotModel, actuation_maps
@@ -994,11 +994,10 @@ def _plan_per_robot(config: MapmConfig, geo: _Geometry, domain: str, problem_mod
         if r not in planning_set:
             return goals, None
         # What the search plans: the robot's goals in parts of nearby goals (a goal agenda:
-        # one part when it has at most PART_GOALS), each part's task pruned to what can matter
+        # one part when it has at most WHOLE_GOALS), each part's task pruned to what can matter
         # to it (see PRUNE_MARGIN; every plan of it is a plan of the robot's task). The parts'
         # tasks are built as they are planned, in the planning phase.
-        return goals, GoalAgenda(grid, r, goals, part_goals=goal_agenda.PART_GOALS,
-                                 margin=PRUNE_MARGIN)
+        return goals, GoalAgenda(grid, r, goals, margin=PRUNE_MARGIN)
 
     # Every robot's task is written (agents/<robot>.pddl); robots without goals get an empty
     # goal and do not plan. The agendas release the GIL: a thread per core.

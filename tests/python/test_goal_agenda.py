@@ -32,6 +32,20 @@ def _feasible(grid: actmap.WaypointGrid, r: int) -> np.ndarray:
     return np.asarray(grid.goals)[np.asarray(grid.robots[r].feasible, dtype=bool)]
 
 
+def test_by_default_few_goals_are_one_part_and_many_are_parts(
+        grid: actmap.WaypointGrid, monkeypatch: pytest.MonkeyPatch) -> None:
+    goals = _feasible(grid, 1)
+    whole = actmap.goal_agenda.WHOLE_GOALS
+    assert len(goals) > whole
+    assert len(GoalAgenda(grid, 1, goals[:whole]).parts) == 1
+    assert len(GoalAgenda(grid, 1, goals[:0]).parts) == 1
+    assert len(GoalAgenda(grid, 1, goals).parts) == -(-len(goals) // actmap.goal_agenda.PART_GOALS)
+    monkeypatch.setattr(actmap.goal_agenda, "WHOLE_GOALS", 100)
+    monkeypatch.setattr(actmap.goal_agenda, "PART_GOALS", 10)
+    assert len(GoalAgenda(grid, 1, goals[:100]).parts) == 1
+    assert len(GoalAgenda(grid, 1, goals).parts) == -(-len(goals) // 10)
+
+
 def test_parts_partition_the_goals(grid: actmap.WaypointGrid) -> None:
     goals = _feasible(grid, 1)[::-1]
     assert len(goals) > 100
@@ -76,6 +90,7 @@ def test_a_run_in_parts_is_valid_on_every_robots_task(tmp_path: Path,
     """The default run, with parts small enough that every robot has several: each robot's
     plan is valid on its agents/<robot>.pddl and the merge on the full problem."""
     monkeypatch.setattr(actmap.goal_agenda, "PART_GOALS", 16)
+    monkeypatch.setattr(actmap.goal_agenda, "WHOLE_GOALS", 40)
     result = actmap.plan_scenario(DATA / "scenarios" / "depot.yaml", out_dir=tmp_path / "o",
                                   improve=False)
     assert result.valid, result.report["reason"]
