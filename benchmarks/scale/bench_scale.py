@@ -20,7 +20,7 @@ Writes the table into benchmarks/README.md between ``<!-- scale:begin -->`` and
 ``--no-scenarios``) does not write, so that it never replaces rows it did not measure.
 
 Usage: python benchmarks/scale/bench_scale.py [--fleets warehouse-40 ...] [--configs LB-EC BC-EC]
-       [--no-scenarios] [--no-growth] [--keep DIR] [--no-write]
+       [--no-scenarios] [--no-growth] [--repeat N] [--keep DIR] [--no-write]
 """
 
 from __future__ import annotations
@@ -156,6 +156,17 @@ def run(scenario: Path, args: list[str], out: Path) -> dict[str, Any]:
     return {"report": report, "wall": wall, "peak_rss_kib": usage.ru_maxrss}
 
 
+def repeated(scenario: Path, args: list[str], out: Path, times: int) -> dict[str, Any]:
+    """``times`` runs of :func:`run`: the report, wall time and peak RSS of the run of median
+    wall time, and, as ``least``, each report time's minimum over the runs (what the growth
+    table reads: on a shared machine noise only adds time)."""
+    runs = [run(scenario, args, out / f"run-{k}") for k in range(times)]
+    median = sorted(runs, key=lambda r: r["wall"])[(times - 1) // 2]
+    keys = set().union(*(r["report"]["times"] for r in runs))
+    least = {key: min(r["report"]["times"].get(key, 0.0) for r in runs) for key in keys}
+    return median | {"least": least, "runs": times}
+
+
 def _row(label: str, config: str, shape: str, res: dict[str, Any]) -> str:
     rep = res["report"]
     t = rep["times"]
@@ -192,7 +203,7 @@ def _verdicts(results: dict[str, dict[str, Any]]) -> list[str]:
 
 
 def table(rows: list[str], command: str, total: float, verdicts: list[str],
-          growth: list[str]) -> str:
+          growth: list[str], repeat: int) -> str:
     """The README section (without markers)."""
     return "\n".join([
         "## Scale: MAPM end to end on fleets of 4-40 robots, real maps and the paper's maps",
@@ -211,7 +222,8 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str],
         "validation and parallel, which it overlaps); wall = the whole `actmap run` process "
         "(interpreter start, imports and writing the folder with map.png included); RSS = "
         "peak resident memory of that process "
-        "(`os.wait4`); schedule ok = report.json `schedule_ok`.",
+        "(`os.wait4`); schedule ok = report.json `schedule_ok`. Each fleet row is the run of "
+        f"median wall time of {repeat} (`--repeat`); the other rows are one run each.",
         "",
         "| scenario | config | map (px) | robots | goals | plan length | makespan | map load | "
         "actuation | grid | task gen | assign | GA | planning | stop re-ordering | validation | "
@@ -225,12 +237,13 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str],
         "",
         "### Growth: each phase's time per robot x cell",
         "",
-        "Microseconds of each phase (report.json `times`, as above) per robot x waypoint cell. "
+        "Microseconds of each phase (report.json `times`, as above; the least over a run's "
+        "repeats) per robot x waypoint cell. "
         "Series `robots`: the warehouse fleets (one map, 4 to 40 robots). Series `cells`: "
         "20 robots on the office building at sides "
-        + ", ".join(f"{s}" for s in BUILDING_SIDES) + " and 3000 px (make_scenarios.building "
-        "and its fleet rule; the smaller ones generated into the run's folder, the last the "
-        "shipped building-20 above).",
+        + ", ".join(f"{s}" for s in sorted((*BUILDING_SIDES, 3000))) + " px, each twice the "
+        "pixels of the one before (make_scenarios.building and its fleet rule; generated into "
+        "the run's folder, but for the shipped building-20 above).",
         "",
         *growth,
         "",
@@ -250,10 +263,12 @@ def _scenario_resolution(path: str) -> float | None:
 
 
 FLEETS = ("warehouse-4", "warehouse-10", "warehouse-20", "warehouse-40", "building-20")
-# The cells series: the office building of make_scenarios.building at smaller sides, the same
-# 20-robot fleet rule, generated into the run's folder (deterministic); the shipped 3000 px
-# building-20 is its last row.
-BUILDING_SIDES = (1500, 2121)
+# The cells series: the office building of make_scenarios.building at other sides (each twice
+# the pixels of the one before), the same 20-robot fleet rule, generated into the run's folder
+# (deterministic); the shipped 3000 px building-20 is its third row. The 4243 px one (18 Mpx,
+# about 7 GB peak RSS) shows the regime where every per-pixel array is far larger than the
+# caches.
+BUILDING_SIDES = (1500, 2121, 4243)
 GROWTH_PHASES = (("actuation_maps", "actuation"), ("waypoint_grid", "grid"),
                  ("task_generation", "task gen"), ("assignment", "assign"),
                  ("planning", "planning"), ("improvement", "stop re-ordering"),
@@ -273,9 +288,10 @@ def building_series(folder: Path) -> list[tuple[str, Path]]:
 
 
 def growth_table(series: dict[str, list[tuple[str, dict[str, Any]]]]) -> list[str]:
-    """Each phase's time per robot x cell (cells = waypoint cells of the grid) along the two
-    series: constant down a column when the phase is linear in robots x cells, growing when
-    it is worse; then, per phase, the largest growth from a series' first row to a later one."""
+    """Each phase's time per robot x cell (cells = waypoint cells of the grid; the least time
+    over a run's repeats) along the two series: constant down a column when the phase is
+    linear in robots x cells, growing when it is worse; then, per phase, the largest growth
+    from a series' first row to a later one."""
     head = " | ".join(label for _, label in GROWTH_PHASES)
     lines = [f"| series | run | robots | cells | {head} |",
              "|---|---|---|---|" + "---|" * len(GROWTH_PHASES)]
@@ -286,8 +302,8 @@ def growth_table(series: dict[str, list[tuple[str, dict[str, Any]]]]) -> list[st
             rep = res["report"]
             robots, cells = len(rep["config"]["robots"]), len(rep["waypoints"])
             cells_x_robots = robots * cells
-            per = {key: rep["times"].get(key, 0.0) / cells_x_robots * 1e6
-                   for key, _ in GROWTH_PHASES}
+            times = res.get("least", rep["times"])
+            per = {key: times.get(key, 0.0) / cells_x_robots * 1e6 for key, _ in GROWTH_PHASES}
             lines.append(f"| {axis} | {label} | {robots} | {cells:,} | "
                          + " | ".join(f"{per[key]:.2f}" for key, _ in GROWTH_PHASES) + " |")
             for key, name in GROWTH_PHASES:
@@ -300,6 +316,22 @@ def growth_table(series: dict[str, list[tuple[str, dict[str, Any]]]]) -> list[st
     lines += ["", "Largest growth of a phase's time per robot x cell from a series' first run "
               "(1.00 or less: at most linear):",
               *(f"- {name}: {g:.2f}x ({where})" for name, (g, where) in worst.items())]
+    # The exponent k of time ~ (robots x cells)^k, least squares over each series' runs in
+    # log-log: 1 is linear, a constant per-run cost pulls it below 1, worse growth above.
+    lines += ["", "Exponent k of each phase's time ~ (robots x cells)^k, least squares over a "
+              "series' runs (log-log; 1.00: linear):", "",
+              "| series | " + " | ".join(label for _, label in GROWTH_PHASES) + " |",
+              "|---|" + "---|" * len(GROWTH_PHASES)]
+    for axis, runs in series.items():
+        if len(runs) < 2:
+            continue
+        size = np.log([len(res["report"]["config"]["robots"]) * len(res["report"]["waypoints"])
+                       for _, res in runs])
+        cells = []
+        for key, _ in GROWTH_PHASES:
+            t = [res.get("least", res["report"]["times"]).get(key, 0.0) for _, res in runs]
+            cells.append(f"{np.polyfit(size, np.log(t), 1)[0]:.2f}" if min(t) > 0 else "-")
+        lines.append(f"| {axis} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -314,8 +346,14 @@ def main() -> None:
     parser.add_argument("--keep", metavar="DIR", help="keep the run folders in DIR")
     parser.add_argument("--no-growth", action="store_true",
                         help="skip the cells series (smaller buildings with 20 robots)")
+    parser.add_argument("--repeat", type=int, default=3, metavar="N",
+                        help="runs of each fleet and building of the series (default 3): rows "
+                             "and targets from the run of median wall time, growth from each "
+                             "phase's least time")
     parser.add_argument("--no-write", action="store_true", help="do not edit benchmarks/README.md")
     args = parser.parse_args()
+    if args.repeat < 1:
+        parser.error("--repeat must be at least 1")
     command = "python benchmarks/scale/bench_scale.py" + "".join(
         f" {a}" for a in sys.argv[1:])
     t0 = time.perf_counter()
@@ -326,8 +364,8 @@ def main() -> None:
         rows = []
         for name in args.fleets:
             for config in args.configs:
-                res = run(FLEET_DIR / f"{name}.yaml", CONFIGS[config],
-                          work / f"{name}-{config}")
+                res = repeated(FLEET_DIR / f"{name}.yaml", CONFIGS[config],
+                               work / f"{name}-{config}", args.repeat)
                 if config == "LB-EC":
                     results[name] = res
                 rows.append(_row(name, config, _shape(res["report"]), res))
@@ -337,12 +375,12 @@ def main() -> None:
         if not args.no_growth:
             cells = []
             for label, path in building_series(work / "series"):
-                res = run(path, CONFIGS["LB-EC"], work / f"{label}-LB-EC")
+                res = repeated(path, CONFIGS["LB-EC"], work / f"{label}-LB-EC", args.repeat)
                 cells.append((label, res))
                 print(_row(label, "LB-EC", _shape(res["report"]), res), flush=True)
             if "building-20" in results:
                 cells.append(("building-20", results["building-20"]))
-            series["cells"] = cells
+            series["cells"] = sorted(cells, key=lambda c: len(c[1]["report"]["waypoints"]))
         if not args.no_scenarios:
             for name in (*REAL, *PAPER):
                 path = SCENARIOS / f"{name}.yaml"
@@ -350,7 +388,7 @@ def main() -> None:
                 rows.append(_row(name, "LB-EC", _shape(res["report"]), res))
                 print(rows[-1], flush=True)
     total = time.perf_counter() - t0
-    section = table(rows, command, total, _verdicts(results), growth_table(series))
+    section = table(rows, command, total, _verdicts(results), growth_table(series), args.repeat)
     print(section)
     if not args.no_write:
         if set(args.fleets) != set(FLEETS) or args.no_scenarios or args.no_growth:

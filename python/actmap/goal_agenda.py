@@ -34,7 +34,7 @@ __all__ = ["AgendaResult", "GoalAgenda", "PART_GOALS", "WHOLE_GOALS", "solve_age
 #: of 256 goals 0.52 / 1.83 / 2.30 s; 128: 0.44 / 1.20 / 1.60 s; 64: 0.34 / 0.87 / 1.24 s;
 #: 32: 0.31 / 0.72 / 1.29 s (building the parts' tasks then weighs most). Plans stay within
 #: 0.7 % of one part's (22,279 / 51,578 / 82,372 actions; 64: 22,363 / 51,875 / 82,579) and the
-#: makespans are the same; on the paper's problems and depot, 8,927 actions against 8,936.
+#: makespans are the same.
 PART_GOALS = 64
 
 #: A robot with at most this many goals is planned in one part (one search), by default. One
