@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import shlex
 import subprocess
 import sys
@@ -136,24 +135,49 @@ def fits(occ: np.ndarray, radius: int) -> np.ndarray:
     return ~blocked
 
 
+# Runs each command and reports (exit code, wall seconds, peak RSS KiB, stderr tail). The runs
+# are children of this small process, not of the benchmark: Linux counts into a process's peak
+# RSS the memory of the process it was forked from, up to its exec, so a child of the benchmark
+# (which by then holds maps of its own) would report the benchmark's size (measured: 1,680 MiB
+# for mutex-low after the 4243 px building; a child of a 1.5 GB process: 1,529 MiB, and 147
+# MiB from here).
+_LAUNCHER_CODE = """
+import json, os, subprocess, sys, time
+for line in sys.stdin:
+    t0 = time.perf_counter()
+    proc = subprocess.Popen(json.loads(line), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    err = proc.stderr.read().decode(errors="replace")
+    _, status, usage = os.wait4(proc.pid, 0)
+    print(json.dumps([os.waitstatus_to_exitcode(status), time.perf_counter() - t0,
+                      usage.ru_maxrss, err[-2000:]]), flush=True)
+"""
+_launcher: subprocess.Popen[str] | None = None
+
+
+def _launch(cmd: list[str]) -> tuple[int, float, int, str]:
+    global _launcher
+    if _launcher is None or _launcher.poll() is not None:
+        _launcher = subprocess.Popen([sys.executable, "-c", _LAUNCHER_CODE], text=True,
+                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    assert _launcher.stdin is not None and _launcher.stdout is not None
+    _launcher.stdin.write(json.dumps(cmd) + "\n")
+    _launcher.stdin.flush()
+    code, wall, rss, err = json.loads(_launcher.stdout.readline())
+    return code, wall, rss, err
+
+
 def run(scenario: Path, args: list[str], out: Path) -> dict[str, Any]:
     """One ``actmap run`` process: its report plus wall time and peak RSS."""
     cmd = [sys.executable, "-m", "actmap", "run", str(scenario), *args, "--out", str(out),
            "--quiet"]
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    assert proc.stderr is not None
-    stderr = proc.stderr.read().decode(errors="replace")
-    _, status, usage = os.wait4(proc.pid, 0)
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    wall = time.perf_counter() - t0
+    returncode, wall, rss, stderr = _launch(cmd)
     report_path = out / "report.json"
-    if proc.returncode != 0 or not report_path.is_file():
-        raise RuntimeError(f"{shlex.join(cmd)} failed ({proc.returncode}): {stderr[-2000:]}")
+    if returncode != 0 or not report_path.is_file():
+        raise RuntimeError(f"{shlex.join(cmd)} failed ({returncode}): {stderr}")
     report = json.loads(report_path.read_text())
     if not report["valid"]:
         raise RuntimeError(f"{scenario}: invalid plan: {report['reason']}")
-    return {"report": report, "wall": wall, "peak_rss_kib": usage.ru_maxrss}
+    return {"report": report, "wall": wall, "peak_rss_kib": rss}
 
 
 def repeated(scenario: Path, args: list[str], out: Path, times: int) -> dict[str, Any]:
