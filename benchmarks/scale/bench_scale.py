@@ -271,6 +271,18 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str],
         "",
         *growth,
         "",
+        "What keeps the phases linear. Planning: a robot with more than "
+        "`actmap.goal_agenda.WHOLE_GOALS` goals plans them in parts of `PART_GOALS` nearby "
+        "goals, one after the other, each part's task built on the cells it mentions "
+        "(`actmap.goal_agenda`); one search over all of a robot's goals evaluated every state "
+        "against every open goal and grew with the square of the robot's share (3.7x per robot "
+        "x cell from 1500 to 2121 px, before). Actuation maps and grid: their per-pixel arrays "
+        "are advised for transparent huge pages (cpp/src/huge_pages.hpp); as fresh 4 KiB pages "
+        "each array above glibc's 32 MB mmap threshold cost a page fault per page, which made "
+        "the time per pixel jump once a map passed 8 Mpx (32 MB int32 arrays). What remains is "
+        "noise (a shared 2-core machine) and the caches: time per robot x cell moves by up to "
+        "about 1.3x between runs of a series without a trend, and a sort or heap's log factor.",
+        "",
         f"Whole benchmark: {total:.1f} s wall.",
     ])
 
@@ -290,7 +302,7 @@ FLEETS = ("warehouse-4", "warehouse-10", "warehouse-20", "warehouse-40", "buildi
 # The cells series: the office building of make_scenarios.building at other sides (each twice
 # the pixels of the one before), the same 20-robot fleet rule, generated into the run's folder
 # (deterministic); the shipped 3000 px building-20 is its third row. The 4243 px one (18 Mpx,
-# about 7 GB peak RSS) shows the regime where every per-pixel array is far larger than the
+# about 5.6 GB peak RSS) shows the regime where every per-pixel array is far larger than the
 # caches.
 BUILDING_SIDES = (1500, 2121, 4243)
 GROWTH_PHASES = (("actuation_maps", "actuation"), ("waypoint_grid", "grid"),
