@@ -11,7 +11,7 @@
 #include "actmap/planning/pddl/read_task.hpp"
 #include "actmap/planning/search/solve.hpp"
 
-#include "../actuation/test_maps.hpp"
+#include "test_grids.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,16 +29,7 @@ using coverage::RobotFacts;
 
 const std::string kDomain = std::string(ACTMAP_DATA_DIR) + "/domains/coverage.pddl";
 
-WaypointGrid make_grid(const test::TextMap& map, std::vector<actuation::RobotModel> robots,
-                       int spacing) {
-    std::vector<actuation::ActuationMap> maps;
-    for (const auto& r : robots)
-        maps.push_back(actuation::compute_actuation_map(map.view(), r));
-    std::vector<const actuation::ActuationMap*> ptrs;
-    for (const auto& m : maps)
-        ptrs.push_back(&m);
-    return actuation::build_waypoint_grid(map.view(), ptrs, spacing);
-}
+using test::make_grid;
 
 planning::StripsTask parsed(const std::string& text) {
     return planning::read_task(planning::PddlSource::from_file(kDomain),

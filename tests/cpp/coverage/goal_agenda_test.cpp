@@ -11,7 +11,7 @@
 #include "actmap/errors.hpp"
 #include "actmap/planning/search/solve.hpp"
 
-#include "../actuation/test_maps.hpp"
+#include "test_grids.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,16 +29,7 @@ using actuation::WaypointGrid;
 using coverage::CoverageStep;
 using coverage::RobotFacts;
 
-WaypointGrid make_grid(const test::TextMap& map, std::vector<actuation::RobotModel> robots,
-                       int spacing) {
-    std::vector<actuation::ActuationMap> maps;
-    for (const auto& r : robots)
-        maps.push_back(actuation::compute_actuation_map(map.view(), r));
-    std::vector<const actuation::ActuationMap*> ptrs;
-    for (const auto& m : maps)
-        ptrs.push_back(&m);
-    return actuation::build_waypoint_grid(map.view(), ptrs, spacing);
-}
+using test::make_grid;
 
 /// Rooms and pillars: a 40 x 64 map, walls with doors every 16 columns and random pillars.
 test::TextMap offices(unsigned seed) {
