@@ -31,9 +31,10 @@ are a plan of the robot's task, found whenever the task is solvable, and the sto
 then works on the whole cell graph again.
 
 Nor is a plan text during a run: each part's search gives operator ids, which its task reads
-as cell ids (natively, ``solve_agendas``; ``CoverageTask.plan_of`` for a task); the stop re-ordering, the merge, the validator's input
-(ground steps of action and argument names, not lines to parse), the routes and the map's paths
-take that :class:`~actmap.coverage_plan.CoveragePlan`. Its text is made where it is written
+as cell ids (natively in ``solve_agendas``; ``CoverageTask.plan_of`` for a task); the stop
+re-ordering, the merge, the validator's input (ground steps of action and argument names, not
+lines to parse), the routes and the map's paths take that
+:class:`~actmap.coverage_plan.CoveragePlan`. Its text is made where it is written
 (plan.txt, parallel_plan.txt) and by the accessors ``MapmResult.plan`` / ``agent_plans``.
 """
 
@@ -673,23 +674,29 @@ def plan_assigned(
     # one deadline (the budget), checked before and inside each call.
     with ThreadPoolExecutor(max_workers=max(1, len(names))) as pool, \
             budget.stopping_on_interrupt():
-        left = budget.left()
-        results: dict[str, planning.SearchResult | AgendaResult] = {}
-        if names and left is not None and left <= 0.0:
-            failures.extend(RobotFailure(name, "limit_reached", "time") for name in names)
-        else:
-            plain = [name for name in names if name not in set(agendas)]
-            if plain:
+        # Robots whose search never began (the time was spent): failures, with no search.
+        results: dict[str, planning.SearchResult | AgendaResult | None] = {}
+        plain = [name for name in names if name not in set(agendas)]
+        for group in (plain, agendas):
+            left = budget.left()
+            if not group:
+                continue
+            if left is not None and left <= 0.0:
+                results.update(dict.fromkeys(group))
+            elif group is plain:
                 results.update(zip(plain, planning.solve_many(
                     [tasks[name] for name in plain], time_limit=left,
                     max_expansions=max_expansions, stop=budget.stop)))
-            if agendas:
+            else:
                 results.update(zip(agendas, solve_agendas(
-                    [tasks[name] for name in agendas], time_limit=budget.left(),
+                    [tasks[name] for name in agendas], time_limit=left,
                     max_expansions=max_expansions, stop=budget.stop)))
         lap("planning")
-        for name in names if results else []:
+        for name in names:
             res = results[name]
+            if res is None:
+                failures.append(RobotFailure(name, "limit_reached", "time"))
+                continue
             robots[name].search = res
             if res.status != "solved":
                 failures.append(RobotFailure(name, res.status, res.stats.limit or None))

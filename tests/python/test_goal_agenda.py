@@ -114,6 +114,17 @@ def test_plan_assigned_takes_tasks_and_agendas_together(grid: actmap.WaypointGri
     assert isinstance(run.robots[grid.robots[1].name].search, actmap.goal_agenda.AgendaResult)
 
 
+def test_plan_assigned_with_no_time_left_plans_no_agenda(grid: actmap.WaypointGrid) -> None:
+    goals = _feasible(grid, 1)[:30]
+    tasks = {grid.robots[0].name: robot_task(grid, robot_facts(grid, 0, goals, margin=0), goals),
+             grid.robots[1].name: GoalAgenda(grid, 1, goals, part_goals=8)}
+    run = plan_assigned(DOMAIN, tasks, "(define (problem p) (:domain coverage))", time_limit=0)
+    assert [(f.robot, f.status, f.limit) for f in run.failures] == [
+        (grid.robots[0].name, "limit_reached", "time"),
+        (grid.robots[1].name, "limit_reached", "time")]
+    assert all(part.search is None for part in run.robots.values()) and run.check is None
+
+
 def test_limits_hold_for_the_whole_agenda(grid: actmap.WaypointGrid) -> None:
     agenda = GoalAgenda(grid, 1, _feasible(grid, 1), part_goals=5)
     (capped,) = solve_agendas([agenda], max_expansions=20)
