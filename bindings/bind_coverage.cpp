@@ -11,7 +11,6 @@
 
 #include <pybind11/stl.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -55,6 +54,24 @@ std::vector<std::int32_t> cell_ids(const IntArray& cells, const char* what) {
     if (cells.ndim() != 1)
         throw std::invalid_argument(std::string(what) + " must be a 1-D integer array");
     return {cells.data(), cells.data() + cells.size()};
+}
+
+/// A plan (or an operator table) as the step arrays of the Python API: kinds (0 navigate, 1
+/// actuate), a (from or standing cell), b (to or goal cell).
+struct StepArrays {
+    py::array kinds, a, b;
+};
+
+StepArrays step_arrays(const std::vector<coverage::CoverageStep>& steps) {
+    std::vector<std::int32_t> kinds(steps.size()), a(steps.size()), b(steps.size());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        kinds[i] = steps[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
+        a[i] = steps[i].a;
+        b[i] = steps[i].b;
+    }
+    const auto n = static_cast<ssize_t>(steps.size());
+    return {to_numpy(std::move(kinds), {n}), to_numpy(std::move(a), {n}),
+            to_numpy(std::move(b), {n})};
 }
 
 const actuation::RobotCells& robot_of(const actuation::WaypointGrid& grid, long long robot) {
@@ -121,15 +138,8 @@ void bind_coverage(py::module_& m) {
                     coverage::build_coverage_task(grid, facts, g, &steps));
             }
             // What each operator id does, as the plan arrays of improve_coverage_plan.
-            std::vector<std::int32_t> kinds(steps.size()), a(steps.size()), b(steps.size());
-            for (std::size_t i = 0; i < steps.size(); ++i) {
-                kinds[i] = steps[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
-                a[i] = steps[i].a;
-                b[i] = steps[i].b;
-            }
-            const auto n = static_cast<ssize_t>(steps.size());
-            return py::make_tuple(task, to_numpy(std::move(kinds), {n}),
-                                  to_numpy(std::move(a), {n}), to_numpy(std::move(b), {n}));
+            const StepArrays table = step_arrays(steps);
+            return py::make_tuple(task, table.kinds, table.a, table.b);
         },
         py::arg("grid"), py::arg("facts"), py::arg("goals"),
         "The grounded single-robot coverage task (what parsing and grounding its text gives) "
@@ -210,11 +220,7 @@ void bind_coverage(py::module_& m) {
             planning::SolveOptions o =
                 make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
             planning::validate_limits(o.limits);
-            // The time limit bounds the whole call: agendas waiting for a free thread share it.
-            if (time_limit > 0.0 && time_limit < 1e9)
-                o.limits.deadline = std::chrono::steady_clock::now() +
-                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(time_limit));
+            share_deadline(o, time_limit); // agendas waiting for a free thread share it
             std::vector<coverage::GoalAgenda> list;
             for (const auto& agenda : agendas) {
                 if (!agenda)
@@ -232,16 +238,8 @@ void bind_coverage(py::module_& m) {
                 });
             py::list out;
             for (coverage::AgendaPlan& plan : plans) {
-                const auto n = static_cast<ssize_t>(plan.steps.size());
-                std::vector<std::int32_t> kinds(plan.steps.size()), a(plan.steps.size()),
-                    b(plan.steps.size());
-                for (std::size_t i = 0; i < plan.steps.size(); ++i) {
-                    kinds[i] = plan.steps[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
-                    a[i] = plan.steps[i].a;
-                    b[i] = plan.steps[i].b;
-                }
-                out.append(py::make_tuple(std::move(plan.search), to_numpy(std::move(kinds), {n}),
-                                          to_numpy(std::move(a), {n}), to_numpy(std::move(b), {n}),
+                const StepArrays steps = step_arrays(plan.steps);
+                out.append(py::make_tuple(std::move(plan.search), steps.kinds, steps.a, steps.b,
                                           plan.parts_planned));
             }
             return out;
@@ -292,21 +290,14 @@ void bind_coverage(py::module_& m) {
                 out = coverage::improve_coverage_plan(graph, plan, options, &stats,
                                                       has_candidate ? &candidate : nullptr);
             }
-            std::vector<std::int32_t> ok(out.size()), oa(out.size()), ob(out.size());
-            for (std::size_t i = 0; i < out.size(); ++i) {
-                ok[i] = out[i].kind == coverage::CoverageStep::Kind::navigate ? 0 : 1;
-                oa[i] = out[i].a;
-                ob[i] = out[i].b;
-            }
-            const auto n = static_cast<ssize_t>(out.size());
+            const StepArrays steps = step_arrays(out);
             py::dict info;
             info["stops_before"] = stats.stops_before;
             info["stops_after"] = stats.stops_after;
             info["length_before"] = stats.length_before;
             info["length_after"] = stats.length_after;
             info["seconds"] = stats.seconds;
-            return py::make_tuple(to_numpy(std::move(ok), {n}), to_numpy(std::move(oa), {n}),
-                                  to_numpy(std::move(ob), {n}), info);
+            return py::make_tuple(steps.kinds, steps.a, steps.b, info);
         },
         py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("start"),
         py::arg("kinds"), py::arg("a"), py::arg("b"), py::arg("time_limit") = 5.0,

@@ -201,11 +201,7 @@ void bind_planning(py::module_& m) {
             SolveOptions o =
                 make_options(time_limit, max_expansions, memory_mb, preferred, landmarks);
             validate_limits(o.limits);
-            // The time limit bounds the whole call: tasks waiting for a free thread share it.
-            if (time_limit > 0.0 && time_limit < 1e9)
-                o.limits.deadline = std::chrono::steady_clock::now() +
-                                    std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                        std::chrono::duration<double>(time_limit));
+            share_deadline(o, time_limit); // tasks waiting for a free thread share it
             return run_interruptible(token, [tasks, o](const std::atomic<bool>* stop) mutable {
                 std::vector<const StripsTask*> raw;
                 for (const TaskPtr& t : tasks)

@@ -137,4 +137,13 @@ inline planning::SolveOptions make_options(double time_limit, long long max_expa
     return o;
 }
 
+/// The time limit of a call that runs several searches as one deadline for all of them (also
+/// those waiting for a free thread); 0 (or 1e9 s and more) sets none.
+inline void share_deadline(planning::SolveOptions& o, double time_limit) {
+    if (time_limit > 0.0 && time_limit < 1e9)
+        o.limits.deadline = std::chrono::steady_clock::now() +
+                            std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                std::chrono::duration<double>(time_limit));
+}
+
 } // namespace actmap::bindings
