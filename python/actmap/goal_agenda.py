@@ -41,7 +41,10 @@ PART_GOALS = 64
 #: search over a few hundred goals takes well under a second and its plan, before the stop
 #: re-ordering, is the better: on the paper's six problems (at most 493 goals a robot), parts of
 #: 64 made those plans 0-18 % longer (extremities-high LB-EC without re-ordering: 4,147
-#: actions against 3,512) and the final ones 0-0.3 % longer or shorter.
+#: actions against 3,512) and the final ones 0-0.3 % longer or shorter. Past it the parts cost
+#: plan quality only where the stop re-ordering is off (``--no-improve``): warehouse-4 16,179
+#: actions against 14,194 for one search a robot, building-20 131,407 against 112,520 (whose
+#: one search per robot takes 14.8 s of planning against 1.8 s).
 WHOLE_GOALS = 512
 
 
