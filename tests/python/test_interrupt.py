@@ -62,17 +62,19 @@ def test_ctrl_c_stops_a_native_call(mode: str) -> None:
 
 
 def test_ctrl_c_stops_actmap_run(tmp_path: Path) -> None:
-    # Corridor at spacing 2: about 3 s of per-robot search in native threads (spacing 3 took
-    # 9 s before each robot's goals were planned in parts, and takes 1 s since).
+    # Corridor at spacing 3: about 0.8 s of per-robot search in native threads, 1.3 s of run
+    # after it starts (9 s of search before each robot's goals were planned in parts). Not
+    # spacing 2 for a longer search: its bound and PDDL files, which an interrupted run waits
+    # for in their threads, then take over a second themselves.
     scenario = (ROOT / "data" / "scenarios" / "corridor-low.yaml").read_text()
     scenario = scenario.replace("../maps/", str(ROOT / "data" / "maps") + "/")
-    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 2")
+    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 3")
     path = tmp_path / "corridor-3.yaml"
     path.write_text(scenario)
     actmap = Path(sys.executable).parent / "actmap"
     code, seconds, output = interrupt(
         [str(actmap), "run", str(path), "--out", str(tmp_path / "out"), "--time-limit", "60"],
-        "planning:", after=0.5, stderr=True)
+        "planning:", after=0.3, stderr=True)
     # The command line turns KeyboardInterrupt into its own message and exit code 130.
     assert code == 130, output
     assert "actmap run: interrupted" in output, output
