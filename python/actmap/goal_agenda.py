@@ -131,14 +131,12 @@ def solve_agendas(agendas: Sequence[GoalAgenda], *, time_limit: float | None = N
             raise InputError(f"agendas[{i}] must be a GoalAgenda, got {type(agenda).__name__}")
         if agenda.grid is not agendas[0].grid:
             raise InputError(f"agendas[{i}] is of another grid than agendas[0]")
-    if stop is not None and not isinstance(stop, planning.StopToken):
-        raise InputError(f"stop must be an actmap.planning.StopToken or None, got "
-                         f"{type(stop).__name__}")
+    token = planning.checked_stop(stop)
     t, e, m = planning.checked_limits(time_limit, max_expansions, memory_limit_mb)
     if not agendas:
         return []
     grid = agendas[0].grid
-    raws = _core.solve_agendas(grid, [a._core for a in agendas], t, e, m, True, "full", stop)
+    raws = _core.solve_agendas(grid, [a._core for a in agendas], t, e, m, True, "full", token)
     out = []
     for agenda, (raw, kinds, a, b, planned) in zip(agendas, raws):
         out.append(AgendaResult(status=raw.status, stats=planning.search_stats(raw),

@@ -676,7 +676,7 @@ def plan_assigned(
             budget.stopping_on_interrupt():
         # Robots whose search never began (the time was spent): failures, with no search.
         results: dict[str, planning.SearchResult | AgendaResult | None] = {}
-        plain = [name for name in names if name not in set(agendas)]
+        plain = [name for name in names if not isinstance(tasks[name], GoalAgenda)]
         for group in (plain, agendas):
             left = budget.left()
             if not group:

@@ -88,7 +88,8 @@ def _count(name: str, value: object, maximum: int) -> int:
     return count
 
 
-def _stop(value: object) -> _core.StopToken | None:
+def checked_stop(value: object) -> _core.StopToken | None:
+    """``value`` if it is a StopToken or None; raises InputError otherwise."""
     if value is not None and not isinstance(value, _core.StopToken):
         raise InputError(f"stop must be an actmap.planning.StopToken or None, got "
                          f"{_type_name(value)}")
@@ -207,7 +208,7 @@ class Task:
             PlanningError: the time limit or ``stop`` ended grounding (no task is built).
         """
         t = 0.0 if time_limit is None else _seconds("time_limit", time_limit)
-        token = _stop(stop)
+        token = checked_stop(stop)
         dtext, dname = _read_pddl(domain, "domain")
         ptext, pname = _read_pddl(problem, "problem")
         return cls(_core.read_task(dtext, dname, ptext, pname, t, token))
@@ -427,7 +428,7 @@ def solve(
     _task("task", task)
     t, e, m = checked_limits(time_limit, max_expansions, memory_limit_mb)
     pref, lm = _search_options(preferred_operators, landmarks)
-    raw = _core.solve(task._core_task, t, e, m, pref, lm, _stop(stop))
+    raw = _core.solve(task._core_task, t, e, m, pref, lm, checked_stop(stop))
     return _result(task, raw)
 
 
@@ -453,7 +454,8 @@ def solve_many(
     tasks = [_task(f"tasks[{i}]", task) for i, task in enumerate(tasks)]
     t, e, m = checked_limits(time_limit, max_expansions, memory_limit_mb)
     pref, lm = _search_options(preferred_operators, landmarks)
-    raws = _core.solve_many([task._core_task for task in tasks], t, e, m, pref, lm, _stop(stop))
+    raws = _core.solve_many([task._core_task for task in tasks], t, e, m, pref, lm,
+                            checked_stop(stop))
     return [_result(task, raw) for task, raw in zip(tasks, raws)]
 
 
