@@ -3,6 +3,7 @@
 #include "bind.hpp"
 #include "interruptible.hpp"
 
+#include "actmap/coverage/cover_prices.hpp"
 #include "actmap/coverage/coverage_task.hpp"
 #include "actmap/coverage/goal_agenda.hpp"
 #include "actmap/coverage/makespan_routing.hpp"
@@ -411,6 +412,48 @@ void bind_coverage(py::module_& m) {
         py::arg("num_cells"), py::arg("edges"), py::arg("starts"),
         "Breadth-first distances from each robot's start over its cell graph (-1: not "
         "connected), an int32 array (robots, num_cells).");
+
+    m.def(
+        "cover_prices",
+        [](int num_cells, const IntArray& goal_cells, const std::vector<IntArray>& reach,
+           const std::vector<std::int32_t>& starts, const IntArray& distances) {
+            if (reach.size() != starts.size())
+                throw std::invalid_argument(
+                    "cover_prices: reach and starts need one entry per robot");
+            // The pairs are viewed, not copied: the arrays stay alive for the call.
+            std::vector<coverage::ReachView> robots;
+            for (std::size_t r = 0; r < reach.size(); ++r) {
+                if (reach[r].size() != 0 && (reach[r].ndim() != 2 || reach[r].shape(1) != 2))
+                    throw std::invalid_argument("reach must be an (N, 2) integer array");
+                robots.push_back({reach[r].data(), static_cast<std::size_t>(reach[r].size() / 2),
+                                  starts[r]});
+            }
+            const std::vector<std::int32_t> goals(goal_cells.data(),
+                                                  goal_cells.data() + goal_cells.size());
+            const std::vector<std::int32_t> dist(distances.data(),
+                                                 distances.data() + distances.size());
+            coverage::CoverPrices out;
+            {
+                py::gil_scoped_release release;
+                out = coverage::cover_prices(num_cells, goals, robots, dist);
+            }
+            const auto n_goals = static_cast<ssize_t>(goals.size());
+            py::dict result;
+            result["farthest"] = to_numpy(std::move(out.farthest), {n_goals});
+            result["price"] = to_numpy(std::move(out.price), {n_goals});
+            result["nav_price"] = to_numpy(std::move(out.nav_price), {n_goals});
+            result["reached_by"] =
+                to_numpy(std::move(out.reached_by), {static_cast<ssize_t>(reach.size()), n_goals})
+                    .attr("view")("bool");
+            result["pairs"] = out.pairs;
+            return result;
+        },
+        py::arg("num_cells"), py::arg("goals"), py::arg("reach"), py::arg("starts"),
+        py::arg("distances"),
+        "What the farthest-goal and load bounds read (cover_prices.hpp), one pass over each "
+        "robot's reach pairs (viewed, not copied): a dict of farthest (int32, -1: no stop), "
+        "price and nav_price (float64, inf: none), reached_by (bool, robots x goals) and pairs "
+        "(the distinct stops counted).");
 }
 
 } // namespace actmap::bindings

@@ -131,9 +131,43 @@ def _distances(num_cells: int, robots: Sequence[RobotGraph]) -> np.ndarray:
     try:
         return np.asarray(_core.start_distances(
             int(num_cells), [np.asarray(r.edges, dtype=np.int32).reshape(-1, 2) for r in robots],
-            [int(r.start) for r in robots]), dtype=np.int64)
+            [int(r.start) for r in robots]))
     except ValueError as err:  # std::invalid_argument: ids outside the graph
         raise InputError(f"bounds: {err}") from None
+
+
+def _reach_pairs(reach: Any, num_cells: int) -> np.ndarray:
+    """A robot's (standing, goal) pairs as a C-contiguous int32 (N, 2) array: the waypoint grid's
+    own array as it is (no copy); any other dtype checked against the cell ids first, so that
+    no value wraps into range."""
+    pairs = np.asarray(reach)
+    if pairs.dtype != np.int32:
+        pairs = np.asarray(pairs, dtype=np.int64)
+        if pairs.size and (pairs.min() < 0 or pairs.max() >= num_cells):
+            raise InputError(f"bounds: a robot's reach names cells outside 0..{num_cells - 1}")
+    return np.ascontiguousarray(pairs.reshape(-1, 2), dtype=np.int32)
+
+
+def _lp_pairs(num_cells: int, goal_cells: np.ndarray, reaches: list[np.ndarray],
+              all_dist: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per robot its distinct (cell, goal index) stops of cells connected to its start, sorted
+    by cell then goal: the LP's covering rows. Only built for an LP within MAX_LP_NONZEROS."""
+    n_goals = len(goal_cells)
+    goal_index = np.full(num_cells, -1, dtype=np.int64)
+    goal_index[goal_cells] = np.arange(n_goals)
+    owner = np.repeat(np.arange(len(reaches), dtype=np.int64), [len(r) for r in reaches])
+    reach = np.concatenate(reaches).astype(np.int64) if reaches else np.zeros((0, 2), np.int64)
+    g = goal_index[reach[:, 1]]
+    keep = (g >= 0) & (all_dist[owner, reach[:, 0]] >= 0)
+    # Sorted, then deduplicated by hand: numpy 2.x's np.unique without return_inverse takes a
+    # hash path that needed 5-14 s for the 40-robot warehouse's 800,000 keys (a sort: 0.04 s).
+    unique = np.sort((owner[keep] * num_cells + reach[keep, 0]) * n_goals + g[keep])
+    unique = unique[np.concatenate(([True], unique[1:] != unique[:-1]))] if len(unique) else unique
+    stop_key, g = unique // n_goals, unique % n_goals  # stop_key = robot * num_cells + cell
+    owner, cells = stop_key // num_cells, stop_key % num_cells
+    split = np.searchsorted(owner, np.arange(len(reaches) + 1))
+    return [(cells[split[k]:split[k + 1]], g[split[k]:split[k + 1]])
+            for k in range(len(reaches))]
 
 
 def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Sequence[int], *,
@@ -148,42 +182,23 @@ def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Seque
         return Bounds(0, 0, "no goals", seconds=time.perf_counter() - t0)
     if goal_cells.min() < 0 or goal_cells.max() >= num_cells:
         raise InputError(f"bounds: goal cells must lie in 0..{num_cells - 1}")
-    goal_index = np.full(num_cells, -1, dtype=np.int64)
-    goal_index[goal_cells] = np.arange(n_goals)
-
-    # Every robot's (cell, goal index) pairs of cells connected to its start, all robots at
-    # once: the bound runs in a thread beside the run, and each numpy call there waits for the
-    # GIL (a loop of calls per robot cost the 40-robot warehouse seconds of waiting).
-    n_robots = len(robots)
+    # Per goal, the cheapest stop of any robot (farthest-goal and load bounds): one native pass
+    # over each robot's pairs, viewed in place and with the GIL released (the bound runs in a
+    # thread beside the run); numpy over all pairs at once took about 110 bytes per pair.
     all_dist = _distances(num_cells, robots)
-    reaches = [np.asarray(r.reach, dtype=np.int64).reshape(-1, 2) for r in robots]
-    reach = np.concatenate(reaches) if reaches else np.zeros((0, 2), dtype=np.int64)
-    if reach.size and (reach.min() < 0 or reach.max() >= num_cells):
-        raise InputError(f"bounds: a robot's reach names cells outside 0..{num_cells - 1}")
-    owner = np.repeat(np.arange(n_robots, dtype=np.int64), [len(r) for r in reaches])
-    g = goal_index[reach[:, 1]]
-    keep = (g >= 0) & (all_dist[owner, reach[:, 0]] >= 0)
-    # One pair per (robot, cell, goal), sorted by robot then cell: n_r(c) counts distinct goals.
-    # Sorted, then deduplicated by hand: numpy 2.x's np.unique without return_inverse takes a
-    # hash path that needed 5-14 s for the 40-robot warehouse's 800,000 keys (a sort: 0.04 s).
-    unique = np.sort((owner[keep] * num_cells + reach[keep, 0]) * n_goals + g[keep])
-    unique = unique[np.concatenate(([True], unique[1:] != unique[:-1]))] if len(unique) else unique
-    stop_key, g = unique // n_goals, unique % n_goals  # stop_key = robot * num_cells + cell
-    owner, cells = stop_key // num_cells, stop_key % num_cells
-    farthest = np.full(n_goals, _NO_COVER, dtype=np.int64)
-    np.minimum.at(farthest, g, all_dist[owner, cells] + 1)
-    _, inverse, sizes = np.unique(stop_key, return_inverse=True, return_counts=True)
-    starts = np.asarray([int(r.start) for r in robots], dtype=np.int64)
-    away = (cells != starts[owner]).astype(np.float64) if n_robots else np.zeros(0)
-    price = np.full(n_goals, np.inf)  # p(g) of the load bound
-    np.minimum.at(price, g, (1.0 + away) / sizes[inverse])
-    nav_price = np.full(n_goals, np.inf)  # q(g)
-    np.minimum.at(nav_price, g, away / sizes[inverse])
-    reached_by = np.zeros((n_robots, n_goals), dtype=bool)
-    reached_by[owner, g] = True
-    if (farthest == _NO_COVER).any():
-        missing = goal_cells[farthest == _NO_COVER][0]
+    reaches = [_reach_pairs(r.reach, num_cells) for r in robots]
+    from . import _core
+
+    try:
+        cover = _core.cover_prices(int(num_cells), goal_cells.astype(np.int32), reaches,
+                                   [int(r.start) for r in robots], all_dist)
+    except ValueError as err:  # std::invalid_argument: ids outside the graph, a goal twice
+        raise InputError(str(err)) from None
+    farthest = cover["farthest"]
+    if (farthest < 0).any():
+        missing = goal_cells[farthest < 0][0]
         raise InputError(f"bounds: goal cell {int(missing)} is reached by no robot")
+    price, nav_price, reached_by = cover["price"], cover["nav_price"], cover["reached_by"]
     far = int(farthest.max())
     # The prices are sums of fractions: a rounding error must not lift the bound by one.
     load = int(np.ceil(price.sum() / max(1, len(robots)) - 1e-6))
@@ -191,14 +206,12 @@ def task_lower_bounds(num_cells: int, robots: Sequence[RobotGraph], goals: Seque
     length = max(n_goals + far - 1, load_length)
     candidates = [(far, "farthest goal"), (load, "load (priced stops over the robots)")]
 
-    # Each pair is one non-zero of the LP's covering rows: past the size limit already, the
+    # Each distinct stop is one non-zero of the LP's covering rows: past the size limit the
     # per-robot arrays are not even built.
     lp_t = None
-    if len(g) <= MAX_LP_NONZEROS:
-        split = np.searchsorted(owner, np.arange(n_robots + 1))
-        pairs = [(cells[split[k]:split[k + 1]], g[split[k]:split[k + 1]])
-                 for k in range(n_robots)]
-        lp_t = _lp_bound(robots, pairs, list(all_dist), n_goals, time_limit)
+    if cover["pairs"] <= MAX_LP_NONZEROS:
+        lp_t = _lp_bound(robots, _lp_pairs(num_cells, goal_cells, reaches, all_dist),
+                         list(all_dist.astype(np.int64)), n_goals, time_limit)
     note = ""
     if lp_t is None:
         note = " (LP too large or unfinished)"

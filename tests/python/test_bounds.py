@@ -220,3 +220,34 @@ def test_goals_no_robot_reaches_are_refused() -> None:
         task_lower_bounds(3, [RobotGraph(edges, reach, 0)], [0, 2])
     with pytest.raises(InputError, match="0..2"):
         task_lower_bounds(3, [RobotGraph(edges, reach, 0)], [5])
+
+
+def test_hostile_reach_and_goals_get_typed_errors() -> None:
+    edges = np.array([[0, 1]], dtype=np.int32)
+    # An id that int32 would wrap into range is refused before any conversion.
+    wrapped = np.array([[0, 2**32]], dtype=np.int64)
+    with pytest.raises(InputError, match="outside 0..2"):
+        task_lower_bounds(3, [RobotGraph(edges, wrapped, 0)], [0])
+    with pytest.raises(InputError, match="outside 0..2"):
+        task_lower_bounds(3, [RobotGraph(edges, np.array([[0, 3]], dtype=np.int32), 0)], [0])
+    with pytest.raises(InputError, match="twice"):
+        task_lower_bounds(3, [RobotGraph(edges, np.array([[0, 0]], dtype=np.int32), 0)], [0, 0])
+
+
+def test_prices_do_not_depend_on_the_order_of_the_pairs() -> None:
+    """The waypoint grid gives a robot's pairs cell by cell; any order (and repeats) must give
+    the same bounds, LP included."""
+    rng = np.random.default_rng(5)
+    n = 12
+    edges = np.array([[v, v + 1] for v in range(n - 1)], dtype=np.int32)
+    reach = np.array([[c, g] for c in range(n) for g in range(max(0, c - 2), min(n, c + 3))],
+                     dtype=np.int32)
+    grouped = task_lower_bounds(n, [RobotGraph(edges, reach, 0), RobotGraph(edges, reach, 7)],
+                                range(n))
+    shuffled = np.concatenate([reach, reach[:9]])[rng.permutation(len(reach) + 9)]
+    mixed = task_lower_bounds(n, [RobotGraph(edges, shuffled, 0), RobotGraph(edges, reach, 7)],
+                              range(n))
+    assert (mixed.makespan, mixed.length, mixed.method, mixed.lp_makespan) == (
+        grouped.makespan, grouped.length, grouped.method, grouped.lp_makespan)
+    assert (mixed.load_makespan, mixed.load_length) == (grouped.load_makespan,
+                                                        grouped.load_length)
