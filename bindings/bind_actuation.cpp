@@ -351,6 +351,49 @@ void bind_actuation(py::module_& m) {
             return actuation::build_waypoint_grid(g.view, maps, spacing, renamed);
         },
         py::arg("occupied"), py::arg("maps"), py::arg("spacing"), py::arg("names") = py::none());
+
+    m.def(
+        "waypoint_grid_of_robots",
+        [](py::handle occupied, py::handle robots, py::handle spacing_value,
+           py::handle connectivity) {
+            const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid_of_robots: occupied");
+            if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
+                throw RobotError("waypoint_grid_of_robots: robots must be a sequence of "
+                                 "actmap.RobotModel, got " +
+                                 short_repr(robots));
+            }
+            std::vector<RobotModel> models;
+            for (const py::handle entry : robots) {
+                models.push_back(entry.cast<RobotModel>());
+            }
+            const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
+            const int k = checked_connectivity(connectivity);
+            std::vector<actuation::ActuationMasks> masks;
+            std::optional<actuation::WaypointGrid> grid;
+            actuation::WaypointGridTimes times;
+            {
+                py::gil_scoped_release release;
+                grid.emplace(
+                    actuation::build_waypoint_grid_of_robots(g.view, models, spacing, k, &masks,
+                                                             &times));
+            }
+            const std::vector<ssize_t> shape{g.view.rows, g.view.cols};
+            py::list out;
+            for (auto& mask : masks) {
+                out.append(py::make_tuple(
+                    to_numpy(std::move(mask.navigable), shape).attr("view")("bool"),
+                    to_numpy(std::move(mask.actuation), shape).attr("view")("bool")));
+            }
+            py::dict seconds;
+            seconds["maps"] = times.map_seconds;
+            seconds["cells"] = times.cell_seconds;
+            return py::make_tuple(std::move(*grid), out, seconds);
+        },
+        py::arg("occupied"), py::arg("robots"), py::arg("spacing"), py::arg("connectivity") = 8,
+        "waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without "
+        "every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple "
+        "(navigable, actuation) of bool images (all the run keeps of its map), and the "
+        "seconds spent on maps and on cells, summed over the robots.");
 }
 
 } // namespace actmap::bindings

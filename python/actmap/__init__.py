@@ -24,7 +24,13 @@ if TYPE_CHECKING:
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
     from .scenario import Scenario, ScenarioError, load_scenario
-    from .waypoints import RobotCells, WaypointGrid, waypoint_grid
+    from .waypoints import (
+        ActuationMasks,
+        RobotCells,
+        WaypointGrid,
+        waypoint_grid,
+        waypoint_grid_of_robots,
+    )
 
 # name -> module that defines it (relative to this package); "" = the module itself.
 _LAZY = {
@@ -39,6 +45,8 @@ _LAZY = {
     "RobotCells": ".waypoints",
     "WaypointGrid": ".waypoints",
     "waypoint_grid": ".waypoints",
+    "waypoint_grid_of_robots": ".waypoints",
+    "ActuationMasks": ".waypoints",
     "coverage_problem": ".coverage",
     "single_robot_problem": ".coverage",
     "Scenario": ".scenario",
@@ -83,6 +91,8 @@ __all__ = [
     "RobotCells",
     "WaypointGrid",
     "waypoint_grid",
+    "waypoint_grid_of_robots",
+    "ActuationMasks",
     "coverage_problem",
     "single_robot_problem",
     "validation",

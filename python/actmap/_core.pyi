@@ -11,7 +11,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'write_coverage_problem']
+__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'waypoint_grid_of_robots', 'write_coverage_problem']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -424,6 +424,10 @@ def start_distances(num_cells: typing.SupportsInt | typing.SupportsIndex, edges:
     """
 def waypoint_grid(occupied: typing.Any, maps: typing.Any, spacing: typing.Any, names: typing.Any = None) -> WaypointGrid:
     ...
+def waypoint_grid_of_robots(occupied: typing.Any, robots: typing.Any, spacing: typing.Any, connectivity: typing.Any = 8) -> tuple[WaypointGrid, list, dict]:
+    """
+    waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
+    """
 def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32]) -> None:
     """
     Writes coverage_problem_text(...) to `path` in blocks.

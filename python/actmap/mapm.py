@@ -57,8 +57,8 @@ import numpy as np
 
 from . import planning, validation
 from ._core import __version__
-from ._errors import InputError, PlanningError
-from .actuation import RobotModel, actuation_maps
+from ._errors import InputError, PlanningError, RobotError
+from .actuation import ActuationMap, RobotModel, actuation_maps
 from .assignment import STRATEGIES, Assignment, assign_goals
 from .bounds import Bounds, lower_bounds
 from .coverage import (
@@ -80,7 +80,7 @@ from .routes import Route, plan_route, write_routes
 from .scenario import Scenario, ScenarioError, load_scenario
 from .schedule import Schedule, build_schedule
 from .tour import TourImprovement, improve_plan
-from .waypoints import waypoint_grid, waypoint_names
+from .waypoints import ActuationMasks, waypoint_grid_of_robots, waypoint_names
 
 __all__ = ["COST_SOURCES", "MapmConfig", "MapmResult", "plan_scenario", "DOMAIN_PATH",
            "write_actuation_summary", "plan_assigned", "AssignedPlan", "RobotPlan",
@@ -121,7 +121,9 @@ _TIMES_INCLUDE = {
               "and each robot's grounded task, built from the grid without text), assignment, "
               "planning (search), improvement, merge, validation, parallelisation, "
               "waiting_for_schedule, waiting_for_bounds: wall clock of each, disjoint laps of "
-              "the total",
+              "the total; actuation_maps and waypoint_grid are one native stage (each robot's "
+              "map, then its cells, per thread), whose wall clock is split between them in "
+              "proportion to the robots' summed times of the two steps",
     "schedule": "routes and the timed schedule (routes + SIPP + segments), its own wall time: "
                 "it starts once the robots' plans are merged and runs beside validation and "
                 "parallelisation, overlapping them (waiting_for_schedule is the lap after them; "
@@ -196,7 +198,9 @@ class MapmResult:
     pddl: _PddlFiles
     assignment: Assignment | None
     grid: Any = field(repr=False)
-    maps: list[Any] = field(repr=False)
+    #: Per robot (grid order), what the run kept of its actuation map: navigable set and
+    #: actuation space. ``maps`` gives the full maps (distance and cost too), recomputed.
+    masks: list[ActuationMasks] = field(repr=False)
     occupancy: Any = field(repr=False)
     robots: list[RobotModel] = field(repr=False)
     routes: list[Route] = field(default_factory=list, repr=False)
@@ -209,6 +213,12 @@ class MapmResult:
     @property
     def valid(self) -> bool:
         return bool(self.report["valid"])
+
+    @functools.cached_property
+    def maps(self) -> list[ActuationMap]:
+        """Each robot's full actuation map (grid order), computed again on first access: the run
+        keeps only their ``masks`` (2 of a map's 11 bytes per pixel)."""
+        return actuation_maps(self.occupancy.occupied, self.robots)
 
     @property
     def problem(self) -> str:
@@ -287,7 +297,7 @@ class MapmResult:
 
     def _layers(self) -> list[RobotLayer]:
         layers = []
-        for robot, amap in zip(self.robots, self.maps):
+        for robot, amap in zip(self.robots, self.masks):
             path = [robot.start]
             plan = self.robot_plans.get(robot.name)
             if plan is not None:  # through the centre of each cell it navigates to
@@ -862,12 +872,13 @@ class _Timer:
 
 @dataclass
 class _Geometry:
-    """The map, the robots (the scenario's records, in grid order), their actuation maps and the
+    """The map, the robots (the scenario's records, in grid order), what the run keeps of
+    their actuation maps (navigable set and actuation space: ``ActuationMasks``) and the
     waypoint grid."""
 
     occupancy: Any
     robots: list[RobotModel]
-    maps: list[Any]
+    masks: list[ActuationMasks]
     grid: Any
 
 
@@ -879,30 +890,34 @@ def _geometry(scenario: Scenario, say: Progress, timer: _Timer | None = None) ->
     if timer:
         timer.lap("map_load")
     say("actuation maps", f"{len(robots)} robots on {occupancy.occupied.shape[1]} x "
-        f"{occupancy.occupied.shape[0]} px")
-    with _naming(scenario, "key 'robots'"):
-        maps = actuation_maps(occupancy.occupied, robots)
+        f"{occupancy.occupied.shape[0]} px, and the waypoint grid from them")
+    # One native call computes each robot's map and its cells at once, so that only one map per
+    # thread is alive (20 robots on 3000 x 3000 px: 2 GB of maps otherwise). Its wall time is
+    # split between the two stages in proportion to the robots' summed times of each step.
+    t0 = time.perf_counter()
+    with _naming(scenario, "key 'waypoint_spacing'", robots="key 'robots'"):
+        built = waypoint_grid_of_robots(occupancy.occupied, robots, scenario.waypoint_spacing)
     if timer:
-        timer.lap("actuation_maps")
-    with _naming(scenario, "key 'waypoint_spacing'"):
-        grid = waypoint_grid(occupancy.occupied, maps, scenario.waypoint_spacing,
-                             names=[r.name for r in robots])
-    if timer:
-        timer.lap("waypoint_grid")
-    return _Geometry(occupancy, robots, maps, grid)
+        wall = time.perf_counter() - t0
+        spent = built.map_seconds + built.cell_seconds
+        maps_share = built.map_seconds / spent if spent > 0 else 1.0
+        timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
+    return _Geometry(occupancy, robots, built.masks, built.grid)
 
 
 @contextlib.contextmanager
-def _naming(scenario: Scenario, key: str) -> Iterator[None]:
+def _naming(scenario: Scenario, key: str, *, robots: str | None = None) -> Iterator[None]:
     """Re-raises an input error of a geometry stage (same class) with the scenario file and the
-    key it comes from in front: the native messages name the robot or map, not the file."""
+    key it comes from in front (``robots`` for a RobotError, when given): the native messages
+    name the robot or map, not the file."""
     try:
         yield
     except ScenarioError:
         raise
     except InputError as err:
         where = str(scenario.source) if scenario.source else f"scenario '{scenario.name}'"
-        raise type(err)(f"{where}: {key}: {err}") from None
+        named = robots if robots is not None and isinstance(err, RobotError) else key
+        raise type(err)(f"{where}: {named}: {err}") from None
 
 
 @dataclass
@@ -1215,7 +1230,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
     return MapmResult(scenario, config, report,
                       planned.plan if valid else CoveragePlan.empty(grid), schedule,
                       planned.agent_plans, domain, pddl,
-                      planned.assignment, grid, geo.maps, geo.occupancy, geo.robots,
+                      planned.assignment, grid, geo.masks, geo.occupancy, geo.robots,
                       routes, timed)
 
 
@@ -1250,12 +1265,12 @@ def _routes_and_schedule(geo: _Geometry, plans: Mapping[str, Any]) -> tuple[list
     """Each robot's route from its plan (an empty one when it has none), then their timed
     collision-free schedule."""
     empty = CoveragePlan.empty(geo.grid)
-    routes = [plan_route(geo.grid, robot, amap.navigable, plans.get(robot.name, empty),
+    routes = [plan_route(geo.grid, robot, masks.navigable, plans.get(robot.name, empty),
                          geo.occupancy.occupied)
-              for robot, amap in zip(geo.robots, geo.maps)]
+              for robot, masks in zip(geo.robots, geo.masks)]
     team = geo.robots
     res = float(geo.occupancy.resolution)
-    timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.maps],
+    timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.masks],
                            [r.radius * res if r.radius_m is None else r.radius_m for r in team],
                            [r.speed for r in team], [r.actuation_time for r in team])
     return routes, timed
@@ -1295,9 +1310,8 @@ def _line_of_sight_report(geo: _Geometry, scenario: Scenario, goal_names: list[s
     """
     seeing = [i for i, r in enumerate(geo.robots) if r.line_of_sight]
     disk_models = [replace(geo.robots[i], line_of_sight=False) for i in seeing]
-    disk_grid = waypoint_grid(geo.occupancy.occupied,
-                              actuation_maps(geo.occupancy.occupied, disk_models),
-                              scenario.waypoint_spacing, names=[m.name for m in disk_models])
+    disk_grid = waypoint_grid_of_robots(geo.occupancy.occupied, disk_models,
+                                        scenario.waypoint_spacing).grid
     disk_feasible = ~np.asarray(geo.grid.unfeasible, dtype=bool)
     hidden: dict[str, list[str]] = {}
     for k, i in enumerate(seeing):
@@ -1354,7 +1368,7 @@ def write_actuation_summary(scenario: Scenario | str | Path, out_dir: str | Path
     with StagedOutput(out_dir, force=force, kind="actuation") as out:
         timer = _Timer()
         geo = _geometry(scenario, _silent, timer)
-        occupancy, robots, maps, grid = geo.occupancy, geo.robots, geo.maps, geo.grid
+        occupancy, robots, maps, grid = geo.occupancy, geo.robots, geo.masks, geo.grid
         names = [grid.waypoint_name(int(c)) for c in grid.goals]
         unfeasible = np.asarray(grid.unfeasible, dtype=bool)
         summary = {

@@ -32,16 +32,19 @@ from __future__ import annotations
 
 import operator
 from collections.abc import Iterable, Sequence
-from typing import Any
+from dataclasses import dataclass
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from ._core import ActuationMap, RobotCells, WaypointGrid
 from ._core import waypoint_grid as _waypoint_grid
-from ._errors import GridError
+from ._core import waypoint_grid_of_robots as _waypoint_grid_of_robots
+from ._errors import GridError, RobotError
 from .occupancy import OccupancyMap
 
-__all__ = ["RobotCells", "WaypointGrid", "cell_ids", "waypoint_grid", "waypoint_names"]
+__all__ = ["ActuationMasks", "GridOfRobots", "RobotCells", "WaypointGrid", "cell_ids",
+           "waypoint_grid", "waypoint_grid_of_robots", "waypoint_names"]
 
 _INT32_MAX = 2**31 - 1
 
@@ -68,17 +71,7 @@ def waypoint_grid(
         RobotError: a name that breaks the name rule (actmap.scenario), or two names that agree
             ignoring case (one PDDL object).
     """
-    try:
-        spacing = operator.index(spacing) if not isinstance(spacing, bool) else spacing
-    except TypeError:
-        pass
-    if isinstance(spacing, bool) or not isinstance(spacing, int):
-        raise GridError(f"waypoint spacing must be an integer, got {spacing!r:.60}")
-    if spacing < 1:
-        raise GridError(f"waypoint spacing must be >= 1 px, got {spacing}")
-    if spacing > _INT32_MAX:
-        raise GridError(f"waypoint spacing {spacing:.6g} px is out of range (at most "
-                        f"{_INT32_MAX}, and pixels + spacing must stay below 2^31)")
+    spacing = _checked_spacing(spacing)
     grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
     maps = _as_list(maps, "maps")
     for m in maps:
@@ -90,6 +83,64 @@ def waypoint_grid(
             if not isinstance(name, str):
                 raise GridError(f"waypoint_grid: names must be strings, got {name!r:.60}")
     return _waypoint_grid(grid, maps, spacing, names)
+
+
+def _checked_spacing(spacing: Any) -> int:
+    try:
+        spacing = operator.index(spacing) if not isinstance(spacing, bool) else spacing
+    except TypeError:
+        pass
+    if isinstance(spacing, bool) or not isinstance(spacing, int):
+        raise GridError(f"waypoint spacing must be an integer, got {spacing!r:.60}")
+    if spacing < 1:
+        raise GridError(f"waypoint spacing must be >= 1 px, got {spacing}")
+    if spacing > _INT32_MAX:
+        raise GridError(f"waypoint spacing {spacing:.6g} px is out of range (at most "
+                        f"{_INT32_MAX}, and pixels + spacing must stay below 2^31)")
+    return spacing
+
+
+@dataclass(frozen=True)
+class ActuationMasks:
+    """Of a robot's actuation map, what a run keeps once its waypoint grid is built: its
+    navigable set L and its actuation space A, bool images of the map's shape (2 of the full
+    map's 11 bytes per pixel: no distance or cost images)."""
+
+    navigable: np.ndarray
+    actuation: np.ndarray
+
+
+class GridOfRobots(NamedTuple):
+    """What ``waypoint_grid_of_robots`` returns: the grid, each robot's masks (robot order),
+    and the seconds its threads spent computing the maps and the cells, summed over robots."""
+
+    grid: WaypointGrid
+    masks: list[ActuationMasks]
+    map_seconds: float
+    cell_seconds: float
+
+
+def waypoint_grid_of_robots(
+    occupied: Any, robots: Sequence[Any], spacing: int, *, connectivity: int = 8
+) -> GridOfRobots:
+    """``waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity=connectivity),
+    spacing)``, the same grid, without every robot's actuation map alive at once: each native
+    thread computes one robot's map and keeps of it only its cells and its
+    :class:`ActuationMasks`. The maps held at once are one per thread, not one per robot: what
+    bounds a large fleet's memory. Robots as for ``actuation_maps``; the errors of the two
+    calls (the spacing's first)."""
+    from .actuation import _as_int, _as_model
+
+    spacing = _checked_spacing(spacing)
+    if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
+        raise RobotError(f"waypoint_grid_of_robots: robots must be a sequence of robots, got "
+                         f"{robots!r:.60}")
+    models = [_as_model(i, robot) for i, robot in enumerate(robots)]
+    grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
+    built, masks, seconds = _waypoint_grid_of_robots(grid, models, spacing,
+                                                     _as_int(connectivity, "connectivity", "*"))
+    return GridOfRobots(built, [ActuationMasks(nav, act) for nav, act in masks],
+                        float(seconds["maps"]), float(seconds["cells"]))
 
 
 def _as_list(values: Any, what: str) -> list[Any]:

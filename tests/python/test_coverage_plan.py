@@ -130,16 +130,16 @@ def test_improvement_and_routes_take_only_the_robots_own_plan(geo) -> None:
     with pytest.raises(InputError, match="another waypoint grid"):
         improve_plan(other, other.robots[1], plan)
     robot = geo.robots[1]
-    route = plan_route(grid, robot, geo.maps[1].navigable, better.plan)
+    route = plan_route(grid, robot, geo.masks[1].navigable, better.plan)
     assert sum(len(s.goals) for s in route.stops) == int((better.plan.kinds == ACTUATE).sum())
     actuated = better.plan.b[better.plan.kinds == ACTUATE].tolist()
     # Cell ids; a cell's goals may be split over several stands, so compared as sets.
     assert sorted(g for s in route.stops for g in s.goals) == sorted(actuated)
     assert all(isinstance(g, int) for s in route.stops for g in s.goals)
     with pytest.raises(InputError, match="not of"):
-        plan_route(grid, geo.robots[0], geo.maps[0].navigable, better.plan)
+        plan_route(grid, geo.robots[0], geo.masks[0].navigable, better.plan)
     with pytest.raises(InputError, match="must be a CoveragePlan"):
-        plan_route(grid, robot, geo.maps[1].navigable, better.plan.lines())
+        plan_route(grid, robot, geo.masks[1].navigable, better.plan.lines())
 
 
 def test_the_validator_gets_the_same_verdict_from_a_plan_and_its_text(geo) -> None:

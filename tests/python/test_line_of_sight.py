@@ -473,7 +473,7 @@ def test_depot_planned_with_and_without_line_of_sight(tmp_path) -> None:
     # Independent check of a few hidden goals: no navigable pixel of the scanner within its
     # reach sees the goal's centre (the Fraction reference).
     index = [r.name for r in los.robots].index("scanner")
-    amap, robot = los.maps[index], los.robots[index]
+    amap, robot = los.masks[index], los.robots[index]
     occ = np.asarray(los.occupancy.occupied)
     nav = np.asarray(amap.navigable)
     for goal in hidden[:4]:
@@ -529,5 +529,5 @@ def test_stands_of_a_line_of_sight_robot_see_their_goals() -> None:
     assert len(pairs) > 100
     assert all(reference_sees(occ, p, q) for p, q in pairs)
     with pytest.raises(actmap.InputError, match="line_of_sight"):
-        plan_route(result.grid, robot, result.maps[index].navigable,
+        plan_route(result.grid, robot, result.masks[index].navigable,
                    result.robot_plans["scanner"])

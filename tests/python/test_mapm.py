@@ -123,6 +123,22 @@ def test_written_pddl_is_what_was_planned(runs):
         g for gs in result.report["assignment"].values() for g in gs)
 
 
+def test_a_run_keeps_masks_and_recomputes_its_full_maps(runs):
+    """The run keeps of each actuation map its navigable set and actuation space; ``maps``
+    recomputes the full maps, which agree with them and give the costs of the grid's EC."""
+    result, _ = runs["extremities-low", "lb"]
+    assert len(result.masks) == len(result.robots) == len(result.maps)
+    for masks, amap, cells in zip(result.masks, result.maps, result.grid.robots):
+        np.testing.assert_array_equal(masks.navigable, amap.navigable)
+        np.testing.assert_array_equal(masks.actuation, amap.actuation)
+        centre = np.asarray(result.grid.goal_pixels)
+        am = np.asarray(amap.cost)[centre[:, 0], centre[:, 1]]
+        spacing = result.grid.spacing
+        np.testing.assert_array_equal(cells.estimated_cost,
+                                      np.where(am < 0, -1, (am + spacing - 1) // spacing))
+    assert result.maps is result.maps  # computed once
+
+
 def _corrupt_and_check(result, plan):
     verdict = actmap.validate(result.domain, result.problem, plan)
     assert not verdict.valid

@@ -251,3 +251,51 @@ def test_cell_of_name_inverts_waypoint_name_and_refuses_the_rest():
                 f"wp_0_{grid.cell_cols}", "wp_-1_0", "wp_1_2_3", "wp_" + "9" * 30 + "_0", ""]:
         with pytest.raises(actmap.GridError, match="not a waypoint name"):
             grid.cell_of_name(bad)
+
+
+def _same_grid(a, b) -> None:
+    for key in ("goals", "goal_pixels", "unfeasible"):
+        np.testing.assert_array_equal(getattr(a, key), getattr(b, key))
+    assert len(a.robots) == len(b.robots)
+    for x, y in zip(a.robots, b.robots):
+        assert (x.name, x.start) == (y.name, y.start)
+        for key in ("cells", "edges", "reach", "estimated_cost", "task_cost", "feasible"):
+            np.testing.assert_array_equal(getattr(x, key), getattr(y, key))
+
+
+def test_grid_of_robots_is_the_grid_of_their_maps(paper_maps: dict) -> None:
+    """The grid built robot by robot (one map per thread alive) is the grid of the full maps,
+    on the paper's maps with a long-reach line-of-sight robot in the team; its masks are the
+    maps' navigable sets and actuation spaces."""
+    for name, (radii, starts) in PAPER.items():
+        m = paper_maps[name]
+        robots = [actmap.RobotModel(f"r{i}", r, m.world_to_pixel(*xy))
+                  for i, (r, xy) in enumerate(zip(radii, starts))]
+        robots.append(actmap.RobotModel("scanner", radii[0], m.world_to_pixel(*starts[0]),
+                                        actuation_radius=3 * radii[0] + 4, line_of_sight=True))
+        maps = actmap.actuation_maps(m, robots)
+        built = actmap.waypoint_grid_of_robots(m, robots, 10)
+        _same_grid(built.grid, actmap.waypoint_grid(m, maps, 10))
+        for masks, amap in zip(built.masks, maps, strict=True):
+            np.testing.assert_array_equal(masks.navigable, amap.navigable)
+            np.testing.assert_array_equal(masks.actuation, amap.actuation)
+            assert masks.navigable.dtype == bool and masks.navigable.shape == m.occupied.shape
+        assert built.map_seconds > 0 and built.cell_seconds > 0
+
+
+def test_grid_of_robots_errors() -> None:
+    occ = np.zeros((9, 9), dtype=bool)
+    robot = actmap.RobotModel("r", 1, (4, 4))
+    with pytest.raises(actmap.GridError, match="spacing must be >= 1"):
+        actmap.waypoint_grid_of_robots(occ, [actmap.RobotModel("r", 50, (4, 4))], 0)
+    with pytest.raises(actmap.GridError, match="integer"):
+        actmap.waypoint_grid_of_robots(occ, [robot], 2.5)  # type: ignore[arg-type]
+    with pytest.raises(actmap.RobotError, match="duplicate"):
+        actmap.waypoint_grid_of_robots(occ, [robot, robot], 3)
+    with pytest.raises(actmap.RobotError, match="sequence"):
+        actmap.waypoint_grid_of_robots(occ, "robot", 3)
+    with pytest.raises(actmap.RobotError):
+        actmap.waypoint_grid_of_robots(occ, [actmap.RobotModel("r", 50, (4, 4))], 3)
+    with pytest.raises(actmap.MapError, match="dtype bool"):
+        actmap.waypoint_grid_of_robots(occ.astype(int), [robot], 3)
+    assert actmap.waypoint_grid_of_robots(occ, [], 3).masks == []

@@ -1,5 +1,6 @@
 #include "actmap/actuation/actuation_map.hpp"
 
+#include "actuation_map_batch.hpp"
 #include "actmap/actuation/line_of_sight.hpp"
 #include "actmap/actuation/morphology.hpp"
 #include "actmap/errors.hpp"
@@ -172,6 +173,27 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
     return compute_one(map, robot, connectivity, nullptr);
 }
 
+namespace detail {
+
+std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
+                                                  std::size_t robots) {
+    // The squared EDT is the same for every robot: computed once (a quarter of a robot's time
+    // on a building map), unless the map is one validate() refuses, whose errors stay per robot.
+    const bool share = robots > 1 && map.data != nullptr && map.rows > 0 && map.cols > 0 &&
+                       (static_cast<long long>(map.rows) + 2) * (static_cast<long long>(map.cols) + 2) <
+                           (1LL << 32);
+    return share ? squared_distance_to_obstacles(map) : std::vector<std::int32_t>{};
+}
+
+ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
+                                   int connectivity,
+                                   const std::vector<std::int32_t>& squared_distance) {
+    return compute_one(map, robot, connectivity,
+                       squared_distance.empty() ? nullptr : &squared_distance);
+}
+
+} // namespace detail
+
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity) {
@@ -182,19 +204,11 @@ std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
     }
     check_robot_names(names); // the rule and unique PDDL names, before any thread starts
     const std::size_t n = robots.size();
-    // The squared EDT is the same for every robot: computed once (a quarter of a robot's time
-    // on a building map), unless the map is one validate() refuses, whose errors stay per robot.
-    std::vector<std::int32_t> squared_distance;
-    const bool share = n > 1 && map.data != nullptr && map.rows > 0 && map.cols > 0 &&
-                       (static_cast<long long>(map.rows) + 2) * (static_cast<long long>(map.cols) + 2) <
-                           (1LL << 32);
-    if (share) {
-        squared_distance = squared_distance_to_obstacles(map);
-    }
+    const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
     std::vector<std::unique_ptr<ActuationMap>> results(n);
     actmap::detail::parallel_for(n, [&](std::size_t i) {
         results[i] = std::make_unique<ActuationMap>(
-            compute_one(map, robots[i], connectivity, share ? &squared_distance : nullptr));
+            detail::compute_actuation_map(map, robots[i], connectivity, squared_distance));
     });
     std::vector<ActuationMap> out;
     out.reserve(n);

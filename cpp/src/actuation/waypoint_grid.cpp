@@ -1,12 +1,15 @@
 #include "actmap/actuation/waypoint_grid.hpp"
 
 #include "actmap/actuation/morphology.hpp"
+#include "actuation_map_batch.hpp"
 #include "actmap/errors.hpp"
 #include "visibility_sweep.hpp"
 #include "huge_pages.hpp"
 #include "parallel_for.hpp"
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <limits>
 
 namespace actmap::actuation {
@@ -328,9 +331,10 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
 
 } // namespace
 
-WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
-                                 const std::vector<const ActuationMap*>& maps, int spacing,
-                                 const std::vector<std::string>& names) {
+namespace {
+
+// The checks every grid passes before any work, and the geometry shared by all robots.
+Layout make_layout(const grid::OccupancyView& map, int spacing) {
     if (spacing < 1) {
         throw GridError("waypoint spacing must be >= 1 px, got " + std::to_string(spacing));
     }
@@ -338,32 +342,11 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
         throw MapError("waypoint grid over an empty occupancy grid");
     }
     check_spacing_fits(spacing, map.rows, map.cols);
-    if (!names.empty() && names.size() != maps.size()) {
-        throw GridError(std::to_string(names.size()) + " names given for " +
-                        std::to_string(maps.size()) + " actuation maps");
-    }
-    std::vector<std::string> robot_names;
-    for (std::size_t i = 0; i < maps.size(); ++i) {
-        if (maps[i] == nullptr) {
-            throw GridError("actuation map " + std::to_string(i) + " is missing");
-        }
-        const std::string& name = names.empty() ? maps[i]->robot().name : names[i];
-        if (maps[i]->rows() != map.rows || maps[i]->cols() != map.cols) {
-            throw MapError("robot '" + name + "': actuation map is " +
-                           std::to_string(maps[i]->rows()) + " x " +
-                           std::to_string(maps[i]->cols()) + " px but the occupancy grid is " +
-                           std::to_string(map.rows) + " x " + std::to_string(map.cols));
-        }
-        robot_names.push_back(name);
-    }
-    // The given names are new ones (renamed): the rule and unique PDDL names again.
-    check_robot_names(robot_names);
     if ((static_cast<long long>(map.rows) + spacing - 1) / spacing *
             ((static_cast<long long>(map.cols) + spacing - 1) / spacing) >
         std::numeric_limits<std::int32_t>::max()) {
         throw GridError("waypoint grid too large for 32-bit cell ids");
     }
-
     Layout g;
     g.spacing = spacing;
     g.rows = map.rows;
@@ -397,11 +380,11 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
             }
         }
     }
+    return g;
+}
 
-    const std::size_t n = maps.size();
-    std::vector<RobotCells> robots(n);
-    actmap::detail::parallel_for(
-        n, [&](std::size_t i) { robots[i] = robot_cells(g, *maps[i], map.data, robot_names[i]); });
+// The grid from every robot's cells: a goal is unfeasible when no robot's map actuates it.
+WaypointGrid assemble(Layout&& g, const grid::OccupancyView& map, std::vector<RobotCells>&& robots) {
     std::vector<std::uint8_t> unfeasible(g.goals.size(), 1);
     for (const auto& robot : robots) {
         for (std::size_t k = 0; k < g.goals.size(); ++k) {
@@ -410,8 +393,82 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
             }
         }
     }
-    return WaypointGrid(spacing, map.rows, map.cols, std::move(g.goals), std::move(g.goal_pixels),
-                        std::move(unfeasible), std::move(robots));
+    return WaypointGrid(g.spacing, map.rows, map.cols, std::move(g.goals),
+                        std::move(g.goal_pixels), std::move(unfeasible), std::move(robots));
+}
+
+} // namespace
+
+WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
+                                 const std::vector<const ActuationMap*>& maps, int spacing,
+                                 const std::vector<std::string>& names) {
+    Layout g = make_layout(map, spacing);
+    if (!names.empty() && names.size() != maps.size()) {
+        throw GridError(std::to_string(names.size()) + " names given for " +
+                        std::to_string(maps.size()) + " actuation maps");
+    }
+    std::vector<std::string> robot_names;
+    for (std::size_t i = 0; i < maps.size(); ++i) {
+        if (maps[i] == nullptr) {
+            throw GridError("actuation map " + std::to_string(i) + " is missing");
+        }
+        const std::string& name = names.empty() ? maps[i]->robot().name : names[i];
+        if (maps[i]->rows() != map.rows || maps[i]->cols() != map.cols) {
+            throw MapError("robot '" + name + "': actuation map is " +
+                           std::to_string(maps[i]->rows()) + " x " +
+                           std::to_string(maps[i]->cols()) + " px but the occupancy grid is " +
+                           std::to_string(map.rows) + " x " + std::to_string(map.cols));
+        }
+        robot_names.push_back(name);
+    }
+    // The given names are new ones (renamed): the rule and unique PDDL names again.
+    check_robot_names(robot_names);
+    std::vector<RobotCells> robots(maps.size());
+    actmap::detail::parallel_for(
+        maps.size(), [&](std::size_t i) { robots[i] = robot_cells(g, *maps[i], map.data, robot_names[i]); });
+    return assemble(std::move(g), map, std::move(robots));
+}
+
+WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
+                                           const std::vector<RobotModel>& robots, int spacing,
+                                           int connectivity, std::vector<ActuationMasks>* masks,
+                                           WaypointGridTimes* times) {
+    Layout g = make_layout(map, spacing);
+    std::vector<std::string> names;
+    for (const auto& robot : robots) {
+        names.push_back(robot.name);
+    }
+    check_robot_names(names); // as compute_actuation_maps, before any thread starts
+    const std::size_t n = robots.size();
+    const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
+    std::vector<RobotCells> cells(n);
+    std::vector<std::array<double, 2>> seconds(n, {0.0, 0.0});
+    if (masks != nullptr) {
+        masks->assign(n, {});
+    }
+    // Each thread holds one robot's whole map at a time, and keeps of it only its cells (and
+    // masks): the distance and cost images are 8 of a map's 11 bytes per pixel.
+    using clock = std::chrono::steady_clock;
+    actmap::detail::parallel_for(n, [&](std::size_t i) {
+        const auto t0 = clock::now();
+        const ActuationMap amap = detail::compute_actuation_map(map, robots[i], connectivity,
+                                                                squared_distance);
+        const auto t1 = clock::now();
+        cells[i] = robot_cells(g, amap, map.data, names[i]);
+        if (masks != nullptr) {
+            (*masks)[i] = {amap.navigable(), amap.actuation()};
+        }
+        seconds[i] = {std::chrono::duration<double>(t1 - t0).count(),
+                      std::chrono::duration<double>(clock::now() - t1).count()};
+    });
+    if (times != nullptr) {
+        *times = {};
+        for (const auto& [map_s, cell_s] : seconds) {
+            times->map_seconds += map_s;
+            times->cell_seconds += cell_s;
+        }
+    }
+    return assemble(std::move(g), map, std::move(cells));
 }
 
 } // namespace actmap::actuation

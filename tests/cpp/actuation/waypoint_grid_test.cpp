@@ -115,3 +115,95 @@ TEST(WaypointGrid, BadArguments) {
     const auto other = actmap::test::doorway();
     EXPECT_THROW(build_waypoint_grid(other.view(), {&am}, 3), actmap::MapError);
 }
+
+namespace {
+
+void expect_same_grid(const WaypointGrid& a, const WaypointGrid& b) {
+    EXPECT_EQ(a.goals(), b.goals());
+    EXPECT_EQ(a.goal_pixels(), b.goal_pixels());
+    EXPECT_EQ(a.unfeasible(), b.unfeasible());
+    ASSERT_EQ(a.robots().size(), b.robots().size());
+    for (std::size_t i = 0; i < a.robots().size(); ++i) {
+        const RobotCells& x = a.robots()[i];
+        const RobotCells& y = b.robots()[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_EQ(x.start, y.start);
+        EXPECT_EQ(x.cells, y.cells);
+        EXPECT_EQ(x.edges, y.edges);
+        EXPECT_EQ(x.reach, y.reach);
+        EXPECT_EQ(x.estimated_cost, y.estimated_cost);
+        EXPECT_EQ(x.task_cost, y.task_cost);
+        EXPECT_EQ(x.feasible, y.feasible);
+    }
+}
+
+} // namespace
+
+TEST(WaypointGrid, FromRobotsIsTheGridOfTheirMaps) {
+    // Random maps with thin walls, teams of 1-4 robots (line of sight for some), both
+    // connectivities: the grid built robot by robot is the grid of the full maps, and the
+    // masks are the maps' navigable sets and actuation spaces.
+    std::mt19937 rng(23);
+    int compared = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int rows = 8 + static_cast<int>(rng() % 20);
+        const int cols = 8 + static_cast<int>(rng() % 20);
+        std::vector<std::string> lines(rows, std::string(cols, '.'));
+        for (int k = 0; k < rows * cols / 12; ++k) {
+            lines[rng() % rows][rng() % cols] = '#';
+        }
+        const auto m = actmap::test::text_map(lines);
+        const int connectivity = trial % 2 == 0 ? 8 : 4;
+        const int spacing = 1 + static_cast<int>(rng() % 4);
+        std::vector<RobotModel> team;
+        const std::size_t size = 1 + trial % 4;
+        for (int r = 0; r < rows && team.size() < size; ++r) {
+            for (int c = 0; c < cols && team.size() < size; ++c) {
+                if (m.view().occupied(r, c) || rng() % 7 != 0) {
+                    continue;
+                }
+                RobotModel model = robot("r" + std::to_string(team.size()), 0, r, c,
+                                         static_cast<int>(rng() % 6));
+                model.line_of_sight = rng() % 2 == 0;
+                team.push_back(model);
+            }
+        }
+        if (team.empty()) {
+            continue;
+        }
+        const auto maps = compute_actuation_maps(m.view(), team, connectivity);
+        std::vector<const ActuationMap*> ptrs;
+        for (const auto& am : maps) {
+            ptrs.push_back(&am);
+        }
+        std::vector<ActuationMasks> masks;
+        WaypointGridTimes times;
+        const auto built =
+            build_waypoint_grid_of_robots(m.view(), team, spacing, connectivity, &masks, &times);
+        expect_same_grid(built, build_waypoint_grid(m.view(), ptrs, spacing));
+        ASSERT_EQ(masks.size(), maps.size());
+        for (std::size_t i = 0; i < maps.size(); ++i) {
+            EXPECT_EQ(masks[i].navigable, maps[i].navigable());
+            EXPECT_EQ(masks[i].actuation, maps[i].actuation());
+        }
+        EXPECT_GE(times.map_seconds, 0.0);
+        EXPECT_GE(times.cell_seconds, 0.0);
+        ++compared;
+    }
+    EXPECT_GT(compared, 40);
+}
+
+TEST(WaypointGrid, FromRobotsErrors) {
+    const auto room = actmap::test::room9();
+    // The grid's own checks come before any map: a bad spacing wins over a bad robot.
+    EXPECT_THROW(build_waypoint_grid_of_robots(room.view(), {robot("r1", 50, 4, 4)}, 0),
+                 actmap::GridError);
+    EXPECT_THROW(build_waypoint_grid_of_robots(room.view(), {robot("r1", 50, 4, 4)}, 3),
+                 actmap::RobotError);
+    EXPECT_THROW(build_waypoint_grid_of_robots(room.view(),
+                                               {robot("a", 1, 4, 4), robot("A", 1, 4, 4)}, 3),
+                 actmap::RobotError);
+    EXPECT_THROW(build_waypoint_grid_of_robots(room.view(), {robot("r1", 1, 0, 0)}, 3),
+                 actmap::RobotError); // the start on the wall
+    EXPECT_NO_THROW(build_waypoint_grid_of_robots(room.view(), {}, 3));
+}

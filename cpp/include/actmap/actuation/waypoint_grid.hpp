@@ -107,4 +107,29 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
                                  const std::vector<const ActuationMap*>& maps, int spacing,
                                  const std::vector<std::string>& names = {});
 
+/// Of a robot's actuation map, what a run needs once its waypoint grid is built: L and A,
+/// 0/1 per pixel, row-major (2 of the map's 11 bytes per pixel).
+struct ActuationMasks {
+    std::vector<std::uint8_t> navigable;
+    std::vector<std::uint8_t> actuation;
+};
+
+/// Where the time of the build from robots went, summed over the robots (so over threads):
+/// computing their actuation maps, and their cells from those.
+struct WaypointGridTimes {
+    double map_seconds = 0.0;
+    double cell_seconds = 0.0;
+};
+
+/// build_waypoint_grid(map, compute_actuation_maps(map, robots, connectivity), spacing), the
+/// same grid, without every robot's map alive at once: each thread computes one robot's map
+/// and keeps of it only its cells, and its masks in `masks` (robot order) when not null. So
+/// the maps held at once are one per thread, not one per robot. Errors as the two calls', but
+/// the grid's own checks (spacing, size) come before any map is computed.
+WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
+                                           const std::vector<RobotModel>& robots, int spacing,
+                                           int connectivity = 8,
+                                           std::vector<ActuationMasks>* masks = nullptr,
+                                           WaypointGridTimes* times = nullptr);
+
 } // namespace actmap::actuation

@@ -1,0 +1,24 @@
+#pragma once
+// Private to the library: what compute_actuation_maps and the waypoint grid built straight
+// from robots (waypoint_grid.hpp) share, so that both compute the same maps the same way.
+
+#include "actmap/actuation/actuation_map.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace actmap::actuation::detail {
+
+/// The squared distance transform that every robot's map on `map` reads, computed once for
+/// `robots` robots; empty when there is one robot or the map is one the per-robot checks
+/// refuse (their errors then stay per robot).
+std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
+                                                  std::size_t robots);
+
+/// compute_actuation_map with that transform (empty: computed for this robot alone).
+ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
+                                   int connectivity,
+                                   const std::vector<std::int32_t>& squared_distance);
+
+} // namespace actmap::actuation::detail
