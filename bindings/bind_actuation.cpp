@@ -4,6 +4,7 @@
 
 #include "bind.hpp"
 #include "checked_args.hpp"
+#include "interruptible.hpp"
 #include "robot_model_caster.hpp"
 
 #include "actmap/actuation/actuation_map.hpp"
@@ -368,15 +369,29 @@ void bind_actuation(py::module_& m) {
             }
             const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
             const int k = checked_connectivity(connectivity);
-            std::vector<actuation::ActuationMasks> masks;
-            std::optional<actuation::WaypointGrid> grid;
-            actuation::WaypointGridTimes times;
-            {
-                py::gil_scoped_release release;
-                grid.emplace(
-                    actuation::build_waypoint_grid_of_robots(g.view, models, spacing, k, &masks,
-                                                             &times));
-            }
+            // Off the calling thread, so that Ctrl-C stops it between robots; the worker owns
+            // a copy of the map and the robots, since after a stop it may outlive this call
+            // (run_interruptible detaches it past a grace period).
+            std::vector<std::uint8_t> cells(g.view.data, g.view.data + g.view.size());
+            const int rows = g.view.rows, cols = g.view.cols;
+            struct Built {
+                actuation::WaypointGrid grid;
+                std::vector<actuation::ActuationMasks> masks;
+                actuation::WaypointGridTimes times;
+            };
+            Built built = run_interruptible(
+                nullptr, [cells = std::move(cells), rows, cols, models, spacing,
+                          k](const std::atomic<bool>* stop) {
+                    std::vector<actuation::ActuationMasks> masks;
+                    actuation::WaypointGridTimes times;
+                    actuation::WaypointGrid grid = actuation::build_waypoint_grid_of_robots(
+                        grid::OccupancyView{cells.data(), rows, cols}, models, spacing, k,
+                        &masks, &times, stop);
+                    return Built{std::move(grid), std::move(masks), times};
+                });
+            std::vector<actuation::ActuationMasks>& masks = built.masks;
+            const actuation::WaypointGridTimes& times = built.times;
+            std::optional<actuation::WaypointGrid> grid(std::move(built.grid));
             const std::vector<ssize_t> shape{g.view.rows, g.view.cols};
             py::list out;
             for (auto& mask : masks) {

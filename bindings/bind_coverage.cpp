@@ -179,14 +179,17 @@ void bind_coverage(py::module_& m) {
         [facts_list](const std::string& path, const actuation::WaypointGrid& grid,
                      const std::string& name,
                      const std::vector<std::shared_ptr<coverage::RobotFacts>>& robots,
-                     const IntArray& goals) {
+                     const IntArray& goals, const StopTokenPtr& token) {
             const std::vector<const coverage::RobotFacts*> facts = facts_list(robots);
             const std::vector<std::int32_t> g = cell_ids(goals, "goals");
             py::gil_scoped_release release;
-            coverage::write_coverage_problem(path, grid, name, facts, g);
+            coverage::write_coverage_problem(path, grid, name, facts, g,
+                                             token ? &token->stopped : nullptr);
         },
         py::arg("path"), py::arg("grid"), py::arg("name"), py::arg("robots"), py::arg("goals"),
-        "Writes coverage_problem_text(...) to `path` in blocks.");
+        py::arg("stop") = nullptr,
+        "Writes coverage_problem_text(...) to `path` in blocks; a StopToken `stop` ends it "
+        "between two blocks (PlanningError, the file left partial).");
 
     py::class_<coverage::GoalAgenda, std::shared_ptr<coverage::GoalAgenda>>(
         m, "GoalAgenda",

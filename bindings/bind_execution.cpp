@@ -2,6 +2,7 @@
 // the GIL released.
 
 #include "bind.hpp"
+#include "interruptible.hpp"
 
 #include "actmap/errors.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
@@ -76,7 +77,8 @@ void bind_execution(py::module_& m) {
 
     m.def(
         "plan_schedule",
-        [](const std::vector<py::dict>& robots, double time_limit, int max_orders) {
+        [](const std::vector<py::dict>& robots, double time_limit, int max_orders,
+           const StopTokenPtr& token) {
             std::vector<execution::ExecutionRobot> input;
             std::vector<BoolGrid> masks; // keep the numpy buffers alive during the search
             int rows = 0, cols = 0;
@@ -115,6 +117,7 @@ void bind_execution(py::module_& m) {
             execution::ScheduleOptions options;
             options.time_limit = time_limit;
             options.max_orders = max_orders;
+            options.stop = token ? &token->stopped : nullptr; // `token` outlives the call
             execution::ScheduleResult result;
             if (!input.empty()) {
                 py::gil_scoped_release release;
@@ -147,7 +150,9 @@ void bind_execution(py::module_& m) {
             return out;
         },
         py::arg("robots"), py::arg("time_limit") = 60.0, py::arg("max_orders") = 8,
-        "Times a team collision-free (prioritised SIPP, see schedule_planner.hpp). Each robot "
+        py::arg("stop") = nullptr,
+        "Times a team collision-free (prioritised SIPP, see schedule_planner.hpp); a StopToken "
+        "`stop` ends it from another thread (ok False, reason 'stopped on request'). Each robot "
         "is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands "
         "(int32 pixel ids), dwell (seconds per stand), radius (px), speed (px/s). Returns a "
         "dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, "

@@ -382,9 +382,9 @@ def map_format(path: str) -> str:
     """
     The kind of map file load_map reads at `path`, by its extension: 'image', 'ros_yaml' or 'moving_ai'; MapError for an extension it does not read.
     """
-def plan_schedule(robots: collections.abc.Sequence[dict], time_limit: typing.SupportsFloat | typing.SupportsIndex = 60.0, max_orders: typing.SupportsInt | typing.SupportsIndex = 8) -> dict:
+def plan_schedule(robots: collections.abc.Sequence[dict], time_limit: typing.SupportsFloat | typing.SupportsIndex = 60.0, max_orders: typing.SupportsInt | typing.SupportsIndex = 8, stop: StopToken = None) -> dict:
     """
-    Times a team collision-free (prioritised SIPP, see schedule_planner.hpp). Each robot is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands (int32 pixel ids), dwell (seconds per stand), radius (px), speed (px/s). Returns a dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, orders_tried, expansions, seconds.
+    Times a team collision-free (prioritised SIPP, see schedule_planner.hpp); a StopToken `stop` ends it from another thread (ok False, reason 'stopped on request'). Each robot is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands (int32 pixel ids), dwell (seconds per stand), radius (px), speed (px/s). Returns a dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, orders_tried, expansions, seconds.
     """
 def read_task(domain: str, domain_name: str, problem: str, problem_name: str, time_limit: typing.SupportsFloat | typing.SupportsIndex = 0.0, stop: StopToken = None) -> StripsTask:
     """
@@ -428,8 +428,8 @@ def waypoint_grid_of_robots(occupied: typing.Any, robots: typing.Any, spacing: t
     """
     waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
     """
-def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32]) -> None:
+def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], stop: StopToken = None) -> None:
     """
-    Writes coverage_problem_text(...) to `path` in blocks.
+    Writes coverage_problem_text(...) to `path` in blocks; a StopToken `stop` ends it between two blocks (PlanningError, the file left partial).
     """
 __version__: str = '0.1.0'

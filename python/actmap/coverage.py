@@ -253,13 +253,15 @@ def problem_text(grid: WaypointGrid, name: str, facts: Sequence[RobotFacts],
 
 
 def write_problem(path: str | os.PathLike[str], grid: WaypointGrid, name: str,
-                  facts: Sequence[RobotFacts], goals: Any) -> None:
-    """Writes :func:`problem_text` to ``path`` in blocks, without the text in memory."""
+                  facts: Sequence[RobotFacts], goals: Any, *, stop: Any = None) -> None:
+    """Writes :func:`problem_text` to ``path`` in blocks, without the text in memory. ``stop``
+    (an ``actmap.planning.StopToken``) ends the writing from another thread between two blocks:
+    PlanningError, and the file holds only a prefix of the text."""
     _check_grid(grid)
     if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
         raise InputError(f"path must be a file path, got {type(path).__name__}")
     _core.write_coverage_problem(os.fspath(path), grid, _check_name(name), _facts_list(facts),
-                                 _cells(goals))
+                                 _cells(goals), stop)
 
 
 def robot_facts(grid: WaypointGrid, robot: int, goals: Any = None, *,

@@ -341,15 +341,15 @@ class _PddlFiles:
         self.write_problem(folder)
         self.write_agents(folder)
 
-    def write_problem(self, folder: Path) -> None:
-        write_problem(folder / "problem.pddl", self.grid, self.name, *self._full())
+    def write_problem(self, folder: Path, stop: planning.StopToken | None = None) -> None:
+        write_problem(folder / "problem.pddl", self.grid, self.name, *self._full(), stop=stop)
 
-    def write_agents(self, folder: Path) -> None:
+    def write_agents(self, folder: Path, stop: planning.StopToken | None = None) -> None:
         agents = folder / "agents"
         agents.mkdir()
         for robot, (index, goals) in self.agents.items():
             write_problem(agents / f"{robot}.pddl", self.grid, f"coverage-{robot}",
-                          [robot_facts(self.grid, index)], goals)
+                          [robot_facts(self.grid, index)], goals, stop=stop)
 
 
 class _AgentTexts(Mapping[str, str]):
@@ -368,10 +368,10 @@ class _AgentTexts(Mapping[str, str]):
         return len(self._files.agents)
 
 
-def _timed(fn: Callable[[Path], None], folder: Path) -> float:
-    """Runs fn(folder) and returns its wall time."""
+def _timed(fn: Callable[..., None], *args: Any) -> float:
+    """Runs fn(*args) and returns its wall time."""
     t = time.perf_counter()
-    fn(folder)
+    fn(*args)
     return time.perf_counter() - t
 
 
@@ -410,15 +410,20 @@ class _Budget:
         return {"robot": robot, "status": "limit_reached", "limit": "time", "stage": stage,
                 "time_limit": self.seconds}
 
-    @contextlib.contextmanager
-    def stopping_on_interrupt(self) -> Iterator[None]:
-        """Ctrl-C reaches only the main thread: stop the native calls of the worker threads
-        too, so that leaving the thread pool does not wait for them."""
-        try:
-            yield
-        except BaseException:
-            self.stop.stop()
-            raise
+    def stopping_on_interrupt(self) -> contextlib.AbstractContextManager[None]:
+        return _stopping_on_error(self.stop)
+
+
+@contextlib.contextmanager
+def _stopping_on_error(stop: planning.StopToken) -> Iterator[None]:
+    """Ctrl-C reaches only the main thread: when the block leaves with an exception, ``stop``
+    ends the native calls of the worker threads too, so that leaving their thread pool (listed
+    before this in the same ``with``) does not wait for them."""
+    try:
+        yield
+    except BaseException:
+        stop.stop()
+        raise
 
 
 def _from_pddl(domain: str, problem: str, budget: _Budget) -> planning.Task | None:
@@ -1125,8 +1130,11 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
     goal_names = [grid.waypoint_name(int(c)) for c in grid.goals]
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
     early: list[Future[tuple[list[Route], Schedule, float]]] = []
+    # Ends the schedule and the PDDL writer when the run leaves with an error (Ctrl-C), before
+    # the pools wait for their threads; planning has its own token (_Budget).
+    background = planning.StopToken()
     with ThreadPoolExecutor(max_workers=1) as pool, ThreadPoolExecutor(max_workers=1) as writer, \
-            ThreadPoolExecutor(max_workers=1) as timer_pool:
+            ThreadPoolExecutor(max_workers=1) as timer_pool, _stopping_on_error(background):
         # The bounds need only the grid: computed in a thread beside every stage after it.
         # Seconds are minimised (and bounded) only when the scenario times its robots itself.
         timing = routing_timing(geo.robots, geo.occupancy.resolution)
@@ -1137,7 +1145,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
         pddl = _PddlFiles(grid, scenario.name, {})
         writes = []
         if folder is not None:
-            writes.append(writer.submit(_timed, pddl.write_problem, folder))
+            writes.append(writer.submit(_timed, pddl.write_problem, folder, background))
         timer.lap("task_generation")
         say("waypoint grid", f"{len(goal_names)} goal waypoints, {int((~unfeasible).sum())} "
             f"feasible, spacing {scenario.waypoint_spacing} px")
@@ -1148,7 +1156,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
             """Every robot's task is fixed: agents/ is written beside the rest of the run."""
             pddl.agents.update(planned.agent_tasks)
             if folder is not None:
-                writes.append(writer.submit(_timed, pddl.write_agents, folder))
+                writes.append(writer.submit(_timed, pddl.write_agents, folder, background))
 
         if config.centralized:
             planned = _plan_centralized(domain, pddl.problem_text(), grid, geo.robots, limits,
@@ -1162,7 +1170,7 @@ def _run(scenario: Scenario, config: MapmConfig, say: Progress, t_start: float,
             def on_merged(plans: dict[str, Any]) -> None:
                 say("schedule", "routes in the map frame, timed and deconflicted (beside the "
                     "validation)")
-                early.append(timer_pool.submit(_timed_schedule, geo, plans))
+                early.append(timer_pool.submit(_timed_schedule, geo, plans, background))
 
             planned, valid, reason, schedule = _plan_per_robot(
                 config, geo, domain, problem_model, limits, say, timer, timing, fixed,
@@ -1260,27 +1268,30 @@ def _execution(scenario: Scenario, geo: _Geometry, planned: _Planned, valid: boo
     return routes, timed
 
 
-def _routes_and_schedule(geo: _Geometry, plans: Mapping[str, Any]) -> tuple[list[Route],
-                                                                             Schedule]:
+def _routes_and_schedule(geo: _Geometry, plans: Mapping[str, Any],
+                         stop: planning.StopToken | None = None) -> tuple[list[Route], Schedule]:
     """Each robot's route from its plan (an empty one when it has none), then their timed
-    collision-free schedule."""
+    collision-free schedule; ``stop`` ends the work between routes and inside the schedule."""
     empty = CoveragePlan.empty(geo.grid)
-    routes = [plan_route(geo.grid, robot, masks.navigable, plans.get(robot.name, empty),
-                         geo.occupancy.occupied)
-              for robot, masks in zip(geo.robots, geo.masks)]
+    routes = []
+    for robot, masks in zip(geo.robots, geo.masks):
+        if stop is not None and stop.stopped:
+            return [], Schedule(False, "stopped on request")
+        routes.append(plan_route(geo.grid, robot, masks.navigable, plans.get(robot.name, empty),
+                                 geo.occupancy.occupied))
     team = geo.robots
     res = float(geo.occupancy.resolution)
     timed = build_schedule(geo.occupancy, routes, [m.navigable for m in geo.masks],
                            [r.radius * res if r.radius_m is None else r.radius_m for r in team],
-                           [r.speed for r in team], [r.actuation_time for r in team])
+                           [r.speed for r in team], [r.actuation_time for r in team], stop=stop)
     return routes, timed
 
 
-def _timed_schedule(geo: _Geometry, plans: Mapping[str, Any]) -> tuple[list[Route], Schedule,
-                                                                        float]:
+def _timed_schedule(geo: _Geometry, plans: Mapping[str, Any],
+                    stop: planning.StopToken) -> tuple[list[Route], Schedule, float]:
     """_routes_and_schedule and its wall time (run in a thread beside the validation)."""
     t = time.perf_counter()
-    routes, timed = _routes_and_schedule(geo, plans)
+    routes, timed = _routes_and_schedule(geo, plans, stop)
     return routes, timed, time.perf_counter() - t
 
 

@@ -138,10 +138,12 @@ def _segments(pixels: np.ndarray, times: np.ndarray, arrivals: np.ndarray, route
 def build_schedule(occupancy: Any, routes: Sequence[Route], navigable: Sequence[np.ndarray],
                    radii_m: Sequence[float], speeds_mps: Sequence[float],
                    actuation_times_s: Sequence[float], *, time_limit: float = 60.0,
-                   max_orders: int = 8) -> Schedule:
+                   max_orders: int = 8, stop: Any = None) -> Schedule:
     """Times ``routes`` (one per robot, with its navigable mask, radius in metres, speed in
     m/s and seconds per actuated goal) on ``occupancy``; world outputs go through the map's
-    transform (``OccupancyMap.pixels_to_world``)."""
+    transform (``OccupancyMap.pixels_to_world``). ``stop`` (an ``actmap.planning.StopToken``)
+    ends the search from another thread: the schedule is then not ok, reason "stopped on
+    request"."""
     t_start = time.perf_counter()
     res = float(occupancy.resolution)
     cols = int(occupancy.shape[1])
@@ -158,7 +160,7 @@ def build_schedule(occupancy: Any, routes: Sequence[Route], navigable: Sequence[
             "radius": radius / res,
             "speed": speed / res,
         })
-    result = _core.plan_schedule(robots, time_limit, max_orders)
+    result = _core.plan_schedule(robots, time_limit, max_orders, stop)
     schedule = Schedule(bool(result["ok"]), str(result["reason"]),
                         priority=[routes[i].robot for i in result["priority"]],
                         orders_tried=int(result["orders_tried"]))

@@ -271,3 +271,20 @@ def test_model_is_the_text_parsed(corridor: actmap.WaypointGrid) -> None:
     assert parsed.goal == model.goal
     assert parsed.objects == model.objects
     assert parsed.name == model.name
+
+
+def test_a_stopped_writer_ends_between_blocks(corridor: actmap.WaypointGrid,
+                                              tmp_path: Path) -> None:
+    """A run's PDDL writer takes its stop token: raised (from another thread, on Ctrl-C), the
+    writing ends at the next block with PlanningError; not raised, the file is the text."""
+    from actmap.coverage import robot_facts, write_problem
+
+    facts = [robot_facts(corridor, k) for k in range(len(corridor.robots))]
+    goals = np.asarray(corridor.goals)[~np.asarray(corridor.unfeasible, dtype=bool)]
+    stop = actmap.planning.StopToken()
+    write_problem(tmp_path / "whole.pddl", corridor, "corridor", facts, goals, stop=stop)
+    assert (tmp_path / "whole.pddl").read_text() == actmap.coverage_problem(corridor,
+                                                                            name="corridor")
+    stop.stop()
+    with pytest.raises(actmap.PlanningError, match="stopped"):
+        write_problem(tmp_path / "stopped.pddl", corridor, "corridor", facts, goals, stop=stop)

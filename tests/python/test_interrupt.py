@@ -1,6 +1,7 @@
-"""Ctrl-C stops native grounding and search (solve, solve_many, Task.from_pddl, actmap run):
-a child process gets SIGINT while a call that would run for minutes is under way and must end
-with KeyboardInterrupt within ~2 s. A bounded test (it fails on a hang), not a speed test."""
+"""Ctrl-C stops native grounding, search and geometry (solve, solve_many, Task.from_pddl,
+waypoint_grid_of_robots, actmap run): a child process gets SIGINT while a call that would run
+for many seconds is under way and must end with KeyboardInterrupt within ~2 s. A bounded test
+(it fails on a hang), not a speed test."""
 
 from __future__ import annotations
 
@@ -52,7 +53,7 @@ def interrupt(cmd: list[str], ready: str, after: float, **kwargs) -> tuple[int, 
             proc.communicate()
 
 
-@pytest.mark.parametrize("mode", ["solve", "solve_many", "ground"])
+@pytest.mark.parametrize("mode", ["solve", "solve_many", "ground", "geometry"])
 def test_ctrl_c_stops_a_native_call(mode: str) -> None:
     code, seconds, output = interrupt(
         [sys.executable, str(HERE / "interrupt_child.py"), mode], "ready", after=1.5)
@@ -62,19 +63,18 @@ def test_ctrl_c_stops_a_native_call(mode: str) -> None:
 
 
 def test_ctrl_c_stops_actmap_run(tmp_path: Path) -> None:
-    # Corridor at spacing 3: about 0.8 s of per-robot search in native threads, 1.3 s of run
-    # after it starts (9 s of search before each robot's goals were planned in parts). Not
-    # spacing 2 for a longer search: its bound and PDDL files, which an interrupted run waits
-    # for in their threads, then take over a second themselves.
+    # Corridor at spacing 2: about 3 s of per-robot search in native threads, while the
+    # PDDL writer (2.5 s of files) and the lower bounds run in theirs. SIGINT 1 s into the
+    # search: planning, writer and schedule each take a stop token, so the run ends at once.
     scenario = (ROOT / "data" / "scenarios" / "corridor-low.yaml").read_text()
     scenario = scenario.replace("../maps/", str(ROOT / "data" / "maps") + "/")
-    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 3")
-    path = tmp_path / "corridor-3.yaml"
+    scenario = scenario.replace("waypoint_spacing: 15", "waypoint_spacing: 2")
+    path = tmp_path / "corridor-2.yaml"
     path.write_text(scenario)
     actmap = Path(sys.executable).parent / "actmap"
     code, seconds, output = interrupt(
         [str(actmap), "run", str(path), "--out", str(tmp_path / "out"), "--time-limit", "60"],
-        "planning:", after=0.3, stderr=True)
+        "planning:", after=1.0, stderr=True)
     # The command line turns KeyboardInterrupt into its own message and exit code 130.
     assert code == 130, output
     assert "actmap run: interrupted" in output, output

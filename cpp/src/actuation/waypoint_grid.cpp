@@ -432,7 +432,8 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
 WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            const std::vector<RobotModel>& robots, int spacing,
                                            int connectivity, std::vector<ActuationMasks>* masks,
-                                           WaypointGridTimes* times) {
+                                           WaypointGridTimes* times,
+                                           const std::atomic<bool>* stop) {
     Layout g = make_layout(map, spacing);
     std::vector<std::string> names;
     for (const auto& robot : robots) {
@@ -449,7 +450,11 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
     // Each thread holds one robot's whole map at a time, and keeps of it only its cells (and
     // masks): the distance and cost images are 8 of a map's 11 bytes per pixel.
     using clock = std::chrono::steady_clock;
+    auto stopped = [stop] { return stop != nullptr && stop->load(std::memory_order_relaxed); };
     actmap::detail::parallel_for(n, [&](std::size_t i) {
+        if (stopped()) {
+            return;
+        }
         const auto t0 = clock::now();
         const ActuationMap amap = detail::compute_actuation_map(map, robots[i], connectivity,
                                                                 squared_distance);
@@ -461,6 +466,9 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
         seconds[i] = {std::chrono::duration<double>(t1 - t0).count(),
                       std::chrono::duration<double>(clock::now() - t1).count()};
     });
+    if (stopped()) {
+        throw PlanningError("waypoint grid: stopped on request");
+    }
     if (times != nullptr) {
         *times = {};
         for (const auto& [map_s, cell_s] : seconds) {

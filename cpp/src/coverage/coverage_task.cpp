@@ -493,7 +493,8 @@ std::string coverage_problem_text(const actuation::WaypointGrid& grid, const std
 
 void write_coverage_problem(const std::string& path, const actuation::WaypointGrid& grid,
                             const std::string& name, const std::vector<const RobotFacts*>& robots,
-                            const std::vector<std::int32_t>& goals) {
+                            const std::vector<std::int32_t>& goals,
+                            const std::atomic<bool>* stop) {
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"),
                                                           &std::fclose);
     if (!file)
@@ -504,6 +505,8 @@ void write_coverage_problem(const std::string& path, const actuation::WaypointGr
     bool failed = false;
     auto flush = [&](bool last) {
         if ((last || buf.size() >= kBlock) && !buf.empty()) {
+            if (stop != nullptr && stop->load(std::memory_order_relaxed))
+                throw PlanningError(path + ": writing stopped on request");
             failed |= std::fwrite(buf.data(), 1, buf.size(), file.get()) != buf.size();
             buf.clear();
         }

@@ -4,6 +4,7 @@
 #include "obstacle_index.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -31,6 +32,16 @@ constexpr int kDr[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
 constexpr int kDc[8] = {0, 0, -1, 1, -1, 1, -1, 1};
 
 using Clock = std::chrono::steady_clock;
+
+// The schedule's time limit and its stop flag (ScheduleOptions::stop): either ends the search
+// the same way, as "out of time".
+struct Deadline {
+    Clock::time_point at;
+    const std::atomic<bool>* stop = nullptr;
+    bool passed() const {
+        return (stop != nullptr && stop->load(std::memory_order_relaxed)) || Clock::now() > at;
+    }
+};
 
 // A* priority key: f in whole micro-units. With an exact heuristic every pixel on any shortest
 // path has the same f, but the sums that make f differ in their last bits, so the tie-break
@@ -259,7 +270,7 @@ struct LegOutcome {
 class Planner {
   public:
     Planner(int rows, int cols, const ExecutionRobot& robot, const ObstacleIndex& index,
-            Workspace& ws, std::size_t max_expansions, Clock::time_point deadline,
+            Workspace& ws, std::size_t max_expansions, const Deadline& deadline,
             std::size_t& expansions)
         : rows_(rows), cols_(cols), robot_(robot), index_(index), ws_(ws), cache_(index, ws, robot.radius, cols),
           distance_(rows, cols, ws), max_expansions_(max_expansions), deadline_(deadline),
@@ -431,7 +442,7 @@ class Planner {
                 clipped = true; // a larger budget may find it
                 return out;
             }
-            if ((++expansions_ & 4095u) == 0 && Clock::now() > deadline_) {
+            if ((++expansions_ & 4095u) == 0 && deadline_.passed()) {
                 out.out_of_time = true;
                 return out;
             }
@@ -595,7 +606,7 @@ class Planner {
     IntervalCache cache_;
     GoalDistance distance_;
     std::size_t max_expansions_;
-    Clock::time_point deadline_;
+    Deadline deadline_;
     std::size_t& expansions_;
     std::vector<Node> nodes_;
     std::priority_queue<Entry> open_;
@@ -783,7 +794,7 @@ using PrefixMemo = std::map<std::vector<int>, Timeline>;
 Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& robots,
                       const std::vector<int>& order, Variant variant,
                       const std::vector<std::vector<char>>& blocks, PrefixMemo& memo,
-                      Workspace& ws, std::size_t max_expansions, Clock::time_point deadline,
+                      Workspace& ws, std::size_t max_expansions, const Deadline& deadline,
                       std::size_t& expansions) {
     Attempt out;
     out.timelines.resize(robots.size());
@@ -1058,9 +1069,10 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
         }
     }
     ScheduleResult result;
-    const auto deadline =
+    const Deadline deadline{
         t_start + std::chrono::duration_cast<Clock::duration>(
-                      std::chrono::duration<double>(std::max(0.0, options.time_limit)));
+                      std::chrono::duration<double>(std::max(0.0, options.time_limit))),
+        options.stop};
     const std::size_t max_expansions =
         options.max_expansions ? options.max_expansions : static_cast<std::size_t>(4 * pixels);
 
@@ -1144,7 +1156,12 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
             if (first_reason.empty()) {
                 first_reason = attempt.reason;
             }
-            if (attempt.out_of_time || Clock::now() > deadline) {
+            if (options.stop != nullptr && options.stop->load()) {
+                result.reason = "stopped on request";
+                result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+                return result;
+            }
+            if (attempt.out_of_time || deadline.passed()) {
                 result.reason = "no collision-free schedule within the time limit (" +
                                 std::to_string(options.time_limit) + " s, " +
                                 std::to_string(result.orders_tried) +

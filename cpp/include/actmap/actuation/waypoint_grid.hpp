@@ -41,6 +41,7 @@
 #include "actmap/grid/occupancy_view.hpp"
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -125,11 +126,14 @@ struct WaypointGridTimes {
 /// same grid, without every robot's map alive at once: each thread computes one robot's map
 /// and keeps of it only its cells, and its masks in `masks` (robot order) when not null. So
 /// the maps held at once are one per thread, not one per robot. Errors as the two calls', but
-/// the grid's own checks (spacing, size) come before any map is computed.
+/// the grid's own checks (spacing, size) come before any map is computed. `stop`, when set and
+/// raised (from another thread), leaves the robots not yet started undone and throws
+/// PlanningError once the running ones end.
 WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            const std::vector<RobotModel>& robots, int spacing,
                                            int connectivity = 8,
                                            std::vector<ActuationMasks>* masks = nullptr,
-                                           WaypointGridTimes* times = nullptr);
+                                           WaypointGridTimes* times = nullptr,
+                                           const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::actuation

@@ -25,6 +25,7 @@
 #include "actmap/coverage/tour_improvement.hpp"
 #include "actmap/planning/task/strips_task.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -97,9 +98,11 @@ std::string coverage_problem_text(const actuation::WaypointGrid& grid, const std
 
 /// coverage_problem_text() written straight to the file `path` (created or replaced), in
 /// blocks, without building the whole text in memory. Throws InputError naming the path when
-/// it cannot be written.
+/// it cannot be written, and PlanningError when `stop` (if set) is raised between two blocks
+/// (the file then holds a prefix of the text: the caller discards it).
 void write_coverage_problem(const std::string& path, const actuation::WaypointGrid& grid,
                             const std::string& name, const std::vector<const RobotFacts*>& robots,
-                            const std::vector<std::int32_t>& goals);
+                            const std::vector<std::int32_t>& goals,
+                            const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::coverage

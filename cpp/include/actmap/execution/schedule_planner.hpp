@@ -55,6 +55,7 @@
 
 #include "actmap/execution/timeline.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -78,6 +79,9 @@ struct ScheduleOptions {
     double time_limit = 60.0;      ///< seconds for the whole schedule, all orders together
     int max_orders = 8;            ///< fixed priority orders (each in four variants); repairs come on top
     std::size_t max_expansions = 0; ///< per leg; 0 = 4 x the pixels of the map
+    /// When set and raised (from another thread), the search ends within a few thousand
+    /// expansions: ok = false, reason "stopped on request".
+    const std::atomic<bool>* stop = nullptr;
 };
 
 /// What the planner produced. When `ok`, `timelines[i]` is robot i's motion (input order).
