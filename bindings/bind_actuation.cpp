@@ -30,6 +30,19 @@ int checked_connectivity(py::handle connectivity) {
     return checked_int<RobotError>(connectivity, "connectivity");
 }
 
+/// The robots of a call named `what`: a sequence of actmap.RobotModel, else RobotError.
+std::vector<RobotModel> robot_models(py::handle robots, const std::string& what) {
+    if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
+        throw RobotError(what + ": robots must be a sequence of actmap.RobotModel, got " +
+                         short_repr(robots));
+    }
+    std::vector<RobotModel> models;
+    for (const py::handle entry : robots) {
+        models.push_back(entry.cast<RobotModel>());
+    }
+    return models;
+}
+
 template <typename T>
 py::array grid_view(py::object self, const std::vector<T>& values, int rows, int cols,
                     const py::dtype& dtype) {
@@ -136,15 +149,7 @@ void bind_actuation(py::module_& m) {
         "actuation_maps",
         [](py::handle occupied, py::handle robots, py::handle connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
-            if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
-                throw RobotError("actuation_maps: robots must be a sequence of actmap.RobotModel, "
-                                 "got " +
-                                 short_repr(robots));
-            }
-            std::vector<RobotModel> models;
-            for (const py::handle entry : robots) {
-                models.push_back(entry.cast<RobotModel>());
-            }
+            const std::vector<RobotModel> models = robot_models(robots, "actuation_maps");
             const int k = checked_connectivity(connectivity);
             py::gil_scoped_release release;
             return actuation::compute_actuation_maps(g.view, models, k);
@@ -358,15 +363,7 @@ void bind_actuation(py::module_& m) {
         [](py::handle occupied, py::handle robots, py::handle spacing_value,
            py::handle connectivity) {
             const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid_of_robots: occupied");
-            if (!py::isinstance<py::sequence>(robots) || py::isinstance<py::str>(robots)) {
-                throw RobotError("waypoint_grid_of_robots: robots must be a sequence of "
-                                 "actmap.RobotModel, got " +
-                                 short_repr(robots));
-            }
-            std::vector<RobotModel> models;
-            for (const py::handle entry : robots) {
-                models.push_back(entry.cast<RobotModel>());
-            }
+            const std::vector<RobotModel> models = robot_models(robots, "waypoint_grid_of_robots");
             const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
             const int k = checked_connectivity(connectivity);
             // Off the calling thread, so that Ctrl-C stops it between robots; the worker owns

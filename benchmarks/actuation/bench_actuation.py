@@ -7,17 +7,20 @@ both agree exactly, and measures time and peak memory (max RSS of a fresh subpro
 up to 8000 x 8000 px. Line of sight (issue 10) is measured on the same maps: the paper's robot
 (actuation radius = radius, where line of sight provably changes nothing) and a long-reach robot
 (body radius --los-body, actuation radius --radius), each against its own disk version, plus
-the growth with the actuation radius on the first size's map. Writes the tables into
-benchmarks/README.md between the markers <!-- actuation:begin --> and <!-- actuation:end -->.
+the growth with the actuation radius on the first size's map, and on a pillar field of that
+size (the sweeps' worst case). Writes the tables into benchmarks/README.md between the markers
+<!-- actuation:begin --> and <!-- actuation:end -->.
 
 Usage: python benchmarks/actuation/bench_actuation.py [--sizes 1000 2000 4000 8000]
-       [--radius 25] [--los-body 5] [--los-radii 12 50 100] [--repeat 7] [--no-write]
+       [--radius 25] [--los-body 5] [--los-radii 12 50 100] [--worst-radii 12 25 50 100]
+       [--repeat 7] [--no-write]
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import resource
 import subprocess
@@ -31,6 +34,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from report import machine, write_section  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
+PILLAR_BODY = 1  # px: a body that fits between pillars 4 px apart
 README = ROOT / "benchmarks" / "README.md"
 
 
@@ -58,6 +62,18 @@ def building(rows: int, cols: int, room: int = 100, seed: int = 7) -> np.ndarray
     for _ in range(rows * cols // (room * room)):
         r, c = int(rng.integers(2, rows - 8)), int(rng.integers(2, cols - 8))
         occ[r : r + 6, c : c + 6] = True
+    return occ
+
+
+def pillar_field(size: int, radius: int) -> np.ndarray:
+    """The sweeps' worst case: an outer wall and single obstacle pixels every
+    s = max(4, round(sqrt(a))) px. A viewer then sees about a pillars, and each casts a thin
+    shadow O(a) lines long that no other merges with: O(a^2) interval work per swept pixel."""
+    spacing = max(4, round(math.sqrt(radius)))
+    occ = np.zeros((size, size), dtype=bool)
+    occ[:2, :] = occ[-2:, :] = True
+    occ[:, :2] = occ[:, -2:] = True
+    occ[2 + spacing // 2:-2:spacing, 2 + spacing // 2:-2:spacing] = True
     return occ
 
 
@@ -159,12 +175,14 @@ def timed_pair(fn_a, fn_b, repeat: int) -> tuple[float, object, float, object]:
     return min(times_a), out_a, min(times_b), out_b
 
 
-def measure_line_of_sight(size: int, body: int, radius: int, repeat: int) -> dict:
-    """A robot of body radius ``body`` reaching ``radius``: disk and line of sight, same run.
-    Line of sight must keep free, navigable, distance and only ever remove actuated pixels."""
+def measure_line_of_sight(size: int, body: int, radius: int, repeat: int,
+                          pillars: bool = False) -> dict:
+    """A robot of body radius ``body`` reaching ``radius``: disk and line of sight, same run,
+    on the building map (or the pillar field). Line of sight must keep free, navigable,
+    distance and only ever remove actuated pixels."""
     import actmap
 
-    occ = building(size, size)
+    occ = pillar_field(size, radius) if pillars else building(size, size)
     start = start_pixel(occ, body)
     disk_s, disk, los_s, los = timed_pair(
         lambda: actmap.actuation_map(occ, body, start, actuation_radius=radius),
@@ -221,8 +239,16 @@ def measure(size: int, radius: int, repeat: int, compare: bool) -> dict:
     return row
 
 
+def _growth_row(r: dict, extra: list[str]) -> str:
+    """A row of a growth table: reach, ``extra`` cells, both times, ratio, time per px x a."""
+    per = r["los_s"] / (r["size"] * r["size"] * r["radius"]) * 1e9
+    cells = [str(r["radius"]), *extra, f"{r['disk_s'] * 1e3:.1f} ms", f"{r['los_s'] * 1e3:.1f} ms",
+             f"{r['los_s'] / r['disk_s']:.1f}x", f"{per:.2f} ns"]
+    return "| " + " | ".join(cells) + " |"
+
+
 def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
-              load: tuple[float, float]) -> str:
+              worst: list[dict], load: tuple[float, float]) -> str:
     lines = [
         "",
         "### Line of sight (issue 10)",
@@ -288,11 +314,21 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
             "| reach (px) | disk | line of sight | ratio | line of sight per px x reach |",
             "|---|---|---|---|---|",
         ]
-        for r in growth:
-            per = r["los_s"] / (r["size"] * r["size"] * r["radius"]) * 1e9
-            lines.append(
-                f"| {r['radius']} | {r['disk_s'] * 1e3:.1f} ms | {r['los_s'] * 1e3:.1f} ms | "
-                f"{r['los_s'] / r['disk_s']:.1f}x | {per:.2f} ns |")
+        lines += [_growth_row(r, []) for r in growth]
+    if worst:
+        lines += [
+            "",
+            f"The worst case: a pillar field on {worst[0]['size']} x {worst[0]['size']} px "
+            f"(body {worst[0]['body']} px), single obstacle pixels every",
+            "max(4, round(sqrt(a))) px (`pillar_field`), so that a viewer sees about a thin",
+            "shadows, each O(a) lines long; least of 3 calls each. The time per px x reach",
+            "grows about like a: O(px x a^2).",
+            "",
+            "| reach (px) | pillar spacing (px) | disk | line of sight | ratio "
+            "| line of sight per px x reach |",
+            "|---|---|---|---|---|---|",
+        ]
+        lines += [_growth_row(r, [str(max(4, round(math.sqrt(r["radius"]))))]) for r in worst]
     lines += [
         "",
         "Why the time is not linear in px x a, and what was tried. Every pixel costs O(a)",
@@ -308,7 +344,16 @@ def los_table(rows: list[dict], long_rows: list[dict], scaling: list[dict],
         "only a sweep shows it, and a sweep is not shared by neighbours: a shadow's edge on",
         "line u moves by about u / ou pixels (an obstacle on line ou) when the viewer moves by",
         "one. With many thin shadows (single pixels spaced about sqrt(a) apart) a line holds",
-        "O(a) intervals, so the worst case is O(px x a^2). Tried, measured by instruction",
+        "O(a) intervals, so the worst case is O(px x a^2) (the pillar-field table above).",
+        "No exact method linear at worst is known to us. The disk filter is O(px x a)",
+        "because a disk is a union of row windows whose minima are shared along rows;",
+        "visibility breaks that. Per viewer, an exact method has to account for every pixel",
+        "below the answer in the disk, and on the pillar field the visible set's boundary",
+        "alone (about a pillars in view, each casting a shadow O(a) long) has O(a^2) pixels.",
+        "Per direction (a sliding-window minimum along each lattice line, O(px) per",
+        "direction, exact since all segments of a line lie on it), each of a disk's ~1.9 a^2",
+        "offsets is its own primitive direction: O(px x a^2) again (about 19,000 passes over",
+        "the image at reach 100). Tried, measured by instruction",
         "counts (callgrind, deterministic on a shared machine) and CPU time of interleaved",
         "runs of the old and new builds: in this round, kept, each visible stretch handed",
         "over whole to an 8-lane minimum instead of only the rim of the visible set (the",
@@ -373,9 +418,12 @@ def main() -> None:
     parser.add_argument("--compare-up-to", type=int, default=2000)
     parser.add_argument("--los-body", type=int, default=5)
     parser.add_argument("--los-radii", type=int, nargs="*", default=[12, 50, 100])
+    parser.add_argument("--worst-radii", type=int, nargs="*", default=[12, 25, 50, 100],
+                        help="reaches of the pillar-field series (the sweeps' worst case)")
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument("--child", type=int, help=argparse.SUPPRESS)
     parser.add_argument("--child-los", type=int, help=argparse.SUPPRESS)
+    parser.add_argument("--child-pillars", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         row = measure(args.child, args.radius, args.repeat, args.child <= args.compare_up_to)
@@ -384,6 +432,10 @@ def main() -> None:
     if args.child_los:
         print(json.dumps(measure_line_of_sight(args.child_los, args.los_body, args.radius,
                                                args.repeat)))
+        return
+    if args.child_pillars:
+        print(json.dumps(measure_line_of_sight(args.child_pillars, PILLAR_BODY, args.radius,
+                                               args.repeat, pillars=True)))
         return
 
     def child(flag: str, size: int, radius: int, repeat: int) -> dict:
@@ -412,9 +464,15 @@ def main() -> None:
         )
     for radius in args.los_radii:
         scaling.append(child("--child-los", args.sizes[0], radius, args.repeat))
+    worst = []
+    for radius in args.worst_radii:
+        worst.append(child("--child-pillars", args.sizes[0], radius, 3))
+        print(f"pillar field, reach {radius}: line of sight {worst[-1]['los_s'] * 1e3:.0f} ms",
+              flush=True)
     command = "python benchmarks/actuation/bench_actuation.py " + " ".join(sys.argv[1:])
     load = (load_start, os.getloadavg()[0])
-    section = table(rows, command.strip()) + "\n" + los_table(rows, long_rows, scaling, load)
+    section = table(rows, command.strip()) + "\n" + los_table(rows, long_rows, scaling, worst,
+                                                               load)
     print(section)
     if not args.no_write:
         write_section(README, "actuation", section)

@@ -281,7 +281,13 @@ def table(rows: list[str], command: str, total: float, verdicts: list[str],
         "each array above glibc's 32 MB mmap threshold cost a page fault per page, which made "
         "the time per pixel jump once a map passed 8 Mpx (32 MB int32 arrays). What remains is "
         "noise (a shared 2-core machine) and the caches: time per robot x cell moves by up to "
-        "about 1.3x between runs of a series without a trend, and a sort or heap's log factor.",
+        "about 1.3x between runs of a series without a trend (assignment, a few tenths of a "
+        "second, up to 2x), and a sort or heap's log factor. Memory: each thread folds one "
+        "robot's actuation map into its waypoint cells and keeps only its navigable set and "
+        "actuation space (`actmap.waypoint_grid_of_robots`, 2 of a map's 11 bytes per pixel), "
+        "and the lower bounds price each robot's reach pairs in one native pass "
+        "(`cover_prices`) instead of numpy arrays over all pairs; before, building-20 peaked at "
+        "3,121 MiB and warehouse-40 at 1,092 MiB.",
         "",
         f"Whole benchmark: {total:.1f} s wall.",
     ])
