@@ -410,9 +410,6 @@ class _Budget:
         return {"robot": robot, "status": "limit_reached", "limit": "time", "stage": stage,
                 "time_limit": self.seconds}
 
-    def stopping_on_interrupt(self) -> contextlib.AbstractContextManager[None]:
-        return _stopping_on_error(self.stop)
-
 
 @contextlib.contextmanager
 def _stopping_on_error(stop: planning.StopToken) -> Iterator[None]:
@@ -472,7 +469,7 @@ def _cost_table(config: MapmConfig, grid: Any, domain: str, goal_names: list[str
         return row
 
     with ThreadPoolExecutor(max_workers=max(1, len(grid.robots))) as pool, \
-            budget.stopping_on_interrupt():
+            _stopping_on_error(budget.stop):
         return np.stack(list(pool.map(one, range(len(grid.robots)))))
 
 
@@ -688,7 +685,7 @@ def plan_assigned(
     # Search and the improvement release the GIL: a thread per robot. All of it runs against
     # one deadline (the budget), checked before and inside each call.
     with ThreadPoolExecutor(max_workers=max(1, len(names))) as pool, \
-            budget.stopping_on_interrupt():
+            _stopping_on_error(budget.stop):
         # Robots whose search never began (the time was spent): failures, with no search.
         results: dict[str, planning.SearchResult | AgendaResult | None] = {}
         plain = [name for name in names if not isinstance(tasks[name], GoalAgenda)]

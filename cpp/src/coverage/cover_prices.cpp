@@ -10,9 +10,9 @@ namespace actmap::coverage {
 namespace {
 
 [[noreturn]] void outside(std::size_t robot, std::int32_t cell, int num_cells) {
-    throw std::invalid_argument("bounds: robot " + std::to_string(robot) +
-                                "'s reach names cell " + std::to_string(cell) +
-                                " outside 0.." + std::to_string(num_cells - 1));
+    throw std::invalid_argument("bounds: robot " + std::to_string(robot) + "'s reach names cell " +
+                                std::to_string(cell) + " outside 0.." +
+                                std::to_string(num_cells - 1));
 }
 
 } // namespace
@@ -49,8 +49,8 @@ CoverPrices cover_prices(int num_cells, const std::vector<std::int32_t>& goals,
     // distinct goals counted with a stamp per goal, then priced. `order` lists the kept pairs
     // cell by cell: built (a counting sort) only when the robot's pairs are not already in runs
     // of one cell each, as the waypoint grid makes them.
-    std::vector<std::int32_t> stamp(n_goals, -1);  // the last cell that counted goal i
-    std::vector<std::int32_t> cell_of_run(n, -1);  // run-detection: the robot's last run per cell
+    std::vector<std::int32_t> stamp(n_goals, -1); // the last cell that counted goal i
+    std::vector<std::int32_t> cell_of_run(n, -1); // run-detection: the robot's last run per cell
     std::vector<std::size_t> first, order;
     for (std::size_t r = 0; r < robots.size(); ++r) {
         const ReachView& robot = robots[r];

@@ -107,7 +107,7 @@ TEST(CoverPrices, OneCellInTwoRunsCountsItsGoalsOnce) {
     const std::vector<Robot> robots{{{0, 1, 1, 1, 0, 2, 0, 1}, 0}};
     const std::vector<std::int32_t> dist{0, 1, 2};
     const CoverPrices got = cover_prices(3, {1, 2}, views(robots), dist);
-    EXPECT_EQ(got.pairs, 3); // (0, 1), (0, 2), (1, 1)
+    EXPECT_EQ(got.pairs, 3);                                       // (0, 1), (0, 2), (1, 1)
     EXPECT_EQ(got.price, (std::vector<double>{1.0 / 2, 1.0 / 2})); // the start, 2 goals
     EXPECT_EQ(got.nav_price, (std::vector<double>{0.0, 0.0}));
     EXPECT_EQ(got.farthest, (std::vector<std::int32_t>{1, 1}));

@@ -24,11 +24,11 @@ struct ReachView {
 /// on a cell c connected to its start (distance d_r(c) >= 0) with (c, goals[i]) in its reach.
 /// n_r(c) is the number of distinct goals of `goals` that c reaches for r.
 struct CoverPrices {
-    std::vector<std::int32_t> farthest;  ///< min of d_r(c) + 1; -1 when no stop covers goal i
-    std::vector<double> price;           ///< p(g): min of (1 + [c != start_r]) / n_r(c); +inf
-    std::vector<double> nav_price;       ///< q(g): min of [c != start_r] / n_r(c); +inf
+    std::vector<std::int32_t> farthest;   ///< min of d_r(c) + 1; -1 when no stop covers goal i
+    std::vector<double> price;            ///< p(g): min of (1 + [c != start_r]) / n_r(c); +inf
+    std::vector<double> nav_price;        ///< q(g): min of [c != start_r] / n_r(c); +inf
     std::vector<std::uint8_t> reached_by; ///< robots x goals, row-major: 1 when r has a stop
-    std::int64_t pairs = 0;              ///< the distinct stops (r, c, g) counted
+    std::int64_t pairs = 0;               ///< the distinct stops (r, c, g) counted
 };
 
 /// `distances` holds robots.size() rows of `num_cells` (start_distances' layout). Throws
