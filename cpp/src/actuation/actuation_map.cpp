@@ -175,6 +175,16 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 
 namespace detail {
 
+std::vector<std::string> checked_team_names(const std::vector<RobotModel>& robots) {
+    std::vector<std::string> names;
+    names.reserve(robots.size());
+    for (const auto& robot : robots) {
+        names.push_back(robot.name);
+    }
+    check_robot_names(names);
+    return names;
+}
+
 std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
                                                   std::size_t robots) {
     // The squared EDT is the same for every robot: computed once (a quarter of a robot's time
@@ -197,12 +207,7 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity) {
-    std::vector<std::string> names;
-    names.reserve(robots.size());
-    for (const auto& robot : robots) {
-        names.push_back(robot.name);
-    }
-    check_robot_names(names); // the rule and unique PDDL names, before any thread starts
+    detail::checked_team_names(robots);
     const std::size_t n = robots.size();
     const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
     std::vector<std::unique_ptr<ActuationMap>> results(n);

@@ -6,9 +6,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace actmap::actuation::detail {
+
+/// The robots' names, checked against the rule and for unique PDDL names (RobotError): what
+/// every batch checks before any of its threads starts.
+std::vector<std::string> checked_team_names(const std::vector<RobotModel>& robots);
 
 /// The squared distance transform that every robot's map on `map` reads, computed once for
 /// `robots` robots; empty when there is one robot or the map is one the per-robot checks

@@ -435,11 +435,7 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            WaypointGridTimes* times,
                                            const std::atomic<bool>* stop) {
     Layout g = make_layout(map, spacing);
-    std::vector<std::string> names;
-    for (const auto& robot : robots) {
-        names.push_back(robot.name);
-    }
-    check_robot_names(names); // as compute_actuation_maps, before any thread starts
+    const std::vector<std::string> names = detail::checked_team_names(robots);
     const std::size_t n = robots.size();
     const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
     std::vector<RobotCells> cells(n);
