@@ -80,7 +80,8 @@ void bind_execution(py::module_& m) {
     m.def(
         "plan_schedule",
         [](const std::vector<py::dict>& robots, double time_limit, int max_orders,
-           const StopTokenPtr& token, int connectivity) {
+           const StopTokenPtr& token, int connectivity, int polish_orders,
+           const std::vector<int>& first_order) {
             std::vector<execution::ExecutionRobot> input;
             std::vector<BoolGrid> masks; // keep the numpy buffers alive during the search
             int rows = 0, cols = 0;
@@ -124,6 +125,8 @@ void bind_execution(py::module_& m) {
             options.max_orders = max_orders;
             options.stop = token ? &token->stopped : nullptr; // `token` outlives the call
             options.connectivity = connectivity;
+            options.polish_orders = polish_orders;
+            options.first_order = first_order;
             execution::ScheduleResult result;
             if (!input.empty()) {
                 py::gil_scoped_release release;
@@ -156,12 +159,16 @@ void bind_execution(py::module_& m) {
             return out;
         },
         py::arg("robots"), py::arg("time_limit") = 60.0, py::arg("max_orders") = 8,
-        py::arg("stop") = nullptr, py::arg("connectivity") = 8,
+        py::arg("stop") = nullptr, py::arg("connectivity") = 8, py::arg("polish_orders") = 4,
+        py::arg("first_order") = std::vector<int>{},
         "Times a team collision-free (prioritised SIPP, see schedule_planner.hpp); a StopToken "
         "`stop` ends it from another thread (ok False, reason 'stopped on request'). Each robot "
         "is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands "
         "(int32 pixel ids), dwell (seconds per stand, >= 0), radius (px), speed (px/s), optionally "
-        "finish (pixel id where it must end, or None); connectivity 8 or 4 (its motion). Returns a "
+        "finish (pixel id where it must end, or None); connectivity 8 or 4 (its motion); "
+        "polish_orders: how many more priority orders to try after the first schedule found "
+        "(the earliest-ending is kept); first_order: a priority order (robot indices) tried "
+        "before the planner's own. Returns a "
         "dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, "
         "orders_tried, expansions, seconds.");
 }

@@ -205,11 +205,12 @@ def measure_seconds(names: list[str]) -> list[dict[str, Any]]:
 def dwell_bound(scenario: Path) -> float:
     """The dwell LP alone (actmap.bounds), in this process: the target's yardstick."""
     from actmap.bounds import lower_bounds
+    from actmap.geometry import build_geometry
     from actmap.makespan import routing_timing
-    from actmap.mapm import _geometry, _silent
+    from actmap.run_config import silent
     from actmap.scenario import load_scenario
 
-    geo = _geometry(load_scenario(scenario), _silent)
+    geo = build_geometry(load_scenario(scenario), silent)
     timing = routing_timing(geo.robots, geo.occupancy.resolution, grid=geo.grid)
     dwell = lower_bounds(geo.grid, time_limit=0.0, timing=timing).dwell_s
     assert dwell is not None
@@ -293,7 +294,13 @@ waits). Target (issue 20): makespan_s <= 0.6 x the better of LB-EC and BC-EC, or
 dwell bound, with wall time <= 3 x LB-EC's. The schedule drives farther than the routing's model
 (a robot's stands, within its reach of the goals, zigzag around the cells' centres, most for the
 large robots), so robots that the routing balances end at different times in the schedule
-("robots finish"); the model does not know the stands the schedule will choose.
+("robots finish"); the model does not know the stands the schedule will choose. The schedule
+keeps the earliest-ending of up to five priority orders (the slowest robot in seconds first).
+TurtleBot3 World misses the target by 1-2 %: no priority order removes a wait of about 115 s
+there (the scrubber's stops beside the UV's first stand, where the UV doses 46 goals for 230
+s from t = 0: whichever of the two is planned second waits for the other). The routing does
+not see when robots are where; a repair that re-orders a waiting robot's stops after the
+schedule is the open step.
 """
 
 

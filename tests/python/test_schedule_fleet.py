@@ -189,3 +189,19 @@ def test_a_stop_token_ends_the_schedule(nav: np.ndarray) -> None:
     result = _core.plan_schedule(robots, 30.0, 4, stop)
     assert not result["ok"] and result["reason"] == "stopped on request"
     assert result["timelines"] == []
+
+
+def test_polishing_keeps_the_schedule_that_ends_first(nav: np.ndarray) -> None:
+    """After the first order that works the planner tries more (polish_orders) and keeps the
+    earliest-ending schedule: never later than the first one found, and still legal."""
+
+    def end(result: dict) -> float:
+        return max(float(times[-1]) for _, times, _ in result["timelines"])
+
+    robots = _team(nav)
+    first = _core.plan_schedule(robots, 30.0, 8, polish_orders=0)
+    polished = _core.plan_schedule(robots, 30.0, 8, polish_orders=4)
+    assert first["ok"] and polished["ok"], (first["reason"], polished["reason"])
+    assert polished["orders_tried"] > first["orders_tried"]
+    assert end(polished) <= end(first) + 1e-9
+    _check(robots, polished["timelines"], nav)

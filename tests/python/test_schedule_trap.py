@@ -89,7 +89,8 @@ def _check(robots: list[dict], timelines: list, nav: np.ndarray) -> None:
 
 def test_a_stop_that_ends_in_a_trap_is_timed_later_in_the_same_order() -> None:
     robots, nav = _team()
-    result = _core.plan_schedule(robots, 30.0, 8)
+    # No polishing: the check is that the first order works, not which order ends first.
+    result = _core.plan_schedule(robots, 30.0, 8, polish_orders=0)
     assert result["ok"], result["reason"]
     # Before the fix the first order (A first) failed: "robot 'B': no collision-free way to
     # stand 1"; the schedule then came from B first, a second order.

@@ -1035,14 +1035,36 @@ std::vector<int> parking_order(const std::vector<std::vector<char>>& blocks,
     return out;
 }
 
-double route_length(const ExecutionRobot& robot, int cols) {
-    double total = 0.0;
+// A robot's time alone: straight-line drive through its stands (and to its finish) at its
+// speed, plus its dwell. The robot that takes longest is the one no one should make wait.
+double route_seconds(const ExecutionRobot& robot, int cols) {
+    double length = 0.0;
     std::int32_t at = robot.start;
+    auto drive_to = [&](std::int32_t p) {
+        length += std::hypot(p / cols - at / cols, p % cols - at % cols);
+        at = p;
+    };
     for (const auto s : robot.stands) {
-        total += std::hypot(s / cols - at / cols, s % cols - at % cols);
-        at = s;
+        drive_to(s);
     }
-    return total;
+    if (robot.finish >= 0) {
+        drive_to(robot.finish);
+    }
+    double dwell = 0.0;
+    for (const double d : robot.dwell) {
+        dwell += d;
+    }
+    return length / robot.speed + dwell;
+}
+
+double schedule_end(const std::vector<Timeline>& timelines) {
+    double end = 0.0;
+    for (const auto& t : timelines) {
+        if (!t.knots.empty()) {
+            end = std::max(end, t.knots.back().time);
+        }
+    }
+    return end;
 }
 
 } // namespace
@@ -1097,8 +1119,10 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
         options.max_expansions ? options.max_expansions : static_cast<std::size_t>(4 * pixels);
 
     // Priority orders: first the one that parks fewest robots on later robots' stands (among
-    // equals the closest to longest route first), then as given, the longest route first, the
-    // reverse of both, then shuffles (fixed seed: the same input gives the same schedule).
+    // equals the closest to longest first), then as given, the longest first, the reverse of
+    // both, then shuffles (fixed seed: the same input gives the same schedule). "Longest" is in
+    // seconds alone (drive at the robot's speed plus dwell): on a mixed fleet a slow robot with
+    // few stands is the one that ends last, and the one that must not wait for others.
     const int n = static_cast<int>(robots.size());
     const auto blocks = parking_blocks(robots, cols);
     std::vector<std::vector<int>> orders;
@@ -1111,8 +1135,8 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     std::iota(given.begin(), given.end(), 0);
     std::vector<int> longest = given;
     std::stable_sort(longest.begin(), longest.end(), [&](int a, int b) {
-        return route_length(robots[static_cast<std::size_t>(a)], cols) >
-               route_length(robots[static_cast<std::size_t>(b)], cols);
+        return route_seconds(robots[static_cast<std::size_t>(a)], cols) >
+               route_seconds(robots[static_cast<std::size_t>(b)], cols);
     });
     // Robots without stops come last in every order: planned after everyone who works, such a
     // robot gets out of their way (plan_in_order), and no one planned after it needs where it
@@ -1124,6 +1148,15 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
         });
         return o;
     };
+    if (!options.first_order.empty()) {
+        std::vector<int> sorted = options.first_order;
+        std::sort(sorted.begin(), sorted.end());
+        if (sorted != given) {
+            throw InputError("plan_schedule: first_order must be a permutation of the " +
+                             std::to_string(n) + " robots");
+        }
+        add_order(idle_last(options.first_order));
+    }
     add_order(idle_last(parking_order(blocks, longest)));
     add_order(idle_last(given));
     add_order(idle_last(longest));
@@ -1159,7 +1192,12 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     // repaired order keeps the prefix above the raised robot, so the memo re-plans only from
     // there. Orders are never tried twice, and repairs are bounded (3 per robot and variant).
     const int max_repairs = 3 * n;
+    double best_end = 0.0;
+    int polished = 0;
     for (const Variant& variant : variants) {
+        if (result.ok) {
+            break;
+        }
         std::vector<std::vector<int>> work(orders.rbegin(), orders.rend()); // a stack
         std::vector<std::vector<int>> tried;
         int repairs = 0;
@@ -1174,11 +1212,27 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
             Attempt attempt = plan_in_order(rows, cols, robots, order, variant, blocks, memo,
                                             workspace, max_expansions, deadline, result.expansions);
             if (attempt.ok) {
+                const double end = schedule_end(attempt.timelines);
+                if (!result.ok || end < best_end) {
+                    best_end = end;
+                    result.timelines = std::move(attempt.timelines);
+                    result.priority = order;
+                }
                 result.ok = true;
-                result.timelines = std::move(attempt.timelines);
-                result.priority = order;
-                result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
-                return result;
+                // Polishing: more orders of this variant while the count and half the time
+                // limit allow (the deadline stays the guard of the whole search).
+                if (polished++ >= options.polish_orders || work.empty() ||
+                    Clock::now() - t_start > (deadline.at - t_start) / 2 || deadline.passed()) {
+                    break;
+                }
+                continue;
+            }
+            if (result.ok) {
+                // A polishing order that fails costs nothing: the schedule kept stands.
+                if (attempt.out_of_time || deadline.passed()) {
+                    break;
+                }
+                continue;
             }
             if (first_reason.empty()) {
                 first_reason = attempt.reason;
@@ -1209,8 +1263,10 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
             }
         }
     }
-    result.reason = "no collision-free schedule in " + std::to_string(result.orders_tried) +
-                    " priority orders; first failure: " + first_reason;
+    if (!result.ok) {
+        result.reason = "no collision-free schedule in " + std::to_string(result.orders_tried) +
+                        " priority orders; first failure: " + first_reason;
+    }
     result.seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
     return result;
 }

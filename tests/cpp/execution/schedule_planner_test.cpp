@@ -268,7 +268,9 @@ TEST(SchedulePlanner, RobotsParkingOnEachOthersStandsAreSeenBeforeAnySearch) {
         robot(g, "a", g.id(0, 0), {g.id(2, 10), g.id(2, 30)}),
         robot(g, "b", g.id(4, 39), {g.id(2, 29), g.id(2, 11)}),
     };
-    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    actmap::execution::ScheduleOptions options;
+    options.polish_orders = 0; // the first attempt is the one that must work
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots, options);
     expect_valid(g, robots, result);
     EXPECT_EQ(result.orders_tried, 1);
     const Timeline& first = result.timelines[static_cast<std::size_t>(result.priority.front())];
@@ -293,14 +295,19 @@ TEST(SchedulePlanner, ARobotCutOffByARestingRobotIsRaisedAboveIt) {
     auto b = robot(g, "b", g.id(8, 0), {g.id(0, 8), g.id(8, 8), g.id(4, 35)}, 1.0);
     b.dwell = {40.0, 40.0, 2.0};
     const std::vector<ExecutionRobot> robots = {a, b};
-    // One fixed order only: the second attempt can only be the repair (the fixed orders'
-    // fallbacks would be other variants, with a driving home).
+    // One fixed order only, a first (b takes longer in seconds, so the planner's own order
+    // would put b first and never meet the cut-off): the second attempt can only be the
+    // repair (the fixed orders' fallbacks would be other variants, with a driving home).
     actmap::execution::ScheduleOptions options;
     options.max_orders = 1;
+    options.first_order = {0, 1};
+    options.polish_orders = 0;
     const ScheduleResult result = plan_schedule(g.rows, g.cols, robots, options);
     expect_valid(g, robots, result);
     EXPECT_EQ(result.orders_tried, 2);
     EXPECT_EQ(result.priority, (std::vector<int>{1, 0}));
+    options.first_order = {0};
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, robots, options), actmap::InputError);
 }
 
 TEST(SchedulePlanner, ALongWaitOutgrowsTheFirstTimeWindow) {
@@ -339,7 +346,9 @@ TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsReachedByWaitingWhereTheRobotSta
     a.dwell = {2000.0, 1.0};
     const auto b = robot(g, "b", g.id(37, 37), {g.id(20, 20)}, 1.0);
     const std::vector<ExecutionRobot> robots = {a, b};
-    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    actmap::execution::ScheduleOptions options;
+    options.polish_orders = 0; // the expansions of the one search that works
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots, options);
     expect_valid(g, robots, result);
     EXPECT_EQ(result.priority, (std::vector<int>{0, 1}));
     const Timeline& tb = result.timelines[1];

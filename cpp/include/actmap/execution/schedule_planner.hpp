@@ -88,6 +88,14 @@ struct ExecutionRobot {
 struct ScheduleOptions {
     double time_limit = 60.0; ///< seconds for the whole schedule, all orders together
     int max_orders = 8; ///< fixed priority orders (each in four variants); repairs come on top
+    /// After the first order that works, up to this many more orders of the same variant are
+    /// planned and the schedule that ends first is kept (prioritised planning's result depends
+    /// on the order; the order that works first is the likeliest to work, not the fastest).
+    /// Stops early once half the time limit has passed. 0 = the first schedule found.
+    int polish_orders = 4;
+    /// A priority order to try before the planner's own (robot indices, first = highest; a
+    /// permutation of all robots, or empty): e.g. the order of an earlier schedule of the team.
+    std::vector<int> first_order;
     std::size_t max_expansions = 0; ///< per leg; 0 = 4 x the pixels of the map
     /// When set and raised (from another thread), the search ends within a few thousand
     /// expansions: ok = false, reason "stopped on request".
