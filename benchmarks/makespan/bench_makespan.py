@@ -295,12 +295,11 @@ dwell bound, with wall time <= 3 x LB-EC's. The schedule drives farther than the
 (a robot's stands, within its reach of the goals, zigzag around the cells' centres, most for the
 large robots), so robots that the routing balances end at different times in the schedule
 ("robots finish"); the model does not know the stands the schedule will choose. The schedule
-keeps the earliest-ending of up to five priority orders (the slowest robot in seconds first).
-TurtleBot3 World misses the target by 1-2 %: no priority order removes a wait of about 115 s
-there (the scrubber's stops beside the UV's first stand, where the UV doses 46 goals for 230
-s from t = 0: whichever of the two is planned second waits for the other). The routing does
-not see when robots are where; a repair that re-orders a waiting robot's stops after the
-schedule is the open step.
+keeps the earliest-ending of up to five priority orders (the slowest robot in seconds first),
+then the schedule repair (`actmap.wait_repair`, report.json `schedule_repairs`) moves later
+the stops of a robot that ended last after waiting for another: on TurtleBot3 World the
+scrubber waited 115 s beside the UV's first stand (46 goals dosed for 230 s from t = 0) and
+ended at 514 s; with its 4 stops there moved later it ends at 405 s and the team at 418 s.
 """
 
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from . import planning
 from .coverage_plan import CoveragePlan
@@ -19,12 +20,14 @@ __all__ = ["Execution", "plan_execution", "no_execution"]
 @dataclass(frozen=True)
 class Execution:
     """The routes (one per robot, grid order; empty without a plan to time), the schedule (its
-    ``ok`` and ``reason`` say whether a collision-free one was found) and the stage's own wall
-    time."""
+    ``ok`` and ``reason`` say whether a collision-free one was found), the stage's own wall
+    time and the moves of the schedule repair that made it (``actmap.wait_repair``)."""
 
     routes: list[Route]
     schedule: Schedule
     seconds: float = field(default=0.0, compare=False)
+    # The schedule repair's kept moves (actmap.wait_repair, report.json schedule_repairs).
+    repairs: tuple[dict[str, Any], ...] = ()
 
 
 def no_execution(reason: str) -> Execution:

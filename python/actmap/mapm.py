@@ -60,6 +60,7 @@ from .run_folder import write_run_folder
 from .run_report import build_report
 from .run_result import MapmResult
 from .scenario import Scenario, load_scenario
+from .wait_repair import repair_schedule, repairs_waits
 
 __all__ = [
     "COST_SOURCES",
@@ -184,9 +185,13 @@ def _run(
             if schedule is not None and verdict.valid
             else no_execution("no valid plan to time")
         )
+        timer.lap("waiting_for_schedule")
+        if verdict.valid and execution.schedule.ok and repairs_waits(config):
+            plans, verdict, execution = repair_schedule(
+                geo, plans, verdict, execution, domain, problem_model, background.stop, say, timer
+            )
         if verdict.valid and not execution.schedule.ok:
             say("schedule", f"no collision-free schedule: {execution.schedule.reason}")
-        timer.lap("waiting_for_schedule")
         pddl_seconds = sum(w.result() for w in writes)  # re-raises a failed write
         pddl.written_into = folder
         timer.lap("write")

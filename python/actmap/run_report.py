@@ -86,6 +86,7 @@ class RunReport:
     versions: dict[str, str]
     schedule: Schedule
     line_of_sight: LineOfSightReport | None
+    schedule_repairs: tuple[dict[str, Any], ...] = ()
 
     @property
     def gap(self) -> float | None:
@@ -132,6 +133,7 @@ class RunReport:
             "schedule_reason": self.schedule.reason,
             "makespan_s": self.makespan_s,
             "schedule_priority": self.schedule.priority,
+            "schedule_repairs": list(self.schedule_repairs),
             "gap_s": self.bounds.gap_s(self.makespan_s),
         }
         if self.line_of_sight is not None:
@@ -213,5 +215,6 @@ def build_report(
         routing=goals.routing,
         versions=versions(),
         schedule=execution.schedule,
+        schedule_repairs=execution.repairs,
         line_of_sight=line_of_sight,
     )
