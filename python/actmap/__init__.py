@@ -20,6 +20,7 @@ from ._errors import (
     PlanningError,
     RobotError,
     ScenarioWarning,
+    SweepError,
 )
 from .validation import ValidationResult, validate
 
@@ -31,7 +32,9 @@ if TYPE_CHECKING:
     from .coverage import coverage_problem, single_robot_problem
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
+    from .fleet_sweep import sweep
     from .scenario import Scenario, ScenarioError, load_scenario
+    from .sweep_spec import SweepSpec, load_sweep
     from .waypoints import (
         ActuationMasks,
         RobotCells,
@@ -65,6 +68,9 @@ _LAZY = {
     "MapmConfig": ".mapm",
     "MapmResult": ".mapm",
     "plan_scenario": ".mapm",
+    "sweep": ".fleet_sweep",
+    "SweepSpec": ".sweep_spec",
+    "load_sweep": ".sweep_spec",
 }
 
 
@@ -119,4 +125,8 @@ __all__ = [
     "MapmConfig",
     "MapmResult",
     "plan_scenario",
+    "SweepError",
+    "sweep",
+    "SweepSpec",
+    "load_sweep",
 ]

@@ -15,6 +15,7 @@ __all__ = [
     "GridError",
     "PddlError",
     "ScenarioError",
+    "SweepError",
     "OutputError",
     "OutputBusyError",
     "PlanningError",
@@ -45,6 +46,11 @@ class PddlError(InputError):
 
 class ScenarioError(InputError):
     """A scenario file that cannot be used; the message names the file and the key."""
+
+
+class SweepError(InputError):
+    """A sweep file (``actmap sweep``) that cannot be used; the message names the file and the
+    key."""
 
 
 class OutputError(InputError):
