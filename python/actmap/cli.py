@@ -1,4 +1,5 @@
-"""The ``actmap`` command line: ``actmap run``, ``actmap bench``, ``actmap actuation``.
+"""The ``actmap`` command line: ``actmap run``, ``actmap bench``, ``actmap actuation``,
+``actmap sweep``.
 
 Progress goes to stderr; results go to the output folder (and a one-line summary to stdout).
 Bad input exits with status 2 and a one-line message naming the file or key. ``actmap run``
@@ -162,6 +163,42 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .fleet_sweep import run_sweep
+    from .sweep_engine import LOCAL_RAY
+    from .sweep_spec import load_sweep
+
+    spec = load_sweep(args.sweep)
+    out = Path(args.out) if args.out else _default_out(f"{spec.name}-sweep")
+    outcome = run_sweep(
+        spec,
+        out,
+        max_runs=args.max_runs,
+        sample=args.sample,
+        workers=args.workers,
+        ray=None if args.ray is None else (args.ray or LOCAL_RAY),
+        progress=not args.quiet,
+    )
+    frame = outcome.frame
+    failed = int(frame["error"].notna().sum())
+    summary = {
+        "runs": len(frame),
+        "planned_now": outcome.planned,
+        "already_done": outcome.skipped,
+        "failed": failed,
+        "valid": int(frame["valid"].sum()),
+        "within_shift": int(frame["within_shift"].sum()),
+        "out": str(out),
+    }
+    if outcome.not_drawn:
+        print(f"actmap sweep: pareto.png was not drawn: {outcome.not_drawn}", file=sys.stderr)
+        summary["not_drawn"] = ["pareto.png"]
+    print(json.dumps(summary))
+    if failed:
+        return 1
+    return EXIT_NOT_DRAWN if outcome.not_drawn else 0
+
+
 _FORCE_HELP = (
     "write into a non-empty folder that is not an earlier actmap output: actmap's "
     "files replace same-named ones, everything else in it stays"
@@ -283,6 +320,43 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--out", default="out/bench", metavar="DIR", help="output folder")
     bench.add_argument("--quiet", action="store_true", help="no progress on stderr")
     bench.set_defaults(func=_cmd_bench)
+
+    sweep = sub.add_parser(
+        "sweep",
+        help="fleet design: plan every site x team x strategy x objective x seed of a sweep "
+        "file and write results.parquet, results.csv and pareto.png",
+        description="Runs a sweep file (see data/sweeps/example.yaml) on a local process pool, "
+        "or on Ray with --ray. Resumable: rerunning into the same folder skips the runs "
+        "already in its results.parquet.",
+        epilog="exit status: 0 every run has a row without error; 1 some runs failed (their "
+        "rows say why; every other row is written); 2 bad input; 3 pareto.png could not be "
+        "drawn; 130 interrupted (the finished runs are kept: rerun to resume)",
+    )
+    sweep.add_argument("sweep", help="sweep YAML file")
+    sweep.add_argument(
+        "--out", metavar="DIR", help="results folder (default: out/<sweep name>-sweep)"
+    )
+    sweep.add_argument(
+        "--max-runs", type=int, metavar="N", help="a budget: at most N runs of the combinations"
+    )
+    sweep.add_argument(
+        "--sample",
+        choices=["random", "lhs"],
+        help="how a budget draws its runs (default: the file's sample.method, else random)",
+    )
+    sweep.add_argument(
+        "--workers", type=int, metavar="N", help="processes (or local Ray CPUs); default all cores"
+    )
+    sweep.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        metavar="ADDRESS",
+        help="run on Ray: one task per run, ray.init(address=ADDRESS); without ADDRESS a local "
+        "Ray instance",
+    )
+    sweep.add_argument("--quiet", action="store_true", help="no progress line on stderr")
+    sweep.set_defaults(func=_cmd_sweep)
     return parser
 
 
