@@ -30,9 +30,9 @@ if TYPE_CHECKING:
     from .actuation import ActuationMap, RobotModel, actuation_map, actuation_maps
     from .assignment import Assignment, assign_goals
     from .coverage import coverage_problem, single_robot_problem
+    from .fleet_sweep import sweep
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
-    from .fleet_sweep import sweep
     from .scenario import Scenario, ScenarioError, load_scenario
     from .sweep_spec import SweepSpec, load_sweep
     from .waypoints import (

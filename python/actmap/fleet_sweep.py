@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ._errors import InputError
-from .sweep_engine import LOCAL_RAY, Row, SweepProgress, run_pool, run_ray
+from .sweep_engine import Row, SweepProgress, run_pool, run_ray
 from .sweep_pareto import draw_pareto, pareto_column
 from .sweep_results import PARETO, ResultStore, to_frame
 from .sweep_runs import Run, fleet_cost, plan_runs

@@ -74,7 +74,9 @@ def _clock(seconds: float) -> str:
     return f"{hours}:{minutes:02d}:{secs:02d}" if hours else f"{minutes}:{secs:02d}"
 
 
-def run_pool(runs: Sequence[Run], on_row: Callable[[Row], None], workers: int | None = None) -> None:
+def run_pool(
+    runs: Sequence[Run], on_row: Callable[[Row], None], workers: int | None = None
+) -> None:
     """Runs ``runs`` on a local pool of ``workers`` processes (default: all cores)."""
     if not runs:
         return
@@ -116,9 +118,7 @@ def run_ray(
     try:
         import ray
     except ImportError as err:
-        raise InputError(
-            f"--ray needs Ray: pip install 'actmap[sweep]' ({err})"
-        ) from None
+        raise InputError(f"--ray needs Ray: pip install 'actmap[sweep]' ({err})") from None
     started = False
     if not ray.is_initialized():
         if address in (None, LOCAL_RAY):

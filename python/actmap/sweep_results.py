@@ -61,7 +61,9 @@ def to_frame(rows: Iterable[dict[str, Any]], type_names: Sequence[str] = ()) -> 
     for name in _FLOATS:
         frame[name] = pd.to_numeric(frame[name], errors="coerce").astype("float64")
     for name in _BOOLEANS:
-        frame[name] = frame[name].map(lambda v: bool(v) if isinstance(v, (bool, int, np.bool_, np.integer)) else False)
+        frame[name] = frame[name].map(
+            lambda v: bool(v) if isinstance(v, (bool, int, np.bool_, np.integer)) else False
+        )
         frame[name] = frame[name].astype(bool)
     for name in (*_TEXTS, "run_id", "site", "strategy", "objective"):
         frame[name] = frame[name].map(lambda v: v if isinstance(v, str) else None).astype(object)

@@ -105,7 +105,9 @@ def execute_run(run: Run) -> dict[str, Any]:
     row["valid"] = row["schedule_ok"] = False
     try:
         scenario = build_scenario(run)
-        row["starts"] = json.dumps({r.name: [round(v, 4) for v in r.start] for r in scenario.robots})
+        row["starts"] = json.dumps(
+            {r.name: [round(v, 4) for v in r.start] for r in scenario.robots}
+        )
         result = plan_scenario(
             scenario,
             strategy=run.strategy,

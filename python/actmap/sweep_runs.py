@@ -153,9 +153,7 @@ def _latin_hypercube(
         if team not in team_index:  # the empty team
             continue
         index = 0
-        for digit, size in zip(
-            [digits[0], team_index[team], *digits[1 + len(counts) :]], levels
-        ):
+        for digit, size in zip([digits[0], team_index[team], *digits[1 + len(counts) :]], levels):
             index = index * size + digit
         if index not in taken:
             taken.add(index)

@@ -273,7 +273,9 @@ def _number(where: str, key: str, value: Any, *, positive: bool) -> float:
         number = math.inf
     if not math.isfinite(number) or (number <= 0 if positive else number < 0):
         bound = "> 0" if positive else ">= 0"
-        raise SweepError(f"{where}: key '{key}' must be a finite number {bound}, got {_short(value)}")
+        raise SweepError(
+            f"{where}: key '{key}' must be a finite number {bound}, got {_short(value)}"
+        )
     return number
 
 
@@ -290,8 +292,7 @@ def _choices(where: str, key: str, value: Any, allowed: Sequence[str]) -> tuple[
     for i, item in enumerate(items):
         if not isinstance(item, str) or item not in allowed:
             raise SweepError(
-                f"{where}: key '{key}[{i}]' must be one of {', '.join(allowed)}, got "
-                f"{_short(item)}"
+                f"{where}: key '{key}[{i}]' must be one of {', '.join(allowed)}, got {_short(item)}"
             )
     if len(set(items)) != len(items):
         raise SweepError(f"{where}: key '{key}' lists a value twice")
@@ -330,7 +331,9 @@ def _counts(where: str, key: str, entry: Mapping[Any, Any]) -> tuple[int, ...]:
         raise SweepError(f"{where}: key '{key}' needs exactly one of 'count' and 'counts'")
     if "counts" in entry:
         values = _list(where, f"{key}.counts", entry["counts"])
-        counts = [_integer(where, f"{key}.counts[{i}]", v, 0, MAX_COUNT) for i, v in enumerate(values)]
+        counts = [
+            _integer(where, f"{key}.counts[{i}]", v, 0, MAX_COUNT) for i, v in enumerate(values)
+        ]
         if len(set(counts)) != len(counts):
             raise SweepError(f"{where}: key '{key}.counts' lists a number twice")
         return tuple(sorted(counts))
@@ -430,7 +433,9 @@ def _map_site(where: str, key: str, fields: Mapping[Any, Any], base: Path) -> Sc
         raise SweepError(f"{where}: key '{key}.waypoint_spacing' must be at most {_INT32_MAX} px")
     connectivity = fields.get("connectivity", 8)
     if isinstance(connectivity, bool) or connectivity not in (4, 8):
-        raise SweepError(f"{where}: key '{key}.connectivity' must be 8 or 4, got {_short(connectivity)}")
+        raise SweepError(
+            f"{where}: key '{key}.connectivity' must be 8 or 4, got {_short(connectivity)}"
+        )
     return Scenario(
         str(fields.get("name", "site")),
         map_path,
@@ -449,7 +454,8 @@ def _docks(
     out = []
     for name, xy in docks.items():
         if name not in type_names:
-            raise SweepError(f"{where}: key '{key}.docks.{_short(name, 40)}': no such robot type")
+            shown = name[:40] if isinstance(name, str) else _short(name, 40)
+            raise SweepError(f"{where}: key '{key}.docks.{shown}': no such robot type")
         if not isinstance(xy, list) or len(xy) != 2:
             raise SweepError(
                 f"{where}: key '{key}.docks.{name}' must be [x, y] in metres, got {_short(xy)}"
@@ -493,4 +499,6 @@ def _sampling(where: str, value: Any) -> Sampling:
             f"{where}: key 'sample.method' must be one of {', '.join(SAMPLE_METHODS)}, got "
             f"{_short(method)}"
         )
-    return Sampling(max_runs, method, _integer(where, "sample.seed", entry.get("seed", 0), 0, MAX_SEED))
+    return Sampling(
+        max_runs, method, _integer(where, "sample.seed", entry.get("seed", 0), 0, MAX_SEED)
+    )

@@ -84,7 +84,9 @@ def place_robots(
                 f"robot '{robot.name}': no pixel of the map holds its radius + clearance "
                 f"({radius} px)"
             )
-        need = np.array([r + robot.radius + robot.clearance for r in reach]) / res
+        # A hair more than the sum of radii: the metres that pixel centres become carry
+        # rounding, and the scenario's check of the starts is strict.
+        need = np.array([r + robot.radius + robot.clearance for r in reach]) / res + 1e-6
         gaps = (
             np.stack([np.hypot(*(candidates - p).T) for p in placed])
             if placed
