@@ -24,7 +24,14 @@ from .scenario import Scenario
 from .sweep_runs import Run
 from .sweep_starts import navigable_region, place_robots
 
-__all__ = ["execute_run", "OUTPUT_COLUMNS", "CachedMapScenario"]
+__all__ = [
+    "execute_run",
+    "build_scenario",
+    "OUTPUT_COLUMNS",
+    "CachedMapScenario",
+    "map_reads",
+    "clear_caches",
+]
 
 #: The result columns of a row, after the inputs (``Run.inputs``).
 OUTPUT_COLUMNS = (
@@ -54,6 +61,16 @@ def _occupancy(map_path: Path, resolution: float | None) -> Any:
 def _region(map_path: Path, resolution: float | None, radius: int, connectivity: int) -> Any:
     occupied = np.asarray(_occupancy(map_path, resolution).occupied, dtype=bool)
     return navigable_region(occupied, radius, connectivity)
+
+
+def map_reads() -> int:
+    """How many map files this process has read (the cache's misses)."""
+    return int(_occupancy.cache_info().misses)
+
+
+def clear_caches() -> None:
+    _occupancy.cache_clear()
+    _region.cache_clear()
 
 
 class CachedMapScenario(Scenario):

@@ -253,3 +253,15 @@ def test_non_dominated_matches_the_definition(points: list[tuple[int, int]]) -> 
 def test_the_example_file_is_valid_yaml_for_outside_tools() -> None:
     text = (DATA / "sweeps" / "example.yaml").read_text()
     assert yaml.safe_load(text)["name"] == "example"
+
+
+def test_a_worker_reads_each_map_once() -> None:
+    from actmap import sweep_run
+
+    data = copy.deepcopy(BASE)
+    data["sites"] = [data["sites"][1]]
+    runs = plan_runs(parse_sweep(data))[:3]
+    sweep_run.clear_caches()
+    for run in runs:
+        sweep_run.build_scenario(run).load_map()
+    assert sweep_run.map_reads() == 1
