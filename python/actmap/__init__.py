@@ -20,6 +20,7 @@ from ._errors import (
     PlanningError,
     RobotError,
     ScenarioWarning,
+    SweepError,
 )
 from .validation import ValidationResult, validate
 
@@ -29,9 +30,11 @@ if TYPE_CHECKING:
     from .actuation import ActuationMap, RobotModel, actuation_map, actuation_maps
     from .assignment import Assignment, assign_goals
     from .coverage import coverage_problem, single_robot_problem
+    from .fleet_sweep import sweep
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
     from .scenario import Scenario, ScenarioError, load_scenario
+    from .sweep_spec import SweepSpec, load_sweep
     from .waypoints import (
         ActuationMasks,
         RobotCells,
@@ -65,6 +68,9 @@ _LAZY = {
     "MapmConfig": ".mapm",
     "MapmResult": ".mapm",
     "plan_scenario": ".mapm",
+    "sweep": ".fleet_sweep",
+    "SweepSpec": ".sweep_spec",
+    "load_sweep": ".sweep_spec",
 }
 
 
@@ -119,4 +125,8 @@ __all__ = [
     "MapmConfig",
     "MapmResult",
     "plan_scenario",
+    "SweepError",
+    "sweep",
+    "SweepSpec",
+    "load_sweep",
 ]
