@@ -12,7 +12,9 @@ from typing import TYPE_CHECKING
 
 from .coverage_plan import NAVIGATE
 from .drawings import draw_run_pictures
+from .nav2_route_graph import write_route_graphs
 from .render import RobotLayer
+from .rmf_tasks import write_rmf_tasks
 from .routes import write_routes
 from .run_report import TIMES_INCLUDE
 
@@ -42,6 +44,10 @@ def write_run_folder(result: MapmResult, folder: Path, started: float) -> None:
     schedule = result.schedule.to_json(result.grid) if result.schedule.ok else None
     if schedule is not None:
         (folder / "schedule.json").write_text(json.dumps(schedule) + "\n")
+    # The exports for fleet managers, in every folder (empty without a schedule).
+    names = [robot.name for robot in result.robots]
+    write_route_graphs(folder / "routes", schedule, names)
+    write_rmf_tasks(folder / "rmf", schedule, names, result.scenario.name)
     report = result.report
     unfeasible = [tuple(report["waypoints"][name]) for name in report["unfeasible_goals"]]
     # Pictures never lose the run: what could not be drawn is said in report.json.
