@@ -18,6 +18,7 @@ from ._errors import (
     MapError,
     PddlError,
     PlanningError,
+    ReplanError,
     RobotError,
     ScenarioWarning,
 )
@@ -31,6 +32,7 @@ if TYPE_CHECKING:
     from .coverage import coverage_problem, single_robot_problem
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
+    from .replan import replan
     from .scenario import Scenario, ScenarioError, load_scenario
     from .waypoints import (
         ActuationMasks,
@@ -65,6 +67,7 @@ _LAZY = {
     "MapmConfig": ".mapm",
     "MapmResult": ".mapm",
     "plan_scenario": ".mapm",
+    "replan": ".replan",
 }
 
 
@@ -119,4 +122,6 @@ __all__ = [
     "MapmConfig",
     "MapmResult",
     "plan_scenario",
+    "ReplanError",
+    "replan",
 ]

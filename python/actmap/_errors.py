@@ -17,6 +17,7 @@ __all__ = [
     "ScenarioError",
     "OutputError",
     "OutputBusyError",
+    "ReplanError",
     "PlanningError",
     "BudgetSpent",
     "ScenarioWarning",
@@ -53,6 +54,12 @@ class OutputError(InputError):
 
 class OutputBusyError(OutputError):
     """Another process is writing the same output folder (its lock is held)."""
+
+
+class ReplanError(InputError):
+    """A run that cannot be continued as asked (``actmap replan`` / ``progress``): not a
+    finished output folder, an unknown goal or robot, a pose off the map or in a wall, a time
+    that is not a finite number of seconds >= 0, no robot left."""
 
 
 class PlanningError(RuntimeError):

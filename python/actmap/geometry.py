@@ -14,6 +14,7 @@ import numpy as np
 from ._errors import InputError, RobotError, ScenarioError
 from .actuation import RobotModel
 from .occupancy import OccupancyMap
+from .remaining_goals import grid_without_goals
 from .run_clock import StageTimer
 from .run_config import Progress
 from .scenario import Scenario, check_finishes
@@ -33,6 +34,9 @@ class Geometry:
     masks: list[ActuationMasks]
     grid: WaypointGrid
     connectivity: int = 8  # the scenario's: of the actuation maps, cell graph and schedule
+    # The occupancy image the goals were laid out on, when it is not the map's own (a resumed
+    # task without its done goals: actmap.remaining_goals); None otherwise.
+    layout: np.ndarray | None = None
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -67,19 +71,29 @@ def build_geometry(
     # robots' summed times of each step.
     t0 = time.perf_counter()
     with naming_errors(scenario, "key 'waypoint_spacing'", robots="key 'robots'"):
-        built = waypoint_grid_of_robots(
-            occupancy.occupied,
-            robots,
-            scenario.waypoint_spacing,
-            connectivity=scenario.connectivity,
-        )
+        layout = None
+        if scenario.done_goals:
+            built, layout = grid_without_goals(
+                occupancy.occupied,
+                robots,
+                scenario.waypoint_spacing,
+                scenario.done_goals,
+                connectivity=scenario.connectivity,
+            )
+        else:
+            built = waypoint_grid_of_robots(
+                occupancy.occupied,
+                robots,
+                scenario.waypoint_spacing,
+                connectivity=scenario.connectivity,
+            )
     check_finishes(scenario, robots, [m.navigable for m in built.masks])
     if timer:
         wall = time.perf_counter() - t0
         spent = built.map_seconds + built.cell_seconds
         maps_share = built.map_seconds / spent if spent > 0 else 1.0
         timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
-    return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity)
+    return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity, layout)
 
 
 @contextlib.contextmanager

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 from .geometry import Geometry
+from .remaining_goals import grid_on_layout
 from .waypoints import waypoint_grid_of_robots
 
 __all__ = ["LineOfSightReport", "line_of_sight_report"]
@@ -48,9 +49,15 @@ def line_of_sight_report(
         return None
     goal_names = geo.goal_names
     disk_models = [replace(geo.robots[i], line_of_sight=False) for i in seeing]
-    disk_grid = waypoint_grid_of_robots(
-        geo.occupancy.occupied, disk_models, waypoint_spacing, connectivity=geo.connectivity
-    ).grid
+    occupied = geo.occupancy.occupied
+    if geo.layout is None:
+        disk_grid = waypoint_grid_of_robots(
+            occupied, disk_models, waypoint_spacing, connectivity=geo.connectivity
+        ).grid
+    else:  # a resumed task: the same goals as the run's grid
+        disk_grid = grid_on_layout(
+            occupied, geo.layout, disk_models, waypoint_spacing, connectivity=geo.connectivity
+        ).grid
     disk_feasible = ~geo.unfeasible
     hidden: dict[str, list[str]] = {}
     for k, i in enumerate(seeing):

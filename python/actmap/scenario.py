@@ -140,6 +140,9 @@ class Scenario:
     robots: tuple[RobotSpec, ...]
     source: Path | None = None
     connectivity: int = 8  # 8 or 4: the robots' motion (actuation maps, cell graph, schedule)
+    # Goal waypoints already actuated (a resumed task, ``actmap replan``): not goals of this
+    # run (actmap.remaining_goals). Not a file key: a resumed scenario is made, not written.
+    done_goals: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         where = str(self.source) if self.source else "scenario"

@@ -1,0 +1,159 @@
+"""A finished run read back from its output folder, and where it stands at a time T.
+
+``read_plan_state(OUT_DIR)`` reads report.json (its ``config``: strategy, costs and the other
+keys of :class:`MapmConfig`, and the scenario file it ran), schedule.json and the scenario.
+:meth:`PlanState.done_at` and :meth:`PlanState.pose_at` answer what ``replan --at T`` and
+``progress --at T`` need: the goals of the actuate segments that ended at or before T (a stop
+under way at T is not done: its goals remain), and each robot's position at T on its
+schedule (linear along a navigate segment's polyline, still during a stop or wait, where its
+last segment ended after it).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any
+
+from ._errors import ReplanError, ScenarioError
+from .run_config import MapmConfig
+from .scenario import Scenario, load_scenario
+
+__all__ = ["PlanState", "read_plan_state", "position_on", "checked_time"]
+
+Segments = Sequence[Mapping[str, Any]]
+
+
+def _read_json(path: Path) -> Any:
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        raise ReplanError(f"{path}: missing (not a finished actmap output folder?)") from None
+    except (OSError, ValueError) as err:
+        raise ReplanError(f"{path}: not readable JSON: {err}") from None
+
+
+def checked_time(at: Any) -> float:
+    """``at`` as seconds: a finite number >= 0, ReplanError otherwise."""
+    if isinstance(at, bool) or not isinstance(at, (int, float)):
+        raise ReplanError(f"--at must be a number of seconds, got {at!r:.60}")
+    if not math.isfinite(at) or at < 0:
+        raise ReplanError(f"--at must be a finite number of seconds >= 0, got {at}")
+    return float(at)
+
+
+def position_on(segments: Segments, at: float) -> tuple[float, float] | None:
+    """Where a robot is at ``at`` on its segments (None without segments)."""
+    if not segments:
+        return None
+    for seg in segments:
+        t0, t1 = float(seg["t0"]), float(seg["t1"])
+        if at >= t1:
+            continue
+        path = [(float(x), float(y)) for x, y in seg["path"]]
+        if at <= t0 or seg["kind"] != "navigate" or len(path) < 2 or t1 <= t0:
+            return path[0]
+        lengths = [math.dist(a, b) for a, b in zip(path, path[1:])]
+        goal = (at - t0) / (t1 - t0) * sum(lengths)
+        for (a, b), length in zip(zip(path, path[1:]), lengths):
+            if goal <= length and length > 0:
+                f = goal / length
+                return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]))
+            goal -= length
+        return path[-1]
+    x, y = segments[-1]["path"][-1]
+    return (float(x), float(y))
+
+
+@dataclass(frozen=True)
+class PlanState:
+    """A finished run: its folder, configuration, scenario, report.json and schedule (the
+    segments of schedule.json by robot, as written)."""
+
+    folder: Path
+    config: MapmConfig
+    scenario: Scenario
+    report: Mapping[str, Any]
+    schedule: Mapping[str, Segments]
+    makespan_s: float
+
+    @property
+    def covered(self) -> set[str]:
+        """Every goal the schedule actuates."""
+        return {g for segs in self.schedule.values() for s in segs for g in s["goals"]}
+
+    def done_at(self, at: float) -> dict[str, list[str]]:
+        """Per robot, the goals of its actuate segments that ended at or before ``at``."""
+        return {
+            robot: [
+                g
+                for s in segs
+                if s["kind"] == "actuate" and float(s["t1"]) <= at
+                for g in s["goals"]
+            ]
+            for robot, segs in self.schedule.items()
+        }
+
+    def remaining_at(self, at: float) -> dict[str, list[str]]:
+        """Per robot, the goals of its actuate segments that end after ``at``."""
+        return {
+            robot: [
+                g
+                for s in segs
+                if s["kind"] == "actuate" and float(s["t1"]) > at
+                for g in s["goals"]
+            ]
+            for robot, segs in self.schedule.items()
+        }
+
+    def stops(self, robot: str) -> list[Mapping[str, Any]]:
+        """The robot's actuate segments in schedule order (its route's stops)."""
+        return [s for s in self.schedule.get(robot, []) if s["kind"] == "actuate"]
+
+    def pose_at(self, robot: str, at: float) -> tuple[float, float] | None:
+        return position_on(self.schedule.get(robot, []), at)
+
+
+def _config(where: Path, data: Any) -> MapmConfig:
+    if not isinstance(data, dict):
+        raise ReplanError(f"{where}: report.json has no 'config' mapping")
+    known = {f.name for f in fields(MapmConfig)}
+    try:
+        return MapmConfig(**{k: v for k, v in data.items() if k in known}).checked()
+    except (TypeError, ValueError) as err:
+        raise ReplanError(f"{where}: report.json's config is not a run's: {err}") from None
+
+
+def read_plan_state(folder: str | Path) -> PlanState:
+    """The finished run in ``folder`` (ReplanError: not an output folder with a valid plan and
+    a schedule, or its scenario file is gone)."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ReplanError(f"{folder}: not a folder")
+    report = _read_json(folder / "report.json")
+    if not isinstance(report, dict):
+        raise ReplanError(f"{folder / 'report.json'}: not a run's report")
+    if not report.get("valid") or not report.get("schedule_ok"):
+        raise ReplanError(
+            f"{folder}: the run has no valid plan with a schedule to continue "
+            f"({report.get('reason') or report.get('schedule_reason') or 'no reason given'})"
+        )
+    config = _config(folder, report.get("config"))
+    scenario_file = report["config"].get("scenario")
+    if not isinstance(scenario_file, str) or not Path(scenario_file).is_file():
+        raise ReplanError(
+            f"{folder}: the scenario the run planned ({scenario_file!r:.200}) is not a file here"
+        )
+    try:
+        scenario = load_scenario(scenario_file)
+    except ScenarioError as err:
+        raise ReplanError(f"{folder}: its scenario no longer loads: {err}") from None
+    data = _read_json(folder / "schedule.json")
+    robots = data.get("robots") if isinstance(data, dict) else None
+    if not isinstance(robots, dict):
+        raise ReplanError(f"{folder / 'schedule.json'}: expected {{'robots': {{name: [...]}}}}")
+    makespan = float(data.get("makespan_s", 0.0))
+    return PlanState(folder, config, scenario, report, robots, makespan)
