@@ -11,7 +11,6 @@ import math
 from pathlib import Path
 
 import pytest
-
 from actmap import ReplanError, plan_scenario
 from actmap.progress_report import progress_table, write_progress
 
