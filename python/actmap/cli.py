@@ -1,4 +1,4 @@
-"""The ``actmap`` command line: ``actmap run``, ``actmap bench``, ``actmap actuation``.
+"""The ``actmap`` command line: ``actmap run``, ``bench``, ``actuation``, ``replan``, ``progress``.
 
 Progress goes to stderr; results go to the output folder (and a one-line summary to stdout).
 Bad input exits with status 2 and a one-line message naming the file or key. ``actmap run``
@@ -162,6 +162,34 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_replan(args: argparse.Namespace) -> int:
+    from .replan import read_done_file, read_poses_file, replan
+
+    result = replan(
+        args.out_dir,
+        args.out,
+        at=args.at,
+        done=read_done_file(args.done) if args.done else None,
+        poses=read_poses_file(args.poses) if args.poses else None,
+        without=args.without or (),
+        add=args.add,
+        force=args.force,
+        progress=_Progress(args.quiet),
+    )
+    summary = {k: result.report[k] for k in ("valid", "goals", "schedule_ok", "makespan_s")}
+    summary["done_goals"] = len(result.report["continues"]["done_goals"])
+    summary["out"] = str(result.out_dir)
+    print(json.dumps(summary))
+    return 0 if result.report["valid"] else 1
+
+
+def _cmd_progress(args: argparse.Namespace) -> int:
+    from .progress_report import progress_table, write_progress
+
+    print(progress_table(write_progress(args.out_dir, args.at)), end="")
+    return 0
+
+
 _FORCE_HELP = (
     "write into a non-empty folder that is not an earlier actmap output: actmap's "
     "files replace same-named ones, everything else in it stays"
@@ -283,6 +311,47 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--out", default="out/bench", metavar="DIR", help="output folder")
     bench.add_argument("--quiet", action="store_true", help="no progress on stderr")
     bench.set_defaults(func=_cmd_bench)
+
+    replan = sub.add_parser(
+        "replan",
+        help="continue a finished run: plan the goals not yet done from where the robots are",
+        description="Plans what remains of the run in OUT_DIR (same map, strategy and keys, read "
+        "from its report.json) from the robots' poses, and writes a complete output folder to "
+        "--out whose report.json names the run it continues (continues: {out, at_s, "
+        "done_goals}). Either --at T (the goals of the stops that ended by T are done, each "
+        "robot is where the schedule has it at T) or --done and/or --poses.",
+        epilog="exit status: 0 a valid plan; 1 no valid plan; 2 bad input (nothing written)",
+    )
+    replan.add_argument("out_dir", metavar="OUT_DIR", help="the folder of a finished actmap run")
+    replan.add_argument("--out", required=True, metavar="NEW_DIR", help="the new output folder")
+    replan.add_argument("--at", type=float, metavar="T", help="seconds into its schedule.json")
+    replan.add_argument(
+        "--done",
+        metavar="FILE",
+        help="JSON: a list of goal names done, or {robot: n}: its first n stops are done",
+    )
+    replan.add_argument(
+        "--poses", metavar="FILE", help="YAML {robot: [x, y]} in the map frame (others: starts)"
+    )
+    replan.add_argument(
+        "--without", action="append", metavar="ROBOT", help="a robot that left (repeatable)"
+    )
+    replan.add_argument(
+        "--add", metavar="ROBOTS.yaml", help="robots that joined, in the scenario format"
+    )
+    replan.add_argument("--force", action="store_true", help=_FORCE_HELP)
+    replan.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    replan.set_defaults(func=_cmd_replan)
+
+    progress = sub.add_parser(
+        "progress",
+        help="what a run has done by T and what remains, per robot (writes progress.json)",
+    )
+    progress.add_argument("out_dir", metavar="OUT_DIR", help="the folder of a finished actmap run")
+    progress.add_argument(
+        "--at", type=float, required=True, metavar="T", help="seconds into its schedule.json"
+    )
+    progress.set_defaults(func=_cmd_progress)
     return parser
 
 
