@@ -2,6 +2,7 @@
 """Drives Nav2 robots along an ``actmap run``'s schedule with ``nav2_simple_commander``.
 
     python3 follow_routes.py OUT_DIR [--robot NAME] [--namespace-prefix /] [--whole-routes]
+                             [--resume-at T]
 
 Reads ``OUT_DIR/schedule.json`` (map frame, seconds) and releases each robot's next pose at
 its navigate segment's ``t0``, never before the robot reached the pose released before (a late
@@ -12,6 +13,15 @@ navigate segment (assigned no goals) are skipped: Nav2's waypoint follower rejec
 list. ``--whole-routes`` sends each robot its whole ``routes/<robot>.yaml`` at once instead
 (the Nav2 RViz panel's waypoint format: ``waypoints: {waypoint0: {pose: [x, y, z],
 orientation: [w, x, y, z]}, ...}``; waypoint0 is where the robot stands).
+
+Resume. After a stop (a robot failed, the fleet was paused), ``actmap replan OUT_DIR --at T
+--out NEW_DIR [--without ROBOT]`` plans what remains from where the robots are; run this script
+on ``NEW_DIR``: its schedule starts at 0 from those poses, and its report.json's ``continues``
+(printed at the start) names the run and time it continues. ``--resume-at T`` instead continues
+the same folder from its time T without replanning (the whole team paused at T and resumes as
+planned): what was due before T is dropped, each robot is first sent to where the schedule has it
+at T (mid-drive: the end of its current drive; mid-stop: its tool on again), and the rest is
+released T seconds earlier.
 
 Everything but talking to the robots is plain Python (PyYAML and the standard library) and is
 imported and tested without ROS; ``rclpy``, ``geometry_msgs`` and ``nav2_simple_commander`` are
@@ -122,6 +132,34 @@ def releases(schedule: Mapping[str, list[Mapping[str, Any]]]) -> dict[str, list[
     return out
 
 
+def continuation(out_dir: str | Path) -> dict[str, Any] | None:
+    """What the run in ``out_dir`` continues (report.json's ``continues``: ``out``, ``at_s``,
+    ``done_goals``), None for a run planned from scratch."""
+    path = Path(out_dir) / "report.json"
+    if not path.is_file():
+        return None
+    value = json.loads(path.read_text()).get("continues")
+    return value if isinstance(value, dict) else None
+
+
+def resume_from(plan: Mapping[str, Iterable[Release]], at: float) -> dict[str, list[Release]]:
+    """The releases of ``plan`` still to do when the schedule resumes at ``at``, on a clock
+    that restarts at 0 then: a stop under way at ``at`` has its tool switched on again at once
+    (and off when it was due), a drive under way is re-sent at once (its goto, at time 0),
+    everything that ended before ``at`` is dropped."""
+    out: dict[str, list[Release]] = {}
+    for robot, todo in plan.items():
+        todo = sorted(todo, key=lambda r: r.t)
+        keep: list[Release] = []
+        for i, release in enumerate(todo):
+            ends = todo[i + 1].t if i + 1 < len(todo) else math.inf
+            if release.t >= at or (release.kind != "tool_off" and ends > at):
+                keep.append(release._replace(t=max(0.0, release.t - at)))
+        if keep:
+            out[robot] = keep
+    return out
+
+
 class Dispatcher:
     """The scheduler loop's state: per robot, its releases in order. ``due(now, busy)`` hands
     out those whose time has come, each only once the robot is no longer ``busy`` (still
@@ -199,11 +237,20 @@ def main(argv: list[str] | None = None) -> int:  # pragma: no cover - needs ROS
     parser.add_argument("--robot", action="append", help="only these robots")
     parser.add_argument("--namespace-prefix", default="/")
     parser.add_argument("--whole-routes", action="store_true", help="send whole routes at once")
+    parser.add_argument("--resume-at", type=float, metavar="T", help="continue from time T")
     args = parser.parse_args(argv)
+    continues = continuation(args.out_dir)
+    if continues is not None:
+        print(
+            f"continuing {continues['out']} from {continues['at_s']} s: "
+            f"{len(continues['done_goals'])} goals done before"
+        )
     if args.whole_routes:
         plan: dict[str, Any] = whole_routes(args.out_dir)
     else:
         plan = releases(read_schedule(args.out_dir))
+        if args.resume_at is not None:
+            plan = resume_from(plan, args.resume_at)
     if args.robot:
         plan = {k: v for k, v in plan.items() if k in args.robot}
     import rclpy

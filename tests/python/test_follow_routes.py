@@ -102,3 +102,29 @@ def test_whole_routes_skip_idle_robots(example, pocket) -> None:
     assert sorted(routes) == ["idle", "worker"] and len(routes["idle"]) == 1
     whole = example.whole_routes(pocket)
     assert list(whole) == ["worker"] and whole["worker"] == routes["worker"][1:]
+
+
+def test_resume_from_drops_what_was_done_and_shifts_the_rest(example, pocket) -> None:
+    plan = example.releases(example.read_schedule(pocket))
+    for robot, todo in plan.items():
+        at = todo[len(todo) // 2].t + 1e-3  # just after a release
+        resumed = example.resume_from({robot: todo}, at)[robot]
+        assert all(r.t >= 0 for r in resumed)
+        # Everything due at or after `at` is still there, `at` earlier.
+        later = [r for r in todo if r.t >= at]
+        assert resumed[-len(later) :] == [r._replace(t=r.t - at) for r in later]
+        # At most the release under way at `at` is kept from before (at time 0), never a tool_off.
+        earlier = resumed[: len(resumed) - len(later)]
+        assert len(earlier) <= 1 and all(r.t == 0 and r.kind != "tool_off" for r in earlier)
+    assert example.resume_from(plan, 0.0) == plan
+    assert example.resume_from(plan, 1e9) == {}
+
+
+def test_a_replanned_folder_says_what_it_continues(example, pocket, tmp_path) -> None:
+    assert example.continuation(pocket) is None
+    t = json.loads((pocket / "schedule.json").read_text())["makespan_s"] / 2
+    actmap.replan(pocket, tmp_path / "resumed", at=t)
+    continues = example.continuation(tmp_path / "resumed")
+    assert continues["at_s"] == t and continues["out"] == str(pocket.resolve())
+    # The replanned schedule is followed as any run's is.
+    assert example.releases(example.read_schedule(tmp_path / "resumed"))
