@@ -22,7 +22,18 @@ from ._errors import ReplanError, ScenarioError
 from .run_config import MapmConfig
 from .scenario import Scenario, load_scenario
 
-__all__ = ["PlanState", "read_plan_state", "position_on", "checked_time"]
+__all__ = [
+    "RESUMED_SCENARIO",
+    "PlanState",
+    "read_plan_state",
+    "position_on",
+    "checked_time",
+    "scenario_yaml",
+]
+
+#: The scenario file a replanned folder holds: the team as it continued (robots at their poses
+#: then), so that a replanned run can be continued in turn.
+RESUMED_SCENARIO = "scenario.yaml"
 
 Segments = Sequence[Mapping[str, Any]]
 
@@ -79,6 +90,8 @@ class PlanState:
     report: Mapping[str, Any]
     schedule: Mapping[str, Segments]
     makespan_s: float
+    # The goals done before this run began (a replanned run: its report's continues).
+    done_before: frozenset[str] = frozenset()
 
     @property
     def covered(self) -> set[str]:
@@ -117,6 +130,36 @@ class PlanState:
         return position_on(self.schedule.get(robot, []), at)
 
 
+def scenario_yaml(scenario: Scenario) -> str:
+    """``scenario`` in the scenario file format (the map by its absolute path; the timing keys
+    only of robots whose file gave them, so that the objective they select stays)."""
+    robots = []
+    for r in scenario.robots:
+        entry: dict[str, Any] = {
+            "name": r.name,
+            "radius": r.radius,
+            "actuation_radius": r.actuation_radius,
+            "line_of_sight": r.line_of_sight,
+            "start": [float(v) for v in r.start],
+            "clearance": r.clearance,
+        }
+        if r.timing_given:
+            entry |= {"speed": r.speed, "actuation_time": r.actuation_time}
+            entry["stop_time"] = r.stop_time
+        if r.finish is not None:
+            entry["finish"] = r.finish if isinstance(r.finish, str) else list(r.finish)
+        robots.append(entry)
+    data: dict[str, Any] = {"name": scenario.name, "map": str(scenario.map_path)}
+    if scenario.resolution is not None:
+        data["resolution"] = scenario.resolution
+    data |= {
+        "waypoint_spacing": scenario.waypoint_spacing,
+        "connectivity": scenario.connectivity,
+        "robots": robots,
+    }
+    return json.dumps(data, indent=1) + "\n"  # JSON is YAML: no YAML writer's quirks
+
+
 def _config(where: Path, data: Any) -> MapmConfig:
     if not isinstance(data, dict):
         raise ReplanError(f"{where}: report.json has no 'config' mapping")
@@ -142,7 +185,14 @@ def read_plan_state(folder: str | Path) -> PlanState:
             f"({report.get('reason') or report.get('schedule_reason') or 'no reason given'})"
         )
     config = _config(folder, report.get("config"))
+    continues = report.get("continues")
+    done_before: frozenset[str] = frozenset()
     scenario_file = report["config"].get("scenario")
+    if isinstance(continues, dict):
+        # A replanned run: its own task is the scenario it wrote (robots where they were then),
+        # less what was done before it.
+        scenario_file = str(folder / RESUMED_SCENARIO)
+        done_before = frozenset(str(g) for g in continues.get("done_goals", []))
     if not isinstance(scenario_file, str) or not Path(scenario_file).is_file():
         raise ReplanError(
             f"{folder}: the scenario the run planned ({scenario_file!r:.200}) is not a file here"
@@ -156,4 +206,4 @@ def read_plan_state(folder: str | Path) -> PlanState:
     if not isinstance(robots, dict):
         raise ReplanError(f"{folder / 'schedule.json'}: expected {{'robots': {{name: [...]}}}}")
     makespan = float(data.get("makespan_s", 0.0))
-    return PlanState(folder, config, scenario, report, robots, makespan)
+    return PlanState(folder, config, scenario, report, robots, makespan, done_before)

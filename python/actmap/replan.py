@@ -32,7 +32,13 @@ from .actuation import actuation_maps
 from .mapm import plan_scenario
 from .occupancy import OccupancyMap
 from .output_dir import StagedOutput
-from .plan_state import PlanState, checked_time, read_plan_state
+from .plan_state import (
+    RESUMED_SCENARIO,
+    PlanState,
+    checked_time,
+    read_plan_state,
+    scenario_yaml,
+)
 from .robot_spec import RobotSpec, robot_spec
 from .run_config import Progress, silent
 from .run_folder import write_run_folder
@@ -69,7 +75,7 @@ def _done_from(state: PlanState, done: Any) -> frozenset[str]:
             if not isinstance(name, str):
                 raise ReplanError(f"--done: goal names must be strings, got {name!r:.60}")
             names.add(name.lower())
-        unknown = sorted(names - state.covered)
+        unknown = sorted(names - state.covered - state.done_before)
         if unknown:
             raise ReplanError(
                 f"--done: {len(unknown)} goals the run does not actuate: {', '.join(unknown[:5])}"
@@ -119,7 +125,7 @@ def resume_point(
         if done is not None or poses is not None:
             raise ReplanError("give either --at or --done/--poses, not both")
         t = checked_time(at)
-        named = frozenset(g for goals in state.done_at(t).values() for g in goals)
+        named = state.done_before | {g for goals in state.done_at(t).values() for g in goals}
         placed = {}
         for robot in state.schedule:
             pose = state.pose_at(robot, t)
@@ -127,7 +133,9 @@ def resume_point(
                 placed[robot] = pose
         return Resume(named, placed, t)
     finished = _done_from(state, done) if done is not None else frozenset()
-    return Resume(finished, _poses_from(state, poses) if poses is not None else {}, None)
+    return Resume(
+        state.done_before | finished, _poses_from(state, poses) if poses is not None else {}, None
+    )
 
 
 def read_done_file(path: str | Path) -> Any:
@@ -268,5 +276,6 @@ def replan(
             "done_goals": sorted(resume.done),
         }
         write_run_folder(result, staged.path, t_start)
+        (staged.path / RESUMED_SCENARIO).write_text(scenario_yaml(scenario))
         result.out_dir = staged.commit(valid=result.valid)
     return result

@@ -233,3 +233,22 @@ def test_not_an_output_folder(tmp_path):
     (tmp_path / "report.json").write_text("{not json")
     with pytest.raises(ReplanError):
         replan(tmp_path, tmp_path / "new", at=0)
+
+
+def test_a_replanned_run_is_continued_in_turn(depot, tmp_path):
+    """Two failures: the second replan starts from the first's folder (its scenario.yaml: the
+    team as it continued) and keeps every goal done before it done."""
+    t1 = 0.3 * read_plan_state(depot).makespan_s
+    replan(depot, tmp_path / "one", at=t1, without=["scrubber"])
+    first = _schedule(tmp_path / "one")
+    t2 = 0.5 * first["makespan_s"]
+    result = replan(tmp_path / "one", tmp_path / "two", at=t2, without=["mop"])
+    assert result.valid and result.report["schedule_ok"]
+    done = _done_by(_schedule(depot), t1) | _done_by(first, t2)
+    report = _report(tmp_path / "two")
+    assert report["continues"]["done_goals"] == sorted(done)
+    assert not (set(report["waypoints"]) & done)
+    remaining = (_actuated(_schedule(depot)) - done) - set(report["unfeasible_goals"])
+    assert remaining <= _actuated(_schedule(tmp_path / "two"))
+    assert set(_schedule(tmp_path / "two")["robots"]) == {"uv"}
+    check_run(tmp_path / "two", result.scenario, result.scenario.load_map())
