@@ -56,8 +56,29 @@ def checked_time(at: Any) -> float:
     return float(at)
 
 
-def position_on(segments: Segments, at: float) -> tuple[float, float] | None:
-    """Where a robot is at ``at`` on its segments (None without segments)."""
+def _on_path(
+    a: tuple[float, float], b: tuple[float, float], f: float, occupancy: Any
+) -> tuple[float, float]:
+    """The point a fraction ``f`` along the straight piece a -> b of a driven path, at the
+    nearest pixel centre the robot drives through on it: the schedule's pieces join pixel
+    centres by runs of equal pixel moves (axis-parallel or diagonal, in pixels), so those
+    centres divide the piece evenly, and each is navigable for the robot (its own path)."""
+    ra, ca = occupancy.world_to_pixel(*a)
+    rb, cb = occupancy.world_to_pixel(*b)
+    n = max(abs(rb - ra), abs(cb - ca))
+    if n == 0:
+        return a
+    k = min(n, max(0, round(f * n)))
+    row = ra + round(k * (rb - ra) / n)
+    col = ca + round(k * (cb - ca) / n)
+    x, y = occupancy.pixel_to_world(row, col)
+    return (float(x), float(y))
+
+
+def position_on(segments: Segments, at: float, occupancy: Any = None) -> tuple[float, float] | None:
+    """Where a robot is at ``at`` on its segments (None without segments); with the run's
+    ``occupancy`` (its map) a position mid-drive is the nearest pixel centre it drives through,
+    without it the point linearly between the knots."""
     if not segments:
         return None
     for seg in segments:
@@ -71,6 +92,8 @@ def position_on(segments: Segments, at: float) -> tuple[float, float] | None:
         goal = (at - t0) / (t1 - t0) * sum(lengths)
         for (a, b), length in zip(zip(path, path[1:]), lengths):
             if goal <= length and length > 0:
+                if occupancy is not None:
+                    return _on_path(a, b, goal / length, occupancy)
                 f = goal / length
                 return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]))
             goal -= length
@@ -90,6 +113,7 @@ class PlanState:
     report: Mapping[str, Any]
     schedule: Mapping[str, Segments]
     makespan_s: float
+    occupancy: Any  # the run's map (OccupancyMap)
     # The goals done before this run began (a replanned run: its report's continues).
     done_before: frozenset[str] = frozenset()
 
@@ -127,7 +151,7 @@ class PlanState:
         return [s for s in self.schedule.get(robot, []) if s["kind"] == "actuate"]
 
     def pose_at(self, robot: str, at: float) -> tuple[float, float] | None:
-        return position_on(self.schedule.get(robot, []), at)
+        return position_on(self.schedule.get(robot, []), at, self.occupancy)
 
 
 def scenario_yaml(scenario: Scenario) -> str:
@@ -206,4 +230,8 @@ def read_plan_state(folder: str | Path) -> PlanState:
     if not isinstance(robots, dict):
         raise ReplanError(f"{folder / 'schedule.json'}: expected {{'robots': {{name: [...]}}}}")
     makespan = float(data.get("makespan_s", 0.0))
-    return PlanState(folder, config, scenario, report, robots, makespan, done_before)
+    try:
+        occupancy = scenario.load_map()
+    except (OSError, ValueError) as err:
+        raise ReplanError(f"{folder}: the run's map no longer loads: {err}") from None
+    return PlanState(folder, config, scenario, report, robots, makespan, occupancy, done_before)

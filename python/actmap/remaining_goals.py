@@ -69,10 +69,9 @@ def grid_without_goals(
     """As ``waypoint_grid_of_robots(occupied, robots, spacing)``, without the goals ``done``
     (waypoint names) among the grid's goals (module docstring); and the occupancy image the
     goals were laid out on (``Geometry.layout``)."""
-    # The names are read by the grid's own rule, on a grid of one robot's cells (the same
-    # layout: the layout depends on the image and the spacing only).
-    first = actuation_maps(occupied, list(robots)[:1], connectivity=connectivity)
-    pixels = done_goal_pixels(waypoint_grid(occupied, first, spacing), done)
+    # The names are read by the grid's own rule, on a grid of no robot (the same layout: it
+    # depends on the image and the spacing only).
+    pixels = done_goal_pixels(waypoint_grid(occupied, [], spacing), done)
     layout = np.array(occupied, dtype=bool, copy=True)
     layout[pixels[:, 0], pixels[:, 1]] = True
     return (

@@ -226,17 +226,31 @@ def remaining_scenario(
     kept = [r for r in scenario.robots if r.name not in gone]
     if not kept and not added:
         raise ReplanError("no robot left to continue the run (every robot removed)")
-    occupancy = scenario.load_map()
-    models = scenario.robot_pixels(occupancy)
-    by_name = {m.name: m for m in models}
-    maps = actuation_maps(
-        occupancy.occupied, [by_name[r.name] for r in kept], connectivity=scenario.connectivity
+    occupancy = state.occupancy
+    # Poses read off the schedule are pixel centres of the robots' own paths already; only
+    # poses from outside are checked and snapped, on the navigable sets of their robots.
+    outside = [] if resume.at_s is not None else [r for r in kept if r.name in resume.poses]
+    by_name = {m.name: m for m in scenario.robot_pixels(occupancy)} if outside else {}
+    maps = (
+        actuation_maps(
+            occupancy.occupied,
+            [by_name[r.name] for r in outside],
+            connectivity=scenario.connectivity,
+        )
+        if outside
+        else []
     )
+    navigable = {r.name: np.asarray(m.navigable) for r, m in zip(outside, maps)}
     robots = []
-    for spec, amap in zip(kept, maps):
+    for spec in kept:
         finish = spec.start if spec.finish == "start" else spec.finish
         pose = resume.poses.get(spec.name)
-        start = spec.start if pose is None else _snap(occupancy, amap.navigable, pose, spec)
+        if pose is None:
+            start = spec.start
+        elif spec.name in navigable:
+            start = _snap(occupancy, navigable[spec.name], pose, spec)
+        else:
+            start = pose
         robots.append(dataclasses.replace(spec, start=start, finish=finish))
     robots.extend(added)
     return dataclasses.replace(
