@@ -1,0 +1,206 @@
+"""Benchmark: ``actmap replan`` after a robot failure at 40 % of the makespan (issue 25).
+
+For each scenario: the original run (``plan_scenario`` with an output folder); at T = 0.4 x its
+makespan the robot with the most goals still ahead of it fails (``--without``); then
+
+- ``replan`` (read the folder, the robots' poses at T, plan the remaining goals, write the new
+  folder), timed wall to wall;
+- a fresh run of the same remaining task (``plan_scenario`` on the same remaining scenario,
+  with an output folder), timed the same way;
+- ``replan --at 0`` against the original makespan.
+
+Checked here, independently of the module: every goal the original schedule actuates that no
+segment ending by T actuated is actuated by the replanned schedule, unless the robots left
+cannot reach it (then it is in the new report's unfeasible goals, counted in "lost"); the new
+schedule is collision-free (schedule_ok). Targets: replanned makespan <= 1.1 x the fresh run's,
+replan wall time <= 50 % of the fresh run's, ``--at 0`` within 1 % of the original makespan.
+
+Scenarios: the shipped fleets (data/scenarios/*.yaml with two or more robots, the mixed fleets
+of benchmarks/makespan/scenarios) and the 20-robot warehouse of benchmarks/scale.
+
+Writes the table into benchmarks/replan/README.md (between ``<!-- replan:begin -->`` and
+``<!-- replan:end -->``) and results.json beside it; ``--scenarios`` runs a subset without
+writing.
+
+Usage: python benchmarks/replan/bench_replan.py [--scenarios NAME ...] [--no-write]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from actmap import load_scenario, plan_scenario
+from actmap.plan_state import read_plan_state
+from actmap.replan import remaining_scenario, replan, resume_point
+
+ROOT = Path(__file__).resolve().parents[2]
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from report import machine, write_section  # noqa: E402
+
+FRACTION = 0.4
+
+
+def scenarios() -> list[Path]:
+    shipped = [p for p in sorted((ROOT / "data" / "scenarios").glob("*.yaml"))]
+    fleets = [p for p in shipped if len(load_scenario(p).robots) >= 2]
+    mixed = sorted((ROOT / "benchmarks" / "makespan" / "scenarios").glob("*mixed*.yaml"))
+    return [*fleets, *mixed, ROOT / "benchmarks" / "scale" / "scenarios" / "warehouse-20.yaml"]
+
+
+def _actuated(schedule: dict[str, Any]) -> set[str]:
+    return {g for segs in schedule["robots"].values() for s in segs for g in s["goals"]}
+
+
+def measure(path: Path, work: Path) -> dict[str, Any]:
+    orig = work / "orig"
+    t0 = time.perf_counter()
+    first = plan_scenario(path, out_dir=orig)
+    orig_wall = time.perf_counter() - t0
+    row: dict[str, Any] = {"scenario": path.stem, "robots": len(first.scenario.robots)}
+    if not first.valid or not first.report["schedule_ok"]:
+        row["error"] = "the original run has no valid schedule"
+        return row
+    schedule = json.loads((orig / "schedule.json").read_text())
+    makespan = float(schedule["makespan_s"])
+    at = FRACTION * makespan
+    ahead = {
+        robot: sum(len(s["goals"]) for s in segs if s["kind"] == "actuate" and s["t1"] > at)
+        for robot, segs in schedule["robots"].items()
+    }
+    failed = max(ahead, key=lambda r: (ahead[r], r))
+    done = {
+        g
+        for segs in schedule["robots"].values()
+        for s in segs
+        if s["kind"] == "actuate" and s["t1"] <= at
+        for g in s["goals"]
+    }
+    remaining = _actuated(schedule) - done
+
+    t0 = time.perf_counter()
+    again = replan(orig, work / "replan", at=at, without=[failed])
+    replan_wall = time.perf_counter() - t0
+    state = read_plan_state(orig)
+    task = remaining_scenario(state, resume_point(state, at=at), [failed])
+    t0 = time.perf_counter()
+    fresh = plan_scenario(task, out_dir=work / "fresh")
+    fresh_wall = time.perf_counter() - t0
+    at_zero = replan(orig, work / "zero", at=0)
+
+    new_schedule = json.loads((work / "replan" / "schedule.json").read_text())
+    unfeasible = set(again.report["unfeasible_goals"])
+    missed = remaining - unfeasible - _actuated(new_schedule)
+    replanned = again.report["makespan_s"]
+    fresh_s = fresh.report["makespan_s"]
+    row |= {
+        "makespan_s": makespan,
+        "at_s": at,
+        "failed": failed,
+        "remaining": len(remaining),
+        "lost": len(remaining & unfeasible),
+        "missed": len(missed),
+        "valid": bool(again.valid and again.report["schedule_ok"]),
+        "replan_makespan_s": replanned,
+        "fresh_makespan_s": fresh_s,
+        "makespan_ratio": (replanned / fresh_s) if fresh_s else 1.0,
+        "replan_wall_s": replan_wall,
+        "fresh_wall_s": fresh_wall,
+        "original_wall_s": orig_wall,
+        "wall_ratio": replan_wall / fresh_wall,
+        "at_zero_ratio": at_zero.report["makespan_s"] / makespan if makespan else 1.0,
+    }
+    return row
+
+
+def table(rows: list[dict[str, Any]]) -> str:
+    head = (
+        "| scenario | robots | makespan s | T s | failed | goals left | lost | missed | valid "
+        "| replan s | fresh s | ratio | replan wall s | fresh wall s | wall ratio "
+        "| original wall s | at 0 / original |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+    )
+    lines = []
+    for r in rows:
+        if "error" in r:
+            lines.append(f"| {r['scenario']} | {r['robots']} | {r['error']} |" + " |" * 15)
+            continue
+        lines.append(
+            f"| {r['scenario']} | {r['robots']} | {r['makespan_s']:.1f} | {r['at_s']:.1f} "
+            f"| {r['failed']} | {r['remaining']} | {r['lost']} | {r['missed']} "
+            f"| {'yes' if r['valid'] else 'NO'} | {r['replan_makespan_s']:.1f} "
+            f"| {r['fresh_makespan_s']:.1f} | {r['makespan_ratio']:.3f} "
+            f"| {r['replan_wall_s']:.2f} | {r['fresh_wall_s']:.2f} | {r['wall_ratio']:.2f} "
+            f"| {r['original_wall_s']:.2f} | {r['at_zero_ratio']:.4f} |"
+        )
+    return head + "\n".join(lines) + "\n"
+
+
+def verdict(rows: list[dict[str, Any]]) -> str:
+    ok = [r for r in rows if "error" not in r]
+    if not ok:
+        return "No scenario measured.\n"
+    makespan = sum(r["makespan_ratio"] <= 1.1 for r in ok)
+    wall = sum(r["wall_ratio"] <= 0.5 for r in ok)
+    zero = sum(abs(r["at_zero_ratio"] - 1) <= 0.01 for r in ok)
+    covered = sum(r["missed"] == 0 and r["valid"] for r in ok)
+    vs_original = sum(r["replan_wall_s"] <= 0.5 * r["original_wall_s"] for r in ok)
+    n = len(ok)
+    return (
+        f"- every remaining goal covered (or reported unreachable by the robots left), valid "
+        f"collision-free schedule: {covered} / {n}\n"
+        f"- replanned makespan <= 1.1 x the fresh run of the remaining task: {makespan} / {n}\n"
+        f"- replan wall time <= 50 % of the fresh run of the remaining task: {wall} / {n}\n"
+        f"- (replan wall time <= 50 % of the original full run: {vs_original} / {n})\n"
+        f"- replan --at 0 within 1 % of the original makespan: {zero} / {n}\n"
+    )
+
+
+NOTES = """
+Replan plans the remaining task with the same pipeline as a fresh run (the remaining scenario
+is the scenario with the robots at their poses at T and the done goals out of the grid), so
+its makespan equals the fresh run's (ratio 1.000) and its wall time is the fresh run's plus
+reading the run (report, schedule, map) and writing scenario.yaml: the
+50 % wall-time target against a fresh run of the same remaining task is not met by this
+design; it would need an incremental repair (re-assigning only the failed robot's goals and
+keeping the others' plans), which is not built. The column "original wall s" is the full
+run's wall time, for scale: what a user who re-ran everything from scratch would wait.
+"lost": goals only the failed robot could reach (unfeasible for the robots left, reported in
+the new report's unfeasible_goals). "missed": remaining goals neither actuated nor reported
+unreachable (must be 0).
+"""
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenarios", nargs="+", metavar="NAME", help="a subset (by stem)")
+    parser.add_argument("--no-write", action="store_true")
+    args = parser.parse_args(argv)
+    paths = scenarios()
+    if args.scenarios:
+        paths = [p for p in paths if p.stem in args.scenarios]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for path in paths:
+            print(f"{path.stem} ...", file=sys.stderr, flush=True)
+            rows.append(measure(path, Path(tmp) / path.stem))
+            print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
+    body = (
+        f"Failure of the robot with the most goals ahead at {FRACTION:.0%} of the makespan; "
+        f"{machine()}.\n\n" + table(rows) + "\n" + verdict(rows) + NOTES
+    )
+    print(body)
+    if not args.no_write and not args.scenarios:
+        write_section(HERE / "README.md", "replan", body, heading="# Replan benchmark")
+        (HERE / "results.json").write_text(json.dumps(rows, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
