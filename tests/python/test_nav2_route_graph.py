@@ -121,3 +121,19 @@ def test_consecutive_stops_at_one_stand_keep_a_valid_edge():
     nodes, edges = check_geojson(route_graph("r", segments))
     assert len(nodes) == 3 and len(edges) == 2  # start, two stops
     assert nodes[2]["properties"]["operations"]["stop"]["metadata"]["wait_for"] == 1.0
+
+
+def test_a_run_without_a_plan_still_has_its_exports(tmp_path):
+    """Every output folder holds the exports: without a schedule, empty graphs and no task."""
+    from actmap import MapmConfig
+
+    result = plan_scenario(
+        SCENARIOS[1], config=MapmConfig(time_limit=1e-6), out_dir=tmp_path / "run"
+    )
+    assert not result.valid
+    folder = result.out_dir
+    tasks = json.loads((folder / "rmf" / "tasks.json").read_text())
+    assert tasks["requests"] == []
+    for robot in result.robots:
+        graph = json.loads((folder / "routes" / f"{robot.name}.geojson").read_text())
+        assert check_geojson(graph) == ([], [])

@@ -252,3 +252,26 @@ def test_a_replanned_run_is_continued_in_turn(depot, tmp_path):
     assert remaining <= _actuated(_schedule(tmp_path / "two"))
     assert set(_schedule(tmp_path / "two")["robots"]) == {"uv"}
     check_run(tmp_path / "two", result.scenario, result.scenario.load_map())
+
+
+def test_replan_on_a_rotated_map(tmp_path):
+    """Poses read off the schedule are pixel centres in a map whose frame is rotated too: the
+    replanned run starts each robot on a pixel of its own earlier path, and its schedule passes
+    the checker."""
+    from test_rotated_map import _scenarios
+
+    _, rotated = _scenarios(tmp_path)
+    orig = _run(rotated, tmp_path / "rotated")
+    state = read_plan_state(orig)
+    t = 0.4 * state.makespan_s
+    result = replan(orig, tmp_path / "new", at=t)
+    assert result.valid and result.report["schedule_ok"]
+    _check_remaining(orig, tmp_path / "new", t)
+    check_run(tmp_path / "new", result.scenario, result.scenario.load_map())
+    occupancy = state.occupancy
+    schedule = _schedule(orig)
+    for name, segs in _schedule(tmp_path / "new")["robots"].items():
+        start = segs[0]["path"][0]
+        row, col = occupancy.world_to_pixel(*start)
+        assert math.dist(occupancy.pixel_to_world(row, col), start) < 1e-9  # a pixel centre
+        assert math.dist(start, _where(schedule["robots"][name], t)) <= occupancy.resolution
