@@ -45,7 +45,14 @@ from typing import Any
 
 from ._errors import OutputBusyError, OutputError
 
-__all__ = ["MARKER", "OutputError", "OutputBusyError", "StagedOutput", "is_actmap_output"]
+__all__ = [
+    "MARKER",
+    "OutputError",
+    "OutputBusyError",
+    "StagedOutput",
+    "is_actmap_output",
+    "record_output_file",
+]
 
 MARKER = ".actmap-output.json"
 # What versions before the marker wrote (run folders and actuation folders).
@@ -144,6 +151,24 @@ def is_actmap_output(folder: str | Path) -> bool:
     if manifest is not None:
         return files <= manifest
     return not (folder / MARKER).exists() and _legacy_output(files)
+
+
+def record_output_file(folder: str | Path, name: str) -> None:
+    """Adds ``name`` (a file actmap just wrote into the finished output ``folder``, such as
+    ``actmap progress``'s progress.json) to the folder's marker, so that the folder stays an
+    actmap output that a later run may replace. A folder without a readable marker is left as
+    it is."""
+    folder = Path(folder)
+    try:
+        data = json.loads((folder / MARKER).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return
+    if not isinstance(data, dict) or not isinstance(data.get("files"), list):
+        return
+    data["files"] = sorted(set(data["files"]) | {name})
+    tmp = folder / f".{MARKER}.tmp"
+    tmp.write_text(json.dumps(data, indent=1) + "\n", encoding="utf-8")
+    tmp.replace(folder / MARKER)
 
 
 def _state(folder: Path) -> str:

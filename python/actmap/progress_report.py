@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .output_dir import record_output_file
 from .plan_state import PlanState, checked_time, read_plan_state
 
 __all__ = ["goal_areas_m2", "progress_at", "progress_table", "write_progress"]
@@ -110,4 +111,5 @@ def write_progress(out_dir: str | Path, at: Any) -> dict[str, Any]:
     tmp = path.with_name(".progress.json.tmp")
     tmp.write_text(json.dumps(progress, indent=1) + "\n")
     tmp.replace(path)
+    record_output_file(out_dir, path.name)
     return progress

@@ -62,3 +62,11 @@ def test_a_bad_time_is_a_typed_error(run, at):
 def test_not_an_output_folder(tmp_path):
     with pytest.raises(ReplanError):
         write_progress(tmp_path, 0.0)
+
+
+def test_the_folder_stays_an_actmap_output(run):
+    """progress.json is recorded in the folder's marker: a later run may still replace it."""
+    from actmap.output_dir import is_actmap_output
+
+    write_progress(run, 1.0)
+    assert is_actmap_output(run)
