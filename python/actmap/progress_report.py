@@ -5,7 +5,8 @@ remaining, the floor area of each (a goal's area is the free pixels of its cell,
 ``area_m2`` counts them), its position at T and its ETA (the end of its schedule), and the
 team's totals. ``progress.json``::
 
-    {"out": OUT_DIR, "at_s": T, "makespan_s": ..., "eta_s": seconds left for the team,
+    {"out": OUT_DIR, "at_s": T, "goals_done_before": n, "makespan_s": ...,
+     "eta_s": seconds left for the team,
      "robots": {"r1": {"goals_done": 3, "goals_remaining": 5, "area_done_m2": ...,
                        "area_remaining_m2": ..., "eta_s": ..., "remaining_s": ...,
                        "pose": [x, y], "state": "navigate" | "actuate" | "wait" | "done"}},
@@ -75,6 +76,8 @@ def progress_at(state: PlanState, at: Any) -> dict[str, Any]:
     return {
         "out": str(state.folder),
         "at_s": t,
+        # A replanned run: the goals done before it began (not in the counts above).
+        "goals_done_before": len(state.done_before),
         "makespan_s": state.makespan_s,
         "eta_s": max(0.0, state.makespan_s - t),
         "robots": robots,

@@ -121,6 +121,8 @@ def resume_point(
 ) -> Resume:
     """The point to resume from: ``at`` (seconds), or ``done`` and/or ``poses`` (the parsed
     contents of the done and poses files)."""
+    if at is None and done is None and poses is None:
+        raise ReplanError("say where the run stands: --at T, or --done and/or --poses")
     if at is not None:
         if done is not None or poses is not None:
             raise ReplanError("give either --at or --done/--poses, not both")

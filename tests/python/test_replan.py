@@ -202,6 +202,7 @@ def test_an_added_robot_joins(corridor, tmp_path):
         {"poses": {"nobody": [1.0, 1.0]}},
         {"at": 1.0, "done": []},
         {"at": 0, "without": ["nobody"]},
+        {"without": ["robot1"]},
     ],
 )
 def test_hostile_input_is_a_typed_error_and_loses_nothing(corridor, tmp_path, kwargs):
