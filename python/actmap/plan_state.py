@@ -184,6 +184,34 @@ def scenario_yaml(scenario: Scenario) -> str:
     return json.dumps(data, indent=1) + "\n"  # JSON is YAML: no YAML writer's quirks
 
 
+def _number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _check_segments(where: Path, robot: Any, segments: Any) -> None:
+    """A robot's segments as schedule.json writes them; ReplanError naming the first that is
+    not (a folder may come from anywhere)."""
+    if not isinstance(robot, str) or not isinstance(segments, list):
+        raise ReplanError(f"{where}: robot {robot!r:.60}: expected a list of segments")
+    for i, seg in enumerate(segments):
+        ok = (
+            isinstance(seg, dict)
+            and _number(seg.get("t0"))
+            and _number(seg.get("t1"))
+            and seg.get("kind") in ("navigate", "actuate", "wait")
+            and isinstance(seg.get("path"), list)
+            and len(seg["path"]) > 0
+            and all(
+                isinstance(p, list) and len(p) == 2 and all(_number(v) for v in p)
+                for p in seg["path"]
+            )
+            and isinstance(seg.get("goals"), list)
+            and all(isinstance(g, str) for g in seg["goals"])
+        )
+        if not ok:
+            raise ReplanError(f"{where}: robot {robot}: segment {i} is not a schedule segment")
+
+
 def _config(where: Path, data: Any) -> MapmConfig:
     if not isinstance(data, dict):
         raise ReplanError(f"{where}: report.json has no 'config' mapping")
@@ -229,7 +257,12 @@ def read_plan_state(folder: str | Path) -> PlanState:
     robots = data.get("robots") if isinstance(data, dict) else None
     if not isinstance(robots, dict):
         raise ReplanError(f"{folder / 'schedule.json'}: expected {{'robots': {{name: [...]}}}}")
-    makespan = float(data.get("makespan_s", 0.0))
+    for robot, segments in robots.items():
+        _check_segments(folder / "schedule.json", robot, segments)
+    makespan = data.get("makespan_s", 0.0)
+    if not _number(makespan):
+        raise ReplanError(f"{folder / 'schedule.json'}: makespan_s is not a number")
+    makespan = float(makespan)
     try:
         occupancy = scenario.load_map()
     except (OSError, ValueError) as err:

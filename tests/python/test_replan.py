@@ -276,3 +276,28 @@ def test_replan_on_a_rotated_map(tmp_path):
         row, col = occupancy.world_to_pixel(*start)
         assert math.dist(occupancy.pixel_to_world(row, col), start) < 1e-9  # a pixel centre
         assert math.dist(start, _where(schedule["robots"][name], t)) <= occupancy.resolution
+
+
+@pytest.mark.parametrize(
+    "broken",
+    [
+        lambda s: s["robots"]["robot1"][0].pop("t1"),
+        lambda s: s["robots"]["robot1"][0].update(path=[]),
+        lambda s: s["robots"]["robot1"][0].update(path=[["x", 1]]),
+        lambda s: s["robots"]["robot1"][0].update(goals=[1]),
+        lambda s: s["robots"].update(robot1="no"),
+        lambda s: s.update(makespan_s="long"),
+        lambda s: s.update(robots=[]),
+    ],
+)
+def test_a_tampered_schedule_is_a_typed_error(corridor, tmp_path, broken):
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(corridor, copy)
+    schedule = _schedule(copy)
+    broken(schedule)
+    (copy / "schedule.json").write_text(json.dumps(schedule))
+    with pytest.raises(ReplanError):
+        replan(copy, tmp_path / "new", at=1.0)
+    assert not (tmp_path / "new").exists()
