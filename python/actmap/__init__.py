@@ -18,6 +18,7 @@ from ._errors import (
     MapError,
     PddlError,
     PlanningError,
+    ReplanError,
     RobotError,
     ScenarioWarning,
     SweepError,
@@ -33,6 +34,7 @@ if TYPE_CHECKING:
     from .fleet_sweep import sweep
     from .mapm import MapmConfig, MapmResult, plan_scenario
     from .occupancy import OccupancyMap, load_map
+    from .replan import replan
     from .scenario import Scenario, ScenarioError, load_scenario
     from .sweep_spec import SweepSpec, load_sweep
     from .waypoints import (
@@ -71,6 +73,7 @@ _LAZY = {
     "sweep": ".fleet_sweep",
     "SweepSpec": ".sweep_spec",
     "load_sweep": ".sweep_spec",
+    "replan": ".replan",
 }
 
 
@@ -129,4 +132,6 @@ __all__ = [
     "sweep",
     "SweepSpec",
     "load_sweep",
+    "ReplanError",
+    "replan",
 ]
