@@ -5,6 +5,7 @@
 
 #include "actmap/errors.hpp"
 #include "actmap/version.hpp"
+#include "actmap/worker_threads.hpp"
 
 #include <cstring>
 
@@ -13,6 +14,10 @@ namespace py = pybind11;
 PYBIND11_MODULE(_core, m) {
     m.doc() = "actmap native core (private: use the actmap package)";
     m.attr("__version__") = actmap::version();
+    m.def("worker_threads", &actmap::worker_threads,
+          "Threads the core's parallel loops use at most: the hardware threads, at most the CPUs "
+          "this process may run on (its affinity), at most ACTMAP_THREADS when that is a "
+          "positive integer. Read at each call.");
 
     // The exception classes are plain Python (actmap._errors), so that the independent
     // validator loads without this module; here each C++ error type is translated to its

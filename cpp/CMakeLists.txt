@@ -3,7 +3,7 @@ add_library(actmap_core STATIC)
 add_library(actmap::core ALIAS actmap_core)
 set_target_properties(actmap_core PROPERTIES EXPORT_NAME core OUTPUT_NAME actmap_core)
 
-target_sources(actmap_core PRIVATE src/version.cpp)
+target_sources(actmap_core PRIVATE src/version.cpp src/worker_threads.cpp)
 # Each part of the core lists its own sources (explicitly, no GLOB).
 add_subdirectory(src/grid)
 add_subdirectory(src/actuation)

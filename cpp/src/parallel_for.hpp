@@ -6,7 +6,9 @@
 // the exception of the lowest failing index is rethrown after all threads joined, so which
 // error a caller sees does not depend on scheduling. A thread pool library (TBB, as KISS-ICP
 // uses) would serve as well; the loops here are a handful of long items, so a plain
-// std::thread per hardware thread costs nothing measurable and adds no dependency.
+// std::thread per worker thread costs nothing measurable and adds no dependency.
+
+#include "actmap/worker_threads.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -17,7 +19,7 @@
 
 namespace actmap::detail {
 
-/// Runs `body(i)` for every i in [0, n) on up to min(n, hardware threads) threads.
+/// Runs `body(i)` for every i in [0, n) on up to min(n, worker_threads()) threads.
 template <typename Body> void parallel_for(std::size_t n, Body&& body) {
     if (n == 0) {
         return;
@@ -33,8 +35,7 @@ template <typename Body> void parallel_for(std::size_t n, Body&& body) {
             }
         }
     };
-    const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
-    const std::size_t n_threads = std::min(n, hardware);
+    const std::size_t n_threads = std::min(n, worker_threads());
     std::vector<std::thread> threads;
     threads.reserve(n_threads - 1);
     for (std::size_t t = 1; t < n_threads; ++t) {

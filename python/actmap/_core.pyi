@@ -11,7 +11,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'waypoint_grid_of_robots', 'write_coverage_problem']
+__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'waypoint_grid_of_robots', 'worker_threads', 'write_coverage_problem']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -427,6 +427,10 @@ def waypoint_grid(occupied: numpy.typing.ArrayLike, maps: collections.abc.Sequen
 def waypoint_grid_of_robots(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], spacing: typing.SupportsIndex, connectivity: typing.SupportsIndex = 8) -> tuple[WaypointGrid, list[tuple[numpy.ndarray, numpy.ndarray]], dict[str, float]]:
     """
     waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
+    """
+def worker_threads() -> int:
+    """
+    Threads the core's parallel loops use at most: the hardware threads, at most the CPUs this process may run on (its affinity), at most ACTMAP_THREADS when that is a positive integer. Read at each call.
     """
 def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], stop: StopToken | None = None) -> None:
     """

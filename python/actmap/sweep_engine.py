@@ -8,6 +8,10 @@ background stages of an earlier run) that a fork would copy mid-step. A worker t
 crash, a kill) stops the sweep with :class:`~actmap.PlanningError`; the rows already handed on
 are kept, so that rerunning the sweep resumes it. Ctrl-C cancels the runs not started and
 re-raises once the pool is shut down.
+
+Each run's own parallel loops (a thread per robot) are held to its worker's share of the cores
+(``ACTMAP_THREADS``, see :func:`share_of_cores`): otherwise one worker's run already takes
+every core, and a second worker only makes the two runs take turns.
 """
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ from ._errors import InputError, PlanningError
 from .sweep_run import execute_run
 from .sweep_runs import Run
 
-__all__ = ["run_pool", "run_ray", "SweepProgress", "Row", "LOCAL_RAY"]
+__all__ = ["run_pool", "run_ray", "SweepProgress", "Row", "LOCAL_RAY", "share_of_cores"]
 
 Row = dict[str, Any]
 #: ``--ray`` without an address: start a local Ray instance on this machine.
@@ -74,19 +78,49 @@ def _clock(seconds: float) -> str:
     return f"{hours}:{minutes:02d}:{secs:02d}" if hours else f"{minutes}:{secs:02d}"
 
 
+def _usable_cores() -> int:
+    """The CPUs this process may run on (its affinity mask where the platform has one)."""
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return os.cpu_count() or 1
+
+
+def share_of_cores(workers: int, cores: int | None = None) -> int:
+    """The threads each of ``workers`` runs side by side may use: ``cores`` (default: the CPUs
+    this process may run on) shared evenly, at least one."""
+    total = _usable_cores() if cores is None else cores
+    return max(1, total // max(1, workers))
+
+
+def _hold_threads(threads: int) -> None:
+    """A worker's initialiser: the native core reads ``ACTMAP_THREADS`` at each parallel loop."""
+    os.environ["ACTMAP_THREADS"] = str(threads)
+
+
+def _execute_held(run: Run, threads: int) -> Row:
+    """``execute_run`` with the native threads held to ``threads`` (a Ray task's CPUs)."""
+    _hold_threads(threads)
+    return execute_run(run)
+
+
 def run_pool(
     runs: Sequence[Run], on_row: Callable[[Row], None], workers: int | None = None
 ) -> None:
     """Runs ``runs`` on a local pool of ``workers`` processes (default: all cores)."""
     if not runs:
         return
-    count = workers if workers is not None else (os.cpu_count() or 1)
+    count = workers if workers is not None else _usable_cores()
     if isinstance(count, bool) or not isinstance(count, int) or count < 1:
         raise InputError(f"workers must be an integer >= 1, got {workers!r:.40}")
     import multiprocessing
 
     count = min(count, len(runs))
-    pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context("spawn"))
+    pool = ProcessPoolExecutor(
+        count,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=_hold_threads,
+        initargs=(share_of_cores(count),),
+    )
     try:
         # At most two runs per worker queued, so that Ctrl-C or a kill leaves little in flight
         # and the rows arrive as they finish.
@@ -127,8 +161,9 @@ def run_ray(
             ray.init(address=address, log_to_driver=False)
         started = True
     try:
-        task = ray.remote(num_cpus=1, max_retries=0)(execute_run)
-        refs = {task.remote(run): run for run in runs}
+        # One CPU per task, as Ray schedules it: the run's threads are held to that one.
+        task = ray.remote(num_cpus=1, max_retries=0)(_execute_held)
+        refs = {task.remote(run, 1): run for run in runs}
         pending = list(refs)
         while pending:
             done, pending = ray.wait(pending, num_returns=1)

@@ -15,7 +15,7 @@ function(actmap_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-actmap_add_test(test_core version_test.cpp)
+actmap_add_test(test_core version_test.cpp worker_threads_test.cpp)
 add_subdirectory(grid)
 add_subdirectory(actuation)
 add_subdirectory(planning)

@@ -187,3 +187,45 @@ def test_cli_bad_input_exits_2(tmp_path: Path) -> None:
     )
     assert done.returncode == 2
     assert "key 'robots' must be a non-empty list" in done.stderr
+
+
+def _threads_in_child(env: dict[str, str], pin_one_cpu: bool = False) -> int:
+    code = (
+        "import os\n"
+        + ("os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})\n" if pin_one_cpu else "")
+        + "from actmap import _core\nprint(_core.worker_threads())\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], env={**os.environ, **env}, capture_output=True, text=True
+    )
+    assert out.returncode == 0, out.stderr
+    return int(out.stdout)
+
+
+def test_the_native_threads_follow_actmap_threads_and_the_affinity() -> None:
+    cores = len(os.sched_getaffinity(0))
+    assert _threads_in_child({"ACTMAP_THREADS": ""}) == min(cores, os.cpu_count() or 1)
+    assert _threads_in_child({"ACTMAP_THREADS": "1"}) == 1
+    assert _threads_in_child({"ACTMAP_THREADS": "0"}) == _threads_in_child({})  # ignored
+    assert _threads_in_child({"ACTMAP_THREADS": "many"}) == _threads_in_child({})
+    assert _threads_in_child({"ACTMAP_THREADS": ""}, pin_one_cpu=True) == 1
+
+
+def test_each_pool_worker_holds_its_share_of_the_cores() -> None:
+    from actmap.sweep_engine import _hold_threads, share_of_cores
+
+    assert share_of_cores(1, cores=8) == 8
+    assert share_of_cores(2, cores=8) == 4
+    assert share_of_cores(3, cores=8) == 2
+    assert share_of_cores(16, cores=8) == 1
+    old = os.environ.get("ACTMAP_THREADS")
+    try:
+        _hold_threads(1)
+        from actmap import _core
+
+        assert _core.worker_threads() == 1  # the native core reads the variable at each call
+    finally:
+        if old is None:
+            os.environ.pop("ACTMAP_THREADS", None)
+        else:
+            os.environ["ACTMAP_THREADS"] = old

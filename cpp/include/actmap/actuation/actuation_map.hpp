@@ -79,7 +79,7 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
                                    int connectivity = 8);
 
 /// Computes several robots' maps in parallel threads (one per robot, at most
-/// std::thread::hardware_concurrency() at a time), in robot order. Names that break the rule
+/// actmap::worker_threads() at a time), in robot order. Names that break the rule
 /// or repeat a PDDL name (robot_model.hpp) are a RobotError; the first failing robot's exception
 /// (in robot order) is rethrown after all threads have joined.
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,

@@ -64,7 +64,7 @@ AgendaPlan solve_agenda(const actuation::WaypointGrid& grid, const GoalAgenda& a
                         const planning::SolveOptions& options = {});
 
 /// solve_agenda() for every agenda in parallel threads (as planning::solve_many: at most
-/// hardware_concurrency at once, the deadline and stop flag shared); results in order.
+/// worker_threads() at once, the deadline and stop flag shared); results in order.
 std::vector<AgendaPlan> solve_agendas(const actuation::WaypointGrid& grid,
                                       const std::vector<GoalAgenda>& agendas,
                                       const planning::SolveOptions& options = {});

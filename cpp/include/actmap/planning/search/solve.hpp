@@ -47,7 +47,7 @@ struct SolveOptions {
 /// actmap::InputError for unusable limits (see validate_limits).
 SearchResult solve(const StripsTask& task, const SolveOptions& options = {});
 
-/// Solves every task in its own thread (at most hardware_concurrency at once, at least one).
+/// Solves every task in its own thread (at most actmap::worker_threads() at once).
 /// The limits apply to each task; `options.limits.deadline` (and the stop flag) are shared, so
 /// a deadline bounds the whole call even when tasks wait for a free thread. Once the stop
 /// flag is raised, tasks not yet started end at once with limit "stopped". An exception thrown
