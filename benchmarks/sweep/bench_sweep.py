@@ -76,11 +76,12 @@ def measure(config: str, max_runs: int | None) -> tuple[dict[str, Any], Any]:
     }, frame
 
 
-def table(rows: list[dict[str, Any]], same: dict[str, bool]) -> str:
+def table(rows: list[dict[str, Any]], same: dict[str, bool | None]) -> str:
     head = (
         "| engine, workers | runs | engine wall (s) | ray.init (s) | sum of runs' own time (s) "
-        "| mean run (s) | runs/min | overhead per run (s) | overhead / mean run | rows equal |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n"
+        "| mean run (s) | runs/min | overhead per run (s) | overhead / mean run | rows equal "
+        "| measured |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
@@ -89,9 +90,23 @@ def table(rows: list[dict[str, Any]], same: dict[str, bool]) -> str:
             f"| {r['config']} | {r['runs']} | {r['engine_wall_s']:.1f} | {init} | "
             f"{r['runs_own_s']:.1f} | {r['mean_run_s']:.2f} | {r['runs_per_min']:.1f} | "
             f"{r['overhead_per_run_s']:.3f} | {r['overhead_pct']:.1f} % | "
-            f"{'yes' if same[r['config']] else 'NO'} |"
+            f"{ {True: 'yes', False: 'NO', None: '-'}[same[r['config']]] } | {r.get('date', '-')} |"
         )
     return head + "\n".join(lines) + "\n"
+
+
+def _kept_rows(measured: list[str]) -> list[dict[str, Any]]:
+    """The committed rows of the configurations not measured now: a run of some of them
+    (``--configs``) replaces only theirs."""
+    try:
+        old = json.loads((HERE / "results.json").read_text())
+    except (OSError, ValueError):
+        return []
+    return [
+        {**row, "date": row.get("date", old.get("meta", {}).get("date"))}
+        for row in old.get("rows", [])
+        if row.get("config") not in measured
+    ]
 
 
 def main() -> None:
@@ -99,26 +114,38 @@ def main() -> None:
     parser.add_argument("--max-runs", type=int, default=None, help="a budget (default: all 200)")
     parser.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=CONFIGS)
     args = parser.parse_args()
+    date = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     rows, frames = [], {}
     for config in args.configs:
         row, frame = measure(config, args.max_runs)
+        row["date"] = date
         rows.append(row)
         frames[config] = frame.drop(columns=["wall_s"]).sort_values("run_id").reset_index(drop=True)
         print(json.dumps(row), flush=True)
     first = frames[args.configs[0]]
-    same = {c: bool(f.equals(first)) for c, f in frames.items()}
+    same: dict[str, bool | None] = {c: bool(f.equals(first)) for c, f in frames.items()}
+    kept = _kept_rows(args.configs)
+    same.update({r["config"]: None for r in kept})  # not compared: another run
+    rows = sorted(rows + kept, key=lambda r: CONFIGS.index(r["config"]))
     load = os.getloadavg()
     meta = {
         "machine": f"{platform.machine()}, {os.cpu_count()} cores",
         "load_average_after": [round(v, 2) for v in load],
         "max_runs": args.max_runs,
-        "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        "date": date,
+        "configs_measured": args.configs,
     }
     (HERE / "results.json").write_text(json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
     note = (
         f"Measured {meta['date']} on {meta['machine']} (load average afterwards "
         f"{', '.join(str(v) for v in meta['load_average_after'])}: the machine is shared), "
-        f"`{'--max-runs ' + str(args.max_runs) if args.max_runs else 'all runs'}`.\n\n"
+        f"`{'--max-runs ' + str(args.max_runs) if args.max_runs else 'all runs'}`"
+        + (
+            f"; {', '.join(r['config'] for r in kept)} kept from an earlier run (see its date)"
+            if kept
+            else ""
+        )
+        + ".\n\n"
     )
     readme = HERE / "README.md"
     text = readme.read_text()
