@@ -9,6 +9,7 @@
 #include "type_hints.hpp"
 
 #include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/area_masks.hpp"
 #include "actmap/actuation/line_of_sight.hpp"
 #include "actmap/actuation/waypoint_grid.hpp"
 #include "actmap/errors.hpp"
@@ -30,6 +31,21 @@ using actuation::WaypointGrid;
 
 int checked_connectivity(py::handle connectivity) {
     return checked_int<RobotError>(connectivity, "connectivity");
+}
+
+/// An optional mask of `map`'s shape (area_masks.hpp): None gives an empty view (no mask);
+/// else a numpy bool matrix of the same shape, MapError naming `what` otherwise.
+BoolGrid optional_mask(py::handle mask, const std::string& what, const BoolGrid& map) {
+    if (mask.is_none()) {
+        return BoolGrid{};
+    }
+    BoolGrid out = checked_bool_grid(mask, what);
+    if (out.view.rows != map.view.rows || out.view.cols != map.view.cols) {
+        throw MapError(what + ": shape (" + std::to_string(out.view.rows) + ", " +
+                       std::to_string(out.view.cols) + ") differs from the map's (" +
+                       std::to_string(map.view.rows) + ", " + std::to_string(map.view.cols) + ")");
+    }
+    return out;
 }
 
 /// The robots of a call named `what`: a sequence of actmap.RobotModel, else RobotError.
@@ -139,24 +155,30 @@ void bind_actuation(py::module_& m) {
     // Robots arrive as actmap.RobotModel records, converted once (robot_model_caster.hpp).
     m.def(
         "actuation_map",
-        [](const PyBoolArray& occupied, const RobotModel& robot, const PyInt& connectivity) {
+        [](const PyBoolArray& occupied, const RobotModel& robot, const PyInt& connectivity,
+           const PyOptionalBoolArray& keepout) {
             const BoolGrid g = checked_bool_grid(occupied, "robot '" + robot.name + "': occupied");
             const int k = checked_connectivity(connectivity);
+            const BoolGrid out = optional_mask(keepout, "robot '" + robot.name + "': keepout", g);
             py::gil_scoped_release release;
-            return actuation::compute_actuation_map(g.view, robot, k);
+            return actuation::compute_actuation_map(g.view, robot, k, out.view);
         },
-        py::arg("occupied"), py::arg("robot"), py::arg("connectivity") = 8);
+        py::arg("occupied"), py::arg("robot"), py::arg("connectivity") = 8,
+        py::arg("keepout") = py::none());
 
     m.def(
         "actuation_maps",
-        [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& connectivity) {
+        [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& connectivity,
+           const PyOptionalBoolArray& keepout) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
             const std::vector<RobotModel> models = robot_models(robots, "actuation_maps");
             const int k = checked_connectivity(connectivity);
+            const BoolGrid out = optional_mask(keepout, "actuation_maps: keepout", g);
             py::gil_scoped_release release;
-            return actuation::compute_actuation_maps(g.view, models, k);
+            return actuation::compute_actuation_maps(g.view, models, k, out.view);
         },
-        py::arg("occupied"), py::arg("robots"), py::arg("connectivity") = 8);
+        py::arg("occupied"), py::arg("robots"), py::arg("connectivity") = 8,
+        py::arg("keepout") = py::none());
 
     py::class_<RobotCells>(m, "RobotCells",
                            "One robot's facts on a WaypointGrid: cells it stands on, edges of "
@@ -364,11 +386,20 @@ void bind_actuation(py::module_& m) {
     m.def(
         "waypoint_grid_of_robots",
         [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& spacing_value,
-           const PyInt& connectivity) {
+           const PyInt& connectivity, const PyOptionalBoolArray& keepout,
+           const PyOptionalBoolArray& goal_area) {
             const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid_of_robots: occupied");
             const std::vector<RobotModel> models = robot_models(robots, "waypoint_grid_of_robots");
             const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
             const int k = checked_connectivity(connectivity);
+            const BoolGrid kept = optional_mask(keepout, "waypoint_grid_of_robots: keepout", g);
+            const BoolGrid area = optional_mask(goal_area, "waypoint_grid_of_robots: goal_area", g);
+            // The worker's own copies, as of the map (below): an empty copy stands for no mask.
+            std::vector<std::uint8_t> keepout_cells(kept.view.data,
+                                                    kept.view.data + kept.view.size());
+            std::vector<std::uint8_t> goal_cells(area.view.data, area.view.data + area.view.size());
+            const bool has_keepout = kept.view.data != nullptr;
+            const bool has_goal_area = area.view.data != nullptr;
             // Off the calling thread, so that Ctrl-C stops it between robots; the worker owns
             // a copy of the map and the robots, since after a stop it may outlive this call
             // (run_interruptible detaches it past a grace period).
@@ -379,15 +410,25 @@ void bind_actuation(py::module_& m) {
                 std::vector<actuation::ActuationMasks> masks;
                 actuation::WaypointGridTimes times;
             };
-            Built built = run_interruptible(nullptr, [cells = std::move(cells), rows, cols, models,
-                                                      spacing, k](const std::atomic<bool>* stop) {
-                std::vector<actuation::ActuationMasks> masks;
-                actuation::WaypointGridTimes times;
-                actuation::WaypointGrid grid = actuation::build_waypoint_grid_of_robots(
-                    grid::OccupancyView{cells.data(), rows, cols}, models, spacing, k, &masks,
-                    &times, stop);
-                return Built{std::move(grid), std::move(masks), times};
-            });
+            Built built =
+                run_interruptible(nullptr, [cells = std::move(cells), rows, cols, models, spacing,
+                                            k, keepout_cells = std::move(keepout_cells),
+                                            goal_cells = std::move(goal_cells), has_keepout,
+                                            has_goal_area](const std::atomic<bool>* stop) {
+                    std::vector<actuation::ActuationMasks> masks;
+                    actuation::WaypointGridTimes times;
+                    actuation::AreaMasks areas;
+                    if (has_keepout) {
+                        areas.keepout = grid::OccupancyView{keepout_cells.data(), rows, cols};
+                    }
+                    if (has_goal_area) {
+                        areas.goal_area = grid::OccupancyView{goal_cells.data(), rows, cols};
+                    }
+                    actuation::WaypointGrid grid = actuation::build_waypoint_grid_of_robots(
+                        grid::OccupancyView{cells.data(), rows, cols}, models, spacing, k, &masks,
+                        &times, stop, areas);
+                    return Built{std::move(grid), std::move(masks), times};
+                });
             std::vector<actuation::ActuationMasks>& masks = built.masks;
             const actuation::WaypointGridTimes& times = built.times;
             std::optional<actuation::WaypointGrid> grid(std::move(built.grid));
@@ -407,7 +448,9 @@ void bind_actuation(py::module_& m) {
                 py::make_tuple(std::move(*grid), out, seconds));
         },
         py::arg("occupied"), py::arg("robots"), py::arg("spacing"), py::arg("connectivity") = 8,
-        "waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without "
+        py::arg("keepout") = py::none(), py::arg("goal_area") = py::none(),
+        "waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), "
+        "spacing) with goals only inside goal_area (when given), without "
         "every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple "
         "(navigable, actuation) of bool images (all the run keeps of its map), and the "
         "seconds spent on maps and on cells, summed over the robots.");

@@ -171,8 +171,8 @@ void bind_grid(py::module_& m) {
 
     m.def(
         "load_map",
-        [](const PyPath& path, const PyOptionalFloat& resolution,
-           const PyOptionalFloat& threshold) {
+        [](const PyPath& path, const PyOptionalFloat& resolution, const PyOptionalFloat& threshold,
+           bool filter_mask) {
             if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__")) {
                 throw MapError("load_map: path must be a file path (str or os.PathLike), got " +
                                short_repr(path));
@@ -191,11 +191,14 @@ void bind_grid(py::module_& m) {
             if (!threshold.is_none()) {
                 options.threshold = checked_double<MapError>(threshold, file + ": threshold", true);
             }
+            options.filter_mask = filter_mask;
             py::gil_scoped_release release;
             return grid::load_occupancy_map(file, options);
         },
         py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
-        "Loads an image, ROS map_server yaml or Moving AI .map file.");
+        py::arg("filter_mask") = false,
+        "Loads an image, ROS map_server yaml or Moving AI .map file; with filter_mask, as a "
+        "costmap-filter mask (set where occupancy > occupied_thresh, unknown not set).");
 
     m.def(
         "map_format",

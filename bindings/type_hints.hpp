@@ -33,6 +33,9 @@ struct OptionalFloat {
 struct BoolArray {
     static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike");
 };
+struct OptionalBoolArray {
+    static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike | None");
+};
 struct Path {
     static constexpr auto name = py::detail::const_name("str | os.PathLike[str]");
 };
@@ -58,6 +61,7 @@ using PyInt = Hinted<hint::Int>;
 using PyFloat = Hinted<hint::Float>;
 using PyOptionalFloat = Hinted<hint::OptionalFloat>;
 using PyBoolArray = Hinted<hint::BoolArray>;
+using PyOptionalBoolArray = Hinted<hint::OptionalBoolArray>;
 using PyPath = Hinted<hint::Path>;
 using PyPair = Hinted<hint::Pair>;
 using PyRobots = Hinted<hint::Robots>;

@@ -348,9 +348,9 @@ class GoalAgenda:
     @property
     def robot(self) -> int:
         ...
-def actuation_map(occupied: numpy.typing.ArrayLike, robot: actmap.RobotModel, connectivity: typing.SupportsIndex = 8) -> ActuationMap:
+def actuation_map(occupied: numpy.typing.ArrayLike, robot: actmap.RobotModel, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None) -> ActuationMap:
     ...
-def actuation_maps(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], connectivity: typing.SupportsIndex = 8) -> list[ActuationMap]:
+def actuation_maps(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None) -> list[ActuationMap]:
     ...
 def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
     ...
@@ -374,9 +374,9 @@ def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, 
     """
     Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].
     """
-def load_map(path: str | os.PathLike[str], resolution: float | None = None, threshold: float | None = None) -> OccupancyMap:
+def load_map(path: str | os.PathLike[str], resolution: float | None = None, threshold: float | None = None, filter_mask: bool = False) -> OccupancyMap:
     """
-    Loads an image, ROS map_server yaml or Moving AI .map file.
+    Loads an image, ROS map_server yaml or Moving AI .map file; with filter_mask, as a costmap-filter mask (set where occupancy > occupied_thresh, unknown not set).
     """
 def map_format(path: str) -> str:
     """
@@ -424,9 +424,9 @@ def start_distances(num_cells: typing.SupportsInt | typing.SupportsIndex, edges:
     """
 def waypoint_grid(occupied: numpy.typing.ArrayLike, maps: collections.abc.Sequence[ActuationMap], spacing: typing.SupportsIndex, names: collections.abc.Sequence[str] | None = None) -> WaypointGrid:
     ...
-def waypoint_grid_of_robots(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], spacing: typing.SupportsIndex, connectivity: typing.SupportsIndex = 8) -> tuple[WaypointGrid, list[tuple[numpy.ndarray, numpy.ndarray]], dict[str, float]]:
+def waypoint_grid_of_robots(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], spacing: typing.SupportsIndex, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None, goal_area: numpy.typing.ArrayLike | None = None) -> tuple[WaypointGrid, list[tuple[numpy.ndarray, numpy.ndarray]], dict[str, float]]:
     """
-    waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity), spacing) without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
+    waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), spacing) with goals only inside goal_area (when given), without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
     """
 def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], stop: StopToken | None = None) -> None:
     """

@@ -79,10 +79,28 @@ void validate(const grid::OccupancyView& map, const RobotModel& robot, int conne
     }
 }
 
+void validate_keepout(const grid::OccupancyView& map, const grid::OccupancyView& keepout,
+                      const RobotModel& robot) {
+    if (keepout.data == nullptr) {
+        return;
+    }
+    if (keepout.rows != map.rows || keepout.cols != map.cols) {
+        throw MapError(who(robot) + ": the keepout mask is " + std::to_string(keepout.rows) +
+                       " x " + std::to_string(keepout.cols) + " px but the occupancy grid is " +
+                       std::to_string(map.rows) + " x " + std::to_string(map.cols));
+    }
+    if (keepout.occupied(robot.start_row, robot.start_col)) {
+        throw RobotError(who(robot) + ": start (" + std::to_string(robot.start_row) + ", " +
+                         std::to_string(robot.start_col) + ") lies in a keepout area");
+    }
+}
+
 // One robot's map; `squared_distance` is the map's squared EDT when the caller computed it
-// once for several robots (it does not depend on the robot), else null.
+// once for several robots (it does not depend on the robot), else null. Keepout pixels (an
+// empty view: none) are left out of L (area_masks.hpp).
 ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot, int connectivity,
-                         const std::vector<std::int32_t>* squared_distance) {
+                         const std::vector<std::int32_t>* squared_distance,
+                         const grid::OccupancyView& keepout) {
     validate(map, robot, connectivity);
     const int rows = map.rows;
     const int cols = map.cols;
@@ -100,6 +118,8 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
                          " px)");
     }
 
+    validate_keepout(map, keepout, robot);
+
     // Eq. 3 and 5 in one BFS. The state lives on a grid padded by one blocked pixel on each
     // side, so neighbour lookups need no bounds checks: -2 blocked, -1 free and unvisited,
     // >= 0 the BFS distance.
@@ -110,9 +130,14 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     for (int r = 0; r < rows; ++r) {
         const std::uint8_t* f = free.data() + static_cast<std::size_t>(r) * cols;
         std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
+        // C_free minus keepout: the set whose component holding the start is L. The row
+        // pointer stays null without keepout, so the paper's case runs the loop it always ran.
+        const std::uint8_t* k =
+            keepout.data ? keepout.data + static_cast<std::size_t>(r) * cols : nullptr;
         for (int c = 0; c < cols; ++c) {
-            s[c] = f[c] != 0 ? -1 : -2;
-            n_free += f[c] != 0;
+            const bool open = f[c] != 0 && (k == nullptr || k[c] == 0);
+            s[c] = open ? -1 : -2;
+            n_free += open;
         }
     }
     const std::ptrdiff_t p = pcols;
@@ -169,8 +194,8 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
 } // namespace
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
-                                   int connectivity) {
-    return compute_one(map, robot, connectivity, nullptr);
+                                   int connectivity, const grid::OccupancyView& keepout) {
+    return compute_one(map, robot, connectivity, nullptr, keepout);
 }
 
 namespace detail {
@@ -198,23 +223,25 @@ std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
                                    int connectivity,
-                                   const std::vector<std::int32_t>& squared_distance) {
+                                   const std::vector<std::int32_t>& squared_distance,
+                                   const grid::OccupancyView& keepout) {
     return compute_one(map, robot, connectivity,
-                       squared_distance.empty() ? nullptr : &squared_distance);
+                       squared_distance.empty() ? nullptr : &squared_distance, keepout);
 }
 
 } // namespace detail
 
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
-                                                 int connectivity) {
+                                                 int connectivity,
+                                                 const grid::OccupancyView& keepout) {
     detail::checked_team_names(robots);
     const std::size_t n = robots.size();
     const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
     std::vector<std::unique_ptr<ActuationMap>> results(n);
     actmap::detail::parallel_for(n, [&](std::size_t i) {
         results[i] = std::make_unique<ActuationMap>(
-            detail::compute_actuation_map(map, robots[i], connectivity, squared_distance));
+            detail::compute_actuation_map(map, robots[i], connectivity, squared_distance, keepout));
     });
     std::vector<ActuationMap> out;
     out.reserve(n);

@@ -21,9 +21,11 @@ std::vector<std::string> checked_team_names(const std::vector<RobotModel>& robot
 std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
                                                   std::size_t robots);
 
-/// compute_actuation_map with that transform (empty: computed for this robot alone).
+/// compute_actuation_map with that transform (empty: computed for this robot alone) and the
+/// keepout mask (empty: none).
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
                                    int connectivity,
-                                   const std::vector<std::int32_t>& squared_distance);
+                                   const std::vector<std::int32_t>& squared_distance,
+                                   const grid::OccupancyView& keepout);
 
 } // namespace actmap::actuation::detail

@@ -334,7 +334,8 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
 namespace {
 
 // The checks every grid passes before any work, and the geometry shared by all robots.
-Layout make_layout(const grid::OccupancyView& map, int spacing) {
+Layout make_layout(const grid::OccupancyView& map, int spacing,
+                   const grid::OccupancyView& goal_area = {}) {
     if (spacing < 1) {
         throw GridError("waypoint spacing must be >= 1 px, got " + std::to_string(spacing));
     }
@@ -342,6 +343,11 @@ Layout make_layout(const grid::OccupancyView& map, int spacing) {
         throw MapError("waypoint grid over an empty occupancy grid");
     }
     check_spacing_fits(spacing, map.rows, map.cols);
+    if (goal_area.data != nullptr && (goal_area.rows != map.rows || goal_area.cols != map.cols)) {
+        throw MapError("the goal area mask is " + std::to_string(goal_area.rows) + " x " +
+                       std::to_string(goal_area.cols) + " px but the occupancy grid is " +
+                       std::to_string(map.rows) + " x " + std::to_string(map.cols));
+    }
     if ((static_cast<long long>(map.rows) + spacing - 1) / spacing *
             ((static_cast<long long>(map.cols) + spacing - 1) / spacing) >
         std::numeric_limits<std::int32_t>::max()) {
@@ -371,7 +377,8 @@ Layout make_layout(const grid::OccupancyView& map, int spacing) {
             const int c0 = j * spacing;
             const int c1 = std::min((j + 1) * spacing, map.cols);
             const int ccol = (c0 + c1 - 1) / 2;
-            if (!map.occupied(cr, ccol)) {
+            if (!map.occupied(cr, ccol) &&
+                (goal_area.data == nullptr || goal_area.occupied(cr, ccol))) {
                 const std::int32_t id = i * g.cell_cols + j;
                 g.goal_index[id] = static_cast<std::int32_t>(g.goals.size());
                 g.goals.push_back(id);
@@ -434,9 +441,9 @@ WaypointGrid build_waypoint_grid(const grid::OccupancyView& map,
 WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            const std::vector<RobotModel>& robots, int spacing,
                                            int connectivity, std::vector<ActuationMasks>* masks,
-                                           WaypointGridTimes* times,
-                                           const std::atomic<bool>* stop) {
-    Layout g = make_layout(map, spacing);
+                                           WaypointGridTimes* times, const std::atomic<bool>* stop,
+                                           const AreaMasks& areas) {
+    Layout g = make_layout(map, spacing, areas.goal_area);
     const std::vector<std::string> names = detail::checked_team_names(robots);
     const std::size_t n = robots.size();
     const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
@@ -454,8 +461,8 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
             return;
         }
         const auto t0 = clock::now();
-        const ActuationMap amap =
-            detail::compute_actuation_map(map, robots[i], connectivity, squared_distance);
+        const ActuationMap amap = detail::compute_actuation_map(map, robots[i], connectivity,
+                                                                squared_distance, areas.keepout);
         const auto t1 = clock::now();
         cells[i] = robot_cells(g, amap, map.data, names[i]);
         if (masks != nullptr) {

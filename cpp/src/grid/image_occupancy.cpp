@@ -70,7 +70,9 @@ void convert(const cv::Mat& image, const PixelRule& rule, double maxval,
             }
             bool obstacle = false;
             if (rule.mode == PixelMode::raw) {
-                obstacle = grey > rule.occupied_thresh * 100.0 || grey > 100.0;
+                obstacle = rule.unknown_is_obstacle
+                               ? grey > rule.occupied_thresh * 100.0 || grey > 100.0
+                               : grey > rule.occupied_thresh * 100.0 && grey <= 100.0;
             } else {
                 const double p = (maxval - grey) / maxval;
                 switch (rule.mode) {
@@ -78,11 +80,13 @@ void convert(const cv::Mat& image, const PixelRule& rule, double maxval,
                     obstacle = p > rule.occupied_thresh;
                     break;
                 case PixelMode::trinary:
-                    obstacle = !(p < rule.free_thresh);
+                    obstacle = rule.unknown_is_obstacle ? !(p < rule.free_thresh)
+                                                        : p > rule.occupied_thresh;
                     break;
                 case PixelMode::scale: {
                     const bool opaque = !has_alpha || px[channels - 1] >= maxval;
-                    obstacle = p > rule.occupied_thresh || (!(p < rule.free_thresh) && !opaque);
+                    obstacle = p > rule.occupied_thresh ||
+                               (rule.unknown_is_obstacle && !(p < rule.free_thresh) && !opaque);
                     break;
                 }
                 case PixelMode::raw:

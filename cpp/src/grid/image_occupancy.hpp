@@ -24,6 +24,7 @@ struct PixelRule {
     bool negate = false;
     double occupied_thresh = 0.5;
     double free_thresh = 0.0;
+    bool unknown_is_obstacle = true; ///< false for a costmap-filter mask (LoadOptions)
 };
 
 /// Reads an image with all its channels and depth; throws MapError naming `path` when the file

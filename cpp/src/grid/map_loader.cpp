@@ -59,6 +59,7 @@ OccupancyMap load_ros_map(const std::string& path, const LoadOptions& options) {
                 : spec.mode == "raw" ? detail::PixelMode::raw
                                      : detail::PixelMode::trinary;
     rule.negate = spec.negate;
+    rule.unknown_is_obstacle = !options.filter_mask;
     rule.occupied_thresh =
         options.threshold ? checked_threshold(path, *options.threshold) : spec.occupied_thresh;
     rule.free_thresh = std::min(spec.free_thresh, rule.occupied_thresh);

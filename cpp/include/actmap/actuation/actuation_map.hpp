@@ -4,7 +4,8 @@
 ///
 /// For a robot with body radius r, actuation radius a and start s on an occupancy grid:
 /// - free (eq. 2): C_free, pixels whose r-disk holds no obstacle (outside counts as obstacle);
-/// - navigable (eq. 3): L, the 4- or 8-connected component of C_free holding s;
+/// - navigable (eq. 3): L, the 4- or 8-connected component of C_free holding s (of C_free minus
+///   the keepout pixels when a keepout mask is given: area_masks.hpp);
 /// - distance (eq. 5): BFS steps from s inside L, unit cost per step (diagonals too with 8);
 ///   -1 outside L;
 /// - actuation (eq. 4/7): A = L dilated by the a-disk;
@@ -74,9 +75,11 @@ class ActuationMap {
 /// rule of robot_model.hpp, the radius is
 /// negative or does not fit the map (2r + 1 > min(H, W)), the actuation radius is negative
 /// (other than -1), connectivity is not 4 or 8, or the start lies outside the image, on an
-/// obstacle or outside C_free; MapError when the map is empty.
+/// obstacle or outside C_free; MapError when the map is empty. `keepout` (area_masks.hpp; empty:
+/// none) removes pixels from L: a start on keepout is a RobotError, a mask of another shape a
+/// MapError.
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
-                                   int connectivity = 8);
+                                   int connectivity = 8, const grid::OccupancyView& keepout = {});
 
 /// Computes several robots' maps in parallel threads (one per robot, at most
 /// std::thread::hardware_concurrency() at a time), in robot order. Names that break the rule
@@ -84,6 +87,7 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 /// (in robot order) is rethrown after all threads have joined.
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
-                                                 int connectivity = 8);
+                                                 int connectivity = 8,
+                                                 const grid::OccupancyView& keepout = {});
 
 } // namespace actmap::actuation

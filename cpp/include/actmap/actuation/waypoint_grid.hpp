@@ -7,7 +7,8 @@
 /// rows [i*s, min((i+1)*s, H)) and columns [j*s, min((j+1)*s, W)); there are ceil(H/s) x
 /// ceil(W/s) cells, cell id = i * cell_cols + j, the centre pixel is
 /// ((r0 + r1 - 1) / 2, (c0 + c1 - 1) / 2) (integer division). Goal waypoints are the cells whose
-/// centre pixel is free in the occupancy map, in ascending id order.
+/// centre pixel is free in the occupancy map (and, given a goal area, inside it:
+/// area_masks.hpp), in ascending id order.
 ///
 /// Per robot (navigable set L, actuation radius a, connectivity k of its ActuationMap):
 /// - it can stand on a cell holding any pixel of L;
@@ -37,6 +38,7 @@
 /// a <= r both rules are the disk's (Body lemma), and the disk code runs.
 
 #include "actmap/actuation/actuation_map.hpp"
+#include "actmap/actuation/area_masks.hpp"
 #include "actmap/actuation/robot_cells.hpp"
 #include "actmap/grid/occupancy_view.hpp"
 
@@ -128,12 +130,15 @@ struct WaypointGridTimes {
 /// the maps held at once are one per thread, not one per robot. Errors as the two calls', but
 /// the grid's own checks (spacing, size) come before any map is computed. `stop`, when set and
 /// raised (from another thread), leaves the robots not yet started undone and throws
-/// PlanningError once the running ones end.
+/// PlanningError once the running ones end. `areas` (area_masks.hpp) leave keepout out of every
+/// robot's L and limit the goals to the goal area; masks of another shape are a MapError.
+/// The equivalence above holds unchanged: it only involves L and the goals, whatever they are.
 WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            const std::vector<RobotModel>& robots, int spacing,
                                            int connectivity = 8,
                                            std::vector<ActuationMasks>* masks = nullptr,
                                            WaypointGridTimes* times = nullptr,
-                                           const std::atomic<bool>* stop = nullptr);
+                                           const std::atomic<bool>* stop = nullptr,
+                                           const AreaMasks& areas = {});
 
 } // namespace actmap::actuation

@@ -15,6 +15,11 @@ struct LoadOptions {
     /// Images: 0.5 when not given. ROS yaml: overrides the file's `occupied_thresh`. Moving AI
     /// maps have no grey levels: giving a threshold for them is a MapError.
     std::optional<double> threshold;
+    /// Read the file as a costmap-filter mask (Nav2's convention, e.g. a keepout mask), not as
+    /// a map: a pixel is set where its occupancy exceeds occupied_thresh, in every mode, and
+    /// unknown pixels (trinary's between the thresholds, scale's transparent ones, raw's above
+    /// 100) are not set. A map instead counts unknown as obstacle.
+    bool filter_mask = false;
 };
 
 } // namespace actmap::grid
