@@ -20,6 +20,7 @@ from ._errors import (
     PlanningError,
     RobotError,
     ScenarioWarning,
+    ZoneError,
 )
 from .validation import ValidationResult, validate
 
@@ -94,6 +95,7 @@ __all__ = [
     "PddlError",
     "PlanningError",
     "ScenarioWarning",
+    "ZoneError",
     "OccupancyMap",
     "load_map",
     "ActuationMap",

@@ -15,6 +15,7 @@ __all__ = [
     "GridError",
     "PddlError",
     "ScenarioError",
+    "ZoneError",
     "OutputError",
     "OutputBusyError",
     "PlanningError",
@@ -45,6 +46,11 @@ class PddlError(InputError):
 
 class ScenarioError(InputError):
     """A scenario file that cannot be used; the message names the file and the key."""
+
+
+class ZoneError(ScenarioError):
+    """A zone file or keepout mask of a scenario that cannot be used; the message names the
+    file and the zone."""
 
 
 class OutputError(InputError):

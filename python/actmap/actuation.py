@@ -199,12 +199,15 @@ def actuation_map(
     connectivity: int = 8,
     name: str = "robot",
     line_of_sight: bool = False,
+    keepout: np.ndarray | None = None,
 ) -> ActuationMap:
     """Compute the actuation map of one robot on ``occupied`` (2-D numpy bool, True = obstacle,
     or an :class:`OccupancyMap`), ``radius``/``actuation_radius`` in pixels, ``start`` a
     ``(row, col)`` pair. Returns an :class:`ActuationMap` with ``free, navigable, actuation``
     (bool) and ``distance, cost`` (int32, -1 where undefined). With ``line_of_sight=True`` the
-    robot actuates only what it sees (see the module docstring).
+    robot actuates only what it sees (see the module docstring). ``keepout`` (a bool image of
+    the map's shape) leaves its pixels out of L: the robot's centre never enters them, while the
+    reach and line of sight pass over them (C++ ``actuation/area_masks.hpp``).
 
     Raises:
         MapError: ``occupied`` is not a non-empty 2-D numpy bool array.
@@ -219,7 +222,9 @@ def actuation_map(
         actuation_radius,  # type: ignore[arg-type]
         line_of_sight,
     )
-    return _actuation_map(_grid(occupied), robot, robot_int(connectivity, "connectivity", name))
+    return _actuation_map(
+        _grid(occupied), robot, robot_int(connectivity, "connectivity", name), keepout
+    )
 
 
 def as_robot_model(index: int, robot: Any) -> RobotModel:
@@ -249,14 +254,21 @@ def as_robot_model(index: int, robot: Any) -> RobotModel:
 
 
 def actuation_maps(
-    occupied: Any, robots: Sequence[Any], *, connectivity: int = 8
+    occupied: Any,
+    robots: Sequence[Any],
+    *,
+    connectivity: int = 8,
+    keepout: np.ndarray | None = None,
 ) -> list[ActuationMap]:
     """Compute several robots' actuation maps in parallel native threads; the result follows
     the order of ``robots`` (each an :class:`RobotModel`, a mapping or a tuple: see
     ``as_robot_model``). A name that breaks the name rule, or repeats another robot's name in any
     case, is a :class:`RobotError` (checked natively, before any thread starts); the first
-    failing robot's error is raised after all threads finished."""
+    failing robot's error is raised after all threads finished. ``keepout`` as for
+    ``actuation_map``."""
     if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
         raise RobotError(f"actuation_maps: robots must be a sequence of robots, got {robots!r:.60}")
     models = [as_robot_model(i, robot) for i, robot in enumerate(robots)]
-    return _actuation_maps(_grid(occupied), models, robot_int(connectivity, "connectivity", "*"))
+    return _actuation_maps(
+        _grid(occupied), models, robot_int(connectivity, "connectivity", "*"), keepout
+    )

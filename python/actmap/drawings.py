@@ -14,7 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from .render import RobotLayer, render_map, world_to_pixel_affine
+from .map_areas import MapAreas
+from .render import RobotLayer, ZoneLayer, render_map, world_to_pixel_affine
 from .report_html import write_report_html
 
 __all__ = ["PICTURES", "draw_run_pictures", "drawn_or_reason", "driven_paths"]
@@ -83,8 +84,18 @@ def draw_run_pictures(
     names = [r.name for r in result.robots]
     spacing = int(getattr(result.scenario, "waypoint_spacing", 1) or 1)
 
+    zones = zone_layers(result.geometry.areas)
+
     def map_png(path: Path) -> None:
-        render_map(path, result.occupancy.occupied, layers, unfeasible, names, spacing=spacing)
+        render_map(
+            path,
+            result.occupancy.occupied,
+            layers,
+            unfeasible,
+            names,
+            spacing=spacing,
+            zones=zones,
+        )
 
     def animation(path: Path) -> None:
         from .animation import write_animation
@@ -104,9 +115,27 @@ def draw_run_pictures(
         report = dict(result.report)
         if not_drawn:
             report["not_drawn"] = dict(not_drawn)
-        write_report_html(path, result.occupancy, result.robots, report, schedule, paths=paths)
+        write_report_html(
+            path,
+            result.occupancy,
+            result.robots,
+            report,
+            schedule,
+            paths=paths,
+            zones=[(z.kind, z.pixels) for z in zones],
+        )
 
     reason = drawn_or_reason(folder / "report.html", page)
     if reason is not None:
         not_drawn["report.html"] = reason
     return not_drawn
+
+
+def zone_layers(areas: MapAreas | None) -> list[ZoneLayer]:
+    """What map.png draws of a run's areas: each zone, then the keepout mask's pixels."""
+    if areas is None:
+        return []
+    out = [ZoneLayer(z.kind, m) for z, m in zip(areas.zones, areas.zone_masks)]
+    if areas.mask_keepout is not None:
+        out.append(ZoneLayer("keepout", areas.mask_keepout))
+    return out

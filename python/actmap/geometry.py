@@ -13,6 +13,7 @@ import numpy as np
 
 from ._errors import InputError, RobotError, ScenarioError
 from .actuation import RobotModel
+from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
 from .run_clock import StageTimer
 from .run_config import Progress
@@ -33,6 +34,7 @@ class Geometry:
     masks: list[ActuationMasks]
     grid: WaypointGrid
     connectivity: int = 8  # the scenario's: of the actuation maps, cell graph and schedule
+    areas: MapAreas | None = None  # zones and keepout on the map (None: the scenario has none)
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -55,6 +57,7 @@ def build_geometry(
     with naming_errors(scenario, "key 'map'"):
         occupancy = scenario.load_map()
     robots = scenario.robot_pixels(occupancy)
+    areas = map_areas(scenario, occupancy)
     if timer:
         timer.lap("map_load")
     progress(
@@ -72,14 +75,18 @@ def build_geometry(
             robots,
             scenario.waypoint_spacing,
             connectivity=scenario.connectivity,
+            keepout=areas.keepout if areas else None,
+            goal_area=areas.goal_area if areas else None,
         )
-    check_finishes(scenario, robots, [m.navigable for m in built.masks])
+    check_finishes(
+        scenario, robots, [m.navigable for m in built.masks], areas.keepout if areas else None
+    )
     if timer:
         wall = time.perf_counter() - t0
         spent = built.map_seconds + built.cell_seconds
         maps_share = built.map_seconds / spent if spent > 0 else 1.0
         timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
-    return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity)
+    return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity, areas)
 
 
 @contextlib.contextmanager

@@ -49,7 +49,12 @@ def line_of_sight_report(
     goal_names = geo.goal_names
     disk_models = [replace(geo.robots[i], line_of_sight=False) for i in seeing]
     disk_grid = waypoint_grid_of_robots(
-        geo.occupancy.occupied, disk_models, waypoint_spacing, connectivity=geo.connectivity
+        geo.occupancy.occupied,
+        disk_models,
+        waypoint_spacing,
+        connectivity=geo.connectivity,
+        keepout=geo.areas.keepout if geo.areas else None,
+        goal_area=geo.areas.goal_area if geo.areas else None,
     ).grid
     disk_feasible = ~geo.unfeasible
     hidden: dict[str, list[str]] = {}

@@ -7,8 +7,9 @@ assigned (filled squares), its route (thick, light at the start to dark at the e
 heads), its start (a disk with a black rim); the goals nobody reaches are dark-red crosses and
 those a robot's line of sight hides from it (``RobotLayer.hidden``) hollow squares in its colour,
 darkened. The legend (each robot's colour, name and goal count, then the symbols used) sits in
-a panel beside the map, never on it. ``actmap actuation`` draws the actuation spaces instead
-(``RobotLayer.actuation``), blended in the robots' colours.
+a panel beside the map, never on it. Zones (``ZoneLayer``) are outlined in their kind's colour
+(cover green, skip grey, keepout red, keepout also tinted red). ``actmap actuation`` draws the
+actuation spaces instead (``RobotLayer.actuation``), blended in the robots' colours.
 
 Pillow draws the lines and the text (its bundled TrueType font, ``ImageFont.load_default``) and
 writes the PNG; it is imported when a picture is drawn, so that a run without it still writes
@@ -28,6 +29,7 @@ import numpy as np
 
 __all__ = [
     "RobotLayer",
+    "ZoneLayer",
     "MapPicture",
     "draw_map",
     "render_map",
@@ -57,6 +59,7 @@ _PALETTE = np.array(
 OBSTACLE = 70  # grey level of an obstacle pixel
 UNFEASIBLE = (150, 0, 0)
 PENDING = (200, 200, 200)  # a goal nobody was assigned (a failed run), or not yet actuated
+ZONE_INK = {"cover": (30, 130, 60), "skip": (110, 110, 110), "keepout": (200, 30, 30)}
 _TARGET_SIDE = 900  # small maps are upscaled until their longer side reaches about this
 _MAX_SCALE = 12
 
@@ -176,6 +179,33 @@ def _base(occ: np.ndarray, masks: Sequence[np.ndarray]) -> np.ndarray:
     return np.clip(image, 0, 255).astype(np.uint8)
 
 
+@dataclass(frozen=True)
+class ZoneLayer:
+    """A zone as map.png draws it: its kind (``cover``, ``skip`` or ``keepout``) and its pixels
+    (an (H, W) bool mask of the map)."""
+
+    kind: str
+    pixels: np.ndarray
+
+
+def _draw_zones(
+    image: np.ndarray, zones: Sequence[ZoneLayer], box: tuple[int, ...], k: int
+) -> None:
+    """Keepout tinted red, then every zone's edge pixels (in the zone, a 4-neighbour not) in its
+    kind's colour, on the upscaled picture ``image`` of the crop ``box`` (r0, c0, r1, c1)."""
+    r0, c0, r1, c1 = box
+    for zone in zones:
+        m = np.asarray(zone.pixels, dtype=bool)[r0:r1, c0:c1]
+        ink = np.asarray(ZONE_INK.get(zone.kind, (0, 0, 0)), dtype=np.float64)
+        if zone.kind == "keepout":
+            big = np.repeat(np.repeat(m, k, axis=0), k, axis=1)
+            image[big] = (0.7 * image[big] + 0.3 * ink).astype(np.uint8)
+        padded = np.pad(m, 1, constant_values=False)
+        inner = padded[:-2, 1:-1] & padded[2:, 1:-1] & padded[1:-1, :-2] & padded[1:-1, 2:]
+        edge = np.repeat(np.repeat(m & ~inner, k, axis=0), k, axis=1)
+        image[edge] = ink.astype(np.uint8)
+
+
 def _squares(image: np.ndarray, centres: np.ndarray, half: int, colour: Sequence[int]) -> None:
     """Filled squares of side ``2 * half + 1`` around picture points ``centres`` (N x 2 y, x),
     clipped to the image; numpy for all at once (50,000 goals take milliseconds)."""
@@ -213,6 +243,7 @@ def draw_map(
     starts: bool = True,
     pending: Sequence[tuple[int, int]] = (),
     notes: Sequence[str] = (),
+    zones: Sequence[ZoneLayer] = (),
 ) -> MapPicture:
     """Draws the picture (see the module docstring) and returns it with its geometry.
 
@@ -221,7 +252,7 @@ def draw_map(
     (1 for maps larger than that). ``goal_colours`` False draws every goal in the pending grey
     (the animation's first frame); ``routes`` and ``starts`` False leave the routes and the
     start disks out; ``pending`` are goals nobody was assigned (light grey); ``notes`` are
-    extra lines at the end of the legend."""
+    extra lines at the end of the legend; ``zones`` are drawn under the goals."""
     from PIL import Image, ImageDraw
 
     occ = np.asarray(occupied, dtype=bool)
@@ -233,6 +264,7 @@ def draw_map(
     masks = [layer.actuation[r0:r1, c0:c1] for layer in robots if layer.actuation is not None]
     base = _base(occ[r0:r1, c0:c1], masks if len(masks) == len(robots) else [])
     mapimg = np.repeat(np.repeat(base, k, axis=0), k, axis=1)
+    _draw_zones(mapimg, zones, (r0, c0, r1, c1), k)
     mh, mw = mapimg.shape[:2]
     sp = max(1, int(spacing or 1))
     half = max(1, int(round(sp * k * 0.22)))
@@ -306,6 +338,13 @@ def draw_map(
         keys.append(("cross", f"unfeasible: {len(unfeasible)} goals nobody reaches"))
     if any(len(layer.hidden) for layer in robots):
         keys.append(("square", "hidden from its line of sight"))
+    for kind, text in (
+        ("cover", "cover zone: goals only inside"),
+        ("skip", "skip zone: no goals"),
+        ("keepout", "keepout: no driving"),
+    ):
+        if any(z.kind == kind for z in zones):
+            keys.append((kind, text))
     lines = [text for _, text, _ in rows] + [text for _, text in keys] + list(notes)
     pad, step = fsize // 2 + 2, int(fsize * 1.45)
     sw = fsize  # swatch side
@@ -338,6 +377,8 @@ def draw_map(
         elif kind == "cross":
             draw.line([(lx, ly), (lx + sw, ly + sw)], fill=UNFEASIBLE, width=2)
             draw.line([(lx, ly + sw), (lx + sw, ly)], fill=UNFEASIBLE, width=2)
+        elif kind in ZONE_INK:
+            draw.rectangle([lx, ly, lx + sw, ly + sw], outline=ZONE_INK[kind], width=3)
         else:
             draw.rectangle([lx, ly, lx + sw, ly + sw], outline=(60, 60, 60), width=2)
         draw.text((lx + sw + pad, cy), text, fill=0, font=font, anchor="lm")

@@ -116,6 +116,7 @@ def report_data(
     schedule: Mapping[str, Any] | None = None,
     *,
     paths: Mapping[str, Sequence[tuple[int, int]]] | None = None,
+    zones: Sequence[tuple[str, np.ndarray]] = (),
 ) -> dict[str, Any]:
     """What the page draws, as plain JSON values (see ``write_report_html``)."""
     occ = np.asarray(occupancy.occupied, dtype=bool)
@@ -218,7 +219,7 @@ def report_data(
     config = report.get("config") or {}
     spacing = _number(config.get("waypoint_spacing")) or 1.0
     scale = _VIEW_SIDE / max(1, r1 - r0, c1 - c0)
-    return {
+    out = {
         "name": str(report.get("name") or ""),
         "strategy": str(config.get("strategy") or ""),
         "costs": str(config.get("costs") or ""),
@@ -248,6 +249,12 @@ def report_data(
         "hidden": hidden,
         "figures": figures,
     }
+    if zones:  # tinted under the goals, at the map's step (absent without zones)
+        out["zones"] = [
+            {"kind": kind, "runs": _runs(blocks_any(np.asarray(mask)[r0:r1, c0:c1], step))}
+            for kind, mask in zones
+        ]
+    return out
 
 
 _STYLE = """
@@ -367,9 +374,10 @@ def report_html(
     schedule: Mapping[str, Any] | None = None,
     *,
     paths: Mapping[str, Sequence[tuple[int, int]]] | None = None,
+    zones: Sequence[tuple[str, np.ndarray]] = (),
 ) -> str:
     """The page's text (see ``write_report_html``)."""
-    data = report_data(occupancy, robots, report, schedule, paths=paths)
+    data = report_data(occupancy, robots, report, schedule, paths=paths, zones=zones)
     payload = json.dumps(data, separators=(",", ":"), allow_nan=False)
     # Inside <script>, "</" would end the element early: JSON allows the escaped slash.
     payload = payload.replace("</", "<\\/")
@@ -404,7 +412,7 @@ def report_html(
 {no_schedule}<canvas id="view" width="1" height="1"></canvas>
 <p class="key"><span>■ light: assigned, full colour: actuated</span><span>● start</span>
 <span>line + arrows: route and its direction</span><span style="color:#960000">✕ unfeasible
-</span><span>□ hidden from the robot's line of sight</span></p></section>
+</span><span>□ hidden from the robot's line of sight</span>{_zone_key(data)}</p></section>
 <aside><div class="card"><h2 style="font-size:16px;margin:0 0 6px">Key figures</h2>
 {_figures_html(data["figures"])}</div>
 <div class="card" style="margin-top:12px"><h2 style="font-size:16px;margin:0 0 6px">Robots</h2>
@@ -412,6 +420,21 @@ def report_html(
 <script id="actmap-data" type="application/json">{payload}</script>
 <script>{script}</script></body></html>
 """
+
+
+def _zone_key(data: Mapping[str, Any]) -> str:
+    """The key's entries of the zone kinds the page tints (none without zones)."""
+    kinds = {z["kind"] for z in data.get("zones", ())}
+    tints = (
+        ("cover", "#d8efd8", "cover zone"),
+        ("skip", "#e0e0e0", "skip zone"),
+        ("keepout", "#f0b4b4", "keepout: no driving"),
+    )
+    return "".join(
+        f'<span><i class="sw" style="background:{colour}"></i>{text}</span>'
+        for kind, colour, text in tints
+        if kind in kinds
+    )
 
 
 def write_report_html(
@@ -422,6 +445,7 @@ def write_report_html(
     schedule: Mapping[str, Any] | None = None,
     *,
     paths: Mapping[str, Sequence[tuple[int, int]]] | None = None,
+    zones: Sequence[tuple[str, np.ndarray]] = (),
 ) -> Path:
     """Writes ``report.html`` for a run and returns its path.
 
@@ -429,7 +453,11 @@ def write_report_html(
     :class:`actmap.RobotModel` list, ``report`` the content of report.json (``waypoints``,
     ``assignment``, ``unfeasible_goals``, ``line_of_sight``, ``robots``, ``bounds``, ...),
     ``schedule`` the content of schedule.json (None: nothing to replay) and ``paths`` each
-    robot's route as map pixels, drawn when the schedule has none."""
+    robot's route as map pixels, drawn when the schedule has none; ``zones`` (kind, (H, W)
+    bool mask) are tinted on the map (cover green, skip grey, keepout red)."""
     out = Path(path)
-    out.write_text(report_html(occupancy, robots, report, schedule, paths=paths), encoding="utf-8")
+    out.write_text(
+        report_html(occupancy, robots, report, schedule, paths=paths, zones=zones),
+        encoding="utf-8",
+    )
     return out

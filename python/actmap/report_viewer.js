@@ -55,6 +55,17 @@
       i += n;
       obstacle = !obstacle;
     }
+    // Zones tint the free pixels, in file order (RGBA bytes, little-endian words).
+    const TINT = { cover: 0xffd8efd8, skip: 0xffe0e0e0, keepout: 0xffb4b4f0 };
+    for (const z of D.zones || []) {
+      let j = 0;
+      let on = false;
+      for (const n of z.runs) {
+        if (on) for (let k = j; k < j + n; k++) if (px[k] === free) px[k] = TINT[z.kind];
+        j += n;
+        on = !on;
+      }
+    }
     g.putImageData(img, 0, 0);
     return c;
   }

@@ -24,6 +24,7 @@ from .routes import covered_area_m2, waypoints_xy
 from .run_config import MapmConfig
 from .scenario import Scenario
 from .schedule import Schedule
+from .zone_report import ZoneReport, zone_report
 
 __all__ = ["TIMES_INCLUDE", "RunReport", "build_report", "versions"]
 
@@ -87,6 +88,7 @@ class RunReport:
     schedule: Schedule
     line_of_sight: LineOfSightReport | None
     schedule_repairs: tuple[dict[str, Any], ...] = ()
+    zones: dict[str, ZoneReport] | None = None  # None: the scenario has no zones
 
     @property
     def gap(self) -> float | None:
@@ -138,6 +140,8 @@ class RunReport:
         }
         if self.line_of_sight is not None:
             out["line_of_sight"] = self.line_of_sight.to_json()
+        if self.zones is not None:
+            out["zones"] = {name: zone.to_json() for name, zone in self.zones.items()}
         out["times_include"] = TIMES_INCLUDE
         return out
 
@@ -217,4 +221,5 @@ def build_report(
         schedule=execution.schedule,
         schedule_repairs=execution.repairs,
         line_of_sight=line_of_sight,
+        zones=zone_report(geo, goals.assigned, verdict.valid),
     )

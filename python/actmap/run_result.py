@@ -118,8 +118,12 @@ class MapmResult:
     def maps(self) -> list[ActuationMap]:
         """Each robot's full actuation map (grid order), computed again on first access: the run
         keeps only their ``masks`` (2 of a map's 11 bytes per pixel)."""
+        areas = self.geometry.areas
         return actuation_maps(
-            self.occupancy.occupied, self.robots, connectivity=self.geometry.connectivity
+            self.occupancy.occupied,
+            self.robots,
+            connectivity=self.geometry.connectivity,
+            keepout=areas.keepout if areas else None,
         )
 
     @property

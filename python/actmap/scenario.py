@@ -20,6 +20,14 @@ with a ScenarioWarning naming the nearest known key)::
         finish: start               # optional: omitted = ends at its last stop; start = back to
                                     # its start; [x, y] = ends at that dock (metres, map frame)
     connectivity: 8                 # optional, 8 or 4: the motion of every robot, default 8
+    zones: zones.geojson            # optional: cover / skip / keepout zones (actmap.zones)
+    keepout_mask: keepout.yaml      # optional: a Nav2 keepout filter mask (actmap.keepout_mask)
+
+**Zones and keepout.** ``zones`` (a GeoJSON FeatureCollection, read and checked with the
+scenario: :func:`actmap.zones.load_zones`) limits the goals to the cover zones, removes those of
+skip zones and forbids keepout zones to the robots' centres; ``keepout_mask`` does the same as a
+keepout zone with a ROS map_server mask. Both paths are relative to the scenario file; how they
+act on the map is :mod:`actmap.map_areas`.
 
 A stop costs ``stop_time + actuation_time x goals actuated there``. Timings are bounded to
 physical ranges (:data:`SPEED_RANGE`, :data:`TIME_RANGE`, :data:`CLEARANCE_RANGE`), so that a
@@ -91,6 +99,7 @@ from .names import short_repr as _short
 from .robot_ranges import CLEARANCE_RANGE, SPEED_RANGE, TIME_RANGE
 from .robot_spec import RobotSpec, checked_number, robot_spec
 from .strict_yaml import MAX_SCENARIO_BYTES, read_yaml
+from .zones import Zone, load_zones
 
 if TYPE_CHECKING:
     from .actuation import RobotModel
@@ -140,6 +149,9 @@ class Scenario:
     robots: tuple[RobotSpec, ...]
     source: Path | None = None
     connectivity: int = 8  # 8 or 4: the robots' motion (actuation maps, cell graph, schedule)
+    zones: tuple[Zone, ...] = ()  # the zone file's zones (actmap.zones), file order
+    zones_path: Path | None = None  # absolute; None without key 'zones'
+    keepout_mask: Path | None = None  # absolute; a ROS map_server yaml (actmap.keepout_mask)
 
     def __post_init__(self) -> None:
         where = str(self.source) if self.source else "scenario"
@@ -318,6 +330,10 @@ class Scenario:
     def _where(self) -> str:
         return str(self.source) if self.source else f"scenario '{self.name}'"
 
+    def where(self) -> str:
+        """How messages name this scenario: its file, or its name when it has none."""
+        return self._where()
+
 
 def _disk_clear(occupied: np.ndarray, row: int, col: int, r: int) -> bool:
     """Whether the pixel disk of radius ``r`` around (row, col) lies inside the map and holds
@@ -331,17 +347,29 @@ def _disk_clear(occupied: np.ndarray, row: int, col: int, r: int) -> bool:
     return not bool(occupied[row - r : row + r + 1, col - r : col + r + 1][disk].any())
 
 
-def check_finishes(scenario: Scenario, robots: Sequence[Any], navigable: Sequence[Any]) -> None:
+def check_finishes(
+    scenario: Scenario,
+    robots: Sequence[Any],
+    navigable: Sequence[Any],
+    keepout: np.ndarray | None = None,
+) -> None:
     """Each robot's finish must lie in its navigable set L (``navigable``, one mask per robot
     of ``robots``, the run's ActuationMasks.navigable): reachable from its start for its radius
-    + clearance and the scenario's connectivity. A finish cut off from the start is a
-    ScenarioError naming the robot and the key."""
+    + clearance and the scenario's connectivity, outside ``keepout`` (the run's keepout mask,
+    when it has one). A finish cut off from the start or in keepout is a ScenarioError naming
+    the robot and the key."""
     for index, (robot, mask) in enumerate(zip(robots, navigable)):
         if robot.finish is None:
             continue
         row, col = robot.finish
         if not bool(np.asarray(mask)[row, col]):
             spec = scenario.robots[index]
+            if keepout is not None and bool(keepout[row, col]):
+                raise ScenarioError(
+                    f"{scenario._where()}: robot '{robot.name}': key 'robots[{index}].finish' "
+                    f"= {_short(spec.finish)} (pixel row {row}, col {col}) lies in a keepout "
+                    "area (keys 'zones' / 'keepout_mask')"
+                )
             raise ScenarioError(
                 f"{scenario._where()}: robot '{robot.name}': key 'robots[{index}].finish' = "
                 f"{_short(spec.finish)} (pixel row {row}, col {col}) cannot be reached from "
@@ -359,7 +387,16 @@ def _default_name(source: Path) -> str:
 
 #: The keys a scenario file may hold, at the top and per robot: any other key is a
 #: ScenarioWarning naming the nearest of these (ScenarioError with ``strict``).
-SCENARIO_KEYS = ("name", "map", "resolution", "waypoint_spacing", "connectivity", "robots")
+SCENARIO_KEYS = (
+    "name",
+    "map",
+    "resolution",
+    "waypoint_spacing",
+    "connectivity",
+    "robots",
+    "zones",
+    "keepout_mask",
+)
 ROBOT_KEYS = (
     "name",
     "radius",
@@ -475,6 +512,36 @@ def load_scenario(path: str | Path, *, strict: bool = False) -> Scenario:
         if pddl_name(robot.name) in seen:
             raise ScenarioError(f"{where}: key 'robots': duplicate robot name '{robot.name}'")
         seen.add(pddl_name(robot.name))
+    zones_path = _side_file(where, source, data, "zones")
+    zones = load_zones(zones_path, f"{where}: key 'zones'") if zones_path else ()
+    keepout_mask = _side_file(where, source, data, "keepout_mask")
     return Scenario(
-        name, map_path, resolution, int(spacing), robots, source.resolve(), int(connectivity)
+        name,
+        map_path,
+        resolution,
+        int(spacing),
+        robots,
+        source.resolve(),
+        int(connectivity),
+        zones,
+        zones_path,
+        keepout_mask,
     )
+
+
+def _side_file(where: str, source: Path, data: dict[Any, Any], key: str) -> Path | None:
+    """The absolute path of the file named by optional key ``key`` (relative to the scenario),
+    which must exist; None when the key is absent."""
+    value = data.get(key)
+    if value is None:
+        return None
+    if not isinstance(value, str) or not value:
+        raise ScenarioError(f"{where}: key '{key}' must be a file path, got {_short(value)}")
+    try:
+        path = (source.parent / value).resolve()
+        exists = path.is_file()
+    except (OSError, ValueError, RuntimeError) as err:
+        raise ScenarioError(f"{where}: key '{key}': not a usable file path: {err}") from None
+    if not exists:
+        raise ScenarioError(f"{where}: key '{key}': file {path} does not exist")
+    return path

@@ -131,14 +131,23 @@ class GridOfRobots(NamedTuple):
 
 
 def waypoint_grid_of_robots(
-    occupied: Any, robots: Sequence[Any], spacing: int, *, connectivity: int = 8
+    occupied: Any,
+    robots: Sequence[Any],
+    spacing: int,
+    *,
+    connectivity: int = 8,
+    keepout: np.ndarray | None = None,
+    goal_area: np.ndarray | None = None,
 ) -> GridOfRobots:
     """``waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity=connectivity),
     spacing)``, the same grid, without every robot's actuation map alive at once: each native
     thread computes one robot's map and keeps of it only its cells and its
     :class:`ActuationMasks`. The maps held at once are one per thread, not one per robot: what
     bounds a large fleet's memory. Robots as for ``actuation_maps``; the errors of the two
-    calls (the spacing's first)."""
+    calls (the spacing's first). ``keepout`` and ``goal_area`` (bool images of the map's shape,
+    C++ ``actuation/area_masks.hpp``) leave keepout pixels out of every robot's L and limit
+    the goals to the goal area's cells (centre pixel inside); a mask of another shape is a
+    MapError."""
     from .actuation import as_robot_model, robot_int
 
     spacing = _checked_spacing(spacing)
@@ -149,7 +158,7 @@ def waypoint_grid_of_robots(
     models = [as_robot_model(i, robot) for i, robot in enumerate(robots)]
     grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
     built, masks, seconds = _waypoint_grid_of_robots(
-        grid, models, spacing, robot_int(connectivity, "connectivity", "*")
+        grid, models, spacing, robot_int(connectivity, "connectivity", "*"), keepout, goal_area
     )
     return GridOfRobots(
         built,

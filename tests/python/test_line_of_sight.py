@@ -477,11 +477,11 @@ def test_scenario_key(tmp_path) -> None:
         r"must be true or false, got 'yes please'",
     ):
         load_scenario(path)
-    # Every shipped scenario but depot-los and the mixed fleet of depot-fleet (issue 20) keeps
-    # the paper's disk (its results unchanged).
+    # Every shipped scenario but depot-los and the mixed fleets of depot-fleet (issue 20) and
+    # depot-zones (its zoned twin, issue 24) keeps the paper's disk (its results unchanged).
     for shipped in sorted((DATA / "scenarios").glob("*.yaml")):
         robots = load_scenario(shipped).robots
-        seeing = shipped.stem in ("depot-los", "depot-fleet")
+        seeing = shipped.stem in ("depot-los", "depot-fleet", "depot-zones")
         assert any(r.line_of_sight for r in robots) == seeing, shipped
 
 

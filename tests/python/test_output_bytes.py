@@ -70,7 +70,7 @@ MEASURED = {"times", "versions"}
 ADDED = {"finish_s", "dwell_s", "drive_s", "clearance_min_m"}
 # Top-level keys added after the recording (issue 20: the map-frame waypoints, the area covered,
 # the gap in seconds): left out of the structure check for the same reason.
-ADDED_TOP = {"waypoints_xy", "area_m2", "gap_s", "schedule_repairs"}
+ADDED_TOP = {"waypoints_xy", "area_m2", "gap_s", "schedule_repairs", "zones"}
 ADDED_CONFIG = {"objective"}  # the routing's objective (issue 20), in report.json's config
 
 

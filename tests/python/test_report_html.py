@@ -55,6 +55,7 @@ RUNS = {
     "mutex-low": lambda tmp: DATA / "scenarios" / "mutex-low.yaml",
     "depot-los": lambda tmp: DATA / "scenarios" / "depot-los.yaml",
     "pocket": _pocket_scenario,
+    "depot-zones": lambda tmp: DATA / "scenarios" / "depot-zones.yaml",
 }
 
 

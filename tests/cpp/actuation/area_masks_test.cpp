@@ -108,10 +108,9 @@ TEST(AreaMasks, Errors) {
                  actmap::MapError);
     AreaMasks areas;
     areas.goal_area = small.view();
-    EXPECT_THROW(
-        build_waypoint_grid_of_robots(room.view(), {robot("r", 0, 2, 2)}, 3, 8, nullptr, nullptr,
-                                      nullptr, areas),
-        actmap::MapError);
+    EXPECT_THROW(build_waypoint_grid_of_robots(room.view(), {robot("r", 0, 2, 2)}, 3, 8, nullptr,
+                                               nullptr, nullptr, areas),
+                 actmap::MapError);
 }
 
 TEST(AreaMasks, RandomMapsAgreeWithReferenceAndKeepTheEquivalence) {
