@@ -354,10 +354,12 @@ def test_report_html_tints_the_zones(tmp_path: Path) -> None:
     data = report_data(result.occupancy, result.robots, result.report, zones=zones)
     assert [z["kind"] for z in data["zones"]] == [z.kind for z in areas.zones]
     height, width = data["map"]["image"]
-    for (kind, mask), drawn in zip(zones, data["zones"]):
+    r0, c0, r1, c1 = data["map"]["box"]
+    assert data["map"]["step"] == 1  # the depot fits the page: one page pixel per map pixel
+    for (_, mask), drawn in zip(zones, data["zones"]):
         runs = drawn["runs"]
         assert sum(runs) == height * width
-        assert sum(runs[1::2]) > 0  # some pixels of every zone are tinted
+        assert sum(runs[1::2]) == int(mask[r0:r1, c0:c1].sum()) > 0
     page = (tmp_path / "run" / "report.html").read_text()
     assert '"zones":[{"kind":"cover"' in page and "keepout: no driving" in page
     plain = report_data(result.occupancy, result.robots, result.report)
