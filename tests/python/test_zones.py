@@ -103,8 +103,10 @@ def _box(x0: float, y0: float, x1: float, y1: float) -> list[list[float]]:
 
 
 def _star(rng: random.Random, cx: float, cy: float, r: float, n: int) -> list[list[float]]:
-    """A simple (star-shaped) polygon ring around (cx, cy)."""
-    angles = sorted(rng.uniform(0, 2 * np.pi) for _ in range(n))
+    """A simple (star-shaped) polygon ring around (cx, cy): ``n >= 4`` vertices at jittered,
+    evenly spread angles (every gap below pi, so no edge crosses another), random radii."""
+    assert n >= 4
+    angles = [(k + rng.uniform(0.0, 0.8)) * 2 * np.pi / n for k in range(n)]
     ring = [
         [cx + rng.uniform(0.3, 1.0) * r * np.cos(a), cy + rng.uniform(0.3, 1.0) * r * np.sin(a)]
         for a in angles
@@ -119,7 +121,7 @@ def _random_features(rng: random.Random) -> list[dict[str, Any]]:
         cx, cy = rng.uniform(3, 27), rng.uniform(3, 12)
         r = rng.uniform(1.0, 4.0)
         if rng.random() < 0.5:
-            rings = [_star(rng, cx, cy, r, rng.randint(3, 12))]
+            rings = [_star(rng, cx, cy, r, rng.randint(4, 12))]
         else:  # a box with a box hole
             rings = [
                 _box(cx - r, cy - r, cx + r, cy + r),
@@ -364,3 +366,34 @@ def test_report_html_tints_the_zones(tmp_path: Path) -> None:
     assert '"zones":[{"kind":"cover"' in page and "keepout: no driving" in page
     plain = report_data(result.occupancy, result.robots, result.report)
     assert "zones" not in plain
+
+
+def test_zones_and_mask_on_rotated_maps(tmp_path: Path) -> None:
+    # The map's transform (origin x, y and yaw) decides which pixels a zone holds, and the mask
+    # is resampled through both maps' yaws: the library and the checker agree on each pixel.
+    from actmap.zones import load_zones
+    from actmap.zones import zone_pixels as library_pixels
+
+    rng = random.Random(3)
+    occ = actmap.OccupancyMap.from_array(np.zeros((90, 120), dtype=bool), 0.05, (1.3, -0.7), 0.4)
+    frame = Frame(occ)
+    features = [_feature(f"z{k}", "cover", [_star(rng, 3.0, 2.0, 1.5, 9)]) for k in range(4)]
+    features.append(
+        _feature("holey", "skip", [_box(2.0, 1.0, 4.0, 3.0), _box(2.5, 1.5, 3.0, 2.0)[::-1]])
+    )
+    (tmp_path / "z.geojson").write_text(
+        json.dumps({"type": "FeatureCollection", "features": features})
+    )
+    for zone, feature in zip(load_zones(tmp_path / "z.geojson", "test"), features):
+        got = library_pixels(zone, occ, "test")
+        want = zone_pixels(feature["geometry"], frame, occ.occupied.shape)
+        assert got.any() and (got == want).all(), zone.name
+    grey = np.random.default_rng(5).integers(0, 256, size=(50, 40)).astype(np.uint8)
+    Image.fromarray(grey).save(tmp_path / "mask.pgm")
+    (tmp_path / "mask.yaml").write_text(
+        "image: mask.pgm\nmode: trinary\nresolution: 0.07\norigin: [0.4, -1.9, -0.3]\n"
+        "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n"
+    )
+    got = load_keepout_mask(tmp_path / "mask.yaml", occ, "test")
+    want = mask_keepout(tmp_path / "mask.yaml", frame, occ.occupied.shape)
+    assert got.any() and int((got != want).sum()) <= 0.002 * got.size

@@ -38,13 +38,17 @@ def inside_rings(rings: list[list[list[float]]], x: np.ndarray, y: np.ndarray) -
     return hit
 
 
-def zone_pixels(geometry: dict[str, Any], frame: Frame, shape: tuple[int, int]) -> np.ndarray:
-    """Pixels of the map whose centres lie inside a GeoJSON Polygon / MultiPolygon."""
+def centres(frame: Frame, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """World x, y of every pixel centre (Frame.world's formula, on arrays)."""
     rows, cols = shape
     rr, cc = np.mgrid[0:rows, 0:cols]
-    assert frame.s == 0.0 and frame.c == 1.0, "the checker's zones assume an unrotated map"
-    x = frame.ox + (cc + 0.5) * frame.res
-    y = frame.oy + (frame.h - 1 - rr + 0.5) * frame.res
+    u, v = (cc + 0.5) * frame.res, (frame.h - 1 - rr + 0.5) * frame.res
+    return frame.ox + frame.c * u - frame.s * v, frame.oy + frame.s * u + frame.c * v
+
+
+def zone_pixels(geometry: dict[str, Any], frame: Frame, shape: tuple[int, int]) -> np.ndarray:
+    """Pixels of the map whose centres lie inside a GeoJSON Polygon / MultiPolygon."""
+    x, y = centres(frame, shape)
     parts = (
         [geometry["coordinates"]]
         if geometry["type"] == "Polygon"
@@ -71,14 +75,14 @@ def mask_keepout(mask_yaml: Path, frame: Frame, shape: tuple[int, int]) -> np.nd
         set_px = (255.0 - img) / 255.0 > occ_t
     res = float(spec["resolution"])
     ox, oy, yaw = (float(v) for v in spec["origin"])
-    assert yaw == 0.0
     mh, mw = set_px.shape
-    rows, cols = shape
-    rr, cc = np.mgrid[0:rows, 0:cols]
-    x = frame.ox + (cc + 0.5) * frame.res
-    y = frame.oy + (frame.h - 1 - rr + 0.5) * frame.res
-    mc = np.floor((x - ox) / res).astype(np.int64)
-    mr = mh - 1 - np.floor((y - oy) / res).astype(np.int64)
+    x, y = centres(frame, shape)
+    # The mask pixel holding each centre: its own frame's inverse rotation, then floor.
+    dx, dy = x - ox, y - oy
+    c, s = np.cos(yaw), np.sin(yaw)
+    u, v = c * dx + s * dy, -s * dx + c * dy
+    mc = np.floor(u / res).astype(np.int64)
+    mr = mh - 1 - np.floor(v / res).astype(np.int64)
     ok = (mr >= 0) & (mr < mh) & (mc >= 0) & (mc < mw)
     out = np.zeros(shape, dtype=bool)
     out[ok] = set_px[mr[ok], mc[ok]]
