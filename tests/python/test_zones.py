@@ -397,3 +397,30 @@ def test_zones_and_mask_on_rotated_maps(tmp_path: Path) -> None:
     got = load_keepout_mask(tmp_path / "mask.yaml", occ, "test")
     want = mask_keepout(tmp_path / "mask.yaml", frame, occ.occupied.shape)
     assert got.any() and int((got != want).sum()) <= 0.002 * got.size
+
+
+def test_python_api_takes_keepout() -> None:
+    # actuation_map(s) and waypoint_grid_of_robots take the same keepout and agree; a mask of
+    # another shape or dtype is a MapError naming the argument.
+    occ = np.zeros((30, 40), dtype=bool)
+    occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
+    keepout = np.zeros_like(occ)
+    keepout[:, 20:23] = True
+    robots = [actmap.RobotModel("a", 1, (15, 5), 2), actmap.RobotModel("b", 1, (15, 35), 2)]
+    one = actmap.actuation_map(occ, 1, (15, 5), actuation_radius=2, keepout=keepout)
+    many = actmap.actuation_maps(occ, robots, keepout=keepout)
+    built = actmap.waypoint_grid_of_robots(occ, robots, 5, keepout=keepout)
+    assert (np.asarray(one.navigable) == np.asarray(many[0].navigable)).all()
+    for m, masks in zip(many, built.masks):
+        assert (np.asarray(m.navigable) == masks.navigable).all()
+        assert not (masks.navigable & keepout).any()
+    assert (
+        np.asarray(one.navigable)[:, :20].sum() > 0 and not np.asarray(one.navigable)[:, 23:].any()
+    )
+    assert np.asarray(one.actuation)[15, 21]  # reached over the keepout edge
+    with pytest.raises(actmap.MapError, match="keepout"):
+        actmap.actuation_map(occ, 1, (15, 5), keepout=keepout[:, :10])
+    with pytest.raises(actmap.MapError, match="goal_area"):
+        actmap.waypoint_grid_of_robots(occ, robots, 5, goal_area=np.zeros((3, 3), dtype=bool))
+    with pytest.raises(actmap.MapError, match="keepout"):
+        actmap.actuation_maps(occ, robots, keepout=keepout.astype(np.uint8))
