@@ -51,7 +51,11 @@ def test_shipped_zone_scenario(path: Path, tmp_path: Path) -> None:
     assert result.valid
     scenario = load_scenario(path)
     counts = check_zone_run(tmp_path / "run", path, result.occupancy, scenario.waypoint_spacing)
-    assert counts["goals"] > 0 and counts["samples"] > 0 and counts["keepout_px"] > 0
+    assert counts["goals"] > 0 and counts["samples"] > 0
+    has_keepout = scenario.keepout_mask is not None or any(
+        z.kind == "keepout" for z in scenario.zones
+    )
+    assert (counts["keepout_px"] > 0) == has_keepout
     check_run(tmp_path / "run", scenario, result.occupancy)
     report = json.loads((tmp_path / "run" / "report.json").read_text())
     assert set(report["zones"]) == {z.name for z in scenario.zones}
