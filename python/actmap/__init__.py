@@ -22,6 +22,7 @@ from ._errors import (
     RobotError,
     ScenarioWarning,
     SweepError,
+    ZoneError,
 )
 from .validation import ValidationResult, validate
 
@@ -103,6 +104,7 @@ __all__ = [
     "PddlError",
     "PlanningError",
     "ScenarioWarning",
+    "ZoneError",
     "OccupancyMap",
     "load_map",
     "ActuationMap",

@@ -16,6 +16,7 @@ __all__ = [
     "PddlError",
     "ScenarioError",
     "SweepError",
+    "ZoneError",
     "OutputError",
     "OutputBusyError",
     "ReplanError",
@@ -52,6 +53,11 @@ class ScenarioError(InputError):
 class SweepError(InputError):
     """A sweep file (``actmap sweep``) that cannot be used; the message names the file and the
     key."""
+
+
+class ZoneError(ScenarioError):
+    """A zone file or keepout mask of a scenario that cannot be used; the message names the
+    file and the zone."""
 
 
 class OutputError(InputError):

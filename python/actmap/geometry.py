@@ -13,8 +13,9 @@ import numpy as np
 
 from ._errors import InputError, RobotError, ScenarioError
 from .actuation import RobotModel
+from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
-from .remaining_goals import grid_without_goals
+from .remaining_goals import goal_area_without
 from .run_clock import StageTimer
 from .run_config import Progress
 from .scenario import Scenario, check_finishes
@@ -34,9 +35,10 @@ class Geometry:
     masks: list[ActuationMasks]
     grid: WaypointGrid
     connectivity: int = 8  # the scenario's: of the actuation maps, cell graph and schedule
-    # The occupancy image the goals were laid out on, when it is not the map's own (a resumed
-    # task without its done goals: actmap.remaining_goals); None otherwise.
-    layout: np.ndarray | None = None
+    areas: MapAreas | None = None  # zones and keepout on the map (None: the scenario has none)
+    # Where the grid's goals may lie, when not everywhere: the zones' goal area, less the goals
+    # already done of a resumed task (actmap.remaining_goals); None: every free cell centre.
+    goal_area: np.ndarray | None = None
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -59,6 +61,7 @@ def build_geometry(
     with naming_errors(scenario, "key 'map'"):
         occupancy = scenario.load_map()
     robots = scenario.robot_pixels(occupancy)
+    areas = map_areas(scenario, occupancy)
     if timer:
         timer.lap("map_load")
     progress(
@@ -70,30 +73,31 @@ def build_geometry(
     # thread is alive. Its wall time is split between the two stages in proportion to the
     # robots' summed times of each step.
     t0 = time.perf_counter()
+    goal_area = areas.goal_area if areas else None
     with naming_errors(scenario, "key 'waypoint_spacing'", robots="key 'robots'"):
-        layout = None
         if scenario.done_goals:
-            built, layout = grid_without_goals(
-                occupancy.occupied,
-                robots,
-                scenario.waypoint_spacing,
-                scenario.done_goals,
-                connectivity=scenario.connectivity,
+            goal_area = goal_area_without(
+                occupancy.occupied, scenario.waypoint_spacing, scenario.done_goals, goal_area
             )
-        else:
-            built = waypoint_grid_of_robots(
-                occupancy.occupied,
-                robots,
-                scenario.waypoint_spacing,
-                connectivity=scenario.connectivity,
-            )
-    check_finishes(scenario, robots, [m.navigable for m in built.masks])
+        built = waypoint_grid_of_robots(
+            occupancy.occupied,
+            robots,
+            scenario.waypoint_spacing,
+            connectivity=scenario.connectivity,
+            keepout=areas.keepout if areas else None,
+            goal_area=goal_area,
+        )
+    check_finishes(
+        scenario, robots, [m.navigable for m in built.masks], areas.keepout if areas else None
+    )
     if timer:
         wall = time.perf_counter() - t0
         spent = built.map_seconds + built.cell_seconds
         maps_share = built.map_seconds / spent if spent > 0 else 1.0
         timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
-    return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity, layout)
+    return Geometry(
+        occupancy, robots, built.masks, built.grid, scenario.connectivity, areas, goal_area
+    )
 
 
 @contextlib.contextmanager

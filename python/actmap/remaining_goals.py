@@ -1,30 +1,25 @@
-"""The waypoint grid of a resumed task: the scenario's grid without the goals already done.
+"""The goals of a resumed task: the scenario's goal area without the goals already done.
 
-A goal waypoint is a cell whose centre pixel is free (``actmap.waypoints``); which pixels are
-free is the only thing the grid's goal layout reads of the occupancy image. So the grid of the
-remaining task is built from the true map's actuation maps (the robots drive and reach exactly
-as before) with an occupancy image in which the centre pixels of the done goals are marked
-occupied: those cells are no goals, every other cell, id and name stays what it was, and every
-later stage (costs, routing, bounds, the PDDL files, validation) sees only the remaining goals.
-
-One approximation, for robots whose reach stops at walls (``line_of_sight``): the native sweep
-that decides what such a robot sees reads the same image, so a done goal's centre pixel hides
-what lies exactly behind it. Disk robots (the default) are unaffected.
+A goal waypoint is a cell whose centre pixel is free and, when the grid is given a goal area,
+inside it (``actmap.waypoints``, the zones' ``goal_area``). So the grid of the remaining task
+is the scenario's grid with the centre pixels of the done goals taken out of its goal area:
+the robots drive and reach exactly as before (their actuation maps, line of sight included,
+read the true map), those cells are no goals, every other cell, id and name stays what it was,
+and every later stage (costs, routing, bounds, the PDDL files, validation) sees only the
+remaining goals.
 """
 
 from __future__ import annotations
 
-import time
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 
 from ._errors import GridError
-from .actuation import actuation_maps
-from .waypoints import ActuationMasks, GridOfRobots, waypoint_grid
+from .waypoints import waypoint_grid
 
-__all__ = ["done_goal_pixels", "grid_on_layout", "grid_without_goals"]
+__all__ = ["done_goal_pixels", "goal_area_without"]
 
 
 def done_goal_pixels(grid: Any, names: Sequence[str]) -> np.ndarray:
@@ -40,41 +35,18 @@ def done_goal_pixels(grid: Any, names: Sequence[str]) -> np.ndarray:
     return np.asarray(out, dtype=np.int64).reshape(-1, 2)
 
 
-def grid_on_layout(
+def goal_area_without(
     occupied: np.ndarray,
-    layout: np.ndarray,
-    robots: Sequence[Any],
-    spacing: int,
-    *,
-    connectivity: int = 8,
-) -> GridOfRobots:
-    """The waypoint grid of ``robots`` driving and reaching on ``occupied`` (their actuation
-    maps) with its goals laid out on ``layout`` (an occupancy image of the same shape)."""
-    t0 = time.perf_counter()
-    maps = actuation_maps(occupied, robots, connectivity=connectivity)
-    t1 = time.perf_counter()
-    grid = waypoint_grid(layout, maps, spacing)
-    masks = [ActuationMasks(np.asarray(m.navigable), np.asarray(m.actuation)) for m in maps]
-    return GridOfRobots(grid, masks, t1 - t0, time.perf_counter() - t1)
-
-
-def grid_without_goals(
-    occupied: np.ndarray,
-    robots: Sequence[Any],
     spacing: int,
     done: Sequence[str],
-    *,
-    connectivity: int = 8,
-) -> tuple[GridOfRobots, np.ndarray]:
-    """As ``waypoint_grid_of_robots(occupied, robots, spacing)``, without the goals ``done``
-    (waypoint names) among the grid's goals (module docstring); and the occupancy image the
-    goals were laid out on (``Geometry.layout``)."""
-    # The names are read by the grid's own rule, on a grid of no robot (the same layout: it
-    # depends on the image and the spacing only).
+    goal_area: np.ndarray | None = None,
+) -> np.ndarray:
+    """``goal_area`` (None: the whole map) without the centre pixels of the goals ``done``
+    (waypoint names), as a new bool mask of the map's shape."""
+    # The names are read by the grid's own rule, on a grid of no robot (the same cells: they
+    # depend on the image and the spacing only).
     pixels = done_goal_pixels(waypoint_grid(occupied, [], spacing), done)
-    layout = np.array(occupied, dtype=bool, copy=True)
-    layout[pixels[:, 0], pixels[:, 1]] = True
-    return (
-        grid_on_layout(occupied, layout, robots, spacing, connectivity=connectivity),
-        layout,
-    )
+    shape = np.asarray(occupied).shape
+    area = np.ones(shape, dtype=bool) if goal_area is None else np.array(goal_area, dtype=bool)
+    area[pixels[:, 0], pixels[:, 1]] = False
+    return area
