@@ -320,7 +320,7 @@ void bind_coverage(py::module_& m) {
            long max_iterations, long stall_iterations, int target_makespan, std::uint64_t seed,
            std::size_t distance_memory, const std::vector<IntArray>& edge_costs,
            const std::vector<std::int32_t>& stop_costs, const std::vector<std::int32_t>& goal_costs,
-           const std::vector<std::int32_t>& finishes) {
+           const std::vector<std::int32_t>& finishes, const StopTokenPtr& token) {
             if (edges.size() != reach.size() || edges.size() != starts.size())
                 throw std::invalid_argument(
                     "route_min_makespan: edges, reach and starts need one entry per robot");
@@ -357,11 +357,14 @@ void bind_coverage(py::module_& m) {
                          finishes.empty() ? -1 : finishes[r]});
                 }
             }
-            coverage::MakespanRouting routing;
-            {
-                py::gil_scoped_release release;
-                routing = coverage::route_min_makespan(graphs, goal_cells, options);
-            }
+            // On a worker thread that Ctrl-C or `stop` ends within milliseconds (the search polls
+            // the flag); the worker owns copies of its inputs.
+            coverage::MakespanRouting routing = run_interruptible(
+                token, [graphs = std::move(graphs), goal_cells = std::move(goal_cells),
+                        options](const std::atomic<bool>* stop) mutable {
+                    options.stop = stop;
+                    return coverage::route_min_makespan(graphs, goal_cells, options);
+                });
             py::list routes;
             for (const coverage::RobotRoute& route : routing.routes) {
                 std::vector<std::int32_t> cells, offsets{0}, stop_goals;
@@ -395,7 +398,7 @@ void bind_coverage(py::module_& m) {
         py::arg("edge_costs") = std::vector<IntArray>{},
         py::arg("stop_costs") = std::vector<std::int32_t>{},
         py::arg("goal_costs") = std::vector<std::int32_t>{},
-        py::arg("finishes") = std::vector<std::int32_t>{},
+        py::arg("finishes") = std::vector<std::int32_t>{}, py::arg("stop") = nullptr,
         "Min-makespan routes for all robots (see makespan_routing.hpp): per robot a tuple "
         "(stop cells, goal offsets, goal cells, navigations, cost), and statistics. Optional "
         "cost model, one entry per robot: edge_costs (one per edge row), stop_costs, "

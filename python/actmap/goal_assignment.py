@@ -47,7 +47,7 @@ def assign_scenario_goals(
     routing: MakespanRoutes | None = None
     if config.strategy == "makespan":
         progress("assignment", "min-makespan routing of goals and stops")
-        routing = route_min_makespan(grid, timing=timing)
+        routing = route_min_makespan(grid, timing=timing, stop=budget.stop)
         assignment = routing.assignment
     else:
         progress("assignment", f"{config.strategy.upper()} over {config.costs} costs")

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from . import _core
+from . import _core, planning
 from ._errors import InputError
 from .assignment import Assignment
 from .waypoints import WaypointGrid
@@ -224,13 +224,15 @@ def route_min_makespan(
     target_makespan: int = 0,
     seed: int = 1,
     timing: RoutingTiming | None = None,
+    stop: planning.StopToken | None = None,
 ) -> MakespanRoutes:
     """Min-makespan routes over ``grid``'s robots covering every feasible goal.
 
     ``target_makespan`` (e.g. a proven lower bound, ``actmap.bounds``) stops the search once
     reached, in steps (ignored under the seconds objective). Limits default to
     :func:`routing_budget`. ``timing`` (:func:`routing_timing`) minimises seconds instead of
-    steps.
+    steps. ``stop`` (or Ctrl-C) ends the routing within milliseconds: KeyboardInterrupt, or
+    PlanningError for the token.
     """
     auto_seconds, auto_iterations = routing_budget(grid, timing is not None)
     seconds = auto_seconds if time_limit is None else float(time_limit)
@@ -258,6 +260,7 @@ def route_min_makespan(
             int(target_makespan),
             int(seed),
             **costs,
+            stop=stop,
         )
     except ValueError as err:  # std::invalid_argument from the native routing
         raise InputError(str(err)) from err

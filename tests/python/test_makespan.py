@@ -407,3 +407,13 @@ def test_a_slow_robot_reaching_everything_keeps_only_what_balances() -> None:
     assert routes.makespan_s == pytest.approx(12.7)
     model = [_route_seconds(grid, r, k, timing) for k, r in enumerate(routes.routes)]
     assert [r.seconds for r in routes.routes] == pytest.approx(model)
+
+
+def test_a_stop_token_ends_the_routing() -> None:
+    from actmap import planning
+
+    grid = build_geometry(load_scenario(SCENARIOS / "corridor-low.yaml"), silent).grid
+    token = planning.StopToken()
+    token.stop()
+    with pytest.raises(actmap.PlanningError):
+        route_min_makespan(grid, stop=token, time_limit=30.0)

@@ -1,12 +1,17 @@
 #include "actmap/coverage/makespan_routing.hpp"
 
 #include "cell_graph_search.hpp"
+#include "routing_distances.hpp"
+
+#include "actmap/errors.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -19,6 +24,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using detail::Csr;
+using routing::DistanceRows;
+using routing::LocalFrontier;
+using routing::Robot;
 
 /// SplitMix64: a tiny generator whose sequence is the same on every platform (the standard
 /// distributions are not), so a seed gives the same routes everywhere.
@@ -38,131 +46,6 @@ struct Random {
         return items[static_cast<std::size_t>(below(static_cast<int>(items.size())))];
     }
     double unit() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
-
-/// One robot in the search's terms: graph, reach to goal *indices* (0..G-1), start distances.
-struct Robot {
-    Csr adjacency;
-    std::vector<std::int32_t> weight; ///< cost of adjacency.target[k]'s edge; empty: all 1
-    Csr reach_from;                   ///< cell -> goal indices it reaches
-    Csr reach_to; ///< goal index -> cells that reach it (connected to the start only)
-    std::int32_t start = 0;
-    std::vector<std::int32_t> start_dist;
-    int stop_cost = 1;
-    int goal_cost = 0;
-    std::int32_t finish = -1; ///< the cell the route ends on, -1: its last stop
-};
-
-/// Scratch of dijkstra(), kept between calls: the seconds objective computes a row for every
-/// new stop, and allocating these each time was a good part of its cost.
-struct DijkstraScratch {
-    using Item = std::pair<std::int64_t, std::int32_t>;
-    std::vector<Item> heap;
-    std::vector<std::int64_t> best;
-};
-
-/// Dijkstra distances from `source` over the edge costs `weight` (aligned with g.target);
-/// -1: unreachable. Costs are positive, so a cell is final when it leaves the heap.
-void dijkstra(const Csr& g, const std::vector<std::int32_t>& weight, std::int32_t source,
-              std::int32_t* dist, DijkstraScratch& scratch) {
-    using Item = DijkstraScratch::Item;
-    const std::size_t n = g.offset.size() - 1;
-    std::fill(dist, dist + n, -1);
-    auto& heap = scratch.heap;
-    auto& best = scratch.best;
-    heap.clear();
-    best.assign(n, std::numeric_limits<std::int64_t>::max());
-    const std::greater<Item> later;
-    best[static_cast<std::size_t>(source)] = 0;
-    heap.emplace_back(0, source);
-    while (!heap.empty()) {
-        std::pop_heap(heap.begin(), heap.end(), later);
-        const auto [d, v] = heap.back();
-        heap.pop_back();
-        if (dist[v] >= 0)
-            continue;
-        // Costs are int32 per edge; a path cost beyond int32 cannot be stored: saturate.
-        dist[v] = static_cast<std::int32_t>(
-            std::min<std::int64_t>(d, std::numeric_limits<std::int32_t>::max() / 4));
-        for (std::int32_t k = g.offset[v]; k < g.offset[v + 1]; ++k) {
-            const std::int32_t w = g.target[k];
-            const std::int64_t nd = d + weight[static_cast<std::size_t>(k)];
-            if (dist[w] < 0 && nd < best[static_cast<std::size_t>(w)]) {
-                best[static_cast<std::size_t>(w)] = nd;
-                heap.emplace_back(nd, w);
-                std::push_heap(heap.begin(), heap.end(), later);
-            }
-        }
-    }
-}
-
-/// Breadth-first rows d_r(cell, .) on demand, cached up to a byte budget. Rows are only dropped
-/// in `trim()`, which the search calls between iterations, so pointers stay valid within one.
-class DistanceRows {
-  public:
-    DistanceRows(const std::vector<Robot>& robots, int n, std::size_t budget)
-        : robots_(robots), n_(n), budget_(budget),
-          slot_(robots.size() * static_cast<std::size_t>(n), -1) {}
-
-    const std::int32_t* row(std::size_t r, std::int32_t cell) {
-        const std::size_t key = r * static_cast<std::size_t>(n_) + static_cast<std::size_t>(cell);
-        if (slot_[key] < 0) {
-            slot_[key] = static_cast<std::int32_t>(rows_.size());
-            keys_.push_back(key);
-            rows_.emplace_back(new std::int32_t[static_cast<std::size_t>(n_)]);
-            if (robots_[r].weight.empty())
-                detail::bfs(robots_[r].adjacency, cell, rows_.back().get(), queue_, nullptr);
-            else
-                dijkstra(robots_[r].adjacency, robots_[r].weight, cell, rows_.back().get(),
-                         scratch_);
-            ++computed_;
-        }
-        return rows_[static_cast<std::size_t>(slot_[key])].get();
-    }
-    std::int32_t d(std::size_t r, std::int32_t a, std::int32_t b) { return row(r, a)[b]; }
-
-    /// Frees rows once over the budget: first those `keep(robot, cell)` refuses (the search
-    /// keeps the current stops' rows, which the next moves read again: clearing everything
-    /// cost the 4-robot warehouse thousands of breadth-first searches), all of them if the
-    /// kept ones alone fill more than half the budget.
-    template <class Keep> void trim(const Keep& keep) {
-        const std::size_t row_bytes = static_cast<std::size_t>(n_) * sizeof(std::int32_t);
-        if (rows_.size() * row_bytes <= budget_)
-            return;
-        std::size_t kept = 0;
-        const std::size_t n = static_cast<std::size_t>(n_);
-        for (std::size_t i = 0; i < keys_.size(); ++i) {
-            const std::size_t key = keys_[i];
-            if (keep(key / n, static_cast<std::int32_t>(key % n))) {
-                slot_[key] = static_cast<std::int32_t>(kept);
-                keys_[kept] = key;
-                rows_[kept] = std::move(rows_[i]);
-                ++kept;
-            } else {
-                slot_[key] = -1;
-            }
-        }
-        keys_.resize(kept);
-        rows_.resize(kept);
-        if (kept * row_bytes > budget_ / 2) {
-            for (const std::size_t key : keys_)
-                slot_[key] = -1;
-            keys_.clear();
-            rows_.clear();
-        }
-    }
-    std::size_t computed() const { return computed_; }
-
-  private:
-    const std::vector<Robot>& robots_;
-    int n_;
-    std::size_t budget_;
-    std::vector<std::int32_t> slot_;
-    std::vector<std::size_t> keys_;
-    std::vector<std::unique_ptr<std::int32_t[]>> rows_;
-    std::vector<std::int32_t> queue_;
-    DijkstraScratch scratch_;
-    std::size_t computed_ = 0;
 };
 
 /// The search's comparison: makespan, then how many robots have it, then navigations. Costs
@@ -232,8 +115,16 @@ class Search {
         const auto t0 = Clock::now();
         MakespanRouting out;
         construct();
-        for (std::size_t r = 0; r < robots_.size(); ++r)
-            reorder(r, 50);
+        // The first re-ordering gets at most half the time limit, so that the search always
+        // has the rest (on 47,781 cells the re-ordering alone could take all of it).
+        const Clock::time_point reorder_until =
+            t0 + std::chrono::duration_cast<Clock::duration>(
+                     std::chrono::duration<double>(options_.time_limit / 2));
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            if (stopped() || Clock::now() > reorder_until)
+                break;
+            reorder(r, 50, true, reorder_until);
+        }
         drop_redundant_all();
         settle();
         out.stats.initial_makespan = key().makespan;
@@ -248,6 +139,11 @@ class Search {
     }
 
   private:
+    bool stopped() const {
+        return options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed);
+    }
+    bool out_of_time() const { return stopped() || Clock::now() > deadline_; }
+
     /// Robot r's cost: parallel steps without a cost model (navigations + stops).
     long steps(std::size_t r) const {
         const Robot& robot = robots_[r];
@@ -375,52 +271,74 @@ class Search {
     }
 
     /// Step 1: robots take turns, fewest steps first; each appends the stop with the most
-    /// uncovered goals per step (navigations from its last stop + the stop's own step).
+    /// uncovered goals per step (navigations from its last stop + the stop's own step), ties to
+    /// the nearer stop, then the lower cell id. The best stop is found by a search outward
+    /// from the last stop that ends once no farther cell can match it: a cell at distance d
+    /// offers at most gmax / (d + stop + goal x gmax), gmax the robot's largest gain left (kept
+    /// by a histogram of gains). That makes a step cost the region it explores rather than the
+    /// whole graph, and the stops are the same as a full scan's.
     void construct() {
         const std::size_t count = robots_.size();
-        // gain[r][c]: uncovered goals cell c of robot r reaches, kept up to date incrementally.
+        // gain[r][c]: uncovered goals cell c of robot r reaches, kept up to date incrementally;
+        // hist[r][k]: how many cells of robot r have gain k (k >= 1).
         std::vector<std::vector<std::int32_t>> gain(count);
-        std::vector<char> active(count, 0);
+        std::vector<std::vector<std::int32_t>> hist(count);
+        std::vector<std::int32_t> gmax(count, 0);
         for (std::size_t r = 0; r < count; ++r) {
             gain[r].assign(static_cast<std::size_t>(n_), 0);
             for (std::int32_t c = 0; c < n_; ++c)
                 if (robots_[r].start_dist[c] >= 0) {
                     gain[r][c] = robots_[r].reach_from.degree(c);
-                    active[r] = active[r] || gain[r][c] > 0;
+                    gmax[r] = std::max(gmax[r], gain[r][c]);
                 }
+            hist[r].assign(static_cast<std::size_t>(gmax[r]) + 1, 0);
+            for (std::int32_t c = 0; c < n_; ++c)
+                ++hist[r][static_cast<std::size_t>(gain[r][c])];
         }
+        LocalFrontier frontier;
         int uncovered = goals_;
-        while (uncovered > 0) {
+        for (long step = 0; uncovered > 0; ++step) {
+            if ((step & 255) == 0 && stopped())
+                throw PlanningError("route_min_makespan: stopped");
             std::size_t r = count;
             for (std::size_t q = 0; q < count; ++q)
-                if (active[q] && (r == count || steps(q) < steps(r)))
+                if (gmax[q] > 0 && (r == count || steps(q) < steps(r)))
                     r = q;
             if (r == count)
                 throw std::logic_error("route_min_makespan: goals left that no robot reaches");
             const std::int32_t last =
                 sol_.route[r].empty() ? robots_[r].start : sol_.route[r].back();
-            const std::int32_t* row = rows_.row(r, last);
+            const long stop_cost = robots_[r].stop_cost, goal_cost = robots_[r].goal_cost;
+            const long top = gmax[r];
             std::int32_t best = -1;
-            long best_gain = 0, best_cost = 1;
-            for (std::int32_t c = 0; c < n_; ++c) {
-                const long g = gain[r][c];
-                if (g <= 0 || row[c] < 0)
+            long best_gain = 0, best_cost = 1, best_distance = 0;
+            frontier.start(robots_[r], last);
+            std::int32_t c = 0;
+            std::int64_t d = 0;
+            while (frontier.next(c, d)) {
+                // No cell at distance >= d can beat or tie the best: done.
+                if (best >= 0 && top * best_cost < best_gain * (d + stop_cost + goal_cost * top))
+                    break;
+                const long g = gain[r][static_cast<std::size_t>(c)];
+                if (g <= 0)
                     continue;
-                const long cost = row[c] + robots_[r].stop_cost + robots_[r].goal_cost * g;
+                const long cost = d + stop_cost + goal_cost * g;
                 // g / cost > best_gain / best_cost, ties: nearer, then lower id.
                 if (best < 0 || g * best_cost > best_gain * cost ||
-                    (g * best_cost == best_gain * cost && cost < best_cost)) {
+                    (g * best_cost == best_gain * cost &&
+                     (cost < best_cost || (cost == best_cost && c < best)))) {
                     best = c;
                     best_gain = g;
                     best_cost = cost;
+                    best_distance = static_cast<long>(d);
                 }
             }
             if (best < 0) {
-                active[r] = 0;
+                gmax[r] = 0; // nothing left that this robot reaches
                 continue;
             }
             sol_.route[r].push_back(best);
-            sol_.navigations[r] += row[best] + to_finish(r, best) - to_finish(r, last);
+            sol_.navigations[r] += best_distance + to_finish(r, best) - to_finish(r, last);
             const Csr& reach = robots_[r].reach_from;
             for (std::int32_t k = reach.offset[best]; k < reach.offset[best + 1]; ++k) {
                 const std::int32_t goal = reach.target[k];
@@ -435,8 +353,14 @@ class Search {
                     --uncovered;
                     for (std::size_t q = 0; q < count; ++q) {
                         const Csr& to = robots_[q].reach_to;
-                        for (std::int32_t j = to.offset[goal]; j < to.offset[goal + 1]; ++j)
-                            --gain[q][to.target[j]];
+                        for (std::int32_t j = to.offset[goal]; j < to.offset[goal + 1]; ++j) {
+                            auto& v = gain[q][static_cast<std::size_t>(to.target[j])];
+                            --hist[q][static_cast<std::size_t>(v)];
+                            --v;
+                            ++hist[q][static_cast<std::size_t>(v)];
+                        }
+                        while (gmax[q] > 0 && hist[q][static_cast<std::size_t>(gmax[q])] == 0)
+                            --gmax[q];
                     }
                 }
             }
@@ -444,8 +368,13 @@ class Search {
         }
     }
 
-    /// 2-opt and Or-opt on robot r's route (the start fixed in front).
-    void reorder(std::size_t r, int passes) {
+    /// 2-opt and Or-opt on robot r's route (the start fixed in front), until `until` (at most
+    /// the deadline); a re-ordering cut short leaves the route as it was. `trim`: the distance
+    /// cache may be trimmed first (not inside a search iteration, whose row pointers it keeps).
+    void reorder(std::size_t r, int passes, bool trim = false,
+                 std::optional<Clock::time_point> until = std::nullopt) {
+        const Clock::time_point limit = until ? std::min(*until, deadline_) : deadline_;
+        const auto late = [&] { return stopped() || Clock::now() > limit; };
         auto& route = sol_.route[r];
         if (route.size() < 2)
             return;
@@ -453,6 +382,7 @@ class Search {
         // A stop on the start cell costs no navigation first: keep it there, out of the search.
         const auto at_start = std::find(route.begin(), route.end(), start);
         const bool start_stop = at_start != route.end();
+        const auto start_index = at_start - route.begin();
         if (start_stop)
             route.erase(at_start);
         // Node 0 is the start, node i the i-th stop; a dense matrix of their distances makes
@@ -466,12 +396,51 @@ class Search {
             nodes_.push_back(robots_[r].finish);
         const std::size_t k = nodes_.size();
         matrix_.resize(k * k);
+        // Rows of this robot's stops only while it is re-ordered: the cache is trimmed first,
+        // and a re-ordering the time limit cuts short leaves the route as it was.
+        if (trim)
+            rows_.trim([](std::size_t, std::int32_t) { return false; });
+        // The rows come from the cache while they fit in it; past that each is a search that
+        // ends once it has settled every node (the same distances, at the cost of the region
+        // spanning the robot's stops rather than of the whole graph, and nothing cached).
+        const bool cached = rows_.room_for(k);
+        std::size_t distinct = 0;
+        if (!cached) {
+            node_mark_.resize(static_cast<std::size_t>(n_), 0);
+            for (const std::int32_t c : nodes_)
+                if (!node_mark_[static_cast<std::size_t>(c)]) {
+                    node_mark_[static_cast<std::size_t>(c)] = 1;
+                    ++distinct;
+                }
+        }
+        auto unmark = [&] {
+            if (!cached)
+                for (const std::int32_t c : nodes_)
+                    node_mark_[static_cast<std::size_t>(c)] = 0;
+        };
         for (std::size_t i = 0; i < k; ++i) {
-            const std::int32_t* row = rows_.row(r, nodes_[i]);
+            if (late()) {
+                unmark();
+                if (start_stop)
+                    route.insert(route.begin() + start_index, start);
+                return;
+            }
+            const std::int32_t* row = cached ? rows_.row(r, nodes_[i]) : nullptr;
+            if (!cached) {
+                frontier_.start(robots_[r], nodes_[i]);
+                std::size_t found = 0;
+                std::int32_t c = 0;
+                std::int64_t d = 0;
+                while (found < distinct && frontier_.next(c, d))
+                    found += node_mark_[static_cast<std::size_t>(c)];
+            }
             for (std::size_t j = 0; j < k; ++j)
                 matrix_[i * k + j] =
-                    row[nodes_[j]] + (closed && (i == k - 1) != (j == k - 1) ? kFinishPenalty : 0);
+                    (cached ? row[nodes_[j]]
+                            : static_cast<std::int32_t>(frontier_.settled(nodes_[j]))) +
+                    (closed && (i == k - 1) != (j == k - 1) ? kFinishPenalty : 0);
         }
+        unmark();
         std::vector<std::int32_t> order(k);
         for (std::size_t i = 0; i < k; ++i)
             order[i] = static_cast<std::int32_t>(i);
@@ -480,7 +449,7 @@ class Search {
             [&](std::int32_t a, std::int32_t b) {
                 return matrix_[static_cast<std::size_t>(a) * k + static_cast<std::size_t>(b)];
             },
-            passes, deadline_);
+            passes, limit);
         for (std::size_t i = 0; i < k; ++i)
             order[i] = nodes_[static_cast<std::size_t>(order[i])];
         route.clear();
@@ -802,7 +771,7 @@ class Search {
         std::vector<std::size_t> pool;
         for (long it = 0; it < iterations; ++it) {
             if ((!polish && current.makespan <= options_.target_makespan) ||
-                since_best >= options_.stall_iterations || Clock::now() > deadline_)
+                since_best >= options_.stall_iterations || out_of_time())
                 break;
             rows_.trim([this](std::size_t r, std::int32_t cell) {
                 return is_stop_[r][static_cast<std::size_t>(cell)] || cell == robots_[r].start ||
@@ -820,87 +789,97 @@ class Search {
             if (sol_.route[r0].empty())
                 break;
             const Solution saved = sol_;
-            std::fill(touched.begin(), touched.end(), 0);
-            std::vector<std::int32_t> open;
-            auto remove_run = [&](std::size_t r, int max_len) {
-                auto& route = sol_.route[r];
-                const int size = static_cast<int>(route.size());
-                const int len = 1 + rng_.below(std::min(max_len, size));
-                const int from = rng_.below(size - len + 1);
-                for (int i = from; i < from + len; ++i) {
-                    const std::int32_t c = route[static_cast<std::size_t>(i)];
-                    cover(r, c, -1);
-                    const Csr& reach = robots_[r].reach_from;
-                    for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
-                        if (covering_[reach.target[k]] == 0)
-                            open.push_back(reach.target[k]);
+            rows_.limit(deadline_, options_.stop);
+            try {
+                std::fill(touched.begin(), touched.end(), 0);
+                std::vector<std::int32_t> open;
+                auto remove_run = [&](std::size_t r, int max_len) {
+                    auto& route = sol_.route[r];
+                    const int size = static_cast<int>(route.size());
+                    const int len = 1 + rng_.below(std::min(max_len, size));
+                    const int from = rng_.below(size - len + 1);
+                    for (int i = from; i < from + len; ++i) {
+                        const std::int32_t c = route[static_cast<std::size_t>(i)];
+                        cover(r, c, -1);
+                        const Csr& reach = robots_[r].reach_from;
+                        for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                            if (covering_[reach.target[k]] == 0)
+                                open.push_back(reach.target[k]);
+                    }
+                    route.erase(route.begin() + from, route.begin() + from + len);
+                    recount(r);
+                    touched[r] = 1;
+                };
+                // Half the moves remove a run of the busiest route, half a region around one of its
+                // stops (Shaw-style related removal).
+                if (rng_.below(2) == 0) {
+                    remove_run(r0, 8);
+                    if (count > 1 && rng_.below(3) == 0) {
+                        const std::size_t r1 =
+                            static_cast<std::size_t>(rng_.below(static_cast<int>(count)));
+                        if (r1 != r0 && !sol_.route[r1].empty())
+                            remove_run(r1, 4);
+                    }
+                } else {
+                    remove_related(r0, 3 + rng_.below(10), open, touched);
                 }
-                route.erase(route.begin() + from, route.begin() + from + len);
-                recount(r);
-                touched[r] = 1;
-            };
-            // Half the moves remove a run of the busiest route, half a region around one of its
-            // stops (Shaw-style related removal).
-            if (rng_.below(2) == 0) {
-                remove_run(r0, 8);
-                if (count > 1 && rng_.below(3) == 0) {
-                    const std::size_t r1 =
-                        static_cast<std::size_t>(rng_.below(static_cast<int>(count)));
-                    if (r1 != r0 && !sol_.route[r1].empty())
-                        remove_run(r1, 4);
+                std::sort(open.begin(), open.end());
+                open.erase(std::unique(open.begin(), open.end()), open.end());
+                recover(open, touched);
+                for (const std::size_t r : drop_redundant_all())
+                    touched[r] = 1;
+                for (const std::size_t r : settle())
+                    touched[r] = 1;
+                // Re-ordering only shortens routes, by a few steps: a move already well above the
+                // makespan is not worth its O(stops^2) passes.
+                // Long routes (warehouse-size maps) are left to cheapest insertion here and
+                // re-ordered once per phase below: a pass costs O(stops^2) per move.
+                const long slack = std::max(static_cast<long>(2 * unit_), current.makespan / 50);
+                if (key().makespan <= current.makespan + slack)
+                    for (std::size_t r = 0; r < count; ++r)
+                        if (touched[r] && sol_.route[r].size() <= kReorderEachMove)
+                            reorder(r, 1);
+                const Key next = key();
+                // Mostly descent; early on a slightly worse solution is kept now and then
+                // (simulated annealing on steps, cooling to zero), which lets the search leave
+                // plateaus.
+                const double worse =
+                    (static_cast<double>(next.makespan - current.makespan) +
+                     0.01 * static_cast<double>(next.navigations - current.navigations)) /
+                    unit_;
+                const double progress =
+                    std::max(static_cast<double>(it) / static_cast<double>(iterations),
+                             std::chrono::duration<double>(Clock::now() - started_).count() /
+                                 std::max(options_.time_limit, 1e-9));
+                const double temperature = polish ? 0.0 : annealing_ * (1.0 - progress);
+                const bool keep =
+                    polish ? next.makespan <= best_key.makespan &&
+                                 next.navigations <= current.navigations
+                           : next <= current ||
+                                 (temperature > 0 && rng_.unit() < std::exp(-worse / temperature));
+                const bool improves =
+                    polish ? next.navigations < best_key.navigations : next < best_key;
+                if (keep) {
+                    current = next;
+                    ++stats.accepted;
+                    if (improves) {
+                        best_key = next;
+                        best = sol_;
+                        since_best = 0;
+                        continue;
+                    }
+                } else {
+                    restore(saved);
                 }
-            } else {
-                remove_related(r0, 3 + rng_.below(10), open, touched);
-            }
-            std::sort(open.begin(), open.end());
-            open.erase(std::unique(open.begin(), open.end()), open.end());
-            recover(open, touched);
-            for (const std::size_t r : drop_redundant_all())
-                touched[r] = 1;
-            for (const std::size_t r : settle())
-                touched[r] = 1;
-            // Re-ordering only shortens routes, by a few steps: a move already well above the
-            // makespan is not worth its O(stops^2) passes.
-            // Long routes (warehouse-size maps) are left to cheapest insertion here and
-            // re-ordered once per phase below: a pass costs O(stops^2) per move.
-            const long slack = std::max(static_cast<long>(2 * unit_), current.makespan / 50);
-            if (key().makespan <= current.makespan + slack)
-                for (std::size_t r = 0; r < count; ++r)
-                    if (touched[r] && sol_.route[r].size() <= kReorderEachMove)
-                        reorder(r, 1);
-            const Key next = key();
-            // Mostly descent; early on a slightly worse solution is kept now and then (simulated
-            // annealing on steps, cooling to zero), which lets the search leave plateaus.
-            const double worse =
-                (static_cast<double>(next.makespan - current.makespan) +
-                 0.01 * static_cast<double>(next.navigations - current.navigations)) /
-                unit_;
-            const double progress =
-                std::max(static_cast<double>(it) / static_cast<double>(iterations),
-                         std::chrono::duration<double>(Clock::now() - started_).count() /
-                             std::max(options_.time_limit, 1e-9));
-            const double temperature = polish ? 0.0 : annealing_ * (1.0 - progress);
-            const bool keep =
-                polish
-                    ? next.makespan <= best_key.makespan && next.navigations <= current.navigations
-                    : next <= current ||
-                          (temperature > 0 && rng_.unit() < std::exp(-worse / temperature));
-            const bool improves =
-                polish ? next.navigations < best_key.navigations : next < best_key;
-            if (keep) {
-                current = next;
-                ++stats.accepted;
-                if (improves) {
-                    best_key = next;
-                    best = sol_;
-                    since_best = 0;
-                    continue;
-                }
-            } else {
+                ++since_best;
+            } catch (const routing::OutOfTime&) {
+                // Routes and cover counts agree at every row the move asks for, so going back
+                // to the routes before the move is exact.
                 restore(saved);
+                break;
             }
-            ++since_best;
         }
+        rows_.unlimit();
         restore(best);
         for (std::size_t r = 0; r < count; ++r)
             if (sol_.route[r].size() > kReorderEachMove)
@@ -961,12 +940,17 @@ class Search {
         const Robot& robot = robots_[r];
         if (robot.weight.empty())
             return sol_.navigations[r];
-        std::vector<std::int32_t> dist(static_cast<std::size_t>(n_)), queue;
+        // Each leg's search ends at its stop (a full search per leg made this quadratic).
+        std::vector<std::int32_t> dist(static_cast<std::size_t>(n_), -1), queue;
+        std::vector<char> mark(static_cast<std::size_t>(n_), 0);
         int total = 0;
         std::int32_t at = robot.start;
         for (const std::int32_t c : sol_.route[r]) {
-            detail::bfs(robot.adjacency, at, dist.data(), queue, nullptr);
+            mark[static_cast<std::size_t>(c)] = 1;
+            detail::bfs_until(robot.adjacency, at, dist.data(), queue, nullptr, mark.data(), 1);
             total += dist[static_cast<std::size_t>(c)];
+            detail::reset_bfs(dist.data(), queue);
+            mark[static_cast<std::size_t>(c)] = 0;
             at = c;
         }
         return total;
@@ -992,6 +976,8 @@ class Search {
     std::vector<int> owned_;                            ///< per robot: goals with mine_ > 0
     std::vector<std::vector<std::int32_t>> cand_index_; ///< recover()'s [robot][cell] -> candidate
     std::vector<std::int32_t> nodes_, matrix_;          ///< scratch of reorder()
+    std::vector<char> node_mark_;                       ///< scratch of reorder()
+    LocalFrontier frontier_;                            ///< scratch of reorder()
 };
 
 /// Robot r's cost model, its edge costs laid out as its adjacency (build_csr's fill order).

@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "actmap/errors.hpp"
+
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -404,4 +407,67 @@ TEST(MakespanRouting, StartDistancesAreBreadthFirst) {
     bad.edges.push_back(9);
     bad.edges.push_back(0);
     EXPECT_THROW(actmap::coverage::start_distances({bad}), std::invalid_argument);
+}
+
+namespace {
+
+/// A w x h 4-connected grid where every cell reaches the goal on itself (an MCPP floor).
+CellGraph grid_floor(int w, int h, int start) {
+    CellGraph g;
+    g.num_cells = w * h;
+    g.start = start;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int v = y * w + x;
+            if (x + 1 < w)
+                add(g.edges, v, v + 1);
+            if (y + 1 < h)
+                add(g.edges, v, v + w);
+            add(g.reach, v, v);
+        }
+    return g;
+}
+
+} // namespace
+
+TEST(MakespanRouting, ARaisedStopEndsTheCallAtOnce) {
+    const std::vector<CellGraph> graphs{grid_floor(40, 40, 0), grid_floor(40, 40, 1599)};
+    std::atomic<bool> stop{true};
+    MakespanOptions options;
+    options.time_limit = 60.0;
+    options.stop = &stop;
+    EXPECT_THROW(route_min_makespan(graphs, all_cells(1600), options), actmap::PlanningError);
+}
+
+TEST(MakespanRouting, ASearchCutShortByItsLimitStillCoversEveryGoal) {
+    // A zero limit: the construction completes (it is the cover), the re-ordering and the
+    // search stop at their first check; the routes must still be whole and consistent.
+    std::vector<CellGraph> graphs;
+    for (const int start : {0, 15, 240, 255})
+        graphs.push_back(grid_floor(16, 16, start));
+    const auto goals = all_cells(256);
+    MakespanOptions options;
+    options.time_limit = 0.0;
+    const MakespanRouting out = route_min_makespan(graphs, goals, options);
+    expect_consistent(graphs, goals, out);
+    EXPECT_EQ(out.stats.iterations, 0);
+    // Four robots, 256 cells, one stop per cell: some robot has at least 64 stops.
+    EXPECT_GE(out.stats.makespan, 256 / 4);
+}
+
+TEST(MakespanRouting, CostModelNavigationsAreBreadthFirstLegs) {
+    // Under a cost model the navigations reported are still the breadth-first legs between
+    // stops (the plan's navigate actions), whatever the edge costs.
+    std::vector<CellGraph> graphs{grid_floor(12, 9, 0), grid_floor(12, 9, 107)};
+    MakespanOptions options;
+    for (const CellGraph& g : graphs) {
+        actmap::coverage::RobotCosts costs;
+        costs.edge_costs.assign(g.edges.size() / 2, 7);
+        costs.stop_cost = 3;
+        costs.goal_cost = 2;
+        options.costs.push_back(costs);
+    }
+    const auto goals = all_cells(108);
+    const MakespanRouting out = route_min_makespan(graphs, goals, options);
+    expect_consistent(graphs, goals, out, false);
 }

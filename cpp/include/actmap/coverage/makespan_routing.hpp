@@ -37,8 +37,11 @@
 /// 2x LB-EC's wall time (benchmarks/makespan/README.md), and adds no dependency.
 ///
 /// Distances are breadth-first rows from the stops only (never all pairs), kept in a cache of
-/// bounded size; everything else is flat arrays. The search is deterministic for a given seed
-/// when it stops on its iteration limits; the wall-time limit only caps it.
+/// bounded size; the construction searches outward from each new stop only as far as a better
+/// stop could lie, so it costs about the area each step explores, not the graph. Everything
+/// else is flat arrays. The search is deterministic for a given seed when it stops on its
+/// iteration limits; the wall-time limit caps the re-ordering after the construction and the
+/// search (the construction always completes: it is the cover every later phase improves).
 ///
 /// Costs. By default a robot's cost is its parallel steps (every navigation and every stop
 /// costs 1). A cost model (MakespanOptions::costs) instead gives every edge of a robot's graph
@@ -61,6 +64,7 @@
 
 #include "actmap/coverage/tour_improvement.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -86,6 +90,9 @@ struct MakespanOptions {
     long target_makespan = 0;     ///< end the balancing once the makespan is this low (a bound)
     std::uint64_t seed = 1;       ///< seed of the search's random choices
     std::size_t distance_memory = std::size_t{256} << 20; ///< bytes of cached distance rows
+    /// Raised from another thread (Ctrl-C, SIGTERM): the call ends within milliseconds, in the
+    /// construction with PlanningError("... stopped"), later with the best routes so far.
+    const std::atomic<bool>* stop = nullptr;
     /// Per robot (one entry each) or empty: parallel steps, every navigation and stop costs 1.
     std::vector<RobotCosts> costs;
 };

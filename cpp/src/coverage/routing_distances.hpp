@@ -1,0 +1,248 @@
+#pragma once
+// Internal to actmap::coverage: what the min-makespan routing (makespan_routing.cpp) knows of a
+// robot, and its three ways of measuring distance on a robot's cell graph: whole rows from a
+// cell (breadth-first, or Dijkstra under a cost model) kept in a bounded cache, and a local
+// search outward from a cell that costs what it explores. Not installed.
+
+#include "cell_graph_search.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace actmap::coverage::routing {
+
+using detail::Csr;
+
+/// One robot in the search's terms: graph, reach to goal *indices* (0..G-1), start distances.
+struct Robot {
+    Csr adjacency;
+    std::vector<std::int32_t> weight; ///< cost of adjacency.target[k]'s edge; empty: all 1
+    Csr reach_from;                   ///< cell -> goal indices it reaches
+    Csr reach_to; ///< goal index -> cells that reach it (connected to the start only)
+    std::int32_t start = 0;
+    std::vector<std::int32_t> start_dist;
+    int stop_cost = 1;
+    int goal_cost = 0;
+    std::int32_t finish = -1; ///< the cell the route ends on, -1: its last stop
+};
+
+/// Scratch of dijkstra(), kept between calls: the seconds objective computes a row for every
+/// new stop, and allocating these each time was a good part of its cost.
+struct DijkstraScratch {
+    using Item = std::pair<std::int64_t, std::int32_t>;
+    std::vector<Item> heap;
+    std::vector<std::int64_t> best;
+};
+
+/// Dijkstra distances from `source` over the edge costs `weight` (aligned with g.target);
+/// -1: unreachable. Costs are positive, so a cell is final when it leaves the heap.
+inline void dijkstra(const Csr& g, const std::vector<std::int32_t>& weight, std::int32_t source,
+                     std::int32_t* dist, DijkstraScratch& scratch) {
+    using Item = DijkstraScratch::Item;
+    const std::size_t n = g.offset.size() - 1;
+    std::fill(dist, dist + n, -1);
+    auto& heap = scratch.heap;
+    auto& best = scratch.best;
+    heap.clear();
+    best.assign(n, std::numeric_limits<std::int64_t>::max());
+    const std::greater<Item> later;
+    best[static_cast<std::size_t>(source)] = 0;
+    heap.emplace_back(0, source);
+    while (!heap.empty()) {
+        std::pop_heap(heap.begin(), heap.end(), later);
+        const auto [d, v] = heap.back();
+        heap.pop_back();
+        if (dist[v] >= 0)
+            continue;
+        // Costs are int32 per edge; a path cost beyond int32 cannot be stored: saturate.
+        dist[v] = static_cast<std::int32_t>(
+            std::min<std::int64_t>(d, std::numeric_limits<std::int32_t>::max() / 4));
+        for (std::int32_t k = g.offset[v]; k < g.offset[v + 1]; ++k) {
+            const std::int32_t w = g.target[k];
+            const std::int64_t nd = d + weight[static_cast<std::size_t>(k)];
+            if (dist[w] < 0 && nd < best[static_cast<std::size_t>(w)]) {
+                best[static_cast<std::size_t>(w)] = nd;
+                heap.emplace_back(nd, w);
+                std::push_heap(heap.begin(), heap.end(), later);
+            }
+        }
+    }
+}
+
+/// Thrown by DistanceRows::row() once its limit (limit()) has passed: the search ends its move
+/// there and goes back to the routes before it.
+struct OutOfTime {};
+
+/// Breadth-first rows d_r(cell, .) on demand, cached up to a byte budget. Rows are only dropped
+/// in `trim()`, which the search calls between iterations, so pointers stay valid within one.
+class DistanceRows {
+  public:
+    DistanceRows(const std::vector<Robot>& robots, int n, std::size_t budget)
+        : robots_(robots), n_(n), budget_(budget),
+          slot_(robots.size() * static_cast<std::size_t>(n), -1) {}
+
+    const std::int32_t* row(std::size_t r, std::int32_t cell) {
+        const std::size_t key = r * static_cast<std::size_t>(n_) + static_cast<std::size_t>(cell);
+        if (slot_[key] < 0) {
+            // A row costs up to a whole-graph search: past the limit none is started, so that
+            // one move of the search on a large graph cannot overrun the time limit.
+            if (armed_ && ((stop_ != nullptr && stop_->load(std::memory_order_relaxed)) ||
+                           std::chrono::steady_clock::now() > until_))
+                throw OutOfTime{};
+            slot_[key] = static_cast<std::int32_t>(rows_.size());
+            keys_.push_back(key);
+            rows_.emplace_back(new std::int32_t[static_cast<std::size_t>(n_)]);
+            if (robots_[r].weight.empty())
+                detail::bfs(robots_[r].adjacency, cell, rows_.back().get(), queue_, nullptr);
+            else
+                dijkstra(robots_[r].adjacency, robots_[r].weight, cell, rows_.back().get(),
+                         scratch_);
+            ++computed_;
+        }
+        return rows_[static_cast<std::size_t>(slot_[key])].get();
+    }
+    std::int32_t d(std::size_t r, std::int32_t a, std::int32_t b) { return row(r, a)[b]; }
+
+    /// Frees rows once over the budget: first those `keep(robot, cell)` refuses (the search
+    /// keeps the current stops' rows, which the next moves read again: clearing everything
+    /// cost the 4-robot warehouse thousands of breadth-first searches), all of them if the
+    /// kept ones alone fill more than half the budget.
+    template <class Keep> void trim(const Keep& keep) {
+        const std::size_t row_bytes = static_cast<std::size_t>(n_) * sizeof(std::int32_t);
+        if (rows_.size() * row_bytes <= budget_)
+            return;
+        std::size_t kept = 0;
+        const std::size_t n = static_cast<std::size_t>(n_);
+        for (std::size_t i = 0; i < keys_.size(); ++i) {
+            const std::size_t key = keys_[i];
+            if (keep(key / n, static_cast<std::int32_t>(key % n))) {
+                slot_[key] = static_cast<std::int32_t>(kept);
+                keys_[kept] = key;
+                rows_[kept] = std::move(rows_[i]);
+                ++kept;
+            } else {
+                slot_[key] = -1;
+            }
+        }
+        keys_.resize(kept);
+        rows_.resize(kept);
+        if (kept * row_bytes > budget_ / 2) {
+            for (const std::size_t key : keys_)
+                slot_[key] = -1;
+            keys_.clear();
+            rows_.clear();
+        }
+    }
+    std::size_t computed() const { return computed_; }
+    /// From now on a row not cached is OutOfTime once `until` has passed or `stop` is raised.
+    void limit(std::chrono::steady_clock::time_point until, const std::atomic<bool>* stop) {
+        until_ = until;
+        stop_ = stop;
+        armed_ = true;
+    }
+    void unlimit() { armed_ = false; }
+    /// Whether `rows` more rows fit in the budget beside those cached.
+    bool room_for(std::size_t rows) const {
+        const std::size_t row_bytes = static_cast<std::size_t>(n_) * sizeof(std::int32_t);
+        return (rows_.size() + rows) * row_bytes <= budget_;
+    }
+
+  private:
+    const std::vector<Robot>& robots_;
+    int n_;
+    std::size_t budget_;
+    std::vector<std::int32_t> slot_;
+    std::vector<std::size_t> keys_;
+    std::vector<std::unique_ptr<std::int32_t[]>> rows_;
+    std::vector<std::int32_t> queue_;
+    DijkstraScratch scratch_;
+    std::size_t computed_ = 0;
+    bool armed_ = false;
+    std::chrono::steady_clock::time_point until_{};
+    const std::atomic<bool>* stop_ = nullptr;
+};
+
+/// Distances outward from one cell, in increasing order, for searches that stop early (the
+/// construction's "best next stop from here"): the cells touched are reset afterwards, so a
+/// search costs the region it explores, not the graph (a full row per stop made the
+/// construction quadratic: 47,781 cells took minutes and gigabytes of cached rows).
+class LocalFrontier {
+  public:
+    using Item = std::pair<std::int64_t, std::int32_t>;
+
+    /// Starts a search from `source` over robot `robot`'s graph (its edge costs, or 1 each).
+    void start(const Robot& robot, std::int32_t source) {
+        const std::size_t n = robot.adjacency.offset.size() - 1;
+        if (best_.size() != n) {
+            best_.assign(n, kUnseen);
+            done_.assign(n, 0);
+            touched_.clear();
+        }
+        for (const std::int32_t c : touched_) {
+            best_[static_cast<std::size_t>(c)] = kUnseen;
+            done_[static_cast<std::size_t>(c)] = 0;
+        }
+        touched_.clear();
+        heap_.clear();
+        robot_ = &robot;
+        push(source, 0);
+    }
+
+    /// The next nearest cell and its distance; false when the component is exhausted.
+    bool next(std::int32_t& cell, std::int64_t& distance) {
+        const std::greater<Item> later;
+        const Csr& g = robot_->adjacency;
+        while (!heap_.empty()) {
+            std::pop_heap(heap_.begin(), heap_.end(), later);
+            const auto [d, v] = heap_.back();
+            heap_.pop_back();
+            if (done_[static_cast<std::size_t>(v)])
+                continue;
+            done_[static_cast<std::size_t>(v)] = 1;
+            for (std::int32_t k = g.offset[v]; k < g.offset[v + 1]; ++k)
+                push(
+                    g.target[k],
+                    d + (robot_->weight.empty() ? 1 : robot_->weight[static_cast<std::size_t>(k)]));
+            cell = v;
+            distance = d;
+            return true;
+        }
+        return false;
+    }
+
+    /// The distance of `cell` if the search has settled it, else -1.
+    std::int64_t settled(std::int32_t cell) const {
+        const auto i = static_cast<std::size_t>(cell);
+        return i < done_.size() && done_[i] ? best_[i] : -1;
+    }
+
+  private:
+    static constexpr std::int64_t kUnseen = std::numeric_limits<std::int64_t>::max();
+
+    void push(std::int32_t c, std::int64_t d) {
+        const auto i = static_cast<std::size_t>(c);
+        if (done_[i] || d >= best_[i])
+            return;
+        if (best_[i] == kUnseen)
+            touched_.push_back(c);
+        best_[i] = d;
+        heap_.emplace_back(d, c);
+        std::push_heap(heap_.begin(), heap_.end(), std::greater<Item>());
+    }
+
+    const Robot* robot_ = nullptr;
+    std::vector<std::int64_t> best_;
+    std::vector<char> done_;
+    std::vector<std::int32_t> touched_;
+    std::vector<Item> heap_;
+};
+
+} // namespace actmap::coverage::routing
