@@ -171,8 +171,8 @@ void bind_grid(py::module_& m) {
 
     m.def(
         "load_map",
-        [](const PyPath& path, const PyOptionalFloat& resolution,
-           const PyOptionalFloat& threshold) {
+        [](const PyPath& path, const PyOptionalFloat& resolution, const PyOptionalFloat& threshold,
+           const py::object& max_pixels) {
             if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__")) {
                 throw MapError("load_map: path must be a file path (str or os.PathLike), got " +
                                short_repr(path));
@@ -191,11 +191,27 @@ void bind_grid(py::module_& m) {
             if (!threshold.is_none()) {
                 options.threshold = checked_double<MapError>(threshold, file + ": threshold", true);
             }
+            if (!max_pixels.is_none()) {
+                if (py::isinstance<py::bool_>(max_pixels) ||
+                    !py::isinstance<py::int_>(max_pixels)) {
+                    throw MapError(file + ": max_pixels must be an integer >= 0, got " +
+                                   short_repr(max_pixels));
+                }
+                const long long limit = max_pixels.cast<long long>();
+                if (limit < 0) {
+                    throw MapError(file +
+                                   ": max_pixels must be an integer >= 0 (0: no limit), got " +
+                                   std::to_string(limit));
+                }
+                options.max_pixels = limit;
+            }
             py::gil_scoped_release release;
             return grid::load_occupancy_map(file, options);
         },
         py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
-        "Loads an image, ROS map_server yaml or Moving AI .map file.");
+        py::arg("max_pixels") = py::none(),
+        "Loads an image, ROS map_server yaml or Moving AI .map file; an image of more than "
+        "max_pixels pixels (default 25 Mpx, 0: no limit) is refused by its header.");
 
     m.def(
         "map_format",

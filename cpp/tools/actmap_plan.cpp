@@ -24,6 +24,7 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -346,12 +347,29 @@ int main(int argc, char** argv) {
         for (int op : result.plan)
             plan << task.operator_name(op) << "\n";
         plan << "; cost = " << result.plan.size() << " (unit cost)\n";
+        // A full disk (ENOSPC) shows only when the buffer is flushed: flushed and checked here,
+        // so that a plan that was not written is never reported as found.
         if (plan_file.empty()) {
             std::cout << plan.str();
+            std::cout.flush();
+            if (!std::cout) {
+                const int err = errno;
+                std::cerr << "actmap-plan: error: cannot write the plan to stdout"
+                          << (err ? std::string(": ") + std::strerror(err) : std::string()) << "\n";
+                return exit_bad_input;
+            }
         } else {
             std::ofstream out(plan_file);
-            if (!out || !(out << plan.str())) {
-                std::cerr << "actmap-plan: error: cannot write plan file '" << plan_file << "'\n";
+            if (out)
+                out << plan.str();
+            if (out)
+                out.flush();
+            if (out)
+                out.close();
+            if (!out) {
+                const int err = errno;
+                std::cerr << "actmap-plan: error: cannot write plan file '" << plan_file << "'"
+                          << (err ? std::string(": ") + std::strerror(err) : std::string()) << "\n";
                 return exit_bad_input;
             }
         }

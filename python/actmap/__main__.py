@@ -1,7 +1,5 @@
 """``python -m actmap``: the same as the ``actmap`` console script."""
 
-import sys
+from .cli import run
 
-from .cli import main
-
-sys.exit(main())
+run()

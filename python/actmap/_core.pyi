@@ -374,9 +374,9 @@ def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, 
     """
     Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].
     """
-def load_map(path: str | os.PathLike[str], resolution: float | None = None, threshold: float | None = None) -> OccupancyMap:
+def load_map(path: str | os.PathLike[str], resolution: float | None = None, threshold: float | None = None, max_pixels: typing.Any = None) -> OccupancyMap:
     """
-    Loads an image, ROS map_server yaml or Moving AI .map file.
+    Loads an image, ROS map_server yaml or Moving AI .map file; an image of more than max_pixels pixels (default 25 Mpx, 0: no limit) is refused by its header.
     """
 def map_format(path: str) -> str:
     """

@@ -4,6 +4,7 @@ does not wait for work nobody will read."""
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from types import TracebackType
@@ -14,23 +15,56 @@ from . import planning
 __all__ = ["Background"]
 
 T = TypeVar("T")
+_DETACHED: set[threading.Thread] = set()
 
 
 class Background:
     """A context manager: ``submit(fn, *args)`` runs ``fn`` in a thread of its own (the work
     it is given is native and releases the GIL); ``stop`` is the token every such call and the
-    run's planning take. Leaving the block waits for the work; leaving it with an exception
-    (Ctrl-C included) raises ``stop`` first."""
+    run's planning take (the run's own, when given). Leaving the block waits for the work;
+    leaving it with an exception (Ctrl-C included) raises ``stop`` first. ``detach(fn)`` runs
+    work the run may leave unfinished (the bound's LP, which cannot be interrupted) in a daemon
+    thread the block does not wait for."""
 
     #: The bound, the two PDDL writes and the schedule can all be running at once.
     WORKERS = 4
 
-    def __init__(self) -> None:
-        self.stop = planning.StopToken()
+    def __init__(self, stop: planning.StopToken | None = None) -> None:
+        self.stop = stop if stop is not None else planning.StopToken()
         self._pool = ThreadPoolExecutor(max_workers=self.WORKERS, thread_name_prefix="actmap")
 
     def submit(self, fn: Callable[..., T], *args: Any, **kwargs: Any) -> Future[T]:
         return self._pool.submit(fn, *args, **kwargs)
+
+    @staticmethod
+    def detach(fn: Callable[..., T], *args: Any, **kwargs: Any) -> Future[T]:
+        """``fn(*args, **kwargs)`` in a thread of its own: its future can be abandoned, and
+        leaving the block does not wait for it. The thread is not a daemon: a daemon thread
+        still inside native code when the interpreter ends aborts the process (its unwinding
+        meets C++ frames), so the interpreter's exit waits for it instead, and the ``actmap``
+        command, whose work is done by then, ends without waiting (``detached_running``)."""
+        future: Future[T] = Future()
+
+        def work() -> None:
+            if not future.set_running_or_notify_cancel():
+                return
+            try:
+                future.set_result(fn(*args, **kwargs))
+            except BaseException as err:  # handed to whoever reads the future
+                future.set_exception(err)
+
+        thread = threading.Thread(target=work, name="actmap-detached")
+        thread.start()
+        _DETACHED.add(thread)
+        return future
+
+    @staticmethod
+    def detached_running() -> bool:
+        """Whether work given to ``detach`` is still running."""
+        for thread in list(_DETACHED):
+            if not thread.is_alive():
+                _DETACHED.discard(thread)
+        return bool(_DETACHED)
 
     def __enter__(self) -> Background:
         return self

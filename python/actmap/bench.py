@@ -26,6 +26,7 @@ import contextlib
 import csv
 import io
 import json
+import math
 import subprocess
 import sys
 import time
@@ -33,7 +34,10 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CONFIGS", "run_one", "run_bench", "tables_markdown"]
+from ._errors import InputError
+from .output_dir import StagedOutput
+
+__all__ = ["CONFIGS", "run_one", "run_bench", "tables_markdown", "check_time_limit"]
 
 # name -> arguments of `actmap run`. The first five are the paper's; the others are ours.
 CONFIGS: dict[str, list[str]] = {
@@ -56,8 +60,16 @@ PAPER_CONFIGS = ("LB-EC", "BC-EC", "LB", "BC", "centralized")
 _GA_KEYS = ("map_load", "actuation_maps", "waypoint_grid", "task_generation", "assignment")
 
 
-def run_one(scenario: str | Path, config: str, time_limit: float, workdir: Path) -> dict[str, Any]:
-    """One ``actmap run`` in its own process; returns a row of the tables."""
+def run_one(
+    scenario: str | Path,
+    config: str,
+    time_limit: float,
+    workdir: Path,
+    shown: Path | None = None,
+) -> dict[str, Any]:
+    """One ``actmap run`` in its own process, its folder in ``workdir``; returns a row of the
+    tables (whose ``out`` names the folder under ``shown`` instead, when given: where the
+    bench's staged folder will be)."""
     out = workdir / f"{Path(scenario).stem}-{config}"
     cmd = [
         sys.executable,
@@ -101,7 +113,7 @@ def run_one(scenario: str | Path, config: str, time_limit: float, workdir: Path)
         "plan_length": report["plan_length"],
         "makespan": report["makespan"],
         "goals": report["goals"],
-        "out": str(out),
+        "out": str(out if shown is None else shown / out.relative_to(workdir)),
     }
 
 
@@ -166,6 +178,18 @@ def tables_markdown(rows: Sequence[dict[str, Any]], configs: Sequence[str]) -> s
     return out.getvalue()
 
 
+def check_time_limit(time_limit: Any) -> float:
+    """``time_limit`` as a finite number of seconds > 0; InputError otherwise (nan, inf and
+    negative values made every run fail or the bench crash)."""
+    if isinstance(time_limit, bool) or not isinstance(time_limit, (int, float)):
+        raise InputError(f"bench: time limit must be a number of seconds, got {time_limit!r:.60}")
+    if not (math.isfinite(time_limit) and time_limit > 0):
+        raise InputError(
+            f"bench: time limit must be a finite number of seconds > 0, got {time_limit}"
+        )
+    return float(time_limit)
+
+
 def run_bench(
     scenarios: Sequence[str | Path],
     configs: Sequence[str],
@@ -173,18 +197,37 @@ def run_bench(
     out_dir: Path,
     time_limit: float = 300.0,
     progress: Callable[[str, str], None] | None = None,
+    force: bool = False,
 ) -> list[dict[str, Any]]:
     """Runs every scenario x configuration; writes tables.md, runs.csv and runs.json, and keeps
-    each run's folder under ``out_dir/runs/<scenario>-<config>``."""
-    out_dir.mkdir(parents=True, exist_ok=True)
+    each run's folder under ``out_dir/runs/<scenario>-<config>``. ``out_dir`` follows the
+    output-folder rules of ``actmap run`` (``actmap.output_dir``: someone else's folder is
+    refused unless ``force``, a second bench into it is an OutputBusyError, and the folder
+    appears complete or not at all)."""
+    time_limit = check_time_limit(time_limit)
+    with StagedOutput(out_dir, force=force, kind="bench") as staged:
+        rows = _run_all(scenarios, configs, time_limit, staged.path, out_dir, progress)
+        _write_tables(staged.path, rows, configs)
+        staged.commit()
+    return rows
+
+
+def _run_all(
+    scenarios: Sequence[str | Path],
+    configs: Sequence[str],
+    time_limit: float,
+    folder: Path,
+    out_dir: Path,
+    progress: Callable[[str, str], None] | None,
+) -> list[dict[str, Any]]:
     rows = []
-    runs = out_dir / "runs"
-    runs.mkdir(exist_ok=True)
+    runs = folder / "runs"
+    runs.mkdir()
     for scenario in scenarios:
         for config in configs:
             if progress:
                 progress("bench", f"{Path(scenario).stem} {config}")
-            row = run_one(scenario, config, time_limit, runs)
+            row = run_one(scenario, config, time_limit, runs, out_dir / "runs")
             rows.append(row)
             if progress:
                 progress(
@@ -194,7 +237,11 @@ def run_bench(
                     f"length {row.get('plan_length', '-')}, "
                     f"makespan {row.get('makespan', '-')}",
                 )
-    (out_dir / "runs.json").write_text(json.dumps(rows, indent=2) + "\n")
+    return rows
+
+
+def _write_tables(folder: Path, rows: list[dict[str, Any]], configs: Sequence[str]) -> None:
+    (folder / "runs.json").write_text(json.dumps(rows, indent=2) + "\n")
     fields = [
         "scenario",
         "config",
@@ -212,9 +259,8 @@ def run_bench(
         "error",
         "out",
     ]
-    with (out_dir / "runs.csv").open("w", newline="") as f:
+    with (folder / "runs.csv").open("w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
-    (out_dir / "tables.md").write_text(tables_markdown(rows, configs))
-    return rows
+    (folder / "tables.md").write_text(tables_markdown(rows, configs))

@@ -204,10 +204,12 @@ def task_lower_bounds(
     *,
     time_limit: float = 30.0,
     seconds: _SecondsModel | None = None,
+    solve_lp: bool = True,
 ) -> Bounds:
     """Lower bounds for the coverage task of ``robots`` with goal = every cell of ``goals``
     actuated (the module docstring has the argument). Raises InputError when some goal is
-    reached by no robot (the task has no plan). ``seconds`` adds the bound in seconds."""
+    reached by no robot (the task has no plan). ``seconds`` adds the bound in seconds;
+    ``solve_lp=False`` gives the cheap bounds alone (a run that did not wait for its LP)."""
     t0 = time.perf_counter()
     goal_cells = np.asarray(list(goals), dtype=np.int64).reshape(-1)
     n_goals = len(goal_cells)
@@ -247,7 +249,7 @@ def task_lower_bounds(
     # Each distinct stop is one non-zero of the LP's covering rows: past the size limit the
     # per-robot arrays are not even built.
     lp_t = None
-    if cover["pairs"] <= MAX_LP_NONZEROS:
+    if solve_lp and cover["pairs"] <= MAX_LP_NONZEROS:
         lp_t = _lp_bound(
             robots,
             _lp_pairs(num_cells, goal_cells, reaches, all_dist),
@@ -256,7 +258,9 @@ def task_lower_bounds(
             time_limit,
         )
     note = ""
-    if lp_t is None:
+    if not solve_lp:
+        note = " (LP left out: the run ended before it)"
+    elif lp_t is None:
         note = " (LP too large or unfinished)"
     else:
         candidates.append((int(np.ceil(lp_t - 1e-6)), "LP stop cover with layered walks"))
@@ -491,7 +495,9 @@ def _lp_bound(
     return float(res.fun) if res.status == 0 else None
 
 
-def lower_bounds(grid: Any, *, time_limit: float = 30.0, timing: Any = None) -> Bounds:
+def lower_bounds(
+    grid: Any, *, time_limit: float = 30.0, timing: Any = None, solve_lp: bool = True
+) -> Bounds:
     """Lower bounds for the task ``actmap run`` writes for ``grid`` (a WaypointGrid): every
     robot, goal = every feasible goal; with ``timing`` (``actmap.makespan.RoutingTiming``, with
     starts and actuation radii) also ``makespan_s``, a bound on the timed schedule's
@@ -521,5 +527,10 @@ def lower_bounds(grid: Any, *, time_limit: float = 30.0, timing: Any = None) -> 
             finishes,
         )
     return task_lower_bounds(
-        grid.cell_rows * grid.cell_cols, robots, goals, time_limit=time_limit, seconds=seconds
+        grid.cell_rows * grid.cell_cols,
+        robots,
+        goals,
+        time_limit=time_limit,
+        seconds=seconds,
+        solve_lp=solve_lp,
     )

@@ -11,6 +11,7 @@ says which and why.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -21,15 +22,18 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from ._errors import InputError, ScenarioWarning
+from .map_pixels import DEFAULT_MAX_PIXELS, MAX_PIXELS_ENV, max_pixels_set
 
 if TYPE_CHECKING:
     from .scenario import Scenario
 
 _STRICT_HELP = "an unknown scenario key is an error (by default a warning naming the nearest one)"
 
-__all__ = ["main", "EXIT_NOT_DRAWN"]
+__all__ = ["main", "run", "EXIT_NOT_DRAWN", "EXIT_STDOUT_CLOSED"]
 
 EXIT_NOT_DRAWN = 3
+# 128 + SIGPIPE: what a shell shows for a process a closed pipe stopped.
+EXIT_STDOUT_CLOSED = 141
 
 
 class _Progress:
@@ -143,7 +147,7 @@ def _cmd_actuation(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from .bench import CONFIGS, run_bench
+    from .bench import CONFIGS, check_time_limit, run_bench
 
     configs = args.configs or list(CONFIGS)
     unknown = [c for c in configs if c not in CONFIGS]
@@ -152,16 +156,24 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     scenarios = args.scenarios or sorted(
         str(p) for p in (Path(__file__).resolve().parent / "data" / "scenarios").glob("*.yaml")
     )
-    run_bench(
+    rows = run_bench(
         scenarios,
         configs,
         out_dir=Path(args.out),
-        time_limit=args.time_limit,
+        time_limit=check_time_limit(args.time_limit),
         progress=_Progress(args.quiet),
+        force=args.force,
     )
+    if rows and not any(row["status"] == "solved" for row in rows):
+        print("actmap bench: no run solved its scenario (runs.json says why)", file=sys.stderr)
+        return 1
     return 0
 
 
+_MAX_PIXELS_HELP = (
+    "the largest map image (width x height) to decode, refused by its header before decoding "
+    f"(default {DEFAULT_MAX_PIXELS:,}, or the environment's {MAX_PIXELS_ENV}; 0: no limit)"
+)
 _FORCE_HELP = (
     "write into a non-empty folder that is not an earlier actmap output: actmap's "
     "files replace same-named ones, everything else in it stays"
@@ -227,12 +239,11 @@ def _parser() -> argparse.ArgumentParser:
         type=float,
         default=None,
         metavar="S",
-        help="the run's whole planning wall clock in seconds: building the "
-        "robots' tasks (--centralized: parsing and grounding the full task), "
-        "search and stop re-ordering of all robots share one "
-        "deadline (map loading, actuation maps, validation and writing are "
-        "not counted); a run that hits it reports valid: false with the "
-        "reason",
+        help="the run's whole wall clock in seconds, from its start: map loading, "
+        "actuation maps, assignment, planning (--centralized: parsing and grounding the full "
+        "task), validation, the schedule and the bounds share one deadline (writing the "
+        "folder may finish after it); a run that hits it reports valid: false with the stage "
+        "that ran out",
     )
     run.add_argument(
         "--animate",
@@ -249,6 +260,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--force", action="store_true", help=_FORCE_HELP)
     run.add_argument("--quiet", action="store_true", help="no progress on stderr")
     run.add_argument("--strict", action="store_true", help=_STRICT_HELP)
+    run.add_argument("--max-map-pixels", type=int, metavar="N", help=_MAX_PIXELS_HELP)
     run.set_defaults(func=_cmd_run)
 
     act = sub.add_parser(
@@ -260,6 +272,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     act.add_argument("--force", action="store_true", help=_FORCE_HELP)
     act.add_argument("--strict", action="store_true", help=_STRICT_HELP)
+    act.add_argument("--max-map-pixels", type=int, metavar="N", help=_MAX_PIXELS_HELP)
     act.set_defaults(func=_cmd_actuation)
 
     bench = sub.add_parser(
@@ -280,7 +293,14 @@ def _parser() -> argparse.ArgumentParser:
         metavar="S",
         help="wall-clock limit per run (default 300)",
     )
-    bench.add_argument("--out", default="out/bench", metavar="DIR", help="output folder")
+    bench.add_argument(
+        "--out",
+        default="out/bench",
+        metavar="DIR",
+        help="output folder, by the rules of actmap run's --out (an existing one is replaced "
+        "only when it holds an earlier actmap output; one bench at a time)",
+    )
+    bench.add_argument("--force", action="store_true", help=_FORCE_HELP)
     bench.add_argument("--quiet", action="store_true", help="no progress on stderr")
     bench.set_defaults(func=_cmd_bench)
     return parser
@@ -290,7 +310,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``actmap`` console script."""
     args = _parser().parse_args(argv)
     try:
-        return int(args.func(args))
+        with max_pixels_set(getattr(args, "max_map_pixels", None)):
+            return _delivered(int(args.func(args)))
+    except BrokenPipeError:
+        return _stdout_closed()
     except InputError as err:
         print(f"actmap {args.command}: error: {err}", file=sys.stderr)
         return 2
@@ -302,5 +325,39 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
+def _delivered(code: int) -> int:
+    """``code``, once the summary on stdout has reached its reader."""
+    sys.stdout.flush()
+    return code
+
+
+def _stdout_closed() -> int:
+    """stdout is a pipe whose reader left (``| head -c0``): the run's folder is written, only
+    its one-line summary is lost. Later writes to stdout (the interpreter's own flush at exit)
+    go nowhere instead of failing again; the exit status is that of a process SIGPIPE ended."""
+    with contextlib.suppress(OSError, ValueError):
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    print("actmap: stdout was closed before the summary was written", file=sys.stderr)
+    return EXIT_STDOUT_CLOSED
+
+
+def run() -> None:
+    """The ``actmap`` console script (and ``python -m actmap``): ``main``, then the exit. Work
+    a run left running beside it (the bound's LP, which cannot be interrupted) is not waited
+    for: once the folder and the summary are written, the process ends (``os._exit``, after
+    flushing), where a plain exit would wait for that thread."""
+    code = main()
+    from .background import Background
+
+    if Background.detached_running():
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(OSError, ValueError):
+                stream.flush()
+        os._exit(code)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

@@ -20,6 +20,7 @@ written. :func:`~actmap.assigned_plan.plan_assigned` is MAPM's lines 2-5 for any
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import time
 from collections.abc import Callable
 from concurrent.futures import Future
@@ -35,7 +36,6 @@ from .assigned_plan import (
     plan_assigned,
 )
 from .background import Background
-from .bounds import lower_bounds
 from .coverage import coverage_model
 from .execution import no_execution, plan_execution
 from .geometry import build_geometry
@@ -44,10 +44,11 @@ from .line_of_sight_report import line_of_sight_report
 from .makespan import routing_timing
 from .output_dir import StagedOutput
 from .pddl_files import PddlFiles
-from .plan_validation import validate_plans
+from .plan_validation import Validation, validate_plans
 from .planning import StopToken
-from .robot_plans import plan_centralized, plan_robots
-from .run_clock import RunBudget, StageTimer, timed
+from .robot_plans import RobotPlans, plan_centralized, plan_robots
+from .run_bounds import RunBounds
+from .run_clock import RunBudget, StageTimer, stopping_on_error, timed
 from .run_config import (
     COST_SOURCES,
     MapmConfig,
@@ -79,9 +80,16 @@ __all__ = [
 
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
 # A safety net for the lower bound's linear program (actmap.bounds decides by its size whether
-# to solve it, so that a task always gets the same bound). It runs beside the stages: it costs
-# wall time only when it takes longer than they do.
+# to solve it, so that a task always gets the same bound). It runs beside the stages and never
+# holds the run up: when the run is done before it, the cheap bounds (computed beside it) are
+# reported and bounds.method says the LP was left out.
 BOUND_TIME_LIMIT = 30.0
+# How long the end of a run waits for an unfinished LP: the larger of a second and a quarter
+# of the run's time so far (never past the run's deadline). A small task's LP, started after
+# the geometry, ends within it, so that it gets the same bound on any machine; a large one
+# cannot hold its run up by more.
+BOUND_GRACE_S = 1.0
+BOUND_GRACE_SHARE = 0.25
 
 
 def plan_scenario(
@@ -112,6 +120,7 @@ def plan_scenario(
     the argument. ``animate`` also writes ``animation.gif`` (needs Pillow).
     """
     t_start = time.perf_counter()
+    started = time.monotonic()
     check_run_arguments(scenario, progress, out_dir, force, animate)
     config = resolve_config(config, strategy, costs, centralized, time_limit, improve, objective)
     say = progress or silent
@@ -120,7 +129,9 @@ def plan_scenario(
     with contextlib.ExitStack() as stack:
         # Made first, so that an unwritable or refused destination fails before any work.
         staged = stack.enter_context(StagedOutput(out_dir, force=force)) if out_dir else None
-        result = _run(scenario, config, say, t_start, staged.path if staged else None)
+        budget = RunBudget(config.time_limit, started=started)
+        stack.callback(budget.close)
+        result = _run(scenario, config, say, t_start, budget, staged.path if staged else None)
         result.animate = animate
         if staged is not None:
             say("writing", str(staged.target))
@@ -141,19 +152,30 @@ def plan_scenario(
 
 
 def _run(
-    scenario: Scenario, config: MapmConfig, say: Progress, t_start: float, folder: Path | None
+    scenario: Scenario,
+    config: MapmConfig,
+    say: Progress,
+    t_start: float,
+    budget: RunBudget,
+    folder: Path | None,
 ) -> MapmResult:
-    """The stages in order; with ``folder`` (the staged output) the PDDL files are written
-    there beside them."""
+    """The stages in order, under ``budget`` (the run's one deadline); with ``folder`` (the
+    staged output) the PDDL files are written there beside them."""
     timer = StageTimer()
     geo = build_geometry(scenario, say, timer)
-    with Background() as background:
+    budget.lap("geometry")
+    with Background(budget.stop) as background, stopping_on_error(budget.clock):
         # Seconds are minimised and bounded unless the objective is the paper's steps.
         timing = routing_timing(
             geo.robots, geo.occupancy.resolution, config.objective, grid=geo.grid
         )
-        bounds = background.submit(
-            lower_bounds, geo.grid, time_limit=BOUND_TIME_LIMIT, timing=timing
+        bounds = RunBounds(
+            background,
+            geo.grid,
+            timing,
+            budget,
+            lp_time_limit=BOUND_TIME_LIMIT,
+            grace=(BOUND_GRACE_S, BOUND_GRACE_SHARE),
         )
         domain = DOMAIN_PATH.read_text()
         problem_model = coverage_model(geo.grid, name=scenario.name)
@@ -165,37 +187,53 @@ def _run(
             f"{len(geo.goal_names)} goal waypoints, {int((~geo.unfeasible).sum())} "
             f"feasible, spacing {scenario.waypoint_spacing} px",
         )
-        budget = RunBudget(config.time_limit, background.stop)
         if config.centralized:
             problem = pddl.problem_text()
             plans, goals = plan_centralized(config, geo, domain, problem, budget, say, timer)
             writes += _beside(background, folder, pddl.write_agents)
         else:
             goals = assign_scenario_goals(config, geo, timing, budget, say, timer)
+            budget.lap("assignment")
             pddl.agents.update(goals.agent_goals)
             writes += _beside(background, folder, pddl.write_agents)
             plans = plan_robots(config, geo, goals, budget, say, timer)
+        budget.lap("planning")
         schedule = None
-        if plans.ok:
+        if plans.ok and budget.ran_out_in is None:
             say("schedule", "routes in the map frame, timed and deconflicted (beside validation)")
-            schedule = background.submit(plan_execution, geo, plans.agent_plans, background.stop)
-        verdict = validate_plans(domain, problem_model, plans, say, timer)
+            # The clock token: the deadline (or an error) ends the schedule.
+            schedule = background.submit(plan_execution, geo, plans.agent_plans, budget.clock)
+        if plans.ok and budget.ran_out_in is not None:
+            plans, verdict = _out_of_time(plans, budget, say)
+        else:
+            verdict = validate_plans(domain, problem_model, plans, say, timer)
+            budget.lap("validation")
         execution = (
             schedule.result()
             if schedule is not None and verdict.valid
             else no_execution("no valid plan to time")
         )
         timer.lap("waiting_for_schedule")
-        if verdict.valid and execution.schedule.ok and repairs_waits(config):
+        budget.lap("schedule")
+        if (
+            verdict.valid
+            and execution.schedule.ok
+            and repairs_waits(config)
+            and budget.ran_out_in is None
+        ):
             plans, verdict, execution = repair_schedule(
                 geo, plans, verdict, execution, domain, problem_model, background.stop, say, timer
             )
-        if verdict.valid and not execution.schedule.ok:
+            budget.lap("schedule repair")
+        if verdict.valid and budget.ran_out_in is not None:
+            plans, verdict = _out_of_time(plans, budget, say)
+            execution = no_execution("the run's time limit was reached")
+        elif verdict.valid and not execution.schedule.ok:
             say("schedule", f"no collision-free schedule: {execution.schedule.reason}")
         pddl_seconds = sum(w.result() for w in writes)  # re-raises a failed write
         pddl.written_into = folder
         timer.lap("write")
-        bound = bounds.result()
+        bound = bounds.result(time.perf_counter() - t_start)
     timer.lap("waiting_for_bounds")
     times = timer.times | {"schedule": execution.seconds, "bounds": bound.seconds}
     if folder is not None:
@@ -208,6 +246,17 @@ def _run(
         scenario, config, geo, goals, plans, verdict, execution, bound, times, los
     )
     return MapmResult(scenario, config, report, geo, goals, plans, verdict, execution, domain, pddl)
+
+
+def _out_of_time(
+    plans: RobotPlans, budget: RunBudget, say: Progress
+) -> tuple[RobotPlans, Validation]:
+    """The plans came in time, a later stage did not (``budget.ran_out_in``): the run is out of
+    time all the same, its failure is the run's (robot None) in that stage."""
+    overrun = budget.failure(None, "validation")
+    say("limit", overrun.text())
+    failed = dataclasses.replace(plans, failures=[*plans.failures, overrun])
+    return failed, Validation(False, "run stopped: " + overrun.text())
 
 
 def _beside(

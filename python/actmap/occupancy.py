@@ -15,6 +15,7 @@ import warnings
 from ._core import OccupancyMap, map_format
 from ._core import load_map as _load_map
 from ._errors import MapError
+from .map_pixels import max_map_pixels
 
 __all__ = ["OccupancyMap", "load_map", "map_format"]
 
@@ -24,6 +25,7 @@ def load_map(
     *,
     resolution: float | None = None,
     threshold: float | None = None,
+    max_pixels: int | None = None,
 ) -> OccupancyMap:
     """Load an occupancy map from a file.
 
@@ -34,7 +36,10 @@ def load_map(
     thresholds and mode read from the file; unknown keys are ignored with a ``UserWarning``, as
     map_server ignores them; unknown pixels are obstacles; ``resolution``/``threshold`` given
     here override the file's ``resolution``/``occupied_thresh``); Moving AI ``.map``
-    (``. G S`` free, ``@ O T W`` blocked; a threshold is an error there).
+    (``. G S`` free, ``@ O T W`` blocked; a threshold is an error there). Only regular files
+    are read (a FIFO or device is refused before it is opened). An image (or a ROS yaml's
+    image) of more than ``max_pixels`` pixels is refused by its header before decoding
+    (default: ``actmap.map_pixels``, 25 Mpx or ``ACTMAP_MAX_MAP_PIXELS``; 0: no limit).
 
     Raises:
         MapError: missing or unreadable file, unknown format, empty image, malformed yaml or
@@ -54,7 +59,7 @@ def load_map(
             isinstance(value, bool) or not isinstance(value, (int, float, numbers.Real))
         ):
             raise MapError(f"{file}: {key} must be a number, got {value!r:.60}")
-    occupancy = _load_map(file, resolution, threshold)
+    occupancy = _load_map(file, resolution, threshold, max_map_pixels(max_pixels))
     # The native loader never prints; what it noticed (unknown ROS keys, which map_server
     # ignores as well) reaches the caller as warnings.
     for message in occupancy.warnings:

@@ -58,10 +58,14 @@ _LEGACY_FILES = {
     "map.png",
     "summary.json",
 }
+# What `actmap bench` wrote before the marker (besides its runs/ folder).
+_BENCH_FILES = {"tables.md", "runs.json", "runs.csv"}
 # A folder updated in place holds its own lock and staging folder while a run writes it.
 _IN_PLACE_LOCK = ".actmap.lock"
 _IN_PLACE_STAGING = ".actmap-staging"
-_SIGNALS = (signal.SIGTERM, signal.SIGINT)
+_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+# What a lock file of actmap holds (its writer's pid; empty for an instant after creation).
+_LOCK_TEXT = re.compile(rb"(\d+\n)?")
 
 
 def _manifest(folder: Path) -> set[str] | None:
@@ -112,6 +116,8 @@ def _files_in(folder: Path) -> tuple[set[str], bool]:
 
 def _legacy_output(files: set[str]) -> bool:
     """A folder of an actmap version before the marker: only the names it wrote."""
+    if _BENCH_FILES <= files:  # a bench folder: its tables, and its runs under runs/
+        return all(name in _BENCH_FILES or name.startswith("runs/") for name in files)
     if not files & {"report.json", "summary.json"}:
         return False
     for name in files:
@@ -146,12 +152,39 @@ def is_actmap_output(folder: str | Path) -> bool:
     return not (folder / MARKER).exists() and _legacy_output(files)
 
 
+def _foreign_at_top(folder: Path) -> str | None:
+    """The first entry of ``folder``'s top level that shows it is not an earlier actmap output
+    (a name its marker does not list, or one no older actmap wrote), None when its top level
+    could be one. Decided without walking the tree, and stopping at that entry: refusing a
+    foreign folder of 200,000 files (or ``--out /``) took seconds to minutes."""
+    manifest = _manifest(folder)
+    if manifest is None and (folder / MARKER).exists():
+        return MARKER  # a broken or forged marker: someone else's folder
+    if manifest is not None:
+        tops = {name.split("/", 1)[0] for name in manifest}
+    else:
+        tops = _LEGACY_FILES | _BENCH_FILES | {"agents", "runs"}
+    try:
+        with os.scandir(folder) as entries:
+            for entry in entries:
+                name = entry.name
+                if name in (MARKER, _IN_PLACE_LOCK) or name.startswith(_IN_PLACE_STAGING + "."):
+                    continue
+                if name not in tops:
+                    return name
+    except OSError:
+        return None  # unreadable: the full check below says so
+    return None
+
+
 def _state(folder: Path) -> str:
     """'absent', 'empty', 'ours' (an earlier actmap output) or 'foreign'."""
     if not os.path.lexists(folder):
         return "absent"
     if not folder.is_dir():
         return "file"
+    if not folder.is_symlink() and _foreign_at_top(folder) is not None:
+        return "foreign"
     files, other = _files_in(folder)  # a running writer's own lock and staging do not count
     if not files and not other and not (folder / MARKER).exists():
         return "empty"
@@ -202,6 +235,13 @@ class _Lock:
             if same:
                 break
             os.close(fd)  # removed by the writer before us: lock the new file instead
+        if not _LOCK_TEXT.fullmatch(os.pread(fd, 64, 0)):
+            # Someone's own file under the lock's name: never truncated, never removed.
+            os.close(fd)
+            raise OutputError(
+                f"output folder {target}: {path} is in the way of actmap's lock and is not one "
+                "(actmap's lock holds a process id); move it away or choose another folder"
+            )
         self._fd: int | None = fd
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
@@ -229,7 +269,14 @@ class StagedOutput:
             raise OutputError(f"output folder must be a path, got {target!r:.60}")
         if not isinstance(force, bool):
             raise OutputError(f"force must be True or False, got {force!r:.60}")
-        self.target = Path(os.path.abspath(target))
+        try:
+            self.target = Path(os.path.abspath(target))
+            os.getcwd()  # _must_stay compares with it
+        except FileNotFoundError:
+            raise OutputError(
+                f"output folder {os.fspath(target)!r:.200}: the current folder no longer exists "
+                "(it was deleted); change to an existing folder or give an absolute path"
+            ) from None
         self.force = force
         self.kind = kind
         self.diverted = False  # True when commit() wrote to <target>.failed instead
@@ -254,10 +301,16 @@ class StagedOutput:
     # -- the parts of __init__ -------------------------------------------------------------
     @staticmethod
     def _foreign_message(folder: Path) -> str:
-        files, _ = _files_in(folder)
-        theirs = sorted(files - (_manifest(folder) or set())) or sorted(
-            p.name for p in folder.iterdir() if p.name != MARKER
-        )
+        first = _foreign_at_top(folder)
+        if first is not None:  # the top level decided: its names, not the whole tree's
+            with os.scandir(folder) as entries:
+                theirs = sorted(e.name for e, _ in zip(entries, range(1000)) if e.name != MARKER)
+            theirs = [first] + [n for n in theirs if n != first]
+        else:
+            files, _ = _files_in(folder)
+            theirs = sorted(files - (_manifest(folder) or set())) or sorted(
+                p.name for p in folder.iterdir() if p.name != MARKER
+            )
         shown = ", ".join(theirs[:3]) + (f" and {len(theirs) - 3} more" if len(theirs) > 3 else "")
         return (
             f"output folder {folder}: not empty and not an earlier actmap output (it holds "
@@ -317,29 +370,37 @@ class StagedOutput:
     def _make_staging(folder: Path, in_place: bool) -> Path:
         try:
             if in_place:
-                return Path(
+                path = Path(
                     tempfile.mkdtemp(
                         prefix=f"{_IN_PLACE_STAGING}.{os.getpid()}.", suffix=".partial", dir=folder
                     )
                 )
-            return Path(
-                tempfile.mkdtemp(
-                    prefix=f".{folder.name}.{os.getpid()}.", suffix=".partial", dir=folder.parent
+            else:
+                path = Path(
+                    tempfile.mkdtemp(
+                        prefix=f".{folder.name}.{os.getpid()}.",
+                        suffix=".partial",
+                        dir=folder.parent,
+                    )
                 )
-            )
+            # mkdtemp makes it 0700; the folder it becomes gets the mode any new folder gets.
+            path.chmod(0o777 & ~_umask())
+            return path
         except OSError as err:
             raise OutputError(f"output folder {folder}: cannot write there: {err}") from err
 
     def _catch_signals(self) -> None:
-        """SIGTERM raises SystemExit(143) in the main thread (by default it would kill the
-        process before the staging folder is removed); Ctrl-C already raises
-        KeyboardInterrupt. Handlers someone else installed are left alone."""
+        """SIGTERM and SIGHUP (a closed terminal) raise SystemExit(128 + signal) in the main
+        thread (by default they would kill the process before the staging folder and the lock
+        are removed); Ctrl-C already raises KeyboardInterrupt. Handlers someone else installed
+        are left alone."""
         if threading.current_thread() is not threading.main_thread():
             return
-        previous = signal.getsignal(signal.SIGTERM)
-        if previous == signal.SIG_DFL:
-            self._old_handlers[signal.SIGTERM] = previous
-            signal.signal(signal.SIGTERM, _raise_terminated)
+        for signum in (signal.SIGTERM, signal.SIGHUP):
+            previous = signal.getsignal(signum)
+            if previous == signal.SIG_DFL:
+                self._old_handlers[signum] = previous
+                signal.signal(signum, _raise_terminated)
 
     # -- the move into place ---------------------------------------------------------------
     def __enter__(self) -> StagedOutput:
@@ -478,6 +539,21 @@ class StagedOutput:
         tb: TracebackType | None,
     ) -> None:
         self.close()
+        if isinstance(exc, OSError):
+            # Disk full (ENOSPC), a file-size limit (EFBIG), a quota: the staging folder is gone
+            # and the target is as it was, which the one-line error says.
+            where = f" {exc.filename}" if exc.filename else ""
+            raise OutputError(
+                f"output folder {self.target}: cannot write{where}: {exc.strerror or exc}; "
+                "nothing was changed there"
+            ) from exc
+
+
+def _umask() -> int:
+    """The process's umask (read by setting it, the only way POSIX offers, and back at once)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 def _raise_terminated(signum: int, frame: FrameType | None) -> None:
@@ -505,9 +581,9 @@ def _signals_deferred() -> Any:
     finally:
         for signum, handler in previous.items():
             signal.signal(signum, handler)
-        for signum in pending:
-            handler = previous[signum]
+        for number in pending:
+            handler = previous[signal.Signals(number)]
             if callable(handler):
-                handler(signum, None)
+                handler(number, None)
             elif handler == signal.SIG_DFL:
-                os.kill(os.getpid(), signum)
+                os.kill(os.getpid(), number)

@@ -23,6 +23,7 @@ import math
 import numbers
 import operator
 import os
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,8 +33,8 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _core
-from ._errors import InputError, PddlError
-from .validation.source import is_inline_text
+from ._errors import InputError, PddlError, PlanningError
+from .validation.source import check_regular_file, is_inline_text
 
 __all__ = [
     "Action",
@@ -117,11 +118,12 @@ def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
     if is_inline_text(value):
         return str(value), f"<{what}>"
     path = Path(value)
+    check_regular_file(path, PddlError)
     if not _is_file(os.fspath(path)):
         shown = repr(str(value)[:200])
         raise PddlError(
             f"{shown}: no such PDDL file"
-            + (" (and not PDDL text: no '(')" if isinstance(value, str) else "")
+            + (" (and not PDDL text: it does not start with '(')" if isinstance(value, str) else "")
         )
     return _read_file(path, what), str(path)
 
@@ -216,8 +218,17 @@ class Task:
         """
         t = 0.0 if time_limit is None else _seconds("time_limit", time_limit)
         token = checked_stop(stop)
+        # The limit counts from this call: reading the files is inside it, as is parsing.
+        deadline = time.monotonic() + t if t > 0 else None
         dtext, dname = _read_pddl(domain, "domain")
         ptext, pname = _read_pddl(problem, "problem")
+        if deadline is not None:
+            t = deadline - time.monotonic()
+            if t <= 0:
+                raise PlanningError(
+                    f"parsing stopped: time limit of {time_limit:g} s reached while reading "
+                    "the files"
+                )
         return cls(_core.read_task(dtext, dname, ptext, pname, t, token))
 
     @classmethod

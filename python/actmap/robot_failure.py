@@ -27,7 +27,7 @@ class RobotFailure:
         if self.stage is not None and self.limit == "time":
             return (
                 f"time limit of {self.time_limit:g} s reached during {self.stage} "
-                "(time_limit is the run's whole planning wall clock)"
+                "(time_limit is the run's whole wall clock)"
             )
         return f"{self.status} ({self.limit} limit)" if self.limit else self.status
 

@@ -1,10 +1,11 @@
 """A run's clock: the wall time of each stage (:class:`StageTimer`) and the one deadline and
-stop token its planning shares (:class:`RunBudget`)."""
+stop tokens the whole run shares (:class:`RunBudget`)."""
 
 from __future__ import annotations
 
 import contextlib
 import gc
+import threading
 import time
 from collections.abc import Callable, Iterator, Mapping
 from typing import Any
@@ -35,14 +36,46 @@ class StageTimer:
 
 
 class RunBudget:
-    """The planning wall clock of a run (``MapmConfig.time_limit``): one deadline shared by
-    every parse, grounding, search and re-ordering of the run, in whatever thread, and one stop
-    token that ends them all (on Ctrl-C in the main thread)."""
+    """The wall clock of a run (``MapmConfig.time_limit``): one deadline, counted from the
+    run's start (``started``, a ``time.monotonic()`` value), shared by every stage (geometry,
+    assignment, each parse, grounding, search and re-ordering in whatever thread, validation,
+    the schedule and the bounds), and two stop tokens: ``stop`` ends the planning calls (on
+    Ctrl-C in the main thread, or an error), ``clock`` is raised at the deadline itself and
+    ends the native work that has no deadline of its own (the geometry, the schedule).
+    ``lap(stage)`` after each stage remembers the first stage that ended past the deadline
+    (``ran_out_in``). ``close()`` cancels the deadline's timer."""
 
-    def __init__(self, seconds: float | None, stop: planning.StopToken | None = None) -> None:
+    def __init__(
+        self,
+        seconds: float | None,
+        stop: planning.StopToken | None = None,
+        *,
+        started: float | None = None,
+    ) -> None:
         self.seconds = seconds
-        self.deadline = None if seconds is None else time.monotonic() + seconds
+        start = time.monotonic() if started is None else started
+        self.deadline = None if seconds is None else start + seconds
         self.stop = stop if stop is not None else planning.StopToken()
+        self.clock = planning.StopToken()
+        self.ran_out_in: str | None = None
+        self._timer: threading.Timer | None = None
+        if self.deadline is not None:
+            wait = max(self.deadline - time.monotonic(), 0.0)
+            self._timer = threading.Timer(wait, self.clock.stop)
+            self._timer.daemon = True
+            self._timer.start()
+
+    def close(self) -> None:
+        """Cancels the timer that raises ``clock`` at the deadline."""
+        if self._timer is not None:
+            self._timer.cancel()
+            self._timer = None
+
+    def lap(self, stage: str) -> None:
+        """Notes ``stage`` as the one that ran out when the deadline passed during it (the
+        first such stage is kept)."""
+        if self.ran_out_in is None and self.spent():
+            self.ran_out_in = stage
 
     def left(self) -> float | None:
         """Seconds left (None: no limit); 0.0 once the deadline has passed."""
@@ -56,9 +89,11 @@ class RunBudget:
         return left is not None and left <= 0.0
 
     def failure(self, robot: str | None, stage: str) -> RobotFailure:
-        """The failure of ``robot`` (None: the centralized search) that ran out of this budget
-        during ``stage``."""
-        return RobotFailure(robot, "limit_reached", "time", stage=stage, time_limit=self.seconds)
+        """The failure of ``robot`` (None: the centralized search, or the run) that ran out of
+        this budget during ``stage``, or during an earlier stage that already overran it."""
+        return RobotFailure(
+            robot, "limit_reached", "time", stage=self.ran_out_in or stage, time_limit=self.seconds
+        )
 
 
 @contextlib.contextmanager

@@ -380,8 +380,129 @@ def test_a_run_that_hits_its_time_limit_names_it(centralized: bool) -> None:
     assert result.report["valid"] is False
     reason = result.report["reason"]
     assert "time limit of 0.01 s reached" in reason
-    assert "whole planning wall clock" in reason
+    assert "the run's whole wall clock" in reason
     assert all(f["limit"] == "time" for f in result.report["failures"])
+    # The clock starts with the run: 10 ms are spent before the geometry is done.
+    assert {f["stage"] for f in result.report["failures"]} == {"geometry"}
+
+
+def test_a_stage_after_planning_that_overruns_the_limit_makes_the_run_invalid(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # The plans come in time; validation does not (it is made slow here): the limit bounds the
+    # whole run, so the run is not valid, and the failure names the stage.
+    import actmap.mapm as mapm
+
+    real = mapm.validate_plans
+
+    def slow(*args: object, **kwargs: object) -> object:
+        time.sleep(3.0)
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(mapm, "validate_plans", slow)
+    result = plan_scenario(SCENARIO, time_limit=2.5)
+    assert result.report["valid"] is False
+    (failure,) = result.report["failures"]
+    assert failure == {
+        "robot": None,
+        "status": "limit_reached",
+        "limit": "time",
+        "stage": "validation",
+        "time_limit": 2.5,
+    }
+    assert "reached during validation" in result.report["reason"]
+
+
+def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
+    # An LP that would take 30 s: the run reports the cheap bounds and says so, instead of
+    # waiting for it (it waited for the LP's whole time before).
+    import actmap.run_bounds as run_bounds
+
+    real = run_bounds.lower_bounds
+    release = threading.Event()
+
+    def slow_lp(grid: object, **kwargs: object) -> object:
+        if kwargs.get("solve_lp", True):
+            release.wait(30.0)
+        return real(grid, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(run_bounds, "lower_bounds", slow_lp)
+    start = time.monotonic()
+    try:
+        result = plan_scenario(SCENARIO)
+    finally:
+        release.set()
+    assert time.monotonic() - start < 20  # not the LP's 30 s (bounded, not a speed test)
+    assert result.report["valid"] is True
+    assert "LP left out: the run ended before it" in result.report["bounds"]["method"]
+    assert result.report["bounds"]["makespan"] > 0  # the cheap bounds, still proven
+
+
+def test_from_pddl_time_limit_counts_parsing() -> None:
+    # A problem of a few hundred thousand init facts takes seconds to parse: the limit stops
+    # the parser itself (it used to start counting at grounding).
+    objects = " ".join(f"o{i}" for i in range(200_000))
+    facts = " ".join(f"(p o{i})" for i in range(200_000))
+    problem = f"(define (problem big) (:domain d) (:objects {objects}) (:init {facts}) (:goal (q)))"
+    domain = (
+        "(define (domain d) (:predicates (p ?x) (q))"
+        " (:action a :parameters (?x) :precondition (p ?x) :effect (q)))"
+    )
+    start = time.monotonic()
+    Task.from_pddl(domain, problem)
+    parse_and_ground = time.monotonic() - start
+    with pytest.raises(PlanningError, match="parsing stopped: time limit"):
+        Task.from_pddl(domain, problem, time_limit=min(0.02, parse_and_ground / 10))
+
+
+# ---- input that is not PDDL text or a regular file -------------------------------------------
+
+
+def test_a_fifo_is_refused_before_it_is_opened(tmp_path: Path) -> None:
+    import os
+
+    fifo = tmp_path / "domain.pddl"
+    os.mkfifo(fifo)
+    with pytest.raises(PddlError, match="not a regular file"):
+        Task.from_pddl(str(fifo), small_problem())
+    with pytest.raises(InputError, match="not a regular file"):
+        validation.validate(str(fifo), small_problem(), "(act a)")
+    run = plan_cli(str(fifo), str(fifo), timeout=20)  # it blocked forever
+    assert run.returncode == 2
+    assert "not a regular file" in run.stderr
+
+
+def test_a_nul_byte_in_a_domain_is_a_pddl_error(tmp_path: Path) -> None:
+    text = SMALL_DOMAIN.replace(":predicates", ":predi\0cates", 1)
+    with pytest.raises(PddlError, match="NUL byte"):
+        Task.from_pddl(text, small_problem())
+    run = plan_cli(write(tmp_path, "d.pddl", text), write(tmp_path, "p.pddl", small_problem()))
+    assert run.returncode == 2
+    assert "NUL byte" in run.stderr
+
+
+def test_a_missing_path_with_a_parenthesis_is_not_read_as_text(tmp_path: Path) -> None:
+    missing = str(tmp_path / "plan (1).txt")
+    with pytest.raises(PddlError, match="no such PDDL file"):
+        Task.from_pddl(missing, small_problem())
+    with pytest.raises(InputError, match="plan \\(1\\).txt: cannot read"):
+        validation.validate(SMALL_DOMAIN, small_problem(), missing)
+
+
+@pytest.mark.parametrize("to_file", [False, True])
+def test_actmap_plan_fails_when_the_plan_cannot_be_written(tmp_path: Path, to_file: bool) -> None:
+    d, p = write(tmp_path, "d.pddl", SMALL_DOMAIN), write(tmp_path, "p.pddl", small_problem())
+    with open("/dev/full", "w") as full:
+        run = subprocess.run(
+            [str(ACTMAP_PLAN), d, p, *(["--plan-file", "/dev/full"] if to_file else [])],
+            stdout=subprocess.DEVNULL if to_file else full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60,
+            check=False,
+        )
+    assert run.returncode == 2, run.stderr
+    assert "No space left on device" in run.stderr
 
 
 def test_a_cut_non_ascii_token_gives_a_readable_message() -> None:

@@ -1,6 +1,8 @@
 #include "image_occupancy.hpp"
 
 #include "actmap/errors.hpp"
+#include "actmap/regular_file.hpp"
+#include "image_header.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -9,7 +11,7 @@
 
 namespace actmap::grid::detail {
 
-cv::Mat read_image(const std::string& path) {
+cv::Mat read_image(const std::string& path, std::int64_t max_pixels) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) {
         throw MapError(path + ": no such map file");
@@ -17,6 +19,7 @@ cv::Mat read_image(const std::string& path) {
     if (std::filesystem::is_directory(path, ec)) {
         throw MapError(path + ": is a directory, not a map file");
     }
+    refuse_special_file<MapError>(path, "map file");
     if (std::filesystem::file_size(path, ec) == 0) {
         throw MapError(path + ": empty file");
     }
@@ -24,6 +27,16 @@ cv::Mat read_image(const std::string& path) {
         std::ifstream probe(path, std::ios::binary);
         if (!probe) {
             throw MapError(path + ": cannot open map file for reading");
+        }
+    }
+    // Refused by its header, before the decoder allocates its pixels.
+    if (const auto size = image_header_size(path); size && max_pixels > 0) {
+        if (size->width > 0 && size->height > 0 && size->width * size->height > max_pixels) {
+            throw MapError(path + ": image of " + std::to_string(size->width) + " x " +
+                           std::to_string(size->height) + " px is larger than the limit of " +
+                           std::to_string(max_pixels) +
+                           " pixels (raise it with max_pixels / --max-map-pixels or "
+                           "ACTMAP_MAX_MAP_PIXELS)");
         }
     }
     cv::Mat image;

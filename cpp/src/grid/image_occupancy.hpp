@@ -27,8 +27,10 @@ struct PixelRule {
 };
 
 /// Reads an image with all its channels and depth; throws MapError naming `path` when the file
-/// is missing, unreadable, empty or of an unsupported depth/channel count.
-cv::Mat read_image(const std::string& path);
+/// is missing, not a regular file, unreadable, empty or of an unsupported depth/channel count,
+/// and (from its header, before decoding) when it has more than `max_pixels` pixels (0: no
+/// limit).
+cv::Mat read_image(const std::string& path, std::int64_t max_pixels);
 
 /// Row-major obstacle flags (0/1) of an 8- or 16-bit image with 1 to 4 channels.
 std::vector<std::uint8_t> image_occupancy(const cv::Mat& image, const PixelRule& rule);

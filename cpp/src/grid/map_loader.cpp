@@ -48,7 +48,7 @@ OccupancyMap load_image_map(const std::string& path, const LoadOptions& options)
     detail::PixelRule rule;
     rule.mode = detail::PixelMode::threshold;
     rule.occupied_thresh = checked_threshold(path, options.threshold.value_or(0.5));
-    const cv::Mat image = detail::read_image(path);
+    const cv::Mat image = detail::read_image(path, options.max_pixels);
     return from_image(image, rule, resolution, 0.0, 0.0, path);
 }
 
@@ -66,7 +66,7 @@ OccupancyMap load_ros_map(const std::string& path, const LoadOptions& options) {
         options.resolution ? checked_resolution(path, *options.resolution) : spec.resolution;
     cv::Mat image;
     try {
-        image = detail::read_image(spec.image);
+        image = detail::read_image(spec.image, options.max_pixels);
     } catch (const MapError& e) {
         throw MapError(path + ": image '" + spec.image + "': " + e.what());
     }

@@ -3,6 +3,7 @@
 #include "actmap/grid/map_loader.hpp"
 
 #include "actmap/errors.hpp"
+#include "actmap/regular_file.hpp"
 #include "printable.hpp"
 
 #include <cmath>
@@ -55,6 +56,7 @@ OccupancyMap load_moving_ai_map(const std::string& path, const LoadOptions& opti
     if (!(resolution > 0.0) || !std::isfinite(resolution)) {
         throw MapError(path + ": resolution must be a finite number > 0");
     }
+    refuse_special_file<MapError>(path, "map file");
     std::ifstream in(path);
     if (!in) {
         throw MapError(path + ": cannot open map file for reading");

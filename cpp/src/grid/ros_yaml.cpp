@@ -1,6 +1,7 @@
 #include "ros_yaml.hpp"
 
 #include "actmap/errors.hpp"
+#include "actmap/regular_file.hpp"
 #include "printable.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -60,6 +61,7 @@ double to_number(const YAML::Node& value, const KeyError& err) {
 }
 
 std::string read_text(const std::string& path) {
+    refuse_special_file<MapError>(path, "map yaml");
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw MapError(path + ": cannot open map yaml for reading");

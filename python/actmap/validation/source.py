@@ -2,20 +2,22 @@
 
 The validator accepts either, so every reader first turns its argument into ``(text, name)``;
 the name is what error messages print before ``:line`` (the path, or ``<domain>`` for text).
-A string naming an existing file is a path; otherwise it is taken as text when it holds a
-parenthesis or a line break (every PDDL or plan text with content does), and as a path (that
-will then be reported missing) when it does not.
+A string naming something that exists is a path; otherwise it is taken as text when it holds a
+line break or starts with ``(`` or ``;`` (every PDDL or plan text does; a file name such as
+``plan (1).txt`` does not), and as a path (that will then be reported missing) when it does
+not. Only regular files are read: a FIFO or a device would block the reader.
 """
 
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
 from typing import Union
 
 from .._errors import InputError
 
-__all__ = ["Source", "is_inline_text", "read_source"]
+__all__ = ["Source", "is_inline_text", "read_source", "check_regular_file"]
 
 Source = Union[str, "os.PathLike[str]"]
 
@@ -24,9 +26,32 @@ def is_inline_text(source: Source) -> bool:
     """Whether ``source`` is the text itself rather than the path of a file holding it."""
     if not isinstance(source, str):
         return False
-    if "\n" not in source and len(source) < 4096 and os.path.isfile(source):
+    if "\n" in source:
+        return True
+    if len(source) < 4096 and _exists(source):
         return False
-    return "(" in source or "\n" in source or not source.strip()
+    stripped = source.strip()
+    return not stripped or stripped.startswith(("(", ";"))
+
+
+def _exists(path: str) -> bool:
+    try:
+        return os.path.exists(path)
+    except (OSError, ValueError):  # a NUL byte, a name too long
+        return False
+
+
+def check_regular_file(path: Path, error: type[InputError]) -> None:
+    """Raises ``error`` naming ``path`` when it exists but is not a regular file (a FIFO, a
+    socket, a device: reading it would block or never end) or is a folder."""
+    try:
+        mode = path.stat().st_mode
+    except (OSError, ValueError):
+        return  # missing or unreachable: the read that follows says so
+    if stat.S_ISDIR(mode):
+        raise error(f"{path}: is a folder, not a file")
+    if not stat.S_ISREG(mode):
+        raise error(f"{path}: not a regular file (a FIFO, socket or device); not read")
 
 
 def read_source(source: Source, text_name: str) -> tuple[str, str]:
@@ -40,6 +65,7 @@ def read_source(source: Source, text_name: str) -> tuple[str, str]:
     if not isinstance(source, (str, os.PathLike)):
         raise InputError(f"expected a path or PDDL text, got {type(source).__name__}")
     path = Path(source)
+    check_regular_file(path, InputError)
     try:
         return path.read_text(encoding="utf-8", errors="replace"), str(path)
     except OSError as exc:

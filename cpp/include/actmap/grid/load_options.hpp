@@ -2,6 +2,7 @@
 /// \file
 /// Options of `load_occupancy_map`.
 
+#include <cstdint>
 #include <optional>
 
 namespace actmap::grid {
@@ -15,6 +16,13 @@ struct LoadOptions {
     /// Images: 0.5 when not given. ROS yaml: overrides the file's `occupied_thresh`. Moving AI
     /// maps have no grey levels: giving a threshold for them is a MapError.
     std::optional<double> threshold;
+    /// Images (and a ROS yaml's image): the most pixels (width x height, read from the header
+    /// before decoding) an image may have; larger ones are a MapError. Decoding and the
+    /// actuation maps need tens of bytes per pixel and robot, so an unbounded image could take
+    /// all memory. 0: no limit.
+    std::int64_t max_pixels = default_max_pixels;
+    /// The default of `max_pixels`: 25 Mpx (e.g. 5000 x 5000).
+    static constexpr std::int64_t default_max_pixels = 25'000'000;
 };
 
 } // namespace actmap::grid

@@ -4,6 +4,7 @@
 
 #include "actmap/planning/pddl/pddl_source.hpp"
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,9 @@ struct LiftedTask {
 };
 
 /// Parses the domain and problem texts; throws PddlError "file:line:col: ..." on bad input.
-LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem);
+/// `poll` (optional) is called often while reading and between the parts: it throws to stop
+/// (read_task's deadline and stop flag).
+LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem,
+                             const std::function<void()>& poll = {});
 
 } // namespace actmap::planning::pddl

@@ -505,7 +505,8 @@ void Parser::parse_problem(const SExpr& root, const std::string& domain_name) {
 
 } // namespace
 
-LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem) {
+LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem,
+                             const std::function<void()>& poll) {
     LiftedTask task;
     ParseTables tables;
     g_tables = &tables;
@@ -516,12 +517,18 @@ LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem
     task.type_parent.push_back(-1);
     tables.types.emplace("object", 0);
 
-    SExpr droot = read_sexpr(domain.text, domain.name);
+    SExpr droot = read_sexpr(domain.text, domain.name, poll);
     Parser dparser(task, domain.name);
     dparser.parse_domain(droot);
-    SExpr proot = read_sexpr(problem.text, problem.name);
+    if (poll)
+        poll();
+    SExpr proot = read_sexpr(problem.text, problem.name, poll);
+    if (poll)
+        poll();
     Parser pparser(task, problem.name);
     pparser.parse_problem(proot, dparser.domain_name_);
+    if (poll)
+        poll();
     if (tables.cost_effect_seen)
         task.warnings.push_back(domain.name +
                                 ": (increase (total-cost) ...) effects ignored (unit cost)");

@@ -1,6 +1,7 @@
 #include "actmap/planning/pddl/pddl_source.hpp"
 
 #include "actmap/errors.hpp"
+#include "actmap/regular_file.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,7 @@
 namespace actmap::planning {
 
 PddlSource PddlSource::from_file(const std::string& path) {
+    refuse_special_file<PddlError>(path, "PDDL file");
     std::ifstream in(path, std::ios::binary);
     if (!in)
         throw PddlError(path + ": cannot open PDDL file");

@@ -25,7 +25,14 @@ StripsTask read_task(const PddlSource& domain, const PddlSource& problem,
                 grounding.deadline = own;
         }
     }
-    pddl::LiftedTask lifted = pddl::parse_lifted_task(domain, problem);
+    // Parsing is inside the limits too: a 131 MB problem takes seconds to read.
+    const auto poll = [&grounding] {
+        if (grounding.stop && grounding.stop->load(std::memory_order_relaxed))
+            throw GroundingStopped("parsing stopped on request");
+        if (grounding.deadline && clock::now() > *grounding.deadline)
+            throw GroundingTimeout("parsing stopped: time limit reached");
+    };
+    pddl::LiftedTask lifted = pddl::parse_lifted_task(domain, problem, poll);
     const auto t1 = clock::now();
     StripsTask task = pddl::ground(lifted, grounding);
     const auto t2 = clock::now();

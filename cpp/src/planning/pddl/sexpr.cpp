@@ -2,6 +2,7 @@
 
 #include "actmap/errors.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 namespace actmap::planning::pddl {
@@ -25,8 +26,18 @@ std::string quoted(const std::string& text) {
     return "'" + text.substr(0, cut) + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
-SExpr read_sexpr(const std::string& text, const std::string& name) {
+SExpr read_sexpr(const std::string& text, const std::string& name,
+                 const std::function<void()>& poll) {
+    // A NUL byte is no PDDL (a binary file, or a truncated write): refused where it is.
+    if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+        const std::size_t newline = text.rfind('\n', nul);
+        const auto nul_line = 1 + std::count(text.begin(), text.begin() + nul, '\n');
+        const std::size_t nul_col = newline == std::string::npos ? nul + 1 : nul - newline;
+        fail(name, static_cast<int>(nul_line), static_cast<int>(nul_col),
+             "NUL byte in the text (not a PDDL text file)");
+    }
     // Iterative reader (no recursion: deep nesting cannot overflow the stack).
+    std::size_t lists = 0;
     std::vector<SExpr> stack;
     SExpr root;
     bool have_root = false;
@@ -62,6 +73,8 @@ SExpr read_sexpr(const std::string& text, const std::string& name) {
                 fail(name, line, col,
                      "parentheses nested deeper than " + std::to_string(max_nesting_depth) +
                          " levels");
+            if (poll && ++lists % poll_interval == 0)
+                poll();
             SExpr list;
             list.is_list = true;
             list.line = line;

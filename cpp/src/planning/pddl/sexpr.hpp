@@ -2,6 +2,7 @@
 // S-expressions of PDDL text with source positions, lower-cased, `;` comments dropped.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,13 @@ struct SExpr {
 };
 
 /// Reads the single top-level list of `text`; throws PddlError "name:line:col: ..." on
-/// unbalanced parentheses, trailing text or nesting deeper than max_nesting_depth.
-SExpr read_sexpr(const std::string& text, const std::string& name);
+/// unbalanced parentheses, trailing text or nesting deeper than max_nesting_depth. `poll`, when
+/// given, is called every `poll_interval` lists: it throws to stop the reading (a deadline, a
+/// stop flag), so that a huge text is read inside the caller's limits.
+SExpr read_sexpr(const std::string& text, const std::string& name,
+                 const std::function<void()>& poll = {});
+
+/// How many lists read_sexpr reads between two calls of its `poll`.
+constexpr std::size_t poll_interval = 4096;
 
 } // namespace actmap::planning::pddl
