@@ -70,10 +70,18 @@ def robot_int(value: Any, what: str, who: str) -> int:
 
 
 def _as_start(value: Any, who: str) -> tuple[int, int]:
+    # Only an ordered pair: a dict ({29: 0, 10: 0}) or a set unpacks too, into its keys in
+    # insertion or hash order, and was taken for (29, 10).
+    ordered = isinstance(value, (tuple, list, np.ndarray)) and not isinstance(value, str)
     try:
+        if not ordered:
+            raise TypeError
         row, col = value
     except (TypeError, ValueError):
-        raise RobotError(f"robot '{who}': start must be a (row, col) pair, got {value!r}") from None
+        raise RobotError(
+            f"robot '{who}': start must be a (row, col) pair (tuple, list or array), "
+            f"got {value!r:.60}"
+        ) from None
     return robot_int(row, "start row", who), robot_int(col, "start column", who)
 
 

@@ -93,10 +93,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"actmap run: {name} was not drawn: {why}", file=sys.stderr)
     if not_drawn:
         summary["not_drawn"] = sorted(not_drawn)
-    print(json.dumps(summary))
-    if not result.report["valid"]:
-        return 1
-    return EXIT_NOT_DRAWN if not_drawn else 0
+    code = 0 if result.report["valid"] else 1
+    return _emit(json.dumps(summary), EXIT_NOT_DRAWN if code == 0 and not_drawn else code)
 
 
 def _load(args: argparse.Namespace) -> Scenario:
@@ -134,16 +132,12 @@ def _cmd_actuation(args: argparse.Namespace) -> int:
     scenario = _load(args)
     out = Path(args.out) if args.out else _default_out(f"{scenario.name}-actuation")
     summary = write_actuation_summary(scenario, out, force=args.force)
-    print(
-        json.dumps(
-            {
-                "out": str(out),
-                "goals": summary["goals"],
-                "unfeasible_goals": len(summary["unfeasible_goals"]),
-            }
-        )
-    )
-    return 0
+    line = {
+        "out": str(out),
+        "goals": summary["goals"],
+        "unfeasible_goals": len(summary["unfeasible_goals"]),
+    }
+    return _emit(json.dumps(line), 0)
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
@@ -311,9 +305,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     try:
         with max_pixels_set(getattr(args, "max_map_pixels", None)):
-            return _delivered(int(args.func(args)))
-    except BrokenPipeError:
-        return _stdout_closed()
+            return int(args.func(args))
     except InputError as err:
         print(f"actmap {args.command}: error: {err}", file=sys.stderr)
         return 2
@@ -325,22 +317,26 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
-def _delivered(code: int) -> int:
-    """``code``, once the summary on stdout has reached its reader."""
-    sys.stdout.flush()
-    return code
-
-
-def _stdout_closed() -> int:
-    """stdout is a pipe whose reader left (``| head -c0``): the run's folder is written, only
-    its one-line summary is lost. Later writes to stdout (the interpreter's own flush at exit)
-    go nowhere instead of failing again; the exit status is that of a process SIGPIPE ended."""
-    with contextlib.suppress(OSError, ValueError):
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    print("actmap: stdout was closed before the summary was written", file=sys.stderr)
-    return EXIT_STDOUT_CLOSED
+def _emit(summary: str, code: int) -> int:
+    """Writes the one-line summary to stdout and returns ``code``. stdout may fail where the
+    output folder did not: a pipe whose reader left (``| head -c0``), a full disk (ENOSPC).
+    Then the folder is written and only the summary is lost: one line on stderr says so,
+    later writes to stdout (the interpreter's own flush at exit) go nowhere instead of failing
+    again, and the status is ``EXIT_STDOUT_CLOSED`` (a closed pipe, as a shell shows for a
+    process SIGPIPE ended) or 2 (any other write error)."""
+    try:
+        print(summary)
+        sys.stdout.flush()
+        return code
+    except OSError as err:
+        with contextlib.suppress(OSError, ValueError):
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            os.close(devnull)
+        closed = isinstance(err, BrokenPipeError)
+        why = "stdout was closed" if closed else f"cannot write to stdout: {err.strerror or err}"
+        print(f"actmap: {why}; the output folder is written, its summary is lost", file=sys.stderr)
+        return EXIT_STDOUT_CLOSED if closed else 2
 
 
 def run() -> None:

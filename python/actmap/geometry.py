@@ -19,7 +19,7 @@ from .run_config import Progress
 from .scenario import Scenario, check_finishes
 from .waypoints import ActuationMasks, WaypointGrid, waypoint_grid_of_robots
 
-__all__ = ["Geometry", "build_geometry", "naming_errors"]
+__all__ = ["Geometry", "build_geometry", "check_spacing", "naming_errors"]
 
 
 @dataclass(frozen=True)
@@ -54,6 +54,7 @@ def build_geometry(
     progress("loading", str(scenario.map_path))
     with naming_errors(scenario, "key 'map'"):
         occupancy = scenario.load_map()
+    check_spacing(scenario, occupancy.occupied.shape)
     robots = scenario.robot_pixels(occupancy)
     if timer:
         timer.lap("map_load")
@@ -80,6 +81,20 @@ def build_geometry(
         maps_share = built.map_seconds / spent if spent > 0 else 1.0
         timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
     return Geometry(occupancy, robots, built.masks, built.grid, scenario.connectivity)
+
+
+def check_spacing(scenario: Scenario, shape: tuple[int, ...]) -> None:
+    """A waypoint spacing longer than the map's longer side makes a grid of one cell whose
+    single waypoint stands for the whole map (often an unreachable one: a valid run with no
+    goals, before): ScenarioError naming the key and the map's size."""
+    rows, cols = int(shape[0]), int(shape[1])
+    if scenario.waypoint_spacing > max(rows, cols):
+        where = str(scenario.source) if scenario.source else f"scenario '{scenario.name}'"
+        raise ScenarioError(
+            f"{where}: key 'waypoint_spacing' is {scenario.waypoint_spacing} px, larger than "
+            f"the map ({cols} x {rows} px): the waypoint grid would have one cell; make it at "
+            f"most {max(rows, cols)} px"
+        )
 
 
 @contextlib.contextmanager

@@ -8,8 +8,10 @@ syntax errors reported as the wrong problem, pybind11's "incompatible function a
 
 from __future__ import annotations
 
+import struct
 import subprocess
 import sys
+import zlib
 from pathlib import Path
 
 import actmap
@@ -104,11 +106,13 @@ BOMB = (
         ),
         (
             GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 2147483647"),
-            "key 'waypoint_spacing'.*out of range",
+            # Refused against the map's size before the grid's own overflow guard sees it.
+            "key 'waypoint_spacing'.*larger than the map",
         ),
         (
             GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 2147483600"),
-            "key 'waypoint_spacing'.*out of range",
+            # Refused against the map's size before the grid's own overflow guard sees it.
+            "key 'waypoint_spacing'.*larger than the map",
         ),
         (
             GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 1e12"),
@@ -378,3 +382,113 @@ def test_map_kind_comes_from_the_loaders_one_list(tmp_path, suffix, match):
     )
     with pytest.raises(actmap.InputError, match=match):
         load_scenario(path)
+
+
+# ---- issue 27: maps that hung or exhausted memory, values that were silently wrong -----------
+
+
+def _png_header_only(path: Path, width: int, height: int) -> Path:
+    """A PNG whose header declares width x height px and whose data is a few bytes: a decoder
+    would allocate the whole image before finding out (a 466 KB PNG can declare 400 Mpx)."""
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        crc = zlib.crc32(kind + data) & 0xFFFFFFFF
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    path.write_bytes(
+        b"\x89PNG\r\n\x1a\n"
+        + chunk(b"IHDR", header)
+        + chunk(b"IDAT", zlib.compress(b"\x00" * 64))
+        + chunk(b"IEND", b"")
+    )
+    return path
+
+
+@pytest.mark.parametrize("kind", ["png", "pgm", "bmp"])
+def test_an_image_too_large_to_decode_is_refused_by_its_header(tmp_path, kind):
+    path = tmp_path / f"huge.{kind}"
+    if kind == "png":
+        _png_header_only(path, 20_000, 20_000)
+    elif kind == "pgm":
+        path.write_bytes(b"P5\n# a comment\n20000 20000\n255\n" + b"\x00" * 64)
+    else:
+        info = struct.pack("<IiiHHIIiiII", 40, 20_000, -20_000, 1, 8, 0, 0, 0, 0, 0, 0)
+        path.write_bytes(b"BM" + struct.pack("<IHHI", 54 + 64, 0, 0, 54) + info + b"\x00" * 64)
+    with pytest.raises(actmap.MapError, match="20000 x 20000 px is larger than the limit"):
+        actmap.load_map(path)
+
+
+def test_the_pixel_limit_can_be_lowered_and_raised(tmp_path, monkeypatch):
+    path = write(tmp_path, GOOD)
+    image = tmp_path / "mutually_exclusive.png"
+    with pytest.raises(actmap.MapError, match="larger than the limit of 1000 pixels"):
+        actmap.load_map(image, max_pixels=1000)
+    monkeypatch.setenv("ACTMAP_MAX_MAP_PIXELS", "1000")
+    with pytest.raises(actmap.MapError, match="ACTMAP_MAX_MAP_PIXELS"):
+        actmap.load_map(image)
+    assert actmap.load_map(image, max_pixels=0).occupied.shape == (220, 459)  # 0: no limit
+    proc = subprocess.run(
+        [sys.executable, "-m", "actmap", "run", path.name, "--quiet", "--out", "o"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
+    assert proc.returncode == 2, proc.stderr
+    assert "larger than the limit" in proc.stderr and "Traceback" not in proc.stderr
+    proc = subprocess.run(
+        [sys.executable, "-m", "actmap", "actuation", path.name, "--out", "a"]
+        + ["--max-map-pixels", "200000"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr  # the option overrides the environment
+    monkeypatch.setenv("ACTMAP_MAX_MAP_PIXELS", "lots")
+    with pytest.raises(actmap.MapError, match="ACTMAP_MAX_MAP_PIXELS='lots'"):
+        actmap.load_map(image)
+
+
+_LOAD_IN_A_CHILD = """import sys, actmap
+try:
+    actmap.load_map(sys.argv[1])
+except actmap.MapError as e:
+    print(e)
+"""
+
+
+@pytest.mark.parametrize("which", ["image", "yaml", "yaml's image"])
+def test_a_fifo_map_is_refused_instead_of_blocking(tmp_path, which):
+    import os
+
+    fifo = tmp_path / ("map.yaml" if which == "yaml" else "map.pgm")
+    os.mkfifo(fifo)
+    target = fifo
+    if which == "yaml's image":
+        target = tmp_path / "ros.yaml"
+        target.write_text("image: map.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n")
+    # In a child: before the fix the open blocked forever.
+    proc = subprocess.run(
+        [sys.executable, "-c", _LOAD_IN_A_CHILD, str(target)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "not a regular file" in proc.stdout
+
+
+def test_a_waypoint_spacing_larger_than_the_map_is_refused(tmp_path):
+    # It gave a valid run of one unreachable waypoint and 0 goals, without a word.
+    path = write(tmp_path, GOOD.replace("waypoint_spacing: 15", "waypoint_spacing: 5000"))
+    message = refused(path, "key 'waypoint_spacing' is 5000 px, larger than the map")
+    assert "459 x 220 px" in message
+
+
+@pytest.mark.parametrize("start", [{5: 0, 6: 0}, {5, 6}])
+def test_a_start_that_is_not_an_ordered_pair_is_refused(start):
+    # Unpacked, a dict gave its keys (5, 6) and a set its hash order: taken as a start.
+    with pytest.raises(actmap.RobotError, match="start must be a \\(row, col\\) pair"):
+        actmap.actuation_map(OCC, 2, start)
