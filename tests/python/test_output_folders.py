@@ -19,7 +19,13 @@ import actmap
 import pytest
 from actmap import MapmConfig, plan_scenario
 from actmap.mapm import write_actuation_summary
-from actmap.output_dir import MARKER, OutputBusyError, OutputError, StagedOutput
+from actmap.output_dir import (
+    MARKER,
+    OutputBusyError,
+    OutputError,
+    StagedOutput,
+    is_actmap_output,
+)
 from actmap.scenario import Scenario, ScenarioError, load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -324,7 +330,7 @@ _WAIT_THEN_SLEEP = textwrap.dedent("""
 """)
 
 
-@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
 def test_a_signal_mid_run_leaves_no_staging_folder(tmp_path, signum):
     path = scenario(tmp_path)
     child = subprocess.Popen(
@@ -339,8 +345,9 @@ def test_a_signal_mid_run_leaves_no_staging_folder(tmp_path, signum):
     code = child.wait(timeout=60)
     child.stdout.close()
     child.stderr.close()
-    # SIGTERM: SystemExit(143) from the handler; SIGINT: Python's own KeyboardInterrupt exit.
-    assert code in ((143,) if signum == signal.SIGTERM else (-signal.SIGINT, 130))
+    # SIGTERM, SIGHUP (a closed terminal): SystemExit(128 + signal) from the handler; SIGINT:
+    # Python's own KeyboardInterrupt exit.
+    assert code in ((-signal.SIGINT, 130) if signum == signal.SIGINT else (128 + signum,))
     assert not (tmp_path / "o").exists() and debris(tmp_path) == []
 
 
@@ -410,3 +417,155 @@ def test_output_arguments_of_the_wrong_type_are_typed_errors(tmp_path):
     with pytest.raises(OutputError, match="not a folder"):
         (tmp_path / "f").write_text("x")
         StagedOutput(tmp_path / "f")
+
+
+# ---- issue 27: faults while writing, and folders that are not actmap's ----------------------
+
+# A run whose folder writing meets a file-size limit (RLIMIT_FSIZE, EFBIG) once the PDDL files
+# are written (problem.pddl is a run's largest file, so a plain limit would stop it first).
+_LIMITED_WRITE = textwrap.dedent("""
+    import resource, sys
+    import actmap.mapm as mapm
+    from actmap.cli import main
+
+    real = mapm.write_run_folder
+
+    def limited(*args):
+        resource.setrlimit(resource.RLIMIT_FSIZE, (1000, 1000))
+        real(*args)
+
+    mapm.write_run_folder = limited
+    sys.exit(main(sys.argv[1:]))
+""")
+
+
+def _fsize_limit(limit: int):
+    import resource
+
+    return lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+
+def test_a_file_size_limit_while_writing_is_one_line_and_keeps_the_earlier_output(tmp_path):
+    path = scenario(tmp_path)
+    assert plan_scenario(path, out_dir=tmp_path / "o").valid
+    before = snapshot(tmp_path / "o")
+    for cmd, preexec in (
+        ([sys.executable, "-c", _LIMITED_WRITE, "run"], None),  # the Python writers
+        ([sys.executable, "-m", "actmap", "run"], _fsize_limit(20_000)),  # the native writer
+    ):
+        proc = subprocess.run(
+            [*cmd, path.name, "--out", "o", "--quiet"],
+            capture_output=True,
+            text=True,
+            cwd=tmp_path,
+            timeout=300,
+            preexec_fn=preexec,
+        )
+        assert proc.returncode == 2, proc.stderr
+        assert "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
+        assert "File too large" in proc.stderr or "writing failed" in proc.stderr
+        assert snapshot(tmp_path / "o") == before and debris(tmp_path) == []
+
+
+def test_actuation_under_a_file_size_limit_is_one_line_and_keeps_the_earlier_output(tmp_path):
+    path = scenario(tmp_path)
+    write_actuation_summary(path, tmp_path / "a")
+    before = snapshot(tmp_path / "a")
+    proc = subprocess.run(
+        [sys.executable, "-m", "actmap", "actuation", path.name, "--out", "a"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+        preexec_fn=_fsize_limit(2_000),
+    )
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.startswith("actmap actuation: error: output folder ")
+    assert "File too large" in proc.stderr and "Traceback" not in proc.stderr
+    assert snapshot(tmp_path / "a") == before and debris(tmp_path) == []
+
+
+@pytest.mark.parametrize("stdout", ["closed pipe", "/dev/full"])
+def test_a_stdout_that_cannot_be_written_is_one_line_and_the_folder_stays(tmp_path, stdout):
+    path = scenario(tmp_path)
+    if stdout == "closed pipe":
+        read, sink = os.pipe()
+        os.close(read)  # `| head -c0`: the reader is gone
+    else:
+        sink = os.open("/dev/full", os.O_WRONLY)
+    try:
+        proc = subprocess.run(
+            [sys.executable, "-m", "actmap", "run", path.name, "--out", "o", "--quiet"],
+            stdout=sink,
+            stderr=subprocess.PIPE,
+            text=True,
+            cwd=tmp_path,
+            timeout=300,
+        )
+    finally:
+        os.close(sink)
+    assert proc.returncode == (141 if stdout == "closed pipe" else 2), proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and "the output folder is written" in (
+        proc.stderr
+    )
+    assert is_actmap_output(tmp_path / "o")
+    assert (tmp_path / "o" / "report.json").is_file()
+
+
+def test_a_deleted_current_folder_is_a_typed_error(tmp_path):
+    path = scenario(tmp_path)
+    gone = tmp_path / "gone"
+    gone.mkdir()
+    code = (
+        "import os, sys\n"
+        f"os.chdir({str(gone)!r}); os.rmdir({str(gone)!r})\n"
+        "from actmap.cli import main\n"
+        f"sys.exit(main(['run', {str(path)!r}, '--quiet']))\n"  # the default out/<name>
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2, proc.stderr
+    assert "the current folder no longer exists" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_a_users_file_named_like_the_lock_is_never_deleted(tmp_path):
+    path = scenario(tmp_path)
+    mine = tmp_path / ".o.lock"
+    mine.write_text("my notes, not a lock\n")
+    with pytest.raises(OutputError, match="is in the way of actmap's lock"):
+        plan_scenario(path, out_dir=tmp_path / "o")
+    assert mine.read_text() == "my notes, not a lock\n"
+    mine.write_text("12345\n")  # a lock a killed actmap left: taken over and removed
+    assert plan_scenario(path, out_dir=tmp_path / "o").valid
+    assert not mine.exists()
+
+
+@pytest.mark.parametrize("umask", [0o022, 0o027, 0o077])
+def test_the_output_folder_gets_the_mode_the_umask_gives(tmp_path, umask):
+    path = scenario(tmp_path)
+    old = os.umask(umask)
+    try:
+        assert plan_scenario(path, out_dir=tmp_path / "o").valid
+    finally:
+        os.umask(old)
+    assert (tmp_path / "o").stat().st_mode & 0o777 == 0o777 & ~umask
+
+
+def test_a_foreign_folder_is_refused_from_its_top_level(tmp_path, monkeypatch):
+    # A folder of 200,000 files (or `--out /`) took seconds to minutes to refuse: the tree was
+    # walked first. One name at the top that actmap never writes decides it.
+    import actmap.output_dir as output_dir
+
+    foreign = tmp_path / "f"
+    (foreign / "deep" / "deeper").mkdir(parents=True)
+    (foreign / "deep" / "deeper" / "x.txt").write_text("mine")
+    (foreign / "notes.txt").write_text("mine")
+
+    def no_walk(folder):
+        raise AssertionError(f"walked {folder}")
+
+    monkeypatch.setattr(output_dir, "_files_in", no_walk)
+    with pytest.raises(OutputError, match="not an earlier actmap output.*notes.txt"):
+        StagedOutput(foreign)
+    with pytest.raises(OutputError, match="not an earlier actmap output"):
+        StagedOutput("/")
