@@ -36,6 +36,7 @@ from typing import Any
 
 from ._errors import InputError
 from .output_dir import StagedOutput
+from .planning import NO_LIMIT_PAST
 
 __all__ = ["CONFIGS", "run_one", "run_bench", "tables_markdown", "check_time_limit"]
 
@@ -87,7 +88,9 @@ def run_one(
     t0 = time.perf_counter()
     row: dict[str, Any] = {"scenario": Path(scenario).stem, "config": config}
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=time_limit + 30)
+        # A limit past NO_LIMIT_PAST is none, for the run as for this wait (1e308 overflowed it).
+        wait = None if time_limit >= NO_LIMIT_PAST else time_limit + 30
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=wait)
     except subprocess.TimeoutExpired:
         return row | {"status": "timeout", "wall": time.perf_counter() - t0}
     row["wall"] = time.perf_counter() - t0

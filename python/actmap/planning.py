@@ -38,6 +38,7 @@ from .validation.source import check_regular_file, is_inline_text
 
 __all__ = [
     "Action",
+    "NO_LIMIT_PAST",
     "SearchResult",
     "SearchStats",
     "StopToken",
@@ -64,8 +65,14 @@ def _type_name(value: object) -> str:
     return type(value).__name__
 
 
+#: Seconds from which a time limit is taken as none (~31 years): 1e308 s overflowed the native
+#: deadline, and every search "reached" it at once.
+NO_LIMIT_PAST = 1e9
+
+
 def _seconds(name: str, value: object) -> float:
-    """A time limit: a finite real number > 0 (NaN would silently mean "no limit")."""
+    """A time limit: a finite real number > 0 (NaN would silently mean "no limit"); 0.0 (no
+    limit) from ``NO_LIMIT_PAST`` seconds on."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise InputError(
             f"{name} must be a number of seconds, got {_type_name(value)} {value!r:.60}"
@@ -73,7 +80,7 @@ def _seconds(name: str, value: object) -> float:
     seconds = float(value)
     if not math.isfinite(seconds) or seconds <= 0:
         raise InputError(f"{name} must be a finite number of seconds > 0, got {value!r}")
-    return seconds
+    return 0.0 if seconds >= NO_LIMIT_PAST else seconds
 
 
 def _count(name: str, value: object, maximum: int) -> int:

@@ -11,6 +11,7 @@ from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 from . import planning
+from .planning import NO_LIMIT_PAST
 from .robot_failure import RobotFailure
 
 __all__ = ["StageTimer", "RunBudget", "gc_paused", "stopping_on_error", "timed"]
@@ -54,7 +55,10 @@ class RunBudget:
     ) -> None:
         self.seconds = seconds
         start = time.monotonic() if started is None else started
-        self.deadline = None if seconds is None else start + seconds
+        # A limit past ~31 years is no limit: 1e308 s overflowed the native deadlines (every
+        # search 'reached' it at once) and the timer's wait.
+        limited = seconds is not None and seconds < NO_LIMIT_PAST
+        self.deadline = start + seconds if limited and seconds is not None else None
         self.stop = stop if stop is not None else planning.StopToken()
         self.clock = planning.StopToken()
         self.ran_out_in: str | None = None

@@ -438,6 +438,14 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
     assert result.report["bounds"]["makespan"] > 0  # the cheap bounds, still proven
 
 
+def test_a_time_limit_of_centuries_is_no_limit() -> None:
+    # 1e308 s overflowed the native deadline: every search "reached" it at once (valid: false),
+    # and the run's timer raised OverflowError in its thread.
+    task = Task.from_pddl(SMALL_DOMAIN, small_problem(), time_limit=1e308)
+    assert solve(task, time_limit=1e308).status == "solved"
+    assert plan_scenario(SCENARIO, time_limit=1e308).report["valid"] is True
+
+
 def test_from_pddl_time_limit_counts_parsing() -> None:
     # A problem of a few hundred thousand init facts takes seconds to parse: the limit stops
     # the parser itself (it used to start counting at grounding).
