@@ -45,6 +45,10 @@ def assign_scenario_goals(
     """Assigns the grid's goals by ``config.strategy`` (``assignment`` lap on ``timer``)."""
     grid, robots = geo.grid, geo.robots
     routing: MakespanRoutes | None = None
+    if budget.spent():  # the run's clock ran out before (the geometry): no work past it
+        failure = budget.failure(None, "assignment")
+        progress("assignment", failure.text())
+        return GoalAssignment(None, {}, failure=failure)
     if config.strategy == "makespan":
         progress("assignment", "min-makespan routing of goals and stops")
         routing = route_min_makespan(grid, timing=timing)

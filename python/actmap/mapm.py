@@ -188,7 +188,8 @@ def _run(
             f"feasible, spacing {scenario.waypoint_spacing} px",
         )
         if config.centralized:
-            problem = pddl.problem_text()
+            # The full problem's text is not made when the clock ran out before it.
+            problem = "" if budget.spent() else pddl.problem_text()
             plans, goals = plan_centralized(config, geo, domain, problem, budget, say, timer)
             writes += _beside(background, folder, pddl.write_agents)
         else:
