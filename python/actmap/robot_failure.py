@@ -39,8 +39,17 @@ class RobotFailure:
         return out
 
 
+# Stages of one search: a failure without a robot there is the centralized search's; in any
+# other stage (geometry, assignment, validation, ...) it is the whole run's.
+_SEARCH_STAGES = (None, "grounding", "search")
+
+
 def failures_reason(failures: list[RobotFailure]) -> str:
     """A run's ``reason`` when planning failed."""
-    return "planning failed: " + ", ".join(
-        f"{f.robot or 'centralized'}: {f.text()}" for f in failures
-    )
+    return "planning failed: " + ", ".join(f"{_who(f)}: {f.text()}" for f in failures)
+
+
+def _who(failure: RobotFailure) -> str:
+    if failure.robot is not None:
+        return failure.robot
+    return "centralized" if failure.stage in _SEARCH_STAGES else "run"

@@ -382,8 +382,21 @@ def test_a_run_that_hits_its_time_limit_names_it(centralized: bool) -> None:
     assert "time limit of 0.01 s reached" in reason
     assert "the run's whole wall clock" in reason
     assert all(f["limit"] == "time" for f in result.report["failures"])
-    # The clock starts with the run: 10 ms are spent before the geometry is done.
-    assert {f["stage"] for f in result.report["failures"]} == {"geometry"}
+    # The clock starts with the run: 10 ms are spent before the geometry is done, and nothing
+    # runs past it (no assignment, no search, no validation).
+    assert result.report["failures"] == [
+        {
+            "robot": None,
+            "status": "limit_reached",
+            "limit": "time",
+            "stage": "geometry",
+            "time_limit": 0.01,
+        }
+    ]
+    assert reason.startswith("planning failed: run: time limit of 0.01 s reached during geometry")
+    assert result.report["robots"] == {} or all(
+        "expansions" not in entry for entry in result.report["robots"].values()
+    )
 
 
 def test_a_stage_after_planning_that_overruns_the_limit_makes_the_run_invalid(
