@@ -12,6 +12,8 @@
 #include <fstream>
 #include <limits>
 
+#include <sys/stat.h>
+
 using actmap::MapError;
 using actmap::grid::load_occupancy_map;
 using actmap::grid::OccupancyMap;
@@ -123,5 +125,36 @@ TEST_F(HostileYaml, ContentEchoedInMessagesIsValidUtf8AndShort) {
         ADD_FAILURE() << "no MapError";
     } catch (const MapError& e) {
         expect_mentions(e.what(), {"d.map:1", "type \\xe9octile"});
+    }
+}
+
+TEST_F(HostileYaml, AnImageTooLargeIsRefusedByItsHeaderBeforeDecoding) {
+    // A PGM header declaring 20000 x 20000 px over a few bytes: 400 Mpx would be allocated.
+    const std::string pgm =
+        write("huge.pgm", "P5\n# made by hand\n20000 20000\n255\n" + std::string(16, '\0'));
+    try {
+        load_occupancy_map(pgm);
+        ADD_FAILURE() << "no MapError";
+    } catch (const MapError& e) {
+        expect_mentions(e.what(), {"huge.pgm", "20000 x 20000 px", "25000000 pixels"});
+    }
+    actmap::grid::LoadOptions small;
+    small.max_pixels = 10;
+    const std::string tiny = write("tiny.pgm", "P5 4 4 255 " + std::string(16, '\xff'));
+    EXPECT_THROW(load_occupancy_map(tiny, small), MapError);
+    small.max_pixels = 0; // no limit
+    EXPECT_EQ(load_occupancy_map(tiny, small).rows(), 4);
+}
+
+TEST_F(HostileYaml, AFifoMapIsRefusedBeforeItIsOpened) {
+    for (const char* name : {"fifo.png", "fifo.yaml", "fifo.map"}) {
+        const auto path = (dir_ / name).string();
+        ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+        try {
+            load_occupancy_map(path);
+            ADD_FAILURE() << name << ": no MapError";
+        } catch (const MapError& e) {
+            expect_mentions(e.what(), {name, "not a regular file"});
+        }
     }
 }

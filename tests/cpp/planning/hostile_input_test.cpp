@@ -8,8 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <pthread.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <exception>
+#include <filesystem>
 #include <functional>
 
 using namespace actmap::planning;
@@ -161,4 +164,45 @@ TEST(HostileInput, ACutTokenStaysValidUtf8) {
     const std::string message = pddl_error_of(small_domain, small_problem("(" + token + " a)"));
     EXPECT_NE(message.find("'" + std::string(59, 'x') + "...'"), std::string::npos) << message;
     EXPECT_EQ(message.find("\xe2"), std::string::npos) << message;
+}
+
+TEST(HostileInput, ANulByteIsAPddlErrorWhereItIs) {
+    std::string domain(small_domain);
+    domain.insert(domain.find(":predicates") + 3, 1, '\0');
+    EXPECT_EQ(pddl_error_of(domain, small_problem("(q a)")),
+              "<domain>:1:24: NUL byte in the text (not a PDDL text file)");
+}
+
+TEST(HostileInput, TheTimeLimitCoversParsing) {
+    // 200,000 init facts take far longer than a microsecond to read: the reader itself stops.
+    std::string objects, facts;
+    for (int i = 0; i < 200000; ++i) {
+        objects += " o" + std::to_string(i);
+        facts += " (p o" + std::to_string(i) + ")";
+    }
+    const std::string problem = "(define (problem pr) (:domain d) (:objects" + objects +
+                                ") (:init" + facts + ") (:goal (q o1)))";
+    ReadLimits limits;
+    limits.time_limit = 1e-6;
+    try {
+        read_task(PddlSource::from_text(small_domain, "<domain>"),
+                  PddlSource::from_text(problem, "<problem>"), limits);
+        ADD_FAILURE() << "no GroundingTimeout";
+    } catch (const GroundingTimeout& e) {
+        EXPECT_NE(std::string(e.what()).find("parsing stopped"), std::string::npos) << e.what();
+    }
+}
+
+TEST(HostileInput, AFifoIsRefusedBeforeItIsOpened) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / ("actmap_fifo_" + std::to_string(getpid())))
+            .string();
+    ASSERT_EQ(mkfifo(path.c_str(), 0600), 0);
+    try {
+        PddlSource::from_file(path);
+        ADD_FAILURE() << "no PddlError";
+    } catch (const actmap::PddlError& e) {
+        EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(path);
 }
