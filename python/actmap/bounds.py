@@ -81,7 +81,7 @@ tiny tasks (none beats them, and they are tight on some).
 from __future__ import annotations
 
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -205,11 +205,13 @@ def task_lower_bounds(
     time_limit: float = 30.0,
     seconds: _SecondsModel | None = None,
     solve_lp: bool = True,
+    on_cheap: Callable[[Bounds], None] | None = None,
 ) -> Bounds:
     """Lower bounds for the coverage task of ``robots`` with goal = every cell of ``goals``
     actuated (the module docstring has the argument). Raises InputError when some goal is
     reached by no robot (the task has no plan). ``seconds`` adds the bound in seconds;
-    ``solve_lp=False`` gives the cheap bounds alone (a run that did not wait for its LP)."""
+    ``solve_lp=False`` gives the cheap bounds alone; ``on_cheap`` is handed them before the LP
+    is solved (a run that may not wait for its LP reports those)."""
     t0 = time.perf_counter()
     goal_cells = np.asarray(list(goals), dtype=np.int64).reshape(-1)
     n_goals = len(goal_cells)
@@ -246,10 +248,43 @@ def task_lower_bounds(
     length = max(n_goals + far - 1, load_length)
     candidates = [(far, "farthest goal"), (load, "load (priced stops over the robots)")]
 
+    makespan_s = dwell_s = None
+    if seconds is not None:
+        per_stop = _goals_per_stop(num_cells, goal_cells, reaches, all_dist)
+        makespan_s, dwell_s = seconds.bound(goal_cells, reached_by, per_stop)
+
+    def result(lp_t: float | None, note: str) -> Bounds:
+        best = candidates
+        if lp_t is not None:
+            best = [*candidates, (int(np.ceil(lp_t - 1e-6)), "LP stop cover with layered walks")]
+        # The largest wins; on ties the first listed (the cheapest argument).
+        makespan, how = max(best, key=lambda c: c[0])
+        methods = [
+            f"makespan: {how}{note}",
+            "length: "
+            + ("goals + farthest goal" if length > load_length else "goals + priced navigations"),
+        ]
+        return Bounds(
+            makespan,
+            length,
+            "; ".join(methods),
+            lp_t,
+            far,
+            time.perf_counter() - t0,
+            load,
+            load_length,
+            makespan_s,
+            dwell_s,
+        )
+
+    if on_cheap is not None:
+        on_cheap(result(None, " (LP left out: the run ended before it)"))
+    if not solve_lp:
+        return result(None, " (LP left out: the run ended before it)")
     # Each distinct stop is one non-zero of the LP's covering rows: past the size limit the
     # per-robot arrays are not even built.
     lp_t = None
-    if solve_lp and cover["pairs"] <= MAX_LP_NONZEROS:
+    if cover["pairs"] <= MAX_LP_NONZEROS:
         lp_t = _lp_bound(
             robots,
             _lp_pairs(num_cells, goal_cells, reaches, all_dist),
@@ -257,36 +292,7 @@ def task_lower_bounds(
             n_goals,
             time_limit,
         )
-    note = ""
-    if not solve_lp:
-        note = " (LP left out: the run ended before it)"
-    elif lp_t is None:
-        note = " (LP too large or unfinished)"
-    else:
-        candidates.append((int(np.ceil(lp_t - 1e-6)), "LP stop cover with layered walks"))
-    # The largest wins; on ties the first listed (the cheapest argument).
-    makespan, how = max(candidates, key=lambda c: c[0])
-    methods = [
-        f"makespan: {how}{note}",
-        "length: "
-        + ("goals + farthest goal" if length > load_length else "goals + priced navigations"),
-    ]
-    makespan_s = dwell_s = None
-    if seconds is not None:
-        per_stop = _goals_per_stop(num_cells, goal_cells, reaches, all_dist)
-        makespan_s, dwell_s = seconds.bound(goal_cells, reached_by, per_stop)
-    return Bounds(
-        makespan,
-        length,
-        "; ".join(methods),
-        lp_t,
-        far,
-        time.perf_counter() - t0,
-        load,
-        load_length,
-        makespan_s,
-        dwell_s,
-    )
+    return result(lp_t, "" if lp_t is not None else " (LP too large or unfinished)")
 
 
 def _goals_per_stop(
@@ -496,7 +502,12 @@ def _lp_bound(
 
 
 def lower_bounds(
-    grid: Any, *, time_limit: float = 30.0, timing: Any = None, solve_lp: bool = True
+    grid: Any,
+    *,
+    time_limit: float = 30.0,
+    timing: Any = None,
+    solve_lp: bool = True,
+    on_cheap: Callable[[Bounds], None] | None = None,
 ) -> Bounds:
     """Lower bounds for the task ``actmap run`` writes for ``grid`` (a WaypointGrid): every
     robot, goal = every feasible goal; with ``timing`` (``actmap.makespan.RoutingTiming``, with
@@ -533,4 +544,5 @@ def lower_bounds(
         time_limit=time_limit,
         seconds=seconds,
         solve_lp=solve_lp,
+        on_cheap=on_cheap,
     )

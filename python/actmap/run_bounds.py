@@ -3,15 +3,15 @@
 The LP bound (``actmap.bounds``) cannot be interrupted once HiGHS runs, so it runs in a thread
 the run does not wait for, under a time limit no longer than what is left of the run's own
 (``MapmConfig.time_limit``, when there is one). The cheap bounds (farthest goal, load, seconds)
-are computed beside it. At the end of the run the LP's result is taken when it is ready, or
-within a short grace (the larger of ``grace``'s seconds and its share of the run's time so far,
-never past the run's deadline); otherwise the cheap bounds are reported, and their ``method``
-says the LP was left out.
+come out of the same call before its LP (``on_cheap``). At the end of the run the LP's result is
+taken when it is ready, or within a short grace (the larger of ``grace``'s seconds and its share
+of the run's time so far, never past the run's deadline); otherwise the cheap bounds are
+reported, and their ``method`` says the LP was left out.
 """
 
 from __future__ import annotations
 
-from concurrent.futures import Future
+from concurrent.futures import FIRST_COMPLETED, Future, wait
 from concurrent.futures import TimeoutError as FutureTimeout
 from typing import Any
 
@@ -39,17 +39,18 @@ class RunBounds:
         limit = lp_time_limit if left is None else min(lp_time_limit, left)
         self._budget = budget
         self._grace = grace  # (seconds, share of the run's time so far): the larger applies
+        self._cheap: Future[Bounds] = Future()
         self._full: Future[Bounds] = background.detach(
-            lower_bounds, grid, time_limit=limit, timing=timing
-        )
-        self._cheap: Future[Bounds] = background.submit(
-            lower_bounds, grid, timing=timing, solve_lp=False
+            lower_bounds, grid, time_limit=limit, timing=timing, on_cheap=self._cheap.set_result
         )
 
     def result(self, elapsed: float) -> Bounds:
         """The bounds, ``elapsed`` seconds into the run: the LP's when it is done within the
-        grace (and the run's deadline), the cheap ones otherwise. Errors of either re-raise."""
-        cheap = self._cheap.result()
+        grace (and the run's deadline), the cheap ones otherwise. An error of the bounds (which
+        comes before the cheap ones) re-raises."""
+        wait([self._cheap, self._full], return_when=FIRST_COMPLETED)
+        if self._full.done() or not self._cheap.done():
+            return self._full.result()
         seconds, share = self._grace
         grace = max(seconds, share * elapsed)
         left = self._budget.left()
@@ -58,4 +59,4 @@ class RunBounds:
         try:
             return self._full.result(timeout=grace)
         except FutureTimeout:
-            return cheap
+            return self._cheap.result()

@@ -429,17 +429,16 @@ def test_a_stage_after_planning_that_overruns_the_limit_makes_the_run_invalid(
 def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
     # An LP that would take 30 s: the run reports the cheap bounds and says so, instead of
     # waiting for it (it waited for the LP's whole time before).
-    import actmap.run_bounds as run_bounds
+    import actmap.bounds as bounds
 
-    real = run_bounds.lower_bounds
+    real = bounds._lp_bound
     release = threading.Event()
 
-    def slow_lp(grid: object, **kwargs: object) -> object:
-        if kwargs.get("solve_lp", True):
-            release.wait(30.0)
-        return real(grid, **kwargs)  # type: ignore[arg-type]
+    def slow_lp(*args: object) -> object:
+        release.wait(30.0)
+        return real(*args)  # type: ignore[arg-type]
 
-    monkeypatch.setattr(run_bounds, "lower_bounds", slow_lp)
+    monkeypatch.setattr(bounds, "_lp_bound", slow_lp)
     start = time.monotonic()
     try:
         result = plan_scenario(SCENARIO)
