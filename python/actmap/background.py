@@ -4,6 +4,11 @@ does not wait for work nobody will read."""
 
 from __future__ import annotations
 
+import atexit
+import contextlib
+import os
+import signal
+import sys
 import threading
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -16,6 +21,22 @@ __all__ = ["Background"]
 
 T = TypeVar("T")
 _DETACHED: set[threading.Thread] = set()
+
+
+@atexit.register
+def _join_detached() -> None:
+    alive = [thread for thread in _DETACHED if thread.is_alive()]
+    for thread in alive:
+        thread.join()
+    # What such a thread does meanwhile (importing scipy, above all) makes CPython forget that
+    # it ends on an uncaught Ctrl-C: it would exit with 1 instead of as SIGINT did. Said again
+    # here as CPython says it (SIGINT with its default action), once the streams are flushed.
+    if alive and isinstance(getattr(sys, "last_value", None), KeyboardInterrupt):
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(OSError, ValueError, AttributeError):
+                stream.flush()
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
+        os.kill(os.getpid(), signal.SIGINT)
 
 
 class Background:
@@ -39,10 +60,12 @@ class Background:
     @staticmethod
     def detach(fn: Callable[..., T], *args: Any, **kwargs: Any) -> Future[T]:
         """``fn(*args, **kwargs)`` in a thread of its own: its future can be abandoned, and
-        leaving the block does not wait for it. The thread is not a daemon: a daemon thread
-        still inside native code when the interpreter ends aborts the process (its unwinding
-        meets C++ frames), so the interpreter's exit waits for it instead, and the ``actmap``
-        command, whose work is done by then, ends without waiting (``detached_running``)."""
+        leaving the block does not wait for it. A daemon thread still inside native code when
+        the interpreter finalizes aborts the process (its unwinding meets C++ frames), so the
+        interpreter's exit waits for such threads (an ``atexit`` hook: a non-daemon thread
+        would do the same, but then an uncaught Ctrl-C no longer ends the process as SIGINT
+        does), and the ``actmap`` command, whose work is done by then, ends without waiting
+        (``detached_running``)."""
         future: Future[T] = Future()
 
         def work() -> None:
@@ -53,7 +76,7 @@ class Background:
             except BaseException as err:  # handed to whoever reads the future
                 future.set_exception(err)
 
-        thread = threading.Thread(target=work, name="actmap-detached")
+        thread = threading.Thread(target=work, name="actmap-detached", daemon=True)
         thread.start()
         _DETACHED.add(thread)
         return future

@@ -122,6 +122,7 @@ class Bounds:
     load_length: int = 0  # the load bound on the length
     makespan_s: float | None = None  # in seconds, when the run minimises seconds
     dwell_s: float | None = None  # the dwell LP's part of makespan_s (module docstring)
+    stop_pairs: int = 0  # distinct (robot, stop) pairs: the LP's size (its covering rows)
 
     def report(self) -> dict[str, int | str | float]:
         """The pinned ``bounds`` entry of report.json (``makespan_s`` only when computed)."""
@@ -275,6 +276,7 @@ def task_lower_bounds(
             load_length,
             makespan_s,
             dwell_s,
+            int(cover["pairs"]),
         )
 
     if on_cheap is not None:

@@ -50,6 +50,10 @@ class PddlFiles:
         write_problem(folder / "problem.pddl", self.grid, self.name, *self._full(), stop=stop)
 
     def write_agents(self, folder: Path, stop: planning.StopToken | None = None) -> None:
+        if not self.agents:
+            # No robot was given goals (the run's clock ran out first): no empty agents/, which
+            # would make the folder someone else's to the next run (output_dir's rules).
+            return
         agents = folder / "agents"
         agents.mkdir()
         for robot, (index, goals) in self.agents.items():

@@ -4,9 +4,11 @@ The LP bound (``actmap.bounds``) cannot be interrupted once HiGHS runs, so it ru
 the run does not wait for, under a time limit no longer than what is left of the run's own
 (``MapmConfig.time_limit``, when there is one). The cheap bounds (farthest goal, load, seconds)
 come out of the same call before its LP (``on_cheap``). At the end of the run the LP's result is
-taken when it is ready, or within a short grace (the larger of ``grace``'s seconds and its share
-of the run's time so far, never past the run's deadline); otherwise the cheap bounds are
-reported, and their ``method`` says the LP was left out.
+taken when it is ready. A small LP (at most ``WAITED_LP_PAIRS`` stops, under a second on the
+shipped scenarios) is waited for, within the run's deadline: so the same small task gets the
+same bound however loaded the machine. A larger one is waited for a short grace (the larger of
+``grace``'s seconds and its share of the run's time so far, never past the run's deadline);
+then the cheap bounds are reported, and their ``method`` says the LP was left out.
 """
 
 from __future__ import annotations
@@ -19,7 +21,11 @@ from .background import Background
 from .bounds import Bounds, lower_bounds
 from .run_clock import RunBudget
 
-__all__ = ["RunBounds"]
+__all__ = ["RunBounds", "WAITED_LP_PAIRS"]
+
+# The LP's size (distinct robot-stop pairs, its covering non-zeros) up to which the run waits for
+# it: the shipped scenarios have 920 to 71,520; 35,000 solve in about 0.4 s alone.
+WAITED_LP_PAIRS = 50_000
 
 
 class RunBounds:
@@ -51,11 +57,14 @@ class RunBounds:
         wait([self._cheap, self._full], return_when=FIRST_COMPLETED)
         if self._full.done() or not self._cheap.done():
             return self._full.result()
-        seconds, share = self._grace
-        grace = max(seconds, share * elapsed)
         left = self._budget.left()
-        if left is not None:
-            grace = min(grace, left)
+        if self._cheap.result().stop_pairs <= WAITED_LP_PAIRS:
+            grace = None if left is None else left  # a small LP: its bound, in the deadline
+        else:
+            seconds, share = self._grace
+            grace = max(seconds, share * elapsed)
+            if left is not None:
+                grace = min(grace, left)
         try:
             return self._full.result(timeout=grace)
         except FutureTimeout:

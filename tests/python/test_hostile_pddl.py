@@ -375,8 +375,14 @@ def test_actmap_plan_memory_limit_holds_through_grounding(tmp_path: Path) -> Non
 
 
 @pytest.mark.parametrize("centralized", [False, True])
-def test_a_run_that_hits_its_time_limit_names_it(centralized: bool) -> None:
-    result = plan_scenario(SCENARIO, centralized=centralized, time_limit=0.01)
+def test_a_run_that_hits_its_time_limit_names_it(centralized: bool, tmp_path: Path) -> None:
+    result = plan_scenario(
+        SCENARIO, centralized=centralized, time_limit=0.01, out_dir=tmp_path / "o"
+    )
+    # Its folder is an actmap output the next run replaces (an empty agents/ made it foreign).
+    assert (
+        plan_scenario(SCENARIO, time_limit=0.01, out_dir=tmp_path / "o").out_dir == tmp_path / "o"
+    )
     assert result.report["valid"] is False
     reason = result.report["reason"]
     assert "time limit of 0.01 s reached" in reason
@@ -430,6 +436,7 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
     # An LP that would take 30 s: the run reports the cheap bounds and says so, instead of
     # waiting for it (it waited for the LP's whole time before).
     import actmap.bounds as bounds
+    import actmap.run_bounds as run_bounds
 
     real = bounds._lp_bound
     release = threading.Event()
@@ -439,6 +446,8 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
         return real(*args)  # type: ignore[arg-type]
 
     monkeypatch.setattr(bounds, "_lp_bound", slow_lp)
+    # This LP is small, which a run waits for (the same bound on any machine): as a large one.
+    monkeypatch.setattr(run_bounds, "WAITED_LP_PAIRS", 0)
     start = time.monotonic()
     try:
         result = plan_scenario(SCENARIO)
