@@ -22,6 +22,7 @@ import atheris
 with atheris.instrument_imports(include=["actmap.validation"]):
     from actmap import InputError, PddlError, PlanningError, validation
     from actmap.planning import Task, solve
+    from actmap.validation.source import is_inline_text
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -51,8 +52,8 @@ def task_texts(data: bytes) -> tuple[str, str] | None:
         return None
     domain, problem = TEXTS[(data[0] // 2) % len(TEXTS)]
     text = data[1:].decode("utf-8", errors="replace")
-    if "(" not in text:
-        return None  # not PDDL text: the readers would take it for a file path
+    if not is_inline_text(text):
+        return None  # not PDDL text: the readers take it for a file path (their one rule)
     return (text, problem) if data[0] % 2 == 0 else (domain, text)
 
 

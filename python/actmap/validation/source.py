@@ -70,3 +70,5 @@ def read_source(source: Source, text_name: str) -> tuple[str, str]:
         return path.read_text(encoding="utf-8", errors="replace"), str(path)
     except OSError as exc:
         raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from exc
+    except ValueError as exc:  # a NUL byte: no file has that name
+        raise InputError(f"{str(path)[:200]!r}: not a file path ({exc})") from None
