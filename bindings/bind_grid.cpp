@@ -172,7 +172,7 @@ void bind_grid(py::module_& m) {
     m.def(
         "load_map",
         [](const PyPath& path, const PyOptionalFloat& resolution, const PyOptionalFloat& threshold,
-           bool filter_mask) {
+           bool filter_mask, const py::object& max_pixels) {
             if (!py::isinstance<py::str>(path) && !py::hasattr(path, "__fspath__")) {
                 throw MapError("load_map: path must be a file path (str or os.PathLike), got " +
                                short_repr(path));
@@ -192,13 +192,28 @@ void bind_grid(py::module_& m) {
                 options.threshold = checked_double<MapError>(threshold, file + ": threshold", true);
             }
             options.filter_mask = filter_mask;
+            if (!max_pixels.is_none()) {
+                if (py::isinstance<py::bool_>(max_pixels) ||
+                    !py::isinstance<py::int_>(max_pixels)) {
+                    throw MapError(file + ": max_pixels must be an integer >= 0, got " +
+                                   short_repr(max_pixels));
+                }
+                const long long limit = max_pixels.cast<long long>();
+                if (limit < 0) {
+                    throw MapError(file +
+                                   ": max_pixels must be an integer >= 0 (0: no limit), got " +
+                                   std::to_string(limit));
+                }
+                options.max_pixels = limit;
+            }
             py::gil_scoped_release release;
             return grid::load_occupancy_map(file, options);
         },
         py::arg("path"), py::arg("resolution") = py::none(), py::arg("threshold") = py::none(),
-        py::arg("filter_mask") = false,
+        py::arg("filter_mask") = false, py::arg("max_pixels") = py::none(),
         "Loads an image, ROS map_server yaml or Moving AI .map file; with filter_mask, as a "
-        "costmap-filter mask (set where occupancy > occupied_thresh, unknown not set).");
+        "costmap-filter mask (set where occupancy > occupied_thresh, unknown not set). An image "
+        "of more than max_pixels pixels (default 25 Mpx, 0: no limit) is refused by its header.");
 
     m.def(
         "map_format",

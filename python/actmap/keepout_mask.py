@@ -23,6 +23,7 @@ import numpy as np
 from ._core import load_map as _load_map
 from ._core import map_format
 from ._errors import InputError, ZoneError
+from .map_pixels import max_map_pixels
 
 __all__ = ["load_keepout_mask", "resample_mask"]
 
@@ -39,7 +40,7 @@ def load_keepout_mask(path: Path, occupancy: Any, where: str) -> np.ndarray:
     if kind != "ros_yaml":
         raise ZoneError(f"{at}: a keepout mask is a ROS map_server .yaml (Nav2's filter mask)")
     try:
-        mask = _load_map(str(path), None, None, True)
+        mask = _load_map(str(path), None, None, filter_mask=True, max_pixels=max_map_pixels(None))
     except InputError as err:
         raise ZoneError(f"{where}: {err}") from None
     resampled = resample_mask(mask, occupancy)

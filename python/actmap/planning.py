@@ -23,6 +23,7 @@ import math
 import numbers
 import operator
 import os
+import time
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,11 +33,12 @@ import numpy as np
 import numpy.typing as npt
 
 from . import _core
-from ._errors import InputError, PddlError
-from .validation.source import is_inline_text
+from ._errors import InputError, PddlError, PlanningError
+from .validation.source import check_regular_file, is_inline_text
 
 __all__ = [
     "Action",
+    "NO_LIMIT_PAST",
     "SearchResult",
     "SearchStats",
     "StopToken",
@@ -63,8 +65,14 @@ def _type_name(value: object) -> str:
     return type(value).__name__
 
 
+#: Seconds from which a time limit is taken as none (~31 years): 1e308 s overflowed the native
+#: deadline, and every search "reached" it at once.
+NO_LIMIT_PAST = 1e9
+
+
 def _seconds(name: str, value: object) -> float:
-    """A time limit: a finite real number > 0 (NaN would silently mean "no limit")."""
+    """A time limit: a finite real number > 0 (NaN would silently mean "no limit"); 0.0 (no
+    limit) from ``NO_LIMIT_PAST`` seconds on."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise InputError(
             f"{name} must be a number of seconds, got {_type_name(value)} {value!r:.60}"
@@ -72,7 +80,7 @@ def _seconds(name: str, value: object) -> float:
     seconds = float(value)
     if not math.isfinite(seconds) or seconds <= 0:
         raise InputError(f"{name} must be a finite number of seconds > 0, got {value!r}")
-    return seconds
+    return 0.0 if seconds >= NO_LIMIT_PAST else seconds
 
 
 def _count(name: str, value: object, maximum: int) -> int:
@@ -117,11 +125,12 @@ def _read_pddl(value: PddlInput, what: str) -> tuple[str, str]:
     if is_inline_text(value):
         return str(value), f"<{what}>"
     path = Path(value)
+    check_regular_file(path, PddlError)
     if not _is_file(os.fspath(path)):
         shown = repr(str(value)[:200])
         raise PddlError(
             f"{shown}: no such PDDL file"
-            + (" (and not PDDL text: no '(')" if isinstance(value, str) else "")
+            + (" (and not PDDL text: it does not start with '(')" if isinstance(value, str) else "")
         )
     return _read_file(path, what), str(path)
 
@@ -216,8 +225,17 @@ class Task:
         """
         t = 0.0 if time_limit is None else _seconds("time_limit", time_limit)
         token = checked_stop(stop)
+        # The limit counts from this call: reading the files is inside it, as is parsing.
+        deadline = time.monotonic() + t if t > 0 else None
         dtext, dname = _read_pddl(domain, "domain")
         ptext, pname = _read_pddl(problem, "problem")
+        if deadline is not None:
+            t = deadline - time.monotonic()
+            if t <= 0:
+                raise PlanningError(
+                    f"parsing stopped: time limit of {time_limit:g} s reached while reading "
+                    "the files"
+                )
         return cls(_core.read_task(dtext, dname, ptext, pname, t, token))
 
     @classmethod

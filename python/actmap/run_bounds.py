@@ -1,0 +1,71 @@
+"""A run's lower bounds under its clock: the bound does not hold the run up.
+
+The LP bound (``actmap.bounds``) cannot be interrupted once HiGHS runs, so it runs in a thread
+the run does not wait for, under a time limit no longer than what is left of the run's own
+(``MapmConfig.time_limit``, when there is one). The cheap bounds (farthest goal, load, seconds)
+come out of the same call before its LP (``on_cheap``). At the end of the run the LP's result is
+taken when it is ready. A small LP (at most ``WAITED_LP_PAIRS`` stops, under a second on the
+shipped scenarios) is waited for, within the run's deadline: so the same small task gets the
+same bound however loaded the machine. A larger one is waited for a short grace (the larger of
+``grace``'s seconds and its share of the run's time so far, never past the run's deadline);
+then the cheap bounds are reported, and their ``method`` says the LP was left out.
+"""
+
+from __future__ import annotations
+
+from concurrent.futures import FIRST_COMPLETED, Future, wait
+from concurrent.futures import TimeoutError as FutureTimeout
+from typing import Any
+
+from .background import Background
+from .bounds import Bounds, lower_bounds
+from .run_clock import RunBudget
+
+__all__ = ["RunBounds", "WAITED_LP_PAIRS"]
+
+# The LP's size (distinct robot-stop pairs, its covering non-zeros) up to which the run waits for
+# it: the shipped scenarios have 920 to 71,520; 35,000 solve in about 0.4 s alone.
+WAITED_LP_PAIRS = 50_000
+
+
+class RunBounds:
+    """The bounds of a run's grid, started at once beside the stages."""
+
+    def __init__(
+        self,
+        background: Background,
+        grid: Any,
+        timing: Any,
+        budget: RunBudget,
+        *,
+        lp_time_limit: float = 30.0,
+        grace: tuple[float, float] = (1.0, 0.25),
+    ) -> None:
+        left = budget.left()
+        limit = lp_time_limit if left is None else min(lp_time_limit, left)
+        self._budget = budget
+        self._grace = grace  # (seconds, share of the run's time so far): the larger applies
+        self._cheap: Future[Bounds] = Future()
+        self._full: Future[Bounds] = background.detach(
+            lower_bounds, grid, time_limit=limit, timing=timing, on_cheap=self._cheap.set_result
+        )
+
+    def result(self, elapsed: float) -> Bounds:
+        """The bounds, ``elapsed`` seconds into the run: the LP's when it is done within the
+        grace (and the run's deadline), the cheap ones otherwise. An error of the bounds (which
+        comes before the cheap ones) re-raises."""
+        wait([self._cheap, self._full], return_when=FIRST_COMPLETED)
+        if self._full.done() or not self._cheap.done():
+            return self._full.result()
+        left = self._budget.left()
+        if self._cheap.result().stop_pairs <= WAITED_LP_PAIRS:
+            grace = None if left is None else left  # a small LP: its bound, in the deadline
+        else:
+            seconds, share = self._grace
+            grace = max(seconds, share * elapsed)
+            if left is not None:
+                grace = min(grace, left)
+        try:
+            return self._full.result(timeout=grace)
+        except FutureTimeout:
+            return self._cheap.result()
