@@ -30,8 +30,6 @@ POSIX only (``fcntl``), like the rest of the project.
 from __future__ import annotations
 
 import contextlib
-import errno
-import fcntl
 import json
 import os
 import re
@@ -44,6 +42,7 @@ from types import FrameType, TracebackType
 from typing import Any
 
 from ._errors import OutputBusyError, OutputError
+from .output_lock import OutputLock
 
 __all__ = [
     "MARKER",
@@ -72,7 +71,6 @@ _IN_PLACE_LOCK = ".actmap.lock"
 _IN_PLACE_STAGING = ".actmap-staging"
 _SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
 # What a lock file of actmap holds (its writer's pid; empty for an instant after creation).
-_LOCK_TEXT = re.compile(rb"(\d+\n)?")
 
 
 def _manifest(folder: Path) -> set[str] | None:
@@ -226,59 +224,6 @@ def _pid_alive(pid: int) -> bool:
     return True
 
 
-class _Lock:
-    """An exclusive, non-blocking ``flock`` on a lock file, removed again on release. The file
-    is checked to be the one locked after locking, so a writer that removes it while another
-    opens it cannot let two writers in."""
-
-    def __init__(self, path: Path, target: Path) -> None:
-        self.path = path
-        while True:
-            try:
-                fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
-            except OSError as err:
-                raise OutputError(
-                    f"output folder {target}: cannot make the lock file {path}: {err}"
-                ) from err
-            try:
-                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except OSError as err:
-                holder = ""
-                with contextlib.suppress(OSError, ValueError):
-                    holder = f" (process {int(os.pread(fd, 32, 0).decode().strip())})"
-                os.close(fd)
-                if err.errno in (errno.EWOULDBLOCK, errno.EAGAIN, errno.EACCES):
-                    raise OutputBusyError(
-                        f"output folder {target}: another actmap run is writing it{holder}; "
-                        f"wait for it to finish or choose another folder (lock: {path})"
-                    ) from None
-                raise OutputError(f"output folder {target}: cannot lock {path}: {err}") from err
-            try:
-                same = os.path.samestat(os.fstat(fd), os.stat(path))
-            except FileNotFoundError:
-                same = False
-            if same:
-                break
-            os.close(fd)  # removed by the writer before us: lock the new file instead
-        if not _LOCK_TEXT.fullmatch(os.pread(fd, 64, 0)):
-            # Someone's own file under the lock's name: never truncated, never removed.
-            os.close(fd)
-            raise OutputError(
-                f"output folder {target}: {path} is in the way of actmap's lock and is not one "
-                "(actmap's lock holds a process id); move it away or choose another folder"
-            )
-        self._fd: int | None = fd
-        os.ftruncate(fd, 0)
-        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
-
-    def release(self) -> None:
-        if self._fd is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(self.path)
-            os.close(self._fd)
-            self._fd = None
-
-
 class StagedOutput:
     """Context manager: ``with StagedOutput(dir) as out:`` write into ``out.path``, then
     ``out.commit()``; the rules are in the module docstring.
@@ -306,7 +251,7 @@ class StagedOutput:
         self.kind = kind
         self.diverted = False  # True when commit() wrote to <target>.failed instead
         self._done = False
-        self._lock: _Lock | None = None
+        self._lock: OutputLock | None = None
         self._old_handlers: dict[int, Any] = {}
         state = _state(self.target)
         if state == "file":
@@ -355,14 +300,14 @@ class StagedOutput:
         return not os.access(folder.parent, os.W_OK | os.X_OK)
 
     @staticmethod
-    def _lock_for(folder: Path, in_place: bool) -> _Lock:
+    def _lock_for(folder: Path, in_place: bool) -> OutputLock:
         if in_place:
-            return _Lock(folder / _IN_PLACE_LOCK, folder)
+            return OutputLock(folder / _IN_PLACE_LOCK, folder)
         try:
             folder.parent.mkdir(parents=True, exist_ok=True)
         except OSError as err:
             raise OutputError(f"output folder {folder}: cannot write there: {err}") from err
-        return _Lock(folder.parent / f".{folder.name}.lock", folder)
+        return OutputLock(folder.parent / f".{folder.name}.lock", folder)
 
     @staticmethod
     def _remove_stale(folder: Path) -> None:
@@ -454,7 +399,7 @@ class StagedOutput:
                                 else self._foreign_message(dest)
                             )
                         )
-                    extra_lock = _Lock(dest.parent / f".{dest.name}.lock", dest)
+                    extra_lock = OutputLock(dest.parent / f".{dest.name}.lock", dest)
                     self.diverted = True
                 self._write_marker(valid)
                 self._place(dest)
