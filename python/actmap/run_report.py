@@ -24,6 +24,7 @@ from .routes import covered_area_m2, waypoints_xy
 from .run_config import MapmConfig
 from .scenario import Scenario
 from .schedule import Schedule
+from .territories import Territories, first_owners, territories
 from .zone_report import ZoneReport, zone_report
 
 __all__ = ["TIMES_INCLUDE", "RunReport", "build_report", "versions"]
@@ -89,6 +90,7 @@ class RunReport:
     line_of_sight: LineOfSightReport | None
     schedule_repairs: tuple[dict[str, Any], ...] = ()
     zones: dict[str, ZoneReport] | None = None  # None: the scenario has no zones
+    territories: Territories | None = None
 
     @property
     def gap(self) -> float | None:
@@ -137,6 +139,10 @@ class RunReport:
             "schedule_priority": self.schedule.priority,
             "schedule_repairs": list(self.schedule_repairs),
             "gap_s": self.bounds.gap_s(self.makespan_s),
+            # Who keeps to which floor (actmap.territories): per robot its goals and their
+            # connected patches, and the share of neighbouring goals of different robots.
+            "territories": self.territories.to_json() if self.territories else {},
+            "interleave": self.territories.interleave if self.territories else None,
         }
         if self.line_of_sight is not None:
             out["line_of_sight"] = self.line_of_sight.to_json()
@@ -195,6 +201,11 @@ def build_report(
     """The report of a run from its stages' results."""
     names = geo.goal_names
     unfeasible = geo.unfeasible
+    robot_names = [r.name for r in geo.robots]
+    goal_cells = [int(c) for c in geo.grid.goals]
+    owners = first_owners(
+        robot_names, execution.schedule, goals.assigned, dict(zip(goal_cells, names))
+    )
     return RunReport(
         name=scenario.name,
         valid=verdict.valid,
@@ -222,4 +233,7 @@ def build_report(
         schedule_repairs=execution.repairs,
         line_of_sight=line_of_sight,
         zones=zone_report(geo, goals.assigned, verdict.valid),
+        territories=territories(
+            (geo.grid.cell_rows, geo.grid.cell_cols), goal_cells, names, robot_names, owners
+        ),
     )

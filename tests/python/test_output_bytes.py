@@ -71,7 +71,17 @@ ADDED = {"finish_s", "dwell_s", "drive_s", "clearance_min_m"}
 # Top-level keys added after the recording (issue 20: the map-frame waypoints, the area covered,
 # the gap in seconds): left out of the structure check for the same reason.
 # continues: a replan (issue 25); schedule_repairs: the schedule repair (issue 20); zones: issue 24.
-ADDED_TOP = {"waypoints_xy", "area_m2", "gap_s", "schedule_repairs", "continues", "zones"}
+# territories, interleave: issue 23.
+ADDED_TOP = {
+    "waypoints_xy",
+    "area_m2",
+    "gap_s",
+    "schedule_repairs",
+    "continues",
+    "zones",
+    "territories",
+    "interleave",
+}
 ADDED_CONFIG = {"objective"}  # the routing's objective (issue 20), in report.json's config
 
 
