@@ -5,8 +5,9 @@ the run does not wait for, under a time limit no longer than what is left of the
 (``MapmConfig.time_limit``, when there is one). The cheap bounds (farthest goal, load, seconds)
 come out of the same call before its LP (``on_cheap``). At the end of the run the LP's result is
 taken when it is ready. A small LP (at most ``WAITED_LP_PAIRS`` stops, under a second on the
-shipped scenarios) is waited for, within the run's deadline: so the same small task gets the
-same bound however loaded the machine. A larger one is waited for a short grace (the larger of
+shipped scenarios) is waited for up to ``SMALL_LP_WAIT`` seconds or the run's own time so far,
+whichever is longer, within the run's deadline: so the same small task gets the same bound
+however loaded the machine, and a small LP that is slow to solve still does not hold the run. A larger one is waited for a short grace (the larger of
 ``grace``'s seconds and its share of the run's time so far, never past the run's deadline);
 then the cheap bounds are reported, and their ``method`` says the LP was left out.
 """
@@ -21,11 +22,15 @@ from .background import Background
 from .bounds import Bounds, lower_bounds
 from .run_clock import RunBudget
 
-__all__ = ["RunBounds", "WAITED_LP_PAIRS"]
+__all__ = ["RunBounds", "SMALL_LP_WAIT", "WAITED_LP_PAIRS"]
 
 # The LP's size (distinct robot-stop pairs, its covering non-zeros) up to which the run waits for
 # it: the shipped scenarios have 920 to 71,520; 35,000 solve in about 0.4 s alone.
 WAITED_LP_PAIRS = 50_000
+# How long the run waits at least for such a small LP (seconds; longer when the run itself took
+# longer): far above what the shipped scenarios' LPs take on a loaded machine, so that their
+# bound does not depend on the load.
+SMALL_LP_WAIT = 5.0
 
 
 class RunBounds:
@@ -59,7 +64,12 @@ class RunBounds:
             return self._full.result()
         left = self._budget.left()
         if self._cheap.result().stop_pairs <= WAITED_LP_PAIRS:
-            grace = None if left is None else left  # a small LP: its bound, in the deadline
+            # A small LP: its bound, unless it takes longer than SMALL_LP_WAIT or the run itself
+            # so far (a 2,177-cell maze with 8 robots has 17,000 pairs but deep layers: its LP
+            # took 30 s and held up a 2-second run), never past the deadline.
+            grace = max(SMALL_LP_WAIT, elapsed)
+            if left is not None:
+                grace = min(grace, left)
         else:
             seconds, share = self._grace
             grace = max(seconds, share * elapsed)

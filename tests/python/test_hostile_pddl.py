@@ -459,6 +459,30 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
     assert result.report["bounds"]["makespan"] > 0  # the cheap bounds, still proven
 
 
+def test_a_small_but_slow_lp_does_not_hold_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
+    # A small LP (waited for, so that its bound does not depend on the load) that is slow to
+    # solve, as a maze's deep layers make it: waited for SMALL_LP_WAIT, not its 30 s.
+    import actmap.bounds as bounds
+    import actmap.run_bounds as run_bounds
+
+    real = bounds._lp_bound
+    release = threading.Event()
+
+    def slow_lp(*args: object) -> object:
+        release.wait(30.0)
+        return real(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(bounds, "_lp_bound", slow_lp)
+    monkeypatch.setattr(run_bounds, "SMALL_LP_WAIT", 1.0)
+    start = time.monotonic()
+    try:
+        result = plan_scenario(SCENARIO)
+    finally:
+        release.set()
+    assert time.monotonic() - start < 20  # not the LP's 30 s (bounded, not a speed test)
+    assert "LP left out: the run ended before it" in result.report["bounds"]["method"]
+
+
 def test_a_time_limit_of_centuries_is_no_limit() -> None:
     # 1e308 s overflowed the native deadline: every search "reached" it at once (valid: false),
     # and the run's timer raised OverflowError in its thread.
