@@ -491,13 +491,24 @@ def _lp_bound(
     return float(res.fun) if res.status == 0 else None
 
 
-def lower_bounds(grid: Any, *, time_limit: float = 30.0, timing: Any = None) -> Bounds:
+def lower_bounds(
+    grid: Any, *, time_limit: float = 30.0, timing: Any = None, units: Any = None
+) -> Bounds:
     """Lower bounds for the task ``actmap run`` writes for ``grid`` (a WaypointGrid): every
     robot, goal = every feasible goal; with ``timing`` (``actmap.makespan.RoutingTiming``, with
     starts and actuation radii) also ``makespan_s``, a bound on the timed schedule's
-    makespan."""
+    makespan. With ``units`` (``actmap.capabilities.Units``: the typed task of a scenario with
+    capabilities) the goals are the feasible (goal, capability) units, each the virtual goal
+    cell its capable robots reach (a stop's actuations are then its units': one actuation
+    each, at the stand's centre), so the argument above holds for the typed task as it is."""
+    num_cells = grid.cell_rows * grid.cell_cols
     goals = np.asarray(grid.goals)[~np.asarray(grid.unfeasible, dtype=bool)]
     robots = [RobotGraph(r.edges, r.reach, int(r.start)) for r in grid.robots]
+    if units is not None:
+        goals = units.virtual[~units.unfeasible]
+        robots = [
+            RobotGraph(r.edges, reach, int(r.start)) for r, reach in zip(grid.robots, units.reach)
+        ]
     seconds = None
     if timing is not None:
         if not len(timing.starts) == len(timing.actuation_radii) == len(robots):
@@ -505,6 +516,9 @@ def lower_bounds(grid: Any, *, time_limit: float = 30.0, timing: Any = None) -> 
         from .makespan import cell_centres
 
         centres = cell_centres(grid)
+        if units is not None:  # a unit's virtual cell is its goal's
+            goal_cells = np.asarray(grid.goals, dtype=np.int64)
+            centres = np.concatenate([centres, centres[goal_cells[units.goal]]])
         finishes = np.full((len(robots), 2), np.nan)
         for r in range(len(robots)):
             pixel = timing.finish_pixel(r)
@@ -520,6 +534,6 @@ def lower_bounds(grid: Any, *, time_limit: float = 30.0, timing: Any = None) -> 
             np.asarray([timing.stop_time(r) for r in range(len(robots))], dtype=np.float64),
             finishes,
         )
-    return task_lower_bounds(
-        grid.cell_rows * grid.cell_cols, robots, goals, time_limit=time_limit, seconds=seconds
-    )
+    if units is not None:
+        num_cells += len(units)
+    return task_lower_bounds(num_cells, robots, goals, time_limit=time_limit, seconds=seconds)

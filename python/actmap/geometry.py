@@ -13,6 +13,14 @@ import numpy as np
 
 from ._errors import InputError, RobotError, ScenarioError
 from .actuation import RobotModel
+from .capabilities import (
+    ANY,
+    CAPABILITY_PREFIX,
+    Units,
+    goal_needs,
+    goal_units,
+    uses_capabilities,
+)
 from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
 from .remaining_goals import goal_area_without
@@ -39,6 +47,10 @@ class Geometry:
     # Where the grid's goals may lie, when not everywhere: the zones' goal area, less the goals
     # already done of a resumed task (actmap.remaining_goals); None: every free cell centre.
     goal_area: np.ndarray | None = None
+    # The (goal, capability) units when the scenario uses capabilities (actmap.capabilities);
+    # None: the paper's model, one robot of any kind per goal.
+    units: Units | None = None
+    default_require: tuple[str, ...] = (ANY,)  # the scenario's
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -96,8 +108,36 @@ def build_geometry(
         maps_share = built.map_seconds / spent if spent > 0 else 1.0
         timer.add({"actuation_maps": wall * maps_share, "waypoint_grid": wall * (1 - maps_share)})
     return Geometry(
-        occupancy, robots, built.masks, built.grid, scenario.connectivity, areas, goal_area
+        occupancy,
+        robots,
+        built.masks,
+        built.grid,
+        scenario.connectivity,
+        areas,
+        goal_area,
+        _units(scenario, built.grid, areas),
+        scenario.default_require,
     )
+
+
+def _units(scenario: Scenario, grid: WaypointGrid, areas: MapAreas | None) -> Units | None:
+    """The grid's units when some goal needs a capability other than ``any``."""
+    needs = goal_needs(
+        areas.zones if areas else (),
+        areas.zone_masks if areas else (),
+        np.asarray(grid.goal_pixels),
+        scenario.default_require,
+    )
+    if not uses_capabilities(needs):
+        return None
+    for robot in scenario.robots:
+        if robot.name.lower().startswith(CAPABILITY_PREFIX):
+            raise ScenarioError(
+                f"{scenario.where()}: robot '{robot.name}': a robot name starting with "
+                f"'{CAPABILITY_PREFIX}' clashes with the capability objects of the PDDL task"
+            )
+    caps = {r.name: r.capabilities for r in scenario.robots}
+    return goal_units(grid, needs, [caps[r.name] for r in grid.robots])
 
 
 @contextlib.contextmanager

@@ -23,9 +23,11 @@ __all__ = ["GoalAssignment", "assign_scenario_goals"]
 class GoalAssignment:
     """The goals each robot is given. ``assigned``: robot name -> goal names (report.json's
     ``assignment``); ``agent_goals``: robot name -> (its index in the grid, its goal cells),
-    the task of agents/<robot>.pddl. ``assignment`` is None when the strategy could not run
-    (``failure`` says why: the time limit ran out in the cost table) and for a centralized run,
-    whose goals follow from its plan; ``routing`` holds the makespan strategy's routes."""
+    the task of agents/<robot>.pddl. With capabilities (``geo.units``) ``assignment`` is over
+    the (goal, capability) units and ``assigned`` lists the goals of a robot's units.
+    ``assignment`` is None when the strategy could not run (``failure`` says why: the time
+    limit ran out in the cost table) and for a centralized run, whose goals follow from its
+    plan; ``routing`` holds the makespan strategy's routes."""
 
     assignment: Assignment | None
     assigned: dict[str, list[str]]
@@ -43,14 +45,15 @@ def assign_scenario_goals(
     timer: StageTimer,
 ) -> GoalAssignment:
     """Assigns the grid's goals by ``config.strategy`` (``assignment`` lap on ``timer``)."""
-    grid, robots = geo.grid, geo.robots
+    grid, robots, units = geo.grid, geo.robots, geo.units
     routing: MakespanRoutes | None = None
+    what = "goals" if units is None else "(goal, capability) units"
     if config.strategy == "makespan":
-        progress("assignment", "min-makespan routing of goals and stops")
-        routing = route_min_makespan(grid, timing=timing)
+        progress("assignment", f"min-makespan routing of {what} and stops")
+        routing = route_min_makespan(grid, timing=timing, units=units)
         assignment = routing.assignment
     else:
-        progress("assignment", f"{config.strategy.upper()} over {config.costs} costs")
+        progress("assignment", f"{config.strategy.upper()} of {what} over {config.costs} costs")
         feasible = np.flatnonzero(~geo.unfeasible)
         try:
             costs = cost_table(config.costs, grid, geo.goal_names, feasible, budget)
@@ -59,15 +62,23 @@ def assign_scenario_goals(
             failure = budget.failure(spent.robot, f"{config.costs} cost table")
             progress("assignment", f"robot {spent.robot}: {failure.text()}")
             return GoalAssignment(None, {}, failure=failure)
+        if units is not None:
+            # A unit costs what its goal costs the robot, if the robot has the capability.
+            costs = np.where(units.feasible, costs[:, units.goal], -1)
         assignment = assign_goals(costs, config.strategy)
     timer.lap("assignment")
     names = geo.goal_names
     goal_ids = np.asarray(grid.goals)
-    assigned = {
-        robots[r].name: [names[g] for g in assignment.goals_of[r]] for r in range(len(robots))
-    }
+    # Goal indices of each robot: its goals, or the goals of its units (each once).
+    mine = [
+        np.asarray(assignment.goals_of[r], dtype=np.int64)
+        if units is None
+        else np.unique(units.goal[list(assignment.goals_of[r])])
+        for r in range(len(robots))
+    ]
+    assigned = {robots[r].name: [names[g] for g in mine[r].tolist()] for r in range(len(robots))}
     agent_goals = {
-        robot.name: (r, np.unique(goal_ids[list(assignment.goals_of[r])]).astype(np.int32))
+        robot.name: (r, np.unique(goal_ids[mine[r]]).astype(np.int32))
         for r, robot in enumerate(robots)
     }
     return GoalAssignment(assignment, assigned, agent_goals, routing)

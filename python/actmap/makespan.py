@@ -32,6 +32,7 @@ import numpy as np
 from . import _core
 from ._errors import InputError
 from .assignment import Assignment
+from .capabilities import Units
 from .waypoints import WaypointGrid
 
 __all__ = [
@@ -224,8 +225,12 @@ def route_min_makespan(
     target_makespan: int = 0,
     seed: int = 1,
     timing: RoutingTiming | None = None,
+    units: Units | None = None,
 ) -> MakespanRoutes:
-    """Min-makespan routes over ``grid``'s robots covering every feasible goal.
+    """Min-makespan routes over ``grid``'s robots covering every feasible goal; with ``units``
+    (``actmap.capabilities``) every feasible (goal, capability) unit instead, each the virtual
+    goal cell ``num_cells + u`` that the robots having the capability reach: the assignment is
+    then over units, and each stop lists the real goal cells of its units (a goal once).
 
     ``target_makespan`` (e.g. a proven lower bound, ``actmap.bounds``) stops the search once
     reached, in steps (ignored under the seconds objective). Limits default to
@@ -241,15 +246,20 @@ def route_min_makespan(
     goal_cells = np.asarray(grid.goals, dtype=np.int32)
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
     robots = list(grid.robots)
+    num_cells = grid.cell_rows * grid.cell_cols
+    reach = [r.reach for r in robots]
+    if units is not None:
+        goal_cells, unfeasible, reach = units.virtual, units.unfeasible, list(units.reach)
+        num_cells += len(units)
     costs: dict[str, Any] = {}
     if timing is not None:
         costs = _seconds_costs(grid, timing)
         target_makespan = 0
     try:
         raw, stats = _core.route_min_makespan(
-            grid.cell_rows * grid.cell_cols,
+            num_cells,
             [r.edges for r in robots],
-            [r.reach for r in robots],
+            reach,
             [int(r.start) for r in robots],
             goal_cells[~unfeasible],
             seconds,
@@ -279,6 +289,9 @@ def route_min_makespan(
             mine = tuple(int(g) for g in goals[offsets[i] : offsets[i + 1]].tolist())
             for g in mine:
                 robot_of[index_of[g]] = r
+            if units is not None:  # the units' goal cells, each once, in goal order
+                real = np.asarray(grid.goals)[units.goal[[index_of[g] for g in mine]]]
+                mine = tuple(int(c) for c in np.unique(real))
             stops.append((int(cell), mine))
         # The native cost charges each goal to the robot whose stop it is given to: exact.
         route_s = None if timing is None else cost / _MS_PER_S

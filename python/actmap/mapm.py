@@ -25,6 +25,8 @@ from collections.abc import Callable
 from concurrent.futures import Future
 from pathlib import Path
 
+import numpy as np
+
 from .actuation_summary import write_actuation_summary
 from .assigned_plan import (
     AssignedPlan,
@@ -36,6 +38,7 @@ from .assigned_plan import (
 )
 from .background import Background
 from .bounds import lower_bounds
+from .capability_pddl import capability_model
 from .coverage import coverage_model
 from .execution import no_execution, plan_execution
 from .geometry import build_geometry
@@ -78,6 +81,8 @@ __all__ = [
 ]
 
 DOMAIN_PATH = Path(__file__).resolve().parent / "data" / "domains" / "coverage.pddl"
+# The typed domain of a scenario with capabilities (actmap.capability_pddl).
+CAPABILITY_DOMAIN_PATH = DOMAIN_PATH.with_name("coverage-capabilities.pddl")
 # A safety net for the lower bound's linear program (actmap.bounds decides by its size whether
 # to solve it, so that a task always gets the same bound). It runs beside the stages: it costs
 # wall time only when it takes longer than they do.
@@ -152,12 +157,17 @@ def _run(
         timing = routing_timing(
             geo.robots, geo.occupancy.resolution, config.objective, grid=geo.grid
         )
+        units = geo.units  # None: the paper's task; else the typed one (actmap.capabilities)
         bounds = background.submit(
-            lower_bounds, geo.grid, time_limit=BOUND_TIME_LIMIT, timing=timing
+            lower_bounds, geo.grid, time_limit=BOUND_TIME_LIMIT, timing=timing, units=units
         )
-        domain = DOMAIN_PATH.read_text()
-        problem_model = coverage_model(geo.grid, name=scenario.name)
-        pddl = PddlFiles(geo.grid, scenario.name)
+        if units is None:
+            domain = DOMAIN_PATH.read_text()
+            problem_model = coverage_model(geo.grid, name=scenario.name)
+        else:
+            domain = CAPABILITY_DOMAIN_PATH.read_text()
+            problem_model = capability_model(geo.grid, units, name=scenario.name)
+        pddl = PddlFiles(geo.grid, scenario.name, units=units)
         writes = _beside(background, folder, pddl.write_problem)
         timer.lap("task_generation")
         say(
@@ -173,6 +183,11 @@ def _run(
         else:
             goals = assign_scenario_goals(config, geo, timing, budget, say, timer)
             pddl.agents.update(goals.agent_goals)
+            if units is not None and goals.assignment is not None:
+                pddl.agent_units.update(
+                    (robot.name, np.asarray(goals.assignment.goals_of[r], dtype=np.int64))
+                    for r, robot in enumerate(geo.robots)
+                )
             writes += _beside(background, folder, pddl.write_agents)
             plans = plan_robots(config, geo, goals, budget, say, timer)
         schedule = None

@@ -10,6 +10,8 @@ from pathlib import Path
 import numpy as np
 
 from . import planning
+from .capabilities import Units
+from .capability_pddl import capability_problem_text
 from .coverage import RobotFacts, problem_text, robot_facts, write_problem
 from .waypoints import WaypointGrid
 
@@ -20,21 +22,41 @@ __all__ = ["PddlFiles", "AgentTexts"]
 class PddlFiles:
     """What problem.pddl and agents/*.pddl say: the grid (the full problem: every robot, every
     feasible goal) and per robot its index in the grid and its goal cells (its task: its whole
-    cell graph, those goals). ``agents`` is filled once the assignment is known."""
+    cell graph, those goals). ``agents`` is filled once the assignment is known. With
+    ``units`` (a scenario with capabilities) the files are the typed problems of
+    ``actmap.capability_pddl``, a robot's goal being its units (``agent_units``)."""
 
     grid: WaypointGrid
     name: str
     agents: dict[str, tuple[int, np.ndarray]] = field(default_factory=dict)
     written_into: Path | None = None  # the folder the run already wrote the files into
+    units: Units | None = None
+    agent_units: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def _typed_full(self, units: Units) -> str:
+        every = list(range(len(self.grid.robots)))
+        return capability_problem_text(
+            self.grid, self.name, units, every, np.flatnonzero(~units.unfeasible)
+        )
+
+    def _typed_agent(self, units: Units, robot: str) -> str:
+        index, _ = self.agents[robot]
+        return capability_problem_text(
+            self.grid, f"coverage-{robot}", units, [index], self.agent_units.get(robot, ())
+        )
 
     def _full(self) -> tuple[list[RobotFacts], np.ndarray]:
         goals = np.asarray(self.grid.goals)[~np.asarray(self.grid.unfeasible, dtype=bool)]
         return [robot_facts(self.grid, k) for k in range(len(self.grid.robots))], goals
 
     def problem_text(self) -> str:
+        if self.units is not None:
+            return self._typed_full(self.units)
         return problem_text(self.grid, self.name, *self._full())
 
     def agent_text(self, robot: str) -> str:
+        if self.units is not None:
+            return self._typed_agent(self.units, robot)
         index, goals = self.agents[robot]
         return problem_text(self.grid, f"coverage-{robot}", [robot_facts(self.grid, index)], goals)
 
@@ -47,12 +69,19 @@ class PddlFiles:
         self.write_agents(folder)
 
     def write_problem(self, folder: Path, stop: planning.StopToken | None = None) -> None:
+        if self.units is not None:
+            (folder / "problem.pddl").write_text(self._typed_full(self.units), encoding="utf-8")
+            return
         write_problem(folder / "problem.pddl", self.grid, self.name, *self._full(), stop=stop)
 
     def write_agents(self, folder: Path, stop: planning.StopToken | None = None) -> None:
         agents = folder / "agents"
         agents.mkdir()
         for robot, (index, goals) in self.agents.items():
+            if self.units is not None:
+                text = self._typed_agent(self.units, robot)
+                (agents / f"{robot}.pddl").write_text(text, encoding="utf-8")
+                continue
             write_problem(
                 agents / f"{robot}.pddl",
                 self.grid,

@@ -13,6 +13,8 @@ pipeline with the run's own configuration (report.json's ``config``). A robot wh
 its start keeps that start as its dock. The new folder is written as a run's folder is
 (staged, then moved into place: a failure never leaves half of it, and never touches the run it
 continues) and its report.json says what it continues: ``continues: {out, at_s, done_goals}``.
+A run whose goals need capabilities (``actmap.capabilities``) cannot be continued yet: what is
+done is then per (goal, capability), which the schedule does not record (a ReplanError).
 """
 
 from __future__ import annotations
@@ -280,6 +282,12 @@ def replan(
     if source == target:
         raise ReplanError("--out must be a new folder, not the run it continues")
     state = read_plan_state(source)
+    if "unfeasible_units" in state.report:
+        # What is done is then per (goal, capability) unit, which the schedule does not say.
+        raise ReplanError(
+            f"{source}: the run's goals need capabilities (actmap.capabilities): replanning such "
+            "a run is not supported by this version"
+        )
     resume = resume_point(state, at=at, done=done, poses=poses)
     added = read_added_robots(add) if add is not None else []
     scenario = remaining_scenario(state, resume, without, added)

@@ -14,6 +14,7 @@ import numpy as np
 from . import planning
 from ._errors import PlanningError
 from .assigned_plan import Improver, solve_assigned
+from .capability_plans import serve_units
 from .coverage_plan import ACTUATE, CoveragePlan
 from .geometry import Geometry
 from .goal_agenda import AgendaResult, GoalAgenda
@@ -118,6 +119,7 @@ def plan_robots(
         assert goals.failure is not None
         return RobotPlans(CoveragePlan.empty(grid), {}, failures=[goals.failure])
     planners = list(assignment.planning_robots)
+    index = {robot.name: r for r, robot in enumerate(robots)}
 
     def agenda(r: int) -> GoalAgenda:
         # The robot's goals in parts of nearby goals (one part up to WHOLE_GOALS), each part's
@@ -155,6 +157,18 @@ def plan_robots(
     for failure in failures:
         progress("planning", f"robot {failure.robot}: {failure.text()}")
     merged = run.merged if isinstance(run.merged, CoveragePlan) else CoveragePlan.empty(grid)
+    if geo.units is not None:
+        # The typed domain's plans: each robot's actuations serve its units (capability_plans).
+        agent_plans = {
+            name: serve_units(plan, geo.units, index[name], assignment.goals_of[index[name]])
+            for name, plan in agent_plans.items()
+        }
+        order = [r.name for r in robots if r.name in agent_plans]
+        merged = (
+            CoveragePlan.concat(grid, [agent_plans[n] for n in order])
+            if order and not failures
+            else CoveragePlan.empty(grid, geo.units.capabilities)
+        )
     return RobotPlans(merged, agent_plans, searches, failures)
 
 
@@ -208,7 +222,8 @@ def plan_centralized(
         timer.lap("planning")
         searches["centralized"] = SearchReport.of(result)
         if result.status == "solved":
-            plan = CoveragePlan.from_actions(grid, result.plan)
+            caps = geo.units.capabilities if geo.units is not None else ()
+            plan = CoveragePlan.from_actions(grid, result.plan, caps)
         elif result.stats.limit == "time":
             failures.append(budget.failure(None, "search"))
         else:

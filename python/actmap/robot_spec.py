@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ._errors import ScenarioError
+from .capabilities import capability_list
 from .names import check_name
 from .names import short_repr as _short
 from .robot_ranges import CLEARANCE_RANGE, SPEED_RANGE, TIME_RANGE
@@ -41,6 +42,8 @@ class RobotSpec:
     # None: the route ends at its last stop; "start": back to its start; (x, y): a dock, metres
     # in the map frame.
     finish: str | tuple[float, float] | None = None
+    # What work it does (actmap.capabilities): lower case, file order; ("any",) by default.
+    capabilities: tuple[str, ...] = ("any",)
 
 
 def checked_number(
@@ -109,6 +112,11 @@ def robot_spec(where: str, index: int, entry: Any) -> RobotSpec:
             f"{where}: robot '{name}': key '{key}.line_of_sight' must be true or false, got "
             f"{_short(line_of_sight)}"
         )
+    capabilities = ("any",)
+    if "capabilities" in entry:
+        capabilities = capability_list(
+            entry["capabilities"], f"{where}: robot '{name}'", f"{key}.capabilities", ScenarioError
+        )
     return RobotSpec(
         name,
         radius,
@@ -121,6 +129,7 @@ def robot_spec(where: str, index: int, entry: Any) -> RobotSpec:
         stop_time,
         clearance,
         finish,
+        capabilities,
     )
 
 

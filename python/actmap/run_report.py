@@ -24,7 +24,7 @@ from .routes import covered_area_m2, waypoints_xy
 from .run_config import MapmConfig
 from .scenario import Scenario
 from .schedule import Schedule
-from .zone_report import ZoneReport, zone_report
+from .zone_report import ZoneReport, unfeasible_units, zone_report
 
 __all__ = ["TIMES_INCLUDE", "RunReport", "build_report", "versions"]
 
@@ -89,6 +89,8 @@ class RunReport:
     line_of_sight: LineOfSightReport | None
     schedule_repairs: tuple[dict[str, Any], ...] = ()
     zones: dict[str, ZoneReport] | None = None  # None: the scenario has no zones
+    # (goal, capability) units nobody can serve (actmap.capabilities); None: no capabilities
+    unfeasible_units: list[dict[str, str]] | None = None
 
     @property
     def gap(self) -> float | None:
@@ -142,6 +144,8 @@ class RunReport:
             out["line_of_sight"] = self.line_of_sight.to_json()
         if self.zones is not None:
             out["zones"] = {name: zone.to_json() for name, zone in self.zones.items()}
+        if self.unfeasible_units is not None:
+            out["unfeasible_units"] = self.unfeasible_units
         out["times_include"] = TIMES_INCLUDE
         return out
 
@@ -221,5 +225,6 @@ def build_report(
         schedule=execution.schedule,
         schedule_repairs=execution.repairs,
         line_of_sight=line_of_sight,
-        zones=zone_report(geo, goals.assigned, verdict.valid),
+        zones=zone_report(geo, plans.merged, verdict.valid),
+        unfeasible_units=unfeasible_units(geo),
     )

@@ -19,15 +19,19 @@ with a ScenarioWarning naming the nearest known key)::
         clearance: 0.0              # metres kept free around the body, optional, default 0
         finish: start               # optional: omitted = ends at its last stop; start = back to
                                     # its start; [x, y] = ends at that dock (metres, map frame)
+        capabilities: [any]         # optional: its kinds of work (actmap.capabilities)
     connectivity: 8                 # optional, 8 or 4: the motion of every robot, default 8
     zones: zones.geojson            # optional: cover / skip / keepout zones (actmap.zones)
     keepout_mask: keepout.yaml      # optional: a Nav2 keepout filter mask (actmap.keepout_mask)
+    default_require: [any]          # optional: what a goal outside the zones' require needs
 
 **Zones and keepout.** ``zones`` (a GeoJSON FeatureCollection, read and checked with the
 scenario: :func:`actmap.zones.load_zones`) limits the goals to the cover zones, removes those of
 skip zones and forbids keepout zones to the robots' centres; ``keepout_mask`` does the same as a
 keepout zone with a ROS map_server mask. Both paths are relative to the scenario file; how they
-act on the map is :mod:`actmap.map_areas`.
+act on the map is :mod:`actmap.map_areas`. Per robot ``capabilities: [mop, uv]`` (default
+``[any]``), per zone ``require`` and ``default_require`` say which kind of robot must actuate
+which goal (:mod:`actmap.capabilities`).
 
 A stop costs ``stop_time + actuation_time x goals actuated there``. Timings are bounded to
 physical ranges (:data:`SPEED_RANGE`, :data:`TIME_RANGE`, :data:`CLEARANCE_RANGE`), so that a
@@ -93,6 +97,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ._errors import InputError, ScenarioError, ScenarioWarning
+from .capabilities import capability_list
 from .names import MAX_NAME as _MAX_NAME
 from .names import check_name, name_problem, pddl_name
 from .names import short_repr as _short
@@ -155,6 +160,8 @@ class Scenario:
     # Goal waypoints already actuated (a resumed task, ``actmap replan``): not goals of this
     # run (actmap.remaining_goals). Not a file key: a resumed scenario is made, not written.
     done_goals: tuple[str, ...] = ()
+    # What a goal outside every zone with a ``require`` needs (actmap.capabilities).
+    default_require: tuple[str, ...] = ("any",)
 
     def __post_init__(self) -> None:
         where = str(self.source) if self.source else "scenario"
@@ -399,6 +406,7 @@ SCENARIO_KEYS = (
     "robots",
     "zones",
     "keepout_mask",
+    "default_require",
 )
 ROBOT_KEYS = (
     "name",
@@ -411,6 +419,7 @@ ROBOT_KEYS = (
     "stop_time",
     "clearance",
     "finish",
+    "capabilities",
 )
 
 
@@ -518,6 +527,11 @@ def load_scenario(path: str | Path, *, strict: bool = False) -> Scenario:
     zones_path = _side_file(where, source, data, "zones")
     zones = load_zones(zones_path, f"{where}: key 'zones'") if zones_path else ()
     keepout_mask = _side_file(where, source, data, "keepout_mask")
+    default_require: tuple[str, ...] = ("any",)
+    if "default_require" in data:
+        default_require = capability_list(
+            data["default_require"], where, "default_require", ScenarioError
+        )
     return Scenario(
         name,
         map_path,
@@ -529,6 +543,7 @@ def load_scenario(path: str | Path, *, strict: bool = False) -> Scenario:
         zones,
         zones_path,
         keepout_mask,
+        default_require=default_require,
     )
 
 

@@ -26,6 +26,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from . import planning, validation
+from .capability_plans import relabel_like
 from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
 from .execution import Execution, plan_execution
 from .geometry import Geometry
@@ -301,7 +302,8 @@ def _one_move(
         except ValueError:
             continue
         kinds, a, b_ = (np.asarray(v, dtype=np.int32) for v in zip(*steps)) if steps else ((),) * 3
-        candidates.append(CoveragePlan.of_robot(geo.grid, index, kinds, a, b_))
+        rebuilt = CoveragePlan.of_robot(geo.grid, index, kinds, a, b_)
+        candidates.append(relabel_like(rebuilt, plans[name]))
     goals = sum(len(walk.stops[k].goals) for k in blocked)
     return candidates, (name, blocker, wait.t1 - wait.t0, len(blocked), goals)
 

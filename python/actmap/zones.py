@@ -10,9 +10,10 @@ outer boundary first, then its holes, as Nav2's coverage server takes its areas.
 - ``kind``: ``cover`` (when at least one cover zone exists, goals are only inside cover zones:
   an area selection), ``skip`` (no goals inside) or ``keepout`` (no robot may drive there:
   its centre never enters; see :mod:`actmap.keepout`);
-- ``require`` (optional): the capabilities a goal inside needs. Robot capabilities are not
-  part of this version, so only the default ``[any]`` (one robot of any kind, the paper's
-  model) is accepted; anything else is a :class:`~actmap.ZoneError`, never silently dropped.
+- ``require`` (optional): the capabilities a goal inside needs (a non-empty list of capability
+  names; ``any``: one robot of any kind). A goal needs the union of the ``require`` of the
+  zones holding it, or the scenario's ``default_require`` when none has one
+  (:mod:`actmap.capabilities`).
 
 A frame can be named, as a ROS message's ``frame_id``, at the top (``"frame_id": "map"``) or
 per feature (``properties.frame_id``); any frame other than ``map`` is refused, and so is an
@@ -47,7 +48,8 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.validation import explain_validity
 
 from ._errors import InputError, ZoneError
-from .names import MAX_NAME, name_problem
+from .capabilities import capability_list
+from .names import MAX_NAME
 from .names import short_repr as _short
 
 __all__ = [
@@ -67,15 +69,14 @@ MAX_ZONE_BYTES = 64 << 20
 #: Vertices (over all rings) of one zone, and of the whole file, beyond which it is refused.
 MAX_ZONE_VERTICES = 100_000
 MAX_FILE_VERTICES = 500_000
-#: The only capability requirement this version knows: one robot of any kind.
-ANY = "any"
 _FRAMES = ("map",)
 
 
 @dataclass(frozen=True)
 class Zone:
-    """One zone of a zone file: its name, kind, required capabilities (``("any",)`` unless
-    given) and its area in the map frame (a valid shapely Polygon or MultiPolygon, metres)."""
+    """One zone of a zone file: its name, kind, required capabilities (lower case, file order;
+    empty when the zone has no ``require``) and its area in the map frame (a valid shapely
+    Polygon or MultiPolygon, metres)."""
 
     name: str
     kind: str
@@ -177,18 +178,8 @@ def _zone(at: str, index: int, feature: Any) -> tuple[Zone, int]:
 
 def _require(who: str, value: Any) -> tuple[str, ...]:
     if value is None:
-        return (ANY,)
-    if isinstance(value, str) or not isinstance(value, list) or not value:
-        raise ZoneError(f"{who}: 'require' must be a non-empty list, got {_short(value, 60)}")
-    for item in value:
-        if not isinstance(item, str) or name_problem(item) is not None:
-            raise ZoneError(f"{who}: 'require' holds {_short(item, 40)}, not a capability name")
-    if set(value) != {ANY}:
-        raise ZoneError(
-            f"{who}: 'require' {value!r:.80}: robot capabilities are not part of this version "
-            "of actmap, so a zone can only require 'any' (one robot of any kind)"
-        )
-    return (ANY,)
+        return ()
+    return capability_list(value, who, "require", ZoneError)
 
 
 def _area(who: str, geometry: Any) -> tuple[Polygon | MultiPolygon, int]:

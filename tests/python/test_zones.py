@@ -231,9 +231,21 @@ HOSTILE = {
         [_feature("a", "cover", [_box(1, 1, 2, 2)]), _feature("a", "skip", [_box(3, 3, 4, 4)])],
         "'a'.*duplicate",
     ),
-    "capability": (
-        [_feature("kitchen", "cover", [_box(1, 1, 2, 2)], require=["mop", "uv"])],
-        "kitchen.*capabilit",
+    "require-string": (
+        [_feature("kitchen", "cover", [_box(1, 1, 2, 2)], require="mop")],
+        "kitchen.*'require'.*list",
+    ),
+    "require-empty": (
+        [_feature("kitchen", "cover", [_box(1, 1, 2, 2)], require=[])],
+        "kitchen.*'require'.*non-empty",
+    ),
+    "require-number": (
+        [_feature("kitchen", "cover", [_box(1, 1, 2, 2)], require=["mop", 3])],
+        "kitchen.*'require'.*3.*not a capability name",
+    ),
+    "require-twice": (
+        [_feature("kitchen", "cover", [_box(1, 1, 2, 2)], require=["mop", "MOP"])],
+        "kitchen.*'mop' is listed twice",
     ),
     "outside-map": ([_feature("far", "cover", [_box(500, 500, 510, 510)])], "far.*outside"),
     "frame": ([_feature("odom", "cover", [_box(1, 1, 2, 2)], frame_id="odom")], "odom.*frame"),

@@ -10,6 +10,16 @@ sampled at a quarter-pixel step, at points off the pixel corners a diagonal step
 goals only inside cover zones (when there is one) and never in a skip zone, and every free cell
 centre that is inside the goal area is a goal (nothing dropped); each zone's report entry lists
 exactly its goals, and in a valid run every goal of a zone is covered by some robot.
+
+Capabilities (:func:`check_capabilities`), from the scenario file, the zone file and plan.txt
+alone: what each goal needs (the union of the ``require`` of the zones holding it, by this
+checker's pixels, else ``default_require``; names compared in lower case), what each robot has
+(``capabilities``, default ``[any]``; every robot has ``any``), and the plan's actuations
+``(actuate r at wp cap-c)``. It asserts that every actuation is made by a robot having its
+capability, that in a valid run every needed (goal, capability) is actuated for that capability
+by such a robot unless the report lists it as unfeasible, that a capability nobody has makes
+every goal needing it unfeasible with that capability named, and that without capabilities the
+plan is the paper's (three arguments, domain ``coverage``).
 """
 
 from __future__ import annotations
@@ -137,6 +147,8 @@ def check_zone_run(folder: Path, scenario_file: Path, occ: Any, spacing: int) ->
     zones = report.get("zones", {})
     assert set(zones) == set(areas["zones"])
     unfeasible = set(report["unfeasible_goals"])
+    # With capabilities a goal with a unit nobody can serve (check_capabilities judges the rest).
+    unfeasible |= {u["goal"] for u in report.get("unfeasible_units", [])}
     for name, (kind, px) in areas["zones"].items():
         mine = sorted(g for g, (r, c) in goals.items() if px[r, c])
         assert sorted(zones[name]["goals"]) == mine, f"zone {name}: goals differ"
@@ -175,3 +187,78 @@ def check_keepout_paths(folder: Path, keepout: np.ndarray, frame: Frame) -> int:
                 )
                 samples += len(t)
     return samples
+
+
+def _lower(names: Any) -> set[str]:
+    return {str(n).lower() for n in names}
+
+
+def check_capabilities(
+    folder: Path, scenario_file: Path, frame: Frame, shape: tuple[int, int]
+) -> int:
+    """Asserts the capability rules (module docstring) on a run folder; returns the number of
+    (goal, capability) pairs checked as covered."""
+    spec = yaml.safe_load(scenario_file.read_text())
+    robots = {
+        r["name"].lower(): _lower(r.get("capabilities", ["any"])) | {"any"} for r in spec["robots"]
+    }
+    default = _lower(spec.get("default_require", ["any"]))
+    report = json.loads((folder / "report.json").read_text())
+    goals = {name: tuple(px) for name, px in report["waypoints"].items()}
+    needs = {g: set() for g in goals}
+    if spec.get("zones"):
+        data = json.loads((scenario_file.parent / spec["zones"]).read_text())
+        for feature in data["features"]:
+            require = feature["properties"].get("require")
+            if not require:
+                continue
+            px = zone_pixels(feature["geometry"], frame, shape)
+            for g, (r, c) in goals.items():
+                if px[r, c]:
+                    needs[g] |= _lower(require)
+    needs = {g: n or set(default) for g, n in needs.items()}
+    uses = any(n != {"any"} for n in needs.values())
+    domain = (folder / "domain.pddl").read_text()
+    assert ("(domain coverage-capabilities)" in domain) == uses
+    assert ("unfeasible_units" in report) == uses
+    if not uses:
+        if report["valid"]:
+            for line in (folder / "plan.txt").read_text().splitlines():
+                if line.startswith("(actuate"):
+                    assert len(line.strip("()").split()) == 4, line
+        return 0
+    listed = {(u["goal"], u["capability"]) for u in report["unfeasible_units"]}
+    for u in report["unfeasible_units"]:
+        assert u["capability"] in needs[u["goal"]], f"unfeasible unit {u} is not needed"
+        if not any(u["capability"] in caps for caps in robots.values()):
+            assert u["capability"] in u["missing"], u
+    # A capability nobody has: every goal needing it is unfeasible for it.
+    for g, need in needs.items():
+        for c in need:
+            if not any(c in caps for caps in robots.values()):
+                assert (g, c) in listed, f"goal {g} needs '{c}', which no robot has"
+    if not report["valid"]:
+        return 0
+    served: dict[str, set[str]] = {g: set() for g in goals}
+    for line in (folder / "plan.txt").read_text().splitlines():
+        if not line.startswith("(actuate"):
+            continue
+        _, robot, _, goal, cap = line.strip("()").split()
+        assert cap.startswith("cap-"), line
+        cap = cap[4:]
+        assert cap in robots[robot], f"{line}: robot {robot} has no capability '{cap}'"
+        if goal in served:
+            served[goal].add(cap)
+    checked = 0
+    for g, need in needs.items():
+        for c in need:
+            if (g, c) in listed:
+                assert c not in served[g], f"unfeasible unit ({g}, {c}) is actuated"
+                continue
+            assert c in served[g], f"goal {g} needs '{c}': no robot having it actuated it for it"
+            checked += 1
+    for name, zone in report.get("zones", {}).items():
+        for g, by in zone["covered_by"].items():
+            for c, rs in by.items():
+                assert c in served[g] and all(c in robots[r.lower()] for r in rs), (name, g, c)
+    return checked
