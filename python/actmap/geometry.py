@@ -122,6 +122,9 @@ def build_geometry(
 
 def _units(scenario: Scenario, grid: WaypointGrid, areas: MapAreas | None) -> Units | None:
     """The grid's units when some goal needs a capability other than ``any``."""
+    zones = areas.zones if areas else ()
+    if set(scenario.default_require) == {ANY} and all(set(z.require) <= {ANY} for z in zones):
+        return None  # the paper's task, without a look at each goal
     needs = goal_needs(
         areas.zones if areas else (),
         areas.zone_masks if areas else (),

@@ -265,3 +265,47 @@ def test_replan_of_a_capability_run_is_refused(tmp_path: Path) -> None:
 
     with pytest.raises(actmap.ReplanError, match="capabilities"):
         replan(tmp_path / "run", tmp_path / "again", at=10.0)
+
+
+def test_a_repaired_walk_keeps_its_capabilities() -> None:
+    # The wait repair rebuilds a robot's plan with its stops in another order (paper's domain
+    # arrays); relabel_like gives each actuation back its capability, so the merged plan of
+    # reversed walks is still valid in the typed task, unit for unit.
+    from actmap.assigned_plan import check_plan
+    from actmap.capability_plans import relabel_like
+    from actmap.coverage_plan import CoveragePlan
+    from actmap.wait_repair import _Paths, _rebuild, _walk
+
+    result = actmap.plan_scenario(DEPOT_ZONES, strategy="makespan")
+    assert result.valid
+    geo = result.geometry
+    rebuilt = []
+    for k, robot in enumerate(geo.grid.robots):
+        plan = result.planned.agent_plans[robot.name]
+        assert plan.capabilities == geo.units.capabilities
+        walk = _walk(plan, int(robot.start))
+        paths = _Paths(geo.grid.cell_rows * geo.grid.cell_cols, robot.edges)
+        steps = _rebuild(walk, list(reversed(range(len(walk.stops)))), paths)
+        kinds, a, b = (np.asarray(v, dtype=np.int32) for v in zip(*steps))
+        again = relabel_like(CoveragePlan.of_robot(geo.grid, k, kinds, a, b), plan)
+        def served(p: CoveragePlan) -> list[tuple[int, int]]:
+            return sorted((b, c) for b, c in zip(p.b.tolist(), p.caps.tolist()) if c >= 0)
+
+        assert served(again) == served(plan) and served(plan)
+        rebuilt.append(again)
+    merged = CoveragePlan.concat(geo.grid, rebuilt)
+    domain = CAPABILITY_DOMAIN_PATH.read_text()
+    from actmap.capability_pddl import capability_model
+
+    model = capability_model(geo.grid, geo.units, name="depot-zones")
+    assert check_plan(domain, model, merged).valid
+    # And a plan serving a unit with the wrong robot's capability is not.
+    caps = merged.caps.copy()
+    uv = geo.units.capabilities.index("uv")
+    mop = geo.units.capabilities.index("mop")
+    first = int(np.flatnonzero(caps == uv)[0])
+    caps[first] = mop
+    wrong = CoveragePlan(
+        geo.grid, merged.robots, merged.kinds, merged.a, merged.b, caps, merged.capabilities
+    )
+    assert not check_plan(domain, model, wrong).valid
