@@ -288,6 +288,7 @@ def test_a_repaired_walk_keeps_its_capabilities() -> None:
         steps = _rebuild(walk, list(reversed(range(len(walk.stops)))), paths)
         kinds, a, b = (np.asarray(v, dtype=np.int32) for v in zip(*steps))
         again = relabel_like(CoveragePlan.of_robot(geo.grid, k, kinds, a, b), plan)
+
         def served(p: CoveragePlan) -> list[tuple[int, int]]:
             return sorted((b, c) for b, c in zip(p.b.tolist(), p.caps.tolist()) if c >= 0)
 
