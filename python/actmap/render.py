@@ -277,10 +277,18 @@ def draw_map(
     # Goals: assigned ones in their robot's colour, over the map.
     if len(pending):
         _squares(mapimg, picture(pending), half, PENDING)
+    # A goal in two robots' lists (a (goal, capability) unit each: actmap.capabilities) keeps
+    # the first robot's square, the later robot's colour inside it, so both show.
+    drawn: set[tuple[float, ...]] = set()
     for i, layer in enumerate(robots):
         if len(layer.goals):
             ink = robot_colour(i) if goal_colours else PENDING
-            _squares(mapimg, picture(layer.goals), half, ink)
+            keys = [tuple(float(v) for v in g) for g in layer.goals]
+            seen = np.asarray([key in drawn for key in keys], dtype=bool)
+            goals = np.asarray(layer.goals, dtype=np.float64).reshape(-1, 2)
+            _squares(mapimg, picture(goals[~seen]), half, ink)
+            _squares(mapimg, picture(goals[seen]), half // 2, ink)
+            drawn.update(keys)
     img = Image.fromarray(mapimg)
     draw = ImageDraw.Draw(img)
     # Routes: light (start) to dark (end) in a few dozen runs of one colour each (a driven

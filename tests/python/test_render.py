@@ -124,3 +124,27 @@ def test_text_is_drawn_with_a_truetype_font() -> None:
         ImageDraw.Draw(img).text((2, 2), ch, fill=255, font=font)
         masks[ch] = np.asarray(img) > 128
     assert (masks["E"] != masks["S"]).sum() > 10 and (masks["M"] != masks["H"]).sum() > 10
+
+
+def test_a_goal_of_two_robots_shows_both_colours() -> None:
+    """A goal in two robots' lists (two (goal, capability) units, actmap.capabilities): the
+    first robot's square, the second's colour inside it; a goal of one robot is one square."""
+    occ = _room(60, 80)
+    shared, alone = (30, 40), (30, 20)
+    layers = [
+        RobotLayer(None, (10, 10), goals=[shared, alone]),
+        RobotLayer(None, (50, 70), goals=[shared]),
+    ]
+    drawn = draw_map(occ, layers, spacing=10, scale=4, routes=False, starts=False)
+    y0, x0, _, _ = drawn.map_area
+    r0, c0 = drawn.box[:2]
+
+    def at(row: int, col: int, dy: int = 0) -> tuple[int, ...]:
+        y = y0 + (row - r0) * drawn.scale + drawn.scale // 2 + dy
+        x = x0 + (col - c0) * drawn.scale + drawn.scale // 2
+        return tuple(int(v) for v in drawn.image[y, x])
+
+    half = int(round(10 * 4 * 0.22))
+    assert at(*shared) == robot_colour(1)  # the inner square
+    assert at(*shared, dy=half) == robot_colour(0)  # the outer square's edge
+    assert at(*alone) == robot_colour(0) == at(*alone, dy=half)
