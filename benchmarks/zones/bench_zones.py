@@ -12,7 +12,10 @@ Three variants of benchmarks/scale/scenarios/<fleet>.yaml, each run ``--repeat``
   resampled and both masks handed to the native grid, yet goals, L and the plans stay the
   same (checked: the assignment is identical), so the difference is the zones' overhead;
 - ``zoned``: a different problem, an area selection (cover two thirds of the hall) with a skip
-  zone and keepout lanes: shown for scale, not comparable.
+  zone and keepout lanes: shown for scale, not comparable;
+- ``neutral capabilities``: plain with every robot a mop and every goal needing one
+  (``default_require: [mop]``): the typed task with capabilities, the same assignment
+  (checked), so the difference is the capabilities' overhead.
 
 Columns: median of ``times.total`` (in-process, reading the scenario to the report), of
 ``times.map_load`` (where zones are rasterised and the mask resampled) and of the whole
@@ -114,6 +117,14 @@ def variants(fleet: Path, work: Path) -> dict[str, Path]:
     path = work / "zoned.yaml"
     path.write_text(yaml.safe_dump(spec | {"name": "zoned", "zones": "zoned.geojson"}))
     out["zoned"] = path
+    # Every robot a mop and every goal needing one: the typed task with capabilities (one unit
+    # per goal, every robot capable), the same problem as plain (checked).
+    mops = [r | {"capabilities": ["mop"]} for r in spec["robots"]]
+    path = work / "capable.yaml"
+    path.write_text(
+        yaml.safe_dump(spec | {"name": "capable", "robots": mops, "default_require": ["mop"]})
+    )
+    out["neutral capabilities"] = path
     return out
 
 
@@ -154,6 +165,9 @@ def main() -> None:
     plain = results["plain"][0][0]
     neutral = results["neutral zones"][0][0]
     assert neutral["assignment"] == plain["assignment"], "the neutral zones changed the problem"
+    capable = results["neutral capabilities"][0][0]
+    assert capable["assignment"] == plain["assignment"], "the capabilities changed the problem"
+    assert capable["unfeasible_units"] == [] and "unfeasible_units" not in plain
 
     def med(name: str, key: str | None) -> float:
         values = [w if key is None else r["times"][key] for r, w in results[name]]
@@ -181,7 +195,10 @@ def main() -> None:
             "`neutral zones` is the same problem as `plain` with a zone file of three zones and "
             "a keepout mask of the whole map (same assignment, checked): its difference is "
             "what zones cost. `zoned` selects two thirds of the hall, skips an office and keeps "
-            "two lanes out: another problem, for scale.",
+            "two lanes out: another problem, for scale. `neutral capabilities` is `plain` with "
+            "every robot `capabilities: [mop]` and `default_require: [mop]`: the typed task of "
+            "actmap.capabilities (units, typed PDDL and plans), the same assignment (checked): "
+            "its difference is what capabilities cost.",
             "",
             "| variant | goals | total s | map_load s | wall s | vs plain (total) | valid |",
             "|---|---|---|---|---|---|---|",
