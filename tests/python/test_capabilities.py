@@ -261,10 +261,9 @@ def test_robot_named_like_a_capability_object(tmp_path: Path) -> None:
 def test_replan_of_a_capability_run_is_refused(tmp_path: Path) -> None:
     result = actmap.plan_scenario(DEPOT_ZONES, out_dir=tmp_path / "run")
     assert result.valid
-    from actmap.replan import replan
-
+    # actmap.replan, the function (importing the module actmap.replan would shadow it).
     with pytest.raises(actmap.ReplanError, match="capabilities"):
-        replan(tmp_path / "run", tmp_path / "again", at=10.0)
+        actmap.replan(tmp_path / "run", tmp_path / "again", at=10.0)
 
 
 def test_a_repaired_walk_keeps_its_capabilities() -> None:
