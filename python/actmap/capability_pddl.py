@@ -21,6 +21,7 @@ the grid's arrays, without text.
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -32,7 +33,13 @@ from .names import pddl_name
 from .validation.model import Atom, Literal, Problem
 from .waypoints import WaypointGrid
 
-__all__ = ["CAPABILITY_DOMAIN", "CapableInit", "capability_model", "capability_problem_text"]
+__all__ = [
+    "CAPABILITY_DOMAIN",
+    "CapableInit",
+    "capability_model",
+    "capability_problem_text",
+    "write_capability_problem",
+]
 
 #: The typed domain's name.
 CAPABILITY_DOMAIN = "coverage-capabilities"
@@ -45,17 +52,31 @@ def capability_problem_text(
 ) -> str:
     """The typed problem ``name`` with the facts of ``robots`` (grid indices) and the goal of
     units ``unit_ids`` (module docstring)."""
+    return "".join(_parts(grid, name, units, robots, unit_ids))
+
+
+def write_capability_problem(
+    path: Path, grid: WaypointGrid, name: str, units: Units, robots: Sequence[int], unit_ids: Any
+) -> None:
+    """Writes :func:`capability_problem_text` to ``path`` part by part (never joined)."""
+    with open(path, "w", encoding="utf-8") as out:
+        out.writelines(_parts(grid, name, units, robots, unit_ids))
+
+
+def _parts(
+    grid: WaypointGrid, name: str, units: Units, robots: Sequence[int], unit_ids: Any
+) -> list[str]:
+    """The typed problem as pieces: the paper's problem text of the same facts (native), cut
+    where the capability objects, the ``capable`` facts and the goal go."""
     unit_ids = np.asarray(unit_ids, dtype=np.int64).reshape(-1)
     goal_cells = np.asarray(grid.goals, dtype=np.int64)
     cells = np.unique(goal_cells[units.goal[unit_ids]]).astype(np.int32)
     facts = [robot_facts(grid, r) for r in robots]
     text = problem_text(grid, name, facts, cells)
-    head, tail = text.rsplit(_GOAL, 1)
-    if (
-        "(:domain coverage)\n" not in head
-        or _OBJECTS_END not in head
-        or not tail.endswith("  ))\n)\n")
-    ):
+    domain = text.find("(:domain coverage)\n")
+    objects = text.find(_OBJECTS_END)
+    goal = text.rfind(_GOAL)
+    if not 0 <= domain < objects < goal or not text.endswith("  ))\n)\n"):
         raise GridError("capability_problem_text: the native problem text has another layout")
     caps = " ".join(capability_object(c) for c in units.capabilities)
     capable = "".join(
@@ -63,16 +84,22 @@ def capability_problem_text(
         for r in robots
         for c in sorted(units.robot_capabilities[r])
     )
-    head = head.replace("(:domain coverage)\n", f"(:domain {CAPABILITY_DOMAIN})\n", 1)
-    head = head.replace(
-        _OBJECTS_END, f"    - waypoint\n    {caps} - capability)\n  (:init\n{capable}", 1
-    )
     goals = "".join(
         f"    (actuated {grid.waypoint_name(int(goal_cells[units.goal[u]]))} "
         f"{capability_object(units.capability[u])})\n"
         for u in unit_ids.tolist()
     )
-    return f"{head}{_GOAL}{goals}  ))\n)\n"
+    after_domain = domain + len("(:domain coverage)\n")
+    return [
+        text[:domain],
+        f"(:domain {CAPABILITY_DOMAIN})\n",
+        text[after_domain:objects],
+        f"    - waypoint\n    {caps} - capability)\n  (:init\n{capable}",
+        text[objects + len(_OBJECTS_END) : goal],
+        _GOAL,
+        goals,
+        "  ))\n)\n",
+    ]
 
 
 class CapableInit(CoverageInit):

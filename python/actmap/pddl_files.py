@@ -11,7 +11,7 @@ import numpy as np
 
 from . import planning
 from .capabilities import Units
-from .capability_pddl import capability_problem_text
+from .capability_pddl import capability_problem_text, write_capability_problem
 from .coverage import RobotFacts, problem_text, robot_facts, write_problem
 from .waypoints import WaypointGrid
 
@@ -33,11 +33,14 @@ class PddlFiles:
     units: Units | None = None
     agent_units: dict[str, np.ndarray] = field(default_factory=dict)
 
-    def _typed_full(self, units: Units) -> str:
+    def _typed_full(self, units: Units, path: Path | None = None) -> str:
+        """The full typed problem's text; written to ``path`` instead (returns "") if given."""
         every = list(range(len(self.grid.robots)))
-        return capability_problem_text(
-            self.grid, self.name, units, every, np.flatnonzero(~units.unfeasible)
-        )
+        feasible = np.flatnonzero(~units.unfeasible)
+        if path is not None:
+            write_capability_problem(path, self.grid, self.name, units, every, feasible)
+            return ""
+        return capability_problem_text(self.grid, self.name, units, every, feasible)
 
     def _typed_agent(self, units: Units, robot: str) -> str:
         index, _ = self.agents[robot]
@@ -70,7 +73,7 @@ class PddlFiles:
 
     def write_problem(self, folder: Path, stop: planning.StopToken | None = None) -> None:
         if self.units is not None:
-            (folder / "problem.pddl").write_text(self._typed_full(self.units), encoding="utf-8")
+            self._typed_full(self.units, folder / "problem.pddl")
             return
         write_problem(folder / "problem.pddl", self.grid, self.name, *self._full(), stop=stop)
 
