@@ -85,6 +85,18 @@ def draw_run_pictures(
     spacing = int(getattr(result.scenario, "waypoint_spacing", 1) or 1)
 
     zones = zone_layers(result.geometry.areas)
+    # With capabilities (actmap.capabilities): the units nobody can serve, by capability.
+    missing: dict[str, int] = {}
+    for unit in result.report.get("unfeasible_units") or ():
+        missing[unit["capability"]] = missing.get(unit["capability"], 0) + 1
+    notes = (
+        [
+            "unserved (goal, capability) units: "
+            + ", ".join(f"{n} {c}" for c, n in sorted(missing.items()))
+        ]
+        if missing
+        else []
+    )
 
     def map_png(path: Path) -> None:
         render_map(
@@ -95,6 +107,7 @@ def draw_run_pictures(
             names,
             spacing=spacing,
             zones=zones,
+            notes=notes,
         )
 
     def animation(path: Path) -> None:

@@ -23,6 +23,7 @@ from actmap.geometry import build_geometry
 from actmap.mapm import CAPABILITY_DOMAIN_PATH
 from actmap.run_config import silent
 from actmap.scenario import load_scenario
+from actmap.validation import validate
 from schedule_check import Frame
 from zone_check import check_capabilities, check_zone_run
 
@@ -97,6 +98,15 @@ def test_shipped_kitchen_needs_mop_and_uv(strategy: str, tmp_path: Path) -> None
     assert "(capable ?r ?c)" in text
     problem = (tmp_path / "run" / "problem.pddl").read_text()
     assert "cap-mop cap-scrub cap-uv - capability" in problem.replace("cap-any ", "")
+    # The files as written: the validator reads them and accepts the plan, and each robot's
+    # own plan on its agents/<robot>.pddl (its units).
+    run = tmp_path / "run"
+    assert validate(run / "domain.pddl", run / "problem.pddl", run / "plan.txt").valid
+    lines = (run / "plan.txt").read_text().splitlines()
+    for agent in sorted((run / "agents").glob("*.pddl")):
+        mine = [line for line in lines if line.split()[1] == agent.stem]
+        (tmp_path / "mine.txt").write_text("\n".join(mine) + "\n")
+        assert validate(run / "domain.pddl", agent, tmp_path / "mine.txt").valid, agent.stem
 
 
 def test_centralized_typed_plan(tmp_path: Path) -> None:
@@ -309,3 +319,25 @@ def test_a_repaired_walk_keeps_its_capabilities() -> None:
         geo.grid, merged.robots, merged.kinds, merged.a, merged.b, caps, merged.capabilities
     )
     assert not check_plan(domain, model, wrong).valid
+
+
+def test_coverage_plan_capability_arrays_are_checked() -> None:
+    from actmap.coverage_plan import CoveragePlan
+
+    grid, units = _units_of(DEPOT_ZONES)
+    cell = int(np.asarray(grid.goals)[0])
+    caps = units.capabilities
+    ok = CoveragePlan(grid, [0, 0], [0, 1], [cell, cell], [cell, cell], [-1, 0], caps)
+    assert ok.lines()[1].endswith(f" cap-{caps[0]})")
+    for bad in ([0, 0], [-1, -1], [-1, len(caps)], [-1]):
+        with pytest.raises(actmap.InputError, match="caps"):
+            CoveragePlan(grid, [0, 0], [0, 1], [cell, cell], [cell, cell], bad, caps)
+    with pytest.raises(actmap.InputError, match="caps"):
+        CoveragePlan(grid, [0], [1], [cell], [cell], [0])
+    wp = grid.waypoint_name(cell)
+    with pytest.raises(actmap.InputError, match="not a coverage action"):
+        CoveragePlan.from_actions(grid, [f"(actuate mop {wp} {wp} cap-mop)"])  # paper's domain
+    with pytest.raises(actmap.InputError, match="'cap-laser' is not a capability"):
+        CoveragePlan.from_actions(grid, [f"(actuate mop {wp} {wp} cap-laser)"], caps)
+    read = CoveragePlan.from_actions(grid, [f"(actuate mop {wp} {wp} cap-mop)"], caps)
+    assert read.lines() == [f"(actuate mop {wp} {wp} cap-mop)"]
