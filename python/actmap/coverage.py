@@ -7,6 +7,9 @@ directions for every edge, ``(reachable r from goal)`` for every reach pair. Bec
 grid come from the same rules, a goal is reachable in these facts iff its estimated cost is
 >= 0 (see :mod:`actmap.waypoints`).
 
+A scenario whose goals need capabilities uses the typed domain of :mod:`actmap.capability_pddl`
+instead, built from the same facts.
+
 Output is deterministic: waypoints are named ``wp_<cell row>_<cell col>`` and listed by cell
 id, robots in the given order, facts sorted; the same inputs give byte-identical text.
 
