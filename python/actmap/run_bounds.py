@@ -7,9 +7,10 @@ come out of the same call before its LP (``on_cheap``). At the end of the run th
 taken when it is ready. A small LP (at most ``WAITED_LP_PAIRS`` stops, under a second on the
 shipped scenarios) is waited for up to ``SMALL_LP_WAIT`` seconds or the run's own time so far,
 whichever is longer, within the run's deadline: so the same small task gets the same bound
-however loaded the machine, and a small LP that is slow to solve still does not hold the run. A larger one is waited for a short grace (the larger of
-``grace``'s seconds and its share of the run's time so far, never past the run's deadline);
-then the cheap bounds are reported, and their ``method`` says the LP was left out.
+however loaded the machine, and a small LP that is slow to solve still does not hold the run.
+A larger one is waited for a short grace (the larger of ``grace``'s seconds and its share of
+the run's time so far, never past the run's deadline); then the cheap bounds are reported, and
+their ``method`` says the LP was left out.
 """
 
 from __future__ import annotations
@@ -45,6 +46,7 @@ class RunBounds:
         *,
         lp_time_limit: float = 30.0,
         grace: tuple[float, float] = (1.0, 0.25),
+        units: Any = None,
     ) -> None:
         left = budget.left()
         limit = lp_time_limit if left is None else min(lp_time_limit, left)
@@ -52,7 +54,12 @@ class RunBounds:
         self._grace = grace  # (seconds, share of the run's time so far): the larger applies
         self._cheap: Future[Bounds] = Future()
         self._full: Future[Bounds] = background.detach(
-            lower_bounds, grid, time_limit=limit, timing=timing, on_cheap=self._cheap.set_result
+            lower_bounds,
+            grid,
+            time_limit=limit,
+            timing=timing,
+            on_cheap=self._cheap.set_result,
+            units=units,
         )
 
     def result(self, elapsed: float) -> Bounds:

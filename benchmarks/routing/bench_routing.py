@@ -1,0 +1,129 @@
+"""Benchmark: the min-makespan routing on MCPP-style grids (issue 23): scale, quality against
+the report's own bound, and territories.
+
+Each instance (mcpp_instances.INSTANCES: open floors, a maze, rooms; 4-100 robots, 2,000-52,000
+cells; moves only, 4-connected, closed tours) is planned by ``actmap run --strategy makespan``
+in a child process of its own, so that its peak memory (the child's maximum resident set) is
+its own. Figures per instance:
+
+- wall s: the child's plan_scenario call, from its start to the output folder written (map,
+  actuation maps, routing, planning, validation, schedule, bounds, every file); routing s: the
+  routing stage's own time, inside it;
+- makespan s (the schedule's, in moves here), the report's bound and gap_s;
+- interleave and the largest robot's fragments (report.json's territories).
+
+Targets (issue 23): 25 robots on ~47,000 cells <= 60 s wall, 100 robots on a 256 x 256 map
+<= 120 s, peak memory <= 2 GB, makespan <= 1.3 x the report's bound.
+
+    python benchmarks/routing/bench_routing.py                 # all, writes README table
+    python benchmarks/routing/bench_routing.py --only maze-33-8 --no-write
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from mcpp_instances import INSTANCES, write_instance  # noqa: E402
+
+BEGIN, END = "<!-- routing:begin -->", "<!-- routing:end -->"
+
+_CHILD = r"""
+import json, resource, sys, time
+import actmap
+t0 = time.perf_counter()
+result = actmap.plan_scenario(sys.argv[1], strategy="makespan", out_dir=sys.argv[2])
+wall = time.perf_counter() - t0
+r = result.report
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+print(json.dumps({
+    "wall_s": wall, "peak_mb": peak, "valid": r["valid"], "schedule_ok": r["schedule_ok"],
+    "goals": r["goals"], "makespan_s": r["makespan_s"], "bound_s": r["bounds"].get("makespan_s"),
+    "gap_s": r["gap_s"], "routing_s": r["times"].get("assignment"),
+    "interleave": r["interleave"],
+    "max_fragments": max((t["fragments"] for t in r["territories"].values()), default=0),
+    "robots": len(r["territories"]),
+}))
+"""
+
+
+def measure(name: str, work: Path) -> dict[str, Any]:
+    free, robots = INSTANCES[name]()
+    scenario = write_instance(work, name, free, robots)
+    out = subprocess.run(
+        [sys.executable, "-c", _CHILD, str(scenario), str(work / f"{name}-out")],
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
+    if out.returncode != 0:
+        return {"name": name, "cells": int(free.sum()), "error": out.stderr.strip()[-300:]}
+    row = json.loads(out.stdout.strip().splitlines()[-1])
+    return {"name": name, "cells": int(free.sum()), **row}
+
+
+def _f(v: Any, fmt: str) -> str:
+    return "-" if v is None else format(v, fmt)
+
+
+def table(rows: list[dict[str, Any]]) -> str:
+    head = (
+        "| instance | cells | robots | wall s | routing s | peak MB | makespan s | bound s "
+        "| gap_s | interleave | max fragments | valid |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+    )
+    lines = []
+    for r in rows:
+        if "error" in r:
+            lines.append(f"| {r['name']} | {r['cells']} | - | error: {r['error'][:80]} |")
+            continue
+        lines.append(
+            f"| {r['name']} | {r['cells']} | {r['robots']} | {r['wall_s']:.1f} | "
+            f"{_f(r['routing_s'], '.1f')} | {r['peak_mb']:.0f} | {_f(r['makespan_s'], '.0f')} | "
+            f"{_f(r['bound_s'], '.0f')} | {_f(r['gap_s'], '.2f')} | "
+            f"{_f(r['interleave'], '.3f')} | {r['max_fragments']} | "
+            f"{'yes' if r['valid'] and r['schedule_ok'] else 'NO'} |"
+        )
+    return head + "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--only", nargs="+", choices=list(INSTANCES), default=list(INSTANCES))
+    parser.add_argument("--no-write", action="store_true", help="print only")
+    args = parser.parse_args(argv)
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in args.only:
+            row = measure(name, Path(tmp))
+            print(json.dumps(row), flush=True)
+            rows.append(row)
+    text = table(rows)
+    print(text)
+    if args.no_write or args.only != list(INSTANCES):
+        return 0  # a subset never overwrites the committed table
+    meta = (
+        f"Measured {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())} on "
+        f"{platform.machine()}, {os.cpu_count()} cores (load average afterwards "
+        f"{', '.join(f'{v:.2f}' for v in os.getloadavg())}: the machine is shared).\n\n"
+    )
+    (HERE / "results.json").write_text(json.dumps(rows, indent=1) + "\n")
+    readme = HERE / "README.md"
+    before, _, rest = readme.read_text().partition(BEGIN)
+    _, _, after = rest.partition(END)
+    readme.write_text(before + BEGIN + "\n" + meta + text + END + after)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
