@@ -69,7 +69,8 @@ def measure(name: str, work: Path) -> dict[str, Any]:
     if out.returncode != 0:
         return {"name": name, "cells": int(free.sum()), "error": out.stderr.strip()[-300:]}
     row = json.loads(out.stdout.strip().splitlines()[-1])
-    return {"name": name, "cells": int(free.sum()), **row}
+    cells = int(free.sum())
+    return {"name": name, "cells": cells, "cells_bound": -(-(cells - robots) // robots), **row}
 
 
 def _f(v: Any, fmt: str) -> str:
@@ -79,8 +80,8 @@ def _f(v: Any, fmt: str) -> str:
 def table(rows: list[dict[str, Any]]) -> str:
     head = (
         "| instance | cells | robots | wall s | routing s | peak MB | makespan s | bound s "
-        "| gap_s | interleave | max fragments | valid |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "| gap_s | cells bound | x cells bound | interleave | max fragments | valid |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
@@ -90,7 +91,8 @@ def table(rows: list[dict[str, Any]]) -> str:
         lines.append(
             f"| {r['name']} | {r['cells']} | {r['robots']} | {r['wall_s']:.1f} | "
             f"{_f(r['routing_s'], '.1f')} | {r['peak_mb']:.0f} | {_f(r['makespan_s'], '.0f')} | "
-            f"{_f(r['bound_s'], '.0f')} | {_f(r['gap_s'], '.2f')} | "
+            f"{_f(r['bound_s'], '.0f')} | {_f(r['gap_s'], '.2f')} | {r['cells_bound']} | "
+            f"{_f(r['makespan_s'] / r['cells_bound'] if r['makespan_s'] else None, '.2f')} | "
             f"{_f(r['interleave'], '.3f')} | {r['max_fragments']} | "
             f"{'yes' if r['valid'] and r['schedule_ok'] else 'NO'} |"
         )
