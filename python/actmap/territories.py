@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from scipy import ndimage
 
 __all__ = ["Territories", "first_owners", "territories"]
 
@@ -76,6 +75,9 @@ def territories(
 ) -> Territories:
     """The territories of ``owners`` (goal name -> robot) over goals at ``goal_cells`` (cell
     ids, row-major on a grid of ``cell_shape`` cells), in the order of ``goal_names``."""
+    # scipy.ndimage when a report is made, not when the package is imported (0.2 s).
+    from scipy import ndimage
+
     rows, cols = cell_shape
     index = {name: r for r, name in enumerate(robots)}
     owner = np.full(rows * cols, -1, dtype=np.int64)

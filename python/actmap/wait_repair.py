@@ -22,8 +22,6 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import shortest_path
 
 from . import planning, validation
 from .capability_plans import relabel_like
@@ -120,6 +118,9 @@ class _Paths:
     """Shortest paths on one robot's cell graph, from a few sources (scipy's BFS in C)."""
 
     def __init__(self, num_cells: int, edges: np.ndarray) -> None:
+        # scipy.sparse on first use only: importing it cost every run (repaired or not) 0.2 s.
+        from scipy.sparse import csr_matrix
+
         e = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
         ones = np.ones(len(e), dtype=np.int8)
         self.graph = csr_matrix((ones, (e[:, 0], e[:, 1])), shape=(num_cells, num_cells))
@@ -129,6 +130,8 @@ class _Paths:
         if a == b:
             return []
         if a not in self.cache:
+            from scipy.sparse.csgraph import shortest_path
+
             _, pred = shortest_path(
                 self.graph, directed=False, unweighted=True, indices=a, return_predecessors=True
             )

@@ -40,16 +40,16 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import shapely
-from shapely.geometry import MultiPolygon, Polygon
-from shapely.validation import explain_validity
 
 from ._errors import InputError, ZoneError
 from .capabilities import capability_list
 from .names import MAX_NAME
+
+if TYPE_CHECKING:  # shapely is imported where a zone file is read: not by every run
+    from shapely.geometry import MultiPolygon, Polygon
 from .names import short_repr as _short
 
 __all__ = [
@@ -184,6 +184,10 @@ def _require(who: str, value: Any) -> tuple[str, ...]:
 
 def _area(who: str, geometry: Any) -> tuple[Polygon | MultiPolygon, int]:
     """The checked shapely area of a GeoJSON geometry, and its vertex count."""
+    import shapely
+    from shapely.geometry import MultiPolygon
+    from shapely.validation import explain_validity
+
     if not isinstance(geometry, dict):
         raise ZoneError(f"{who}: has no geometry (empty)")
     kind = geometry.get("type")
@@ -225,6 +229,8 @@ def _count_vertices(who: str, parts: list[Any]) -> int:
 
 
 def _polygon(who: str, rings: list[Any], part: int) -> Polygon:
+    from shapely.geometry import Polygon
+
     checked = []
     for k, ring in enumerate(rings):
         what = "boundary" if k == 0 else f"hole {k}"
@@ -258,6 +264,8 @@ def zone_pixels(zone: Zone, occupancy: Any, where: str) -> np.ndarray:
     """The (H, W) bool mask of the pixels whose centres lie strictly inside ``zone`` on
     ``occupancy`` (an OccupancyMap). Only the pixels of the zone's bounding box are tested. A
     zone wholly outside the map's extent is a ZoneError naming it (``where``: file)."""
+    import shapely
+
     rows, cols = occupancy.occupied.shape
     x0, y0, x1, y1 = zone.area.bounds
     corners = np.array([[x0, y0], [x0, y1], [x1, y0], [x1, y1]], dtype=np.float64)
