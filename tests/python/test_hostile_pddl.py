@@ -9,6 +9,7 @@ import sys
 import threading
 import time
 from pathlib import Path
+from typing import Any
 
 import pytest
 from actmap import InputError, PddlError, PlanningError, _core, validation
@@ -432,11 +433,10 @@ def test_a_stage_after_planning_that_overruns_the_limit_makes_the_run_invalid(
     assert "reached during validation" in result.report["reason"]
 
 
-def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
-    # An LP that would take 30 s: the run reports the cheap bounds and says so, instead of
-    # waiting for it (it waited for the LP's whole time before).
+def _run_with_a_30_s_lp(monkeypatch: pytest.MonkeyPatch) -> Any:
+    """plan_scenario(SCENARIO) with an LP bound that takes 30 s; asserts the run did not wait
+    for it (bounded, not a speed test)."""
     import actmap.bounds as bounds
-    import actmap.run_bounds as run_bounds
 
     real = bounds._lp_bound
     release = threading.Event()
@@ -446,14 +446,23 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
         return real(*args)  # type: ignore[arg-type]
 
     monkeypatch.setattr(bounds, "_lp_bound", slow_lp)
-    # This LP is small, which a run waits for (the same bound on any machine): as a large one.
-    monkeypatch.setattr(run_bounds, "WAITED_LP_PAIRS", 0)
     start = time.monotonic()
     try:
         result = plan_scenario(SCENARIO)
     finally:
         release.set()
-    assert time.monotonic() - start < 20  # not the LP's 30 s (bounded, not a speed test)
+    assert time.monotonic() - start < 20  # not the LP's 30 s
+    return result
+
+
+def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
+    # An LP that would take 30 s: the run reports the cheap bounds and says so, instead of
+    # waiting for it (it waited for the LP's whole time before).
+    import actmap.run_bounds as run_bounds
+
+    # This LP is small, which a run waits for (the same bound on any machine): as a large one.
+    monkeypatch.setattr(run_bounds, "WAITED_LP_PAIRS", 0)
+    result = _run_with_a_30_s_lp(monkeypatch)
     assert result.report["valid"] is True
     assert "LP left out: the run ended before it" in result.report["bounds"]["method"]
     assert result.report["bounds"]["makespan"] > 0  # the cheap bounds, still proven
@@ -462,24 +471,10 @@ def test_the_lp_bound_never_holds_a_run_up(monkeypatch: pytest.MonkeyPatch) -> N
 def test_a_small_but_slow_lp_does_not_hold_a_run_up(monkeypatch: pytest.MonkeyPatch) -> None:
     # A small LP (waited for, so that its bound does not depend on the load) that is slow to
     # solve, as a maze's deep layers make it: waited for SMALL_LP_WAIT, not its 30 s.
-    import actmap.bounds as bounds
     import actmap.run_bounds as run_bounds
 
-    real = bounds._lp_bound
-    release = threading.Event()
-
-    def slow_lp(*args: object) -> object:
-        release.wait(30.0)
-        return real(*args)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(bounds, "_lp_bound", slow_lp)
     monkeypatch.setattr(run_bounds, "SMALL_LP_WAIT", 1.0)
-    start = time.monotonic()
-    try:
-        result = plan_scenario(SCENARIO)
-    finally:
-        release.set()
-    assert time.monotonic() - start < 20  # not the LP's 30 s (bounded, not a speed test)
+    result = _run_with_a_30_s_lp(monkeypatch)
     assert "LP left out: the run ended before it" in result.report["bounds"]["method"]
 
 
