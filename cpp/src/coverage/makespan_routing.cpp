@@ -425,8 +425,17 @@ class Search {
                     route.insert(route.begin() + start_index, start);
                 return;
             }
-            const std::int32_t* row = cached ? rows_.row(r, nodes_[i]) : nullptr;
-            if (!cached) {
+            const std::int32_t* row = nullptr;
+            if (cached) {
+                try {
+                    row = rows_.row(r, nodes_[i]);
+                } catch (const routing::OutOfTime&) {
+                    // Past the limit inside a search move: the route as it was, for its undo.
+                    if (start_stop)
+                        route.insert(route.begin() + start_index, start);
+                    throw;
+                }
+            } else {
                 frontier_.start(robots_[r], nodes_[i]);
                 std::size_t found = 0;
                 std::int32_t c = 0;
