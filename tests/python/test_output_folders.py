@@ -333,18 +333,31 @@ _WAIT_THEN_SLEEP = textwrap.dedent("""
 @pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
 def test_a_signal_mid_run_leaves_no_staging_folder(tmp_path, signum):
     path = scenario(tmp_path)
+
+    def default_signals() -> None:
+        # A run leaves a signal its parent ignored ignored (nohup's SIGHUP stays ignored), so
+        # the child must not inherit an ignored one from whatever started the tests.
+        for s in (signal.SIGTERM, signal.SIGINT, signal.SIGHUP):
+            signal.signal(s, signal.SIG_DFL)
+
     child = subprocess.Popen(
         [sys.executable, "-c", _WAIT_THEN_SLEEP, str(path), str(tmp_path / "o")],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        preexec_fn=default_signals,
     )
-    assert child.stdout.readline().strip() == "ready"
-    assert [p for p in debris(tmp_path) if p.endswith(".partial")]  # staging exists now
-    child.send_signal(signum)
-    code = child.wait(timeout=60)
-    child.stdout.close()
-    child.stderr.close()
+    try:
+        assert child.stdout.readline().strip() == "ready"
+        assert [p for p in debris(tmp_path) if p.endswith(".partial")]  # staging exists now
+        child.send_signal(signum)
+        code = child.wait(timeout=60)
+    finally:
+        if child.poll() is None:  # a failure above: no child left running into the next test
+            child.kill()
+            child.wait()
+        child.stdout.close()
+        child.stderr.close()
     # SIGTERM, SIGHUP (a closed terminal): SystemExit(128 + signal) from the handler; SIGINT:
     # Python's own KeyboardInterrupt exit.
     assert code in ((-signal.SIGINT, 130) if signum == signal.SIGINT else (128 + signum,))
