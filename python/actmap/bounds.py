@@ -59,7 +59,7 @@ timed schedule (``actmap.schedule``): a robot drives pixel paths at its speed v_
 least as long as the straight line), and at each stop stands for its stop time s_r plus its
 actuation time a_r per goal actuated there, on a pixel within its actuation radius R_r of each
 such goal's centre and inside its cell graph's cells (the waypoint grid's reach rule). Waits
-only add. Three arguments, the largest is reported:
+only add. Four arguments, the largest is reported:
 
 - *dwell* (an LP over goal classes): a stop of r actuates at most m_r goals, the most goals one
   cell of r reaches, so a robot actuating x_r goals makes at least x_r / m_r stops and stands
@@ -67,6 +67,14 @@ only add. Three arguments, the largest is reported:
   reaches it; group the goals by the set S of robots reaching them (n_S goals each): with
   x[S, r] the goals of class S that r actuates, ``makespan_s >= min T s.t. sum_{r in S} x[S, r]
   = n_S, sum_S w_r x[S, r] <= T``, a tiny LP (classes x robots variables; HiGHS);
+- *stops*: where a robot's actuation radius R_r is less than half of D_r, the least distance
+  from a goal it reaches to the nearest other goal's centre, no pixel lies within R_r of two
+  goals' centres, so every goal r actuates is a stop of its own (s_r + a_r), and between two
+  of its goals it drives at least D_r - 2 R_r px (its stands lie within R_r of centres at
+  least D_r apart): x_r goals take at least x_r (a_r + s_r + e_r) - e_r seconds, e_r =
+  (D_r - 2 R_r) x resolution / v_r. The dwell LP with these rates (the dwell rate for the
+  other robots) and a credit of e_r on each robot's row. On a moves-only grid (MCPP: radius
+  0, one goal per cell, no dwell) with identical robots it is (cells - robots) / robots moves;
 - *farthest goal*: the robot that actuates g drives from its start to a pixel p within R_r of
   centre(g), stands there at least a_r + s_r, and then on to its finish f_r if it has one:
   at least (max(0, |start - centre(g)| - R_r) + max(0, |centre(g) - f_r| - R_r)) x resolution /
@@ -123,6 +131,7 @@ class Bounds:
     makespan_s: float | None = None  # in seconds, when the run minimises seconds
     dwell_s: float | None = None  # the dwell LP's part of makespan_s (module docstring)
     stop_pairs: int = 0  # distinct (robot, stop) pairs: the LP's size (its covering rows)
+    stops_s: float | None = None  # the stops LP's part (dwell and the drives between goals)
 
     def report(self) -> dict[str, int | str | float]:
         """The pinned ``bounds`` entry of report.json (``makespan_s`` only when computed)."""
@@ -249,10 +258,10 @@ def task_lower_bounds(
     length = max(n_goals + far - 1, load_length)
     candidates = [(far, "farthest goal"), (load, "load (priced stops over the robots)")]
 
-    makespan_s = dwell_s = None
+    makespan_s = dwell_s = stops_s = None
     if seconds is not None:
         per_stop = _goals_per_stop(num_cells, goal_cells, reaches, all_dist)
-        makespan_s, dwell_s = seconds.bound(goal_cells, reached_by, per_stop)
+        makespan_s, dwell_s, stops_s = seconds.bound(goal_cells, reached_by, per_stop)
 
     def result(lp_t: float | None, note: str) -> Bounds:
         best = candidates
@@ -277,6 +286,7 @@ def task_lower_bounds(
             makespan_s,
             dwell_s,
             int(cover["pairs"]),
+            stops_s,
         )
 
     if on_cheap is not None:
@@ -335,8 +345,8 @@ class _SecondsModel:
 
     def bound(
         self, goal_cells: np.ndarray, reached_by: np.ndarray, per_stop: np.ndarray
-    ) -> tuple[float, float]:
-        """(the bound in seconds, its dwell part)."""
+    ) -> tuple[float, float, float]:
+        """(the bound in seconds, its dwell part, its stops part)."""
         reached = reached_by.astype(bool)
         centre = self.centres[goal_cells].astype(np.float64)  # (goals, 2)
         starts = self.starts.astype(np.float64)
@@ -354,17 +364,42 @@ class _SecondsModel:
         finish = float(np.where(has_finish, home, 0.0).max())
         rate = self.actuation_times + self.stop_times / np.maximum(per_stop, 1)
         dwell = _dwell_bound(reached, rate)
-        return float(max(farthest, finish, dwell)), dwell
+        stops = dwell
+        hop = self.hops(centre, reached)
+        if (hop > 0).any():
+            # One goal per stop (the hop is positive only then) and a drive of at least the
+            # hop before every goal but the robot's first.
+            alone = self.actuation_times + self.stop_times + hop
+            stops = _dwell_bound(reached, np.where(hop > 0, alone, rate), hop)
+        return float(max(farthest, finish, dwell, stops)), dwell, stops
+
+    def hops(self, centre: np.ndarray, reached: np.ndarray) -> np.ndarray:
+        """e_r per robot (module docstring, *stops*): the least drive in seconds between two
+        goals r actuates one after the other, max(0, D_r - 2 R_r) x resolution / v_r, D_r the
+        least distance (px) from a goal r reaches to its nearest other goal's centre."""
+        from scipy.spatial import cKDTree
+
+        if len(centre) < 2:
+            return np.zeros(len(self.radii))
+        nearest, _ = cKDTree(centre).query(centre, k=2)
+        gap = nearest[:, 1]  # (goals,) to the nearest other goal's centre; 0 for a shared one
+        least = np.where(reached, gap[None, :], np.inf).min(axis=1)
+        least = np.where(np.isfinite(least), least, 0.0)
+        return np.maximum(0.0, least - 2.0 * self.radii) * self.resolution / self.speeds
 
 
-def _dwell_bound(reached: np.ndarray, rate: np.ndarray) -> float:
+def _dwell_bound(reached: np.ndarray, rate: np.ndarray, credit: np.ndarray | None = None) -> float:
     """min T s.t. the goals, each actuated by one robot reaching it, cost each robot r at most
-    T at ``rate[r]`` seconds per goal (module docstring): the LP over the goal classes, or past
-    MAX_DWELL_LP_VARIABLES its relaxation sum_g min_r rate / robots."""
+    T + ``credit[r]`` at ``rate[r]`` seconds per goal (module docstring): the LP over the goal
+    classes, or past MAX_DWELL_LP_VARIABLES its relaxation (sum_g min_r rate - sum credit) /
+    robots."""
     robots, goals = reached.shape
     if goals == 0:
         return 0.0
-    cheapest = float(np.where(reached, rate[:, None], np.inf).min(axis=0).sum() / robots)
+    credit = np.zeros(robots) if credit is None else np.asarray(credit, dtype=np.float64)
+    cheapest = float(
+        max(0.0, np.where(reached, rate[:, None], np.inf).min(axis=0).sum() - credit.sum()) / robots
+    )
     packed = np.packbits(reached.T, axis=1)  # (goals, ceil(robots / 8)) class keys
     keys, first, counts = np.unique(packed, axis=0, return_index=True, return_counts=True)
     member = reached[:, first].T  # (classes, robots)
@@ -393,7 +428,7 @@ def _dwell_bound(reached: np.ndarray, rate: np.ndarray) -> float:
     res = linprog(
         cost,
         A_ub=a_ub,
-        b_ub=np.zeros(robots),
+        b_ub=credit,
         A_eq=a_eq,
         b_eq=counts.astype(np.float64),
         bounds=(0, None),

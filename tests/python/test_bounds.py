@@ -17,11 +17,12 @@ from actmap.parallel_plan import parallelise, plan_effects
 DOMAIN = validation.parse_domain(DOMAIN_PATH.read_text())
 
 
-def tiny_grid(seed: int):
-    """A random map with point robots that reach 2-3 px around them, spacing 3 px: one robot on
-    6 x 9 px (2 x 3 cells) or two on 3 x 9 px (1 x 3 cells), at most 3 goals, so that every
-    plan up to the needed number of actions can be listed."""
-    occupied, robots = _tiny_inputs(seed)
+def tiny_grid(seed: int, reach: tuple[int, int] = (2, 4)):
+    """A random map with point robots that reach 2-3 px around them (``reach``: the range of
+    radii, end excluded), spacing 3 px: one robot on 6 x 9 px (2 x 3 cells) or two on 3 x 9 px
+    (1 x 3 cells), at most 3 goals, so that every plan up to the needed number of actions can
+    be listed."""
+    occupied, robots = _tiny_inputs(seed, reach)
     return actmap.waypoint_grid(occupied, actmap.actuation_maps(occupied, robots), 3)
 
 
@@ -159,14 +160,17 @@ def test_the_bound_in_seconds() -> None:
 
     # A 1 x 12-cell corridor (spacing 3 px at 0.1 m/px), one point robot at col 1 reaching 1 px:
     # the farthest goal's centre (col 34) is 33 px away, 32 px beyond the reach: 3.2 m at
-    # 0.5 m/s = 6.4 s, + 2 s to actuate; the load: 12 goals x 2 s = 24 s for the one robot.
+    # 0.5 m/s = 6.4 s, + 2 s to actuate; the load: 12 goals x 2 s = 24 s for the one robot;
+    # the stops: centres 3 px apart, so each stand reaches one goal and the robot drives at
+    # least 3 - 2 x 1 px (0.2 s) before each of the 11 goals after its first: 26.2 s.
     occupied = np.zeros((3, 36), dtype=bool)
     robot = actmap.RobotModel("r0", 0, (1, 1), 1)
     grid = actmap.waypoint_grid(occupied, actmap.actuation_maps(occupied, [robot]), 3)
     timing = RoutingTiming((0.5,), (2.0,), 0.1, ((1, 1),), (1,))
     b = lower_bounds(grid, timing=timing)
-    assert b.makespan_s == pytest.approx(24.0)
-    assert b.report()["makespan_s"] == pytest.approx(24.0)
+    assert (b.dwell_s, b.stops_s) == (pytest.approx(24.0), pytest.approx(26.2))
+    assert b.makespan_s == pytest.approx(26.2)
+    assert b.report()["makespan_s"] == pytest.approx(26.2)
     # Slower actuation elsewhere does not matter, a slow drive does: 6.4 s x 10 + 2 s.
     slow = RoutingTiming((0.05,), (2.0,), 0.1, ((1, 1),), (1,))
     assert lower_bounds(grid, timing=slow).makespan_s == pytest.approx(3.2 / 0.05 + 2.0)
@@ -231,14 +235,14 @@ def best_seconds(grid, occupied, robots, timing) -> float:
     return result
 
 
-def tiny_timed(seed: int):
+def tiny_timed(seed: int, reach: tuple[int, int] = (2, 4)):
     """tiny_grid's maps with a random timing: speeds, actuation times (0 included), stop
     times and, for some robots, a finish on a navigable pixel."""
     from actmap.makespan import RoutingTiming
 
-    grid = tiny_grid(seed)
+    grid = tiny_grid(seed, reach)
     rng = np.random.default_rng(100 + seed)
-    occupied, robots = _tiny_inputs(seed)
+    occupied, robots = _tiny_inputs(seed, reach)
     maps = actmap.actuation_maps(occupied, robots)
     finishes = []
     for r in range(len(robots)):
@@ -258,8 +262,8 @@ def tiny_timed(seed: int):
     return grid, occupied, robots, timing
 
 
-def _tiny_inputs(seed: int):
-    """The occupancy and robots of tiny_grid(seed)."""
+def _tiny_inputs(seed: int, reach: tuple[int, int] = (2, 4)):
+    """The occupancy and robots of tiny_grid(seed, reach)."""
     rng = np.random.default_rng(seed)
     shape = (6, 9) if seed % 2 == 0 else (3, 9)
     while True:
@@ -271,7 +275,7 @@ def _tiny_inputs(seed: int):
         for k in range(1 + seed % 2):
             row, col = free[rng.integers(len(free))]
             robots.append(
-                actmap.RobotModel(f"r{k}", 0, (int(row), int(col)), int(rng.integers(2, 4)))
+                actmap.RobotModel(f"r{k}", 0, (int(row), int(col)), int(rng.integers(*reach)))
             )
         maps = actmap.actuation_maps(occupied, robots)
         grid = actmap.waypoint_grid(occupied, maps, 3)
@@ -287,6 +291,42 @@ def test_no_schedule_of_a_tiny_task_beats_the_bound_in_seconds(seed: int) -> Non
     best = best_seconds(grid, occupied, robots, timing)
     assert np.isfinite(best)
     assert bound is not None and bound <= best + 1e-9
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_no_schedule_beats_the_stops_bound_where_each_stop_actuates_one_goal(seed: int) -> None:
+    # Radii 0-1 px on a 3 px grid: no stand reaches two goals' centres, so the stops bound
+    # (a stop and a drive of at least 3 - 2 R px per goal after the first) takes part.
+    grid, occupied, robots, timing = tiny_timed(seed, reach=(0, 2))
+    bound = lower_bounds(grid, timing=timing)
+    best = best_seconds(grid, occupied, robots, timing)
+    assert np.isfinite(best)
+    assert bound.makespan_s is not None and bound.makespan_s <= best + 1e-9
+    assert bound.stops_s is not None and bound.stops_s >= bound.dwell_s - 1e-9
+
+
+def test_the_stops_bound_counts_a_move_per_cell_of_a_moves_only_grid() -> None:
+    from actmap.makespan import RoutingTiming
+
+    # Point robots on a free 12 x 12-cell floor (1 px cells at 1 m/px, 1 m/s), no dwell at
+    # all: every goal but the first of each robot is one metre from any other, so the two
+    # robots drive at least ceil((144 - 2) / 2) = 71 s. The dwell LP says 0, the farthest goal
+    # only the diagonal's length.
+    occupied = np.zeros((12, 12), dtype=bool)
+    robots = [actmap.RobotModel("a", 0, (0, 0), 0), actmap.RobotModel("b", 0, (11, 11), 0)]
+    grid = actmap.waypoint_grid(occupied, actmap.actuation_maps(occupied, robots), 1)
+    timing = RoutingTiming(
+        (1.0, 1.0), (0.0, 0.0), 1.0, ((0, 0), (11, 11)), (0, 0), (0.0, 0.0), (None, None)
+    )
+    bound = lower_bounds(grid, timing=timing)
+    assert bound.dwell_s == pytest.approx(0.0, abs=1e-6)
+    assert bound.stops_s == pytest.approx(71.0, abs=1e-5)
+    assert bound.makespan_s == pytest.approx(71.0, abs=1e-5)
+    # Goals sharing a centre (or radii reaching two goals) give no hop: the bound falls back.
+    wide = RoutingTiming(
+        (1.0, 1.0), (0.0, 0.0), 1.0, ((0, 0), (11, 11)), (1, 1), (0.0, 0.0), (None, None)
+    )
+    assert lower_bounds(grid, timing=wide).stops_s == pytest.approx(0.0, abs=1e-6)
 
 
 def test_the_seconds_bound_is_close_on_some_tiny_tasks() -> None:
