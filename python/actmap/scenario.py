@@ -440,6 +440,30 @@ def _unknown_keys(
         warnings.warn(message, ScenarioWarning, stacklevel=4)
 
 
+def map_file(
+    where: str, key: str, value: Any, base: Path, error: type[InputError] = ScenarioError
+) -> tuple[Path, str]:
+    """The map file that key ``key`` names (``value``, relative to ``base``), resolved and
+    checked: a non-empty path of an existing regular file in a format the map loader reads.
+    Returns the path and the loader's kind of map; ``error`` is the class raised."""
+    if not isinstance(value, str) or not value:
+        raise error(f"{where}: key '{key}' must be a file path")
+    try:
+        path = (base / value).resolve()
+        exists = path.is_file()
+    except (OSError, ValueError, RuntimeError) as err:
+        raise error(f"{where}: key '{key}': not a usable file path: {err}") from None
+    if not exists:
+        raise error(f"{where}: key '{key}': map file {path} does not exist")
+
+    from .occupancy import map_format  # the loader's own list of extensions, not a copy
+
+    try:
+        return path, map_format(str(path))
+    except InputError as err:
+        raise error(f"{where}: key '{key}': {err}") from None
+
+
 def load_scenario(path: str | Path, *, strict: bool = False) -> Scenario:
     """Reads and checks a scenario file (see the module docstring for the format). A key the
     format does not know is a :class:`~actmap.ScenarioWarning` (a ScenarioError when
@@ -472,22 +496,7 @@ def load_scenario(path: str | Path, *, strict: bool = False) -> Scenario:
 
     name = data["name"] if data.get("name") is not None else _default_name(source)
     name = check_name(name, f"{where}: key 'name'")
-    if not isinstance(data["map"], str) or not data["map"]:
-        raise ScenarioError(f"{where}: key 'map' must be a file path")
-    try:
-        map_path = (source.parent / data["map"]).resolve()
-        map_exists = map_path.is_file()
-    except (OSError, ValueError, RuntimeError) as err:
-        raise ScenarioError(f"{where}: key 'map': not a usable file path: {err}") from None
-    if not map_exists:
-        raise ScenarioError(f"{where}: key 'map': map file {map_path} does not exist")
-
-    from .occupancy import map_format  # the loader's own list of extensions, not a copy
-
-    try:
-        kind = map_format(str(map_path))
-    except InputError as err:
-        raise ScenarioError(f"{where}: key 'map': {err}") from None
+    map_path, kind = map_file(where, "map", data["map"], source.parent)
     resolution = data.get("resolution")
     if resolution is not None:
         resolution = checked_number(where, "resolution", resolution, positive=True)

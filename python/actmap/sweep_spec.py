@@ -49,7 +49,7 @@ from .names import check_name
 from .names import short_repr as _short
 from .robot_spec import RobotSpec, checked_number, robot_spec
 from .run_config import RUN_STRATEGIES
-from .scenario import ROBOT_KEYS, Scenario, load_scenario
+from .scenario import ROBOT_KEYS, Scenario, load_scenario, map_file
 from .strict_yaml import read_yaml
 
 __all__ = [
@@ -403,24 +403,10 @@ def _site(where: str, index: int, entry: Any, base: Path, type_names: set[str]) 
 def _map_site(where: str, key: str, fields: Mapping[Any, Any], base: Path) -> Scenario:
     """A map site, checked by the scenario reader's own rules (``checked_number``, the map
     loader's list of formats, ``Scenario``'s name and connectivity checks)."""
-    from .occupancy import map_format
-
     for required in ("map", "waypoint_spacing"):
         if required not in fields:
             raise SweepError(f"{where}: key '{key}.{required}' is missing")
-    if not isinstance(fields["map"], str) or not fields["map"]:
-        raise SweepError(f"{where}: key '{key}.map' must be a file path")
-    try:
-        map_path = (base / fields["map"]).resolve()
-        exists = map_path.is_file()
-    except (OSError, ValueError, RuntimeError) as err:
-        raise SweepError(f"{where}: key '{key}.map': not a usable file path: {err}") from None
-    if not exists:
-        raise SweepError(f"{where}: key '{key}.map': map file {map_path} does not exist")
-    try:
-        kind = map_format(str(map_path))
-    except InputError as err:
-        raise SweepError(f"{where}: key '{key}.map': {err}") from None
+    map_path, kind = map_file(where, f"{key}.map", fields["map"], base, SweepError)
     resolution = fields.get("resolution")
     if resolution is not None:
         resolution = checked_number(where, f"{key}.resolution", resolution, positive=True)
