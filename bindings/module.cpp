@@ -49,6 +49,14 @@ PYBIND11_MODULE(_core, m) {
             raise("InputError", e.what());
         } catch (const actmap::PlanningError& e) {
             raise("PlanningError", e.what());
+        } catch (const actmap::WriteError& e) {
+            // OSError(errno, strerror, filename) makes the errno's own subclass, as open() would.
+            py::object path =
+                py::reinterpret_steal<py::object>(PyUnicode_DecodeFSDefault(e.path().c_str()));
+            if (!path)
+                return; // the decoding error is set
+            py::object error = py::handle(PyExc_OSError)(e.code(), std::strerror(e.code()), path);
+            PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
         }
     });
 

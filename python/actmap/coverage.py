@@ -282,7 +282,9 @@ def write_problem(
 ) -> None:
     """Writes :func:`problem_text` to ``path`` in blocks, without the text in memory. ``stop``
     (an ``actmap.planning.StopToken``) ends the writing from another thread between two blocks:
-    PlanningError, and the file holds only a prefix of the text."""
+    PlanningError, and the file holds only a prefix of the text. A file the system refuses
+    (no such folder, disk full, a file-size limit) is the errno's OSError, as open() raises
+    it."""
     _check_grid(grid)
     if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
         raise InputError(f"path must be a file path, got {type(path).__name__}")

@@ -489,6 +489,18 @@ class StagedOutput:
             return self.path
 
     # -- the end -----------------------------------------------------------------------------
+    def _inside(self, filename: str | bytes | int) -> str:
+        """A file the writing failed on, named as it would be in the target (the staging
+        folder is a hidden name of its own, gone by the time the error is read)."""
+        staging = getattr(self, "path", None)
+        name = os.fsdecode(filename) if isinstance(filename, (str, bytes)) else str(filename)
+        if staging is not None:
+            try:
+                return str(Path(name).relative_to(staging))
+            except ValueError:
+                pass
+        return name
+
     def close(self) -> None:
         """Removes the staging folder unless committed, releases the lock, restores signal
         handlers. Called by ``__exit__``; safe to call twice."""
@@ -512,7 +524,7 @@ class StagedOutput:
         if isinstance(exc, OSError):
             # Disk full (ENOSPC), a file-size limit (EFBIG), a quota: the staging folder is gone
             # and the target is as it was, which the one-line error says.
-            where = f" {exc.filename}" if exc.filename else ""
+            where = f" {self._inside(exc.filename)}" if exc.filename else ""
             raise OutputError(
                 f"output folder {self.target}: cannot write{where}: {exc.strerror or exc}; "
                 "nothing was changed there"

@@ -8,6 +8,7 @@ from collections import defaultdict, deque
 from pathlib import Path
 
 import actmap
+import actmap.mapm
 import numpy as np
 import pytest
 from conftest import DATA, PAPER, building

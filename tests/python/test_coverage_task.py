@@ -7,6 +7,7 @@ task, of which its plan is a plan."""
 
 from __future__ import annotations
 
+import errno
 from pathlib import Path
 
 import actmap
@@ -115,8 +116,13 @@ def test_hostile_arguments_are_typed_errors() -> None:
         robot_facts("grid", 0)
     with pytest.raises(actmap.GridError, match="problem name"):
         problem_text(grid, "bad name", [facts], [])
-    with pytest.raises(actmap.InputError, match="cannot open"):
+    # A file the system refuses is its OSError, errno and file name set, as open() raises it.
+    with pytest.raises(FileNotFoundError) as missing:
         actmap.coverage.write_problem("/nonexistent-dir/x.pddl", grid, "x", [facts], [])
+    assert missing.value.filename == "/nonexistent-dir/x.pddl"
+    with pytest.raises(OSError) as full:  # Linux: every write to /dev/full is ENOSPC
+        actmap.coverage.write_problem("/dev/full", grid, "x", [facts], list(grid.goals))
+    assert full.value.errno == errno.ENOSPC
 
 
 def test_a_run_writes_each_robots_task_and_plans_it(tmp_path: Path) -> None:

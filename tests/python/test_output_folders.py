@@ -476,7 +476,9 @@ def test_a_file_size_limit_while_writing_is_one_line_and_keeps_the_earlier_outpu
         )
         assert proc.returncode == 2, proc.stderr
         assert "Traceback" not in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
-        assert "File too large" in proc.stderr or "writing failed" in proc.stderr
+        # The file is named as in the target, not by the staging folder's hidden name.
+        assert "File too large" in proc.stderr and ".partial" not in proc.stderr
+        assert proc.stderr.startswith("actmap run: error: output folder ")
         assert snapshot(tmp_path / "o") == before and debris(tmp_path) == []
 
 

@@ -6,8 +6,10 @@
 /// the `InputError` subclasses below; all derive from `std::invalid_argument`, so the Python
 /// bindings surface them as `ValueError` subclasses (`actmap.MapError`, ...). Messages name the
 /// file, line, robot or key at fault and what was expected. Outcomes of a search that are not
-/// input errors ("unsolvable", "limit reached") are results, not exceptions.
+/// input errors ("unsolvable", "limit reached") are results, not exceptions; a file the system
+/// refuses to let the library write is a `WriteError`.
 
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -48,6 +50,21 @@ class PddlError : public InputError {
 class PlanningError : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
+};
+
+/// A file the library writes could not be written (disk full, a file-size limit, a quota, no
+/// permission): not bad input but the system's refusal, with the file and the errno it gave.
+/// The Python bindings raise it as the matching `OSError` subclass, filename set.
+class WriteError : public std::runtime_error {
+  public:
+    WriteError(const std::string& path, int code)
+        : std::runtime_error(path + ": " + std::strerror(code)), path_(path), code_(code) {}
+    const std::string& path() const noexcept { return path_; }
+    int code() const noexcept { return code_; }
+
+  private:
+    std::string path_;
+    int code_;
 };
 
 } // namespace actmap

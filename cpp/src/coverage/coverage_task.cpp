@@ -28,6 +28,7 @@
 #include "actmap/planning/task/task_builder.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -494,22 +495,26 @@ void write_coverage_problem(const std::string& path, const actuation::WaypointGr
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "wb"),
                                                          &std::fclose);
     if (!file)
-        throw InputError(path + ": cannot open for writing");
+        throw WriteError(path, errno);
     constexpr std::size_t kBlock = std::size_t{1} << 20;
     std::string buf;
     buf.reserve(kBlock + 4096);
-    bool failed = false;
+    int failed = 0; // the errno of the first failed write
     auto flush = [&](bool last) {
         if ((last || buf.size() >= kBlock) && !buf.empty()) {
             if (stop != nullptr && stop->load(std::memory_order_relaxed))
                 throw PlanningError(path + ": writing stopped on request");
-            failed |= std::fwrite(buf.data(), 1, buf.size(), file.get()) != buf.size();
+            if (failed == 0 && std::fwrite(buf.data(), 1, buf.size(), file.get()) != buf.size())
+                failed = errno != 0 ? errno : EIO;
             buf.clear();
         }
     };
     write_problem(buf, flush, grid, name, robots, goals);
-    if (std::fclose(file.release()) != 0 || failed)
-        throw InputError(path + ": writing failed (disk full?)");
+    errno = 0;
+    if (std::fclose(file.release()) != 0 && failed == 0)
+        failed = errno != 0 ? errno : EIO;
+    if (failed != 0)
+        throw WriteError(path, failed);
 }
 
 } // namespace actmap::coverage

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -157,8 +158,23 @@ TEST(CoverageTask, HostileIdsAreGridErrors) {
     bad.start = -5;
     EXPECT_THROW(coverage::build_coverage_task(g, bad, {}), GridError);
     const RobotFacts good = coverage::robot_facts(g.robots()[0]);
-    EXPECT_THROW(coverage::write_coverage_problem("/nonexistent-dir/x.pddl", g, "x", {&good}, {}),
-                 InputError);
+    // A file the system refuses is a WriteError naming the file and its errno, not bad input.
+    try {
+        coverage::write_coverage_problem("/nonexistent-dir/x.pddl", g, "x", {&good}, {});
+        ADD_FAILURE() << "no WriteError";
+    } catch (const WriteError& e) {
+        EXPECT_EQ(e.path(), "/nonexistent-dir/x.pddl");
+        EXPECT_EQ(e.code(), ENOENT);
+    }
+    if (std::FILE* full = std::fopen("/dev/full", "wb")) { // Linux: every write is ENOSPC
+        std::fclose(full);
+        try {
+            coverage::write_coverage_problem("/dev/full", g, "x", {&good}, g.goals());
+            ADD_FAILURE() << "no WriteError";
+        } catch (const WriteError& e) {
+            EXPECT_EQ(e.code(), ENOSPC);
+        }
+    }
 }
 
 TEST(CoverageTask, PrunedTasksAreSolvableAndUseOnlyFullTaskOperators) {
