@@ -36,8 +36,15 @@ once, for the bound's own wall time (``times.bounds``) and what the bound is at 
 Writes benchmarks/makespan/README.md (tables and notes, between ``<!-- makespan:begin -->`` and
 ``<!-- makespan:end -->``), the same section of benchmarks/README.md, and results.json.
 
+OR-Tools peer (``--peer ortools [--peer-instances NAME ...]``, bench_peer.py): actmap's routing
+and OR-Tools' min-max routing of the same task in the same cost model, on the mixed fleets and
+MCPP-style grids; written to peer_results.json and its own README section (``makespan-peer``),
+which runs without ``--peer`` leave as they are. With ``--peer`` and no ``--scenarios`` the main
+table is not re-run. OR-Tools comes from the ``peers`` extra.
+
 Usage: python benchmarks/makespan/bench_makespan.py [--scenarios NAME ...] [--warehouse]
-       [--seconds] [--mixed [NAME ...]] [--fleet] [--no-write] [--from-json]
+       [--seconds] [--mixed [NAME ...]] [--fleet] [--peer ortools [--peer-instances NAME ...]]
+       [--no-write] [--from-json]
 (``--scenarios`` with no names runs none of the main table's rows; rows not run are kept.)
 """
 
@@ -453,9 +460,68 @@ and BC-EC's.
 """
 
 
+def merge_mixed(stored: list[dict[str, Any]], fresh: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    names = {r["scenario"] for r in fresh}
+    return sorted(
+        [r for r in stored if r["scenario"] not in names] + fresh,
+        key=lambda r: MIXED.index(r["scenario"]) if r["scenario"] in MIXED else 99,
+    )
+
+
+def run_peer(args: argparse.Namespace) -> list[dict[str, Any]]:
+    """The OR-Tools peer's rows (bench_peer.py); exits with the install hint without OR-Tools."""
+    sys.path.insert(0, str(HERE))
+    import bench_peer
+    import ortools_peer
+
+    if not ortools_peer.available():
+        raise SystemExit(ortools_peer.INSTALL_HINT)
+    names = args.peer_instances or list(bench_peer.PEER_INSTANCES)
+    unknown = sorted(set(names) - set(bench_peer.PEER_INSTANCES))
+    if unknown:
+        raise SystemExit(f"--peer-instances: unknown {', '.join(unknown)}")
+    return bench_peer.measure(names)
+
+
+def write_peer(
+    fresh: list[dict[str, Any]] | None,
+    no_write: bool,
+    *,
+    from_json: bool,
+    results: Path | None = None,
+    readmes: tuple[Path, ...] = (HERE / "README.md", ROOT / "benchmarks" / "README.md"),
+) -> str | None:
+    """The peer's section (README ``makespan-peer``) and peer_results.json (``results``),
+    fresh rows merged by instance into the stored ones: written only by a run with ``--peer``
+    (or re-rendered by ``--from-json``). Returns the section, None when nothing was written."""
+    sys.path.insert(0, str(HERE))
+    import bench_peer
+
+    if fresh is None and not from_json:
+        return None
+    results = results or bench_peer.RESULTS
+    stored = bench_peer.load(results)
+    if fresh is not None:
+        stored = {
+            "rows": bench_peer.merge(stored.get("rows", []), fresh),
+            "machine": machine(),
+            "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+        }
+    body = bench_peer.section(stored)
+    print(body)
+    if no_write:
+        return body
+    if fresh is not None:
+        results.write_text(json.dumps(stored, indent=1) + "\n")
+    for readme in readmes:
+        heading = "# Makespan benchmark" if readme.parent == HERE else "# Benchmarks"
+        write_section(readme, "makespan-peer", body, heading=heading)
+    return body
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--scenarios", nargs="*", default=[*PAPER, *REAL])
+    parser.add_argument("--scenarios", nargs="*", default=None)
     parser.add_argument(
         "--warehouse",
         action="store_true",
@@ -478,6 +544,18 @@ def main() -> None:
         default=None,
         help="also the timed mixed fleets of benchmarks/makespan/scenarios (all, or the names)",
     )
+    parser.add_argument(
+        "--peer",
+        choices=["ortools"],
+        default=None,
+        help="also the OR-Tools peer on the same routing task (needs the peers extra)",
+    )
+    parser.add_argument(
+        "--peer-instances",
+        nargs="+",
+        default=None,
+        help="the peer's instances (default: the mixed fleets and three MCPP grids)",
+    )
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument(
         "--from-json",
@@ -485,6 +563,13 @@ def main() -> None:
         help="re-render the tables from results.json without running",
     )
     args = parser.parse_args()
+    if args.scenarios is None:  # the default rows, unless only the peer was asked for
+        args.scenarios = [] if args.peer else [*PAPER, *REAL]
+    peer_rows = run_peer(args) if args.peer and not args.from_json else None
+    main_table = args.scenarios or args.warehouse or args.fleet or args.seconds
+    if peer_rows is not None and not (main_table or args.mixed is not None):
+        write_peer(peer_rows, args.no_write, from_json=False)  # the peer alone
+        return
     path = HERE / "results.json"
     stored = json.loads(path.read_text()) if path.exists() else {}
     if isinstance(stored, list):  # the layout before the seconds table: the rows alone
@@ -509,12 +594,7 @@ def main() -> None:
         if args.seconds:
             seconds_rows = measure_seconds(list(TIMED))
         if args.mixed is not None:
-            fresh_mixed = measure_mixed(list(args.mixed or MIXED))
-            names = {r["scenario"] for r in fresh_mixed}
-            mixed_rows = sorted(
-                [r for r in mixed_rows if r["scenario"] not in names] + fresh_mixed,
-                key=lambda r: MIXED.index(r["scenario"]) if r["scenario"] in MIXED else 99,
-            )
+            mixed_rows = merge_mixed(mixed_rows, measure_mixed(list(args.mixed or MIXED)))
         if args.warehouse or args.fleet:
             fleet = measure_fleet_bound()
     body = "\n".join(
@@ -544,6 +624,7 @@ def main() -> None:
         ]
     )
     print(body)
+    write_peer(peer_rows, args.no_write, from_json=args.from_json)
     if args.no_write:
         return
     if not args.from_json:
