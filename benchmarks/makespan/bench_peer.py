@@ -108,8 +108,8 @@ def measure_one(name: str, work: Path) -> dict[str, Any]:
         "peer": {},
     }
     del result
-    for label, limit in (("same_seconds", max(own_s, 0.1)), ("cap", cap)):
-        run = ortools_peer.solve(task, limit)
+    for label, limit, cap_search in runs_of(own_s, cap):
+        run = ortools_peer.solve(task, limit, cap_search)
         row["peer"][label] = run.summary()
         print(
             f"{name} peer ({label}, {limit:.1f} s): {run.status} makespan {run.makespan} "
@@ -119,6 +119,15 @@ def measure_one(name: str, work: Path) -> dict[str, Any]:
         if run.status.startswith("skipped"):
             break
     return row
+
+
+def runs_of(own_s: float, cap: float) -> tuple[tuple[str, float, bool], ...]:
+    """The peer's solves of an instance: (label, search limit, cap search)."""
+    return (
+        ("same_seconds", max(own_s, 0.1), True),
+        ("cap", cap, True),
+        ("cap_span_only", cap, False),
+    )
 
 
 def measure(names: list[str]) -> list[dict[str, Any]]:
@@ -169,9 +178,9 @@ def table(rows: list[dict[str, Any]]) -> str:
         "| instance | goals / robots (classes) | actmap routing s (model) / its s | "
         "actmap schedule makespan_s | same model | peer at actmap's s (limit) | x actmap | "
         "peer build + search s | peer at actmap's cap (limit) | x actmap | "
-        "peer build + search s |"
+        "peer build + search s | span only at the cap | x actmap | build + search s |"
     )
-    lines = [head, "|" + "---|" * 11]
+    lines = [head, "|" + "---|" * 14]
     for row in rows:
         a = row["actmap"]
         cells = [
@@ -181,7 +190,7 @@ def table(rows: list[dict[str, Any]]) -> str:
             "-" if a["makespan_s"] is None else f"{a['makespan_s']:.0f}",
             "yes" if a["model_check"] == 0 else f"**NO** ({a['model_check']})",
         ]
-        for label in ("same_seconds", "cap"):
+        for label in ("same_seconds", "cap", "cap_span_only"):
             cells += _peer_cell(row["peer"].get(label), a["routing_makespan_s"])
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
@@ -209,14 +218,15 @@ actmap's routing).
   gives exactly actmap's own route costs for every robot (else the largest difference, in ms).
   The peer's routes are priced by the same function, and that price is checked against
   OR-Tools' own cumul at each route's end.
-- **peer at actmap's s**: OR-Tools' makespan in that model when its search is limited to the
-  seconds actmap's routing took in the same run; **peer at actmap's cap**: limited to the
-  routing's wall cap (`actmap.makespan.routing_budget`: the time actmap is allowed; actmap
-  stops on its iteration budget before it). **x actmap** is the
-  peer's makespan over actmap's routing makespan (> 1: actmap's routes are shorter). **peer
-  build + search s**: the model's build (Dijkstra matrices from every stand, the OR-Tools
-  model) outside the limit, then the search inside it; wall time against actmap's routing
-  seconds, which include its own distance rows.
+- **peer at actmap's s**: OR-Tools' makespan in that model (cap search, below) when its search
+  is limited to the seconds actmap's routing took in the same run; **peer at actmap's cap**:
+  limited to the routing's wall cap (`actmap.makespan.routing_budget`: the time actmap is
+  allowed; actmap stops on its iteration budget before it); **span only at the cap**: the
+  plain formulation under the cap's limit (below). **x actmap** is the peer's makespan over
+  actmap's routing makespan (> 1: actmap's routes are shorter). **build + search s**: the cost
+  matrices (Dijkstra from every stand) outside the limit, then the search inside it (OR-Tools
+  models included); wall time against actmap's routing seconds, which include its own
+  distance rows.
 
 The peer model (`peer_task.py`): one node per feasible goal, per robot a fixed stand per goal
 (the cell of its greedy set cover over its reach pairs), so a routing solver that visits fixed
@@ -224,10 +234,19 @@ nodes can take the task; consecutive goals at one stand share a stop. On the MCP
 robots: a goal's only stand is its own cell) the reduction is exact. On the mixed fleets it
 fixes stops beforehand (the UV lamp's 2 m reach, the robots' footprints), which actmap chooses
 in its search; every peer solution is still a solution of actmap's task, priced the same.
-Min-max: the time dimension's global span cost (coefficient 100) over summed arc costs;
-first solution PARALLEL_CHEAPEST_INSERTION, then GUIDED_LOCAL_SEARCH to the limit. Instances
-whose cost matrices (nodes^2 x robot classes; identical robots share one) exceed 4e7 entries
-are skipped, and the row says so: no number is given for them.
+Min-max (`ortools_peer.solve`): the time dimension's global span cost (coefficient 100) over
+summed arc costs, first solution PARALLEL_CHEAPEST_INSERTION, then GUIDED_LOCAL_SEARCH. Alone
+("span only at the cap") that search stalls on grids: the first solution gives one robot most
+of the floor, and moving one cell out of the longest tour rarely shortens it, so GLS's moves
+see a plateau. The peer's main columns therefore add a cap on every route's time (the
+dimension's capacity), lowered by bisection between the farthest goal's round trip and the
+uncapped first solution (each probe a first solution under the cap, made without the span
+cost, whose filter slows OR-Tools' insertion heuristics several times; one not found within
+4x the uncapped first solution's time counts as too low), and spend the last 40 % of the
+limit on GLS with the span cost under the best cap. All of it is inside the limit but the
+first cost matrices (the build column). Where no first solution came within the limit, the
+row says so. Instances whose cost matrices (nodes^2 x robot classes; identical robots share
+one) exceed 4e7 entries are skipped, and the row says so: no number is given for them.
 
 MCPP-style grids (benchmarks/routing/mcpp_instances.py): point robots, 4-connected, 1 m cells
 at 1 m/s, no dwell, closed tours (`finish: start`): seconds are moves. The machine is shared
