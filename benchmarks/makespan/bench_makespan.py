@@ -52,6 +52,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -506,6 +507,7 @@ def write_peer(
             "rows": bench_peer.merge(stored.get("rows", []), fresh),
             "machine": machine(),
             "measured": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
+            "load": ", ".join(f"{v:.1f}" for v in os.getloadavg()),
         }
     body = bench_peer.section(stored)
     print(body)

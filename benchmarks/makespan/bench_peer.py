@@ -173,14 +173,21 @@ def _peer_cell(run: dict[str, Any] | None, actmap_s: float) -> list[str]:
     ]
 
 
+def cells_bound(row: dict[str, Any]) -> int:
+    """An MCPP grid's obvious bound in moves: every cell but the robots' starts is entered, one
+    move each, so some robot enters at least ceil((cells - robots) / robots) of them."""
+    return -(-(row["goals"] - row["robots"]) // row["robots"])
+
+
 def table(rows: list[dict[str, Any]]) -> str:
     head = (
         "| instance | goals / robots (classes) | actmap routing s (model) / its s | "
-        "actmap schedule makespan_s | same model | peer at actmap's s (limit) | x actmap | "
+        "actmap schedule makespan_s | cells bound | same model | peer at actmap's s (limit) | "
+        "x actmap | "
         "peer build + search s | peer at actmap's cap (limit) | x actmap | "
         "peer build + search s | span only at the cap | x actmap | build + search s |"
     )
-    lines = [head, "|" + "---|" * 14]
+    lines = [head, "|" + "---|" * 15]
     for row in rows:
         a = row["actmap"]
         cells = [
@@ -188,6 +195,7 @@ def table(rows: list[dict[str, Any]]) -> str:
             f"{row['goals']} / {row['robots']} ({row['robot_classes']})",
             f"{a['routing_makespan_s']:.0f} / {a['routing_s']:.2f}",
             "-" if a["makespan_s"] is None else f"{a['makespan_s']:.0f}",
+            str(cells_bound(row)) if row["instance"] in MCPP else "-",
             "yes" if a["model_check"] == 0 else f"**NO** ({a['model_check']})",
         ]
         for label in ("same_seconds", "cap", "cap_span_only"):
@@ -197,8 +205,8 @@ def table(rows: list[dict[str, Any]]) -> str:
 
 
 NOTES = """\
-Like with like: each row is one process, one instance, one run. actmap plans it
-(`plan_scenario`, `--strategy makespan`, the seconds objective); the peer is given the same
+Like with like: each row is one run, in one process, instance by instance: actmap plans it
+(`plan_scenario`, `--strategy makespan`, the seconds objective), then the peer is given the same
 task taken from that run's own waypoint grid and timing: the same feasible goals, each robot's
 cell graph, start and `finish`, edge times (the distance between the two cells' centre pixels
 at the robot's speed, in integer milliseconds as actmap's routing has them), stop time per stop
@@ -214,6 +222,9 @@ actmap's routing).
   to stands within reach, waits for other robots): what a fleet would take. It is not
   comparable with the peer's number, which has no schedule; it is here to show how far the
   routing's model is from the schedule.
+- **cells bound** (MCPP grids only): ceil((cells - robots) / robots), computed here from the
+  instance (every cell but the starts must be entered, one move each): the yardstick both
+  sides' makespans can be held against.
 - **same model**: `peer_task.route_cost` prices actmap's routes stop by stop; "yes" when it
   gives exactly actmap's own route costs for every robot (else the largest difference, in ms).
   The peer's routes are priced by the same function, and that price is checked against
@@ -223,7 +234,8 @@ actmap's routing).
   limited to the routing's wall cap (`actmap.makespan.routing_budget`: the time actmap is
   allowed; actmap stops on its iteration budget before it); **span only at the cap**: the
   plain formulation under the cap's limit (below). **x actmap** is the peer's makespan over
-  actmap's routing makespan (> 1: actmap's routes are shorter). **build + search s**: the cost
+  actmap's routing makespan (> 1: actmap's routes are shorter; < 1 marks an instance where
+  actmap's routing is the weak side, one to look at). **build + search s**: the cost
   matrices (Dijkstra from every stand) outside the limit, then the search inside it (OR-Tools
   models included); wall time against actmap's routing seconds, which include its own
   distance rows.
@@ -250,9 +262,11 @@ one) exceed 4e7 entries are skipped, and the row says so: no number is given for
 
 MCPP-style grids (benchmarks/routing/mcpp_instances.py): point robots, 4-connected, 1 m cells
 at 1 m/s, no dwell, closed tours (`finish: start`): seconds are moves. The machine is shared
-with other engineers' builds and tests (2 cores), so the wall times are noisy; the makespans
-of actmap's routing are deterministic (it stops on iterations), OR-Tools' depend on how far its
-search gets in its wall-clock limit, so they vary with the load.
+with other engineers' builds and tests (2 cores), so the wall times are noisy, and they set
+the peer's first limit. actmap's routing makespans are deterministic where it stops on its
+iterations (a routing time at its wall cap, about 20 s, means it stopped on the clock
+instead); OR-Tools' depend on how far its search gets in its wall-clock limit, so they vary
+with the load.
 """
 
 
@@ -266,8 +280,9 @@ def section(stored: dict[str, Any]) -> str:
         [
             "## OR-Tools peer of the routing (`bench_makespan.py --peer ortools`)",
             "",
-            f"Machine: {stored.get('machine', '?')}; measured {stored.get('measured', '?')}; "
-            f"OR-Tools {version}. Makespans in seconds of the routing's cost model.",
+            f"Machine: {stored.get('machine', '?')}; measured {stored.get('measured', '?')}"
+            + (f" (load average after the run {stored['load']})" if "load" in stored else "")
+            + f"; OR-Tools {version}. Makespans in seconds of the routing's cost model.",
             "",
             table(rows) if rows else "Not measured.",
             "",
