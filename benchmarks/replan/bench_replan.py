@@ -4,9 +4,12 @@ For each scenario: the original run (``plan_scenario`` with an output folder); a
 makespan the robot with the most goals still ahead of it fails (``--without``); then
 
 - ``replan`` (read the folder, the robots' poses at T, plan the remaining goals, write the new
-  folder), timed wall to wall;
+  folder), timed wall to wall; its report's ``continues.mode`` says whether the incremental
+  repair ran ("repair") or the whole pipeline ("full");
 - a fresh run of the same remaining task (``plan_scenario`` on the same remaining scenario,
-  with an output folder), timed the same way;
+  with an output folder), timed the same way, in the same process;
+- the two interleaved ``REPEATS`` times (replan, fresh, replan, fresh, ...): the median of
+  each is reported (the machine is shared);
 - ``replan --at 0`` against the original makespan.
 
 Checked here, independently of the module: every goal the original schedule actuates that no
@@ -29,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import statistics
 import sys
 import tempfile
 import time
@@ -45,6 +49,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from report import machine, write_section  # noqa: E402
 
 FRACTION = 0.4
+REPEATS = 3
 
 
 def scenarios() -> list[Path]:
@@ -84,17 +89,21 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
     }
     remaining = _actuated(schedule) - done
 
-    t0 = time.perf_counter()
-    again = replan(orig, work / "replan", at=at, without=[failed])
-    replan_wall = time.perf_counter() - t0
     state = read_plan_state(orig)
     task = remaining_scenario(state, resume_point(state, at=at), [failed])
-    t0 = time.perf_counter()
-    fresh = plan_scenario(task, out_dir=work / "fresh")
-    fresh_wall = time.perf_counter() - t0
+    replan_walls, fresh_walls = [], []
+    for k in range(REPEATS):
+        t0 = time.perf_counter()
+        again = replan(orig, work / f"replan{k}", at=at, without=[failed])
+        replan_walls.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        fresh = plan_scenario(task, out_dir=work / f"fresh{k}")
+        fresh_walls.append(time.perf_counter() - t0)
+    replan_wall = statistics.median(replan_walls)
+    fresh_wall = statistics.median(fresh_walls)
     at_zero = replan(orig, work / "zero", at=0)
 
-    new_schedule = json.loads((work / "replan" / "schedule.json").read_text())
+    new_schedule = json.loads((work / "replan0" / "schedule.json").read_text())
     unfeasible = set(again.report["unfeasible_goals"])
     missed = remaining - unfeasible - _actuated(new_schedule)
     replanned = again.report["makespan_s"]
@@ -107,6 +116,8 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
         "lost": len(remaining & unfeasible),
         "missed": len(missed),
         "valid": bool(again.valid and again.report["schedule_ok"]),
+        "mode": again.report["continues"]["mode"],
+        "at_zero_mode": at_zero.report["continues"]["mode"],
         "replan_makespan_s": replanned,
         "fresh_makespan_s": fresh_s,
         "makespan_ratio": (replanned / fresh_s) if fresh_s else 1.0,
@@ -122,19 +133,19 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
 def table(rows: list[dict[str, Any]]) -> str:
     head = (
         "| scenario | robots | makespan s | T s | failed | goals left | lost | missed | valid "
-        "| replan s | fresh s | ratio | replan wall s | fresh wall s | wall ratio "
+        "| mode | replan s | fresh s | ratio | replan wall s | fresh wall s | wall ratio "
         "| original wall s | at 0 / original |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     lines = []
     for r in rows:
         if "error" in r:
-            lines.append(f"| {r['scenario']} | {r['robots']} | {r['error']} |" + " |" * 15)
+            lines.append(f"| {r['scenario']} | {r['robots']} | {r['error']} |" + " |" * 16)
             continue
         lines.append(
             f"| {r['scenario']} | {r['robots']} | {r['makespan_s']:.1f} | {r['at_s']:.1f} "
             f"| {r['failed']} | {r['remaining']} | {r['lost']} | {r['missed']} "
-            f"| {'yes' if r['valid'] else 'NO'} | {r['replan_makespan_s']:.1f} "
+            f"| {'yes' if r['valid'] else 'NO'} | {r['mode']} | {r['replan_makespan_s']:.1f} "
             f"| {r['fresh_makespan_s']:.1f} | {r['makespan_ratio']:.3f} "
             f"| {r['replan_wall_s']:.2f} | {r['fresh_wall_s']:.2f} | {r['wall_ratio']:.2f} "
             f"| {r['original_wall_s']:.2f} | {r['at_zero_ratio']:.4f} |"
@@ -150,6 +161,8 @@ def verdict(rows: list[dict[str, Any]]) -> str:
     wall = sum(r["wall_ratio"] <= 0.5 for r in ok)
     zero = sum(abs(r["at_zero_ratio"] - 1) <= 0.01 for r in ok)
     covered = sum(r["missed"] == 0 and r["valid"] for r in ok)
+    repaired = sum(r["mode"] == "repair" for r in ok)
+    zero_repaired = sum(r["at_zero_mode"] == "repair" for r in ok)
     vs_original = sum(r["replan_wall_s"] <= 0.5 * r["original_wall_s"] for r in ok)
     n = len(ok)
     return (
@@ -159,6 +172,8 @@ def verdict(rows: list[dict[str, Any]]) -> str:
         f"- replan wall time <= 50 % of the fresh run of the remaining task: {wall} / {n}\n"
         f"- (replan wall time <= 50 % of the original full run: {vs_original} / {n})\n"
         f"- replan --at 0 within 1 % of the original makespan: {zero} / {n}\n"
+        f"- replans by the incremental repair (the rest by the whole pipeline): {repaired} / {n} "
+        f"(--at 0: {zero_repaired} / {n})\n"
     )
 
 

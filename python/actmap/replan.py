@@ -41,6 +41,8 @@ from .plan_state import (
     read_plan_state,
     scenario_yaml,
 )
+from .replan_routes import read_plan_stops
+from .replan_run import repair_run
 from .robot_spec import RobotSpec, robot_spec
 from .run_config import Progress, silent
 from .run_folder import write_run_folder
@@ -273,9 +275,11 @@ def replan(
     add: str | Path | None = None,
     force: bool = False,
     progress: Progress | None = None,
+    repair: bool = True,
 ) -> MapmResult:
     """Continues the run in ``out_dir`` (module docstring) and writes the new run's folder to
-    ``new_dir``; returns its result (``result.out_dir`` says where it went)."""
+    ``new_dir``; returns its result (``result.out_dir`` says where it went). ``repair`` False
+    plans the remaining task with the whole pipeline even where the repair applies."""
     t_start = time.perf_counter()
     say = progress or silent
     source, target = Path(out_dir).resolve(), Path(new_dir).resolve()
@@ -293,13 +297,44 @@ def replan(
     scenario = remaining_scenario(state, resume, without, added)
     say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
     with StagedOutput(target, force=force) as staged:
-        result = plan_scenario(scenario, config=state.config, progress=progress)
+        result, mode, why = _plan_remaining(state, scenario, added, repair, say, t_start)
+        if mode == "full":
+            say("replan", f"the whole pipeline: {why}")
         result.report["continues"] = {
             "out": str(source),
             "at_s": resume.at_s,
             "done_goals": sorted(resume.done),
+            "mode": mode,
+            "full_reason": why or None,
         }
         write_run_folder(result, staged.path, t_start)
         (staged.path / RESUMED_SCENARIO).write_text(scenario_yaml(scenario))
         result.out_dir = staged.commit(valid=result.valid)
     return result
+
+
+def _plan_remaining(
+    state: PlanState,
+    scenario: Scenario,
+    added: Sequence[RobotSpec],
+    repair: bool,
+    say: Progress,
+    t_start: float,
+) -> tuple[MapmResult, str, str]:
+    """The remaining task planned by the repair (``actmap.replan_run``) where it applies, else
+    by the whole pipeline: (result, "repair" or "full", why not the repair)."""
+    if not repair:
+        why = "asked for (repair=False)"
+    elif added:
+        why = "robots joined (--add): they have no route to keep"
+    else:
+        try:
+            stops = read_plan_stops(state.folder / "plan.txt")
+        except ReplanError as err:
+            stops, why = None, f"no plan to keep: {err}"
+        if stops is not None:
+            outcome = repair_run(scenario, state.config, stops, say, t_start)
+            if outcome.result is not None:
+                return outcome.result, "repair", ""
+            why = outcome.reason
+    return plan_scenario(scenario, config=state.config, progress=say), "full", why

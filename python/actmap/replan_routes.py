@@ -1,0 +1,757 @@
+"""The repaired routes of ``actmap replan``: the robots that continue keep their remaining stops,
+in their order, and the goals nobody holds any more (the orphans: a removed robot's remaining
+goals) are inserted into the robots that can serve them.
+
+A run's plan.txt holds each robot's actions in order (the merge keeps them per robot): its
+**stops** are the runs of consecutive actuations on one cell, its **legs** the cells it drives
+through from the node before (its start, or the stop before). :func:`read_plan_stops` reads them
+back by waypoint name. :func:`repair_routes` then works on the remaining task's grid (the same
+cells and names; the done goals are no goals there):
+
+- each continuing robot's stops, less the goals that are done, taken or no longer goals (a stop
+  left without goals is dropped), from its new start;
+- the orphans, grouped as the stops they had (a removed robot's remaining stops; a goal of no
+  stop alone at the nearest cell that reaches it), each inserted where it raises the team's
+  makespan least, in the routing's own cost model (``actmap.makespan``: the seconds objective's
+  drive time along the robot's cell graph at its speed, its stop time per stop and actuation
+  time per goal, and the drive on to its finish; or the steps objective's navigations + stops):
+  among the insertions that keep the makespan, the cheapest; else the one that raises it least.
+  A goal another stop of the robot already reaches joins that stop (its actuation time only).
+  A robot serves a goal from a cell only where its reach pairs say so, and the goals of a
+  stop that no robot can serve from its cell are inserted one by one at the nearest cell that
+  reaches them for some robot.
+- the insertion is run in a few orders (the orphans' own, reversed, and shuffled ones with a
+  fixed seed), within a time budget; the best model makespan is kept (ties: the first).
+
+A leg between two nodes that were neighbours in the original plan keeps the original plan's
+path, so a robot whose route did not change drives exactly as before (``replan --at 0``
+reproduces the run). Every other leg is a shortest path on the robot's cell graph (by metres
+of its edges between cell centres, scipy's Dijkstra). :meth:`RepairedRoutes.plans` gives each
+robot's :class:`~actmap.coverage_plan.CoveragePlan`; the caller validates the merged plan with
+the independent validator as any run does.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components, dijkstra
+
+from ._errors import ReplanError
+from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
+from .makespan import RoutingTiming, cell_centres
+from .waypoints import WaypointGrid
+
+__all__ = [
+    "PlanStops",
+    "RepairedRoutes",
+    "read_plan_stops",
+    "repair_routes",
+    "REPAIR_ORDERS",
+    "REPAIR_SECONDS",
+]
+
+# Insertion orders tried (the orphans' own, reversed, then shuffled), and the wall budget of the
+# tries after the first (the first always runs).
+REPAIR_ORDERS = 6
+REPAIR_SECONDS = 0.5
+_DEBUG = bool(os.environ.get("RP_DEBUG"))
+# How far the trees of the orphans' cells are searched at first: this many of the routes'
+# median legs, and at least this many cells (a unit with no route within is searched again
+# over the whole graph).
+SEARCH_LEGS = 8.0
+SEARCH_CELLS = 12.0
+# The relocation's candidates per round (the bottleneck robot's stops of the largest estimated
+# saving) and its wall budget: seconds per goal x robot of the task, within these bounds.
+RELOCATE_CANDIDATES = 12
+RELOCATE_SECONDS_PER_UNIT = 2e-5
+RELOCATE_SECONDS = (0.05, 2.0)
+
+
+@dataclass(frozen=True)
+class PlanStops:
+    """One robot's plan read back by waypoint name: ``stops[i] = (cell, goals)`` in plan order
+    and ``legs[i]``, the cells driven through from the node before stop i (its start, or stop
+    i - 1) to it, both ends included."""
+
+    stops: tuple[tuple[str, tuple[str, ...]], ...]
+    legs: tuple[tuple[str, ...], ...]
+
+
+def read_plan_stops(path: Path) -> dict[str, PlanStops]:
+    """The stops and legs of each robot (by its PDDL name) in a run's plan.txt; ReplanError for
+    a file that is missing or not a coverage plan."""
+    try:
+        text = path.read_text()
+    except OSError as err:
+        raise ReplanError(f"{path}: cannot read the run's plan: {err}") from None
+    stops: dict[str, list[tuple[str, list[str]]]] = {}
+    legs: dict[str, list[list[str]]] = {}
+    driving: dict[str, list[str]] = {}
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith(";"):
+            continue
+        words = line.strip("()").split()
+        if len(words) < 4 or words[0] not in ("navigate", "actuate"):
+            raise ReplanError(f"{path}:{number}: not an action of the coverage domain")
+        kind, robot, a, b = words[:4]
+        mine = stops.setdefault(robot, [])
+        if kind == "navigate":
+            path_cells = driving.setdefault(robot, [])
+            if not path_cells:
+                path_cells.append(a)
+            path_cells.append(b)
+            continue
+        leg = driving.pop(robot, [])
+        if mine and not leg and mine[-1][0] == a:
+            mine[-1][1].append(b)
+            continue
+        mine.append((a, [b]))
+        legs.setdefault(robot, []).append(leg or [a])
+    return {
+        robot: PlanStops(
+            tuple((cell, tuple(goals)) for cell, goals in found),
+            tuple(tuple(leg) for leg in legs.get(robot, [])),
+        )
+        for robot, found in stops.items()
+    }
+
+
+@dataclass
+class _Leg:
+    """A leg into a node: its length in metres and its cells (None: the shortest path from
+    ``source`` to ``target`` on the robot's graph, driven backwards when ``backwards``)."""
+
+    metres: float
+    cells: list[int] | None = None
+    source: int = -1
+    target: int = -1
+    backwards: bool = False
+
+
+@dataclass
+class _Route:
+    """A robot's route under repair: start cell, stops (cell, goal cells), legs into them."""
+
+    start: int
+    stops: list[tuple[int, list[int]]] = field(default_factory=list)
+    legs: list[_Leg] = field(default_factory=list)
+    finish_metres: float = 0.0  # from the last node to the robot's finish (0: no finish)
+    cost: float = 0.0  # the model's cost of the route (ms, or steps)
+
+    def copy(self) -> _Route:
+        return _Route(
+            self.start,
+            [(c, list(g)) for c, g in self.stops],
+            list(self.legs),
+            self.finish_metres,
+            self.cost,
+        )
+
+
+class _Graphs:
+    """Each robot's cell graph as a sparse matrix of metres (or of navigations), its connected
+    components, and the shortest-path trees asked for (one scipy call per batch of sources,
+    searched out to ``limit`` metres: farther cells are at infinity until a tree is widened;
+    robots with the same edges share them)."""
+
+    def __init__(self, grid: WaypointGrid, resolution: float, steps: bool = False) -> None:
+        self.n = grid.cell_rows * grid.cell_cols
+        self.centres = cell_centres(grid).astype(np.float64)
+        self.scale = 1.0 if steps else float(resolution)
+        self.steps = steps
+        self.key: list[int] = []
+        self.matrices: list[csr_matrix] = []
+        self.labels: list[np.ndarray] = []
+        self.trees: list[dict[int, tuple[np.ndarray, np.ndarray, float]]] = []
+        seen: dict[bytes, int] = {}
+        for robot in grid.robots:
+            edges = np.asarray(robot.edges, dtype=np.int64).reshape(-1, 2)
+            k = seen.get(edges.tobytes())
+            if k is None:
+                k = seen[edges.tobytes()] = len(self.matrices)
+                if steps:  # the steps objective: every edge is one navigation
+                    metres = np.ones(len(edges))
+                else:
+                    diff = self.centres[edges[:, 0]] - self.centres[edges[:, 1]]
+                    metres = np.hypot(diff[:, 0], diff[:, 1]) * resolution
+                matrix = csr_matrix(
+                    (metres, (edges[:, 0], edges[:, 1])), shape=(self.n, self.n)
+                ).maximum(csr_matrix((metres, (edges[:, 1], edges[:, 0])), shape=(self.n, self.n)))
+                self.matrices.append(matrix)
+                self.labels.append(connected_components(matrix, directed=False)[1])
+                self.trees.append({})
+            self.key.append(k)
+
+    def connected(self, r: int, a: int, b: int) -> bool:
+        labels = self.labels[self.key[r]]
+        return bool(labels[a] == labels[b])
+
+    def prepare(self, r: int, sources: Sequence[int], limit: float = np.inf) -> None:
+        trees = self.trees[self.key[r]]
+        todo = sorted({int(s) for s in sources if int(s) not in trees or trees[int(s)][2] < limit})
+        if not todo:
+            return
+        dist, pred = dijkstra(
+            self.matrices[self.key[r]],
+            directed=False,
+            indices=todo,
+            return_predecessors=True,
+            limit=limit,
+        )
+        for i, s in enumerate(todo):
+            trees[s] = (dist[i], pred[i], limit)
+
+    def tree(self, r: int, source: int) -> tuple[np.ndarray, np.ndarray]:
+        found = self.trees[self.key[r]].get(source)
+        if found is None:
+            self.prepare(r, [source])
+            found = self.trees[self.key[r]][source]
+        return found[0], found[1]
+
+    def widen(self, r: int, source: int) -> bool:
+        """The tree of ``source`` searched to the whole graph; False when it already was."""
+        found = self.trees[self.key[r]].get(source)
+        if found is not None and found[2] == np.inf:
+            return False
+        self.prepare(r, [source])
+        return True
+
+    def straight(self, a: int, b: int) -> float:
+        """The straight line between two cells' centres, in the graph's unit (for the steps
+        objective: pixels)."""
+        return float(np.hypot(*(self.centres[a] - self.centres[b]))) * self.scale
+
+    def distance(self, r: int, source: int, target: int) -> float:
+        """The shortest distance, searched out to a few times the straight line first, the
+        tree widened when the target lies beyond."""
+        if source not in self.trees[self.key[r]]:
+            self.prepare(r, [source], 4 * self.straight(source, target) + 10 * self.scale)
+        dist, _ = self.tree(r, source)
+        if not np.isfinite(dist[target]) and self.widen(r, source):
+            dist, _ = self.tree(r, source)
+        return float(dist[target])
+
+    def path(self, r: int, source: int, target: int) -> list[int]:
+        """Cells from ``source`` to ``target`` on robot r's graph (ReplanError: not connected)."""
+        if not np.isfinite(self.distance(r, source, target)):
+            raise ReplanError(f"cell {target} is not reachable from cell {source}")
+        _, pred = self.tree(r, source)
+        out = [target]
+        while out[-1] != source:
+            out.append(int(pred[out[-1]]))
+        return out[::-1]
+
+    def metres_along(self, cells: Sequence[int]) -> float:
+        """The length of a path of cells (its steps are edges of the robot's graph)."""
+        if self.steps or len(cells) < 2:
+            return float(len(cells) - 1)
+        pts = self.centres[np.asarray(cells, dtype=np.int64)]
+        return float(np.hypot(*np.diff(pts, axis=0).T).sum() * self.scale)
+
+
+@dataclass(frozen=True)
+class _Costs:
+    """The routing's cost model per robot: ms (or steps) per metre, per stop, per goal, and the
+    finish cell (-1: none). Under the steps objective every edge is one navigation."""
+
+    per_metre: tuple[float, ...]
+    per_stop: tuple[float, ...]
+    per_goal: tuple[float, ...]
+    finishes: tuple[int, ...]
+    steps: bool
+
+
+def _costs(grid: WaypointGrid, timing: RoutingTiming | None, finishes: Sequence[int]) -> _Costs:
+    k = len(grid.robots)
+    if timing is None:
+        return _Costs((1.0,) * k, (1.0,) * k, (0.0,) * k, tuple(finishes), True)
+    return _Costs(
+        tuple(1000.0 / s for s in timing.speeds),
+        tuple(1000.0 * timing.stop_time(r) for r in range(k)),
+        tuple(1000.0 * a for a in timing.actuation_times),
+        tuple(finishes),
+        False,
+    )
+
+
+@dataclass(frozen=True)
+class RepairedRoutes:
+    """The repair's outcome: per robot (grid order) its stops (cell, goal cells) and the cells
+    of each leg into them; the model makespan (ms, or steps), the orphan goals inserted and
+    the orders tried."""
+
+    grid: WaypointGrid
+    stops: tuple[tuple[tuple[int, tuple[int, ...]], ...], ...]
+    legs: tuple[tuple[tuple[int, ...], ...], ...]
+    model_makespan: float
+    route_costs: tuple[float, ...]
+    orphans: int
+    kept_stops: int
+    orders: int
+    seconds: float
+
+    def plans(self) -> dict[str, CoveragePlan]:
+        """Each robot's plan (robots with stops): per leg its navigations, then the stop's
+        actuations."""
+        out = {}
+        for r, robot in enumerate(self.grid.robots):
+            if not self.stops[r]:
+                continue
+            kinds: list[int] = []
+            a: list[int] = []
+            b: list[int] = []
+            for (cell, goals), leg in zip(self.stops[r], self.legs[r]):
+                for x, y in zip(leg, leg[1:]):
+                    kinds.append(NAVIGATE)
+                    a.append(x)
+                    b.append(y)
+                for g in goals:
+                    kinds.append(ACTUATE)
+                    a.append(cell)
+                    b.append(g)
+            out[robot.name] = CoveragePlan.of_robot(self.grid, r, kinds, a, b)
+        return out
+
+
+class _Reach:
+    """One robot's reach pairs by goal: ``get(goal)`` is the set of cells it reaches the goal
+    from (read once per goal from the pairs sorted by goal)."""
+
+    def __init__(self, pairs: Any) -> None:
+        pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+        order = np.argsort(pairs[:, 1], kind="stable")
+        self._cells = pairs[order, 0]
+        self._goals = pairs[order, 1]
+        self._found: dict[int, set[int]] = {}
+
+    def get(self, goal: int, default: Any = None) -> set[int]:
+        found = self._found.get(goal)
+        if found is None:
+            lo, hi = np.searchsorted(self._goals, [goal, goal + 1])
+            found = self._found[goal] = set(self._cells[lo:hi].tolist())
+        return found
+
+
+def _reach_of(grid: WaypointGrid) -> list[_Reach]:
+    """Per robot its reach pairs by goal."""
+    return [_Reach(robot.reach) for robot in grid.robots]
+
+
+def _kept_routes(
+    grid: WaypointGrid,
+    graphs: _Graphs,
+    original: Mapping[str, PlanStops],
+    open_goals: set[int],
+) -> tuple[list[_Route], int]:
+    """Each robot's remaining stops (open goals only, each goal once) from its start, the legs
+    into them (the original path where the node before is the original one); ``open_goals``
+    loses the goals kept. Returns the routes and the number of stops kept."""
+    routes = []
+    kept = 0
+    n = graphs.n
+    for robot in grid.robots:
+        route = _Route(int(robot.start))
+        plan = original.get(robot.pddl_name)
+        reach = np.asarray(robot.reach, dtype=np.int64).reshape(-1, 2)
+        # (cell, goal) pairs the robot reaches, as cell * cells + goal.
+        reach_set = set((reach[:, 0] * n + reach[:, 1]).tolist()) if plan is not None else set()
+        previous: int | None = None  # the original index of the stop kept before
+        for i, (cell_name, goal_names) in enumerate(plan.stops if plan is not None else ()):
+            cell = int(grid.cell_of_name(cell_name))
+            goals = []
+            for name in goal_names:
+                g = int(grid.cell_of_name(name))
+                if g in open_goals and cell * n + g in reach_set:
+                    goals.append(g)
+                    open_goals.discard(g)
+            if not goals:
+                continue
+            assert plan is not None
+            leg_cells = [int(grid.cell_of_name(c)) for c in plan.legs[i]]
+            # The original path where the node before is the original one.
+            if (i == 0 and previous is None and leg_cells[0] == route.start) or (
+                i > 0 and previous == i - 1
+            ):
+                leg = _Leg(graphs.metres_along(leg_cells), leg_cells)
+            else:
+                leg = _Leg(-1.0)  # a new leg: its shortest path, below
+            route.stops.append((cell, goals))
+            route.legs.append(leg)
+            previous = i
+            kept += 1
+        routes.append(route)
+    # New legs: shortest paths from the node before (one batch of trees per graph).
+    for r, route in enumerate(routes):
+        nodes = [route.start] + [c for c, _ in route.stops]
+        new = [k for k, leg in enumerate(route.legs) if leg.metres < 0]
+        # A new leg is short (from where the robot stands on its way, or across a done stop):
+        # its tree is searched out to a few times the straight line first.
+        for k in new:
+            metres = graphs.distance(r, nodes[k], nodes[k + 1])
+            if not np.isfinite(metres):
+                raise ReplanError(
+                    f"robot '{grid.robots[r].name}': its next stop is not reachable from "
+                    "where it stands"
+                )
+            route.legs[k] = _Leg(metres, None, nodes[k], nodes[k + 1])
+    return routes, kept
+
+
+def _route_cost(route: _Route, r: int, costs: _Costs) -> float:
+    metres = sum(leg.metres for leg in route.legs) + route.finish_metres
+    goals = sum(len(g) for _, g in route.stops)
+    return (
+        costs.per_metre[r] * metres
+        + costs.per_stop[r] * len(route.stops)
+        + costs.per_goal[r] * goals
+    )
+
+
+def _finish_metres(graphs: _Graphs, r: int, route: _Route, finish: int) -> float:
+    if finish < 0:
+        return 0.0
+    last = route.stops[-1][0] if route.stops else route.start
+    metres = graphs.distance(r, finish, last)
+    return metres if np.isfinite(metres) else 0.0
+
+
+@dataclass(frozen=True)
+class _Option:
+    """One way to insert a unit: robot, its cost after, the cost added, where (a stop index to
+    insert before, len(stops) to append; ``join``: the index of the stop it joins, else -1),
+    the unit's cell and the goals it serves."""
+
+    robot: int
+    after: float
+    delta: float
+    position: int
+    join: int
+    cell: int
+    goals: tuple[int, ...]
+
+
+Unit = tuple[tuple[int, ...], tuple[int, ...]]  # per robot the cell it would stand on, goals
+
+
+def _best_option(
+    routes: list[_Route],
+    cells: Sequence[int],
+    goals: Sequence[int],
+    graphs: _Graphs,
+    reach: list[_Reach],
+    costs: _Costs,
+    makespan: float,
+) -> _Option | None:
+    """The best insertion of the unit (``cells[r]``: where robot r would stand, -1: nowhere;
+    ``goals``) into one of the robots: the goals each serves from its cell, priced as the
+    routing does (module docstring). None: no robot serves any within its trees' limits."""
+    best: _Option | None = None
+    for r, route in enumerate(routes):
+        cell = cells[r]
+        if cell < 0:
+            continue
+        serves = tuple(g for g in goals if cell in reach[r].get(g))
+        if not serves or not graphs.connected(r, cell, route.start):
+            continue
+        per_goal = costs.per_goal[r] * len(serves)
+        # A stop of the route that reaches every goal of the unit: it only adds the actuations.
+        joinable = set.intersection(*(reach[r].get(g) for g in serves))
+        join = next((k for k, (c, _) in enumerate(route.stops) if c in joinable), -1)
+        if join >= 0:
+            option = _Option(r, route.cost + per_goal, per_goal, join, join, cell, serves)
+        else:
+            dist, _ = graphs.tree(r, cell)
+            nodes = np.asarray([route.start] + [c for c, _ in route.stops], dtype=np.int64)
+            legs = np.asarray([leg.metres for leg in route.legs], dtype=np.float64)
+            row = dist[nodes]
+            between = row[:-1] + row[1:] - legs  # before stop k
+            finish = costs.finishes[r]
+            tail = row[-1] + (float(dist[finish]) - route.finish_metres if finish >= 0 else 0.0)
+            metres = np.append(between, tail)
+            k = int(np.argmin(metres))
+            if not np.isfinite(metres[k]):
+                continue
+            delta = costs.per_metre[r] * float(metres[k]) + costs.per_stop[r] + per_goal
+            option = _Option(r, route.cost + delta, delta, k, -1, cell, serves)
+        key = (max(makespan, option.after), option.delta)
+        if best is None or key < (max(makespan, best.after), best.delta):
+            best = option
+    return best
+
+
+def _insert(route: _Route, option: _Option, graphs: _Graphs, r: int, costs: _Costs) -> None:
+    if option.join >= 0:
+        cell, goals = route.stops[option.join]
+        route.stops[option.join] = (cell, goals + list(option.goals))
+    else:
+        dist, _ = graphs.tree(r, option.cell)
+        nodes = [route.start] + [c for c, _ in route.stops]
+        k = option.position
+        before = nodes[k]
+        route.stops.insert(k, (option.cell, list(option.goals)))
+        into = _Leg(float(dist[before]), None, option.cell, before, True)
+        if k < len(route.legs):
+            after = nodes[k + 1]
+            route.legs[k : k + 1] = [into, _Leg(float(dist[after]), None, option.cell, after)]
+        else:
+            route.legs.append(into)
+        route.finish_metres = _finish_metres(graphs, r, route, costs.finishes[r])
+    route.cost = _route_cost(route, r, costs)
+
+
+def _stand(goal: int, reach: _Reach, centres: np.ndarray, chosen: list[int]) -> int:
+    """Where the robot stands for ``goal``: a stand chosen before that reaches it (the latest),
+    else the cell nearest the goal from which the robot reaches it, then one of the chosen
+    (-1: the robot reaches it from nowhere)."""
+    cells = reach.get(goal)
+    for cell in reversed(chosen):
+        if cell in cells:
+            return cell
+    if not cells:
+        return -1
+    ordered = sorted(cells)
+    d = np.hypot(*(centres[ordered] - centres[goal]).T)
+    chosen.append(int(ordered[int(np.argmin(d))]))
+    return chosen[-1]
+
+
+def _units(
+    stops: Sequence[tuple[int, tuple[int, ...]]],
+    reach: list[_Reach],
+    centres: np.ndarray,
+) -> list[Unit] | None:
+    """The orphans' stops (cell, goals; cell -1: a goal of no stop) as units: every robot
+    stands on the stop's cell for the goals some robot serves from it; each other goal is a
+    unit of its own, each robot standing where it stands for another such goal if that reaches
+    it, else on the cell nearest the goal that reaches it for that robot (goals with the same
+    such cells together, in the order first met). None when a goal has no such cell."""
+    k = len(reach)
+    out: list[Unit] = []
+    moved: dict[tuple[int, ...], list[int]] = {}
+    chosen: list[list[int]] = [[] for _ in range(k)]  # per robot the stands chosen so far
+    for cell, goals in stops:
+        here = tuple(g for g in goals if any(cell in reach[r].get(g) for r in range(k)))
+        if here:
+            out.append(((cell,) * k, here))
+        for g in goals:
+            if g not in here:
+                stands = tuple(_stand(g, reach[r], centres, chosen[r]) for r in range(k))
+                if max(stands) < 0:
+                    return None
+                moved.setdefault(stands, []).append(g)
+    return out + [(cells, tuple(goals)) for cells, goals in moved.items()]
+
+
+def _insert_all(
+    base: list[_Route],
+    units: Sequence[Unit],
+    graphs: _Graphs,
+    reach: list[_Reach],
+    costs: _Costs,
+) -> list[_Route] | None:
+    """The routes with every unit inserted in this order (None: a goal no robot can serve)."""
+    routes = [route.copy() for route in base]
+    makespan = max((route.cost for route in routes), default=0.0)
+    queue = list(units)
+    while queue:
+        cells, goals = queue.pop(0)
+        option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
+        if option is None:
+            # Every robot's route beyond its trees' limits: searched to the whole graph.
+            widened = [graphs.widen(r, c) for r, c in enumerate(cells) if c >= 0]
+            if any(widened):
+                option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
+        if option is None:
+            return None
+        _insert(routes[option.robot], option, graphs, option.robot, costs)
+        makespan = max(makespan, routes[option.robot].cost)
+        rest = tuple(g for g in goals if g not in option.goals)
+        if rest:
+            queue.insert(0, (cells, rest))
+    return routes
+
+
+def _remove(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> None:
+    """Stop k out of the route: the node before drives on to the node after by its shortest
+    path."""
+    nodes = [route.start] + [c for c, _ in route.stops]
+    del route.stops[k]
+    if k + 1 < len(route.legs):
+        before, after = nodes[k], nodes[k + 2]
+        route.legs[k : k + 2] = [_Leg(graphs.distance(r, before, after), None, before, after)]
+    else:
+        del route.legs[k]
+    route.finish_metres = _finish_metres(graphs, r, route, costs.finishes[r])
+    route.cost = _route_cost(route, r, costs)
+
+
+def _saving(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> float:
+    """What taking stop k out of the route saves, in the model's cost."""
+    nodes = [route.start] + [c for c, _ in route.stops]
+    cut = route.legs[k].metres
+    if k + 1 < len(route.legs):
+        cut += route.legs[k + 1].metres - graphs.distance(r, nodes[k], nodes[k + 2])
+    elif costs.finishes[r] >= 0:
+        cut += route.finish_metres - graphs.distance(r, costs.finishes[r], nodes[k])
+    goals = len(route.stops[k][1])
+    return costs.per_metre[r] * cut + costs.per_stop[r] + costs.per_goal[r] * goals
+
+
+def _relocate(
+    routes: list[_Route],
+    graphs: _Graphs,
+    reach: list[_Reach],
+    costs: _Costs,
+    limit: float,
+    deadline: float,
+) -> int:
+    """The improvement: while time is left, a stop of the robot that ends last moves to the
+    place in another robot's route where it costs least, when that lowers the larger of the
+    two robots' costs (the others' stops keep their order). Candidates are the stops with the
+    largest estimated saving (their legs less the straight line between their neighbours).
+    Returns the moves made."""
+    moves = 0
+    k = len(routes)
+    tried: set[tuple[int, int, int]] = set()
+    while time.perf_counter() < deadline:
+        worst = max(range(k), key=lambda r: routes[r].cost)
+        route = routes[worst]
+        if not route.stops:
+            break
+        nodes = [route.start] + [c for c, _ in route.stops] + [-1]
+        guess = []
+        for i, (cell, goals) in enumerate(route.stops):
+            if (worst, cell, len(goals)) in tried:
+                continue
+            around = route.legs[i].metres + (
+                route.legs[i + 1].metres if i + 1 < len(route.legs) else 0.0
+            )
+            after = nodes[i + 2]
+            straight = graphs.straight(nodes[i], after) if after >= 0 else 0.0
+            guess.append((around - straight, i))
+        guess.sort(reverse=True)
+        moved = False
+        for _, i in guess[:RELOCATE_CANDIDATES]:
+            if time.perf_counter() >= deadline:
+                break
+            cell, goals = route.stops[i]
+            tried.add((worst, cell, len(goals)))
+            left = route.cost - _saving(route, i, graphs, worst, costs)
+            cells = tuple(-1 if r == worst else cell for r in range(k))
+            for r in range(k):
+                if r != worst:
+                    graphs.prepare(r, [cell], limit)
+            option = _best_option(routes, cells, goals, graphs, reach, costs, 0.0)
+            if option is None or len(option.goals) < len(goals):
+                continue
+            if max(left, option.after) < route.cost - 1e-9:
+                _remove(route, i, graphs, worst, costs)
+                _insert(routes[option.robot], option, graphs, option.robot, costs)
+                moves += 1
+                moved = True
+                break
+        if not moved:
+            break
+    return moves
+
+
+def repair_routes(
+    grid: WaypointGrid,
+    original: Mapping[str, PlanStops],
+    resolution: float,
+    timing: RoutingTiming | None,
+    finishes: Sequence[int],
+) -> RepairedRoutes | None:
+    """The repaired routes of the remaining task on ``grid`` (module docstring) from the
+    original plan's stops (:func:`read_plan_stops`, by PDDL robot name); ``finishes``: each
+    robot's finish cell (-1: none). None when some open goal can be served by no robot."""
+    t0 = time.perf_counter()
+    graphs = _Graphs(grid, resolution, steps=timing is None)
+    costs = _costs(grid, timing, finishes)
+    goal_cells = np.asarray(grid.goals, dtype=np.int64)
+    open_goals = set(goal_cells[~np.asarray(grid.unfeasible, dtype=bool)].tolist())
+    open_goals_all = set(open_goals)
+    routes, kept = _kept_routes(grid, graphs, original, open_goals)
+    orphans = sorted(open_goals)
+    for r, route in enumerate(routes):
+        if costs.finishes[r] >= 0:
+            graphs.prepare(r, [costs.finishes[r]])
+        route.finish_metres = _finish_metres(graphs, r, route, costs.finishes[r])
+        route.cost = _route_cost(route, r, costs)
+    # The orphans as the stops they had in the original plan; a goal of no stop alone.
+    units: list[tuple[int, tuple[int, ...]]] = []
+    left = set(orphans)
+    for plan in original.values():
+        for cell_name, goal_names in plan.stops:
+            mine = [g for g in (int(grid.cell_of_name(n)) for n in goal_names) if g in left]
+            if mine:
+                left.difference_update(mine)
+                units.append((int(grid.cell_of_name(cell_name)), tuple(mine)))
+    centres = cell_centres(grid).astype(np.float64)
+    units.extend((-1, (g,)) for g in sorted(left))
+    reach = _reach_of(grid)
+    served = _units(units, reach, centres)
+    if served is None:
+        return None
+    # The trees of the cells each robot would stand on, in one batch per graph, searched out to
+    # a few of the routes' typical legs (the insertion looks for the nearest route nodes).
+    lengths = sorted(leg.metres for route in routes for leg in route.legs if leg.metres > 0)
+    typical = lengths[len(lengths) // 2] if lengths else 0.0
+    limit = max(SEARCH_LEGS * typical, SEARCH_CELLS * grid.spacing * graphs.scale)
+    for r in range(len(routes)):
+        graphs.prepare(r, sorted({cells[r] for cells, _ in served if cells[r] >= 0}), limit)
+    best: list[_Route] | None = None
+    orders = 0
+    rng = random.Random(1)
+    for attempt in range(REPAIR_ORDERS if served else 1):
+        if attempt and time.perf_counter() - t0 > REPAIR_SECONDS:
+            break
+        order = list(served) if attempt == 0 else served[::-1] if attempt == 1 else list(served)
+        if attempt > 1:
+            rng.shuffle(order)
+        found = _insert_all(routes, order, graphs, reach, costs)
+        orders += 1
+        if found is None:
+            return None
+        if _DEBUG:
+            print("order", attempt, max(r.cost for r in found), time.perf_counter() - t0)
+        if best is None or max(r.cost for r in found) < max(r.cost for r in best):
+            best = found
+    assert best is not None
+    size = len(open_goals_all) * len(routes)
+    low, high = RELOCATE_SECONDS
+    budget = min(high, max(low, size * RELOCATE_SECONDS_PER_UNIT))
+    moves = _relocate(best, graphs, reach, costs, limit, time.perf_counter() + budget)
+    if _DEBUG:
+        print("relocated", moves, max(r.cost for r in best), time.perf_counter() - t0)
+    legs = tuple(
+        tuple(tuple(_cells(graphs, r, leg)) for leg in route.legs) for r, route in enumerate(best)
+    )
+    return RepairedRoutes(
+        grid,
+        tuple(tuple((c, tuple(g)) for c, g in route.stops) for route in best),
+        legs,
+        max((route.cost for route in best), default=0.0),
+        tuple(route.cost for route in best),
+        len(orphans),
+        kept,
+        orders,
+        time.perf_counter() - t0,
+    )
+
+
+def _cells(graphs: _Graphs, r: int, leg: _Leg) -> list[int]:
+    if leg.cells is not None:
+        return leg.cells
+    path = graphs.path(r, leg.source, leg.target)
+    return path[::-1] if leg.backwards else path

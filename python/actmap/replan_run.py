@@ -1,0 +1,177 @@
+"""The repair path of ``actmap replan``: the remaining task planned from the run's own routes.
+
+A fresh run of the remaining task spends most of its wall time finding routes again (the goal
+assignment or min-makespan routing, each robot's search and the stop re-ordering) and, beside
+it, on the LP bound. The robots that continue already have routes: their stops after the resume
+point. The repair keeps them (``actmap.replan_routes``: the stops left, in order, the orphaned
+goals inserted into the robots that can serve them, in the routing's cost model) and runs only
+what a run needs to stand behind its plan:
+
+    geometry (the remaining task's grid: the same stage as a run's)
+    ─▶ repaired routes ─▶ each robot's plan, merged
+    ─▶ validation by the independent validator and parallelisation ─┐ beside each other,
+    ─▶ routes in the map frame and the timed collision-free schedule ┘ as in a run
+    ─▶ the schedule's wait repair (the makespan strategy in seconds, as a run)
+    ─▶ the cheap lower bounds (the LP is left out: bounds.method says so) ─▶ the report
+
+It does not apply (None: the caller runs the whole pipeline) to a centralized run, to a task
+with capabilities, when some open goal cannot be
+served by a continuing robot's graph, or when its plan or schedule does not stand (never
+expected: then the full pipeline decides). ``report.json``'s ``times.assignment`` is the
+repair's wall time.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from .assignment import Assignment
+from .bounds import lower_bounds
+from .coverage import coverage_model
+from .coverage_plan import CoveragePlan
+from .execution import plan_execution
+from .geometry import build_geometry
+from .goal_assignment import GoalAssignment
+from .line_of_sight_report import line_of_sight_report
+from .makespan import MakespanRoutes, RobotStops, finish_cells, routing_timing
+from .mapm import DOMAIN_PATH
+from .pddl_files import PddlFiles
+from .plan_validation import validate_plans
+from .replan_routes import PlanStops, RepairedRoutes, repair_routes
+from .robot_plans import RobotPlans
+from .run_clock import StageTimer
+from .run_config import MapmConfig, Progress
+from .run_report import build_report
+from .run_result import MapmResult
+from .scenario import Scenario
+from .wait_repair import repair_schedule, repairs_waits
+
+__all__ = ["repair_run", "RepairOutcome"]
+
+
+class RepairOutcome:
+    """What the repair did: its result (None: it did not apply) and why not (``reason``)."""
+
+    def __init__(
+        self,
+        result: MapmResult | None,
+        reason: str = "",
+        routes: RepairedRoutes | None = None,
+    ) -> None:
+        self.result = result
+        self.reason = reason
+        self.routes = routes
+
+
+def repair_run(
+    scenario: Scenario,
+    config: MapmConfig,
+    original: Mapping[str, PlanStops],
+    say: Progress,
+    t_start: float,
+) -> RepairOutcome:
+    """The remaining task ``scenario`` planned from ``original`` (the run's plan stops by PDDL
+    robot name), or the reason the repair does not apply (module docstring)."""
+    if config.centralized:
+        return RepairOutcome(None, "a centralized run: its plan is one search's")
+    timer = StageTimer()
+    geo = build_geometry(scenario, say, timer)
+    if geo.units is not None:
+        return RepairOutcome(None, "the goals need capabilities")
+    grid = geo.grid
+    timing = routing_timing(geo.robots, geo.occupancy.resolution, config.objective, grid=geo.grid)
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        # The cheap bounds (no LP) beside the repair; the problem model for the validator too.
+        bounds = pool.submit(lower_bounds, grid, timing=timing, solve_lp=False)
+        model = pool.submit(coverage_model, grid, name=scenario.name)
+        say("replan", "repair: the robots' remaining stops kept, orphaned goals inserted")
+        finishes = finish_cells(grid, timing) if timing is not None else (-1,) * len(grid.robots)
+        timer.lap("task_generation")
+        repaired = repair_routes(grid, original, geo.occupancy.resolution, timing, finishes)
+        timer.lap("assignment")
+        if repaired is None:
+            return RepairOutcome(None, "an open goal no continuing robot can serve")
+        agent_plans = repaired.plans()
+        order = [r.name for r in geo.robots if r.name in agent_plans]
+        merged = CoveragePlan.concat(grid, [agent_plans[n] for n in order])
+        plans = RobotPlans(merged, agent_plans)
+        goals = _assignment(config, geo.goal_names, grid, repaired)
+        timer.lap("merge")
+        schedule = pool.submit(plan_execution, geo, agent_plans)
+        domain = DOMAIN_PATH.read_text()
+        problem = model.result()
+        verdict = validate_plans(domain, problem, plans, say, timer)
+        execution = schedule.result()
+        timer.lap("waiting_for_schedule")
+        if not verdict.valid or not execution.schedule.ok:
+            why = verdict.reason if not verdict.valid else execution.schedule.reason
+            return RepairOutcome(None, f"the repaired plan does not stand ({why})", repaired)
+        if repairs_waits(config):
+            plans, verdict, execution = repair_schedule(
+                geo, plans, verdict, execution, domain, problem, None, say, timer
+            )
+        bound = bounds.result()
+    timer.lap("waiting_for_bounds")
+    times = timer.times | {"schedule": execution.seconds, "bounds": bound.seconds}
+    for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
+        times.setdefault(key, 0.0)
+    times["total"] = time.perf_counter() - t_start
+    pddl = PddlFiles(grid, scenario.name)
+    pddl.agents.update(goals.agent_goals)
+    los = line_of_sight_report(geo, scenario.waypoint_spacing, goals.assigned)
+    report = build_report(
+        scenario, config, geo, goals, plans, verdict, execution, bound, times, los
+    )
+    result = MapmResult(
+        scenario, config, report, geo, goals, plans, verdict, execution, domain, pddl
+    )
+    return RepairOutcome(result, "", repaired)
+
+
+def _assignment(
+    config: MapmConfig, names: list[str], grid: object, repaired: RepairedRoutes
+) -> GoalAssignment:
+    """The goals each robot's repaired route actuates, as a run's assignment (with the makespan
+    strategy also its ``routing``: the repaired routes, priced by the routing's model)."""
+    goal_cells = np.asarray(repaired.grid.goals, dtype=np.int64)
+    index = {int(c): g for g, c in enumerate(goal_cells.tolist())}
+    robot_of = np.full(len(goal_cells), -1, dtype=np.int64)
+    for r, stops in enumerate(repaired.stops):
+        for _, goals in stops:
+            robot_of[[index[g] for g in goals]] = r
+    robots = repaired.grid.robots
+    goals_of = tuple(
+        tuple(int(g) for g in np.flatnonzero(robot_of == r)) for r in range(len(robots))
+    )
+    unfeasible = tuple(int(g) for g in np.flatnonzero(np.asarray(repaired.grid.unfeasible)))
+    assignment = Assignment(config.strategy, robot_of, goals_of, unfeasible)
+    assigned = {robots[r].name: [names[g] for g in goals_of[r]] for r in range(len(robots))}
+    agent_goals = {
+        robot.name: (r, np.unique(goal_cells[list(goals_of[r])]).astype(np.int32))
+        for r, robot in enumerate(robots)
+    }
+    routing = None
+    if config.strategy == "makespan":
+        seconds = config.objective == "seconds"
+        routes = tuple(
+            RobotStops(
+                stops,
+                sum(len(leg) - 1 for leg in repaired.legs[r]),
+                repaired.route_costs[r] / 1000.0 if seconds else None,
+            )
+            for r, stops in enumerate(repaired.stops)
+        )
+        stats = {
+            "repair": {
+                "kept_stops": repaired.kept_stops,
+                "orphan_goals": repaired.orphans,
+                "orders": repaired.orders,
+                "seconds": repaired.seconds,
+            }
+        }
+        routing = MakespanRoutes(routes, assignment, stats, "seconds" if seconds else "steps")
+    return GoalAssignment(assignment, assigned, agent_goals, routing)
