@@ -39,7 +39,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from actmap import load_scenario, plan_scenario
+from actmap import ReplanError, load_scenario, plan_scenario
 from actmap.plan_state import read_plan_state
 from actmap.replan import remaining_scenario, replan, resume_point
 
@@ -92,6 +92,11 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
     state = read_plan_state(orig)
     task = remaining_scenario(state, resume_point(state, at=at), [failed])
     replan_walls, fresh_walls = [], []
+    try:
+        replan(orig, work / "probe", at=at, without=[failed])
+    except ReplanError as err:  # a run replan does not continue (capabilities)
+        row["error"] = f"replan: {err}".replace(str(orig), "the run")
+        return row
     for k in range(REPEATS):
         t0 = time.perf_counter()
         again = replan(orig, work / f"replan{k}", at=at, without=[failed])

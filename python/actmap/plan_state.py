@@ -29,6 +29,8 @@ __all__ = [
     "position_on",
     "checked_time",
     "scenario_yaml",
+    "PlanStops",
+    "read_plan_stops",
 ]
 
 #: The scenario file a replanned folder holds: the team as it continued (robots at their poses
@@ -268,3 +270,53 @@ def read_plan_state(folder: str | Path) -> PlanState:
     except (OSError, ValueError) as err:
         raise ReplanError(f"{folder}: the run's map no longer loads: {err}") from None
     return PlanState(folder, config, scenario, report, robots, makespan, occupancy, done_before)
+
+
+@dataclass(frozen=True)
+class PlanStops:
+    """One robot's plan read back by waypoint name: ``stops[i] = (cell, goals)`` in plan order
+    and ``legs[i]``, the cells driven through from the node before stop i (its start, or stop
+    i - 1) to it, both ends included."""
+
+    stops: tuple[tuple[str, tuple[str, ...]], ...]
+    legs: tuple[tuple[str, ...], ...]
+
+
+def read_plan_stops(path: Path) -> dict[str, PlanStops]:
+    """The stops and legs of each robot (by its PDDL name) in a run's plan.txt; ReplanError for
+    a file that is missing or not a coverage plan."""
+    try:
+        text = path.read_text()
+    except OSError as err:
+        raise ReplanError(f"{path}: cannot read the run's plan: {err}") from None
+    stops: dict[str, list[tuple[str, list[str]]]] = {}
+    legs: dict[str, list[list[str]]] = {}
+    driving: dict[str, list[str]] = {}
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith(";"):
+            continue
+        words = line.strip("()").split()
+        if len(words) < 4 or words[0] not in ("navigate", "actuate"):
+            raise ReplanError(f"{path}:{number}: not an action of the coverage domain")
+        kind, robot, a, b = words[:4]
+        mine = stops.setdefault(robot, [])
+        if kind == "navigate":
+            path_cells = driving.setdefault(robot, [])
+            if not path_cells:
+                path_cells.append(a)
+            path_cells.append(b)
+            continue
+        leg = driving.pop(robot, [])
+        if mine and not leg and mine[-1][0] == a:
+            mine[-1][1].append(b)
+            continue
+        mine.append((a, [b]))
+        legs.setdefault(robot, []).append(leg or [a])
+    return {
+        robot: PlanStops(
+            tuple((cell, tuple(goals)) for cell, goals in found),
+            tuple(tuple(leg) for leg in legs.get(robot, [])),
+        )
+        for robot, found in stops.items()
+    }

@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import shutil
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
@@ -39,9 +40,9 @@ from .plan_state import (
     PlanState,
     checked_time,
     read_plan_state,
+    read_plan_stops,
     scenario_yaml,
 )
-from .replan_routes import read_plan_stops
 from .replan_run import repair_run
 from .robot_spec import RobotSpec, robot_spec
 from .run_config import Progress, silent
@@ -297,7 +298,9 @@ def replan(
     scenario = remaining_scenario(state, resume, without, added)
     say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
     with StagedOutput(target, force=force) as staged:
-        result, mode, why = _plan_remaining(state, scenario, added, repair, say, t_start)
+        result, mode, why = _plan_remaining(
+            state, scenario, added, repair, say, t_start, staged.path
+        )
         if mode == "full":
             say("replan", f"the whole pipeline: {why}")
         result.report["continues"] = {
@@ -320,6 +323,7 @@ def _plan_remaining(
     repair: bool,
     say: Progress,
     t_start: float,
+    folder: Path,
 ) -> tuple[MapmResult, str, str]:
     """The remaining task planned by the repair (``actmap.replan_run``) where it applies, else
     by the whole pipeline: (result, "repair" or "full", why not the repair)."""
@@ -333,8 +337,11 @@ def _plan_remaining(
         except ReplanError as err:
             stops, why = None, f"no plan to keep: {err}"
         if stops is not None:
-            outcome = repair_run(scenario, state.config, stops, say, t_start)
+            outcome = repair_run(scenario, state.config, stops, say, t_start, folder)
             if outcome.result is not None:
                 return outcome.result, "repair", ""
             why = outcome.reason
+            # The PDDL files the repair wrote beside it: the whole pipeline writes its own.
+            (folder / "problem.pddl").unlink(missing_ok=True)
+            shutil.rmtree(folder / "agents", ignore_errors=True)
     return plan_scenario(scenario, config=state.config, progress=say), "full", why

@@ -4,9 +4,10 @@ goals) are inserted into the robots that can serve them.
 
 A run's plan.txt holds each robot's actions in order (the merge keeps them per robot): its
 **stops** are the runs of consecutive actuations on one cell, its **legs** the cells it drives
-through from the node before (its start, or the stop before). :func:`read_plan_stops` reads them
-back by waypoint name. :func:`repair_routes` then works on the remaining task's grid (the same
-cells and names; the done goals are no goals there):
+through from the node before (its start, or the stop before);
+:func:`actmap.plan_state.read_plan_stops` reads them back by waypoint name.
+:func:`repair_routes` then works on the remaining task's grid (the same cells and names; the
+done goals are no goals there):
 
 - each continuing robot's stops, less the goals that are done, taken or no longer goals (a stop
   left without goals is dropped), from its new start;
@@ -17,43 +18,47 @@ cells and names; the done goals are no goals there):
   time per goal, and the drive on to its finish; or the steps objective's navigations + stops):
   among the insertions that keep the makespan, the cheapest; else the one that raises it least.
   A goal another stop of the robot already reaches joins that stop (its actuation time only).
-  A robot serves a goal from a cell only where its reach pairs say so, and the goals of a
-  stop that no robot can serve from its cell are inserted one by one at the nearest cell that
-  reaches them for some robot.
-- the insertion is run in a few orders (the orphans' own, reversed, and shuffled ones with a
-  fixed seed), within a time budget; the best model makespan is kept (ties: the first).
+  A robot serves a goal from a cell only where its reach pairs say so; the goals of a stop
+  that no robot serves from its cell (another kind of robot's stop) get, per robot, a stand
+  chosen before for such a goal if it reaches it, else the cell nearest the goal that does.
+- the insertion is run in a few orders (the orphans' own, reversed, a shuffle with a fixed
+  seed) within ``REPAIR_SECONDS``; the best model makespan is kept (ties: the first);
+- then, when there were orphans, an improvement bounded by time (``RELOCATE_SECONDS*``: in
+  proportion to goals x robots): a stop of the robot that ends last moves to the cheapest
+  place in another robot's route when that lowers the larger of the two robots' costs (the
+  kept routes were balanced for the team before the failure, not for the team left). The
+  stops a robot keeps stay in their order. A pure resume (no orphans) changes no route.
+
+The shortest-path trees (scipy's Dijkstra on each robot's cell graph, by metres between cell
+centres) of the cells a unit would stand on are searched out to ``SEARCH_LEGS`` of the routes'
+median legs first (the insertion looks for the nearest route nodes), and over the whole graph
+when no route lies within.
 
 A leg between two nodes that were neighbours in the original plan keeps the original plan's
 path, so a robot whose route did not change drives exactly as before (``replan --at 0``
-reproduces the run). Every other leg is a shortest path on the robot's cell graph (by metres
-of its edges between cell centres, scipy's Dijkstra). :meth:`RepairedRoutes.plans` gives each
-robot's :class:`~actmap.coverage_plan.CoveragePlan`; the caller validates the merged plan with
-the independent validator as any run does.
+reproduces the run). Every other leg is a shortest path on the robot's cell graph.
+:meth:`RepairedRoutes.plans` gives each robot's :class:`~actmap.coverage_plan.CoveragePlan`;
+the caller validates the merged plan with the independent validator as any run does.
 """
 
 from __future__ import annotations
 
-import os
 import random
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import connected_components, dijkstra
 
 from ._errors import ReplanError
 from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
 from .makespan import RoutingTiming, cell_centres
+from .plan_state import PlanStops
+from .replan_graphs import GoalReach, RouteGraphs, reach_by_goal
 from .waypoints import WaypointGrid
 
 __all__ = [
-    "PlanStops",
     "RepairedRoutes",
-    "read_plan_stops",
     "repair_routes",
     "REPAIR_ORDERS",
     "REPAIR_SECONDS",
@@ -61,9 +66,8 @@ __all__ = [
 
 # Insertion orders tried (the orphans' own, reversed, then shuffled), and the wall budget of the
 # tries after the first (the first always runs).
-REPAIR_ORDERS = 6
-REPAIR_SECONDS = 0.5
-_DEBUG = bool(os.environ.get("RP_DEBUG"))
+REPAIR_ORDERS = 3
+REPAIR_SECONDS = 0.15
 # How far the trees of the orphans' cells are searched at first: this many of the routes'
 # median legs, and at least this many cells (a unit with no route within is searched again
 # over the whole graph).
@@ -74,56 +78,6 @@ SEARCH_CELLS = 12.0
 RELOCATE_CANDIDATES = 12
 RELOCATE_SECONDS_PER_UNIT = 2e-5
 RELOCATE_SECONDS = (0.05, 2.0)
-
-
-@dataclass(frozen=True)
-class PlanStops:
-    """One robot's plan read back by waypoint name: ``stops[i] = (cell, goals)`` in plan order
-    and ``legs[i]``, the cells driven through from the node before stop i (its start, or stop
-    i - 1) to it, both ends included."""
-
-    stops: tuple[tuple[str, tuple[str, ...]], ...]
-    legs: tuple[tuple[str, ...], ...]
-
-
-def read_plan_stops(path: Path) -> dict[str, PlanStops]:
-    """The stops and legs of each robot (by its PDDL name) in a run's plan.txt; ReplanError for
-    a file that is missing or not a coverage plan."""
-    try:
-        text = path.read_text()
-    except OSError as err:
-        raise ReplanError(f"{path}: cannot read the run's plan: {err}") from None
-    stops: dict[str, list[tuple[str, list[str]]]] = {}
-    legs: dict[str, list[list[str]]] = {}
-    driving: dict[str, list[str]] = {}
-    for number, line in enumerate(text.splitlines(), 1):
-        line = line.strip()
-        if not line or line.startswith(";"):
-            continue
-        words = line.strip("()").split()
-        if len(words) < 4 or words[0] not in ("navigate", "actuate"):
-            raise ReplanError(f"{path}:{number}: not an action of the coverage domain")
-        kind, robot, a, b = words[:4]
-        mine = stops.setdefault(robot, [])
-        if kind == "navigate":
-            path_cells = driving.setdefault(robot, [])
-            if not path_cells:
-                path_cells.append(a)
-            path_cells.append(b)
-            continue
-        leg = driving.pop(robot, [])
-        if mine and not leg and mine[-1][0] == a:
-            mine[-1][1].append(b)
-            continue
-        mine.append((a, [b]))
-        legs.setdefault(robot, []).append(leg or [a])
-    return {
-        robot: PlanStops(
-            tuple((cell, tuple(goals)) for cell, goals in found),
-            tuple(tuple(leg) for leg in legs.get(robot, [])),
-        )
-        for robot, found in stops.items()
-    }
 
 
 @dataclass
@@ -158,107 +112,6 @@ class _Route:
         )
 
 
-class _Graphs:
-    """Each robot's cell graph as a sparse matrix of metres (or of navigations), its connected
-    components, and the shortest-path trees asked for (one scipy call per batch of sources,
-    searched out to ``limit`` metres: farther cells are at infinity until a tree is widened;
-    robots with the same edges share them)."""
-
-    def __init__(self, grid: WaypointGrid, resolution: float, steps: bool = False) -> None:
-        self.n = grid.cell_rows * grid.cell_cols
-        self.centres = cell_centres(grid).astype(np.float64)
-        self.scale = 1.0 if steps else float(resolution)
-        self.steps = steps
-        self.key: list[int] = []
-        self.matrices: list[csr_matrix] = []
-        self.labels: list[np.ndarray] = []
-        self.trees: list[dict[int, tuple[np.ndarray, np.ndarray, float]]] = []
-        seen: dict[bytes, int] = {}
-        for robot in grid.robots:
-            edges = np.asarray(robot.edges, dtype=np.int64).reshape(-1, 2)
-            k = seen.get(edges.tobytes())
-            if k is None:
-                k = seen[edges.tobytes()] = len(self.matrices)
-                if steps:  # the steps objective: every edge is one navigation
-                    metres = np.ones(len(edges))
-                else:
-                    diff = self.centres[edges[:, 0]] - self.centres[edges[:, 1]]
-                    metres = np.hypot(diff[:, 0], diff[:, 1]) * resolution
-                matrix = csr_matrix(
-                    (metres, (edges[:, 0], edges[:, 1])), shape=(self.n, self.n)
-                ).maximum(csr_matrix((metres, (edges[:, 1], edges[:, 0])), shape=(self.n, self.n)))
-                self.matrices.append(matrix)
-                self.labels.append(connected_components(matrix, directed=False)[1])
-                self.trees.append({})
-            self.key.append(k)
-
-    def connected(self, r: int, a: int, b: int) -> bool:
-        labels = self.labels[self.key[r]]
-        return bool(labels[a] == labels[b])
-
-    def prepare(self, r: int, sources: Sequence[int], limit: float = np.inf) -> None:
-        trees = self.trees[self.key[r]]
-        todo = sorted({int(s) for s in sources if int(s) not in trees or trees[int(s)][2] < limit})
-        if not todo:
-            return
-        dist, pred = dijkstra(
-            self.matrices[self.key[r]],
-            directed=False,
-            indices=todo,
-            return_predecessors=True,
-            limit=limit,
-        )
-        for i, s in enumerate(todo):
-            trees[s] = (dist[i], pred[i], limit)
-
-    def tree(self, r: int, source: int) -> tuple[np.ndarray, np.ndarray]:
-        found = self.trees[self.key[r]].get(source)
-        if found is None:
-            self.prepare(r, [source])
-            found = self.trees[self.key[r]][source]
-        return found[0], found[1]
-
-    def widen(self, r: int, source: int) -> bool:
-        """The tree of ``source`` searched to the whole graph; False when it already was."""
-        found = self.trees[self.key[r]].get(source)
-        if found is not None and found[2] == np.inf:
-            return False
-        self.prepare(r, [source])
-        return True
-
-    def straight(self, a: int, b: int) -> float:
-        """The straight line between two cells' centres, in the graph's unit (for the steps
-        objective: pixels)."""
-        return float(np.hypot(*(self.centres[a] - self.centres[b]))) * self.scale
-
-    def distance(self, r: int, source: int, target: int) -> float:
-        """The shortest distance, searched out to a few times the straight line first, the
-        tree widened when the target lies beyond."""
-        if source not in self.trees[self.key[r]]:
-            self.prepare(r, [source], 4 * self.straight(source, target) + 10 * self.scale)
-        dist, _ = self.tree(r, source)
-        if not np.isfinite(dist[target]) and self.widen(r, source):
-            dist, _ = self.tree(r, source)
-        return float(dist[target])
-
-    def path(self, r: int, source: int, target: int) -> list[int]:
-        """Cells from ``source`` to ``target`` on robot r's graph (ReplanError: not connected)."""
-        if not np.isfinite(self.distance(r, source, target)):
-            raise ReplanError(f"cell {target} is not reachable from cell {source}")
-        _, pred = self.tree(r, source)
-        out = [target]
-        while out[-1] != source:
-            out.append(int(pred[out[-1]]))
-        return out[::-1]
-
-    def metres_along(self, cells: Sequence[int]) -> float:
-        """The length of a path of cells (its steps are edges of the robot's graph)."""
-        if self.steps or len(cells) < 2:
-            return float(len(cells) - 1)
-        pts = self.centres[np.asarray(cells, dtype=np.int64)]
-        return float(np.hypot(*np.diff(pts, axis=0).T).sum() * self.scale)
-
-
 @dataclass(frozen=True)
 class _Costs:
     """The routing's cost model per robot: ms (or steps) per metre, per stop, per goal, and the
@@ -287,8 +140,8 @@ def _costs(grid: WaypointGrid, timing: RoutingTiming | None, finishes: Sequence[
 @dataclass(frozen=True)
 class RepairedRoutes:
     """The repair's outcome: per robot (grid order) its stops (cell, goal cells) and the cells
-    of each leg into them; the model makespan (ms, or steps), the orphan goals inserted and
-    the orders tried."""
+    of each leg into them; the model makespan (ms, or steps) and each route's cost, the orphan
+    goals inserted, the stops kept, the insertion orders tried and the stops relocated."""
 
     grid: WaypointGrid
     stops: tuple[tuple[tuple[int, tuple[int, ...]], ...], ...]
@@ -298,6 +151,7 @@ class RepairedRoutes:
     orphans: int
     kept_stops: int
     orders: int
+    relocated: int
     seconds: float
 
     def plans(self) -> dict[str, CoveragePlan]:
@@ -323,33 +177,9 @@ class RepairedRoutes:
         return out
 
 
-class _Reach:
-    """One robot's reach pairs by goal: ``get(goal)`` is the set of cells it reaches the goal
-    from (read once per goal from the pairs sorted by goal)."""
-
-    def __init__(self, pairs: Any) -> None:
-        pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
-        order = np.argsort(pairs[:, 1], kind="stable")
-        self._cells = pairs[order, 0]
-        self._goals = pairs[order, 1]
-        self._found: dict[int, set[int]] = {}
-
-    def get(self, goal: int, default: Any = None) -> set[int]:
-        found = self._found.get(goal)
-        if found is None:
-            lo, hi = np.searchsorted(self._goals, [goal, goal + 1])
-            found = self._found[goal] = set(self._cells[lo:hi].tolist())
-        return found
-
-
-def _reach_of(grid: WaypointGrid) -> list[_Reach]:
-    """Per robot its reach pairs by goal."""
-    return [_Reach(robot.reach) for robot in grid.robots]
-
-
 def _kept_routes(
     grid: WaypointGrid,
-    graphs: _Graphs,
+    graphs: RouteGraphs,
     original: Mapping[str, PlanStops],
     open_goals: set[int],
 ) -> tuple[list[_Route], int]:
@@ -417,7 +247,7 @@ def _route_cost(route: _Route, r: int, costs: _Costs) -> float:
     )
 
 
-def _finish_metres(graphs: _Graphs, r: int, route: _Route, finish: int) -> float:
+def _finish_metres(graphs: RouteGraphs, r: int, route: _Route, finish: int) -> float:
     if finish < 0:
         return 0.0
     last = route.stops[-1][0] if route.stops else route.start
@@ -447,8 +277,8 @@ def _best_option(
     routes: list[_Route],
     cells: Sequence[int],
     goals: Sequence[int],
-    graphs: _Graphs,
-    reach: list[_Reach],
+    graphs: RouteGraphs,
+    reach: list[GoalReach],
     costs: _Costs,
     makespan: float,
 ) -> _Option | None:
@@ -489,7 +319,7 @@ def _best_option(
     return best
 
 
-def _insert(route: _Route, option: _Option, graphs: _Graphs, r: int, costs: _Costs) -> None:
+def _insert(route: _Route, option: _Option, graphs: RouteGraphs, r: int, costs: _Costs) -> None:
     if option.join >= 0:
         cell, goals = route.stops[option.join]
         route.stops[option.join] = (cell, goals + list(option.goals))
@@ -509,7 +339,7 @@ def _insert(route: _Route, option: _Option, graphs: _Graphs, r: int, costs: _Cos
     route.cost = _route_cost(route, r, costs)
 
 
-def _stand(goal: int, reach: _Reach, centres: np.ndarray, chosen: list[int]) -> int:
+def _stand(goal: int, reach: GoalReach, centres: np.ndarray, chosen: list[int]) -> int:
     """Where the robot stands for ``goal``: a stand chosen before that reaches it (the latest),
     else the cell nearest the goal from which the robot reaches it, then one of the chosen
     (-1: the robot reaches it from nowhere)."""
@@ -527,7 +357,7 @@ def _stand(goal: int, reach: _Reach, centres: np.ndarray, chosen: list[int]) -> 
 
 def _units(
     stops: Sequence[tuple[int, tuple[int, ...]]],
-    reach: list[_Reach],
+    reach: list[GoalReach],
     centres: np.ndarray,
 ) -> list[Unit] | None:
     """The orphans' stops (cell, goals; cell -1: a goal of no stop) as units: every robot
@@ -555,8 +385,8 @@ def _units(
 def _insert_all(
     base: list[_Route],
     units: Sequence[Unit],
-    graphs: _Graphs,
-    reach: list[_Reach],
+    graphs: RouteGraphs,
+    reach: list[GoalReach],
     costs: _Costs,
 ) -> list[_Route] | None:
     """The routes with every unit inserted in this order (None: a goal no robot can serve)."""
@@ -581,7 +411,7 @@ def _insert_all(
     return routes
 
 
-def _remove(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> None:
+def _remove(route: _Route, k: int, graphs: RouteGraphs, r: int, costs: _Costs) -> None:
     """Stop k out of the route: the node before drives on to the node after by its shortest
     path."""
     nodes = [route.start] + [c for c, _ in route.stops]
@@ -595,7 +425,7 @@ def _remove(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> No
     route.cost = _route_cost(route, r, costs)
 
 
-def _saving(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> float:
+def _saving(route: _Route, k: int, graphs: RouteGraphs, r: int, costs: _Costs) -> float:
     """What taking stop k out of the route saves, in the model's cost."""
     nodes = [route.start] + [c for c, _ in route.stops]
     cut = route.legs[k].metres
@@ -609,8 +439,8 @@ def _saving(route: _Route, k: int, graphs: _Graphs, r: int, costs: _Costs) -> fl
 
 def _relocate(
     routes: list[_Route],
-    graphs: _Graphs,
-    reach: list[_Reach],
+    graphs: RouteGraphs,
+    reach: list[GoalReach],
     costs: _Costs,
     limit: float,
     deadline: float,
@@ -673,10 +503,11 @@ def repair_routes(
     finishes: Sequence[int],
 ) -> RepairedRoutes | None:
     """The repaired routes of the remaining task on ``grid`` (module docstring) from the
-    original plan's stops (:func:`read_plan_stops`, by PDDL robot name); ``finishes``: each
-    robot's finish cell (-1: none). None when some open goal can be served by no robot."""
+    original plan's stops (``actmap.plan_state.read_plan_stops``, by PDDL robot name);
+    ``finishes``: each robot's finish cell (-1: none). None when some open goal can be served
+    by no robot."""
     t0 = time.perf_counter()
-    graphs = _Graphs(grid, resolution, steps=timing is None)
+    graphs = RouteGraphs(grid, resolution, steps=timing is None)
     costs = _costs(grid, timing, finishes)
     goal_cells = np.asarray(grid.goals, dtype=np.int64)
     open_goals = set(goal_cells[~np.asarray(grid.unfeasible, dtype=bool)].tolist())
@@ -699,7 +530,7 @@ def repair_routes(
                 units.append((int(grid.cell_of_name(cell_name)), tuple(mine)))
     centres = cell_centres(grid).astype(np.float64)
     units.extend((-1, (g,)) for g in sorted(left))
-    reach = _reach_of(grid)
+    reach = reach_by_goal(grid)
     served = _units(units, reach, centres)
     if served is None:
         return None
@@ -723,17 +554,16 @@ def repair_routes(
         orders += 1
         if found is None:
             return None
-        if _DEBUG:
-            print("order", attempt, max(r.cost for r in found), time.perf_counter() - t0)
         if best is None or max(r.cost for r in found) < max(r.cost for r in best):
             best = found
     assert best is not None
     size = len(open_goals_all) * len(routes)
     low, high = RELOCATE_SECONDS
     budget = min(high, max(low, size * RELOCATE_SECONDS_PER_UNIT))
-    moves = _relocate(best, graphs, reach, costs, limit, time.perf_counter() + budget)
-    if _DEBUG:
-        print("relocated", moves, max(r.cost for r in best), time.perf_counter() - t0)
+    # A pure resume (no orphans) keeps every route as it is: the plan the fleet is following.
+    moves = (
+        _relocate(best, graphs, reach, costs, limit, time.perf_counter() + budget) if served else 0
+    )
     legs = tuple(
         tuple(tuple(_cells(graphs, r, leg)) for leg in route.legs) for r, route in enumerate(best)
     )
@@ -746,11 +576,12 @@ def repair_routes(
         len(orphans),
         kept,
         orders,
+        moves,
         time.perf_counter() - t0,
     )
 
 
-def _cells(graphs: _Graphs, r: int, leg: _Leg) -> list[int]:
+def _cells(graphs: RouteGraphs, r: int, leg: _Leg) -> list[int]:
     if leg.cells is not None:
         return leg.cells
     path = graphs.path(r, leg.source, leg.target)

@@ -26,6 +26,7 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
@@ -40,10 +41,11 @@ from .line_of_sight_report import line_of_sight_report
 from .makespan import MakespanRoutes, RobotStops, finish_cells, routing_timing
 from .mapm import DOMAIN_PATH
 from .pddl_files import PddlFiles
+from .plan_state import PlanStops
 from .plan_validation import validate_plans
-from .replan_routes import PlanStops, RepairedRoutes, repair_routes
+from .replan_routes import RepairedRoutes, repair_routes
 from .robot_plans import RobotPlans
-from .run_clock import StageTimer
+from .run_clock import StageTimer, timed
 from .run_config import MapmConfig, Progress
 from .run_report import build_report
 from .run_result import MapmResult
@@ -73,9 +75,11 @@ def repair_run(
     original: Mapping[str, PlanStops],
     say: Progress,
     t_start: float,
+    folder: Path | None = None,
 ) -> RepairOutcome:
     """The remaining task ``scenario`` planned from ``original`` (the run's plan stops by PDDL
-    robot name), or the reason the repair does not apply (module docstring)."""
+    robot name), or the reason the repair does not apply (module docstring). With ``folder``
+    (the staged output) the PDDL files are written there beside the stages, as a run does."""
     if config.centralized:
         return RepairOutcome(None, "a centralized run: its plan is one search's")
     timer = StageTimer()
@@ -84,10 +88,13 @@ def repair_run(
         return RepairOutcome(None, "the goals need capabilities")
     grid = geo.grid
     timing = routing_timing(geo.robots, geo.occupancy.resolution, config.objective, grid=geo.grid)
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        # The cheap bounds (no LP) beside the repair; the problem model for the validator too.
+    pddl = PddlFiles(grid, scenario.name)
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        # The cheap bounds (no LP) beside the repair; the problem model for the validator and
+        # problem.pddl too.
         bounds = pool.submit(lower_bounds, grid, timing=timing, solve_lp=False)
         model = pool.submit(coverage_model, grid, name=scenario.name)
+        writes = [pool.submit(timed, pddl.write_problem, folder)] if folder else []
         say("replan", "repair: the robots' remaining stops kept, orphaned goals inserted")
         finishes = finish_cells(grid, timing) if timing is not None else (-1,) * len(grid.robots)
         timer.lap("task_generation")
@@ -100,6 +107,9 @@ def repair_run(
         merged = CoveragePlan.concat(grid, [agent_plans[n] for n in order])
         plans = RobotPlans(merged, agent_plans)
         goals = _assignment(config, geo.goal_names, grid, repaired)
+        pddl.agents.update(goals.agent_goals)
+        if folder is not None:
+            writes.append(pool.submit(timed, pddl.write_agents, folder))
         timer.lap("merge")
         schedule = pool.submit(plan_execution, geo, agent_plans)
         domain = DOMAIN_PATH.read_text()
@@ -114,14 +124,17 @@ def repair_run(
             plans, verdict, execution = repair_schedule(
                 geo, plans, verdict, execution, domain, problem, None, say, timer
             )
+        pddl_seconds = sum(w.result() for w in writes)  # re-raises a failed write
+        pddl.written_into = folder
+        timer.lap("write")
         bound = bounds.result()
     timer.lap("waiting_for_bounds")
     times = timer.times | {"schedule": execution.seconds, "bounds": bound.seconds}
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
         times.setdefault(key, 0.0)
+    if folder is not None:
+        times["pddl_write"] = pddl_seconds  # its own wall time, overlapping the stages
     times["total"] = time.perf_counter() - t_start
-    pddl = PddlFiles(grid, scenario.name)
-    pddl.agents.update(goals.agent_goals)
     los = line_of_sight_report(geo, scenario.waypoint_spacing, goals.assigned)
     report = build_report(
         scenario, config, geo, goals, plans, verdict, execution, bound, times, los
@@ -170,6 +183,7 @@ def _assignment(
                 "kept_stops": repaired.kept_stops,
                 "orphan_goals": repaired.orphans,
                 "orders": repaired.orders,
+                "relocated": repaired.relocated,
                 "seconds": repaired.seconds,
             }
         }

@@ -135,6 +135,8 @@ def test_at_zero_reproduces_the_run(corridor, depot, tmp_path):
             "out": str(orig.resolve()),
             "at_s": 0.0,
             "done_goals": [],
+            "mode": "repair",
+            "full_reason": None,
         }
 
 

@@ -16,8 +16,7 @@ from pathlib import Path
 
 import pytest
 from actmap import plan_scenario, replan
-from actmap.plan_state import read_plan_state
-from actmap.replan_routes import read_plan_stops
+from actmap.plan_state import read_plan_state, read_plan_stops
 from schedule_check import check_run
 
 REPO = Path(__file__).resolve().parents[2]
@@ -57,8 +56,9 @@ def _busiest(schedule: dict, t: float) -> str:
 
 
 def _check_repair(orig: Path, new: Path, t: float, gone: set[str]) -> None:
-    """Coverage of what remained, each continuing robot's remaining goals still its own and in
-    the order of its original stops, the orphans all served by the others."""
+    """Coverage of what remained (the orphans all served by the others), and each continuing
+    robot's remaining goals that it still actuates in the order of its original stops (the
+    relocation may hand some of them to another robot, never reorder them)."""
     schedule, again = _schedule(orig), _schedule(new)
     report = _report(new)
     assert report["continues"]["mode"] == "repair", report["continues"]
@@ -67,13 +67,12 @@ def _check_repair(orig: Path, new: Path, t: float, gone: set[str]) -> None:
     for robot in schedule["robots"]:
         left = _stops_after(schedule, robot, t)
         goals = {g for stop in left for g in stop}
+        assert goals - unfeasible <= served, f"{robot}'s remaining goals not all served"
         if robot in gone:
-            assert goals - unfeasible <= served, f"{robot}'s orphaned goals not all served"
             continue
-        # Its own remaining goals stay its own, in the order of its original stops.
+        # What it still actuates of its own remaining goals: in the order of its stops.
         stop_of = {g: k for k, stop in enumerate(left) for g in stop}
         mine = [g for s in again["robots"][robot] if s["kind"] == "actuate" for g in s["goals"]]
-        assert goals <= set(mine), robot
         order = [stop_of[g] for g in mine if g in stop_of]
         assert order == sorted(order), f"{robot}: its remaining stops are not kept in order"
 
@@ -118,9 +117,13 @@ def test_the_makespan_strategy_reports_the_repaired_routes(corridor_makespan, tm
     result = replan(orig, tmp_path / "new", at=t, without=[failed])
     assert result.valid and result.report["schedule_ok"]
     _check_repair(orig, tmp_path / "new", t, {failed})
-    routing = _report(tmp_path / "new")["routing"]
+    report = _report(tmp_path / "new")
+    routing = report["routing"]
     assert routing["objective"] == "seconds"
-    assert routing["repair"]["orphan_goals"] > 0
+    # The orphans: what the failed robot had left that the others can reach.
+    orphans = {g for stop in _stops_after(_schedule(orig), failed, t) for g in stop}
+    assert routing["repair"]["orphan_goals"] == len(orphans - set(report["unfeasible_goals"]))
+    assert routing["repair"]["kept_stops"] > 0
     check_run(tmp_path / "new", result.scenario, result.scenario.load_map())
 
 
@@ -132,7 +135,7 @@ def test_the_whole_pipeline_where_the_repair_does_not_apply(depot, tmp_path):
         f"robots:\n  - name: helper\n    radius: {spec.radius}\n"
         f"    start: [{spec.start[0]}, {spec.start[1]}]\n"
     )
-    joined = replan(depot, tmp_path / "joined", at=0, add=extra)
+    joined = replan(depot, tmp_path / "joined", at=0, without=[spec.name], add=extra)
     assert joined.valid
     assert joined.report["continues"]["mode"] == "full"
     assert "joined" in joined.report["continues"]["full_reason"]

@@ -1,0 +1,150 @@
+"""What the repair of ``actmap replan`` (``actmap.replan_routes``) asks of the robots' cell
+graphs: shortest distances and paths between cells, and from which cells a robot reaches a
+goal.
+
+:class:`RouteGraphs` holds each robot's cell graph as a sparse matrix of metres between cell
+centres (or of navigations, for the steps objective), its connected components and the
+shortest-path trees asked for (scipy's Dijkstra; robots with the same edges share them). A
+tree may be searched out to a limit first: farther cells are at infinity until it is widened.
+:class:`GoalReach` is one robot's reach pairs by goal.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import connected_components, dijkstra
+
+from ._errors import ReplanError
+from .makespan import cell_centres
+from .waypoints import WaypointGrid
+
+__all__ = ["GoalReach", "RouteGraphs", "reach_by_goal"]
+
+
+class RouteGraphs:
+    """Each robot's cell graph as a sparse matrix of metres (or of navigations), its connected
+    components, and the shortest-path trees asked for (one scipy call per batch of sources,
+    searched out to ``limit`` metres: farther cells are at infinity until a tree is widened;
+    robots with the same edges share them)."""
+
+    def __init__(self, grid: WaypointGrid, resolution: float, steps: bool = False) -> None:
+        self.n = grid.cell_rows * grid.cell_cols
+        self.centres = cell_centres(grid).astype(np.float64)
+        self.scale = 1.0 if steps else float(resolution)
+        self.steps = steps
+        self.key: list[int] = []
+        self.matrices: list[csr_matrix] = []
+        self.labels: list[np.ndarray] = []
+        self.trees: list[dict[int, tuple[np.ndarray, np.ndarray, float]]] = []
+        seen: dict[bytes, int] = {}
+        for robot in grid.robots:
+            edges = np.asarray(robot.edges, dtype=np.int64).reshape(-1, 2)
+            k = seen.get(edges.tobytes())
+            if k is None:
+                k = seen[edges.tobytes()] = len(self.matrices)
+                if steps:  # the steps objective: every edge is one navigation
+                    metres = np.ones(len(edges))
+                else:
+                    diff = self.centres[edges[:, 0]] - self.centres[edges[:, 1]]
+                    metres = np.hypot(diff[:, 0], diff[:, 1]) * resolution
+                matrix = csr_matrix(
+                    (metres, (edges[:, 0], edges[:, 1])), shape=(self.n, self.n)
+                ).maximum(csr_matrix((metres, (edges[:, 1], edges[:, 0])), shape=(self.n, self.n)))
+                self.matrices.append(matrix)
+                self.labels.append(connected_components(matrix, directed=False)[1])
+                self.trees.append({})
+            self.key.append(k)
+
+    def connected(self, r: int, a: int, b: int) -> bool:
+        labels = self.labels[self.key[r]]
+        return bool(labels[a] == labels[b])
+
+    def prepare(self, r: int, sources: Sequence[int], limit: float = np.inf) -> None:
+        trees = self.trees[self.key[r]]
+        todo = sorted({int(s) for s in sources if int(s) not in trees or trees[int(s)][2] < limit})
+        if not todo:
+            return
+        dist, pred = dijkstra(
+            self.matrices[self.key[r]],
+            directed=False,
+            indices=todo,
+            return_predecessors=True,
+            limit=limit,
+        )
+        for i, s in enumerate(todo):
+            trees[s] = (dist[i], pred[i], limit)
+
+    def tree(self, r: int, source: int) -> tuple[np.ndarray, np.ndarray]:
+        found = self.trees[self.key[r]].get(source)
+        if found is None:
+            self.prepare(r, [source])
+            found = self.trees[self.key[r]][source]
+        return found[0], found[1]
+
+    def widen(self, r: int, source: int) -> bool:
+        """The tree of ``source`` searched to the whole graph; False when it already was."""
+        found = self.trees[self.key[r]].get(source)
+        if found is not None and found[2] == np.inf:
+            return False
+        self.prepare(r, [source])
+        return True
+
+    def straight(self, a: int, b: int) -> float:
+        """The straight line between two cells' centres, in the graph's unit (for the steps
+        objective: pixels)."""
+        return float(np.hypot(*(self.centres[a] - self.centres[b]))) * self.scale
+
+    def distance(self, r: int, source: int, target: int) -> float:
+        """The shortest distance, searched out to a few times the straight line first, the
+        tree widened when the target lies beyond."""
+        if source not in self.trees[self.key[r]]:
+            self.prepare(r, [source], 4 * self.straight(source, target) + 10 * self.scale)
+        dist, _ = self.tree(r, source)
+        if not np.isfinite(dist[target]) and self.widen(r, source):
+            dist, _ = self.tree(r, source)
+        return float(dist[target])
+
+    def path(self, r: int, source: int, target: int) -> list[int]:
+        """Cells from ``source`` to ``target`` on robot r's graph (ReplanError: not connected)."""
+        if not np.isfinite(self.distance(r, source, target)):
+            raise ReplanError(f"cell {target} is not reachable from cell {source}")
+        _, pred = self.tree(r, source)
+        out = [target]
+        while out[-1] != source:
+            out.append(int(pred[out[-1]]))
+        return out[::-1]
+
+    def metres_along(self, cells: Sequence[int]) -> float:
+        """The length of a path of cells (its steps are edges of the robot's graph)."""
+        if self.steps or len(cells) < 2:
+            return float(len(cells) - 1)
+        pts = self.centres[np.asarray(cells, dtype=np.int64)]
+        return float(np.hypot(*np.diff(pts, axis=0).T).sum() * self.scale)
+
+
+class GoalReach:
+    """One robot's reach pairs by goal: ``get(goal)`` is the set of cells it reaches the goal
+    from (read once per goal from the pairs sorted by goal)."""
+
+    def __init__(self, pairs: Any) -> None:
+        pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
+        order = np.argsort(pairs[:, 1], kind="stable")
+        self._cells = pairs[order, 0]
+        self._goals = pairs[order, 1]
+        self._found: dict[int, set[int]] = {}
+
+    def get(self, goal: int, default: Any = None) -> set[int]:
+        found = self._found.get(goal)
+        if found is None:
+            lo, hi = np.searchsorted(self._goals, [goal, goal + 1])
+            found = self._found[goal] = set(self._cells[lo:hi].tolist())
+        return found
+
+
+def reach_by_goal(grid: WaypointGrid) -> list[GoalReach]:
+    """Per robot its reach pairs by goal."""
+    return [GoalReach(robot.reach) for robot in grid.robots]
