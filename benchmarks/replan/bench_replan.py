@@ -183,17 +183,45 @@ def verdict(rows: list[dict[str, Any]]) -> str:
 
 
 NOTES = """
-Replan plans the remaining task with the same pipeline as a fresh run (the remaining scenario
-is the scenario with the robots at their poses at T and the done goals out of the grid), so
-its makespan equals the fresh run's (ratio 1.000) and its wall time is the fresh run's plus
-reading the run (report, schedule, map) and writing scenario.yaml: the
-50 % wall-time target against a fresh run of the same remaining task is not met by this
-design; it would need an incremental repair (re-assigning only the failed robot's goals and
-keeping the others' plans), which is not built. The column "original wall s" is the full
-run's wall time, for scale: what a user who re-ran everything from scratch would wait.
-"lost": goals only the failed robot could reach (unfeasible for the robots left, reported in
-the new report's unfeasible_goals). "missed": remaining goals neither actuated nor reported
-unreachable (must be 0).
+**How replan plans** (`continues.mode`): "repair" keeps the continuing robots' remaining
+stops in order, inserts the failed robot's goals where they raise the makespan least (the
+routing's seconds model), relocates stops off the robot that ends last for a bounded time,
+validates the merged plan with the independent validator and times it with the schedule
+planner; cheap lower bounds only. "full" is the whole pipeline (robots added, no plan.txt,
+a plan that would not stand). A run with capabilities is refused by replan (a ReplanError: what
+is done is per (goal, capability), which the schedule does not record), so depot-zones has no
+row.
+
+**Where a fresh run of the remaining task spends its wall time** (report.json `times`, one run
+each while the machine was shared): corridor-high 0.19 s: task generation 0.05, write 0.05,
+schedule 0.03, validation 0.02, geometry 0.02, planning 0.01 (the LP bound, 0.09, beside);
+depot-mixed-5 2.1 s: schedule 1.0, LP bound 1.7 beside (0.5 s waited for), write 0.2,
+planning and stop re-ordering 0.2; warehouse-20 20.5 s: schedule 14.5, write 2.3, geometry 1.9,
+planning and stop re-ordering 1.5, validation and parallelisation 0.5. The repair leaves out
+the assignment, the robots' searches, the stop re-ordering and the LP bound, and adds reading
+the run (report, schedule, plan.txt, map: 0.05-0.3 s) and the repair itself (0.02-1 s). What
+both pay is most of the time: geometry (the remaining task's actuation maps and grid, twice
+for a team with line of sight: its report's disk twins), validation and parallelisation, the
+timed schedule, and writing the folder (PDDL, plans, routes, Nav2 graphs, RMF tasks, map.png,
+report.html).
+
+**So the 50 % target is met only where the fresh run's own search or LP bound is a large
+share of its time.** The benchmark's runs use the default strategy (LB), whose assignment and
+searches are cheap; the schedule planner dominates the larger tasks (warehouse-20,
+extremities, depot-mixed-5) and costs the same for a repaired plan (sometimes more: a repaired
+plan's robots cross into each other's areas, and the planner tries more priority orders).
+Meeting the target there needs a cheaper schedule for a repair (timing only the robots whose
+routes changed against the others' timed paths as fixed reservations), a change to
+cpp/src/execution/schedule_planner.cpp that is not made. The makespan is within 1.1 x the
+fresh run's everywhere (often below it: the relocation balances the team left by seconds,
+which LB's goal counts do not).
+
+Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
+on a 2-core machine shared with four other sessions building and testing: sub-second figures
+vary by tens of per cent. "original wall s" is the full run's wall time, for scale. "lost":
+goals only the failed robot could reach (unfeasible for the robots left, reported in the new
+report's unfeasible_goals). "missed": remaining goals neither actuated nor reported unreachable
+(must be 0).
 """
 
 
@@ -201,16 +229,24 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenarios", nargs="+", metavar="NAME", help="a subset (by stem)")
     parser.add_argument("--no-write", action="store_true")
+    parser.add_argument(
+        "--from-results",
+        action="store_true",
+        help="write the table again from results.json (its notes changed), measuring nothing",
+    )
     args = parser.parse_args(argv)
     paths = scenarios()
     if args.scenarios:
         paths = [p for p in paths if p.stem in args.scenarios]
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for path in paths:
-            print(f"{path.stem} ...", file=sys.stderr, flush=True)
-            rows.append(measure(path, Path(tmp) / path.stem))
-            print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
+    if args.from_results:
+        rows = json.loads((HERE / "results.json").read_text())
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            for path in paths:
+                print(f"{path.stem} ...", file=sys.stderr, flush=True)
+                rows.append(measure(path, Path(tmp) / path.stem))
+                print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
     body = (
         f"Failure of the robot with the most goals ahead at {FRACTION:.0%} of the makespan; "
         f"{machine()}.\n\n" + table(rows) + "\n" + verdict(rows) + NOTES
@@ -218,7 +254,8 @@ def main(argv: list[str] | None = None) -> int:
     print(body)
     if not args.no_write and not args.scenarios:
         write_section(HERE / "README.md", "replan", body, heading="# Replan benchmark")
-        (HERE / "results.json").write_text(json.dumps(rows, indent=1) + "\n")
+        if not args.from_results:
+            (HERE / "results.json").write_text(json.dumps(rows, indent=1) + "\n")
     return 0
 
 

@@ -4,7 +4,7 @@ actions on cell ids, unchanged), then the timed, collision-free schedule of the 
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -36,10 +36,16 @@ def no_execution(reason: str) -> Execution:
 
 
 def plan_execution(
-    geo: Geometry, plans: Mapping[str, CoveragePlan], stop: planning.StopToken | None = None
+    geo: Geometry,
+    plans: Mapping[str, CoveragePlan],
+    stop: planning.StopToken | None = None,
+    *,
+    polish_orders: int = 4,
+    first_order: Sequence[int] = (),
 ) -> Execution:
     """Each robot's route from its plan (an empty one when it has none), then their timed
-    collision-free schedule; ``stop`` ends the work between routes and inside the schedule."""
+    collision-free schedule; ``stop`` ends the work between routes and inside the schedule.
+    ``polish_orders`` and ``first_order`` go to the schedule planner (``build_schedule``)."""
     t = time.perf_counter()
     empty = CoveragePlan.empty(geo.grid)
     routes = []
@@ -62,5 +68,7 @@ def plan_execution(
         geo.robots,
         connectivity=geo.connectivity,
         stop=stop,
+        polish_orders=polish_orders,
+        first_order=first_order,
     )
     return Execution(routes, timed, time.perf_counter() - t)

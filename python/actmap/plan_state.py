@@ -18,6 +18,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ._errors import ReplanError, ScenarioError
 from .run_config import MapmConfig
 from .scenario import Scenario, load_scenario
@@ -190,6 +192,20 @@ def _number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
+def _points(path: Any) -> bool:
+    """A non-empty list of [x, y] finite numbers (checked by numpy at once: a schedule holds
+    many points)."""
+    if not isinstance(path, list) or not path:
+        return False
+    try:
+        xy = np.asarray(path)
+    except (TypeError, ValueError):  # ragged
+        return False
+    return (
+        xy.dtype.kind in "iuf" and xy.ndim == 2 and xy.shape[1] == 2 and bool(np.isfinite(xy).all())
+    )
+
+
 def _check_segments(where: Path, robot: Any, segments: Any) -> None:
     """A robot's segments as schedule.json writes them; ReplanError naming the first that is
     not (a folder may come from anywhere)."""
@@ -201,12 +217,7 @@ def _check_segments(where: Path, robot: Any, segments: Any) -> None:
             and _number(seg.get("t0"))
             and _number(seg.get("t1"))
             and seg.get("kind") in ("navigate", "actuate", "wait")
-            and isinstance(seg.get("path"), list)
-            and len(seg["path"]) > 0
-            and all(
-                isinstance(p, list) and len(p) == 2 and all(_number(v) for v in p)
-                for p in seg["path"]
-            )
+            and _points(seg.get("path"))
             and isinstance(seg.get("goals"), list)
             and all(isinstance(g, str) for g in seg["goals"])
         )

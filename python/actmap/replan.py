@@ -337,7 +337,16 @@ def _plan_remaining(
         except ReplanError as err:
             stops, why = None, f"no plan to keep: {err}"
         if stops is not None:
-            outcome = repair_run(scenario, state.config, stops, say, t_start, folder)
+            priority = state.report.get("schedule_priority") or []
+            outcome = repair_run(
+                scenario,
+                state.config,
+                stops,
+                say,
+                t_start,
+                folder,
+                [str(n) for n in priority if isinstance(n, str)],
+            )
             if outcome.result is not None:
                 return outcome.result, "repair", ""
             why = outcome.reason

@@ -75,9 +75,9 @@ SEARCH_LEGS = 8.0
 SEARCH_CELLS = 12.0
 # The relocation's candidates per round (the bottleneck robot's stops of the largest estimated
 # saving) and its wall budget: seconds per goal x robot of the task, within these bounds.
-RELOCATE_CANDIDATES = 12
+RELOCATE_CANDIDATES = 40
 RELOCATE_SECONDS_PER_UNIT = 2e-5
-RELOCATE_SECONDS = (0.05, 2.0)
+RELOCATE_SECONDS = (0.5, 2.0)
 
 
 @dataclass
@@ -396,8 +396,9 @@ def _insert_all(
     while queue:
         cells, goals = queue.pop(0)
         option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
-        if option is None:
-            # Every robot's route beyond its trees' limits: searched to the whole graph.
+        if option is None or option.after > makespan:
+            # No route within the trees' limits, or the best raises the makespan: the routes
+            # beyond them (a robot far away may have time) are looked at too.
             widened = [graphs.widen(r, c) for r, c in enumerate(cells) if c >= 0]
             if any(widened):
                 option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
@@ -437,6 +438,17 @@ def _saving(route: _Route, k: int, graphs: RouteGraphs, r: int, costs: _Costs) -
     return costs.per_metre[r] * cut + costs.per_stop[r] + costs.per_goal[r] * goals
 
 
+def _stand_for(cell: int, goals: Sequence[int], reach: GoalReach, centres: np.ndarray) -> int:
+    """Where a robot stands to actuate all of ``goals`` together: ``cell`` if it reaches them
+    from there, else the nearest cell to it that reaches them all (-1: none)."""
+    common = set.intersection(*(reach.get(g) for g in goals))
+    if cell in common or not common:
+        return cell if cell in common else -1
+    ordered = sorted(common)
+    d = np.hypot(*(centres[ordered] - centres[cell]).T)
+    return int(ordered[int(np.argmin(d))])
+
+
 def _relocate(
     routes: list[_Route],
     graphs: RouteGraphs,
@@ -446,8 +458,9 @@ def _relocate(
     deadline: float,
 ) -> int:
     """The improvement: while time is left, a stop of the robot that ends last moves to the
-    place in another robot's route where it costs least, when that lowers the larger of the
-    two robots' costs (the others' stops keep their order). Candidates are the stops with the
+    place in another robot's route where it costs least (standing where that robot reaches
+    the stop's goals from, nearest the stop), when that lowers the larger of the two robots'
+    costs (the others' stops keep their order). Candidates are the stops with the
     largest estimated saving (their legs less the straight line between their neighbours).
     Returns the moves made."""
     moves = 0
@@ -477,11 +490,18 @@ def _relocate(
             cell, goals = route.stops[i]
             tried.add((worst, cell, len(goals)))
             left = route.cost - _saving(route, i, graphs, worst, costs)
-            cells = tuple(-1 if r == worst else cell for r in range(k))
+            cells = tuple(
+                -1 if r == worst else _stand_for(cell, goals, reach[r], graphs.centres)
+                for r in range(k)
+            )
             for r in range(k):
-                if r != worst:
-                    graphs.prepare(r, [cell], limit)
+                if cells[r] >= 0:
+                    graphs.prepare(r, [cells[r]], limit)
             option = _best_option(routes, cells, goals, graphs, reach, costs, 0.0)
+            if option is None or len(option.goals) < len(goals):
+                # The other routes beyond the trees' limits: searched to the whole graphs.
+                if any([graphs.widen(r, c) for r, c in enumerate(cells) if c >= 0]):
+                    option = _best_option(routes, cells, goals, graphs, reach, costs, 0.0)
             if option is None or len(option.goals) < len(goals):
                 continue
             if max(left, option.after) < route.cost - 1e-9:

@@ -10,7 +10,8 @@ what a run needs to stand behind its plan:
     geometry (the remaining task's grid: the same stage as a run's)
     ─▶ repaired routes ─▶ each robot's plan, merged
     ─▶ validation by the independent validator and parallelisation ─┐ beside each other,
-    ─▶ routes in the map frame and the timed collision-free schedule ┘ as in a run
+    ─▶ routes in the map frame and the timed collision-free schedule ┘ as in a run (the
+       run's priority order first, fewer orders polished: SCHEDULE_POLISH_ORDERS)
     ─▶ the schedule's wait repair (the makespan strategy in seconds, as a run)
     ─▶ the cheap lower bounds (the LP is left out: bounds.method says so) ─▶ the report
 
@@ -24,7 +25,7 @@ repair's wall time.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -52,7 +53,13 @@ from .run_result import MapmResult
 from .scenario import Scenario
 from .wait_repair import repair_schedule, repairs_waits
 
-__all__ = ["repair_run", "RepairOutcome"]
+__all__ = ["SCHEDULE_POLISH_ORDERS", "repair_run", "RepairOutcome"]
+
+# Priority orders the schedule planner tries after its first collision-free schedule of a
+# repaired plan (a run: 4). The repair's first order is the run's own priority, which timed
+# the same routes before; each further order costs about what the first did, and the
+# schedule dominates the repair's wall time on the larger teams (benchmarks/replan).
+SCHEDULE_POLISH_ORDERS = 1
 
 
 class RepairOutcome:
@@ -76,10 +83,12 @@ def repair_run(
     say: Progress,
     t_start: float,
     folder: Path | None = None,
+    priority: Sequence[str] = (),
 ) -> RepairOutcome:
     """The remaining task ``scenario`` planned from ``original`` (the run's plan stops by PDDL
     robot name), or the reason the repair does not apply (module docstring). With ``folder``
-    (the staged output) the PDDL files are written there beside the stages, as a run does."""
+    (the staged output) the PDDL files are written there beside the stages, as a run does;
+    ``priority``: the run's schedule priority (robot names), tried first."""
     if config.centralized:
         return RepairOutcome(None, "a centralized run: its plan is one search's")
     timer = StageTimer()
@@ -111,7 +120,19 @@ def repair_run(
         if folder is not None:
             writes.append(pool.submit(timed, pddl.write_agents, folder))
         timer.lap("merge")
-        schedule = pool.submit(plan_execution, geo, agent_plans)
+        # Timed with the run's own priority order first, and fewer orders after the first
+        # schedule found than a run tries (SCHEDULE_POLISH_ORDERS).
+        index = {robot.name: r for r, robot in enumerate(geo.robots)}
+        first = [index[n] for n in priority if n in index]
+        first += [r for r in range(len(geo.robots)) if r not in first]
+        schedule = pool.submit(
+            plan_execution,
+            geo,
+            agent_plans,
+            None,
+            polish_orders=SCHEDULE_POLISH_ORDERS,
+            first_order=first,
+        )
         domain = DOMAIN_PATH.read_text()
         problem = model.result()
         verdict = validate_plans(domain, problem, plans, say, timer)

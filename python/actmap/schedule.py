@@ -202,13 +202,18 @@ def build_schedule(
     time_limit: float = 60.0,
     max_orders: int = 8,
     stop: Any = None,
+    polish_orders: int = 4,
+    first_order: Sequence[int] = (),
 ) -> Schedule:
     """Times ``routes`` (one per robot, with its navigable mask, body radius in metres, speed in
     m/s, seconds per actuated goal and, optionally, seconds per stop and clearance in metres;
     each route's ``finish``, when set, is where it ends) on ``occupancy`` with ``connectivity``
     (8 or 4) motion; world outputs go through the map's transform
     (``OccupancyMap.pixels_to_world``). ``stop`` (an ``actmap.planning.StopToken``) ends the
-    search from another thread: the schedule is then not ok, reason "stopped on request"."""
+    search from another thread: the schedule is then not ok, reason "stopped on request".
+    ``polish_orders``: how many more priority orders the planner tries after its first
+    schedule (the earliest-ending is kept); ``first_order``: a priority order (route indices)
+    tried before the planner's own."""
     t_start = time.perf_counter()
     res = float(occupancy.resolution)
     cols = int(occupancy.shape[1])
@@ -241,7 +246,15 @@ def build_schedule(
                 else route.finish[0] * cols + route.finish[1],
             }
         )
-    result = _core.plan_schedule(robots, time_limit, max_orders, stop, connectivity)
+    result = _core.plan_schedule(
+        robots,
+        time_limit,
+        max_orders,
+        stop,
+        connectivity,
+        polish_orders=polish_orders,
+        first_order=list(first_order),
+    )
     schedule = Schedule(
         bool(result["ok"]),
         str(result["reason"]),
@@ -274,6 +287,8 @@ def schedule_team(
     connectivity: int = 8,
     time_limit: float = 60.0,
     stop: Any = None,
+    polish_orders: int = 4,
+    first_order: Sequence[int] = (),
 ) -> Schedule:
     """:func:`build_schedule` for a team of :class:`actmap.RobotModel` records (one per route,
     in order): their metre radius (the pixel radius times the resolution when they have none),
@@ -291,6 +306,8 @@ def schedule_team(
         connectivity=connectivity,
         time_limit=time_limit,
         stop=stop,
+        polish_orders=polish_orders,
+        first_order=first_order,
     )
 
 
