@@ -6,7 +6,8 @@ goal.
 centres (or of navigations, for the steps objective), its connected components and the
 shortest-path trees asked for (scipy's Dijkstra; robots with the same edges share them). A
 tree may be searched out to a limit first: farther cells are at infinity until it is widened.
-:class:`GoalReach` is one robot's reach pairs by goal.
+:class:`GoalReach` is one robot's reach pairs by goal, and ``stand_for_goal(s)`` choose where a
+robot stands to actuate them.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from ._errors import ReplanError
 from .makespan import cell_centres
 from .waypoints import WaypointGrid
 
-__all__ = ["GoalReach", "RouteGraphs", "reach_by_goal"]
+__all__ = ["GoalReach", "RouteGraphs", "reach_by_goal", "stand_for_goal", "stand_for_goals"]
 
 
 class RouteGraphs:
@@ -148,3 +149,30 @@ class GoalReach:
 def reach_by_goal(grid: WaypointGrid) -> list[GoalReach]:
     """Per robot its reach pairs by goal."""
     return [GoalReach(robot.reach) for robot in grid.robots]
+
+
+def stand_for_goal(goal: int, reach: GoalReach, centres: np.ndarray, chosen: list[int]) -> int:
+    """Where the robot stands for ``goal``: a stand chosen before that reaches it (the latest),
+    else the cell nearest the goal from which the robot reaches it, then one of the chosen
+    (-1: the robot reaches it from nowhere)."""
+    cells = reach.get(goal)
+    for cell in reversed(chosen):
+        if cell in cells:
+            return cell
+    if not cells:
+        return -1
+    ordered = sorted(cells)
+    d = np.hypot(*(centres[ordered] - centres[goal]).T)
+    chosen.append(int(ordered[int(np.argmin(d))]))
+    return chosen[-1]
+
+
+def stand_for_goals(cell: int, goals: Sequence[int], reach: GoalReach, centres: np.ndarray) -> int:
+    """Where a robot stands to actuate all of ``goals`` together: ``cell`` if it reaches them
+    from there, else the nearest cell to it that reaches them all (-1: none)."""
+    common = set.intersection(*(reach.get(g) for g in goals))
+    if cell in common or not common:
+        return cell if cell in common else -1
+    ordered = sorted(common)
+    d = np.hypot(*(centres[ordered] - centres[cell]).T)
+    return int(ordered[int(np.argmin(d))])

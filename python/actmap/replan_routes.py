@@ -54,7 +54,13 @@ from ._errors import ReplanError
 from .coverage_plan import ACTUATE, NAVIGATE, CoveragePlan
 from .makespan import RoutingTiming, cell_centres
 from .plan_state import PlanStops
-from .replan_graphs import GoalReach, RouteGraphs, reach_by_goal
+from .replan_graphs import (
+    GoalReach,
+    RouteGraphs,
+    reach_by_goal,
+    stand_for_goal,
+    stand_for_goals,
+)
 from .waypoints import WaypointGrid
 
 __all__ = [
@@ -339,22 +345,6 @@ def _insert(route: _Route, option: _Option, graphs: RouteGraphs, r: int, costs: 
     route.cost = _route_cost(route, r, costs)
 
 
-def _stand(goal: int, reach: GoalReach, centres: np.ndarray, chosen: list[int]) -> int:
-    """Where the robot stands for ``goal``: a stand chosen before that reaches it (the latest),
-    else the cell nearest the goal from which the robot reaches it, then one of the chosen
-    (-1: the robot reaches it from nowhere)."""
-    cells = reach.get(goal)
-    for cell in reversed(chosen):
-        if cell in cells:
-            return cell
-    if not cells:
-        return -1
-    ordered = sorted(cells)
-    d = np.hypot(*(centres[ordered] - centres[goal]).T)
-    chosen.append(int(ordered[int(np.argmin(d))]))
-    return chosen[-1]
-
-
 def _units(
     stops: Sequence[tuple[int, tuple[int, ...]]],
     reach: list[GoalReach],
@@ -375,7 +365,7 @@ def _units(
             out.append(((cell,) * k, here))
         for g in goals:
             if g not in here:
-                stands = tuple(_stand(g, reach[r], centres, chosen[r]) for r in range(k))
+                stands = tuple(stand_for_goal(g, reach[r], centres, chosen[r]) for r in range(k))
                 if max(stands) < 0:
                     return None
                 moved.setdefault(stands, []).append(g)
@@ -438,17 +428,6 @@ def _saving(route: _Route, k: int, graphs: RouteGraphs, r: int, costs: _Costs) -
     return costs.per_metre[r] * cut + costs.per_stop[r] + costs.per_goal[r] * goals
 
 
-def _stand_for(cell: int, goals: Sequence[int], reach: GoalReach, centres: np.ndarray) -> int:
-    """Where a robot stands to actuate all of ``goals`` together: ``cell`` if it reaches them
-    from there, else the nearest cell to it that reaches them all (-1: none)."""
-    common = set.intersection(*(reach.get(g) for g in goals))
-    if cell in common or not common:
-        return cell if cell in common else -1
-    ordered = sorted(common)
-    d = np.hypot(*(centres[ordered] - centres[cell]).T)
-    return int(ordered[int(np.argmin(d))])
-
-
 def _relocate(
     routes: list[_Route],
     graphs: RouteGraphs,
@@ -491,7 +470,7 @@ def _relocate(
             tried.add((worst, cell, len(goals)))
             left = route.cost - _saving(route, i, graphs, worst, costs)
             cells = tuple(
-                -1 if r == worst else _stand_for(cell, goals, reach[r], graphs.centres)
+                -1 if r == worst else stand_for_goals(cell, goals, reach[r], graphs.centres)
                 for r in range(k)
             )
             for r in range(k):
