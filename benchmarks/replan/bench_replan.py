@@ -187,10 +187,10 @@ NOTES = """
 stops in order, inserts the failed robot's goals where they raise the makespan least (the
 routing's seconds model), relocates stops off the robot that ends last for a bounded time,
 validates the merged plan with the independent validator and times it with the schedule
-planner; cheap lower bounds only. "full" is the whole pipeline (robots added, no plan.txt,
-a plan that would not stand). A run with capabilities is refused by replan (a ReplanError: what
-is done is per (goal, capability), which the schedule does not record), so depot-zones has no
-row.
+planner (the run's own priority order first, one more order polished instead of a run's
+four); cheap lower bounds only. "full" is the whole pipeline (robots added, no plan.txt, a
+plan that would not stand). A run with capabilities is refused by replan (a ReplanError: what
+is done is per (goal, capability), which the schedule does not record): depot-zones' row.
 
 **Where a fresh run of the remaining task spends its wall time** (report.json `times`, one run
 each while the machine was shared): corridor-high 0.19 s: task generation 0.05, write 0.05,
@@ -198,23 +198,24 @@ schedule 0.03, validation 0.02, geometry 0.02, planning 0.01 (the LP bound, 0.09
 depot-mixed-5 2.1 s: schedule 1.0, LP bound 1.7 beside (0.5 s waited for), write 0.2,
 planning and stop re-ordering 0.2; warehouse-20 20.5 s: schedule 14.5, write 2.3, geometry 1.9,
 planning and stop re-ordering 1.5, validation and parallelisation 0.5. The repair leaves out
-the assignment, the robots' searches, the stop re-ordering and the LP bound, and adds reading
-the run (report, schedule, plan.txt, map: 0.05-0.3 s) and the repair itself (0.02-1 s). What
-both pay is most of the time: geometry (the remaining task's actuation maps and grid, twice
-for a team with line of sight: its report's disk twins), validation and parallelisation, the
-timed schedule, and writing the folder (PDDL, plans, routes, Nav2 graphs, RMF tasks, map.png,
-report.html).
+the assignment, the robots' searches, the stop re-ordering and the LP bound, polishes fewer
+schedule orders, and adds reading the run (report, schedule, plan.txt, map: 0.05-0.3 s) and
+the repair itself (0.02-1 s, its relocation at least 0.5 s when a robot failed). What both
+pay is most of the time on the small tasks: geometry (the remaining task's actuation maps and
+grid, twice for a team with line of sight: its report's disk twins), validation and
+parallelisation, the timed schedule, and writing the folder (PDDL, plans, routes, Nav2
+graphs, RMF tasks, map.png, report.html).
 
-**So the 50 % target is met only where the fresh run's own search or LP bound is a large
-share of its time.** The benchmark's runs use the default strategy (LB), whose assignment and
-searches are cheap; the schedule planner dominates the larger tasks (warehouse-20,
-extremities, depot-mixed-5) and costs the same for a repaired plan (sometimes more: a repaired
-plan's robots cross into each other's areas, and the planner tries more priority orders).
-Meeting the target there needs a cheaper schedule for a repair (timing only the robots whose
-routes changed against the others' timed paths as fixed reservations), a change to
-cpp/src/execution/schedule_planner.cpp that is not made. The makespan is within 1.1 x the
-fresh run's everywhere (often below it: the relocation balances the team left by seconds,
-which LB's goal counts do not).
+**So the 50 % target is met only where the fresh run's own search, LP bound or schedule
+polishing is a large share of its time** (the extremities, depot-mixed-5 close). The runs use
+the default strategy (LB), whose assignment and searches are cheap; on the small tasks the
+shared stages and the writing are most of a fresh run, and the repair's relocation (0.5 s at
+least) can make it slower. On warehouse-20 the first collision-free schedule itself dominates
+(over 10 s of either run). Meeting the target there needs a cheaper schedule for a repair
+(timing only the robots whose routes changed against the others' timed paths as fixed
+reservations), a change to cpp/src/execution/schedule_planner.cpp that is not made. The
+makespan is within 1.1 x the fresh run's on every row, often below it (the relocation balances
+the team left by seconds, which LB's goal counts do not).
 
 Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
 on a 2-core machine shared with four other sessions building and testing: sub-second figures

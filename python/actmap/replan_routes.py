@@ -82,7 +82,7 @@ SEARCH_CELLS = 12.0
 # The relocation's candidates per round (the bottleneck robot's stops of the largest estimated
 # saving) and its wall budget: seconds per goal x robot of the task, within these bounds.
 RELOCATE_CANDIDATES = 40
-RELOCATE_SECONDS_PER_UNIT = 2e-5
+RELOCATE_SECONDS_PER_UNIT = 5e-5
 RELOCATE_SECONDS = (0.5, 2.0)
 
 
@@ -107,15 +107,22 @@ class _Route:
     legs: list[_Leg] = field(default_factory=list)
     finish_metres: float = 0.0  # from the last node to the robot's finish (0: no finish)
     cost: float = 0.0  # the model's cost of the route (ms, or steps)
+    # (node cells, leg metres, first stop index of each cell), dropped on a change.
+    cache: tuple[np.ndarray, np.ndarray, dict[int, int]] | None = None
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray, dict[int, int]]:
+        if self.cache is None:
+            nodes = np.asarray([self.start] + [c for c, _ in self.stops], dtype=np.int64)
+            legs = np.asarray([leg.metres for leg in self.legs], dtype=np.float64)
+            first: dict[int, int] = {}
+            for k, (c, _) in enumerate(self.stops):
+                first.setdefault(c, k)
+            self.cache = (nodes, legs, first)
+        return self.cache
 
     def copy(self) -> _Route:
-        return _Route(
-            self.start,
-            [(c, list(g)) for c, g in self.stops],
-            list(self.legs),
-            self.finish_metres,
-            self.cost,
-        )
+        stops = [(c, list(g)) for c, g in self.stops]
+        return _Route(self.start, stops, list(self.legs), self.finish_metres, self.cost)
 
 
 @dataclass(frozen=True)
@@ -302,13 +309,12 @@ def _best_option(
         per_goal = costs.per_goal[r] * len(serves)
         # A stop of the route that reaches every goal of the unit: it only adds the actuations.
         joinable = set.intersection(*(reach[r].get(g) for g in serves))
-        join = next((k for k, (c, _) in enumerate(route.stops) if c in joinable), -1)
+        nodes, legs, first = route.arrays()
+        join = min((first[c] for c in joinable if c in first), default=-1)
         if join >= 0:
             option = _Option(r, route.cost + per_goal, per_goal, join, join, cell, serves)
         else:
             dist, _ = graphs.tree(r, cell)
-            nodes = np.asarray([route.start] + [c for c, _ in route.stops], dtype=np.int64)
-            legs = np.asarray([leg.metres for leg in route.legs], dtype=np.float64)
             row = dist[nodes]
             between = row[:-1] + row[1:] - legs  # before stop k
             finish = costs.finishes[r]
@@ -326,6 +332,7 @@ def _best_option(
 
 
 def _insert(route: _Route, option: _Option, graphs: RouteGraphs, r: int, costs: _Costs) -> None:
+    route.cache = None
     if option.join >= 0:
         cell, goals = route.stops[option.join]
         route.stops[option.join] = (cell, goals + list(option.goals))
@@ -387,9 +394,14 @@ def _insert_all(
         cells, goals = queue.pop(0)
         option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
         if option is None or option.after > makespan:
-            # No route within the trees' limits, or the best raises the makespan: the routes
-            # beyond them (a robot far away may have time) are looked at too.
-            widened = [graphs.widen(r, c) for r, c in enumerate(cells) if c >= 0]
+            # No route within the trees' limits, or the best raises the makespan: the trees of
+            # the robots that could still end before it are searched to their whole graphs.
+            bar = np.inf if option is None else option.after
+            ok = [
+                c >= 0 and routes[r].cost + costs.per_goal[r] * len(goals) < bar
+                for r, c in enumerate(cells)
+            ]
+            widened = [graphs.widen(r, c) for r, c in enumerate(cells) if ok[r]]
             if any(widened):
                 option = _best_option(routes, cells, goals, graphs, reach, costs, makespan)
         if option is None:
@@ -405,6 +417,7 @@ def _insert_all(
 def _remove(route: _Route, k: int, graphs: RouteGraphs, r: int, costs: _Costs) -> None:
     """Stop k out of the route: the node before drives on to the node after by its shortest
     path."""
+    route.cache = None
     nodes = [route.start] + [c for c, _ in route.stops]
     del route.stops[k]
     if k + 1 < len(route.legs):
