@@ -213,9 +213,13 @@ shared stages and the writing are most of a fresh run, and the repair's relocati
 least) can make it slower. On warehouse-20 the first collision-free schedule itself dominates
 (over 10 s of either run). Meeting the target there needs a cheaper schedule for a repair
 (timing only the robots whose routes changed against the others' timed paths as fixed
-reservations), a change to cpp/src/execution/schedule_planner.cpp that is not made. The
-makespan is within 1.1 x the fresh run's on every row, often below it (the relocation balances
-the team left by seconds, which LB's goal counts do not).
+reservations), a change to cpp/src/execution/schedule_planner.cpp that is not made.
+
+**Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the kept
+routes of the 19 robots left already end at about 712 s after T, the fresh run's whole plan
+at 620 s, and the relocation of single stops off the robot that ends last stops finding a
+move at 683 s), often below it elsewhere (the relocation balances the team left by seconds,
+which LB's goal counts do not).
 
 Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
 on a 2-core machine shared with four other sessions building and testing: sub-second figures
