@@ -215,10 +215,11 @@ least) can make it slower. On warehouse-20 the first collision-free schedule its
 (timing only the robots whose routes changed against the others' timed paths as fixed
 reservations), a change to cpp/src/execution/schedule_planner.cpp that is not made.
 
-**Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the kept
-routes of the 19 robots left already end at about 712 s after T, the fresh run's whole plan
-at 620 s, and the relocation of single stops off the robot that ends last stops finding a
-move at 683 s), often below it elsewhere (the relocation balances the team left by seconds,
+**Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the
+original plan ends 712 s after T, a fresh plan of the remaining task 620 s after it; keeping
+the 19 routes and moving single stops off the robot that ends last reaches 683 s, where the
+relocation finds no further move among its candidates; a wider search in it, tried, ran into
+its time budget and ended at 706 s), often below it elsewhere (the relocation balances the team left by seconds,
 which LB's goal counts do not).
 
 Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
