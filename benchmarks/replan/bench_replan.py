@@ -219,8 +219,8 @@ reservations), a change to cpp/src/execution/schedule_planner.cpp that is not ma
 original plan ends 712 s after T, a fresh plan of the remaining task 620 s after it; keeping
 the 19 routes and moving single stops off the robot that ends last reaches 683 s, where the
 relocation finds no further move among its candidates; a wider search in it, tried, ran into
-its time budget and ended at 706 s), often below it elsewhere (the relocation balances the team left by seconds,
-which LB's goal counts do not).
+its time budget and ended at 706 s), often below it elsewhere (the relocation balances the
+team left by seconds, which LB's goal counts do not).
 
 Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
 on a 2-core machine shared with four other sessions building and testing: sub-second figures
