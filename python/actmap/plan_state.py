@@ -18,6 +18,8 @@ from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ._errors import ReplanError, ScenarioError
 from .run_config import MapmConfig
 from .scenario import Scenario, load_scenario
@@ -29,6 +31,8 @@ __all__ = [
     "position_on",
     "checked_time",
     "scenario_yaml",
+    "PlanStops",
+    "read_plan_stops",
 ]
 
 #: The scenario file a replanned folder holds: the team as it continued (robots at their poses
@@ -188,6 +192,20 @@ def _number(value: Any) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
+def _points(path: Any) -> bool:
+    """A non-empty list of [x, y] finite numbers (checked by numpy at once: a schedule holds
+    many points)."""
+    if not isinstance(path, list) or not path:
+        return False
+    try:
+        xy = np.asarray(path)
+    except (TypeError, ValueError):  # ragged
+        return False
+    return (
+        xy.dtype.kind in "iuf" and xy.ndim == 2 and xy.shape[1] == 2 and bool(np.isfinite(xy).all())
+    )
+
+
 def _check_segments(where: Path, robot: Any, segments: Any) -> None:
     """A robot's segments as schedule.json writes them; ReplanError naming the first that is
     not (a folder may come from anywhere)."""
@@ -199,12 +217,7 @@ def _check_segments(where: Path, robot: Any, segments: Any) -> None:
             and _number(seg.get("t0"))
             and _number(seg.get("t1"))
             and seg.get("kind") in ("navigate", "actuate", "wait")
-            and isinstance(seg.get("path"), list)
-            and len(seg["path"]) > 0
-            and all(
-                isinstance(p, list) and len(p) == 2 and all(_number(v) for v in p)
-                for p in seg["path"]
-            )
+            and _points(seg.get("path"))
             and isinstance(seg.get("goals"), list)
             and all(isinstance(g, str) for g in seg["goals"])
         )
@@ -268,3 +281,53 @@ def read_plan_state(folder: str | Path) -> PlanState:
     except (OSError, ValueError) as err:
         raise ReplanError(f"{folder}: the run's map no longer loads: {err}") from None
     return PlanState(folder, config, scenario, report, robots, makespan, occupancy, done_before)
+
+
+@dataclass(frozen=True)
+class PlanStops:
+    """One robot's plan read back by waypoint name: ``stops[i] = (cell, goals)`` in plan order
+    and ``legs[i]``, the cells driven through from the node before stop i (its start, or stop
+    i - 1) to it, both ends included."""
+
+    stops: tuple[tuple[str, tuple[str, ...]], ...]
+    legs: tuple[tuple[str, ...], ...]
+
+
+def read_plan_stops(path: Path) -> dict[str, PlanStops]:
+    """The stops and legs of each robot (by its PDDL name) in a run's plan.txt; ReplanError for
+    a file that is missing or not a coverage plan."""
+    try:
+        text = path.read_text()
+    except OSError as err:
+        raise ReplanError(f"{path}: cannot read the run's plan: {err}") from None
+    stops: dict[str, list[tuple[str, list[str]]]] = {}
+    legs: dict[str, list[list[str]]] = {}
+    driving: dict[str, list[str]] = {}
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.strip()
+        if not line or line.startswith(";"):
+            continue
+        words = line.strip("()").split()
+        if len(words) < 4 or words[0] not in ("navigate", "actuate"):
+            raise ReplanError(f"{path}:{number}: not an action of the coverage domain")
+        kind, robot, a, b = words[:4]
+        mine = stops.setdefault(robot, [])
+        if kind == "navigate":
+            path_cells = driving.setdefault(robot, [])
+            if not path_cells:
+                path_cells.append(a)
+            path_cells.append(b)
+            continue
+        leg = driving.pop(robot, [])
+        if mine and not leg and mine[-1][0] == a:
+            mine[-1][1].append(b)
+            continue
+        mine.append((a, [b]))
+        legs.setdefault(robot, []).append(leg or [a])
+    return {
+        robot: PlanStops(
+            tuple((cell, tuple(goals)) for cell, goals in found),
+            tuple(tuple(leg) for leg in legs.get(robot, [])),
+        )
+        for robot, found in stops.items()
+    }
