@@ -214,9 +214,11 @@ def _cmd_replan(args: argparse.Namespace) -> int:
         add=args.add,
         force=args.force,
         progress=_Progress(args.quiet),
+        repair=not args.full,
     )
     summary = {k: result.report[k] for k in ("valid", "goals", "schedule_ok", "makespan_s")}
     summary["done_goals"] = len(result.report["continues"]["done_goals"])
+    summary["mode"] = result.report["continues"].get("mode")
     summary["out"] = str(result.out_dir)
     print(json.dumps(summary))
     return 0 if result.report["valid"] else 1
@@ -426,6 +428,12 @@ def _parser() -> argparse.ArgumentParser:
     )
     replan.add_argument(
         "--add", metavar="ROBOTS.yaml", help="robots that joined, in the scenario format"
+    )
+    replan.add_argument(
+        "--full",
+        action="store_true",
+        help="plan the remaining task afresh with the whole pipeline (its assignment may move "
+        "any robot's goals) instead of repairing the run's routes (continues.mode: full)",
     )
     replan.add_argument("--force", action="store_true", help=_FORCE_HELP)
     replan.add_argument("--quiet", action="store_true", help="no progress on stderr")

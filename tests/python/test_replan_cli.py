@@ -1,5 +1,5 @@
 """The pinned verbs of issue 25 on the command line: ``actmap replan OUT_DIR --out NEW_DIR``
-(--at, --done + --poses, --without, --add) and ``actmap progress OUT_DIR --at T``."""
+(--at, --done + --poses, --without, --add, --full) and ``actmap progress OUT_DIR --at T``."""
 
 from __future__ import annotations
 
@@ -30,6 +30,20 @@ def test_replan_at_t_without_a_robot(run, tmp_path, capsys):
     report = json.loads((new / "report.json").read_text())
     assert report["continues"]["at_s"] == t
     assert "robot2" not in json.loads((new / "schedule.json").read_text())["robots"]
+
+
+def test_replan_repairs_by_default_and_full_plans_afresh(run, tmp_path, capsys):
+    t = 0.4 * json.loads((run / "schedule.json").read_text())["makespan_s"]
+    modes = {}
+    for flag in ([], ["--full"]):
+        new = tmp_path / ("full" if flag else "repair")
+        args = ["replan", str(run), "--out", str(new), "--at", str(t), "--without", "robot2"]
+        assert main([*args, *flag]) == 0
+        summary = json.loads(capsys.readouterr().out)
+        continues = json.loads((new / "report.json").read_text())["continues"]
+        assert summary["mode"] == continues["mode"]
+        modes[bool(flag)] = continues["mode"]
+    assert modes == {False: "repair", True: "full"}
 
 
 def test_replan_from_done_and_poses_files(run, tmp_path, capsys):
