@@ -6,6 +6,7 @@
 #include "actuation_map_batch.hpp"
 #include "huge_pages.hpp"
 #include "parallel_for.hpp"
+#include "stop_flag.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -97,19 +98,22 @@ void validate_keepout(const grid::OccupancyView& map, const grid::OccupancyView&
 
 // One robot's map; `squared_distance` is the map's squared EDT when the caller computed it
 // once for several robots (it does not depend on the robot), else null. Keepout pixels (an
-// empty view: none) are left out of L (area_masks.hpp).
+// empty view: none) are left out of L (area_masks.hpp). `stop` (may be null) is polled by
+// every pass, once per row (stop_flag.hpp).
 ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot, int connectivity,
                          const std::vector<std::int32_t>* squared_distance,
-                         const grid::OccupancyView& keepout) {
+                         const grid::OccupancyView& keepout, const std::atomic<bool>* stop) {
     validate(map, robot, connectivity);
+    detail::check_stop(stop);
     const int rows = map.rows;
     const int cols = map.cols;
     const std::size_t size = map.size();
 
     // Eq. 1-2: C_free by the exact squared EDT.
-    std::vector<std::uint8_t> free = squared_distance
-                                         ? free_configuration_space(*squared_distance, robot.radius)
-                                         : free_configuration_space(map, robot.radius);
+    std::vector<std::uint8_t> free =
+        squared_distance
+            ? free_configuration_space(*squared_distance, robot.radius)
+            : free_configuration_space(squared_distance_to_obstacles(map, stop), robot.radius);
     const std::size_t start = static_cast<std::size_t>(robot.start_row) * cols + robot.start_col;
     if (free[start] == 0) {
         throw RobotError(who(robot) + ": start (" + std::to_string(robot.start_row) + ", " +
@@ -128,6 +132,7 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
         actmap::detail::pixel_buffer<std::int32_t>(static_cast<std::size_t>(rows + 2) * pcols, -2);
     std::size_t n_free = 0;
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop);
         const std::uint8_t* f = free.data() + static_cast<std::size_t>(r) * cols;
         std::int32_t* s = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
         // C_free minus keepout: the set whose component holding the start is L. The row
@@ -150,6 +155,9 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     state[pstart] = 0;
     queue.push_back(pstart);
     for (std::size_t head = 0; head < queue.size(); ++head) {
+        if ((head & 0xffff) == 0xffff) {
+            detail::check_stop(stop);
+        }
         const std::uint32_t u = queue[head];
         const std::int32_t next = state[u] + 1;
         for (int k = 0; k < n_offsets; ++k) {
@@ -179,9 +187,11 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
     const int reach = robot.effective_actuation_radius();
     // Line of sight changes nothing when the reach stays within the body (Body lemma in
     // line_of_sight.hpp), so only a longer reach pays for it.
-    std::vector<std::int32_t> cost = robot.line_of_sight && reach > robot.radius
-                                         ? line_of_sight_min_filter(map, distance, reach)
-                                         : disk_min_filter(distance.data(), rows, cols, reach);
+    std::vector<std::int32_t> cost =
+        robot.line_of_sight && reach > robot.radius
+            ? line_of_sight_min_filter(map, distance, reach, false, stop)
+            : disk_min_filter(distance.data(), rows, cols, reach, stop);
+    detail::check_stop(stop);
     std::vector<std::uint8_t> actuation = actmap::detail::pixel_buffer<std::uint8_t>(size);
     for (std::size_t i = 0; i < size; ++i) {
         actuation[i] = cost[i] >= 0 ? 1 : 0;
@@ -194,8 +204,9 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
 } // namespace
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
-                                   int connectivity, const grid::OccupancyView& keepout) {
-    return compute_one(map, robot, connectivity, nullptr, keepout);
+                                   int connectivity, const grid::OccupancyView& keepout,
+                                   const std::atomic<bool>* stop) {
+    return compute_one(map, robot, connectivity, nullptr, keepout, stop);
 }
 
 namespace detail {
@@ -211,22 +222,24 @@ std::vector<std::string> checked_team_names(const std::vector<RobotModel>& robot
 }
 
 std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
-                                                  std::size_t robots) {
+                                                  std::size_t robots,
+                                                  const std::atomic<bool>* stop) {
     // The squared EDT is the same for every robot: computed once (a quarter of a robot's time
     // on a building map), unless the map is one validate() refuses, whose errors stay per robot.
     const bool share =
         robots > 1 && map.data != nullptr && map.rows > 0 && map.cols > 0 &&
         (static_cast<long long>(map.rows) + 2) * (static_cast<long long>(map.cols) + 2) <
             (1LL << 32);
-    return share ? squared_distance_to_obstacles(map) : std::vector<std::int32_t>{};
+    return share ? squared_distance_to_obstacles(map, stop) : std::vector<std::int32_t>{};
 }
 
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
                                    int connectivity,
                                    const std::vector<std::int32_t>& squared_distance,
-                                   const grid::OccupancyView& keepout) {
+                                   const grid::OccupancyView& keepout,
+                                   const std::atomic<bool>* stop) {
     return compute_one(map, robot, connectivity,
-                       squared_distance.empty() ? nullptr : &squared_distance, keepout);
+                       squared_distance.empty() ? nullptr : &squared_distance, keepout, stop);
 }
 
 } // namespace detail
@@ -234,14 +247,17 @@ ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotMo
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity,
-                                                 const grid::OccupancyView& keepout) {
+                                                 const grid::OccupancyView& keepout,
+                                                 const std::atomic<bool>* stop) {
     detail::checked_team_names(robots);
     const std::size_t n = robots.size();
-    const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
+    const std::vector<std::int32_t> squared_distance =
+        detail::shared_squared_distance(map, n, stop);
     std::vector<std::unique_ptr<ActuationMap>> results(n);
     actmap::detail::parallel_for(n, [&](std::size_t i) {
-        results[i] = std::make_unique<ActuationMap>(
-            detail::compute_actuation_map(map, robots[i], connectivity, squared_distance, keepout));
+        detail::check_stop(stop); // robots not yet started are skipped
+        results[i] = std::make_unique<ActuationMap>(detail::compute_actuation_map(
+            map, robots[i], connectivity, squared_distance, keepout, stop));
     });
     std::vector<ActuationMap> out;
     out.reserve(n);

@@ -4,6 +4,7 @@
 
 #include "actmap/actuation/actuation_map.hpp"
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,13 +20,15 @@ std::vector<std::string> checked_team_names(const std::vector<RobotModel>& robot
 /// `robots` robots; empty when there is one robot or the map is one the per-robot checks
 /// refuse (their errors then stay per robot).
 std::vector<std::int32_t> shared_squared_distance(const grid::OccupancyView& map,
-                                                  std::size_t robots);
+                                                  std::size_t robots,
+                                                  const std::atomic<bool>* stop = nullptr);
 
 /// compute_actuation_map with that transform (empty: computed for this robot alone) and the
-/// keepout mask (empty: none).
+/// keepout mask (empty: none); `stop` may be null (stop_flag.hpp).
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
                                    int connectivity,
                                    const std::vector<std::int32_t>& squared_distance,
-                                   const grid::OccupancyView& keepout);
+                                   const grid::OccupancyView& keepout,
+                                   const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::actuation::detail

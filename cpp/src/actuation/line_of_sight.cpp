@@ -4,10 +4,12 @@
 #include "actmap/errors.hpp"
 #include "huge_pages.hpp"
 #include "quadrant_min_filter.hpp"
+#include "stop_flag.hpp"
 #include "visibility_sweep.hpp"
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -163,7 +165,8 @@ std::uint32_t span_min(const std::uint32_t* line, int lo, int hi) {
 // viewer moves by one).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
-                                                   int radius, bool wide_keys) {
+                                                   int radius, bool wide_keys,
+                                                   const std::atomic<bool>* stop) {
     if (radius < 0) {
         throw RobotError("actuation radius must be >= 0, got " + std::to_string(radius));
     }
@@ -216,6 +219,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
         new std::int32_t[(static_cast<std::size_t>(rows) + 1) * pc]);
     std::fill(sat.get(), sat.get() + pc, 0); // row 0; column 0 below
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop);
         sat[(r + 1) * pc] = 0;
         std::int32_t run = 0;
         for (int c = 0; c < cols; ++c) {
@@ -243,6 +247,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     const std::unique_ptr<std::uint32_t[]> val_t(new std::uint32_t[size]); // all written
     constexpr int tile = 64;
     for (int r0 = 0; r0 < rows; r0 += tile) {
+        detail::check_stop(stop);
         for (int c0 = 0; c0 < cols; c0 += tile) {
             for (int c = c0; c < std::min(c0 + tile, cols); ++c) {
                 for (int r = r0; r < std::min(r0 + tile, rows); ++r) {
@@ -252,13 +257,16 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
             }
         }
     }
-    detail::VisibilitySweep sweep(map.data, rows, cols);
+    detail::VisibilitySweep sweep(map.data, rows, cols, stop);
     std::vector<std::int32_t> out = actmap::detail::pixel_buffer<std::int32_t>(size, -1);
     // One image row r of viewers, given the row's four quarter minima (quad[k][c]); the same
     // code for both key forms (a template: no branch on the form per pixel).
     auto settle = [&](int r, const auto& quad, auto&& decode) {
         using Key = std::remove_const_t<std::remove_pointer_t<std::decay_t<decltype(quad[0])>>>;
         constexpr Key empty = std::numeric_limits<Key>::max(); // the filter's "none"
+        // Polled once per row of viewers: a row costs up to a few ms (its swept pixels), and
+        // the exception leaves the quadrant filter's row callback (all memory is owned).
+        detail::check_stop(stop);
         for (int c = 0; c < cols; ++c) {
             const std::size_t q = static_cast<std::size_t>(r) * cols + c;
             if (map.occupied(r, c)) {
@@ -366,6 +374,7 @@ std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& ma
     if (packed) {
         const std::unique_ptr<std::int32_t[]> keys(new std::int32_t[size]);
         for (int r = 0; r < rows; ++r) {
+            detail::check_stop(stop);
             const std::int32_t* d = distance.data() + static_cast<std::size_t>(r) * cols;
             std::int32_t* k = keys.get() + static_cast<std::size_t>(r) * cols;
             const std::int32_t row_bits = (r & (m - 1)) << shift;

@@ -2,6 +2,7 @@
 
 #include "actmap/errors.hpp"
 #include "huge_pages.hpp"
+#include "stop_flag.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -110,7 +111,8 @@ void lower_envelope(const std::int64_t* f, int n, std::int64_t* d, int* v, doubl
 
 } // namespace
 
-std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyView& map) {
+std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyView& map,
+                                                        const std::atomic<bool>* stop) {
     check_view(map);
     const int rows = map.rows;
     const int cols = map.cols;
@@ -118,6 +120,7 @@ std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyVie
     // Column pass: vertical distance to the nearest obstacle in the same column, counting the
     // rows just above and below the image as obstacles. Row by row, so memory is read in order.
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop);
         const std::uint8_t* occ = map.data + static_cast<std::size_t>(r) * cols;
         std::int32_t* g = out.data() + static_cast<std::size_t>(r) * cols;
         const std::int32_t* above = r == 0 ? nullptr : g - cols;
@@ -126,6 +129,7 @@ std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyVie
         }
     }
     for (int r = rows - 1; r >= 0; --r) {
+        detail::check_stop(stop);
         std::int32_t* g = out.data() + static_cast<std::size_t>(r) * cols;
         if (r == rows - 1) {
             for (int c = 0; c < cols; ++c) {
@@ -145,6 +149,7 @@ std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyVie
     std::vector<int> v(n);
     std::vector<double> z(n + 1);
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop);
         std::int32_t* g = out.data() + static_cast<std::size_t>(r) * cols;
         f[0] = 0;
         f[n - 1] = 0;
@@ -183,7 +188,8 @@ free_configuration_space(const std::vector<std::int32_t>& squared_distance, int 
 namespace {
 
 template <typename T>
-std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int radius) {
+std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int radius,
+                                    const std::atomic<bool>* stop) {
     if (radius < 0) {
         throw RobotError("actuation radius must be >= 0, got " + std::to_string(radius));
     }
@@ -201,6 +207,7 @@ std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int rad
     // minimum of the current half-width, nxt the next one.
     std::vector<T> cur_buf(cols + 2, inf), nxt_buf(cols + 2, inf);
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop); // a row costs O(cols x radius): well under a millisecond
         const T* in = values + static_cast<std::size_t>(r) * cols;
         int lo = cols;
         int hi = -1;
@@ -261,13 +268,13 @@ std::vector<T> disk_min_filter_impl(const T* values, int rows, int cols, int rad
 } // namespace
 
 std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, int cols,
-                                          int radius) {
-    return disk_min_filter_impl(values, rows, cols, radius);
+                                          int radius, const std::atomic<bool>* stop) {
+    return disk_min_filter_impl(values, rows, cols, radius, stop);
 }
 
 std::vector<std::int64_t> disk_min_filter(const std::int64_t* values, int rows, int cols,
-                                          int radius) {
-    return disk_min_filter_impl(values, rows, cols, radius);
+                                          int radius, const std::atomic<bool>* stop) {
+    return disk_min_filter_impl(values, rows, cols, radius, stop);
 }
 
 } // namespace actmap::actuation

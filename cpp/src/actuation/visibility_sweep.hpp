@@ -41,6 +41,8 @@
 //   (0, +-1)'s square only at s = +-1 (a corner again): the intervals [1, 1] and [-1, -1].
 // - lines ou > u lie beyond the segment.
 
+#include "stop_flag.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -64,7 +66,10 @@ struct Span {
 /// because one sweep touches only its (2a + 1)-square window.
 class VisibilitySweep {
   public:
-    VisibilitySweep(const std::uint8_t* occupied, int rows, int cols)
+    /// `stop` (may be null) is polled once per row and per band of 64 columns of the tables:
+    /// raised, GeometryStopped (stop_flag.hpp).
+    VisibilitySweep(const std::uint8_t* occupied, int rows, int cols,
+                    const std::atomic<bool>* stop = nullptr)
         : rows_(rows), cols_(cols), occ_(occupied),
           row_next_(new std::int32_t[static_cast<std::size_t>(rows) * (cols + 1)]),
           col_next_(new std::int32_t[static_cast<std::size_t>(cols) * (rows + 1)]) {
@@ -76,6 +81,7 @@ class VisibilitySweep {
         // one pillar, or a wall along the line, used to be scanned pixel by pixel). Every
         // entry is written below, so the tables are allocated without a zero fill.
         for (int r = 0; r < rows; ++r) {
+            check_stop(stop);
             const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;
             std::int32_t* next = row_next_.get() + static_cast<std::size_t>(r) * (cols + 1);
             next[cols] = cols;
@@ -91,6 +97,7 @@ class VisibilitySweep {
         }
         // Columns in tiles of 64, so that the 64 tables being written stay in cache.
         for (int c0 = 0; c0 < cols; c0 += 64) {
+            check_stop(stop);
             const int c1 = std::min(c0 + 64, cols);
             for (int r = rows - 2; r >= 0; --r) {
                 const std::uint8_t* o = occupied + static_cast<std::size_t>(r) * cols;

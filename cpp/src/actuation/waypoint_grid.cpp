@@ -5,6 +5,7 @@
 #include "actuation_map_batch.hpp"
 #include "huge_pages.hpp"
 #include "parallel_for.hpp"
+#include "stop_flag.hpp"
 #include "visibility_sweep.hpp"
 
 #include <algorithm>
@@ -122,8 +123,9 @@ struct Layout {
     std::vector<std::int32_t> goal_index;  // cell id -> goal index or -1
 };
 
+// `stop` (may be null) is polled once per pixel row and every 256 goals (stop_flag.hpp).
 RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint8_t* occupied,
-                       const std::string& name) {
+                       const std::string& name, const std::atomic<bool>* stop = nullptr) {
     RobotCells out;
     out.name = name;
     const int rows = g.rows;
@@ -149,6 +151,7 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
         }
     };
     for (int r = 0; r < rows; ++r) {
+        detail::check_stop(stop);
         const std::uint8_t* row = nav + static_cast<std::size_t>(r) * cols;
         const std::uint8_t* below = r + 1 < rows ? row + cols : nullptr;
         for (int c = 0; c < cols; ++c) {
@@ -214,8 +217,11 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
     // within R, the very predicate of the actuation map's cost, from the same sweep. The goal
     // centre is the viewer (visibility is symmetric: the segment is the same).
     if (robot.line_of_sight && R > robot.radius) {
-        detail::VisibilitySweep sweep(occupied, rows, cols);
+        detail::VisibilitySweep sweep(occupied, rows, cols, stop);
         for (std::size_t k = 0; k < n_goals; ++k) {
+            if ((k & 255) == 255) {
+                detail::check_stop(stop);
+            }
             from.clear();
             sweep.sweep(g.goal_pixels[2 * k], g.goal_pixels[2 * k + 1], R, half,
                         [&](const detail::Span& s) {
@@ -237,6 +243,9 @@ RobotCells robot_cells(const Layout& g, const ActuationMap& map, const std::uint
         }
     }
     for (std::size_t k = 0; k < n_goals && !(robot.line_of_sight && R > robot.radius); ++k) {
+        if ((k & 255) == 255) {
+            detail::check_stop(stop);
+        }
         const int gr = g.goal_pixels[2 * k];
         const int gc = g.goal_pixels[2 * k + 1];
         from.clear();
@@ -446,7 +455,8 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
     Layout g = make_layout(map, spacing, areas.goal_area);
     const std::vector<std::string> names = detail::checked_team_names(robots);
     const std::size_t n = robots.size();
-    const std::vector<std::int32_t> squared_distance = detail::shared_squared_distance(map, n);
+    const std::vector<std::int32_t> squared_distance =
+        detail::shared_squared_distance(map, n, stop);
     std::vector<RobotCells> cells(n);
     std::vector<std::array<double, 2>> seconds(n, {0.0, 0.0});
     if (masks != nullptr) {
@@ -461,10 +471,11 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
             return;
         }
         const auto t0 = clock::now();
-        const ActuationMap amap = detail::compute_actuation_map(map, robots[i], connectivity,
-                                                                squared_distance, areas.keepout);
+        // A raised stop ends a running robot's map within milliseconds (GeometryStopped).
+        const ActuationMap amap = detail::compute_actuation_map(
+            map, robots[i], connectivity, squared_distance, areas.keepout, stop);
         const auto t1 = clock::now();
-        cells[i] = robot_cells(g, amap, map.data, names[i]);
+        cells[i] = robot_cells(g, amap, map.data, names[i], stop);
         if (masks != nullptr) {
             (*masks)[i] = {amap.navigable(), amap.actuation()};
         }
@@ -472,7 +483,7 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                       std::chrono::duration<double>(clock::now() - t1).count()};
     });
     if (stopped()) {
-        throw PlanningError("waypoint grid: stopped on request");
+        throw GeometryStopped("waypoint grid: stopped on request");
     }
     if (times != nullptr) {
         *times = {};

@@ -21,11 +21,23 @@
 #include "actmap/actuation/robot_model.hpp"
 #include "actmap/grid/occupancy_view.hpp"
 
+#include "actmap/errors.hpp"
+
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace actmap::actuation {
+
+/// Thrown by the geometry (one actuation map, several, the waypoint grid built from robots)
+/// when its stop flag was raised while it ran: Ctrl-C, or the run's deadline. The flag is
+/// polled once per image row of each pass (and every 64 Ki pixels of the BFS), so a raised
+/// flag ends even one large map within milliseconds.
+class GeometryStopped : public actmap::PlanningError {
+  public:
+    using actmap::PlanningError::PlanningError;
+};
 
 /// The result of eq. 1-8 for one robot, owning its flat row-major arrays.
 class ActuationMap {
@@ -77,17 +89,21 @@ class ActuationMap {
 /// (other than -1), connectivity is not 4 or 8, or the start lies outside the image, on an
 /// obstacle or outside C_free; MapError when the map is empty. `keepout` (area_masks.hpp; empty:
 /// none) removes pixels from L: a start on keepout is a RobotError, a mask of another shape a
-/// MapError.
+/// MapError. `stop` (may be null), raised from another thread, ends the computation with
+/// GeometryStopped.
 ActuationMap compute_actuation_map(const grid::OccupancyView& map, const RobotModel& robot,
-                                   int connectivity = 8, const grid::OccupancyView& keepout = {});
+                                   int connectivity = 8, const grid::OccupancyView& keepout = {},
+                                   const std::atomic<bool>* stop = nullptr);
 
 /// Computes several robots' maps in parallel threads (one per robot, at most
 /// actmap::worker_threads() at a time), in robot order. Names that break the rule
 /// or repeat a PDDL name (robot_model.hpp) are a RobotError; the first failing robot's exception
-/// (in robot order) is rethrown after all threads have joined.
+/// (in robot order) is rethrown after all threads have joined. `stop` as for one map: robots
+/// not yet started are skipped, running ones end within milliseconds (GeometryStopped).
 std::vector<ActuationMap> compute_actuation_maps(const grid::OccupancyView& map,
                                                  const std::vector<RobotModel>& robots,
                                                  int connectivity = 8,
-                                                 const grid::OccupancyView& keepout = {});
+                                                 const grid::OccupancyView& keepout = {},
+                                                 const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::actuation

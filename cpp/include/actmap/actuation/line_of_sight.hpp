@@ -31,6 +31,7 @@
 
 #include "actmap/grid/occupancy_view.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -51,9 +52,11 @@ bool segment_clear(const grid::OccupancyView& map, int r0, int c0, int r1, int c
 /// hides its minimum is swept exactly.
 /// Throws RobotError for a negative radius, MapError for a size mismatch or a distance on an
 /// obstacle pixel (L lies in C_free). Any distance field is exact (a BFS from one start, as
-/// in every actuation map, is not required).
+/// in every actuation map, is not required). `stop` (may be null) is polled once per image
+/// row: raised, GeometryStopped (actuation_map.hpp).
 std::vector<std::int32_t> line_of_sight_min_filter(const grid::OccupancyView& map,
                                                    const std::vector<std::int32_t>& distance,
-                                                   int radius, bool wide_keys = false);
+                                                   int radius, bool wide_keys = false,
+                                                   const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::actuation

@@ -10,6 +10,7 @@
 
 #include "actmap/grid/occupancy_view.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +21,10 @@ int disk_half_width(int r, int dy);
 
 /// Squared Euclidean distance from every pixel to the nearest obstacle pixel or pixel outside
 /// the image (so at most (min(row, col, H-1-row, W-1-col) + 1)^2), exact, in O(pixels), by the
-/// Felzenszwalb-Huttenlocher lower envelope of parabolas. 0 on obstacles.
-std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyView& map);
+/// Felzenszwalb-Huttenlocher lower envelope of parabolas. 0 on obstacles. `stop` (may be
+/// null) is polled once per row of each pass: raised, GeometryStopped (actuation_map.hpp).
+std::vector<std::int32_t> squared_distance_to_obstacles(const grid::OccupancyView& map,
+                                                        const std::atomic<bool>* stop = nullptr);
 
 /// C_free of eq. 2: 1 where the disk of `radius` around the pixel holds no obstacle and stays
 /// inside the image, i.e. where the squared distance to obstacles exceeds radius^2.
@@ -37,13 +40,14 @@ free_configuration_space(const std::vector<std::int32_t>& squared_distance, int 
 /// rows x cols; negative entries mean "absent". The disk is cut into rows; each row is a 1-D
 /// sliding-window minimum of half-width disk_half_width(radius, dy), grown one pixel at a time,
 /// so the cost is O(pixels * radius) over the rows that hold values, and the memory O(pixels).
+/// `stop` (may be null) is polled once per source row: raised, GeometryStopped.
 std::vector<std::int32_t> disk_min_filter(const std::int32_t* values, int rows, int cols,
-                                          int radius);
+                                          int radius, const std::atomic<bool>* stop = nullptr);
 
 /// The same min-filter over 64-bit values: with keys (value << 32 | pixel index) it yields the
 /// minimum and one pixel attaining it (the smallest index among ties), which line of sight
 /// uses to certify most pixels with one O(1) test.
 std::vector<std::int64_t> disk_min_filter(const std::int64_t* values, int rows, int cols,
-                                          int radius);
+                                          int radius, const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::actuation

@@ -129,8 +129,9 @@ struct WaypointGridTimes {
 /// and keeps of it only its cells, and its masks in `masks` (robot order) when not null. So
 /// the maps held at once are one per thread, not one per robot. Errors as the two calls', but
 /// the grid's own checks (spacing, size) come before any map is computed. `stop`, when set and
-/// raised (from another thread), leaves the robots not yet started undone and throws
-/// PlanningError once the running ones end. `areas` (area_masks.hpp) leave keepout out of every
+/// raised (from another thread), leaves the robots not yet started undone, ends the running
+/// ones' maps within milliseconds (each pass polls it once per row) and throws GeometryStopped
+/// (a PlanningError, actuation_map.hpp). `areas` (area_masks.hpp) leave keepout out of every
 /// robot's L and limit the goals to the goal area; masks of another shape are a MapError.
 /// The equivalence above holds unchanged: it only involves L and the goals, whatever they are.
 WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
