@@ -3,6 +3,7 @@
 // and the min-makespan routing (makespan_routing.cpp) share. Not installed.
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -94,15 +95,20 @@ inline void reset_bfs(std::int32_t* dist, const std::vector<std::int32_t>& queue
 
 /// Open-path local search (2-opt, then Or-opt moves of 1-3 consecutive nodes, forwards or
 /// reversed) on order[0..K] with order[0] fixed, under the symmetric distance `d(a, b)`.
-/// Stops after `max_passes` passes without change, or once `deadline` has passed. Returns
-/// whether the order changed.
+/// Stops after `max_passes` passes without change, once `deadline` has passed, or once `stop`
+/// (may be null) is raised; both are looked at after each O(K) row of moves. Returns whether
+/// the order changed.
 template <class Distance>
 bool improve_open_path(std::vector<std::int32_t>& order, const Distance& d, int max_passes,
-                       std::chrono::steady_clock::time_point deadline) {
+                       std::chrono::steady_clock::time_point deadline,
+                       const std::atomic<bool>* stop = nullptr) {
     if (order.size() < 3)
         return false;
     const std::size_t k = order.size() - 1;
-    auto out_of_time = [&] { return std::chrono::steady_clock::now() > deadline; };
+    auto out_of_time = [&] {
+        return (stop != nullptr && stop->load(std::memory_order_relaxed)) ||
+               std::chrono::steady_clock::now() > deadline;
+    };
     bool changed = false;
     for (int pass = 0; pass < max_passes; ++pass) {
         bool improved = false;
@@ -167,9 +173,11 @@ bool improve_open_path(std::vector<std::int32_t>& order, const Distance& d, int 
                     order.insert(at + 1, segment.begin(), segment.end());
                     improved = true;
                 }
+                // Each segment tries every insertion point: O(K) per segment, O(K^2) per
+                // length, seconds on a long path, so the limits are looked at per segment.
+                if (out_of_time())
+                    return changed || improved;
             }
-            if (out_of_time())
-                return changed || improved;
         }
         changed = changed || improved;
         if (!improved)
@@ -205,7 +213,11 @@ class NodeDistances {
     /// Landmarks per graph.
     static constexpr std::size_t kLandmarks = 8;
 
-    NodeDistances(const Csr& g, const std::vector<std::int32_t>& node_cell, std::size_t neighbours)
+    /// `stop` (may be null) is looked at after each landmark search and every 64 nodes' lists:
+    /// raised, the construction ends early and the lists are incomplete (the caller, which
+    /// stops too, must not use them).
+    NodeDistances(const Csr& g, const std::vector<std::int32_t>& node_cell, std::size_t neighbours,
+                  const std::atomic<bool>* stop = nullptr)
         : g_(g), cell_(node_cell), dist_(g.offset.size() - 1, -1),
           node_of_cell_(g.offset.size() - 1, -1), near_offset_(node_cell.size() + 1, 0) {
         const std::size_t n = g.offset.size() - 1;
@@ -219,7 +231,10 @@ class NodeDistances {
                   static_cast<std::size_t>(-1));
         std::int32_t next = queue_.back(); // BFS order: the last cell is a farthest one
         reset_bfs(dist_.data(), queue_);
+        auto stopped = [stop] { return stop != nullptr && stop->load(std::memory_order_relaxed); };
         for (std::size_t l = 0; l < kLandmarks; ++l) {
+            if (stopped())
+                return;
             bfs_until(g_, next, dist_.data(), queue_, nullptr, nullptr,
                       static_cast<std::size_t>(-1));
             std::int32_t far = next, far_d = -1;
@@ -242,6 +257,8 @@ class NodeDistances {
         const std::size_t k = std::min(neighbours, cell_.size() - 1);
         near_.reserve(cell_.size() * k);
         for (std::size_t u = 0; u < cell_.size(); ++u) {
+            if ((u & 63) == 0 && stopped())
+                return;
             bfs_until(g_, cell_[u], dist_.data(), queue_, nullptr, mark.data(), k + 1);
             for (const std::int32_t c : queue_) {
                 const std::int32_t v = node_of_cell_[c];
@@ -358,11 +375,13 @@ class NodeDistances {
 /// processed from a queue of "don't-look bits" (Bentley 1992: a node is looked at again only
 /// when an edge at it changed), and the other distances a move needs are asked for only up to
 /// what would still make it improving (NodeDistances::within). Nodes are 0 .. order.size() - 1.
-/// Stops when no node is left to look at, after `max_passes` x nodes looks, or at `deadline`.
-/// Returns whether the order changed.
+/// Stops when no node is left to look at, after `max_passes` x nodes looks, at `deadline` or
+/// once `stop` (may be null) is raised, both looked at every 64 looks. Returns whether the
+/// order changed.
 inline bool improve_open_path_near(std::vector<std::int32_t>& order, NodeDistances& d,
                                    std::int32_t max_segment, int max_passes,
-                                   std::chrono::steady_clock::time_point deadline) {
+                                   std::chrono::steady_clock::time_point deadline,
+                                   const std::atomic<bool>* stop = nullptr) {
     const std::size_t m = order.size();
     if (m < 3)
         return false;
@@ -495,7 +514,8 @@ inline bool improve_open_path_near(std::vector<std::int32_t>& order, NodeDistanc
     const std::size_t max_looks = static_cast<std::size_t>(std::max(1, max_passes)) * m;
     bool changed = false;
     for (std::size_t looks = 0; head < fifo.size() && looks < max_looks; ++looks) {
-        if ((looks & 63) == 0 && std::chrono::steady_clock::now() > deadline)
+        if ((looks & 63) == 0 && ((stop != nullptr && stop->load(std::memory_order_relaxed)) ||
+                                  std::chrono::steady_clock::now() > deadline))
             break;
         a = fifo[head++];
         queued[static_cast<std::size_t>(a)] = 0;

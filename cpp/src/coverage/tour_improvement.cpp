@@ -61,20 +61,21 @@ std::vector<Stop> stops_of_plan(Context& ctx, const std::vector<CoverageStep>& p
     std::int32_t at = ctx.start;
     for (std::size_t s = 0; s < plan.size(); ++s) {
         const CoverageStep& step = plan[s];
-        const std::string where = "improve_coverage_plan: step " + std::to_string(s) + ": ";
+        // Made only for a message: a string per step was a tenth of a large plan's setup.
+        auto where = [s] { return "improve_coverage_plan: step " + std::to_string(s) + ": "; };
         if (step.a != at)
-            throw std::invalid_argument(where + "the robot is at cell " + std::to_string(at) +
+            throw std::invalid_argument(where() + "the robot is at cell " + std::to_string(at) +
                                         ", not " + std::to_string(step.a));
         if (step.b < 0 || step.b >= ctx.n)
-            throw std::invalid_argument(where + "cell outside the graph");
+            throw std::invalid_argument(where() + "cell outside the graph");
         if (step.kind == CoverageStep::Kind::navigate) {
             if (!ctx.adjacency.contains(step.a, step.b))
-                throw std::invalid_argument(where + "cells are not connected");
+                throw std::invalid_argument(where() + "cells are not connected");
             at = step.b;
             continue;
         }
         if (!ctx.reach_from.contains(step.a, step.b))
-            throw std::invalid_argument(where + "goal out of reach");
+            throw std::invalid_argument(where() + "goal out of reach");
         if (ctx.goal[step.b])
             continue; // actuated twice: once is enough
         ctx.goal[step.b] = 1;
@@ -190,6 +191,16 @@ std::vector<Stop> drop_redundant(const Context& ctx, std::vector<Stop> stops) {
 
 using Clock = std::chrono::steady_clock;
 
+/// Whether the caller raised the stop flag (TourOptions::stop).
+bool stop_raised(const Context& ctx) {
+    return ctx.options.stop != nullptr && ctx.options.stop->load(std::memory_order_relaxed);
+}
+
+/// Past `deadline`, or stopped: the pass ends without this route.
+bool must_end(const Context& ctx, Clock::time_point deadline) {
+    return stop_raised(ctx) || Clock::now() > deadline;
+}
+
 /// Up to how many stop-to-cell pairs (stops x cells the robot reaches) the distances between
 /// the stops are a full matrix, one breadth-first search per stop, and the order is improved
 /// by the exhaustive 2-opt/Or-opt of detail::improve_open_path; beyond it, by the same moves
@@ -250,7 +261,7 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
                 ++node_cells;
             }
         for (std::size_t u = 0; u < nodes; ++u) {
-            if ((u & 63) == 63 && Clock::now() > deadline)
+            if (stop_raised(ctx) || ((u & 63) == 63 && Clock::now() > deadline))
                 return std::nullopt;
             detail::bfs_until(ctx.adjacency, node_cell[u], cell_dist.data(), queue, nullptr,
                               is_node.data(), node_cells);
@@ -279,10 +290,10 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
                 [&](std::int32_t a, std::int32_t b) {
                     return dist[static_cast<std::size_t>(a) * nodes + static_cast<std::size_t>(b)];
                 },
-                ctx.options.max_passes, search_deadline());
+                ctx.options.max_passes, search_deadline(), ctx.options.stop);
     } else {
-        detail::NodeDistances near(ctx.adjacency, node_cell, kNeighbours);
-        if (Clock::now() > deadline)
+        detail::NodeDistances near(ctx.adjacency, node_cell, kNeighbours, ctx.options.stop);
+        if (must_end(ctx, deadline))
             return std::nullopt;
         if (nearest_first || !keep_order) {
             // The nearest unplaced stop: from the neighbour list when one is left there,
@@ -294,6 +305,8 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
                 node_of_cell[node_cell[v]] = static_cast<std::int32_t>(v);
             }
             for (std::size_t i = 1; i < nodes; ++i) {
+                if ((i & 63) == 0 && stop_raised(ctx))
+                    return std::nullopt;
                 const std::int32_t from = order[i - 1];
                 std::int32_t best = -1;
                 for (auto nb = near.near_begin(from); nb != near.near_end(from); ++nb)
@@ -318,8 +331,11 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
             }
         }
         detail::improve_open_path_near(order, near, kSegment, ctx.options.max_passes,
-                                       search_deadline());
+                                       search_deadline(), ctx.options.stop);
     }
+    // A stopped local search leaves a valid order, but the caller wants no more work.
+    if (stop_raised(ctx))
+        return std::nullopt;
 
     Route out;
     out.stops = static_cast<int>(nodes) - (node_goals[0] ? 0 : 1);
@@ -332,6 +348,8 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
     actuate_at(order[0]);
     std::vector<char> is_target(static_cast<std::size_t>(ctx.n), 0);
     for (std::size_t i = 1; i < nodes; ++i) {
+        if ((i & 63) == 0 && stop_raised(ctx))
+            return std::nullopt; // the legs of a large robot take tens of ms
         const std::int32_t from = node_cell[order[i - 1]], to = node_cell[order[i]];
         // The leg's search stops at its target: the same parents as a full search up to it.
         is_target[to] = 1;
@@ -373,16 +391,19 @@ std::vector<Stop> candidate_stops(const Context& ctx, const std::vector<Stop>& c
     std::vector<char> seen(static_cast<std::size_t>(ctx.n), 0);
     std::vector<Stop> out;
     for (const Stop& stop : candidate) {
-        const std::string where =
-            "improve_coverage_plan: candidate stop at cell " + std::to_string(stop.cell) + ": ";
+        auto where = [&stop] {
+            return "improve_coverage_plan: candidate stop at cell " + std::to_string(stop.cell) +
+                   ": ";
+        };
         if (stop.cell < 0 || stop.cell >= ctx.n)
-            throw std::invalid_argument(where + "cell outside the graph");
+            throw std::invalid_argument(where() + "cell outside the graph");
         if (dist[stop.cell] < 0)
-            throw std::invalid_argument(where + "the robot cannot reach it");
+            throw std::invalid_argument(where() + "the robot cannot reach it");
         Stop kept{stop.cell, {}};
         for (const std::int32_t g : stop.goals) {
             if (g < 0 || g >= ctx.n || !ctx.reach_from.contains(stop.cell, g))
-                throw std::invalid_argument(where + "goal " + std::to_string(g) + " out of reach");
+                throw std::invalid_argument(where() + "goal " + std::to_string(g) +
+                                            " out of reach");
             if (ctx.goal[g] && !seen[g]) {
                 seen[g] = 1;
                 kept.goals.push_back(g);
@@ -461,10 +482,11 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
         if (r)
             routes.push_back(std::move(*r));
     };
-    add(route(ctx, drop_redundant(ctx, found), false, false, share, deadline));
-    if (Clock::now() <= deadline)
+    if (!stop_raised(ctx))
+        add(route(ctx, drop_redundant(ctx, found), false, false, share, deadline));
+    if (!must_end(ctx, deadline))
         add(route(ctx, drop_redundant(ctx, greedy_cover(ctx)), true, false, share, deadline));
-    if (use_candidate && Clock::now() <= deadline)
+    if (use_candidate && !must_end(ctx, deadline))
         add(route(ctx, drop_redundant(ctx, given), false, true, share, deadline));
     const Route* best = routes.empty() ? nullptr : &routes[0];
     for (const Route& r : routes)
@@ -485,6 +507,7 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
         stats->length_after = static_cast<int>(better ? best->plan.size() : plan.size());
         stats->seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        stats->stopped = stop_raised(ctx);
     }
     return better ? best->plan : plan;
 }

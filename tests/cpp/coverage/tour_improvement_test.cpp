@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <set>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 using actmap::coverage::CellGraph;
@@ -200,6 +202,65 @@ TEST(TourImprovement, ATimeLimitOfZeroReturnsTheInputPlan) {
         EXPECT_EQ(out[s].b, plan[s].b);
     }
     EXPECT_EQ(stats.length_after, stats.length_before);
+}
+
+// A stop raised before the pass: no candidate is routed, the input plan comes back (a plan of
+// the task), and the stats say it was stopped; the same pass unstopped improves the plan.
+TEST(TourImprovement, AStopRaisedBeforeReturnsTheInputPlan) {
+    const int n = 60;
+    CellGraph g = grid_graph(n, n);
+    std::vector<int> goals;
+    for (int k = 0; k < 300; ++k)
+        goals.push_back((k * 1213 + 7) % (n * n));
+    g.start = goals[0];
+    const auto plan = walk(n, g.start, goals);
+    std::atomic<bool> stop{true};
+    TourOptions options;
+    options.stop = &stop;
+    TourStats stats;
+    const auto out = improve_coverage_plan(g, plan, options, &stats);
+    ASSERT_EQ(out.size(), plan.size());
+    EXPECT_TRUE(stats.stopped);
+    EXPECT_EQ(replay(g, out), replay(g, plan));
+    stop = false;
+    TourStats unstopped;
+    EXPECT_LT(improve_coverage_plan(g, plan, options, &unstopped).size(), plan.size());
+    EXPECT_FALSE(unstopped.stopped);
+}
+
+// A stop raised while the pass runs on thousands of stops (the neighbour-list search, whose
+// scrambled start keeps it busy for long) ends it well before its 60 s limit, with a valid
+// plan achieving the same goals.
+TEST(TourImprovement, AStopRaisedWhileItRunsEndsIt) {
+    const int n = 240;
+    CellGraph g = grid_graph(n, n);
+    std::vector<int> goals;
+    for (int r = 0; r < n; r += 3)
+        for (int c = 0; c < n; c += 3)
+            goals.push_back(r * n + c);
+    std::vector<int> scrambled;
+    for (std::size_t k = 0; k < goals.size(); ++k)
+        scrambled.push_back(goals[(k * 3989) % goals.size()]);
+    g.start = scrambled[0];
+    const auto plan = walk(n, g.start, scrambled);
+    std::atomic<bool> stop{false};
+    TourOptions options;
+    options.time_limit = 60.0;
+    options.stop = &stop;
+    TourStats stats;
+    std::thread raiser([&stop] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        stop = true;
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto out = improve_coverage_plan(g, plan, options, &stats);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    raiser.join();
+    EXPECT_TRUE(stats.stopped) << "the pass ended on its own after " << seconds << " s";
+    EXPECT_LT(seconds, 20.0); // bounded, not a speed test
+    EXPECT_EQ(replay(g, out), replay(g, plan));
+    EXPECT_LE(out.size(), plan.size());
 }
 
 // The neighbour-list pieces themselves (internal to the pass, cell_graph_search.hpp).

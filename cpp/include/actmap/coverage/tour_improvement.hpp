@@ -25,6 +25,7 @@
 /// is a plan of the same task that achieves the same goals; it is returned only when it is no
 /// longer than the input. The pass knows nothing of PDDL: cells and goals are integer ids.
 
+#include <atomic>
 #include <cstdint>
 #include <vector>
 
@@ -66,6 +67,12 @@ struct TourOptions {
     double time_limit = 5.0; ///< wall seconds for the local search, per call
     int max_passes = 50;     ///< improvement passes over the whole tour
     TourObjective objective = TourObjective::length; ///< how candidates and the input compare
+    /// Raised (set to true) by another thread to end the pass early, e.g. Ctrl-C or a stop of
+    /// the run: looked at as often as the time limit (each O(stops) row of 2-opt/Or-opt moves,
+    /// every 64 neighbour-list looks, distance searches and route legs), so the pass returns
+    /// within milliseconds, with the best complete plan so far (the input when none; still a
+    /// plan of the task) and TourStats::stopped set. May be null.
+    const std::atomic<bool>* stop = nullptr;
 };
 
 /// Statistics of one improvement.
@@ -75,6 +82,7 @@ struct TourStats {
     int length_before = 0;
     int length_after = 0;
     double seconds = 0.0;
+    bool stopped = false; ///< the pass ended because TourOptions::stop was raised
 };
 
 /// The improved plan (or `plan` itself when no better one was found). `candidate`, when given,
