@@ -5,6 +5,8 @@
 #include "planning/pddl/sexpr.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <functional>
 #include <unordered_map>
 #include <utility>
 
@@ -17,7 +19,16 @@ using Names = std::unordered_map<std::string, int>;
 /// Parses one file (domain or problem) into the shared LiftedTask.
 class Parser {
   public:
-    Parser(LiftedTask& task, std::string file) : task_(task), file_(std::move(file)) {}
+    /// `poll` (may be empty) is called every poll_interval objects and init facts: a problem
+    /// of millions of facts takes seconds to convert after it is read (sexpr.hpp).
+    Parser(LiftedTask& task, std::string file, const std::function<void()>& poll = {})
+        : task_(task), file_(std::move(file)), poll_(poll) {}
+
+    /// Calls the poll every poll_interval calls.
+    void tick() {
+        if (poll_ && ++ticks_ % poll_interval == 0)
+            poll_();
+    }
 
     [[noreturn]] void fail(const SExpr& at, const std::string& msg) const {
         throw PddlError(file_ + ":" + std::to_string(at.line) + ":" + std::to_string(at.col) +
@@ -70,6 +81,8 @@ class Parser {
 
     LiftedTask& task_;
     std::string file_;
+    std::function<void()> poll_;
+    std::size_t ticks_ = 0;
 };
 
 // Name tables of one parse, shared by the domain and the problem parser (thread-local so that
@@ -188,6 +201,7 @@ void Parser::parse_objects(const SExpr& section) {
     // refused, as Fast Downward's translator does: merging the declarations would silently
     // give the object the union of both types.
     for (auto& [e, types] : typed_list(section.items, 1, false)) {
+        tick();
         if (!e->atom.empty() && e->atom[0] == '?')
             fail(*e, "expected an object name but found the variable " + quoted(e->atom));
         if (g_tables->objects.count(e->atom))
@@ -459,6 +473,7 @@ void Parser::parse_problem(const SExpr& root, const std::string& domain_name) {
                 fail(s, "(:init ...) given twice");
             seen_init = true;
             for (size_t k = 1; k < s.items.size(); ++k) {
+                tick();
                 const SExpr& a = s.items[k];
                 if (head(a) == "=") {
                     if (a.items.size() == 3 && a.items[1].is_list)
@@ -525,7 +540,7 @@ LiftedTask parse_lifted_task(const PddlSource& domain, const PddlSource& problem
     SExpr proot = read_sexpr(problem.text, problem.name, poll);
     if (poll)
         poll();
-    Parser pparser(task, problem.name);
+    Parser pparser(task, problem.name, poll);
     pparser.parse_problem(proot, dparser.domain_name_);
     if (poll)
         poll();
