@@ -16,6 +16,9 @@ namespace actmap::bindings {
 namespace py = pybind11;
 
 void bind_grid(py::module_& m);
+/// actmap.planning.StopToken (and the main thread's id): before every binding whose
+/// signature names the token.
+void bind_stop_token(py::module_& m);
 void bind_actuation(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_coverage(py::module_& m);

@@ -17,8 +17,11 @@
 #include <pybind11/stl.h>
 #include <pybind11/typing.h>
 
+#include <atomic>
+#include <cstdint>
 #include <optional>
 #include <tuple>
+#include <vector>
 
 namespace actmap::bindings {
 
@@ -46,6 +49,26 @@ BoolGrid optional_mask(py::handle mask, const std::string& what, const BoolGrid&
                        std::to_string(map.view.rows) + ", " + std::to_string(map.view.cols) + ")");
     }
     return out;
+}
+
+/// A worker's own copy of a map or mask (empty: no mask): after a stop, run_interruptible may
+/// let the worker outlive the call and the numpy arrays it was given.
+struct OwnedGrid {
+    std::vector<std::uint8_t> cells;
+    int rows = 0;
+    int cols = 0;
+    grid::OccupancyView view() const {
+        return cells.empty() ? grid::OccupancyView{}
+                             : grid::OccupancyView{cells.data(), rows, cols};
+    }
+};
+
+OwnedGrid owned(const BoolGrid& g) {
+    if (g.view.data == nullptr) {
+        return {};
+    }
+    return {std::vector<std::uint8_t>(g.view.data, g.view.data + g.view.size()), g.view.rows,
+            g.view.cols};
 }
 
 /// The robots of a call named `what`: a sequence of actmap.RobotModel, else RobotError.
@@ -156,29 +179,35 @@ void bind_actuation(py::module_& m) {
     m.def(
         "actuation_map",
         [](const PyBoolArray& occupied, const RobotModel& robot, const PyInt& connectivity,
-           const PyOptionalBoolArray& keepout) {
+           const PyOptionalBoolArray& keepout, const StopTokenPtr& token) {
             const BoolGrid g = checked_bool_grid(occupied, "robot '" + robot.name + "': occupied");
             const int k = checked_connectivity(connectivity);
             const BoolGrid out = optional_mask(keepout, "robot '" + robot.name + "': keepout", g);
-            py::gil_scoped_release release;
-            return actuation::compute_actuation_map(g.view, robot, k, out.view);
+            // Off the calling thread, so that Ctrl-C and `stop` end even one large map within
+            // milliseconds (its passes poll the flag per row: actuation_map.hpp).
+            return run_interruptible(token, [map = owned(g), kept = owned(out), robot,
+                                             k](const std::atomic<bool>* stop) {
+                return actuation::compute_actuation_map(map.view(), robot, k, kept.view(), stop);
+            });
         },
         py::arg("occupied"), py::arg("robot"), py::arg("connectivity") = 8,
-        py::arg("keepout") = py::none());
+        py::arg("keepout") = py::none(), py::arg("stop") = nullptr);
 
     m.def(
         "actuation_maps",
         [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& connectivity,
-           const PyOptionalBoolArray& keepout) {
+           const PyOptionalBoolArray& keepout, const StopTokenPtr& token) {
             const BoolGrid g = checked_bool_grid(occupied, "actuation_maps: occupied");
             const std::vector<RobotModel> models = robot_models(robots, "actuation_maps");
             const int k = checked_connectivity(connectivity);
             const BoolGrid out = optional_mask(keepout, "actuation_maps: keepout", g);
-            py::gil_scoped_release release;
-            return actuation::compute_actuation_maps(g.view, models, k, out.view);
+            return run_interruptible(token, [map = owned(g), kept = owned(out), models,
+                                             k](const std::atomic<bool>* stop) {
+                return actuation::compute_actuation_maps(map.view(), models, k, kept.view(), stop);
+            });
         },
         py::arg("occupied"), py::arg("robots"), py::arg("connectivity") = 8,
-        py::arg("keepout") = py::none());
+        py::arg("keepout") = py::none(), py::arg("stop") = nullptr);
 
     py::class_<RobotCells>(m, "RobotCells",
                            "One robot's facts on a WaypointGrid: cells it stands on, edges of "
@@ -387,7 +416,7 @@ void bind_actuation(py::module_& m) {
         "waypoint_grid_of_robots",
         [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& spacing_value,
            const PyInt& connectivity, const PyOptionalBoolArray& keepout,
-           const PyOptionalBoolArray& goal_area) {
+           const PyOptionalBoolArray& goal_area, const StopTokenPtr& token) {
             const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid_of_robots: occupied");
             const std::vector<RobotModel> models = robot_models(robots, "waypoint_grid_of_robots");
             const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
@@ -411,10 +440,10 @@ void bind_actuation(py::module_& m) {
                 actuation::WaypointGridTimes times;
             };
             Built built =
-                run_interruptible(nullptr, [cells = std::move(cells), rows, cols, models, spacing,
-                                            k, keepout_cells = std::move(keepout_cells),
-                                            goal_cells = std::move(goal_cells), has_keepout,
-                                            has_goal_area](const std::atomic<bool>* stop) {
+                run_interruptible(token, [cells = std::move(cells), rows, cols, models, spacing, k,
+                                          keepout_cells = std::move(keepout_cells),
+                                          goal_cells = std::move(goal_cells), has_keepout,
+                                          has_goal_area](const std::atomic<bool>* stop) {
                     std::vector<actuation::ActuationMasks> masks;
                     actuation::WaypointGridTimes times;
                     actuation::AreaMasks areas;
@@ -449,11 +478,14 @@ void bind_actuation(py::module_& m) {
         },
         py::arg("occupied"), py::arg("robots"), py::arg("spacing"), py::arg("connectivity") = 8,
         py::arg("keepout") = py::none(), py::arg("goal_area") = py::none(),
+        py::arg("stop") = nullptr,
         "waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), "
         "spacing) with goals only inside goal_area (when given), without "
         "every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple "
         "(navigable, actuation) of bool images (all the run keeps of its map), and the "
-        "seconds spent on maps and on cells, summed over the robots.");
+        "seconds spent on maps and on cells, summed over the robots. Ctrl-C and the StopToken "
+        "`stop` end it within milliseconds, even inside one large map (PlanningError for the "
+        "token).");
 }
 
 } // namespace actmap::bindings

@@ -19,6 +19,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace actmap::bindings {
 
@@ -260,7 +261,7 @@ void bind_coverage(py::module_& m) {
         [](int num_cells, const IntArray& edges, const IntArray& reach, std::int32_t start,
            const IntArray& kinds, const IntArray& a, const IntArray& b, double time_limit,
            const py::object& stop_cells, const py::object& stop_goal_offsets,
-           const py::object& stop_goals, const std::string& objective) {
+           const py::object& stop_goals, const std::string& objective, const StopTokenPtr& token) {
             // NaN compares false with everything: as a budget it would mean "no limit".
             if (!std::isfinite(time_limit) || time_limit < 0)
                 throw InputError("improve_coverage_plan: time_limit must be a finite number of "
@@ -289,13 +290,19 @@ void bind_coverage(py::module_& m) {
                 candidate = stops_from_arrays(stop_cells.cast<IntArray>(),
                                               stop_goal_offsets.cast<IntArray>(),
                                               stop_goals.cast<IntArray>());
-            coverage::TourStats stats;
-            std::vector<coverage::CoverageStep> out;
-            {
-                py::gil_scoped_release release;
-                out = coverage::improve_coverage_plan(graph, plan, options, &stats,
-                                                      has_candidate ? &candidate : nullptr);
-            }
+            // On a worker thread that Ctrl-C (main thread) or `stop` ends within milliseconds;
+            // the worker owns its copies of the graph and plans (run_interruptible).
+            using Improved = std::pair<std::vector<coverage::CoverageStep>, coverage::TourStats>;
+            auto [out, stats] =
+                run_interruptible(token, [graph = std::move(graph), plan = std::move(plan),
+                                          candidate = std::move(candidate), has_candidate,
+                                          options](const std::atomic<bool>* stop) mutable {
+                    options.stop = stop;
+                    coverage::TourStats s;
+                    std::vector<coverage::CoverageStep> steps = coverage::improve_coverage_plan(
+                        graph, plan, options, &s, has_candidate ? &candidate : nullptr);
+                    return Improved(std::move(steps), s);
+                });
             const StepArrays steps = step_arrays(out);
             py::dict info;
             info["stops_before"] = stats.stops_before;
@@ -303,15 +310,19 @@ void bind_coverage(py::module_& m) {
             info["length_before"] = stats.length_before;
             info["length_after"] = stats.length_after;
             info["seconds"] = stats.seconds;
+            info["stopped"] = stats.stopped;
             return py::make_tuple(steps.kinds, steps.a, steps.b, info);
         },
         py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("start"),
         py::arg("kinds"), py::arg("a"), py::arg("b"), py::arg("time_limit") = 5.0,
         py::arg("stop_cells") = py::none(), py::arg("stop_goal_offsets") = py::none(),
         py::arg("stop_goals") = py::none(), py::arg("objective") = "length",
+        py::arg("stop") = nullptr,
         "Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): "
         "kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: "
-        "stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].");
+        "stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]]. "
+        "Ctrl-C and the StopToken `stop` end it within milliseconds (the best plan so far, "
+        "info['stopped'] True).");
 
     m.def(
         "route_min_makespan",

@@ -56,9 +56,20 @@ std::vector<int> checked_facts(const StripsTask& t, const std::vector<long long>
 
 } // namespace
 
-void bind_planning(py::module_& m) {
+void bind_stop_token(py::module_& m) {
     g_main_thread =
         py::module_::import("threading").attr("main_thread")().attr("ident").cast<unsigned long>();
+    py::class_<StopToken, StopTokenPtr>(m, "StopToken",
+                                        "A stop switch for native calls in any thread.")
+        .def(py::init<>())
+        .def(
+            "stop", [](StopToken& t) { t.stopped = true; },
+            "Stops every native call that was given this token (grounding, search, geometry, "
+            "the stop re-ordering; within ~20 ms).")
+        .def_property_readonly("stopped", [](const StopToken& t) { return t.stopped.load(); });
+}
+
+void bind_planning(py::module_& m) {
     py::class_<StripsTask, TaskPtr>(m, "StripsTask", "A grounded STRIPS task (immutable).")
         .def_property_readonly("num_facts", &StripsTask::num_facts)
         .def_property_readonly("num_operators", &StripsTask::num_operators)
@@ -108,14 +119,6 @@ void bind_planning(py::module_& m) {
         .def_property_readonly("warnings", &StripsTask::warnings)
         .def_property_readonly("parse_time", &StripsTask::parse_time)
         .def_property_readonly("grounding_time", &StripsTask::grounding_time);
-
-    py::class_<StopToken, StopTokenPtr>(m, "StopToken",
-                                        "A stop switch for native calls in any thread.")
-        .def(py::init<>())
-        .def(
-            "stop", [](StopToken& t) { t.stopped = true; },
-            "Stops every grounding and search that was given this token (within ~20 ms).")
-        .def_property_readonly("stopped", [](const StopToken& t) { return t.stopped.load(); });
 
     m.def(
         "read_task",

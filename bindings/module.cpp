@@ -53,6 +53,7 @@ PYBIND11_MODULE(_core, m) {
     });
 
     actmap::bindings::bind_grid(m);
+    actmap::bindings::bind_stop_token(m);
     actmap::bindings::bind_actuation(m);
     actmap::bindings::bind_planning(m);
     actmap::bindings::bind_coverage(m);

@@ -74,6 +74,19 @@ class OccupancyMap:
         """
         Rotation of the image about its lower-left corner, radians.
         """
+class StopToken:
+    """
+    A stop switch for native calls in any thread.
+    """
+    def __init__(self) -> None:
+        ...
+    def stop(self) -> None:
+        """
+        Stops every native call that was given this token (grounding, search, geometry, the stop re-ordering; within ~20 ms).
+        """
+    @property
+    def stopped(self) -> bool:
+        ...
 class ActuationMap:
     """
     Eq. 1-8 for one robot: free (C_free), navigable (L), actuation (A) as bool arrays; distance (BFS steps in L) and cost (AM, eq. 8) as int32 arrays, -1 where undefined. Arrays are read-only views.
@@ -265,19 +278,6 @@ class StripsTask:
     @property
     def warnings(self) -> list[str]:
         ...
-class StopToken:
-    """
-    A stop switch for native calls in any thread.
-    """
-    def __init__(self) -> None:
-        ...
-    def stop(self) -> None:
-        """
-        Stops every grounding and search that was given this token (within ~20 ms).
-        """
-    @property
-    def stopped(self) -> bool:
-        ...
 class SearchStats:
     @property
     def evaluations(self) -> int:
@@ -348,9 +348,9 @@ class GoalAgenda:
     @property
     def robot(self) -> int:
         ...
-def actuation_map(occupied: numpy.typing.ArrayLike, robot: actmap.RobotModel, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None) -> ActuationMap:
+def actuation_map(occupied: numpy.typing.ArrayLike, robot: actmap.RobotModel, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None, stop: StopToken | None = None) -> ActuationMap:
     ...
-def actuation_maps(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None) -> list[ActuationMap]:
+def actuation_maps(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None, stop: StopToken | None = None) -> list[ActuationMap]:
     ...
 def build_task(facts: collections.abc.Sequence[str], init: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], operators: collections.abc.Sequence[tuple[str, collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex], collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]]], negative_preconditions: collections.abc.Sequence[collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex]] = [], negative_goal: collections.abc.Sequence[typing.SupportsInt | typing.SupportsIndex] = []) -> StripsTask:
     ...
@@ -370,9 +370,9 @@ def goal_agenda(grid: WaypointGrid, robot: typing.SupportsInt | typing.SupportsI
     """
     The goal agenda of a robot's goals (see goal_agenda.hpp).
     """
-def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, stop_cells: typing.Any = None, stop_goal_offsets: typing.Any = None, stop_goals: typing.Any = None, objective: str = 'length') -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, dict[str, typing.Any]]:
+def improve_coverage_plan(num_cells: typing.SupportsInt | typing.SupportsIndex, edges: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], reach: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], start: typing.SupportsInt | typing.SupportsIndex, kinds: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], a: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], b: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, stop_cells: typing.Any = None, stop_goal_offsets: typing.Any = None, stop_goals: typing.Any = None, objective: str = 'length', stop: StopToken | None = None) -> tuple[numpy.ndarray, numpy.ndarray, numpy.ndarray, dict[str, typing.Any]]:
     """
-    Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]].
+    Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]]. Ctrl-C and the StopToken `stop` end it within milliseconds (the best plan so far, info['stopped'] True).
     """
 def load_map(path: str | os.PathLike[str], resolution: float | None = None, threshold: float | None = None, filter_mask: bool = False, max_pixels: typing.Any = None) -> OccupancyMap:
     """
@@ -424,9 +424,9 @@ def start_distances(num_cells: typing.SupportsInt | typing.SupportsIndex, edges:
     """
 def waypoint_grid(occupied: numpy.typing.ArrayLike, maps: collections.abc.Sequence[ActuationMap], spacing: typing.SupportsIndex, names: collections.abc.Sequence[str] | None = None) -> WaypointGrid:
     ...
-def waypoint_grid_of_robots(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], spacing: typing.SupportsIndex, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None, goal_area: numpy.typing.ArrayLike | None = None) -> tuple[WaypointGrid, list[tuple[numpy.ndarray, numpy.ndarray]], dict[str, float]]:
+def waypoint_grid_of_robots(occupied: numpy.typing.ArrayLike, robots: collections.abc.Sequence[actmap.RobotModel], spacing: typing.SupportsIndex, connectivity: typing.SupportsIndex = 8, keepout: numpy.typing.ArrayLike | None = None, goal_area: numpy.typing.ArrayLike | None = None, stop: StopToken | None = None) -> tuple[WaypointGrid, list[tuple[numpy.ndarray, numpy.ndarray]], dict[str, float]]:
     """
-    waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), spacing) with goals only inside goal_area (when given), without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots.
+    waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), spacing) with goals only inside goal_area (when given), without every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple (navigable, actuation) of bool images (all the run keeps of its map), and the seconds spent on maps and on cells, summed over the robots. Ctrl-C and the StopToken `stop` end it within milliseconds, even inside one large map (PlanningError for the token).
     """
 def worker_threads() -> int:
     """

@@ -31,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from ._core import ActuationMap
+from ._core import ActuationMap, StopToken
 from ._core import actuation_map as _actuation_map
 from ._core import actuation_maps as _actuation_maps
 from ._errors import RobotError
@@ -208,6 +208,7 @@ def actuation_map(
     name: str = "robot",
     line_of_sight: bool = False,
     keepout: np.ndarray | None = None,
+    stop: StopToken | None = None,
 ) -> ActuationMap:
     """Compute the actuation map of one robot on ``occupied`` (2-D numpy bool, True = obstacle,
     or an :class:`OccupancyMap`), ``radius``/``actuation_radius`` in pixels, ``start`` a
@@ -215,7 +216,9 @@ def actuation_map(
     (bool) and ``distance, cost`` (int32, -1 where undefined). With ``line_of_sight=True`` the
     robot actuates only what it sees (see the module docstring). ``keepout`` (a bool image of
     the map's shape) leaves its pixels out of L: the robot's centre never enters them, while the
-    reach and line of sight pass over them (C++ ``actuation/area_masks.hpp``).
+    reach and line of sight pass over them (C++ ``actuation/area_masks.hpp``). Ctrl-C (in the
+    main thread) and the :class:`~actmap.planning.StopToken` ``stop`` end even a large map
+    within milliseconds (KeyboardInterrupt, or PlanningError for the token).
 
     Raises:
         MapError: ``occupied`` is not a non-empty 2-D numpy bool array.
@@ -230,8 +233,14 @@ def actuation_map(
         actuation_radius,  # type: ignore[arg-type]
         line_of_sight,
     )
+    from .planning import checked_stop
+
     return _actuation_map(
-        _grid(occupied), robot, robot_int(connectivity, "connectivity", name), keepout
+        _grid(occupied),
+        robot,
+        robot_int(connectivity, "connectivity", name),
+        keepout,
+        checked_stop(stop),
     )
 
 
@@ -267,16 +276,23 @@ def actuation_maps(
     *,
     connectivity: int = 8,
     keepout: np.ndarray | None = None,
+    stop: StopToken | None = None,
 ) -> list[ActuationMap]:
     """Compute several robots' actuation maps in parallel native threads; the result follows
     the order of ``robots`` (each an :class:`RobotModel`, a mapping or a tuple: see
     ``as_robot_model``). A name that breaks the name rule, or repeats another robot's name in any
     case, is a :class:`RobotError` (checked natively, before any thread starts); the first
-    failing robot's error is raised after all threads finished. ``keepout`` as for
-    ``actuation_map``."""
+    failing robot's error is raised after all threads finished. ``keepout`` and ``stop`` as
+    for ``actuation_map``."""
+    from .planning import checked_stop
+
     if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
         raise RobotError(f"actuation_maps: robots must be a sequence of robots, got {robots!r:.60}")
     models = [as_robot_model(i, robot) for i, robot in enumerate(robots)]
     return _actuation_maps(
-        _grid(occupied), models, robot_int(connectivity, "connectivity", "*"), keepout
+        _grid(occupied),
+        models,
+        robot_int(connectivity, "connectivity", "*"),
+        keepout,
+        checked_stop(stop),
     )

@@ -134,7 +134,7 @@ def plan_robots(
         agendas,
         time_limit=budget.left(),
         max_expansions=config.max_expansions,
-        improve=_reorder(geo, goals, planners) if config.improve else None,
+        improve=_reorder(geo, goals, planners, budget.stop) if config.improve else None,
         stop=budget.stop,
         progress=progress,
     )
@@ -172,11 +172,14 @@ def plan_robots(
     return RobotPlans(merged, agent_plans, searches, failures)
 
 
-def _reorder(geo: Geometry, goals: GoalAssignment, planners: list[int]) -> Improver:
+def _reorder(
+    geo: Geometry, goals: GoalAssignment, planners: list[int], stop: planning.StopToken
+) -> Improver:
     """The stop re-ordering of each robot's plan on its whole cell graph (its task,
     agents/<robot>.pddl: shortcuts through cells the search's pruned copy left out are allowed
     again), with the routing's stops as one more candidate, compared by parallel steps. It has
-    its own 5 s budget per robot and stops at the run's deadline too."""
+    its own 5 s budget per robot and stops at the run's deadline too; ``stop`` (the run's,
+    raised on Ctrl-C or an error) ends it within milliseconds."""
     grid, routing = geo.grid, goals.routing
     index = {geo.robots[r].name: r for r in planners}
 
@@ -189,6 +192,7 @@ def _reorder(geo: Geometry, goals: GoalAssignment, planners: list[int]) -> Impro
             time_limit=5.0 if left is None else min(5.0, left),
             stops=None if routing is None else routing.routes[r].stops,
             objective="length" if routing is None else "makespan",
+            stop=stop,
         )
 
     return reorder

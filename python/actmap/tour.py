@@ -19,6 +19,7 @@ import numpy as np
 from ._core import improve_coverage_plan as _improve_coverage_plan
 from ._errors import InputError
 from .coverage_plan import CoveragePlan
+from .planning import StopToken, checked_stop
 from .validation.plan import as_plan_steps
 from .waypoints import RobotCells, WaypointGrid
 
@@ -53,10 +54,12 @@ def _improve_ids(
     time_limit: float,
     stops: Sequence[tuple[int, Sequence[int]]] | None = None,
     objective: str = "length",
+    stop: StopToken | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """The native pass on integer ids: a plan of steps (kinds[i], a[i], b[i]), kind 0 =
     navigate; ``stops`` an extra candidate (cell, goal cells) in visiting order. Returns the
-    improved step arrays and the pass's counters."""
+    improved step arrays and the pass's counters. Ctrl-C (main thread) and ``stop`` end it
+    within milliseconds with the best plan so far."""
     if objective not in OBJECTIVES:
         raise InputError(f"improve_plan: objective must be one of {OBJECTIVES}, got {objective!r}")
     candidate: dict[str, np.ndarray] = {}
@@ -78,6 +81,7 @@ def _improve_ids(
             b,
             time_limit,
             objective=objective,
+            stop=checked_stop(stop),
             **candidate,
         )
     except ValueError as err:  # std::invalid_argument: a plan or candidate not of this graph
@@ -103,6 +107,7 @@ def improve_plan(
     time_limit: float = 5.0,
     stops: Sequence[tuple[int, Sequence[int]]] | None = None,
     objective: str = "length",
+    stop: StopToken | None = None,
 ) -> TourImprovement:
     """Improves ``plan``, one robot's plan of ``grid`` (a
     :class:`~actmap.coverage_plan.CoveragePlan`, or its IPC action strings: then read once and
@@ -111,7 +116,10 @@ def improve_plan(
     ``stops``, (standing cell id, goal cell ids) in visiting order, is one more candidate (the
     min-makespan routing's, see ``actmap.makespan``): the result is never worse than it either,
     when it actuates every goal the plan does. ``objective`` "makespan" compares candidates by
-    parallel steps (navigations + stops) before length."""
+    parallel steps (navigations + stops) before length. Ctrl-C (in the main thread) and the
+    :class:`~actmap.planning.StopToken` ``stop`` (from any thread) end the pass within
+    milliseconds; it then returns the best complete plan found so far (``plan`` itself when
+    none), still a plan of the same task."""
     index = [k for k, r in enumerate(grid.robots) if r.name == robot.name]
     as_text = not isinstance(plan, CoveragePlan)
     if as_text:
@@ -134,6 +142,7 @@ def improve_plan(
         time_limit,
         stops,
         objective,
+        stop,
     )
     better = CoveragePlan.of_robot(grid, index[0], kinds, a, b)
     return _improvement(better.lines() if as_text else better, info)
@@ -148,12 +157,13 @@ def improve_named_plan(
     *,
     verbs: tuple[str, str] = ("navigate", "actuate"),
     time_limit: float = 5.0,
+    stop: StopToken | None = None,
 ) -> TourImprovement:
     """The same pass for any coverage-like task given by waypoint names: ``connected`` pairs,
     ``reachable`` (standing, goal) pairs and a plan of ``(navigate robot from to)`` /
     ``(actuate robot at goal)`` actions (``verbs`` renames them, e.g. the authors'
     ``look-at-point``). The pass routes on an undirected graph: when some connection is one-way
-    the plan is returned unchanged."""
+    the plan is returned unchanged. ``stop`` as for :func:`improve_plan`."""
     ids: dict[str, int] = {}
 
     def id_of(name: str) -> int:
@@ -181,7 +191,9 @@ def improve_named_plan(
         np.asarray(column, dtype=np.int32).reshape(-1)
         for column in (zip(*steps) if steps else ((), (), ()))
     )
-    kinds, a, b, info = _improve_ids(len(names), edges, reach, start_id, kinds, a, b, time_limit)
+    kinds, a, b, info = _improve_ids(
+        len(names), edges, reach, start_id, kinds, a, b, time_limit, stop=stop
+    )
     return _improvement(
         [
             f"({verbs[k]} {robot_l} {names[x]} {names[y]})"

@@ -37,7 +37,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ._core import ActuationMap, RobotCells, WaypointGrid
+from ._core import ActuationMap, RobotCells, StopToken, WaypointGrid
 from ._core import waypoint_grid as _waypoint_grid
 from ._core import waypoint_grid_of_robots as _waypoint_grid_of_robots
 from ._errors import GridError, RobotError
@@ -138,6 +138,7 @@ def waypoint_grid_of_robots(
     connectivity: int = 8,
     keepout: np.ndarray | None = None,
     goal_area: np.ndarray | None = None,
+    stop: StopToken | None = None,
 ) -> GridOfRobots:
     """``waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity=connectivity),
     spacing)``, the same grid, without every robot's actuation map alive at once: each native
@@ -147,8 +148,11 @@ def waypoint_grid_of_robots(
     calls (the spacing's first). ``keepout`` and ``goal_area`` (bool images of the map's shape,
     C++ ``actuation/area_masks.hpp``) leave keepout pixels out of every robot's L and limit
     the goals to the goal area's cells (centre pixel inside); a mask of another shape is a
-    MapError."""
+    MapError. Ctrl-C (main thread) and the StopToken ``stop`` (e.g. raised at a run's
+    deadline) end the call within milliseconds, even inside one large map: KeyboardInterrupt,
+    or PlanningError for the token."""
     from .actuation import as_robot_model, robot_int
+    from .planning import checked_stop
 
     spacing = _checked_spacing(spacing)
     if isinstance(robots, (str, bytes)) or not isinstance(robots, (Sequence, Iterable)):
@@ -158,7 +162,13 @@ def waypoint_grid_of_robots(
     models = [as_robot_model(i, robot) for i, robot in enumerate(robots)]
     grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
     built, masks, seconds = _waypoint_grid_of_robots(
-        grid, models, spacing, robot_int(connectivity, "connectivity", "*"), keepout, goal_area
+        grid,
+        models,
+        spacing,
+        robot_int(connectivity, "connectivity", "*"),
+        keepout,
+        goal_area,
+        checked_stop(stop),
     )
     return GridOfRobots(
         built,

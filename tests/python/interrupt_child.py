@@ -1,6 +1,6 @@
 """Child process of test_interrupt.py: starts one long native call, prints "ready" when it is
 about to start, and reports how it ended.
-Usage: interrupt_child.py solve|solve_many|ground|geometry."""
+Usage: interrupt_child.py solve|solve_many|ground|geometry|map."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import sys
 import time
 
 import numpy as np
-from actmap import RobotModel, waypoint_grid_of_robots
+from actmap import RobotModel, actuation_map, waypoint_grid_of_robots
 from actmap.planning import Task, solve, solve_many
 from hostile_tasks import BLOWUP_DOMAIN, TOGGLES_DOMAIN, blowup_problem, toggles_problem
 
@@ -32,11 +32,17 @@ def main(mode: str) -> int:
         )
         for i in range(64)
     ]
+    # One robot, one large map with line of sight on a pillar field (many seconds).
+    pillars = np.zeros((2500, 2500), dtype=bool)
+    pillars[:2, :] = pillars[-2:, :] = pillars[:, :2] = pillars[:, -2:] = True
+    pillars[3::7, 3::7] = True
     print("ready", flush=True)
     start = time.monotonic()
     try:
         if mode == "geometry":
             result = waypoint_grid_of_robots(occ, team, 10)
+        elif mode == "map":
+            result = actuation_map(pillars, 1, (5, 5), actuation_radius=60, line_of_sight=True)
         elif mode == "solve":
             result = solve(task, **limits)
         elif mode == "solve_many":

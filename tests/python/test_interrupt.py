@@ -1,7 +1,8 @@
 """Ctrl-C stops native grounding, search and geometry (solve, solve_many, Task.from_pddl,
-waypoint_grid_of_robots, actmap run): a child process gets SIGINT while a call that would run
-for many seconds is under way and must end with KeyboardInterrupt within ~2 s. A bounded test
-(it fails on a hang), not a speed test."""
+waypoint_grid_of_robots, one large actuation_map, actmap run): a child process gets SIGINT
+while a call that would run for many seconds is under way and must end with KeyboardInterrupt
+within ~2 s. A bounded test (it fails on a hang), not a speed test; the latencies are measured
+in benchmarks/interrupt."""
 
 from __future__ import annotations
 
@@ -59,7 +60,7 @@ def interrupt(cmd: list[str], ready: str, after: float, **kwargs) -> tuple[int, 
             proc.communicate()
 
 
-@pytest.mark.parametrize("mode", ["solve", "solve_many", "ground", "geometry"])
+@pytest.mark.parametrize("mode", ["solve", "solve_many", "ground", "geometry", "map"])
 def test_ctrl_c_stops_a_native_call(mode: str) -> None:
     code, seconds, output = interrupt(
         [sys.executable, str(HERE / "interrupt_child.py"), mode], "ready", after=1.5
