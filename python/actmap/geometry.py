@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._errors import InputError, RobotError, ScenarioError
+from ._errors import InputError, PlanningError, RobotError, ScenarioError
 from .actuation import RobotModel
 from .capabilities import (
     ANY,
@@ -24,7 +24,7 @@ from .capabilities import (
 from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
 from .remaining_goals import goal_area_without
-from .run_clock import StageTimer
+from .run_clock import RunBudget, StageTimer
 from .run_config import Progress
 from .scenario import Scenario, check_finishes
 from .waypoints import ActuationMasks, WaypointGrid, waypoint_grid_of_robots
@@ -51,6 +51,10 @@ class Geometry:
     # None: the paper's model, one robot of any kind per goal.
     units: Units | None = None
     default_require: tuple[str, ...] = (ANY,)  # the scenario's
+    # False when the run's deadline stopped the native geometry (build_geometry with a
+    # budget): the grid then holds the waypoint layout and goals only, no robot's cells, and
+    # ``masks`` is empty; the run reports it out of time in stage "geometry".
+    complete: bool = True
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -59,16 +63,24 @@ class Geometry:
 
     @functools.cached_property
     def unfeasible(self) -> np.ndarray:
-        """Per goal (grid order): no robot can achieve it."""
+        """Per goal (grid order): no robot can achieve it (all False when the geometry was
+        stopped before it knew: not shown unfeasible)."""
+        if not self.complete:
+            return np.zeros(len(self.grid.goals), dtype=bool)
         return np.asarray(self.grid.unfeasible, dtype=bool)
 
 
 def build_geometry(
-    scenario: Scenario, progress: Progress, timer: StageTimer | None = None
+    scenario: Scenario,
+    progress: Progress,
+    timer: StageTimer | None = None,
+    budget: RunBudget | None = None,
 ) -> Geometry:
     """Loads the map, converts the robots to pixels and builds each robot's masks and the
     waypoint grid in one native call (``map_load``, ``actuation_maps`` and ``waypoint_grid``
-    laps on ``timer``)."""
+    laps on ``timer``). With ``budget`` (the run's clock) the native call stops at its
+    deadline, within milliseconds even inside one large map (its ``clock`` token), and the
+    Geometry returned is not ``complete``: the waypoint layout without robots' cells."""
     progress("loading", str(scenario.map_path))
     with naming_errors(scenario, "key 'map'"):
         occupancy = scenario.load_map()
@@ -92,14 +104,44 @@ def build_geometry(
             goal_area = goal_area_without(
                 occupancy.occupied, scenario.waypoint_spacing, scenario.done_goals, goal_area
             )
-        built = waypoint_grid_of_robots(
-            occupancy.occupied,
-            robots,
-            scenario.waypoint_spacing,
-            connectivity=scenario.connectivity,
-            keepout=areas.keepout if areas else None,
-            goal_area=goal_area,
-        )
+        clock = budget.clock if budget is not None else None
+        try:
+            built = waypoint_grid_of_robots(
+                occupancy.occupied,
+                robots,
+                scenario.waypoint_spacing,
+                connectivity=scenario.connectivity,
+                keepout=areas.keepout if areas else None,
+                goal_area=goal_area,
+                stop=clock,
+            )
+        except PlanningError:
+            if clock is None or not clock.stopped:
+                raise
+            progress("actuation maps", "stopped: the run's time limit was reached")
+            # The layout alone (no robot: no map to compute), for the report of the run.
+            layout = waypoint_grid_of_robots(
+                occupancy.occupied,
+                [],
+                scenario.waypoint_spacing,
+                connectivity=scenario.connectivity,
+                keepout=areas.keepout if areas else None,
+                goal_area=goal_area,
+            )
+            if timer:
+                timer.add({"actuation_maps": time.perf_counter() - t0})
+            return Geometry(
+                occupancy,
+                robots,
+                [],
+                layout.grid,
+                scenario.connectivity,
+                areas,
+                goal_area,
+                None,
+                scenario.default_require,
+                complete=False,
+            )
     check_finishes(
         scenario, robots, [m.navigable for m in built.masks], areas.keepout if areas else None
     )

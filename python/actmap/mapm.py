@@ -167,12 +167,20 @@ def _run(
     """The stages in order, under ``budget`` (the run's one deadline); with ``folder`` (the
     staged output) the PDDL files are written there beside them."""
     timer = StageTimer()
-    geo = build_geometry(scenario, say, timer)
+    # The native geometry stops at the deadline (an incomplete Geometry: later stages see the
+    # budget spent, and the run is out of time in stage "geometry").
+    geo = build_geometry(scenario, say, timer, budget)
     budget.lap("geometry")
+    # Stopped inside the geometry, no robot's facts were computed: no task files to write.
+    folder_pddl = folder if geo.complete else None
     with Background(budget.stop) as background, stopping_on_error(budget.clock):
         # Seconds are minimised and bounded unless the objective is the paper's steps.
+        # (A geometry stopped at the deadline has a grid without robots: timed as such.)
         timing = routing_timing(
-            geo.robots, geo.occupancy.resolution, config.objective, grid=geo.grid
+            geo.robots if geo.complete else [],
+            geo.occupancy.resolution,
+            config.objective,
+            grid=geo.grid,
         )
         units = geo.units  # None: the paper's task; else the typed one (actmap.capabilities)
         bounds = RunBounds(
@@ -191,7 +199,7 @@ def _run(
             domain = CAPABILITY_DOMAIN_PATH.read_text()
             problem_model = capability_model(geo.grid, units, name=scenario.name)
         pddl = PddlFiles(geo.grid, scenario.name, units=units)
-        writes = _beside(background, folder, pddl.write_problem)
+        writes = _beside(background, folder_pddl, pddl.write_problem)
         timer.lap("task_generation")
         say(
             "waypoint grid",
@@ -202,7 +210,7 @@ def _run(
             # The full problem's text is not made when the clock ran out before it.
             problem = "" if budget.spent() else pddl.problem_text()
             plans, goals = plan_centralized(config, geo, domain, problem, budget, say, timer)
-            writes += _beside(background, folder, pddl.write_agents)
+            writes += _beside(background, folder_pddl, pddl.write_agents)
         else:
             goals = assign_scenario_goals(config, geo, timing, budget, say, timer)
             budget.lap("assignment")
@@ -212,7 +220,7 @@ def _run(
                     (robot.name, np.asarray(goals.assignment.goals_of[r], dtype=np.int64))
                     for r, robot in enumerate(geo.robots)
                 )
-            writes += _beside(background, folder, pddl.write_agents)
+            writes += _beside(background, folder_pddl, pddl.write_agents)
             plans = plan_robots(config, geo, goals, budget, say, timer)
         budget.lap("planning")
         schedule = None
@@ -258,7 +266,11 @@ def _run(
     for key in ("assignment", "validation", "parallelisation", "merge", "improvement"):
         times.setdefault(key, 0.0)
     times["total"] = time.perf_counter() - t_start
-    los = line_of_sight_report(geo, scenario.waypoint_spacing, goals.assigned)
+    los = (
+        line_of_sight_report(geo, scenario.waypoint_spacing, goals.assigned)
+        if geo.complete
+        else None  # no robot's masks to look at
+    )
     report = build_report(
         scenario, config, geo, goals, plans, verdict, execution, bound, times, los
     )
