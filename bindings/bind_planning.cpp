@@ -36,6 +36,15 @@ namespace {
 using TaskPtr = std::shared_ptr<StripsTask>;
 using OperatorSpec = std::tuple<std::string, std::vector<int>, std::vector<int>, std::vector<int>>;
 
+/// The UTF-8 text of a str in one copy (PyUnicode_AsUTF8AndSize: no encoding for ASCII).
+std::string utf8(const py::str& s) {
+    Py_ssize_t size = 0;
+    const char* data = PyUnicode_AsUTF8AndSize(s.ptr(), &size);
+    if (data == nullptr)
+        throw py::error_already_set();
+    return std::string(data, static_cast<std::size_t>(size));
+}
+
 std::vector<int> ids(IdRange r) { return std::vector<int>(r.begin(), r.end()); }
 
 /// IndexError unless 0 <= i < n (pybind11 maps py::index_error to IndexError).
@@ -122,14 +131,22 @@ void bind_planning(py::module_& m) {
 
     m.def(
         "read_task",
-        [](const std::string& domain, const std::string& domain_name, const std::string& problem,
+        [](const py::str& domain, const std::string& domain_name, const py::str& problem,
            const std::string& problem_name, double time_limit, const StopTokenPtr& token) {
-            PddlSource d = PddlSource::from_text(domain, domain_name);
-            PddlSource p = PddlSource::from_text(problem, problem_name);
-            return run_interruptible(token, [d = std::move(d), p = std::move(p),
-                                             time_limit](const std::atomic<bool>* stop) {
+            // The limit counts from here, the copy of the texts included: a 329 MB problem's
+            // conversion to std::string (encoded, then copied twice) took 1 s outside it. The
+            // texts are copied once, from the str's own UTF-8 form.
+            const auto t0 = std::chrono::steady_clock::now();
+            PddlSource d = PddlSource::from_text(utf8(domain), domain_name);
+            PddlSource p = PddlSource::from_text(utf8(problem), problem_name);
+            return run_interruptible(token, [d = std::move(d), p = std::move(p), time_limit,
+                                             t0](const std::atomic<bool>* stop) {
                 ReadLimits limits;
                 limits.time_limit = time_limit;
+                if (time_limit > 0.0 && time_limit < 1e9) // read_task refuses NaN and inf
+                    limits.deadline =
+                        t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(time_limit));
                 limits.stop = stop;
                 return std::make_shared<StripsTask>(read_task(d, p, limits));
             });

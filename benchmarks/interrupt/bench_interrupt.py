@@ -160,6 +160,39 @@ def time_limit_once(args: list[str], out: Path, limit: float) -> dict:
     return {"wall": wall, "code": done.returncode, **verdict, "stderr": done.stderr[-300:]}
 
 
+def from_pddl_rows(repeat: int) -> list[str]:
+    """``Task.from_pddl(domain, problem, time_limit=L)`` on the full problem of building-20 (the
+    text of ``actmap run --centralized``, a few hundred MB), in this process: the call's wall
+    time per limit (median of ``repeat``), and what it raised."""
+    import actmap.mapm as mapm
+    from actmap import PlanningError
+    from actmap.geometry import build_geometry
+    from actmap.pddl_files import PddlFiles
+    from actmap.planning import Task
+    from actmap.scenario import load_scenario
+
+    scenario = load_scenario(BUILDING)
+    geo = build_geometry(scenario, lambda *_: None)
+    problem = PddlFiles(geo.grid, scenario.name).problem_text()
+    domain = mapm.DOMAIN_PATH.read_text()
+    rows = []
+    for limit in (1.0, 0.3):
+        walls, outcome = [], ""
+        for _ in range(repeat):
+            t = time.monotonic()
+            try:
+                Task.from_pddl(domain, problem, time_limit=limit)
+                outcome = "built"
+            except PlanningError as err:
+                outcome = str(err).split(":")[0]
+            walls.append(time.monotonic() - t)
+        rows.append(
+            f"| {len(problem) / 1e6:.0f} MB | {limit:g} s | {statistics.median(walls):.2f} s | "
+            f"{min(walls):.2f}-{max(walls):.2f} s | {outcome} |"
+        )
+    return rows
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--repeat", type=int, default=3)
@@ -167,7 +200,32 @@ def main() -> None:
     parser.add_argument("--label", default="")
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument("--no-time-limit", action="store_true")
+    parser.add_argument(
+        "--from-pddl", action="store_true", help="only Task.from_pddl(time_limit=...) (own section)"
+    )
     opts = parser.parse_args()
+    if opts.from_pddl:
+        label = f" ({opts.label})" if opts.label else ""
+        body = "\n".join(
+            [
+                f"## Task.from_pddl(time_limit=...) on building-20's full problem{label}",
+                "",
+                f"Machine: {machine()}, shared with other jobs (median of {opts.repeat} calls). "
+                f"Command: `python benchmarks/interrupt/bench_interrupt.py --from-pddl "
+                f"--repeat {opts.repeat}`.",
+                "",
+                "| problem | time_limit | wall (median) | range | outcome |",
+                "|---|---|---|---|---|",
+                *from_pddl_rows(opts.repeat),
+            ]
+        )
+        print(body)
+        if not opts.no_write:
+            name = "interrupt-from-pddl" + (
+                "-" + opts.label.replace(" ", "-") if opts.label else ""
+            )
+            write_section(HERE / "README.md", name, body, heading="# Interrupt latency")
+        return
     rows: list[str] = []
     with tempfile.TemporaryDirectory(prefix="bench-interrupt-") as tmp:
         folder = Path(tmp)
