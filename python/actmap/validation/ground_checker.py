@@ -18,6 +18,7 @@ class GroundChecker:
 
     def __init__(self, domain: Domain, objects: dict[str, TypeSpec]) -> None:
         self.predicates = domain.predicates
+        self.functions = domain.functions
         self.objects = objects
         closure = type_closure(domain.types)
         # Per object, every type it belongs to: one set lookup per argument afterwards.

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 from .._errors import InputError, PddlError
 from .sexpr import cut_long_words
-from .source import Source, read_source
+from .source import Source, check_regular_file, is_inline_text, read_source
+from .text_stream import MAX_TOKEN_CHARS
 
 __all__ = ["PlanStep", "PlanLike", "parse_plan", "as_plan_steps", "format_plan", "write_plan"]
 
@@ -58,9 +59,12 @@ def parse_plan(source: Source) -> list[PlanStep]:
         PddlError: ``file:line: ...`` for a line that is not one ``(action args...)``.
         InputError: the path cannot be read.
     """
-    text, filename = read_source(source, "<plan>")
     steps: list[PlanStep] = []
-    for lineno, raw in enumerate(text.lower().split("\n"), 1):
+    lines, filename = _plan_lines(source)
+    for lineno, raw in enumerate(lines, 1):
+        if "\0" in raw:
+            raise PddlError(f"{filename}:{lineno}: NUL byte in the text (not a plan text file)")
+        raw = raw.lower()
         body = raw.split(";", 1)[0].strip()
         if not body:
             continue
@@ -73,6 +77,43 @@ def parse_plan(source: Source) -> list[PlanStep]:
             )
         steps.append(PlanStep(words[0], tuple(words[1:]), lineno))
     return steps
+
+
+def _plan_lines(source: Source) -> tuple[Iterator[str], str]:
+    """The lines of a plan (without their line breaks) and its name in messages: text given
+    inline split as it is, a file read a line at a time (a plan file need not fit in memory
+    twice; a line longer than MAX_TOKEN_CHARS is refused, not read whole)."""
+    if is_inline_text(source) or not isinstance(source, (str, os.PathLike)):
+        text, filename = read_source(source, "<plan>")
+        return iter(text.split("\n")), filename
+    path = Path(source)
+    check_regular_file(path, InputError)
+    try:
+        handle = open(path, encoding="utf-8", errors="replace")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read: {exc.strerror or exc}") from exc
+    except ValueError as exc:  # a NUL byte: no file has that name
+        raise InputError(f"{str(path)[:200]!r}: not a file path ({exc})") from None
+    return _file_lines(handle, str(path)), str(path)
+
+
+def _file_lines(handle: TextIO, filename: str) -> Iterator[str]:
+    with handle:
+        lineno = 0
+        while True:
+            try:
+                raw = handle.readline(MAX_TOKEN_CHARS + 1)
+            except OSError as exc:
+                raise InputError(f"{filename}: cannot read: {exc.strerror or exc}") from exc
+            if not raw:
+                return
+            lineno += 1
+            if len(raw) > MAX_TOKEN_CHARS and not raw.endswith("\n"):
+                raise PddlError(
+                    f"{filename}:{lineno}: a line longer than {MAX_TOKEN_CHARS} characters "
+                    "(not a plan step)"
+                )
+            yield raw[:-1] if raw.endswith("\n") else raw
 
 
 def _as_step(index: int, item: Any) -> PlanStep:

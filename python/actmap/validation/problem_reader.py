@@ -3,19 +3,38 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from .._errors import PddlError
 from .form_reader import UNSUPPORTED_CONDITIONS, UNSUPPORTED_SECTIONS, FormReader
 from .ground_checker import GroundChecker
+from .init_stream import InitStream
 from .model import Atom, AtomSet, Domain, Literal, Problem, TypeSpec
 from .sexpr import Item, SList, read_sexprs, shown
+from .sexpr_stream import read_sexpr_stream
 from .source import Source, read_source
+from .text_stream import source_name, text_pieces
 
 __all__ = ["ProblemReader", "check_problem", "parse_problem"]
 
 
 class ProblemReader(FormReader):
     def read(self, text: str, domain: Domain) -> Problem:
-        name, form = self.define(read_sexprs(text, self.filename), "problem")
+        """The problem in ``text``, read whole into memory."""
+        return self.problem(read_sexprs(text, self.filename), domain, None)
+
+    def stream(self, source: Source, domain: Domain) -> Problem:
+        """The problem in ``source`` read piece by piece, its init facts checked and kept
+        compactly as they go by (:mod:`.init_stream`); the same problem and the same errors
+        as :meth:`read` on the whole text."""
+        init = InitStream(domain, self.read_objects, self.read_item)
+        root = read_sexpr_stream(text_pieces(source, "<problem>"), self.filename, init)
+        if init.restart:  # an ':objects' section after ':init': read it all again
+            return self.read(read_source(source, "<problem>")[0], domain)
+        return self.problem(root, domain, init)
+
+    def problem(self, root: SList, domain: Domain, streamed: InitStream | None) -> Problem:
+        name, form = self.define(root, "problem")
         domain_name: str | None = None
         objects: dict[str, TypeSpec] = dict(domain.constants)
         own_objects: dict[str, TypeSpec] = {}
@@ -33,19 +52,7 @@ class ProblemReader(FormReader):
                         f"but the domain given is '{domain.name}'",
                     )
             elif keyword == ":objects":
-                for obj, line, types, type_line in self.typed_list(section, 1):
-                    self.check_types(types, domain.types, type_line)
-                    if obj.startswith("?"):
-                        raise self.error(line, f"an object cannot be a variable: '{obj}'")
-                    # Refused like Fast Downward's translator does: which declaration
-                    # would count is a guess either way.
-                    if obj in own_objects or obj in domain.constants:
-                        raise self.error(
-                            line,
-                            f"object '{shown(obj)}' is declared twice (in :constants or :objects)",
-                        )
-                    own_objects[obj] = types
-                    objects[obj] = types
+                self.read_objects(section, own_objects, objects, domain)
             elif keyword == ":init":
                 if init_section is not None:
                     raise self.error(section.line, "'(:init ...)' is given twice")
@@ -65,49 +72,76 @@ class ProblemReader(FormReader):
         if goal_section is None:
             raise self.error(form.line, "the problem has no '(:goal ...)'")
         checker = GroundChecker(domain, objects)
-        init = self.read_init(init_section, domain, checker) if init_section else frozenset()
+        init: frozenset[Atom] | AtomSet = frozenset()
+        if streamed is not None and init_section is streamed.section:
+            init = streamed.init()
+        elif init_section is not None:
+            init = self.read_init(init_section, checker)
         goal: list[Literal] = []
         if len(goal_section) != 2:
             raise self.error(goal_section.line, "':goal' takes exactly one formula")
         self.goal(goal_section[1], goal_section.line_of(1), checker, goal)
         return Problem(name, domain_name, own_objects, init, tuple(goal))
 
-    def read_init(self, section: SList, domain: Domain, checker: GroundChecker) -> frozenset[Atom]:
+    def read_objects(
+        self,
+        section: SList,
+        own_objects: dict[str, TypeSpec],
+        objects: dict[str, TypeSpec],
+        domain: Domain,
+    ) -> None:
+        """Adds the objects of an ``(:objects ...)`` section to ``own_objects`` and ``objects``."""
+        for obj, line, types, type_line in self.typed_list(section, 1):
+            self.check_types(types, domain.types, type_line)
+            if obj.startswith("?"):
+                raise self.error(line, f"an object cannot be a variable: '{obj}'")
+            # Refused like Fast Downward's translator does: which declaration would count is
+            # a guess either way.
+            if obj in own_objects or obj in domain.constants:
+                raise self.error(
+                    line, f"object '{shown(obj)}' is declared twice (in :constants or :objects)"
+                )
+            own_objects[obj] = types
+            objects[obj] = types
+
+    def read_init(self, section: SList, checker: GroundChecker) -> frozenset[Atom]:
         init: set[Atom] = set()
-        check = checker.check
-        functions = domain.functions
         for i in range(1, len(section)):
-            item = section[i]
-            line = section.line_of(i)
-            if not isinstance(item, SList) or not item or not isinstance(item[0], str):
-                raise self.error(line, "expected a ground atom '(PREDICATE OBJECT ...)'")
-            head = item[0]
-            if head == "=" and len(item) == 3 and isinstance(item[1], SList):
-                fluent = item[1][0] if item[1] else None
-                if fluent in functions:
-                    continue  # a cost value of :action-costs, ignored at unit cost
-                raise self.unsupported(line, "numeric fluent initialisation '(= (f ...) v)'")
-            if head == "not":
-                # Closed world: a negative initial literal states nothing new, but it must
-                # still be well formed.
-                if len(item) != 2 or not isinstance(item[1], SList):
-                    raise self.error(line, "'not' takes exactly one atom")
-                item = item[1]
-                if not item or not isinstance(item[0], str):
-                    raise self.error(line, "expected a ground atom")
-                atom = tuple(self.ground_args(item))
-                message = check(atom)
-                if message:
-                    raise self.error(line, message)
-                continue
-            if head == "at" and len(item) == 3 and isinstance(item[2], SList):
-                raise self.unsupported(line, "timed initial literal '(at TIME ...)'")
-            atom = tuple(self.ground_args(item))
-            message = check(atom)
+            self.read_item(section[i], section.line_of(i), checker, init.add)
+        return frozenset(init)
+
+    def read_item(
+        self, item: Item, line: int, checker: GroundChecker, add: Callable[[Atom], None]
+    ) -> None:
+        """Judges one child of ``(:init ...)`` (starting on ``line``); a fact to keep goes to
+        ``add``. Cost values and negative literals are checked, not kept."""
+        if not isinstance(item, SList) or not item or not isinstance(item[0], str):
+            raise self.error(line, "expected a ground atom '(PREDICATE OBJECT ...)'")
+        head = item[0]
+        if head == "=" and len(item) == 3 and isinstance(item[1], SList):
+            fluent = item[1][0] if item[1] else None
+            if fluent in checker.functions:
+                return  # a cost value of :action-costs, ignored at unit cost
+            raise self.unsupported(line, "numeric fluent initialisation '(= (f ...) v)'")
+        if head == "not":
+            # Closed world: a negative initial literal states nothing new, but it must still
+            # be well formed.
+            if len(item) != 2 or not isinstance(item[1], SList):
+                raise self.error(line, "'not' takes exactly one atom")
+            item = item[1]
+            if not item or not isinstance(item[0], str):
+                raise self.error(line, "expected a ground atom")
+            message = checker.check(tuple(self.ground_args(item)))
             if message:
                 raise self.error(line, message)
-            init.add(atom)
-        return frozenset(init)
+            return
+        if head == "at" and len(item) == 3 and isinstance(item[2], SList):
+            raise self.unsupported(line, "timed initial literal '(at TIME ...)'")
+        atom = tuple(self.ground_args(item))
+        message = checker.check(atom)
+        if message:
+            raise self.error(line, message)
+        add(atom)
 
     def ground_args(self, item: SList) -> list[str]:
         for i in range(1, len(item)):
@@ -157,8 +191,7 @@ def parse_problem(source: Source, domain: Domain) -> Problem:
         PddlError: ``file:line: ...`` for malformed input or a construct outside the fragment.
         InputError: the path cannot be read.
     """
-    text, filename = read_source(source, "<problem>")
-    return ProblemReader(filename).read(text, domain)
+    return ProblemReader(source_name(source, "<problem>")).stream(source, domain)
 
 
 def check_problem(domain: Domain, problem: Problem) -> None:

@@ -81,8 +81,14 @@ def read_sexprs(text: str, filename: str = "<pddl>") -> SList:
     """Reads every top-level s-expression of ``text`` into one root list (line 0).
 
     Raises:
-        PddlError: on an unmatched ``)`` (its line) or an unclosed ``(`` (the line it opened).
+        PddlError: on an unmatched ``)`` (its line), an unclosed ``(`` (the line it opened) or
+            a NUL byte.
     """
+    nul = text.find("\0")
+    if nul >= 0:  # no PDDL text holds one (a binary file, a truncated write); the native too
+        raise pddl_error(
+            filename, 1 + text.count("\n", 0, nul), "NUL byte in the text (not a PDDL text file)"
+        )
     root = SList(0)
     current = root
     stack: list[SList] = []
