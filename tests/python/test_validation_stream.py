@@ -12,7 +12,14 @@ from pathlib import Path
 
 import pytest
 from actmap import InputError, PddlError
-from actmap.validation import atom_store, parse_domain, parse_problem, text_stream, validate
+from actmap.validation import (
+    atom_store,
+    init_stream,
+    parse_domain,
+    parse_problem,
+    text_stream,
+    validate,
+)
 from actmap.validation.atom_store import CompactAtoms
 from actmap.validation.problem_reader import ProblemReader
 from coverage_task import coverage_problem_text, snake_plan
@@ -187,7 +194,18 @@ CASES = {
     "upper case": _problem("(P A) (Q a C)"),
     "deep": _problem("(p a) " + "(" * 1100 + ")" * 1100),
     "wrong domain": _problem("(p a)").replace("(:domain dd)", "(:domain other)"),
+    "an object named as a predicate": _problem(
+        "(p p) (q p c) (r p p c)", objects="(:objects p a b - t c - u)"
+    ),
+    "non-ascii names": _problem("(p \u00e4) (q \u00e4 c)", objects="(:objects \u00e4 b - t c - u)"),
+    "spaces inside": _problem("( p a ) (\tq a\tc\t)\n(\np\nb\n)"),
+    "mixed widths": _problem("(p a) (q a c) (p b) (r a b c) (q b c) (z) (p a)"),
+    "constant as argument": _problem("(p k) (q k c)"),
+    "type mismatch in a long run": _problem("(p a) (p b) (q a c) (q b c) (p c) (p a)"),
 }
+
+# A long run of good facts around each case's init, so that the facts go the numpy way.
+_FILLER = "(q a c) (p b) (r a b c)\n" * 400
 
 
 def _outcome(read) -> tuple[str, object]:  # type: ignore[no-untyped-def]
@@ -198,19 +216,28 @@ def _outcome(read) -> tuple[str, object]:  # type: ignore[no-untyped-def]
     return "problem", (problem.name, problem.objects, frozenset(problem.init), problem.goal)
 
 
+@pytest.mark.parametrize("layout", ["as written", "numpy", "long runs"])
 @pytest.mark.parametrize("piece", [None, 7, 64])
 @pytest.mark.parametrize("name", list(CASES))
 def test_streamed_reading_gives_what_reading_the_whole_text_gives(
-    name: str, piece: int | None, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    name: str, piece: int | None, layout: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     text = CASES[name]
+    if layout == "numpy":  # every run of facts, however short, by fact_vectors
+        monkeypatch.setattr(init_stream, "_PROBE", 0)
+    elif layout == "long runs":
+        # before the case's facts, and after them inside the same (:init
+        text = text.replace("(:init\n", "(:init\n" + _FILLER, 1)
+        text = text.replace(")\n (:goal", " " + _FILLER + ")\n (:goal", 1)
+        if piece is not None:
+            piece *= 97  # pieces of 679 and 6208 characters: cuts inside the long runs
     path = tmp_path / "problem.pddl"
     path.write_text(text)
     domain = parse_domain(_DOMAIN)
     if piece is not None:  # pieces cut inside names, comments and atoms
         monkeypatch.setattr(text_stream, "PIECE_CHARS", piece)
     expected = _outcome(lambda: ProblemReader(str(path)).read(text, domain))
-    if name == "nul":  # the in-memory reader refuses it too, at the same line
+    if name == "nul" and layout != "long runs":  # the in-memory reader refuses it too
         assert expected == ("error", f"{path}:5: NUL byte in the text (not a PDDL text file)")
     assert _outcome(lambda: parse_problem(path, domain)) == expected
     assert _outcome(lambda: parse_problem(text, domain)) == (
