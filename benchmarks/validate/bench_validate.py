@@ -2,7 +2,7 @@
 
 Each fleet is the scale benchmark's synthetic warehouse (benchmarks/scale: 1700 x 1000 px at
 0.05 m/px) with ``N`` robots placed by ``make_scenarios.fleet``'s rule (four robot sizes,
-spread over the map) and waypoints every ``--spacing`` px (26: 500 robots write a problem of
+spread over the map) and waypoints every ``--spacing`` px (23: 500 robots write a problem of
 about the issue's 381 MB); ``actmap run`` writes the run's folder once (kept in ``--work``),
 and then the validator judges that folder's ``domain.pddl problem.pddl plan.txt``, each time a whole
 ``python -m actmap.validation`` process under ``/usr/bin/time -v``: wall time from start to exit
@@ -17,7 +17,7 @@ address space, so that the old reader cannot take the machine) is reported as su
 Writes the table into benchmarks/validate/README.md between ``<!-- validate:begin -->`` and
 ``<!-- validate:end -->``.
 
-Usage: python benchmarks/validate/bench_validate.py [--robots 50 500] [--spacing 26]
+Usage: python benchmarks/validate/bench_validate.py [--robots 50 500] [--spacing 23]
        [--repeat 3] [--before REV] [--work DIR] [--no-write]
 """
 
@@ -29,6 +29,7 @@ import os
 import platform
 import re
 import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -156,18 +157,22 @@ def measure(path: Path, folder: Path, timeout: float, memory_gb: float) -> dict[
         + " ".join(args)
     )
     env = dict(os.environ, PYTHONPATH=str(path))
+    # A session of its own: on a timeout the whole group goes (time's child too).
+    child = subprocess.Popen(
+        ["bash", "-c", command],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
     try:
-        done = subprocess.run(
-            ["bash", "-c", command],
-            env=env,
-            capture_output=True,
-            text=True,
-            timeout=timeout,
-            check=False,
-        )
+        out, err = child.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
+        os.killpg(child.pid, signal.SIGKILL)
+        child.communicate()
         return {"status": f"over {timeout:.0f} s", "wall": None, "rss": None}
-    err = done.stderr
+    done = subprocess.CompletedProcess(child.args, child.returncode, out, err)
     rss = re.search(r"Maximum resident set size \(kbytes\): (\d+)", err)
     wall = re.search(
         r"Elapsed \(wall clock\) time \(h:mm:ss or m:ss\): (?:(\d+):)?(\d+):([\d.]+)", err
@@ -306,9 +311,7 @@ def shipped_table(names: list[str], paths: dict[str, Path], repeat: int) -> str:
                 for variant in ("before", "after"):
                     value = statistics.median(lap[index] for lap in laps[variant])
                     cells.append(f"{value * 1000:.1f}")
-            lines.append(
-                "| " + " | ".join(cells[:1] + [cells[1], cells[3], cells[2], cells[4]]) + " |"
-            )
+            lines.append("| " + " | ".join(cells) + " |")
             print(lines[-1], flush=True)
     return "\n".join(lines)
 
@@ -316,18 +319,18 @@ def shipped_table(names: list[str], paths: dict[str, Path], repeat: int) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--robots", type=int, nargs="+", default=[50, 500])
-    parser.add_argument("--spacing", type=int, default=26, help="waypoint spacing, px")
+    parser.add_argument("--spacing", type=int, default=23, help="waypoint spacing, px")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--before", default="c97e05b", help="git revision of the old validator")
     parser.add_argument(
         "--work", type=Path, default=Path(tempfile.gettempdir()) / "actmap-bench-validate"
     )
-    parser.add_argument("--timeout", type=float, default=120.0)
+    parser.add_argument("--timeout", type=float, default=90.0)
     parser.add_argument("--memory-gb", type=float, default=6.0)
     parser.add_argument(
         "--shipped",
         nargs="*",
-        default=["corridor-low", "depot", "depot-fleet", "depot-los", "mutex-high", "lab-low"],
+        default=["corridor-low", "depot", "depot-fleet", "lab-low"],
     )
     parser.add_argument("--no-write", action="store_true")
     args = parser.parse_args()
