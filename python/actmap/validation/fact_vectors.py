@@ -53,10 +53,12 @@ class FactVectors:
         columns: dict[str, tuple[list[np.ndarray], array[int]]],
         bits: int,
     ) -> FactVectors | None:
-        """None when a name is not ASCII (such text is read fact by fact)."""
+        """None when a name is not ASCII or two names share a hash (an object named as a
+        predicate): such a problem is read fact by fact."""
         if not all(n.isascii() for n in object_names) or not all(p.isascii() for p in columns):
             return None
-        return cls(object_names, list(columns), columns, bits)
+        vectors = cls(object_names, list(columns), columns, bits)
+        return vectors if vectors.names.usable else None
 
     def window(self, piece: str, start: int, end: int) -> tuple[int, bool]:
         """Where the run of flat facts from ``start`` ends within ``piece[start:end]`` (after
