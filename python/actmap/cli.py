@@ -494,8 +494,17 @@ def run() -> None:
     """The ``actmap`` console script (and ``python -m actmap``): ``main``, then the exit. Work
     a run left running beside it (the bound's LP, which cannot be interrupted) is not waited
     for: once the folder and the summary are written, the process ends (``os._exit``, after
-    flushing), where a plain exit would wait for that thread."""
-    code = main()
+    flushing), where a plain exit would wait for that thread. The same after SystemExit (a
+    SIGTERM or SIGHUP mid-run: the output folder's handler raises it once the staging folder
+    is gone), which would otherwise wait for an LP still solving."""
+    try:
+        code = main()
+    except SystemExit as leaving:
+        if isinstance(leaving.code, int) or leaving.code is None:
+            code = leaving.code or 0
+        else:  # sys.exit("message"): printed as the interpreter would
+            print(leaving.code, file=sys.stderr)
+            code = 1
     from .background import Background
 
     if Background.detached_running():

@@ -364,6 +364,52 @@ def test_a_signal_mid_run_leaves_no_staging_folder(tmp_path, signum):
     assert not (tmp_path / "o").exists() and debris(tmp_path) == []
 
 
+# The console script with a lower bound that never finishes (an LP HiGHS cannot be stopped
+# in): the cheap bounds are handed over, then the detached thread sleeps on.
+_SLOW_BOUND_RUN = textwrap.dedent("""
+    import sys, time
+    import actmap.run_bounds as run_bounds
+    from actmap.cli import run
+
+    real = run_bounds.lower_bounds
+
+    def endless(*args, on_cheap=None, **kwargs):
+        cheap = real(*args, solve_lp=False, **kwargs)
+        on_cheap(cheap)
+        time.sleep(600)
+
+    run_bounds.lower_bounds = endless
+    sys.argv = ["actmap", *sys.argv[1:]]
+    run()
+""")
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT])
+def test_a_signal_does_not_wait_for_a_bound_still_solving(tmp_path, signum):
+    # SIGTERM's SystemExit used to leave the console script by the interpreter's own exit,
+    # which joins the detached bound thread: 29 s after the signal on an 8-robot maze.
+    path = scenario(tmp_path)
+    child = subprocess.Popen(
+        [sys.executable, "-c", _SLOW_BOUND_RUN, "run", str(path), "--out", str(tmp_path / "o")],
+        stderr=subprocess.PIPE,
+        text=True,
+        preexec_fn=lambda: [signal.signal(s, signal.SIG_DFL) for s in (signum, signal.SIGHUP)],
+    )
+    try:
+        for line in child.stderr:
+            if "validation" in line:  # mid-run, the bound's thread sleeping
+                break
+        child.send_signal(signum)
+        code = child.wait(timeout=120)  # not a latency check: without the fix it takes 600 s
+    finally:
+        if child.poll() is None:
+            child.kill()
+            child.wait()
+        child.stderr.close()
+    assert code in ((130, -signal.SIGINT) if signum == signal.SIGINT else (128 + signum,))
+    assert debris(tmp_path) == []
+
+
 def test_staging_of_a_killed_run_is_removed_by_the_next_one(tmp_path):
     path = scenario(tmp_path)
     child = subprocess.Popen(
