@@ -15,6 +15,7 @@ import argparse
 import contextlib
 import json
 import os
+import signal
 import sys
 import time
 import warnings
@@ -490,13 +491,19 @@ def _emit(summary: str, code: int) -> int:
         return EXIT_STDOUT_CLOSED if closed else 2
 
 
+# Exit statuses of a run a signal ended: SIGHUP, SIGINT (Ctrl-C), SIGTERM.
+_SIGNALLED = frozenset(128 + s for s in (signal.SIGHUP, signal.SIGINT, signal.SIGTERM))
+
+
 def run() -> None:
     """The ``actmap`` console script (and ``python -m actmap``): ``main``, then the exit. Work
     a run left running beside it (the bound's LP, which cannot be interrupted) is not waited
     for: once the folder and the summary are written, the process ends (``os._exit``, after
     flushing), where a plain exit would wait for that thread. The same after SystemExit (a
     SIGTERM or SIGHUP mid-run: the output folder's handler raises it once the staging folder
-    is gone), which would otherwise wait for an LP still solving."""
+    is gone), which would otherwise wait for an LP still solving; and after any signal that
+    ended the run (exit status 128 + signal), whose heap the interpreter's teardown would free
+    object by object (0.1 s of a Ctrl-C's latency on a 20-robot building) for nobody."""
     try:
         code = main()
     except SystemExit as leaving:
@@ -507,7 +514,7 @@ def run() -> None:
             code = 1
     from .background import Background
 
-    if Background.detached_running():
+    if Background.detached_running() or code in _SIGNALLED:
         for stream in (sys.stdout, sys.stderr):
             with contextlib.suppress(OSError, ValueError):
                 stream.flush()

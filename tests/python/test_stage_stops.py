@@ -73,8 +73,8 @@ def test_a_stop_raised_before_the_reordering_returns_the_plan_given() -> None:
 
 
 def test_a_stop_raised_while_the_reordering_runs_ends_it() -> None:
-    # Thousands of stops in a scrambled order on a 240 x 240 grid: the neighbour-list search
-    # is busy for many seconds (60 s allowed); a stop 0.2 s in ends it with a valid plan.
+    # 6,400 stops in a scrambled order on a 240 x 240 grid: the pass takes about 0.15 s
+    # alone on an idle machine (60 s allowed); a stop 10 ms in ends it with a valid plan.
     from actmap._core import improve_coverage_plan
 
     n = 240
@@ -99,7 +99,7 @@ def test_a_stop_raised_while_the_reordering_runs_ends_it() -> None:
         kinds.append(1), a.append(at), b.append(goal)
     arrays = [np.asarray(x, dtype=np.int32) for x in (kinds, a, b)]
     token = StopToken()
-    timer = _stop_later(token, 0.2)
+    timer = _stop_later(token, 0.01)
     t0 = time.monotonic()
     out_kinds, _, out_b, info = improve_coverage_plan(
         n * n, edges, reach, int(order[0]), *arrays, 60.0, stop=token
@@ -136,7 +136,7 @@ def test_a_stop_raised_inside_one_large_map_ends_it(call: str) -> None:
     occ = _pillars(2500)
     robot = RobotModel("uv", 1, (5, 5), 60, line_of_sight=True)
     token = StopToken()
-    timer = _stop_later(token, 0.2)
+    timer = _stop_later(token, 0.01)
     t0 = time.monotonic()
     with pytest.raises(PlanningError, match="stopped"):
         if call == "actuation_map":
