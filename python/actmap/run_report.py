@@ -93,6 +93,9 @@ class RunReport:
     territories: Territories | None = None
     # (goal, capability) units nobody can serve (actmap.capabilities); None: no capabilities
     unfeasible_units: list[dict[str, str]] | None = None
+    # False when the run's time limit stopped the geometry before the robots' maps: which goals
+    # no robot can achieve is then not known (unfeasible_goals is empty for that reason)
+    feasibility_known: bool = True
 
     @property
     def gap(self) -> float | None:
@@ -122,6 +125,7 @@ class RunReport:
             "waypoints_xy": self.waypoints_xy,
             "area_m2": self.area_m2,
             "unfeasible_goals": self.unfeasible_goals,
+            **({} if self.feasibility_known else {"feasibility_known": False}),
             "assignment": self.assignment,
             "times": self.times,
             "config": asdict(self.config)
@@ -238,6 +242,7 @@ def build_report(
         line_of_sight=line_of_sight,
         zones=zone_report(geo, plans.merged, verdict.valid),
         unfeasible_units=unfeasible_units(geo),
+        feasibility_known=geo.complete,
         territories=territories(
             (geo.grid.cell_rows, geo.grid.cell_cols), goal_cells, names, robot_names, owners
         ),

@@ -177,6 +177,7 @@ def test_the_time_limit_stops_the_geometry_and_the_run_says_so(tmp_path: Path) -
     ]
     assert not result.geometry.complete  # stopped inside, not after it
     assert result.report["unfeasible_goals"] == []  # not known, so not claimed
+    assert result.report["feasibility_known"] is False  # and the report says it is not known
     written = json.loads((tmp_path / "out" / "report.json").read_text())
     assert written["failures"] == result.report["failures"]
     assert not (tmp_path / "out" / "problem.pddl").exists()
