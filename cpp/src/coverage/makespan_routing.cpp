@@ -2,6 +2,7 @@
 
 #include "cell_graph_search.hpp"
 #include "routing_distances.hpp"
+#include "tree_cover.hpp"
 
 #include "actmap/errors.hpp"
 
@@ -114,21 +115,50 @@ class Search {
     MakespanRouting run() {
         const auto t0 = Clock::now();
         MakespanRouting out;
+        // 1. The greedy construction and the search from it (the first re-ordering gets at
+        // most half the time limit, so that the search always has the rest: on 47,781 cells
+        // the re-ordering alone could take all of it).
         construct();
-        // The first re-ordering gets at most half the time limit, so that the search always
-        // has the rest (on 47,781 cells the re-ordering alone could take all of it).
-        const Clock::time_point reorder_until =
-            t0 + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options_.time_limit / 2));
-        for (std::size_t r = 0; r < robots_.size(); ++r) {
-            if (stopped() || Clock::now() > reorder_until)
-                break;
-            reorder(r, 50, true, reorder_until);
-        }
-        drop_redundant_all();
-        settle();
+        finish_construction(t0 + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(options_.time_limit / 2)));
         out.stats.initial_makespan = key().makespan;
+        out.stats.greedy_makespan = key().makespan;
         search(out.stats, false, options_.max_iterations);
+        // 2. With time left, the tree cover (routing::tree_cover: contiguous segments of a
+        // spanning tree's tour, balanced by cost; completed by the greedy construction where
+        // they leave goals uncovered) and the same search from it, within what is left; the
+        // smaller key of the two is kept (the greedy one's on a tie), then polished. The greedy
+        // path is the same as without the candidate (the random state is put back for its
+        // polishing), so the candidate never makes the routes worse.
+        const Solution greedy = sol_;
+        const Key greedy_key = key();
+        const Random greedy_rng = rng_;
+        if (!out_of_time()) {
+            // At most half the time left, the rest kept for the polishing.
+            const Clock::time_point deadline = deadline_;
+            deadline_ = Clock::now() + (deadline - Clock::now()) / 2;
+            restore(empty_solution());
+            for (std::size_t r = 0; r < robots_.size(); ++r)
+                recount(r);
+            const auto cover_routes = routing::tree_cover(robots_, n_, goals_, options_.stop);
+            for (std::size_t r = 0; r < robots_.size(); ++r) {
+                for (const std::int32_t c : cover_routes[r]) {
+                    sol_.route[r].push_back(c);
+                    cover(r, c, +1);
+                }
+                recount(r);
+            }
+            construct();
+            finish_construction(deadline_);
+            out.stats.tree_makespan = key().makespan;
+            search(out.stats, false, options_.max_iterations);
+            out.stats.tree_cover = key() < greedy_key;
+            deadline_ = deadline;
+        }
+        if (!out.stats.tree_cover) {
+            restore(greedy);
+            rng_ = greedy_rng;
+        }
         search(out.stats, true, options_.max_iterations / 2);
         out.routes = routes();
         out.stats.makespan = key().makespan;
@@ -139,6 +169,28 @@ class Search {
     }
 
   private:
+    /// After a construction: the routes re-ordered until `until`, then redundant stops dropped
+    /// and goals balanced.
+    void finish_construction(Clock::time_point until) {
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            if (stopped() || Clock::now() > until)
+                break;
+            reorder(r, 50, true, until);
+        }
+        drop_redundant_all();
+        settle();
+    }
+
+    /// No stops: what restore() takes to clear the routes (navigations recounted after).
+    Solution empty_solution() const {
+        Solution s;
+        s.route.assign(robots_.size(), {});
+        s.navigations.assign(robots_.size(), 0);
+        if (charge_goals_)
+            s.owner.assign(goal_cells_.size(), -1);
+        return s;
+    }
+
     bool stopped() const {
         return options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed);
     }
@@ -286,9 +338,11 @@ class Search {
         std::vector<std::int32_t> gmax(count, 0);
         for (std::size_t r = 0; r < count; ++r) {
             gain[r].assign(static_cast<std::size_t>(n_), 0);
+            const Csr& reach = robots_[r].reach_from;
             for (std::int32_t c = 0; c < n_; ++c)
                 if (robots_[r].start_dist[c] >= 0) {
-                    gain[r][c] = robots_[r].reach_from.degree(c);
+                    for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                        gain[r][c] += covering_[static_cast<std::size_t>(reach.target[k])] == 0;
                     gmax[r] = std::max(gmax[r], gain[r][c]);
                 }
             hist[r].assign(static_cast<std::size_t>(gmax[r]) + 1, 0);
@@ -296,7 +350,7 @@ class Search {
                 ++hist[r][static_cast<std::size_t>(gain[r][c])];
         }
         LocalFrontier frontier;
-        int uncovered = goals_;
+        int uncovered = static_cast<int>(std::count(covering_.begin(), covering_.end(), 0));
         for (long step = 0; uncovered > 0; ++step) {
             if ((step & 255) == 0 && stopped())
                 throw PlanningError("route_min_makespan: stopped");

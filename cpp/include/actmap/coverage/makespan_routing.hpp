@@ -115,6 +115,9 @@ struct MakespanStats {
     long accepted = 0;             ///< moves kept
     double seconds = 0.0;          ///< wall time of the whole call
     std::size_t distance_rows = 0; ///< breadth-first searches run
+    long greedy_makespan = 0;      ///< the greedy construction's, re-ordered
+    long tree_makespan = 0;        ///< the tree cover's, completed and re-ordered (0: not run)
+    bool tree_cover = false;       ///< the search from the tree cover was kept (smaller key)
 };
 
 /// Routes for every robot (one entry per `robots` element, possibly without stops).

@@ -1,0 +1,238 @@
+// The routing's spanning-tree construction (internal: cpp/src/coverage/tree_cover.hpp), judged
+// by code of this file: every stop cell given once, each robot's cells few connected patches,
+// the robots' shares balanced; and the routing built on it valid on a maze and a floor.
+#include "../../../cpp/src/coverage/tree_cover.hpp"
+
+#include <gtest/gtest.h>
+
+#include "actmap/coverage/makespan_routing.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using actmap::coverage::CellGraph;
+using actmap::coverage::routing::Robot;
+
+/// A rows x cols 4-connected grid whose cells marked '#' in `walls` are left out; every free
+/// cell reaches the goal on itself.
+struct Grid {
+    int rows = 0, cols = 0;
+    std::vector<char> free;
+    CellGraph graph(int start) const {
+        CellGraph g;
+        g.num_cells = rows * cols;
+        g.start = start;
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < cols; ++c) {
+                const int v = r * cols + c;
+                if (!free[v])
+                    continue;
+                g.reach.push_back(v);
+                g.reach.push_back(v);
+                if (c + 1 < cols && free[v + 1]) {
+                    g.edges.push_back(v);
+                    g.edges.push_back(v + 1);
+                }
+                if (r + 1 < rows && free[v + cols]) {
+                    g.edges.push_back(v);
+                    g.edges.push_back(v + cols);
+                }
+            }
+        return g;
+    }
+    std::vector<std::int32_t> goals() const {
+        std::vector<std::int32_t> out;
+        for (int v = 0; v < rows * cols; ++v)
+            if (free[v])
+                out.push_back(v);
+        return out;
+    }
+};
+
+Grid open_floor(int rows, int cols) {
+    Grid g{rows, cols, std::vector<char>(static_cast<std::size_t>(rows * cols), 1)};
+    // A few obstacles so that the floor is not a plain rectangle.
+    for (int r = 2; r < rows - 2; r += 5)
+        for (int c = 3; c < cols - 3; c += 7)
+            g.free[r * cols + c] = g.free[r * cols + c + 1] = 0;
+    return g;
+}
+
+/// A perfect maze on odd coordinates (a tree of corridors), carved by a fixed-seed depth-first
+/// search: cells (2i + 1, 2j + 1) and the walls knocked between them.
+Grid maze(int half_rows, int half_cols) {
+    const int rows = 2 * half_rows + 1, cols = 2 * half_cols + 1;
+    Grid g{rows, cols, std::vector<char>(static_cast<std::size_t>(rows * cols), 0)};
+    std::uint64_t seed = 12345;
+    auto next = [&seed] {
+        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<int>(seed >> 33);
+    };
+    std::vector<std::pair<int, int>> stack{{0, 0}};
+    std::vector<char> seen(static_cast<std::size_t>(half_rows * half_cols), 0);
+    seen[0] = 1;
+    g.free[1 * cols + 1] = 1;
+    while (!stack.empty()) {
+        const auto [i, j] = stack.back();
+        std::vector<std::pair<int, int>> options;
+        for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+            const int a = i + di, b = j + dj;
+            if (a >= 0 && b >= 0 && a < half_rows && b < half_cols && !seen[a * half_cols + b])
+                options.emplace_back(a, b);
+        }
+        if (options.empty()) {
+            stack.pop_back();
+            continue;
+        }
+        const auto [a, b] = options[static_cast<std::size_t>(next()) % options.size()];
+        seen[a * half_cols + b] = 1;
+        g.free[(2 * a + 1) * cols + 2 * b + 1] = 1;
+        g.free[(i + a + 1) * cols + (j + b + 1)] = 1;
+        stack.emplace_back(a, b);
+    }
+    return g;
+}
+
+/// The routing's view of robots on `grid` starting at `starts` (as route_min_makespan builds it).
+std::vector<Robot> robots_on(const Grid& grid, const std::vector<int>& starts, bool closed) {
+    const int n = grid.rows * grid.cols;
+    std::vector<std::int32_t> goal_index(static_cast<std::size_t>(n), -1);
+    const auto goals = grid.goals();
+    for (std::size_t i = 0; i < goals.size(); ++i)
+        goal_index[static_cast<std::size_t>(goals[i])] = static_cast<std::int32_t>(i);
+    std::vector<Robot> out;
+    std::vector<std::int32_t> queue;
+    for (const int s : starts) {
+        const CellGraph g = grid.graph(s);
+        Robot r;
+        r.adjacency = actmap::coverage::detail::build_csr(n, g.edges, true);
+        r.start = s;
+        r.finish = closed ? s : -1;
+        r.start_dist.assign(static_cast<std::size_t>(n), -1);
+        actmap::coverage::detail::bfs(r.adjacency, s, r.start_dist.data(), queue, nullptr);
+        std::vector<std::int32_t> from, to;
+        for (std::size_t k = 0; k < g.reach.size(); k += 2) {
+            from.push_back(g.reach[k]);
+            from.push_back(goal_index[static_cast<std::size_t>(g.reach[k + 1])]);
+            to.push_back(goal_index[static_cast<std::size_t>(g.reach[k + 1])]);
+            to.push_back(g.reach[k]);
+        }
+        r.reach_from = actmap::coverage::detail::build_csr(n, from, false);
+        r.reach_to = actmap::coverage::detail::build_csr(static_cast<int>(goals.size()), to, false);
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+/// Connected patches (4-neighbours) of `cells` on `grid`.
+int patches(const Grid& grid, const std::vector<std::int32_t>& cells) {
+    std::set<int> left(cells.begin(), cells.end());
+    int count = 0;
+    while (!left.empty()) {
+        ++count;
+        std::vector<int> todo{*left.begin()};
+        left.erase(left.begin());
+        while (!todo.empty()) {
+            const int v = todo.back();
+            todo.pop_back();
+            const int r = v / grid.cols, c = v % grid.cols;
+            for (const auto& [dr, dc] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+                const int a = r + dr, b = c + dc;
+                if (a < 0 || b < 0 || a >= grid.rows || b >= grid.cols)
+                    continue;
+                const auto it = left.find(a * grid.cols + b);
+                if (it != left.end()) {
+                    todo.push_back(*it);
+                    left.erase(it);
+                }
+            }
+        }
+    }
+    return count;
+}
+
+void expect_partition(const Grid& grid, const std::vector<std::vector<std::int32_t>>& routes,
+                      int max_patches, double max_share) {
+    const auto goals = grid.goals();
+    std::vector<int> given(static_cast<std::size_t>(grid.rows * grid.cols), 0);
+    std::size_t largest = 0;
+    for (const auto& route : routes) {
+        for (const std::int32_t c : route)
+            ++given[static_cast<std::size_t>(c)];
+        largest = std::max(largest, route.size());
+        EXPECT_LE(patches(grid, route), max_patches);
+    }
+    for (const std::int32_t g : goals)
+        EXPECT_EQ(given[static_cast<std::size_t>(g)], 1) << "cell " << g;
+    EXPECT_LE(static_cast<double>(largest),
+              max_share * static_cast<double>(goals.size()) / static_cast<double>(routes.size()));
+}
+
+} // namespace
+
+TEST(TreeCover, CutsAFloorIntoFewBalancedPatches) {
+    const Grid floor = open_floor(20, 30);
+    const std::vector<int> starts{1 * 30 + 1, 1 * 30 + 28, 18 * 30 + 1, 18 * 30 + 28};
+    for (const bool closed : {true, false}) {
+        const auto robots = robots_on(floor, starts, closed);
+        const auto routes = actmap::coverage::routing::tree_cover(
+            robots, floor.rows * floor.cols, static_cast<int>(floor.goals().size()), nullptr);
+        ASSERT_EQ(routes.size(), starts.size());
+        expect_partition(floor, routes, 4, 1.5);
+    }
+}
+
+TEST(TreeCover, CutsAMazeIntoBalancedSubtrees) {
+    const Grid m = maze(12, 12);
+    const int cols = m.cols;
+    const std::vector<int> starts{1 * cols + 1, 1 * cols + 23, 23 * cols + 1, 23 * cols + 23};
+    const auto robots = robots_on(m, starts, true);
+    const auto routes = actmap::coverage::routing::tree_cover(
+        robots, m.rows * m.cols, static_cast<int>(m.goals().size()), nullptr);
+    expect_partition(m, routes, 6, 2.0);
+}
+
+TEST(TreeCover, ARaisedStopGivesNoRoutes) {
+    const Grid floor = open_floor(10, 10);
+    const auto robots = robots_on(floor, {11, 88}, true);
+    const std::atomic<bool> stop{true};
+    const auto routes = actmap::coverage::routing::tree_cover(
+        robots, 100, static_cast<int>(floor.goals().size()), &stop);
+    ASSERT_EQ(routes.size(), 2U);
+    EXPECT_TRUE(routes[0].empty() && routes[1].empty());
+}
+
+TEST(TreeCover, TheRoutingOnAMazeAndAFloorCoversEveryGoalOnce) {
+    for (const Grid& grid : {maze(10, 10), open_floor(16, 16)}) {
+        std::vector<CellGraph> graphs;
+        std::vector<int> starts;
+        for (int v = 0, k = 0; v < grid.rows * grid.cols && k < 3; ++v)
+            if (grid.free[v] && (v % 7 == 1)) {
+                starts.push_back(v);
+                ++k;
+            }
+        for (const int s : starts)
+            graphs.push_back(grid.graph(s));
+        actmap::coverage::MakespanOptions options;
+        options.time_limit = 5.0;
+        options.max_iterations = 200;
+        options.costs.resize(graphs.size());
+        for (std::size_t r = 0; r < graphs.size(); ++r)
+            options.costs[r].finish = starts[r];
+        const auto goals = grid.goals();
+        const auto out = actmap::coverage::route_min_makespan(graphs, goals, options);
+        std::vector<int> given(static_cast<std::size_t>(grid.rows * grid.cols), 0);
+        for (const auto& route : out.routes)
+            for (const auto& stop : route.stops)
+                for (const std::int32_t g : stop.goals)
+                    ++given[static_cast<std::size_t>(g)];
+        for (const std::int32_t g : goals)
+            EXPECT_EQ(given[static_cast<std::size_t>(g)], 1);
+        EXPECT_GT(out.stats.tree_makespan, 0);
+    }
+}
