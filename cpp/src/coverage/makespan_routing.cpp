@@ -115,28 +115,23 @@ class Search {
     MakespanRouting run() {
         const auto t0 = Clock::now();
         MakespanRouting out;
-        // 1. The greedy construction and the search from it (the first re-ordering gets at
-        // most half the time limit, so that the search always has the rest: on 47,781 cells
-        // the re-ordering alone could take all of it).
+        // 1. The greedy construction (its re-ordering gets at most half the time limit, so
+        // that the search always has the rest: on 47,781 cells the re-ordering alone could
+        // take all of it).
         construct();
         finish_construction(t0 + std::chrono::duration_cast<Clock::duration>(
                                      std::chrono::duration<double>(options_.time_limit / 2)));
-        out.stats.initial_makespan = key().makespan;
-        out.stats.greedy_makespan = key().makespan;
-        search(out.stats, false, options_.max_iterations);
-        // 2. With time left, the tree cover (routing::tree_cover: contiguous segments of a
-        // spanning tree's tour, balanced by cost; completed by the greedy construction where
-        // they leave goals uncovered) and the same search from it, within what is left; the
-        // smaller key of the two is kept (the greedy one's on a tie), then polished. The greedy
-        // path is the same as without the candidate (the random state is put back for its
-        // polishing), so the candidate never makes the routes worse.
         const Solution greedy = sol_;
         const Key greedy_key = key();
-        const Random greedy_rng = rng_;
+        out.stats.greedy_makespan = greedy_key.makespan;
+        out.stats.initial_makespan = greedy_key.makespan;
+        const Random seeded = rng_;
+        // 2. With time left, the tree cover (routing::tree_cover: contiguous segments of a
+        // spanning tree's tour, balanced by cost; completed by the greedy construction where
+        // they leave goals uncovered), re-ordered within a quarter of the time left.
+        std::optional<Solution> tree;
+        Key tree_key;
         if (!out_of_time()) {
-            // At most half the time left, the rest kept for the polishing.
-            const Clock::time_point deadline = deadline_;
-            deadline_ = Clock::now() + (deadline - Clock::now()) / 2;
             restore(empty_solution());
             for (std::size_t r = 0; r < robots_.size(); ++r)
                 recount(r);
@@ -146,29 +141,78 @@ class Search {
                     sol_.route[r].push_back(c);
                     cover(r, c, +1);
                 }
-                recount(r);
+                recount_local(r);
             }
-            construct();
-            finish_construction(deadline_);
-            out.stats.tree_makespan = key().makespan;
+            try {
+                construct();
+            } catch (const PlanningError&) {
+                // Stopped while completing the tree cover: the greedy routes are the answer.
+                restore(greedy);
+                return finish(out, t0);
+            }
+            finish_construction(Clock::now() + (deadline_ - Clock::now()) / 4);
+            tree = sol_;
+            tree_key = key();
+            out.stats.tree_makespan = tree_key.makespan;
+        }
+        // 3. When the tree cover's key is the smaller, the search from it within two thirds
+        // of the time left, then from the greedy start within half of what is left then, each
+        // from the same random state (so that a path that ends on its iteration limits is the
+        // same whether or not the other ran); the smaller key of the two searched routes is
+        // kept (the greedy one's on a tie), then polished. Otherwise the greedy path alone,
+        // as without the candidate (a mixed fleet's greedy start is mostly the better one, and
+        // a second search would double the routing's time).
+        const Clock::time_point deadline = deadline_;
+        if (!tree || !(tree_key < greedy_key)) {
+            // No tree cover, or none better-keyed than the greedy start: the greedy path alone
+            // (its search as long as without the candidate).
+            restore(greedy);
             search(out.stats, false, options_.max_iterations);
-            out.stats.tree_cover = key() < greedy_key;
+        } else {
+            const bool tree_first = true;
+            struct Searched {
+                Solution sol;
+                Key key;
+                Random rng;
+            };
+            std::optional<Searched> first;
+            for (const bool from_tree : {tree_first, !tree_first}) {
+                if (first && out_of_time())
+                    break;
+                const auto left = deadline - Clock::now();
+                deadline_ = Clock::now() + (first ? left / 2 : left * 2 / 3);
+                restore(from_tree ? *tree : greedy);
+                rng_ = seeded;
+                search(out.stats, false, options_.max_iterations);
+                const Key k = key();
+                const bool better = !first || (from_tree ? k < first->key : k <= first->key);
+                if (!first) {
+                    first = Searched{sol_, k, rng_};
+                } else if (!better) {
+                    restore(first->sol);
+                    rng_ = first->rng;
+                }
+                out.stats.tree_cover = better ? from_tree : tree_first;
+            }
+            out.stats.initial_makespan =
+                out.stats.tree_cover ? tree_key.makespan : greedy_key.makespan;
             deadline_ = deadline;
         }
-        if (!out.stats.tree_cover) {
-            restore(greedy);
-            rng_ = greedy_rng;
-        }
         search(out.stats, true, options_.max_iterations / 2);
+        return finish(out, t0);
+    }
+
+  private:
+    /// `out` with the current routes and their figures.
+    MakespanRouting finish(MakespanRouting& out, Clock::time_point t0) {
         out.routes = routes();
         out.stats.makespan = key().makespan;
         out.stats.navigations = key().navigations;
         out.stats.distance_rows = rows_.computed();
         out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        return out;
+        return std::move(out);
     }
 
-  private:
     /// After a construction: the routes re-ordered until `until`, then redundant stops dropped
     /// and goals balanced.
     void finish_construction(Clock::time_point until) {
@@ -227,6 +271,30 @@ class Search {
         }
         if (robots_[r].finish >= 0)
             total += rows_.d(r, at, robots_[r].finish);
+        sol_.navigations[r] = total;
+    }
+
+    /// recount() by a search outward from each stop that ends at the next one, rather than
+    /// a whole row per stop: a tree cover's consecutive stops are mostly neighbours, and rows of
+    /// 12,735 stops (one per cell) were minutes of Dijkstra and more than the cache holds.
+    void recount_local(std::size_t r) {
+        long total = 0;
+        std::int32_t at = robots_[r].start;
+        auto leg = [&](std::int32_t from, std::int32_t to) {
+            frontier_.start(robots_[r], from);
+            std::int32_t c = 0;
+            std::int64_t d = 0;
+            while (frontier_.next(c, d))
+                if (c == to)
+                    return static_cast<long>(d);
+            return 0L; // not reached: tree_cover gives only cells connected to the start
+        };
+        for (const std::int32_t c : sol_.route[r]) {
+            total += leg(at, c);
+            at = c;
+        }
+        if (robots_[r].finish >= 0)
+            total += leg(at, robots_[r].finish);
         sol_.navigations[r] = total;
     }
 

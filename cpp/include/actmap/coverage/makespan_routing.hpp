@@ -28,6 +28,13 @@
 ///  3. polishing: the same moves around any robot, kept when the makespan stays and the
 ///     navigations (so the plan length) do not grow.
 ///
+/// A second start beside step 1, the MCPP literature's spanning-tree cover (tree_cover.cpp):
+/// a depth-first spanning tree of the stop cells whose tour is cut into one contiguous segment
+/// per robot, balanced by each robot's cost model, completed by step 1 where a segment holds
+/// goals its robot cannot reach. Step 2 runs from both starts (the better-keyed first, each
+/// from the same random state, within the time left) and the smaller key is kept (the greedy
+/// one on a tie) and polished: contiguous territories where they are as short.
+///
 /// Why hand-written rather than OR-Tools routing or LKH-3 (elkai): the choice of stops (which
 /// cell covers which goals, robot by robot) is part of the problem, and those solvers route a
 /// fixed set of nodes, so they need a set cover fixed beforehand and an outer loop around them.
@@ -108,7 +115,7 @@ struct RobotRoute {
 
 /// What the routing did.
 struct MakespanStats {
-    long initial_makespan = 0;     ///< after the construction, in the objective's units
+    long initial_makespan = 0;     ///< after the kept path's construction, in the objective's units
     long makespan = 0;             ///< of the returned routes, in the objective's units
     long navigations = 0;          ///< travel summed over the routes, in the objective's units
     long iterations = 0;           ///< search iterations run
