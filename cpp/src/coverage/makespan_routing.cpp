@@ -2,6 +2,7 @@
 
 #include "cell_graph_search.hpp"
 #include "routing_distances.hpp"
+#include "tree_cover.hpp"
 
 #include "actmap/errors.hpp"
 
@@ -114,31 +115,126 @@ class Search {
     MakespanRouting run() {
         const auto t0 = Clock::now();
         MakespanRouting out;
+        // 1. The greedy construction (its re-ordering gets at most half the time limit, so
+        // that the search always has the rest: on 47,781 cells the re-ordering alone could
+        // take all of it).
         construct();
-        // The first re-ordering gets at most half the time limit, so that the search always
-        // has the rest (on 47,781 cells the re-ordering alone could take all of it).
-        const Clock::time_point reorder_until =
-            t0 + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options_.time_limit / 2));
-        for (std::size_t r = 0; r < robots_.size(); ++r) {
-            if (stopped() || Clock::now() > reorder_until)
-                break;
-            reorder(r, 50, true, reorder_until);
+        finish_construction(t0 + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(options_.time_limit / 2)));
+        const Solution greedy = sol_;
+        const Key greedy_key = key();
+        out.stats.greedy_makespan = greedy_key.makespan;
+        out.stats.initial_makespan = greedy_key.makespan;
+        const Random seeded = rng_;
+        // 2. With time left, the tree cover (routing::tree_cover: contiguous segments of a
+        // spanning tree's tour, balanced by cost; completed by the greedy construction where
+        // they leave goals uncovered), re-ordered within a quarter of the time left.
+        std::optional<Solution> tree;
+        Key tree_key;
+        if (!out_of_time()) {
+            restore(empty_solution());
+            for (std::size_t r = 0; r < robots_.size(); ++r)
+                recount(r);
+            const auto cover_routes = routing::tree_cover(robots_, n_, goals_, options_.stop);
+            for (std::size_t r = 0; r < robots_.size(); ++r) {
+                for (const std::int32_t c : cover_routes[r]) {
+                    sol_.route[r].push_back(c);
+                    cover(r, c, +1);
+                }
+                recount_local(r);
+            }
+            try {
+                construct();
+            } catch (const PlanningError&) {
+                // Stopped while completing the tree cover: the greedy routes are the answer.
+                restore(greedy);
+                return finish(out, t0);
+            }
+            finish_construction(Clock::now() + (deadline_ - Clock::now()) / 4);
+            tree = sol_;
+            tree_key = key();
+            out.stats.tree_makespan = tree_key.makespan;
         }
-        drop_redundant_all();
-        settle();
-        out.stats.initial_makespan = key().makespan;
-        search(out.stats, false, options_.max_iterations);
+        // 3. When the tree cover's key is the smaller, the search from it within two thirds
+        // of the time left, then from the greedy start within half of what is left then, each
+        // from the same random state (so that a path that ends on its iteration limits is the
+        // same whether or not the other ran); the smaller key of the two searched routes is
+        // kept (the greedy one's on a tie), then polished. Otherwise the greedy path alone,
+        // as without the candidate (a mixed fleet's greedy start is mostly the better one, and
+        // a second search would double the routing's time).
+        const Clock::time_point deadline = deadline_;
+        if (!tree || !(tree_key < greedy_key)) {
+            // No tree cover, or none better-keyed than the greedy start: the greedy path alone
+            // (its search as long as without the candidate).
+            restore(greedy);
+            search(out.stats, false, options_.max_iterations);
+        } else {
+            const bool tree_first = true;
+            struct Searched {
+                Solution sol;
+                Key key;
+                Random rng;
+            };
+            std::optional<Searched> first;
+            for (const bool from_tree : {tree_first, !tree_first}) {
+                if (first && out_of_time())
+                    break;
+                const auto left = deadline - Clock::now();
+                deadline_ = Clock::now() + (first ? left / 2 : left * 2 / 3);
+                restore(from_tree ? *tree : greedy);
+                rng_ = seeded;
+                search(out.stats, false, options_.max_iterations);
+                const Key k = key();
+                const bool better = !first || (from_tree ? k < first->key : k <= first->key);
+                if (!first) {
+                    first = Searched{sol_, k, rng_};
+                } else if (!better) {
+                    restore(first->sol);
+                    rng_ = first->rng;
+                }
+                out.stats.tree_cover = better ? from_tree : tree_first;
+            }
+            out.stats.initial_makespan =
+                out.stats.tree_cover ? tree_key.makespan : greedy_key.makespan;
+            deadline_ = deadline;
+        }
         search(out.stats, true, options_.max_iterations / 2);
+        return finish(out, t0);
+    }
+
+  private:
+    /// `out` with the current routes and their figures.
+    MakespanRouting finish(MakespanRouting& out, Clock::time_point t0) {
         out.routes = routes();
         out.stats.makespan = key().makespan;
         out.stats.navigations = key().navigations;
         out.stats.distance_rows = rows_.computed();
         out.stats.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-        return out;
+        return std::move(out);
     }
 
-  private:
+    /// After a construction: the routes re-ordered until `until`, then redundant stops dropped
+    /// and goals balanced.
+    void finish_construction(Clock::time_point until) {
+        for (std::size_t r = 0; r < robots_.size(); ++r) {
+            if (stopped() || Clock::now() > until)
+                break;
+            reorder(r, 50, true, until);
+        }
+        drop_redundant_all();
+        settle();
+    }
+
+    /// No stops: what restore() takes to clear the routes (navigations recounted after).
+    Solution empty_solution() const {
+        Solution s;
+        s.route.assign(robots_.size(), {});
+        s.navigations.assign(robots_.size(), 0);
+        if (charge_goals_)
+            s.owner.assign(goal_cells_.size(), -1);
+        return s;
+    }
+
     bool stopped() const {
         return options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed);
     }
@@ -175,6 +271,30 @@ class Search {
         }
         if (robots_[r].finish >= 0)
             total += rows_.d(r, at, robots_[r].finish);
+        sol_.navigations[r] = total;
+    }
+
+    /// recount() by a search outward from each stop that ends at the next one, rather than
+    /// a whole row per stop: a tree cover's consecutive stops are mostly neighbours, and rows of
+    /// 12,735 stops (one per cell) were minutes of Dijkstra and more than the cache holds.
+    void recount_local(std::size_t r) {
+        long total = 0;
+        std::int32_t at = robots_[r].start;
+        auto leg = [&](std::int32_t from, std::int32_t to) {
+            frontier_.start(robots_[r], from);
+            std::int32_t c = 0;
+            std::int64_t d = 0;
+            while (frontier_.next(c, d))
+                if (c == to)
+                    return static_cast<long>(d);
+            return 0L; // not reached: tree_cover gives only cells connected to the start
+        };
+        for (const std::int32_t c : sol_.route[r]) {
+            total += leg(at, c);
+            at = c;
+        }
+        if (robots_[r].finish >= 0)
+            total += leg(at, robots_[r].finish);
         sol_.navigations[r] = total;
     }
 
@@ -286,9 +406,11 @@ class Search {
         std::vector<std::int32_t> gmax(count, 0);
         for (std::size_t r = 0; r < count; ++r) {
             gain[r].assign(static_cast<std::size_t>(n_), 0);
+            const Csr& reach = robots_[r].reach_from;
             for (std::int32_t c = 0; c < n_; ++c)
                 if (robots_[r].start_dist[c] >= 0) {
-                    gain[r][c] = robots_[r].reach_from.degree(c);
+                    for (std::int32_t k = reach.offset[c]; k < reach.offset[c + 1]; ++k)
+                        gain[r][c] += covering_[static_cast<std::size_t>(reach.target[k])] == 0;
                     gmax[r] = std::max(gmax[r], gain[r][c]);
                 }
             hist[r].assign(static_cast<std::size_t>(gmax[r]) + 1, 0);
@@ -296,7 +418,7 @@ class Search {
                 ++hist[r][static_cast<std::size_t>(gain[r][c])];
         }
         LocalFrontier frontier;
-        int uncovered = goals_;
+        int uncovered = static_cast<int>(std::count(covering_.begin(), covering_.end(), 0));
         for (long step = 0; uncovered > 0; ++step) {
             if ((step & 255) == 0 && stopped())
                 throw PlanningError("route_min_makespan: stopped");
