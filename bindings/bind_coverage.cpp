@@ -400,6 +400,10 @@ void bind_coverage(py::module_& m) {
             info["accepted"] = st.accepted;
             info["seconds"] = st.seconds;
             info["distance_rows"] = st.distance_rows;
+            // Which start the kept routes were searched from, and each start's makespan.
+            info["construction"] = st.tree_cover ? "tree cover" : "greedy";
+            info["greedy_makespan"] = st.greedy_makespan;
+            info["tree_makespan"] = st.tree_makespan;
             return py::make_tuple(routes, info);
         },
         py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("starts"),

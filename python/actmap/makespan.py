@@ -281,6 +281,8 @@ def route_min_makespan(
             ("initial_makespan", "initial_makespan_s"),
             ("makespan", "model_makespan_s"),
             ("navigations", "travel_s"),
+            ("greedy_makespan", "greedy_makespan_s"),
+            ("tree_makespan", "tree_makespan_s"),
         ):
             stats[name] = stats.pop(key) / _MS_PER_S
     index_of = {int(c): g for g, c in enumerate(goal_cells.tolist())}
