@@ -11,34 +11,16 @@ from pathlib import Path
 import actmap
 import pytest
 from actmap.territories import territories
+from patch_count import patches
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _components(cells: set[tuple[int, int]]) -> int:
-    seen: set[tuple[int, int]] = set()
-    count = 0
-    for c in cells:
-        if c in seen:
-            continue
-        count += 1
-        stack = [c]
-        seen.add(c)
-        while stack:
-            r, q = stack.pop()
-            for dr, dq in itertools.product((-1, 0, 1), repeat=2):
-                n = (r + dr, q + dq)
-                if n in cells and n not in seen:
-                    seen.add(n)
-                    stack.append(n)
-    return count
 
 
 def _expected(owner: dict[tuple[int, int], str], robots: list[str]) -> tuple[dict, float | None]:
     per = {}
     for robot in robots:
         mine = {c for c, o in owner.items() if o == robot}
-        per[robot] = {"goals": len(mine), "fragments": _components(mine)}
+        per[robot] = {"goals": len(mine), "fragments": patches(mine)}
     pairs = different = 0
     for a, b in itertools.combinations(owner, 2):
         if max(abs(a[0] - b[0]), abs(a[1] - b[1])) == 1:

@@ -5,43 +5,24 @@ goals few connected patches, judged from report.json's assignment by this file's
 
 from __future__ import annotations
 
-import itertools
 import re
 import sys
 from pathlib import Path
 
 import actmap
 import pytest
+from patch_count import patches
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks" / "routing"))
 from mcpp_instances import floor, maze, write_instance  # noqa: E402
 
 
-def _patches(cells: set[tuple[int, int]]) -> int:
-    seen: set[tuple[int, int]] = set()
-    count = 0
-    for c in cells:
-        if c in seen:
-            continue
-        count += 1
-        stack = [c]
-        seen.add(c)
-        while stack:
-            r, q = stack.pop()
-            for dr, dq in itertools.product((-1, 0, 1), repeat=2):
-                n = (r + dr, q + dq)
-                if n in cells and n not in seen:
-                    seen.add(n)
-                    stack.append(n)
-    return count
-
-
 @pytest.mark.parametrize(
     ("name", "free", "robots", "max_patches"),
     [("maze", maze(10, 2), 4, 3), ("floor", floor(24, 0.1, 1), 4, 5)],
 )
-def test_routes_cover_every_goal_once_in_few_patches(
+def test_routes_cover_every_goal_once_in_fewpatches(
     tmp_path: Path, name: str, free: object, robots: int, max_patches: int
 ) -> None:
     scenario = write_instance(tmp_path, name, free, robots)  # type: ignore[arg-type]
@@ -58,4 +39,4 @@ def test_routes_cover_every_goal_once_in_few_patches(
             cells[robot].add((int(m[1]), int(m[2])))
     assert len(given) == len(set(given)) == report["goals"] == int(free.sum())  # type: ignore[attr-defined]
     assert all(cells.values())
-    assert max(_patches(c) for c in cells.values()) <= max_patches
+    assert max(patches(c) for c in cells.values()) <= max_patches
