@@ -228,15 +228,15 @@ TEST(TourImprovement, AStopRaisedBeforeReturnsTheInputPlan) {
     EXPECT_FALSE(unstopped.stopped);
 }
 
-// A stop raised while the pass runs on thousands of stops (the neighbour-list search, whose
-// scrambled start keeps it busy for long) ends it well before its 60 s limit, with a valid
-// plan achieving the same goals.
+// A stop raised while the pass runs on 14,400 stops in a scrambled order (about 0.25 s of
+// work on an idle machine, 60 s allowed) ends it, with a valid plan achieving the same goals.
+// The stop comes 10 ms in: the pass must not finish before it, however fast the machine.
 TEST(TourImprovement, AStopRaisedWhileItRunsEndsIt) {
     const int n = 240;
     CellGraph g = grid_graph(n, n);
     std::vector<int> goals;
-    for (int r = 0; r < n; r += 3)
-        for (int c = 0; c < n; c += 3)
+    for (int r = 0; r < n; r += 2)
+        for (int c = 0; c < n; c += 2)
             goals.push_back(r * n + c);
     std::vector<int> scrambled;
     for (std::size_t k = 0; k < goals.size(); ++k)
@@ -249,7 +249,7 @@ TEST(TourImprovement, AStopRaisedWhileItRunsEndsIt) {
     options.stop = &stop;
     TourStats stats;
     std::thread raiser([&stop] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
         stop = true;
     });
     const auto t0 = std::chrono::steady_clock::now();
