@@ -378,29 +378,30 @@ def test_actmap_plan_memory_limit_holds_through_grounding(tmp_path: Path) -> Non
 @pytest.mark.parametrize("centralized", [False, True])
 def test_a_run_that_hits_its_time_limit_names_it(centralized: bool, tmp_path: Path) -> None:
     result = plan_scenario(
-        SCENARIO, centralized=centralized, time_limit=0.01, out_dir=tmp_path / "o"
+        SCENARIO, centralized=centralized, time_limit=0.0001, out_dir=tmp_path / "o"
     )
     # Its folder is an actmap output the next run replaces (an empty agents/ made it foreign).
     assert (
-        plan_scenario(SCENARIO, time_limit=0.01, out_dir=tmp_path / "o").out_dir == tmp_path / "o"
+        plan_scenario(SCENARIO, time_limit=0.0001, out_dir=tmp_path / "o").out_dir == tmp_path / "o"
     )
     assert result.report["valid"] is False
     reason = result.report["reason"]
-    assert "time limit of 0.01 s reached" in reason
+    assert "time limit of 0.0001 s reached" in reason
     assert "the run's whole wall clock" in reason
     assert all(f["limit"] == "time" for f in result.report["failures"])
-    # The clock starts with the run: 10 ms are spent before the geometry is done, and nothing
-    # runs past it (no assignment, no search, no validation).
+    # The clock starts with the run: 0.1 ms are spent before the geometry is done (reading the
+    # map alone takes milliseconds; 10 ms was not always enough on a fast machine, whose CI run
+    # reached grounding), and nothing runs past it (no assignment, no search, no validation).
     assert result.report["failures"] == [
         {
             "robot": None,
             "status": "limit_reached",
             "limit": "time",
             "stage": "geometry",
-            "time_limit": 0.01,
+            "time_limit": 0.0001,
         }
     ]
-    assert reason.startswith("planning failed: run: time limit of 0.01 s reached during geometry")
+    assert reason.startswith("planning failed: run: time limit of 0.0001 s reached during geometry")
     assert result.report["robots"] == {} or all(
         "expansions" not in entry for entry in result.report["robots"].values()
     )
