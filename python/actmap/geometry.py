@@ -23,13 +23,13 @@ from .capabilities import (
 )
 from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
-from .remaining_goals import goal_area_without
+from .remaining_goals import goal_area_without, needs_without, served_goals
 from .run_clock import RunBudget, StageTimer
 from .run_config import Progress
 from .scenario import Scenario, check_finishes
 from .waypoints import ActuationMasks, WaypointGrid, waypoint_grid_of_robots
 
-__all__ = ["Geometry", "build_geometry", "check_spacing", "naming_errors"]
+__all__ = ["Geometry", "build_geometry", "check_spacing", "done_goals", "naming_errors"]
 
 
 @dataclass(frozen=True)
@@ -100,9 +100,10 @@ def build_geometry(
     t0 = time.perf_counter()
     goal_area = areas.goal_area if areas else None
     with naming_errors(scenario, "key 'waypoint_spacing'", robots="key 'robots'"):
-        if scenario.done_goals:
+        done = done_goals(scenario, occupancy, areas)
+        if done:
             goal_area = goal_area_without(
-                occupancy.occupied, scenario.waypoint_spacing, scenario.done_goals, goal_area
+                occupancy.occupied, scenario.waypoint_spacing, done, goal_area
             )
         clock = budget.clock if budget is not None else None
         try:
@@ -163,6 +164,24 @@ def build_geometry(
     )
 
 
+def done_goals(
+    scenario: Scenario, occupancy: OccupancyMap, areas: MapAreas | None
+) -> tuple[str, ...]:
+    """The goals a resumed task leaves out (``actmap.remaining_goals``): its ``done_goals``
+    and the goals all of whose needs its ``done_units`` serve."""
+    if not scenario.done_units:
+        return scenario.done_goals
+    served = served_goals(
+        occupancy.occupied,
+        scenario.waypoint_spacing,
+        scenario.done_units,
+        areas.zones if areas else (),
+        areas.zone_masks if areas else (),
+        scenario.default_require,
+    )
+    return tuple(sorted(set(scenario.done_goals) | set(served)))
+
+
 def check_spacing(scenario: Scenario, shape: tuple[int, ...]) -> None:
     """A waypoint spacing longer than the map's longer side makes a grid of one cell whose
     single waypoint stands for the whole map (often an unreachable one: a valid run with no
@@ -188,6 +207,10 @@ def _units(scenario: Scenario, grid: WaypointGrid, areas: MapAreas | None) -> Un
         np.asarray(grid.goal_pixels),
         scenario.default_require,
     )
+    if scenario.done_units:
+        # A resumed task: the units served before take their capabilities off their goals.
+        names = [grid.waypoint_name(int(c)) for c in grid.goals]
+        needs = needs_without(needs, names, scenario.done_units)
     if not uses_capabilities(needs):
         return None
     for robot in scenario.robots:

@@ -118,8 +118,16 @@ class PlanState:
     schedule: Mapping[str, Segments]
     makespan_s: float
     occupancy: Any  # the run's map (OccupancyMap)
-    # The goals done before this run began (a replanned run: its report's continues).
+    # The goals done before this run began (a replanned run: its report's continues), and the
+    # (goal, capability) units served before it on goals that still needed others.
     done_before: frozenset[str] = frozenset()
+    units_before: frozenset[tuple[str, str]] = frozenset()
+
+    @property
+    def uses_capabilities(self) -> bool:
+        """Whether the run's goals need capabilities: what is done is then per unit
+        (``actmap.unit_progress``)."""
+        return "unfeasible_units" in self.report
 
     @property
     def covered(self) -> set[str]:
@@ -159,8 +167,9 @@ class PlanState:
 
 
 def scenario_yaml(scenario: Scenario) -> str:
-    """``scenario`` in the scenario file format (the map by its absolute path; the timing keys
-    only of robots whose file gave them, so that the objective they select stays)."""
+    """``scenario`` in the scenario file format (the map, zone file and keepout mask by their
+    absolute paths; the timing keys only of robots whose file gave them, so that the objective
+    they select stays; capabilities and ``default_require`` where they are not the default)."""
     robots = []
     for r in scenario.robots:
         entry: dict[str, Any] = {
@@ -176,6 +185,8 @@ def scenario_yaml(scenario: Scenario) -> str:
             entry["stop_time"] = r.stop_time
         if r.finish is not None:
             entry["finish"] = r.finish if isinstance(r.finish, str) else list(r.finish)
+        if r.capabilities != ("any",):
+            entry["capabilities"] = list(r.capabilities)
         robots.append(entry)
     data: dict[str, Any] = {"name": scenario.name, "map": str(scenario.map_path)}
     if scenario.resolution is not None:
@@ -185,6 +196,12 @@ def scenario_yaml(scenario: Scenario) -> str:
         "connectivity": scenario.connectivity,
         "robots": robots,
     }
+    if scenario.zones_path is not None:
+        data["zones"] = str(scenario.zones_path)
+    if scenario.keepout_mask is not None:
+        data["keepout_mask"] = str(scenario.keepout_mask)
+    if scenario.default_require != ("any",):
+        data["default_require"] = list(scenario.default_require)
     return json.dumps(data, indent=1) + "\n"  # JSON is YAML: no YAML writer's quirks
 
 
@@ -252,12 +269,14 @@ def read_plan_state(folder: str | Path) -> PlanState:
     config = _config(folder, report.get("config"))
     continues = report.get("continues")
     done_before: frozenset[str] = frozenset()
+    units_before: frozenset[tuple[str, str]] = frozenset()
     scenario_file = report["config"].get("scenario")
     if isinstance(continues, dict):
         # A replanned run: its own task is the scenario it wrote (robots where they were then),
         # less what was done before it.
         scenario_file = str(folder / RESUMED_SCENARIO)
         done_before = frozenset(str(g) for g in continues.get("done_goals", []))
+        units_before = _units(folder, continues.get("done_units", []))
     if not isinstance(scenario_file, str) or not Path(scenario_file).is_file():
         raise ReplanError(
             f"{folder}: the scenario the run planned ({scenario_file!r:.200}) is not a file here"
@@ -280,7 +299,18 @@ def read_plan_state(folder: str | Path) -> PlanState:
         occupancy = scenario.load_map()
     except (OSError, ValueError) as err:
         raise ReplanError(f"{folder}: the run's map no longer loads: {err}") from None
-    return PlanState(folder, config, scenario, report, robots, makespan, occupancy, done_before)
+    return PlanState(
+        folder, config, scenario, report, robots, makespan, occupancy, done_before, units_before
+    )
+
+
+def _units(folder: Path, data: Any) -> frozenset[tuple[str, str]]:
+    """report.json's ``continues.done_units``: [[goal, capability], ...]."""
+    if not isinstance(data, list) or not all(
+        isinstance(u, list) and len(u) == 2 and all(isinstance(v, str) for v in u) for u in data
+    ):
+        raise ReplanError(f"{folder / 'report.json'}: continues.done_units is not [[goal, cap]]")
+    return frozenset((goal, capability) for goal, capability in data)
 
 
 @dataclass(frozen=True)

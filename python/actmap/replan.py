@@ -13,8 +13,11 @@ pipeline with the run's own configuration (report.json's ``config``). A robot wh
 its start keeps that start as its dock. The new folder is written as a run's folder is
 (staged, then moved into place: a failure never leaves half of it, and never touches the run it
 continues) and its report.json says what it continues: ``continues: {out, at_s, done_goals}``.
-A run whose goals need capabilities (``actmap.capabilities``) cannot be continued yet: what is
-done is then per (goal, capability), which the schedule does not record (a ReplanError).
+In a run whose goals need capabilities (``actmap.capabilities``) what is done is per (goal,
+capability) unit (``actmap.unit_progress``: the schedule's stops read with the plan's
+actuations): a goal with every unit it needs served is done, one with some served remains,
+needing the others (``Scenario.done_units``), and ``continues`` also lists those units
+(``done_units: [[goal, capability], ...]``). A done file's goal names are goals done whole.
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ import numpy as np
 
 from ._errors import ReplanError, ScenarioError
 from .actuation import actuation_maps
+from .geometry import done_goals
+from .map_areas import map_areas
 from .mapm import plan_scenario
 from .occupancy import OccupancyMap
 from .output_dir import StagedOutput
@@ -50,6 +55,7 @@ from .run_folder import write_run_folder
 from .run_result import MapmResult
 from .scenario import Scenario
 from .strict_yaml import read_yaml
+from .unit_progress import Unit, plan_units, units_served
 
 __all__ = [
     "Resume",
@@ -70,6 +76,17 @@ class Resume:
     done: frozenset[str]
     poses: Mapping[str, tuple[float, float]]
     at_s: float | None
+    # A run with capabilities: the (goal, capability) units served (goals of ``done`` aside).
+    units: frozenset[Unit] = frozenset()
+
+
+def _units_from(state: PlanState, **when: Any) -> frozenset[Unit]:
+    """A run with capabilities: the units served by then (``at`` or ``stops``), with those
+    served before the run; no units for a run without."""
+    if not state.uses_capabilities:
+        return frozenset()
+    units = plan_units(state.folder / "plan.txt")
+    return state.units_before | units_served(state.schedule, units, **when)
 
 
 def _done_from(state: PlanState, done: Any) -> frozenset[str]:
@@ -132,17 +149,24 @@ def resume_point(
         if done is not None or poses is not None:
             raise ReplanError("give either --at or --done/--poses, not both")
         t = checked_time(at)
-        named = state.done_before | {g for goals in state.done_at(t).values() for g in goals}
         placed = {}
         for robot in state.schedule:
             pose = state.pose_at(robot, t)
             if pose is not None:
                 placed[robot] = pose
+        if state.uses_capabilities:
+            return Resume(state.done_before, placed, t, _units_from(state, at=t))
+        named = state.done_before | {g for goals in state.done_at(t).values() for g in goals}
         return Resume(named, placed, t)
-    finished = _done_from(state, done) if done is not None else frozenset()
-    return Resume(
-        state.done_before | finished, _poses_from(state, poses) if poses is not None else {}, None
-    )
+    finished: frozenset[str] = frozenset()
+    units = state.units_before
+    if isinstance(done, dict) and state.uses_capabilities:
+        _done_from(state, done)  # its checks
+        units = _units_from(state, stops=done)
+    elif done is not None:
+        finished = _done_from(state, done)
+    placed = _poses_from(state, poses) if poses is not None else {}
+    return Resume(state.done_before | finished, placed, None, units)
 
 
 def read_done_file(path: str | Path) -> Any:
@@ -260,8 +284,9 @@ def remaining_scenario(
             start = pose
         robots.append(dataclasses.replace(spec, start=start, finish=finish))
     robots.extend(added)
+    units = tuple(sorted(u for u in resume.units if u[0] not in resume.done))
     return dataclasses.replace(
-        scenario, robots=tuple(robots), done_goals=tuple(sorted(resume.done))
+        scenario, robots=tuple(robots), done_goals=tuple(sorted(resume.done)), done_units=units
     )
 
 
@@ -287,12 +312,6 @@ def replan(
     if source == target:
         raise ReplanError("--out must be a new folder, not the run it continues")
     state = read_plan_state(source)
-    if "unfeasible_units" in state.report:
-        # What is done is then per (goal, capability) unit, which the schedule does not say.
-        raise ReplanError(
-            f"{source}: the run's goals need capabilities (actmap.capabilities): replanning such "
-            "a run is not supported by this version"
-        )
     resume = resume_point(state, at=at, done=done, poses=poses)
     added = read_added_robots(add) if add is not None else []
     scenario = remaining_scenario(state, resume, without, added)
@@ -306,14 +325,24 @@ def replan(
         result.report["continues"] = {
             "out": str(source),
             "at_s": resume.at_s,
-            "done_goals": sorted(resume.done),
+            "done_goals": list(_done_goals(scenario, state)),
             "mode": mode,
             "full_reason": why or None,
         }
+        if scenario.done_units:
+            result.report["continues"]["done_units"] = [list(u) for u in scenario.done_units]
         write_run_folder(result, staged.path, t_start)
         (staged.path / RESUMED_SCENARIO).write_text(scenario_yaml(scenario))
         result.out_dir = staged.commit(valid=result.valid)
     return result
+
+
+def _done_goals(scenario: Scenario, state: PlanState) -> tuple[str, ...]:
+    """The goals of the remaining task's scenario that are done (with its units, the goals
+    whose every need they serve: ``actmap.geometry.done_goals``)."""
+    if not scenario.done_units:
+        return scenario.done_goals
+    return done_goals(scenario, state.occupancy, map_areas(scenario, state.occupancy))
 
 
 def _plan_remaining(

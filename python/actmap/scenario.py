@@ -160,6 +160,9 @@ class Scenario:
     # Goal waypoints already actuated (a resumed task, ``actmap replan``): not goals of this
     # run (actmap.remaining_goals). Not a file key: a resumed scenario is made, not written.
     done_goals: tuple[str, ...] = ()
+    # (goal waypoint, capability) units already served on goals that still need others (a
+    # resumed task with capabilities): the goal stays, needing the rest (actmap.remaining_goals).
+    done_units: tuple[tuple[str, str], ...] = ()
     # What a goal outside every zone with a ``require`` needs (actmap.capabilities).
     default_require: tuple[str, ...] = ("any",)
 

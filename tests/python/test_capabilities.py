@@ -268,12 +268,15 @@ def test_robot_named_like_a_capability_object(tmp_path: Path) -> None:
         actmap.plan_scenario(path)
 
 
-def test_replan_of_a_capability_run_is_refused(tmp_path: Path) -> None:
+def test_replan_at_zero_of_a_capability_run_keeps_the_rules(tmp_path: Path) -> None:
+    # Nothing done at 0 s: the replanned folder is the whole task again, and its scenario file
+    # (zones, keepout mask and capabilities by absolute path) passes the same independent check.
     result = actmap.plan_scenario(DEPOT_ZONES, out_dir=tmp_path / "run")
     assert result.valid
     # actmap.replan, the function (importing the module actmap.replan would shadow it).
-    with pytest.raises(actmap.ReplanError, match="capabilities"):
-        actmap.replan(tmp_path / "run", tmp_path / "again", at=10.0)
+    again = actmap.replan(tmp_path / "run", tmp_path / "again", at=0.0)
+    assert again.valid
+    assert _check(tmp_path / "again", tmp_path / "again" / "scenario.yaml", again) > 0
 
 
 def test_a_repaired_walk_keeps_its_capabilities() -> None:
