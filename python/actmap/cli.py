@@ -219,6 +219,8 @@ def _cmd_replan(args: argparse.Namespace) -> int:
     )
     summary = {k: result.report[k] for k in ("valid", "goals", "schedule_ok", "makespan_s")}
     summary["done_goals"] = len(result.report["continues"]["done_goals"])
+    if "done_units" in result.report["continues"]:
+        summary["done_units"] = len(result.report["continues"]["done_units"])
     summary["mode"] = result.report["continues"].get("mode")
     summary["out"] = str(result.out_dir)
     print(json.dumps(summary))

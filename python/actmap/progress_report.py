@@ -12,6 +12,11 @@ team's totals. ``progress.json``::
                        "pose": [x, y], "state": "navigate" | "actuate" | "wait" | "done"}},
      "total": {"goals_done": ..., "goals_remaining": ..., "area_done_m2": ...,
                "area_remaining_m2": ...}}
+
+A robot's goals count once each (done: in a stop that ended by T; remaining: in a later stop
+and not done). In a run with capabilities each robot and the total also count its (goal,
+capability) units (``units_done``, ``units_remaining``; ``actmap.unit_progress``): a goal a
+robot mops and doses at one stop is one goal and two units.
 """
 
 from __future__ import annotations
@@ -23,8 +28,10 @@ from typing import Any
 
 import numpy as np
 
+from .names import pddl_name
 from .output_dir import record_output_file
 from .plan_state import PlanState, checked_time, read_plan_state
+from .unit_progress import plan_units, units_served
 
 __all__ = ["goal_areas_m2", "progress_at", "progress_table", "write_progress"]
 
@@ -54,7 +61,12 @@ def progress_at(state: PlanState, at: Any) -> dict[str, Any]:
     """The content of progress.json (module docstring)."""
     t = checked_time(at)
     areas = goal_areas_m2(state)
-    done, remaining = state.done_at(t), state.remaining_at(t)
+    # A goal counts once per robot: a stop lists a goal once per unit it serves there (a run
+    # with capabilities), and a goal done stays done when a later stop passes it again.
+    done = {r: set(goals) for r, goals in state.done_at(t).items()}
+    remaining = {r: set(goals) - done[r] for r, goals in state.remaining_at(t).items()}
+    units = plan_units(state.folder / "plan.txt") if state.uses_capabilities else None
+    served = units_served(state.schedule, units, at=t) if units is not None else frozenset()
     robots: dict[str, Any] = {}
     for robot, segments in state.schedule.items():
         eta = float(segments[-1]["t1"]) if segments else 0.0
@@ -69,10 +81,14 @@ def progress_at(state: PlanState, at: Any) -> dict[str, Any]:
             "pose": list(pose) if pose is not None else None,
             "state": _state_of(segments, t),
         }
-    total = {
-        key: sum(r[key] for r in robots.values())
-        for key in ("goals_done", "goals_remaining", "area_done_m2", "area_remaining_m2")
-    }
+        if units is not None:
+            mine = set(units.get(pddl_name(robot), ()))
+            robots[robot]["units_done"] = len(mine & served)
+            robots[robot]["units_remaining"] = len(mine - served)
+    keys = ["goals_done", "goals_remaining", "area_done_m2", "area_remaining_m2"]
+    total = {key: sum(r[key] for r in robots.values()) for key in keys}
+    if units is not None:
+        total |= {k: sum(r[k] for r in robots.values()) for k in ("units_done", "units_remaining")}
     return {
         "out": str(state.folder),
         "at_s": t,

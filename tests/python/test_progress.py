@@ -34,8 +34,9 @@ def test_progress_counts_the_schedule(run, fraction):
     assert progress["at_s"] == t
     for robot, segs in schedule["robots"].items():
         acts = [s for s in segs if s["kind"] == "actuate"]
-        done = sum(len(s["goals"]) for s in acts if s["t1"] <= t)
-        left = sum(len(s["goals"]) for s in acts if s["t1"] > t)
+        done = {g for s in acts if s["t1"] <= t for g in s["goals"]}
+        left = {g for s in acts if s["t1"] > t for g in s["goals"]} - done
+        done, left = len(done), len(left)
         entry = progress["robots"][robot]
         assert (entry["goals_done"], entry["goals_remaining"]) == (done, left)
         assert entry["eta_s"] == segs[-1]["t1"]
@@ -51,6 +52,32 @@ def test_progress_counts_the_schedule(run, fraction):
     assert math.isclose(progress["eta_s"], max(0.0, schedule["makespan_s"] - t))
     table = progress_table(progress)
     assert all(robot in table for robot in schedule["robots"])
+
+
+def test_progress_with_capabilities_counts_goals_once_and_units(tmp_path):
+    # The depot-zones fleet with a mop that also doses UV: it serves a kitchen goal's two units
+    # at one stop, which schedule.json lists as the goal twice.
+    spec = (REPO / "data" / "scenarios" / "depot-zones.yaml").read_text()
+    spec = spec.replace("capabilities: [mop]", "capabilities: [mop, uv]")
+    spec = spec.replace("../", str(REPO / "data") + "/")
+    (tmp_path / "s.yaml").write_text(spec)
+    folder = tmp_path / "run"
+    assert plan_scenario(tmp_path / "s.yaml", out_dir=folder).valid
+    schedule = json.loads((folder / "schedule.json").read_text())
+    plan = (folder / "plan.txt").read_text().splitlines()
+    units = {r: [ln for ln in plan if ln.startswith(f"(actuate {r} ")] for r in schedule["robots"]}
+    assert any(" cap-uv)" in ln for ln in units["mop"]), "the mop doses no goal: no case"
+    t = 0.5 * schedule["makespan_s"]
+    progress = write_progress(folder, t)
+    for robot, segs in schedule["robots"].items():
+        acts = [s for s in segs if s["kind"] == "actuate"]
+        entry = progress["robots"][robot]
+        assert entry["goals_done"] == len({g for s in acts if s["t1"] <= t for g in s["goals"]})
+        served = sum(len(s["goals"]) for s in acts if s["t1"] <= t)
+        assert entry["units_done"] == served
+        assert entry["units_done"] + entry["units_remaining"] == len(units[robot])
+    total = progress["total"]
+    assert total["units_done"] == sum(r["units_done"] for r in progress["robots"].values())
 
 
 @pytest.mark.parametrize("at", [-1.0, float("nan"), float("inf"), "noon"])
