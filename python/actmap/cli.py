@@ -244,6 +244,13 @@ _FORCE_HELP = (
 )
 
 
+def _folder_flags(command: argparse.ArgumentParser, *, quiet: bool = True) -> None:
+    """``--force`` (and ``--quiet``) of a command that writes an output folder."""
+    command.add_argument("--force", action="store_true", help=_FORCE_HELP)
+    if quiet:
+        command.add_argument("--quiet", action="store_true", help="no progress on stderr")
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="actmap",
@@ -321,8 +328,7 @@ def _parser() -> argparse.ArgumentParser:
         "an existing one is replaced only when it holds an earlier actmap output, "
         "and a failed run never replaces a valid one (it goes to DIR.failed)",
     )
-    run.add_argument("--force", action="store_true", help=_FORCE_HELP)
-    run.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    _folder_flags(run)
     run.add_argument("--strict", action="store_true", help=_STRICT_HELP)
     run.add_argument("--max-map-pixels", type=int, metavar="N", help=_MAX_PIXELS_HELP)
     run.set_defaults(func=_cmd_run)
@@ -334,7 +340,7 @@ def _parser() -> argparse.ArgumentParser:
     act.add_argument(
         "--out", metavar="DIR", help="output folder (default: out/<scenario name>-actuation)"
     )
-    act.add_argument("--force", action="store_true", help=_FORCE_HELP)
+    _folder_flags(act, quiet=False)
     act.add_argument("--strict", action="store_true", help=_STRICT_HELP)
     act.add_argument("--max-map-pixels", type=int, metavar="N", help=_MAX_PIXELS_HELP)
     act.set_defaults(func=_cmd_actuation)
@@ -364,8 +370,7 @@ def _parser() -> argparse.ArgumentParser:
         help="output folder, by the rules of actmap run's --out (an existing one is replaced "
         "only when it holds an earlier actmap output; one bench at a time)",
     )
-    bench.add_argument("--force", action="store_true", help=_FORCE_HELP)
-    bench.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    _folder_flags(bench)
     bench.set_defaults(func=_cmd_bench)
 
     sweep = sub.add_parser(
@@ -438,8 +443,7 @@ def _parser() -> argparse.ArgumentParser:
         help="plan the remaining task afresh with the whole pipeline (its assignment may move "
         "any robot's goals) instead of repairing the run's routes (continues.mode: full)",
     )
-    replan.add_argument("--force", action="store_true", help=_FORCE_HELP)
-    replan.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    _folder_flags(replan)
     replan.set_defaults(func=_cmd_replan)
 
     progress = sub.add_parser(
