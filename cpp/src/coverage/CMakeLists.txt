@@ -5,6 +5,13 @@
 target_sources(actmap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/tour_improvement.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/makespan_routing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_driver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_construction.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_ownership.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_reorder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_insertion.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_local_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tree_cover.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coverage_task.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/goal_agenda.cpp

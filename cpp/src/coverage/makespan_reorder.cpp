@@ -1,0 +1,106 @@
+// 2-opt and Or-opt of one robot's route over a dense matrix of its stops' distances.
+
+#include "cell_graph_search.hpp"
+#include "makespan_search.hpp"
+
+#include <algorithm>
+
+namespace actmap::coverage::routing {
+
+void Search::reorder(std::size_t r, int passes, bool trim, std::optional<Clock::time_point> until) {
+    const Clock::time_point limit = until ? std::min(*until, deadline_) : deadline_;
+    const auto late = [&] { return stopped() || Clock::now() > limit; };
+    auto& route = sol_.route[r];
+    if (route.size() < 2)
+        return;
+    const std::int32_t start = robots_[r].start;
+    // A stop on the start cell costs no navigation first: keep it there, out of the search.
+    const auto at_start = std::find(route.begin(), route.end(), start);
+    const bool start_stop = at_start != route.end();
+    const auto start_index = at_start - route.begin();
+    if (start_stop)
+        route.erase(at_start);
+    // Node 0 is the start, node i the i-th stop; a dense matrix of their distances makes
+    // the passes' many lookups cache-friendly (k^2 entries, k = stops of one robot).
+    nodes_.assign(1, start);
+    nodes_.insert(nodes_.end(), route.begin(), route.end());
+    // A finish is the path's last node, held there by a penalty on its edges that any move
+    // taking it off the end would pay twice instead of once (the moves only descend).
+    const bool closed = robots_[r].finish >= 0;
+    if (closed)
+        nodes_.push_back(robots_[r].finish);
+    const std::size_t k = nodes_.size();
+    matrix_.resize(k * k);
+    // Rows of this robot's stops only while it is re-ordered: the cache is trimmed first,
+    // and a re-ordering the time limit cuts short leaves the route as it was.
+    if (trim)
+        rows_.trim([](std::size_t, std::int32_t) { return false; });
+    // The rows come from the cache while they fit in it; past that each is a search that
+    // ends once it has settled every node (the same distances, at the cost of the region
+    // spanning the robot's stops rather than of the whole graph, and nothing cached).
+    const bool cached = rows_.room_for(k);
+    std::size_t distinct = 0;
+    if (!cached) {
+        node_mark_.resize(static_cast<std::size_t>(n_), 0);
+        for (const std::int32_t c : nodes_)
+            if (!node_mark_[static_cast<std::size_t>(c)]) {
+                node_mark_[static_cast<std::size_t>(c)] = 1;
+                ++distinct;
+            }
+    }
+    auto unmark = [&] {
+        if (!cached)
+            for (const std::int32_t c : nodes_)
+                node_mark_[static_cast<std::size_t>(c)] = 0;
+    };
+    for (std::size_t i = 0; i < k; ++i) {
+        if (late()) {
+            unmark();
+            if (start_stop)
+                route.insert(route.begin() + start_index, start);
+            return;
+        }
+        const std::int32_t* row = nullptr;
+        if (cached) {
+            try {
+                row = rows_.row(r, nodes_[i]);
+            } catch (const routing::OutOfTime&) {
+                // Past the limit inside a search move: the route as it was, for its undo.
+                if (start_stop)
+                    route.insert(route.begin() + start_index, start);
+                throw;
+            }
+        } else {
+            frontier_.start(robots_[r], nodes_[i]);
+            std::size_t found = 0;
+            std::int32_t c = 0;
+            std::int64_t d = 0;
+            while (found < distinct && frontier_.next(c, d))
+                found += node_mark_[static_cast<std::size_t>(c)];
+        }
+        for (std::size_t j = 0; j < k; ++j)
+            matrix_[i * k + j] =
+                (cached ? row[nodes_[j]]
+                        : static_cast<std::int32_t>(frontier_.settled(nodes_[j]))) +
+                (closed && (i == k - 1) != (j == k - 1) ? kFinishPenalty : 0);
+    }
+    unmark();
+    std::vector<std::int32_t> order(k);
+    for (std::size_t i = 0; i < k; ++i)
+        order[i] = static_cast<std::int32_t>(i);
+    detail::improve_open_path(
+        order,
+        [&](std::int32_t a, std::int32_t b) {
+            return matrix_[static_cast<std::size_t>(a) * k + static_cast<std::size_t>(b)];
+        },
+        passes, limit);
+    for (std::size_t i = 0; i < k; ++i)
+        order[i] = nodes_[static_cast<std::size_t>(order[i])];
+    route.clear();
+    if (start_stop)
+        route.push_back(start);
+    route.insert(route.end(), order.begin() + 1, order.end() - (closed ? 1 : 0));
+    recount(r);
+}
+
+} // namespace actmap::coverage::routing
