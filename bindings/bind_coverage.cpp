@@ -331,7 +331,8 @@ void bind_coverage(py::module_& m) {
            long max_iterations, long stall_iterations, int target_makespan, std::uint64_t seed,
            std::size_t distance_memory, const std::vector<IntArray>& edge_costs,
            const std::vector<std::int32_t>& stop_costs, const std::vector<std::int32_t>& goal_costs,
-           const std::vector<std::int32_t>& finishes, const StopTokenPtr& token) {
+           const std::vector<std::int32_t>& finishes, const IntArray& neighbours,
+           double territory_slack, double territory_weight, const StopTokenPtr& token) {
             if (edges.size() != reach.size() || edges.size() != starts.size())
                 throw std::invalid_argument(
                     "route_min_makespan: edges, reach and starts need one entry per robot");
@@ -349,6 +350,9 @@ void bind_coverage(py::module_& m) {
             options.target_makespan = target_makespan;
             options.seed = seed;
             options.distance_memory = distance_memory;
+            options.neighbours = flat_pairs(neighbours, "neighbours");
+            options.territory_slack = territory_slack;
+            options.territory_weight = territory_weight;
             if (!edge_costs.empty() || !stop_costs.empty() || !goal_costs.empty() ||
                 !finishes.empty()) {
                 if (edge_costs.size() != edges.size() || stop_costs.size() != edges.size() ||
@@ -404,6 +408,9 @@ void bind_coverage(py::module_& m) {
             info["construction"] = st.tree_cover ? "tree cover" : "greedy";
             info["greedy_makespan"] = st.greedy_makespan;
             info["tree_makespan"] = st.tree_makespan;
+            info["territory_moves"] = st.territory_moves;
+            info["split_pairs_before"] = st.split_pairs_before;
+            info["split_pairs"] = st.split_pairs;
             return py::make_tuple(routes, info);
         },
         py::arg("num_cells"), py::arg("edges"), py::arg("reach"), py::arg("starts"),
@@ -413,12 +420,16 @@ void bind_coverage(py::module_& m) {
         py::arg("edge_costs") = std::vector<IntArray>{},
         py::arg("stop_costs") = std::vector<std::int32_t>{},
         py::arg("goal_costs") = std::vector<std::int32_t>{},
-        py::arg("finishes") = std::vector<std::int32_t>{}, py::arg("stop") = nullptr,
+        py::arg("finishes") = std::vector<std::int32_t>{}, py::arg("neighbours") = IntArray(0),
+        py::arg("territory_slack") = 0.0, py::arg("territory_weight") = 0.0,
+        py::arg("stop") = nullptr,
         "Min-makespan routes for all robots (see makespan_routing.hpp): per robot a tuple "
         "(stop cells, goal offsets, goal cells, navigations, cost), and statistics. Optional "
         "cost model, one entry per robot: edge_costs (one per edge row), stop_costs, "
         "goal_costs, finishes (cell ids, -1: none); without it a robot's cost is its parallel "
-        "steps.");
+        "steps. neighbours: (n, 2) goal cell pairs for the territory pass (empty: none), "
+        "territory_slack its share of the makespan a robot may grow to beyond it, "
+        "territory_weight the search's price of a split pair in mean edge costs.");
 
     m.def(
         "start_distances",

@@ -33,6 +33,7 @@ from . import _core, planning
 from ._errors import InputError
 from .assignment import Assignment
 from .capabilities import Units
+from .territories import neighbour_pairs
 from .waypoints import WaypointGrid
 
 __all__ = [
@@ -227,6 +228,9 @@ def route_min_makespan(
     timing: RoutingTiming | None = None,
     units: Units | None = None,
     stop: planning.StopToken | None = None,
+    territories: bool = True,
+    territory_slack: float = 0.0,
+    territory_weight: float = 0.0,
 ) -> MakespanRoutes:
     """Min-makespan routes over ``grid``'s robots covering every feasible goal; with ``units``
     (``actmap.capabilities``) every feasible (goal, capability) unit instead, each the virtual
@@ -238,6 +242,14 @@ def route_min_makespan(
     :func:`routing_budget`. ``timing`` (:func:`routing_timing`) minimises seconds instead of
     steps. ``stop`` (or Ctrl-C) ends the routing within milliseconds: KeyboardInterrupt, or
     PlanningError for the token.
+
+    ``territories``: after the search, the native territory pass hands goals to the robot
+    owning most of their 8-neighbours (``actmap.territories``) while no robot's cost passes
+    the makespan plus ``territory_slack`` of it (makespan_routing.hpp); it runs when goals
+    cost something (the seconds objective with actuation times). With ``units`` two units are
+    neighbours when their goals are. ``territory_weight`` (> 0) also makes the search price a
+    split pair at that many mean edge costs beside the makespan (benchmarks/makespan: it trades
+    makespan for contiguity, so the default leaves the search as it was).
     """
     auto_seconds, auto_iterations = routing_budget(grid, timing is not None)
     seconds = auto_seconds if time_limit is None else float(time_limit)
@@ -253,6 +265,11 @@ def route_min_makespan(
     if units is not None:
         goal_cells, unfeasible, reach = units.virtual, units.unfeasible, list(units.reach)
         num_cells += len(units)
+    if not (territory_slack >= 0 and territory_weight >= 0):
+        raise InputError("route_min_makespan: the territory slack and weight must be >= 0")
+    neighbours = np.zeros((0, 2), dtype=np.int32)
+    if territories:
+        neighbours = _goal_neighbours(grid, goal_cells, unfeasible, units)
     costs: dict[str, Any] = {}
     if timing is not None:
         costs = _seconds_costs(grid, timing)
@@ -270,6 +287,9 @@ def route_min_makespan(
             int(target_makespan),
             int(seed),
             **costs,
+            neighbours=neighbours,
+            territory_slack=float(territory_slack),
+            territory_weight=float(territory_weight),
             stop=stop,
         )
     except ValueError as err:  # std::invalid_argument from the native routing
@@ -310,6 +330,27 @@ def route_min_makespan(
     return MakespanRoutes(
         tuple(routes), assignment, stats, "steps" if timing is None else "seconds"
     )
+
+
+def _goal_neighbours(
+    grid: WaypointGrid, goal_cells: np.ndarray, unfeasible: np.ndarray, units: Units | None
+) -> np.ndarray:
+    """(k, 2) pairs of the routing's goal cells (feasible ones; with ``units`` their virtual
+    cells) whose waypoint cells are 8-neighbours: the territory pass's relation."""
+    shape = (grid.cell_rows, grid.cell_cols)
+    real = np.asarray(grid.goals, dtype=np.int64)
+    if units is None:
+        cells = goal_cells[~unfeasible]
+        return cells[neighbour_pairs(shape, cells)].astype(np.int32).reshape(-1, 2)
+    # Units: every pair of feasible units whose goals are neighbours.
+    feasible = np.flatnonzero(~unfeasible)
+    goals, inverse = np.unique(units.goal[feasible], return_inverse=True)
+    cells_of = [goal_cells[feasible[inverse == i]] for i in range(len(goals))]
+    out = []
+    for a, b in neighbour_pairs(shape, real[goals]).tolist():
+        pairs = np.stack(np.meshgrid(cells_of[a], cells_of[b], indexing="ij"), axis=-1)
+        out.append(pairs.reshape(-1, 2))
+    return np.concatenate(out).astype(np.int32) if out else np.zeros((0, 2), dtype=np.int32)
 
 
 def cell_centres(grid: WaypointGrid) -> np.ndarray:

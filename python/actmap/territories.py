@@ -19,11 +19,31 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Territories", "first_owners", "territories"]
+__all__ = ["Territories", "first_owners", "neighbour_pairs", "territories"]
 
 # The four half-neighbourhoods of 8-connectivity: right, down, down-right, down-left; every
 # neighbouring pair of cells is counted once.
 _HALF = ((0, 1), (1, 0), (1, 1), (1, -1))
+
+
+def neighbour_pairs(cell_shape: tuple[int, int], cells: np.ndarray) -> np.ndarray:
+    """(k, 2) int32 index pairs (i, j), i != j, of the entries of ``cells`` (cell ids,
+    row-major on a grid of ``cell_shape`` cells) that are neighbours in this module's sense
+    (8-neighbours), each pair once: what the min-makespan routing's territory pass
+    (``actmap.makespan``) reads."""
+    rows, cols = cell_shape
+    cells = np.asarray(cells, dtype=np.int64)
+    where = np.full(rows * cols, -1, dtype=np.int64)
+    where[cells] = np.arange(len(cells))
+    grid = where.reshape(rows, cols)
+    out = []
+    for dr, dc in _HALF:
+        j0, j1 = max(0, -dc), cols - max(0, dc)
+        a = grid[: rows - dr, j0:j1]
+        b = grid[dr:, j0 + dc : j1 + dc]
+        both = (a >= 0) & (b >= 0)
+        out.append(np.stack([a[both], b[both]], axis=1))
+    return np.concatenate(out).astype(np.int32) if out else np.zeros((0, 2), dtype=np.int32)
 
 
 @dataclass(frozen=True)

@@ -67,7 +67,16 @@ MEASURED = {"times", "versions"}
 # Per-robot keys report.json gained after the recording (issue 20: finish_s, dwell_s, drive_s,
 # clearance_min_m): left out here so that the hash keeps proving the earlier keys unchanged;
 # tests/python/schedule_check.py checks their values against the schedule.
-ADDED = {"finish_s", "dwell_s", "drive_s", "clearance_min_m"}
+# territory_moves, split_pairs_before, split_pairs: the routing's territory pass (issue 23).
+ADDED = {
+    "finish_s",
+    "dwell_s",
+    "drive_s",
+    "clearance_min_m",
+    "territory_moves",
+    "split_pairs_before",
+    "split_pairs",
+}
 # Top-level keys added after the recording (issue 20: the map-frame waypoints, the area covered,
 # the gap in seconds): left out of the structure check for the same reason.
 # continues: a replan (issue 25); schedule_repairs: the schedule repair (issue 20); zones: issue 24.

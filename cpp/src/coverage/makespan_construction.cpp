@@ -78,7 +78,7 @@ void Search::construct() {
             if (charge_goals_) {
                 ++mine_[r][goal];
                 if (covering_[goal] == 0) {
-                    sol_.owner[goal] = static_cast<std::int32_t>(r);
+                    relabel(static_cast<std::size_t>(goal), static_cast<std::int32_t>(r));
                     ++owned_[r];
                 }
             }

@@ -96,6 +96,8 @@ MakespanRouting Search::run() {
         deadline_ = deadline;
     }
     search(out.stats, true, options_.max_iterations / 2);
+    // 4. Territories, the secondary objective, within the makespan the search ended on.
+    territories(out.stats);
     return finish(out, t0);
 }
 

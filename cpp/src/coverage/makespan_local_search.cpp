@@ -122,6 +122,7 @@ void Search::search(MakespanStats& stats, bool polish, long iterations) {
             // plateaus.
             const double worse =
                 (static_cast<double>(next.makespan - current.makespan) +
+                 static_cast<double>(next.territory - current.territory) +
                  0.01 * static_cast<double>(next.navigations - current.navigations)) /
                 unit_;
             const double progress =
@@ -130,12 +131,14 @@ void Search::search(MakespanStats& stats, bool polish, long iterations) {
                              std::max(options_.time_limit, 1e-9));
             const double temperature = polish ? 0.0 : annealing_ * (1.0 - progress);
             const bool keep =
-                polish
-                    ? next.makespan <= best_key.makespan && next.navigations <= current.navigations
-                    : next <= current ||
-                          (temperature > 0 && rng_.unit() < std::exp(-worse / temperature));
-            const bool improves =
-                polish ? next.navigations < best_key.navigations : next < best_key;
+                polish ? next.makespan <= best_key.makespan &&
+                             next.navigations + next.territory <=
+                                 current.navigations + current.territory
+                       : next <= current ||
+                             (temperature > 0 && rng_.unit() < std::exp(-worse / temperature));
+            const bool improves = polish ? next.navigations + next.territory <
+                                               best_key.navigations + best_key.territory
+                                         : next < best_key;
             if (keep) {
                 current = next;
                 ++stats.accepted;

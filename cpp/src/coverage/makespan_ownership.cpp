@@ -19,7 +19,7 @@ void Search::hand_over(std::size_t r, std::size_t g) {
         }
     }
     --owned_[r];
-    sol_.owner[g] = to;
+    relabel(static_cast<std::size_t>(g), to);
     if (to >= 0)
         ++owned_[static_cast<std::size_t>(to)];
 }
@@ -57,7 +57,7 @@ void Search::balance() {
                 // its old time: the makespan never grows and the loop ends.
                 if (to == count || best >= top || own_cost == 0)
                     continue;
-                sol_.owner[g] = static_cast<std::int32_t>(to);
+                relabel(static_cast<std::size_t>(g), static_cast<std::int32_t>(to));
                 --owned_[r];
                 ++owned_[to];
                 moved = true;
@@ -75,7 +75,7 @@ void Search::cover(std::size_t r, std::int32_t cell, int delta) {
         if (charge_goals_) {
             mine_[r][g] += delta;
             if (delta > 0 && sol_.owner[g] < 0) {
-                sol_.owner[g] = static_cast<std::int32_t>(r);
+                relabel(static_cast<std::size_t>(g), static_cast<std::int32_t>(r));
                 ++owned_[r];
             } else if (delta < 0 && mine_[r][g] == 0 &&
                        sol_.owner[g] == static_cast<std::int32_t>(r)) {

@@ -75,6 +75,15 @@ MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
         throw std::invalid_argument("route_min_makespan: the graphs have no cells");
     if (!(options.time_limit >= 0) || options.max_iterations < 0 || options.stall_iterations < 0)
         throw std::invalid_argument("route_min_makespan: negative limits");
+    if (!(options.territory_slack >= 0) || !(options.territory_weight >= 0))
+        throw std::invalid_argument(
+            "route_min_makespan: the territory slack and weight must be >= 0");
+    if (options.neighbours.size() % 2 != 0)
+        throw std::invalid_argument("route_min_makespan: neighbours must hold (a, b) pairs");
+    for (const std::int32_t v : options.neighbours)
+        if (v < 0 || v >= n)
+            throw std::invalid_argument("route_min_makespan: neighbours name cell " +
+                                        std::to_string(v) + " outside 0.." + std::to_string(n - 1));
     std::vector<std::int32_t> goal_index(static_cast<std::size_t>(n), -1);
     for (std::size_t i = 0; i < goals.size(); ++i) {
         const std::int32_t g = goals[i];

@@ -3,6 +3,8 @@
 #include "makespan_search.hpp"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace actmap::coverage::routing {
 
@@ -26,6 +28,29 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
     }
     for (std::size_t r = 0; r < count; ++r)
         recount(r); // the way from the start to a finish, before any stop
+    // The territories' neighbour relation over goal indices, each pair once.
+    if (!options_.neighbours.empty()) {
+        std::vector<std::int32_t> index(static_cast<std::size_t>(n), -1);
+        for (std::size_t g = 0; g < goal_cells_.size(); ++g)
+            index[static_cast<std::size_t>(goal_cells_[g])] = static_cast<std::int32_t>(g);
+        std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+        const auto& cells = options_.neighbours;
+        for (std::size_t k = 0; k + 1 < cells.size(); k += 2) {
+            const std::int32_t a = index[static_cast<std::size_t>(cells[k])];
+            const std::int32_t b = index[static_cast<std::size_t>(cells[k + 1])];
+            if (a >= 0 && b >= 0 && a != b)
+                pairs.emplace_back(std::min(a, b), std::max(a, b));
+        }
+        std::sort(pairs.begin(), pairs.end());
+        pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+        std::vector<std::int32_t> flat;
+        flat.reserve(2 * pairs.size());
+        for (const auto& [a, b] : pairs) {
+            flat.push_back(a);
+            flat.push_back(b);
+        }
+        near_ = detail::build_csr(goals_, flat, true);
+    }
     // One step's cost, the unit of the annealing temperature and of the re-ordering slack:
     // 1 without a cost model, else the mean edge cost.
     double sum = 0.0;
@@ -36,6 +61,8 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
         edges += robot.weight.size();
     }
     unit_ = edges ? std::max(1.0, sum / static_cast<double>(edges)) : 1.0;
+    territorial_ = charge_goals_ && !near_.target.empty();
+    territory_weight_ = territorial_ ? options_.territory_weight * unit_ : 0.0;
     deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(options.time_limit));
 }

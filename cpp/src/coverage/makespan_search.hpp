@@ -50,7 +50,13 @@ struct Key {
     long makespan = 0;
     int at_makespan = 0;
     long navigations = 0;
+    /// The territories' price, in the objective's units: split goal pairs x their weight
+    /// (MakespanOptions::territory_weight; 0 without the territory objective), added to the
+    /// makespan, so that among plans of nearly equal makespan the more contiguous one wins.
+    long territory = 0;
     bool operator<(const Key& o) const {
+        if (makespan + territory != o.makespan + o.territory)
+            return makespan + territory < o.makespan + o.territory;
         if (makespan != o.makespan)
             return makespan < o.makespan;
         if (at_makespan != o.at_makespan)
@@ -69,6 +75,9 @@ struct Solution {
     /// Per goal index the robot charged for it (one of those whose stops reach it), -1 when
     /// uncovered; kept only when goals cost something (charge_goals_).
     std::vector<std::int32_t> owner;
+    /// Neighbouring goal pairs whose owners differ (-1, uncovered, counts as an owner); kept
+    /// only with the territory objective (Search::territorial_).
+    long split = 0;
 };
 
 /// The search over routes of every robot (one instance per route_min_makespan call).
@@ -114,7 +123,15 @@ class Search {
             k.at_makespan += s == k.makespan;
             k.navigations += sol_.navigations[r];
         }
+        k.territory = static_cast<long>(territory_weight_ * static_cast<double>(sol_.split));
         return k;
+    }
+
+    /// Charges goal g to robot `to` (-1: nobody), keeping the split pairs when territorial_.
+    void relabel(std::size_t g, std::int32_t to) {
+        if (territorial_)
+            sol_.split += agree(g, sol_.owner[g]) - agree(g, to);
+        sol_.owner[g] = to;
     }
 
     void recount(std::size_t r);
@@ -240,6 +257,26 @@ class Search {
     /// breadth-first distances of its legs.
     int navigation_count(std::size_t r);
 
+    /// The territory pass (makespan_territories.cpp, makespan_routing.hpp's overview): goals
+    /// handed to the robot owning most of their neighbours while no robot's cost passes the
+    /// makespan (plus the slack); records its figures in `stats`.
+    void territories(MakespanStats& stats);
+
+    /// Goal g's neighbours charged to robot q.
+    int agree(std::size_t g, std::int32_t q) const;
+
+    /// Charges goal g to robot q (its stops reach g), keeping owned_ and split_.
+    void give(std::size_t g, std::size_t q);
+
+    /// Goal g to the robot owning most of its neighbours, when that is more than its owner's
+    /// and the robot's cost stays within `limit` (inserting a stop that reaches g when none of
+    /// its stops does, with the goals there it borders more than their owners do); returns
+    /// whether it moved. `inserted` marks the robots that took a stop.
+    bool claim(std::size_t g, long limit, std::vector<char>& inserted);
+
+    /// Neighbouring goal pairs charged to different robots (counted afresh).
+    long split_pairs() const;
+
     std::vector<Robot> robots_;
     int n_;
     std::vector<std::int32_t> goal_cells_;
@@ -262,6 +299,9 @@ class Search {
     std::vector<std::int32_t> nodes_, matrix_;          ///< scratch of reorder()
     std::vector<char> node_mark_;                       ///< scratch of reorder()
     LocalFrontier frontier_;                            ///< scratch of reorder()
+    Csr near_; ///< goal index -> neighbouring goal indices (MakespanOptions::neighbours)
+    bool territorial_ = false;      ///< goals cost something and neighbours are given
+    double territory_weight_ = 0.0; ///< Key::territory per split pair, in objective units
 };
 
 } // namespace actmap::coverage::routing

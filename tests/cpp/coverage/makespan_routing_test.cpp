@@ -471,3 +471,107 @@ TEST(MakespanRouting, CostModelNavigationsAreBreadthFirstLegs) {
     const MakespanRouting out = route_min_makespan(graphs, goals, options);
     expect_consistent(graphs, goals, out, false);
 }
+
+namespace {
+
+/// Pairs of cells of a w x h grid that are 8-neighbours (the territories' relation), each once.
+std::vector<std::int32_t> eight_neighbours(int w, int h) {
+    std::vector<std::int32_t> pairs;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (const auto& [dx, dy] : {std::pair{1, 0}, {0, 1}, {1, 1}, {-1, 1}})
+                if (x + dx >= 0 && x + dx < w && y + dy < h)
+                    add(pairs, y * w + x, (y + dy) * w + x + dx);
+    return pairs;
+}
+
+/// Neighbouring goal pairs given to different robots, counted from the routes alone.
+long split_pairs(const MakespanRouting& out, const std::vector<std::int32_t>& pairs) {
+    std::map<int, std::size_t> robot_of;
+    for (std::size_t r = 0; r < out.routes.size(); ++r)
+        for (const CoverageStop& stop : out.routes[r].stops)
+            for (const int goal : stop.goals)
+                robot_of[goal] = r;
+    long split = 0;
+    for (std::size_t k = 0; k < pairs.size(); k += 2)
+        split += robot_of.at(pairs[k]) != robot_of.at(pairs[k + 1]);
+    return split;
+}
+
+/// A robot on a w x h 4-connected grid that reaches every goal within `radius` (Chebyshev)
+/// of where it stands: a lamp beside a mop.
+CellGraph wide_floor(int w, int h, int start, int radius) {
+    CellGraph g = grid_floor(w, h, start);
+    g.reach.clear();
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int gy = std::max(0, y - radius); gy <= std::min(h - 1, y + radius); ++gy)
+                for (int gx = std::max(0, x - radius); gx <= std::min(w - 1, x + radius); ++gx)
+                    add(g.reach, y * w + x, gy * w + gx);
+    return g;
+}
+
+} // namespace
+
+TEST(MakespanRouting, TheTerritoryPassSplitsFewerNeighboursAtTheSameMakespan) {
+    // A mop (its own cell, 2 s a goal, 1 s an edge), a lamp (two cells around it, 5 s a goal,
+    // 2 s an edge) and a scrubber (0.6 s an edge, 1.5 s a goal) on a 16 x 12 floor, from
+    // three corners: the search charges shared
+    // goals by load, which leaves some bordering another robot's more than their own; the
+    // pass hands them to the robot owning most of their neighbours within the limit.
+    const int w = 16, h = 12;
+    const std::vector<CellGraph> graphs{grid_floor(w, h, 0), wide_floor(w, h, w * h - 1, 2),
+                                        grid_floor(w, h, w - 1)};
+    const auto edges = static_cast<std::size_t>(graphs[0].edges.size() / 2);
+    MakespanOptions options;
+    // The search ends on its iterations, well within the time limit: the pass has the rest.
+    options.max_iterations = 1000;
+    options.time_limit = 30.0;
+    options.costs = {{std::vector<std::int32_t>(edges, 1000), 0, 2000, -1},
+                     {std::vector<std::int32_t>(edges, 2000), 0, 5000, -1},
+                     {std::vector<std::int32_t>(edges, 600), 0, 1500, -1}};
+    const std::vector<std::int32_t> pairs = eight_neighbours(w, h);
+    const MakespanRouting plain = route_min_makespan(graphs, all_cells(w * h), options);
+    options.neighbours = pairs;
+    const MakespanRouting out = route_min_makespan(graphs, all_cells(w * h), options);
+    expect_consistent(graphs, all_cells(w * h), out, false);
+    EXPECT_EQ(plain.stats.territory_moves, 0);
+    // The search before the pass is the same; the pass only lowers the split pairs, here
+    // without room to do so (every robot's way to a bordering goal costs more than it has).
+    EXPECT_EQ(out.stats.split_pairs_before, split_pairs(plain, pairs));
+    EXPECT_EQ(out.stats.split_pairs, split_pairs(out, pairs));
+    EXPECT_LE(split_pairs(out, pairs), split_pairs(plain, pairs));
+    EXPECT_LE(out.stats.makespan, plain.stats.makespan);
+    long makespan = 0;
+    for (const auto& route : out.routes)
+        makespan = std::max(makespan, route.cost);
+    EXPECT_EQ(out.stats.makespan, makespan);
+    // A slack lets robots below the makespan grow into it (and the makespan by at most that).
+    options.territory_slack = 0.05;
+    const MakespanRouting slack = route_min_makespan(graphs, all_cells(w * h), options);
+    expect_consistent(graphs, all_cells(w * h), slack, false);
+    EXPECT_GT(slack.stats.territory_moves, 0);
+    EXPECT_EQ(slack.stats.split_pairs, split_pairs(slack, pairs));
+    EXPECT_LT(split_pairs(slack, pairs), split_pairs(plain, pairs));
+    EXPECT_LE(slack.stats.makespan,
+              plain.stats.makespan + static_cast<long>(0.05 * plain.stats.makespan));
+}
+
+TEST(MakespanRouting, TheTerritoryOptionsAreChecked) {
+    const std::vector<CellGraph> graphs{path(4, 0), path(4, 3)};
+    MakespanOptions options;
+    options.neighbours = {0, 1, 2};
+    EXPECT_THROW(route_min_makespan(graphs, all_cells(4), options), std::invalid_argument);
+    options.neighbours = {0, 4};
+    EXPECT_THROW(route_min_makespan(graphs, all_cells(4), options), std::invalid_argument);
+    options.neighbours = {0, 1};
+    options.territory_slack = -0.1;
+    EXPECT_THROW(route_min_makespan(graphs, all_cells(4), options), std::invalid_argument);
+    options.territory_slack = 0.0;
+    options.territory_weight = -1.0;
+    EXPECT_THROW(route_min_makespan(graphs, all_cells(4), options), std::invalid_argument);
+    // Pairs naming cells that are not goals are ignored.
+    options.territory_weight = 0.0;
+    const MakespanRouting out = route_min_makespan(graphs, {0, 1}, {options});
+    EXPECT_EQ(out.routes.size(), 2U);
+}

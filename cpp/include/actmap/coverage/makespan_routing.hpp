@@ -35,6 +35,17 @@
 /// from the same random state, within the time left) and the smaller key is kept (the greedy
 /// one on a tie) and polished: contiguous territories where they are as short.
 ///
+/// Territories, a secondary objective (makespan_territories.cpp): with the neighbour relation
+/// of the goals given (MakespanOptions::neighbours: on a waypoint grid, cells that are
+/// 8-neighbours) and goals that cost something (a mixed fleet's actuation times), a last pass
+/// after polishing hands goals, one by one, to the robot owning most of their neighbours when
+/// that strictly lowers the number of neighbouring pairs charged to different robots and keeps
+/// every robot within the makespan (plus MakespanOptions::territory_slack of it): a goal the
+/// new owner's stops already reach changes hands alone, else the new owner takes a stop that
+/// reaches it, at its cheapest insertion, with the goals there that it also borders more;
+/// stops left without goals of their own are dropped and the changed routes re-ordered. The
+/// makespan never grows beyond that limit, and the search before the pass is unchanged.
+///
 /// Why hand-written rather than OR-Tools routing or LKH-3 (elkai): the choice of stops (which
 /// cell covers which goals, robot by robot) is part of the problem, and those solvers route a
 /// fixed set of nodes, so they need a set cover fixed beforehand and an outer loop around them.
@@ -102,6 +113,17 @@ struct MakespanOptions {
     const std::atomic<bool>* stop = nullptr;
     /// Per robot (one entry each) or empty: parallel steps, every navigation and stop costs 1.
     std::vector<RobotCosts> costs;
+    /// Pairs (a, b) of goal cells that are neighbours in the territories' sense (see the
+    /// file's overview); a pair naming a cell that is not a goal is ignored. Empty: no
+    /// territory pass.
+    std::vector<std::int32_t> neighbours;
+    /// How far the territory pass may let a robot's cost grow, as a share of the makespan
+    /// before it (>= 0; 0: up to the makespan itself, which then does not grow).
+    double territory_slack = 0.0;
+    /// The search's price of a neighbouring goal pair split between robots, in mean edge
+    /// costs (one step's travel), added to the makespan in its comparisons (>= 0; 0: the
+    /// search ignores territories, only the last pass sees them).
+    double territory_weight = 0.0;
 };
 
 /// One robot's route: its stops in visiting order, each with the goals it actuates there.
@@ -125,6 +147,10 @@ struct MakespanStats {
     long greedy_makespan = 0;      ///< the greedy construction's, re-ordered
     long tree_makespan = 0;        ///< the tree cover's, completed and re-ordered (0: not run)
     bool tree_cover = false;       ///< the search from the tree cover was kept (smaller key)
+    long territory_moves = 0;      ///< goals the territory pass handed to another robot
+    long split_pairs_before = 0;   ///< neighbouring goal pairs charged to different robots,
+                                   ///< before the territory pass
+    long split_pairs = 0;          ///< the same after it (equal when the pass did not run)
 };
 
 /// Routes for every robot (one entry per `robots` element, possibly without stops).

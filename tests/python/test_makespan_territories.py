@@ -1,0 +1,93 @@
+"""The min-makespan routing's territory pass (issue 23): on a real map with a mixed fleet it
+splits fewer neighbouring goal pairs between robots than the same routing without it, at the
+same makespan in the routing's model, judged by a slow, obvious count over the routes (not
+``actmap.territories``)."""
+
+from __future__ import annotations
+
+import random
+from pathlib import Path
+
+import actmap
+import numpy as np
+import pytest
+from actmap.geometry import build_geometry
+from actmap.makespan import route_min_makespan, routing_timing
+from actmap.run_config import silent
+from actmap.scenario import load_scenario
+from actmap.territories import neighbour_pairs
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _split_pairs(grid, routes) -> tuple[int, int]:
+    """(neighbouring goal pairs given to different robots, all neighbouring goal pairs), goals
+    neighbours when their waypoint cells are 8-neighbours."""
+    owner: dict[tuple[int, int], int] = {}
+    for r, route in enumerate(routes.routes):
+        for _, goals in route.stops:
+            for cell in goals:
+                assert divmod(cell, grid.cell_cols) not in owner  # each goal once
+                owner[divmod(cell, grid.cell_cols)] = r
+    pairs = split = 0
+    for (i, j), r in owner.items():
+        for di, dj in ((0, 1), (1, -1), (1, 0), (1, 1)):
+            other = owner.get((i + di, j + dj))
+            if other is not None:
+                pairs += 1
+                split += other != r
+    return split, pairs
+
+
+def test_neighbour_pairs_match_a_brute_force_count() -> None:
+    rng = random.Random(3)
+    for _ in range(200):
+        rows, cols = rng.randint(1, 7), rng.randint(1, 7)
+        cells = rng.sample(range(rows * cols), rng.randint(0, rows * cols))
+        got = neighbour_pairs((rows, cols), np.asarray(cells, dtype=np.int64))
+        assert got.shape[1] == 2 and got.dtype == np.int32
+        found = {frozenset((cells[a], cells[b])) for a, b in got.tolist()}
+        assert len(found) == len(got)  # each pair once
+        expected = {
+            frozenset((a, b))
+            for a in cells
+            for b in cells
+            if a < b and max(abs(a // cols - b // cols), abs(a % cols - b % cols)) == 1
+        }
+        assert found == expected
+
+
+@pytest.mark.parametrize("slack", [0.0, 0.02])
+def test_the_pass_splits_fewer_pairs_on_a_mixed_fleet_at_the_same_makespan(slack: float) -> None:
+    scenario = load_scenario(ROOT / "data" / "scenarios" / "depot-fleet.yaml")
+    geo = build_geometry(scenario, silent)
+    timing = routing_timing(geo.robots, geo.occupancy.resolution, grid=geo.grid)
+    assert timing is not None
+    # Iterations fixed and a wide time cap: both searches end on their iterations, the same.
+    kwargs = {"timing": timing, "max_iterations": 600, "time_limit": 60.0}
+    plain = route_min_makespan(geo.grid, territories=False, **kwargs)
+    kept = route_min_makespan(geo.grid, territory_slack=slack, **kwargs)
+    split_plain, pairs = _split_pairs(geo.grid, plain)
+    split_kept, pairs_kept = _split_pairs(geo.grid, kept)
+    assert pairs_kept == pairs > 1000
+    assert plain.stats["territory_moves"] == 0
+    assert kept.stats["split_pairs_before"] == split_plain
+    assert kept.stats["split_pairs"] == split_kept
+    assert kept.stats["territory_moves"] > 0
+    assert split_kept < split_plain
+    assert plain.makespan_s is not None and kept.makespan_s is not None
+    assert kept.makespan_s <= plain.makespan_s * (1 + slack) + 1e-9
+    if slack == 0.0:
+        assert kept.makespan_s <= plain.makespan_s
+    # Every feasible goal is still given to exactly one robot.
+    feasible = np.flatnonzero(~np.asarray(geo.grid.unfeasible, dtype=bool))
+    assert sorted(np.concatenate([np.asarray(g) for g in kept.assignment.goals_of])) == list(
+        feasible
+    )
+
+
+def test_the_territory_slack_is_checked() -> None:
+    scenario = load_scenario(ROOT / "data" / "scenarios" / "depot-fleet.yaml")
+    geo = build_geometry(scenario, silent)
+    with pytest.raises(actmap.InputError, match="territory slack"):
+        route_min_makespan(geo.grid, territory_slack=-0.5)
