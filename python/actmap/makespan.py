@@ -183,6 +183,14 @@ class MakespanRoutes:
         return self.stats | out
 
 
+# The territory pass's defaults (route_min_makespan; benchmarks/makespan/bench_territories.py
+# measures them): on, within the makespan itself, the search left as it was. A slack or a weight
+# buys contiguity with makespan (the benchmark's table).
+TERRITORIES = True
+TERRITORY_SLACK = 0.0
+TERRITORY_WEIGHT = 0.0
+
+
 def routing_budget(grid: WaypointGrid, seconds_objective: bool = False) -> tuple[float, int]:
     """(wall seconds, iterations) for the routing of ``grid``, scaled to the instance.
 
@@ -228,9 +236,9 @@ def route_min_makespan(
     timing: RoutingTiming | None = None,
     units: Units | None = None,
     stop: planning.StopToken | None = None,
-    territories: bool = True,
-    territory_slack: float = 0.0,
-    territory_weight: float = 0.0,
+    territories: bool | None = None,
+    territory_slack: float | None = None,
+    territory_weight: float | None = None,
 ) -> MakespanRoutes:
     """Min-makespan routes over ``grid``'s robots covering every feasible goal; with ``units``
     (``actmap.capabilities``) every feasible (goal, capability) unit instead, each the virtual
@@ -243,13 +251,15 @@ def route_min_makespan(
     steps. ``stop`` (or Ctrl-C) ends the routing within milliseconds: KeyboardInterrupt, or
     PlanningError for the token.
 
-    ``territories``: after the search, the native territory pass hands goals to the robot
-    owning most of their 8-neighbours (``actmap.territories``) while no robot's cost passes
-    the makespan plus ``territory_slack`` of it (makespan_routing.hpp); it runs when goals
-    cost something (the seconds objective with actuation times). With ``units`` two units are
-    neighbours when their goals are. ``territory_weight`` (> 0) also makes the search price a
-    split pair at that many mean edge costs beside the makespan (benchmarks/makespan: it trades
-    makespan for contiguity, so the default leaves the search as it was).
+    ``territories`` (default :data:`TERRITORIES`): after the search, the native territory
+    pass hands goals to the robot owning most of their 8-neighbours (``actmap.territories``)
+    while no robot's cost passes the makespan plus ``territory_slack`` (default
+    :data:`TERRITORY_SLACK`) of it (makespan_routing.hpp); it runs when goals cost something
+    (the seconds objective with actuation times). With ``units`` two units are neighbours when
+    their goals are. ``territory_weight`` (default :data:`TERRITORY_WEIGHT`; > 0) also makes
+    the search price a split pair at that many mean edge costs beside the makespan
+    (benchmarks/makespan: it trades makespan for contiguity, so the default leaves the search
+    as it was).
     """
     auto_seconds, auto_iterations = routing_budget(grid, timing is not None)
     seconds = auto_seconds if time_limit is None else float(time_limit)
@@ -265,6 +275,9 @@ def route_min_makespan(
     if units is not None:
         goal_cells, unfeasible, reach = units.virtual, units.unfeasible, list(units.reach)
         num_cells += len(units)
+    territories = TERRITORIES if territories is None else territories
+    territory_slack = TERRITORY_SLACK if territory_slack is None else territory_slack
+    territory_weight = TERRITORY_WEIGHT if territory_weight is None else territory_weight
     if not (territory_slack >= 0 and territory_weight >= 0):
         raise InputError("route_min_makespan: the territory slack and weight must be >= 0")
     neighbours = np.zeros((0, 2), dtype=np.int32)

@@ -91,3 +91,26 @@ def test_the_territory_slack_is_checked() -> None:
     geo = build_geometry(scenario, silent)
     with pytest.raises(actmap.InputError, match="territory slack"):
         route_min_makespan(geo.grid, territory_slack=-0.5)
+
+
+def test_units_are_neighbours_when_their_goals_are() -> None:
+    from actmap.makespan import _goal_neighbours
+
+    scenario = load_scenario(ROOT / "data" / "scenarios" / "depot-zones.yaml")
+    geo = build_geometry(scenario, silent)
+    units = geo.units
+    assert units is not None
+    got = {tuple(p) for p in _goal_neighbours(geo.grid, units.virtual, units.unfeasible, units)}
+    goals = np.asarray(geo.grid.goals)
+    cols = geo.grid.cell_cols
+    feasible = np.flatnonzero(~np.asarray(units.unfeasible, dtype=bool)).tolist()
+    cell = {u: divmod(int(goals[units.goal[u]]), cols) for u in feasible}
+    expected = {
+        (int(units.virtual[a]), int(units.virtual[b]))
+        for a in feasible
+        for b in feasible
+        if max(abs(cell[a][0] - cell[b][0]), abs(cell[a][1] - cell[b][1])) == 1
+    }
+    # Each unordered pair once, in either order.
+    assert len(got) == len({frozenset(p) for p in got})
+    assert {frozenset(p) for p in got} == {frozenset(p) for p in expected}

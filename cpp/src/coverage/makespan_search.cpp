@@ -63,6 +63,7 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
     unit_ = edges ? std::max(1.0, sum / static_cast<double>(edges)) : 1.0;
     territorial_ = charge_goals_ && !near_.target.empty();
     territory_weight_ = territorial_ ? options_.territory_weight * unit_ : 0.0;
+    track_split_ = territory_weight_ > 0;
     deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(options.time_limit));
 }
@@ -110,6 +111,9 @@ void Search::recount_local(std::size_t r) {
 }
 
 void Search::restore(const Solution& saved) {
+    // The split pairs come with `saved`: not counted goal by goal on the way there.
+    const bool track = track_split_;
+    track_split_ = false;
     for (std::size_t r = 0; r < robots_.size(); ++r) {
         if (sol_.route[r] == saved.route[r])
             continue;
@@ -119,6 +123,7 @@ void Search::restore(const Solution& saved) {
             cover(r, c, +1);
     }
     sol_ = saved;
+    track_split_ = track;
     if (charge_goals_) {
         std::fill(owned_.begin(), owned_.end(), 0);
         for (const std::int32_t o : sol_.owner)

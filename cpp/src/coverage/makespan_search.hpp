@@ -5,8 +5,8 @@
 // the phases), makespan_construction.cpp (the greedy start), makespan_ownership.cpp (cover
 // counts, goal charging, redundant stops), makespan_reorder.cpp (2-opt / Or-opt of a route),
 // makespan_insertion.cpp (cheapest-insertion re-cover), makespan_local_search.cpp (the
-// large-neighbourhood search), makespan_search.cpp (construction of the state, routes out).
-// Not installed.
+// large-neighbourhood search), makespan_territories.cpp (the territory pass, last),
+// makespan_search.cpp (construction of the state, routes out). Not installed.
 
 #include "routing_distances.hpp"
 
@@ -76,7 +76,7 @@ struct Solution {
     /// uncovered; kept only when goals cost something (charge_goals_).
     std::vector<std::int32_t> owner;
     /// Neighbouring goal pairs whose owners differ (-1, uncovered, counts as an owner); kept
-    /// only with the territory objective (Search::territorial_).
+    /// only while Search::track_split_ (the search with a territory weight, and the pass).
     long split = 0;
 };
 
@@ -127,9 +127,9 @@ class Search {
         return k;
     }
 
-    /// Charges goal g to robot `to` (-1: nobody), keeping the split pairs when territorial_.
+    /// Charges goal g to robot `to` (-1: nobody), keeping the split pairs when track_split_.
     void relabel(std::size_t g, std::int32_t to) {
-        if (territorial_)
+        if (track_split_)
             sol_.split += agree(g, sol_.owner[g]) - agree(g, to);
         sol_.owner[g] = to;
     }
@@ -300,7 +300,10 @@ class Search {
     std::vector<char> node_mark_;                       ///< scratch of reorder()
     LocalFrontier frontier_;                            ///< scratch of reorder()
     Csr near_; ///< goal index -> neighbouring goal indices (MakespanOptions::neighbours)
-    bool territorial_ = false;      ///< goals cost something and neighbours are given
+    bool territorial_ = false; ///< goals cost something and neighbours are given
+    /// Solution::split is kept up to date (territorial_, and a territory weight or the pass;
+    /// off, the search costs what it did without territories).
+    bool track_split_ = false;
     double territory_weight_ = 0.0; ///< Key::territory per split pair, in objective units
 };
 

@@ -147,7 +147,8 @@ bool Search::claim(std::size_t g, long limit, std::vector<char>& inserted) {
 void Search::territories(MakespanStats& stats) {
     if (!charge_goals_ || near_.target.empty() || robots_.size() < 2 || out_of_time())
         return;
-    sol_.split = split_pairs();
+    sol_.split = split_pairs(); // kept from here on by relabel()
+    track_split_ = true;
     stats.split_pairs_before = sol_.split;
     stats.split_pairs = sol_.split;
     const long makespan = key().makespan;
