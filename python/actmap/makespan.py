@@ -358,7 +358,9 @@ def _goal_neighbours(
     # Units: every pair of feasible units whose goals are neighbours.
     feasible = np.flatnonzero(~unfeasible)
     goals, inverse = np.unique(units.goal[feasible], return_inverse=True)
-    cells_of = [goal_cells[feasible[inverse == i]] for i in range(len(goals))]
+    # The virtual cells of each goal's units, grouped by one sort (not a scan per goal).
+    order = np.argsort(inverse, kind="stable")
+    cells_of = np.split(goal_cells[feasible[order]], np.cumsum(np.bincount(inverse))[:-1])
     out = []
     for a, b in neighbour_pairs(shape, real[goals]).tolist():
         pairs = np.stack(np.meshgrid(cells_of[a], cells_of[b], indexing="ij"), axis=-1)
