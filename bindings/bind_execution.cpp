@@ -118,6 +118,26 @@ void bind_execution(py::module_& m) {
                 if (d.contains("finish") && !d["finish"].is_none()) {
                     r.finish = d["finish"].cast<std::int32_t>();
                 }
+                if (d.contains("fixed") && !d["fixed"].is_none()) {
+                    const auto fixed = d["fixed"].cast<py::tuple>();
+                    if (fixed.size() != 3) {
+                        throw InputError(what + ".fixed: expected (pixels, times, arrivals)");
+                    }
+                    const auto px = fixed[0].cast<IntArray>();
+                    const auto tm = fixed[1].cast<FloatArray>();
+                    const auto ar = fixed[2].cast<IntArray>();
+                    if (px.ndim() != 1 || tm.ndim() != 1 || ar.ndim() != 1 ||
+                        px.size() != tm.size()) {
+                        throw InputError(what + ".fixed: 1-D pixels and times of one length, "
+                                                "1-D arrivals expected");
+                    }
+                    execution::Timeline tl;
+                    for (py::ssize_t k = 0; k < px.size(); ++k) {
+                        tl.knots.push_back({px.data()[k], tm.data()[k]});
+                    }
+                    tl.arrivals.assign(ar.data(), ar.data() + ar.size());
+                    r.fixed = std::move(tl);
+                }
                 input.push_back(std::move(r));
             }
             execution::ScheduleOptions options;
@@ -153,6 +173,11 @@ void bind_execution(py::module_& m) {
             out["reason"] = result.reason;
             out["timelines"] = timelines;
             out["priority"] = result.priority;
+            py::list kept;
+            for (const char k : result.kept) {
+                kept.append(py::bool_(k != 0));
+            }
+            out["kept"] = kept;
             out["orders_tried"] = result.orders_tried;
             out["expansions"] = result.expansions;
             out["seconds"] = result.seconds;
@@ -165,12 +190,14 @@ void bind_execution(py::module_& m) {
         "`stop` ends it from another thread (ok False, reason 'stopped on request'). Each robot "
         "is a dict: name, navigable (2-D bool), start (pixel id row * cols + col), stands "
         "(int32 pixel ids), dwell (seconds per stand, >= 0), radius (px), speed (px/s), optionally "
-        "finish (pixel id where it must end, or None); connectivity 8 or 4 (its motion); "
+        "finish (pixel id where it must end, or None) and fixed ((pixels, times, arrivals): a "
+        "timed path kept as a reservation when it stands, ExecutionRobot::fixed); connectivity 8 "
+        "or 4 (its motion); "
         "polish_orders: how many more priority orders to try after the first schedule found "
         "(the earliest-ending is kept); first_order: a priority order (robot indices) tried "
         "before the planner's own. Returns a "
         "dict: ok, reason, timelines [(pixels, times, arrivals)] in robot order, priority, "
-        "orders_tried, expansions, seconds.");
+        "kept (per robot: its fixed path kept), orders_tried, expansions, seconds.");
 }
 
 } // namespace actmap::bindings

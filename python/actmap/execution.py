@@ -4,7 +4,7 @@ actions on cell ids, unchanged), then the timed, collision-free schedule of the 
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -42,10 +42,13 @@ def plan_execution(
     *,
     polish_orders: int = 4,
     first_order: Sequence[int] = (),
+    fixed: Callable[[list[Route]], Sequence[Any]] | None = None,
 ) -> Execution:
     """Each robot's route from its plan (an empty one when it has none), then their timed
     collision-free schedule; ``stop`` ends the work between routes and inside the schedule.
-    ``polish_orders`` and ``first_order`` go to the schedule planner (``build_schedule``)."""
+    ``polish_orders`` and ``first_order`` go to the schedule planner (``build_schedule``), and
+    per route the (route, timed path) or None that ``fixed(routes)`` gives: the route replaces
+    the robot's, the timed path is its ``fixed`` reservation."""
     t = time.perf_counter()
     empty = CoveragePlan.empty(geo.grid)
     routes = []
@@ -61,6 +64,11 @@ def plan_execution(
                 geo.occupancy.occupied,
             )
         )
+    # The kept timed paths, with their routes (the stands they actuate from).
+    kept = list(fixed(routes)) if fixed is not None else []
+    for r, k in enumerate(kept):
+        if k is not None:
+            routes[r] = k[0]
     timed = schedule_team(
         geo.occupancy,
         routes,
@@ -70,5 +78,6 @@ def plan_execution(
         stop=stop,
         polish_orders=polish_orders,
         first_order=first_order,
+        fixed=[None if k is None else k[1] for k in kept],
     )
     return Execution(routes, timed, time.perf_counter() - t)

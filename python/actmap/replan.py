@@ -299,7 +299,7 @@ def replan(
     say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
     with StagedOutput(target, force=force) as staged:
         result, mode, why = _plan_remaining(
-            state, scenario, added, repair, say, t_start, staged.path
+            state, scenario, added, repair, say, t_start, staged.path, resume.at_s
         )
         if mode == "full":
             say("replan", f"the whole pipeline: {why}")
@@ -309,6 +309,8 @@ def replan(
             "done_goals": sorted(resume.done),
             "mode": mode,
             "full_reason": why or None,
+            # The robots that kept their timed paths of the run (actmap.replan_timelines).
+            "kept_timed_paths": sorted(result.schedule.kept),
         }
         write_run_folder(result, staged.path, t_start)
         (staged.path / RESUMED_SCENARIO).write_text(scenario_yaml(scenario))
@@ -324,9 +326,12 @@ def _plan_remaining(
     say: Progress,
     t_start: float,
     folder: Path,
+    at_s: float | None = None,
 ) -> tuple[MapmResult, str, str]:
     """The remaining task planned by the repair (``actmap.replan_run``) where it applies, else
-    by the whole pipeline: (result, "repair" or "full", why not the repair)."""
+    by the whole pipeline: (result, "repair" or "full", why not the repair). ``at_s``: the
+    time read off the run's schedule (the repair's robots with unchanged routes keep their
+    timed paths from it)."""
     if not repair:
         why = "asked for (repair=False)"
     elif added:
@@ -346,6 +351,7 @@ def _plan_remaining(
                 t_start,
                 folder,
                 [str(n) for n in priority if isinstance(n, str)],
+                (state.schedule, at_s) if at_s is not None else None,
             )
             if outcome.result is not None:
                 return outcome.result, "repair", ""

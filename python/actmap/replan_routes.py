@@ -80,10 +80,10 @@ REPAIR_SECONDS = 0.15
 SEARCH_LEGS = 8.0
 SEARCH_CELLS = 12.0
 # The relocation's candidates per round (the bottleneck robot's stops of the largest estimated
-# saving) and its wall budget: seconds per goal x robot of the task, within these bounds.
+# saving) and its wall budget: seconds per goal x robot of the task, within bounds (small).
 RELOCATE_CANDIDATES = 40
-RELOCATE_SECONDS_PER_UNIT = 5e-5
-RELOCATE_SECONDS = (0.5, 2.0)
+RELOCATE_SECONDS_PER_UNIT = 2e-4
+RELOCATE_SECONDS = (0.05, 2.0)
 
 
 @dataclass

@@ -11,7 +11,10 @@ what a run needs to stand behind its plan:
     ─▶ repaired routes ─▶ each robot's plan, merged
     ─▶ validation by the independent validator and parallelisation ─┐ beside each other,
     ─▶ routes in the map frame and the timed collision-free schedule ┘ as in a run (the
-       run's priority order first, fewer orders polished: SCHEDULE_POLISH_ORDERS)
+       run's priority order first, fewer orders polished: SCHEDULE_POLISH_ORDERS; with
+       ``resumed``, the run's schedule at T, the robots whose routes did not change keep their
+       timed paths as fixed reservations, actmap.replan_timelines, and only the others are
+       searched: when that finds no schedule, every robot is searched)
     ─▶ the schedule's wait repair (the makespan strategy in seconds, as a run)
     ─▶ the cheap lower bounds (the LP is left out: bounds.method says so) ─▶ the report
 
@@ -24,10 +27,12 @@ repair's wall time.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -35,7 +40,7 @@ from .assignment import Assignment
 from .bounds import lower_bounds
 from .coverage import coverage_model
 from .coverage_plan import CoveragePlan
-from .execution import plan_execution
+from .execution import Execution, plan_execution
 from .geometry import build_geometry
 from .goal_assignment import GoalAssignment
 from .line_of_sight_report import line_of_sight_report
@@ -45,21 +50,30 @@ from .pddl_files import PddlFiles
 from .plan_state import PlanStops
 from .plan_validation import validate_plans
 from .replan_routes import RepairedRoutes, repair_routes
+from .replan_timelines import kept_timelines
 from .robot_plans import RobotPlans
+from .routes import Route
 from .run_clock import StageTimer, timed
 from .run_config import MapmConfig, Progress
 from .run_report import build_report
 from .run_result import MapmResult
 from .scenario import Scenario
 from .wait_repair import repair_schedule, repairs_waits
+from .waypoints import waypoint_names
 
-__all__ = ["SCHEDULE_POLISH_ORDERS", "repair_run", "RepairOutcome"]
+__all__ = ["KEPT_PATHS_WAIT_SHARE", "SCHEDULE_POLISH_ORDERS", "repair_run", "RepairOutcome"]
 
 # Priority orders the schedule planner tries after its first collision-free schedule of a
 # repaired plan (a run: 4). The repair's first order is the run's own priority, which timed
 # the same routes before; each further order costs about what the first did, and the
 # schedule dominates the repair's wall time on the larger teams (benchmarks/replan).
 SCHEDULE_POLISH_ORDERS = 1
+# The kept timed paths come first in the schedule's priority (reservations): a robot whose
+# route changed is timed around them and may wait for them. When the robot that ends last
+# waited longer than this share of the makespan, the team is also timed without them and the
+# schedule that ends first is kept (corridor-high: the robot that took the failed one's goals
+# waited 19 s of 203 behind the two kept paths, 184 s without them).
+KEPT_PATHS_WAIT_SHARE = 0.01
 
 
 class RepairOutcome:
@@ -84,11 +98,13 @@ def repair_run(
     t_start: float,
     folder: Path | None = None,
     priority: Sequence[str] = (),
+    resumed: tuple[Mapping[str, Sequence[Mapping[str, Any]]], float] | None = None,
 ) -> RepairOutcome:
     """The remaining task ``scenario`` planned from ``original`` (the run's plan stops by PDDL
     robot name), or the reason the repair does not apply (module docstring). With ``folder``
     (the staged output) the PDDL files are written there beside the stages, as a run does;
-    ``priority``: the run's schedule priority (robot names), tried first."""
+    ``priority``: the run's schedule priority (robot names), tried first; ``resumed``: the run's
+    schedule (segments by robot, as schedule.json has them) and the time T it resumes at."""
     if config.centralized:
         return RepairOutcome(None, "a centralized run: its plan is one search's")
     timer = StageTimer()
@@ -125,6 +141,13 @@ def repair_run(
         index = {robot.name: r for r, robot in enumerate(geo.robots)}
         first = [index[n] for n in priority if n in index]
         first += [r for r in range(len(geo.robots)) if r not in first]
+        fixed = None
+        if resumed is not None:
+            segments, at = resumed
+
+            def fixed(routes: list[Route]) -> list[Any]:
+                return _kept_paths(geo, segments, at, routes)
+
         schedule = pool.submit(
             plan_execution,
             geo,
@@ -132,11 +155,21 @@ def repair_run(
             None,
             polish_orders=SCHEDULE_POLISH_ORDERS,
             first_order=first,
+            fixed=fixed,
         )
         domain = DOMAIN_PATH.read_text()
         problem = model.result()
         verdict = validate_plans(domain, problem, plans, say, timer)
         execution = schedule.result()
+        if fixed is not None and verdict.valid and _time_again(execution):
+            say("replan", "every robot timed again, without the kept timed paths")
+            again = plan_execution(
+                geo, agent_plans, None, polish_orders=SCHEDULE_POLISH_ORDERS, first_order=first
+            )
+            if not execution.schedule.ok or (
+                again.schedule.ok and again.schedule.makespan_s < execution.schedule.makespan_s
+            ):
+                execution = dataclasses.replace(again, seconds=execution.seconds + again.seconds)
         timer.lap("waiting_for_schedule")
         if not verdict.valid or not execution.schedule.ok:
             why = verdict.reason if not verdict.valid else execution.schedule.reason
@@ -164,6 +197,41 @@ def repair_run(
         scenario, config, report, geo, goals, plans, verdict, execution, domain, pddl
     )
     return RepairOutcome(result, "", repaired)
+
+
+def _time_again(execution: Execution) -> bool:
+    """Whether a schedule timed with kept paths is to be timed again without them: it was not
+    found, or the robot that ends last waited (KEPT_PATHS_WAIT_SHARE)."""
+    schedule = execution.schedule
+    if not schedule.ok:
+        return True
+    if not schedule.kept:
+        return False
+    metrics = schedule.robot_metrics()
+    if not metrics:
+        return False
+    last = max(metrics.values(), key=lambda m: m["eta_s"])
+    return last["wait_s"] > KEPT_PATHS_WAIT_SHARE * schedule.makespan_s
+
+
+def _kept_paths(
+    geo: Any, segments: Mapping[str, Sequence[Mapping[str, Any]]], at: float, routes: list[Route]
+) -> list[Any]:
+    """Per route, the run's timed path from ``at`` on where the route is the run's remaining
+    one (actmap.replan_timelines), else None; a robot without a route to keep is searched."""
+    dwell = {
+        robot.name: [robot.stop_time + robot.actuation_time * len(s.goals) for s in route.stops]
+        for robot, route in zip(geo.robots, routes)
+    }
+    return kept_timelines(
+        segments,
+        at,
+        routes,
+        dwell,
+        int(geo.occupancy.shape[1]),
+        geo.occupancy.world_to_pixel,
+        lambda cells: waypoint_names(geo.grid, cells),
+    )
 
 
 def _assignment(

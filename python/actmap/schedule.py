@@ -89,6 +89,8 @@ class Schedule:
     reason: str
     robots: dict[str, list[Segment]] = field(default_factory=dict)
     priority: list[str] = field(default_factory=list)
+    # The robots whose fixed timed path (build_schedule's ``fixed``) was kept as it was.
+    kept: list[str] = field(default_factory=list)
     orders_tried: int = 0
     seconds: float = 0.0
     # Per robot: when it reaches its finish (None: it has none) and its least clearance (m).
@@ -204,6 +206,7 @@ def build_schedule(
     stop: Any = None,
     polish_orders: int = 4,
     first_order: Sequence[int] = (),
+    fixed: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray] | None] = (),
 ) -> Schedule:
     """Times ``routes`` (one per robot, with its navigable mask, body radius in metres, speed in
     m/s, seconds per actuated goal and, optionally, seconds per stop and clearance in metres;
@@ -213,7 +216,9 @@ def build_schedule(
     search from another thread: the schedule is then not ok, reason "stopped on request".
     ``polish_orders``: how many more priority orders the planner tries after its first
     schedule (the earliest-ending is kept); ``first_order``: a priority order (route indices)
-    tried before the planner's own."""
+    tried before the planner's own; ``fixed``: per route, a timed path (knot pixel ids, knot
+    times, the arrival knot of each stop) to keep as a reservation where it stands
+    (``ExecutionRobot::fixed``; None or no entry: timed by the search)."""
     t_start = time.perf_counter()
     res = float(occupancy.resolution)
     cols = int(occupancy.shape[1])
@@ -246,6 +251,8 @@ def build_schedule(
                 else route.finish[0] * cols + route.finish[1],
             }
         )
+    for entry, path in zip(robots, fixed):
+        entry["fixed"] = path
     result = _core.plan_schedule(
         robots,
         time_limit,
@@ -259,6 +266,7 @@ def build_schedule(
         bool(result["ok"]),
         str(result["reason"]),
         priority=[routes[i].robot for i in result["priority"]],
+        kept=[route.robot for route, kept in zip(routes, result["kept"]) if kept],
         orders_tried=int(result["orders_tried"]),
     )
     if schedule.ok:
@@ -289,6 +297,7 @@ def schedule_team(
     stop: Any = None,
     polish_orders: int = 4,
     first_order: Sequence[int] = (),
+    fixed: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray] | None] = (),
 ) -> Schedule:
     """:func:`build_schedule` for a team of :class:`actmap.RobotModel` records (one per route,
     in order): their metre radius (the pixel radius times the resolution when they have none),
@@ -308,6 +317,7 @@ def schedule_team(
         stop=stop,
         polish_orders=polish_orders,
         first_order=first_order,
+        fixed=fixed,
     )
 
 

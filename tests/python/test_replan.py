@@ -137,6 +137,8 @@ def test_at_zero_reproduces_the_run(corridor, depot, tmp_path):
             "done_goals": [],
             "mode": "repair",
             "full_reason": None,
+            # At 0 nothing changed: every robot keeps its timed path (a reservation).
+            "kept_timed_paths": sorted(_schedule(orig)["robots"]),
         }
 
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <queue>
 #include <random>
+#include <utility>
 
 namespace actmap::execution {
 
@@ -25,6 +26,8 @@ using detail::ObstacleIndex;
 // them; the extra micro-pixel absorbs rounding in the interval arithmetic.
 const double kMargin = std::sqrt(2.0) / 2.0 + 1e-6;
 const double kSqrt2 = std::sqrt(2.0);
+// Seconds of rounding a fixed path's knot times may carry (they come back from a file).
+constexpr double kTimeSlack = 1e-9;
 // Expansions of a failed longer windowed round (not the first) after which the leg goes
 // straight to the unbounded window (Planner::leg).
 constexpr std::size_t kFloodBeforeUnbounded = 1000000;
@@ -296,6 +299,49 @@ class Planner {
         int count = 0;
         const Interval* first = cache_.get(pixel, count);
         return count > 0 && first[0].begin <= t ? first[0].end : -1.0;
+    }
+
+    // True when the robot may stand at `pixel` over the whole of [lo, hi].
+    bool safe_over(std::int32_t pixel, double lo, double hi) {
+        cache_.reset(lo, hi);
+        int count = 0;
+        const Interval* iv = cache_.get(pixel, count);
+        for (int i = 0; i < count; ++i) {
+            if (iv[i].begin <= lo + kTimeSlack && iv[i].end >= hi - kTimeSlack) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // True when the robot may follow `tl` as it is among the robots of the index: every wait
+    // and every step of it (a knot pair's straight run, split into its equal steps) safe over
+    // its time at both its pixels, as a searched move is, and its last knot safe for good.
+    bool keeps(const Timeline& tl) {
+        const auto& k = tl.knots;
+        for (std::size_t i = 1; i < k.size(); ++i) {
+            const Knot a = k[i - 1], b = k[i];
+            if (a.pixel == b.pixel) {
+                if (!safe_over(a.pixel, a.time, b.time)) {
+                    return false;
+                }
+                continue;
+            }
+            const int ra = a.pixel / cols_, ca = a.pixel % cols_;
+            const int dr = b.pixel / cols_ - ra, dc = b.pixel % cols_ - ca;
+            const int n = std::max(std::abs(dr), std::abs(dc));
+            const int sr = (dr > 0) - (dr < 0), sc = (dc > 0) - (dc < 0);
+            for (int step = 0; step < n; ++step) {
+                const double s0 = a.time + (b.time - a.time) * step / n;
+                const double s1 = a.time + (b.time - a.time) * (step + 1) / n;
+                const std::int32_t u = (ra + step * sr) * cols_ + ca + step * sc;
+                const std::int32_t v = u + sr * cols_ + sc;
+                if (!safe_over(u, s0, s1) || !safe_over(v, s0, s1)) {
+                    return false;
+                }
+            }
+        }
+        return safe_over(k.front().pixel, 0.0, 0.0) && safe_from(k.back().pixel, k.back().time);
     }
 
     // Earliest arrival at `goal` from `from` (standing there at `t0`) such that the robot can
@@ -662,6 +708,7 @@ struct Attempt {
     bool out_of_time = false;
     std::string reason;
     std::vector<Timeline> timelines;
+    std::vector<char> kept;    // per robot: its fixed path kept (ExecutionRobot::fixed)
     int failed = -1;           // the robot that found no way (input index), if one did
     std::vector<int> blockers; // earlier robots whose resting places cut it off (input indices)
 };
@@ -793,7 +840,8 @@ std::vector<std::vector<char>> parking_blocks(const std::vector<ExecutionRobot>&
 // obstacles): a robot's timeline depends only on the robots before it (their timelines), the
 // set after it (their starts) and where it ends, so an order sharing a prefix with a failed one
 // re-plans only from where they differ.
-using PrefixMemo = std::map<std::vector<int>, Timeline>;
+// (With each timeline: whether it is the robot's fixed path, kept.)
+using PrefixMemo = std::map<std::vector<int>, std::pair<Timeline, bool>>;
 
 Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& robots,
                       const std::vector<int>& order, Variant variant,
@@ -802,6 +850,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
                       std::size_t& expansions) {
     Attempt out;
     out.timelines.resize(robots.size());
+    out.kept.assign(robots.size(), 0);
     // The robots planned so far, added one by one: one index for the whole order, not one per
     // robot rebuilt from all before it. Only the variant that also avoids later robots' starts
     // needs a fresh index per robot (the set of later robots shrinks).
@@ -822,9 +871,22 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
         const std::int32_t home = robot.finish >= 0 ? robot.finish : return_home ? robot.start : -1;
         memo_key.push_back(2 * order[rank] + (return_home ? 1 : 0));
         if (const auto hit = memo.find(memo_key); hit != memo.end()) {
-            out.timelines[me] = hit->second;
+            out.timelines[me] = hit->second.first;
+            out.kept[me] = hit->second.second ? 1 : 0;
             planned.add(out.timelines[me], robot.radius);
             continue;
+        }
+        if (robot.fixed) {
+            // A fixed reservation, kept when it stands among the robots before it (the other
+            // kept paths: they come first); else planned below like any other.
+            Planner check(rows, cols, robot, planned, ws, max_expansions, deadline, expansions);
+            if (check.keeps(*robot.fixed)) {
+                memo.emplace(memo_key, std::make_pair(*robot.fixed, true));
+                planned.add(*robot.fixed, robot.radius);
+                out.timelines[me] = *robot.fixed;
+                out.kept[me] = 1;
+                continue;
+            }
         }
         std::optional<ObstacleIndex> with_starts;
         if (variant.avoid_later_starts) {
@@ -974,7 +1036,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             tl.knots.insert(tl.knots.end(), park.knots.begin(), park.knots.end());
         }
         compress(tl, cols);
-        memo.emplace(memo_key, tl);
+        memo.emplace(memo_key, std::make_pair(tl, false));
         planned.add(tl, robot.radius);
         out.timelines[me] = std::move(tl);
     }
@@ -1069,6 +1131,60 @@ double schedule_end(const std::vector<Timeline>& timelines) {
 
 } // namespace
 
+// A fixed path's shape (ExecutionRobot::fixed): InputError when it is not one.
+template <class CheckPixel>
+void check_fixed(const ExecutionRobot& r, const Timeline& tl, int cols, CheckPixel& check_pixel,
+                 const std::string& who) {
+    const auto& k = tl.knots;
+    const std::string what = who + ": fixed path";
+    if (k.empty() || k.front().pixel != r.start || k.front().time != 0.0) {
+        throw InputError(what + " must begin on the start at time 0");
+    }
+    for (std::size_t i = 0; i < k.size(); ++i) {
+        check_pixel(k[i].pixel, "fixed path knot " + std::to_string(i));
+        if (!std::isfinite(k[i].time) || (i > 0 && k[i].time < k[i - 1].time)) {
+            throw InputError(what + ": knot times must be finite and non-decreasing");
+        }
+        if (i > 0 && k[i].pixel != k[i - 1].pixel) {
+            const int dr = std::abs(k[i].pixel / cols - k[i - 1].pixel / cols);
+            const int dc = std::abs(k[i].pixel % cols - k[i - 1].pixel % cols);
+            if (dr != 0 && dc != 0 && dr != dc) {
+                throw InputError(what + ": knots " + std::to_string(i - 1) + " and " +
+                                 std::to_string(i) + " are not one straight run of steps");
+            }
+            // Every pixel of the run navigable (its ends are checked above).
+            const int n = std::max(dr, dc);
+            const int sr = (k[i].pixel / cols > k[i - 1].pixel / cols) -
+                           (k[i].pixel / cols < k[i - 1].pixel / cols);
+            const int sc = (k[i].pixel % cols > k[i - 1].pixel % cols) -
+                           (k[i].pixel % cols < k[i - 1].pixel % cols);
+            for (int step = 1; step < n; ++step) {
+                check_pixel(k[i - 1].pixel + step * (sr * cols + sc),
+                            "fixed path pixel between knots " + std::to_string(i - 1) + " and " +
+                                std::to_string(i));
+            }
+        }
+    }
+    if (tl.arrivals.size() != r.stands.size()) {
+        throw InputError(what + ": one arrival per stand expected");
+    }
+    for (std::size_t s = 0; s < r.stands.size(); ++s) {
+        const auto a = tl.arrivals[s];
+        if (a < 0 || static_cast<std::size_t>(a) + 1 >= k.size() ||
+            (s > 0 && a <= tl.arrivals[s - 1]) ||
+            k[static_cast<std::size_t>(a)].pixel != r.stands[s] ||
+            k[static_cast<std::size_t>(a) + 1].pixel != r.stands[s] ||
+            k[static_cast<std::size_t>(a) + 1].time - k[static_cast<std::size_t>(a)].time <
+                r.dwell[s] - 1e-6 * std::max(1.0, r.dwell[s])) {
+            throw InputError(what + ": arrival " + std::to_string(s) +
+                             " is not a stop of its dwell at its stand");
+        }
+    }
+    if (r.finish >= 0 && k.back().pixel != r.finish) {
+        throw InputError(what + " must end on the finish");
+    }
+}
+
 ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobot>& robots,
                              const ScheduleOptions& options) {
     const auto t_start = Clock::now();
@@ -1104,6 +1220,9 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
             if (!(r.dwell[s] >= 0.0) || !std::isfinite(r.dwell[s])) {
                 throw InputError(who + ": dwell of stand " + std::to_string(s) + " must be >= 0");
             }
+        }
+        if (r.fixed) {
+            check_fixed(r, *r.fixed, cols, check_pixel, who);
         }
     }
     if (options.connectivity != 4 && options.connectivity != 8) {
@@ -1141,10 +1260,16 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
     // Robots without stops come last in every order: planned after everyone who works, such a
     // robot gets out of their way (plan_in_order), and no one planned after it needs where it
     // rests. (A team where none is idle keeps its orders exactly.)
+    // Robots with a fixed path come before all, in the order's own sequence (a first_order
+    // that is the earlier schedule's priority checks the kept paths in the order they were
+    // planned in): the reservations the others are timed around.
     auto idle_last = [&](std::vector<int> o) {
         std::stable_partition(o.begin(), o.end(), [&](int i) {
             const auto& r = robots[static_cast<std::size_t>(i)];
             return !r.stands.empty() || r.finish >= 0;
+        });
+        std::stable_partition(o.begin(), o.end(), [&](int i) {
+            return robots[static_cast<std::size_t>(i)].fixed.has_value();
         });
         return o;
     };
@@ -1216,6 +1341,7 @@ ScheduleResult plan_schedule(int rows, int cols, const std::vector<ExecutionRobo
                 if (!result.ok || end < best_end) {
                     best_end = end;
                     result.timelines = std::move(attempt.timelines);
+                    result.kept = std::move(attempt.kept);
                     result.priority = order;
                 }
                 result.ok = true;

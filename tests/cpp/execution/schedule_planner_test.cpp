@@ -361,3 +361,46 @@ TEST(SchedulePlanner, AGoalTakenPastTheWindowsIsReachedByWaitingWhereTheRobotSta
     EXPECT_GT(tb.knots[1].time, 1900.0);
     EXPECT_LT(result.expansions, 10u * 40u); // a few times the 24 px path, not the room
 }
+
+// Fixed paths (ExecutionRobot::fixed): kept exactly where they stand among the kept paths
+// before them, planned again where they would collide, the others timed around them; a
+// malformed one is a typed error.
+TEST(SchedulePlanner, AFixedPathIsKeptWhereItStandsAndPlannedAgainWhereNot) {
+    const Grid g(kBay);
+    // a drives along the corridor row to column 38 at 1 px/s and dwells 2 s there.
+    Timeline drive;
+    drive.knots = {{g.id(4, 2), 0.0}, {g.id(4, 38), 36.0}, {g.id(4, 38), 38.0}};
+    drive.arrivals = {1};
+    auto a = robot(g, "a", g.id(4, 2), {g.id(4, 38)});
+    a.fixed = drive;
+    // b's fixed path drives head-on into a's along the same row: it cannot stand.
+    Timeline head_on;
+    head_on.knots = {{g.id(4, 30), 0.0}, {g.id(4, 6), 24.0}, {g.id(4, 6), 26.0}};
+    head_on.arrivals = {1};
+    auto b = robot(g, "b", g.id(4, 30), {g.id(4, 6)});
+    b.fixed = head_on;
+    const std::vector<ExecutionRobot> robots = {a, b};
+    const ScheduleResult result = plan_schedule(g.rows, g.cols, robots);
+    expect_valid(g, robots, result);
+    ASSERT_EQ(result.kept.size(), 2U);
+    EXPECT_TRUE(result.kept[0]);
+    EXPECT_FALSE(result.kept[1]);
+    ASSERT_EQ(result.timelines[0].knots.size(), drive.knots.size());
+    for (std::size_t i = 0; i < drive.knots.size(); ++i) {
+        EXPECT_EQ(result.timelines[0].knots[i].pixel, drive.knots[i].pixel);
+        EXPECT_EQ(result.timelines[0].knots[i].time, drive.knots[i].time);
+    }
+    EXPECT_EQ(result.priority.front(), 0);
+
+    // Malformed: not from the start, an arrival off its stand, a jump that is no straight run.
+    auto bad = a;
+    bad.fixed->knots.front().time = 1.0;
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {bad}), actmap::InputError);
+    bad = a;
+    bad.fixed->arrivals = {0};
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {bad}), actmap::InputError);
+    bad = a;
+    bad.fixed->knots[1].pixel = g.id(2, 20);
+    bad.fixed->knots[2].pixel = g.id(2, 20);
+    EXPECT_THROW(plan_schedule(g.rows, g.cols, {bad}), actmap::InputError);
+}

@@ -65,6 +65,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,18 @@ struct ExecutionRobot {
     /// Pixel id where the robot must end, after its last stand (its dock, or its start); -1 =
     /// anywhere (it rests at its last stand, or the nearest place it can keep).
     std::int32_t finish = -1;
+    /// A timed path to keep as it is (a fixed reservation: e.g. a replanned robot whose route
+    /// did not change keeps its timed path of the earlier schedule). Its first knot is the
+    /// start at time 0, each pair of knots one stop or one straight run of equal steps on
+    /// navigable pixels, `arrivals[s]` the knot at stands[s], the next knot there at least
+    /// dwell[s] later, the last knot on the finish when there is one (InputError otherwise).
+    /// Robots with a fixed path come first in every priority order (in that order's sequence:
+    /// ScheduleOptions::first_order, the earlier schedule's priority, checks them in the order
+    /// they were planned in); each
+    /// path is checked against those before it (every wait and step safe over its time, the
+    /// last knot safe for good): one that is not is planned like any other robot
+    /// (ScheduleResult::kept says which paths were kept).
+    std::optional<Timeline> fixed;
 };
 
 /// Limits of the planner.
@@ -111,6 +124,7 @@ struct ScheduleResult {
     std::string reason;              ///< why no schedule was found (empty when ok)
     std::vector<Timeline> timelines; ///< input order
     std::vector<int> priority;       ///< the order that worked (robot indices, first = highest)
+    std::vector<char> kept;          ///< per robot (input order): its fixed path was kept
     int orders_tried = 0;            ///< priority orders (with variants) attempted
     std::size_t expansions = 0;      ///< SIPP states expanded, all attempts
     double seconds = 0.0;            ///< wall time
