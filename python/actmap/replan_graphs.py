@@ -69,9 +69,11 @@ class RouteGraphs:
         todo = sorted({int(s) for s in sources if int(s) not in trees or trees[int(s)][2] < limit})
         if not todo:
             return
+        # The matrix holds both directions of every edge (symmetric): searched as directed,
+        # scipy does not symmetrise it again on every call (a transpose per batch of sources).
         dist, pred = dijkstra(
             self.matrices[self.key[r]],
-            directed=False,
+            directed=True,
             indices=todo,
             return_predecessors=True,
             limit=limit,

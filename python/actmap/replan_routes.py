@@ -332,11 +332,11 @@ def _best_option(
 
 
 def _insert(route: _Route, option: _Option, graphs: RouteGraphs, r: int, costs: _Costs) -> None:
-    route.cache = None
-    if option.join >= 0:
+    if option.join >= 0:  # the nodes and legs stay (route.cache too)
         cell, goals = route.stops[option.join]
         route.stops[option.join] = (cell, goals + list(option.goals))
     else:
+        route.cache = None
         dist, _ = graphs.tree(r, option.cell)
         nodes = [route.start] + [c for c, _ in route.stops]
         k = option.position
