@@ -6,9 +6,7 @@ its pose at T, to the same finish) can keep its timed path as well: the run's sc
 T on, shifted to begin at 0. The schedule planner then takes such a path as a fixed
 reservation (``ExecutionRobot::fixed``, checked there against the other kept paths: one that
 would not stand is planned again like any other) and only times the robots whose routes
-changed around them. A robot whose route changed after some stops (the repair inserted goals
-further on, or moved its later stops to another robot) keeps the prefix up to the end of the
-last stop it shares with the run, and the search times it from there.
+changed around them; that is most of a large team's schedule time saved.
 
 Where the robot stands at T (``actmap.plan_state.position_on``): during a stop, the stop is
 not done and is made again in full from 0 (its stand reached at 0, the rest of the path
@@ -80,10 +78,9 @@ def kept_timeline(
     goal_names: Callable[[Sequence[int]], list[str]],
 ) -> tuple[Route, Timeline] | None:
     """The robot's timed path from ``at`` on (module docstring) and its route with the stands
-    of the run (where it actuated each stop's goals): all of it where its ``route`` (the
-    repaired one, ``dwell`` seconds per stop) is the run's remaining route, else the prefix up
-    to the end of the last stop the two share from the first (the search times the rest);
-    None without a shared stop, or from another start."""
+    of the run (where it actuated each stop's goals), or None when its ``route`` (the repaired
+    one, ``dwell`` seconds per stop) is not the run's remaining route: another start, other
+    stops (goals, in order), dwell or finish."""
     if not segments:
         return None
 
@@ -133,35 +130,23 @@ def kept_timeline(
         # (an actuate under way: its stand reached at 0, the stop made again in full)
     if route.start[0] * cols + route.start[1] != p:
         return None
-    if len(dwell) != len(route.stops) or any(i < anchor for i in remaining):
+    if len(remaining) != len(route.stops) or len(dwell) != len(route.stops):
+        return None
+    if any(i < anchor for i in remaining):
         return None
     cells = sorted({g for s in route.stops for g in s.goals})
     by_cell = dict(zip(cells, goal_names(cells)))
-    # The stops the route shares with the run's remaining ones, from the first on.
-    same = 0
+    stops = []
     for i, stop, seconds, (_, seg) in zip(remaining, route.stops, dwell, ahead):
         if sorted(by_cell[g] for g in stop.goals) != sorted(seg["goals"]):
-            break
-        if abs((times[i + 1] - times[i]) - float(seconds)) > 1e-6 * max(1.0, float(seconds)):
-            break
-        same += 1
-    whole = same == len(route.stops) == len(remaining) and (
-        route.finish is None or pixels[-1] == route.finish[0] * cols + route.finish[1]
-    )
-    if not whole:
-        # A prefix: up to the end of the last shared stop before the route differs (a stop of
-        # the route's own must follow it).
-        same = min(same, len(route.stops) - 1)
-        if same < 1:
             return None
-        last = remaining[same - 1] + 1
-        pixels, times, remaining = pixels[: last + 1], times[: last + 1], remaining[:same]
-    # The stands the run actuated these goals from (the route's own can differ where they were
-    # chosen from another position: the first stop after a pose mid-drive).
-    stops = [
-        dataclasses.replace(stop, pixel=(pixels[i] // cols, pixels[i] % cols))
-        for i, stop in zip(remaining, route.stops)
-    ] + list(route.stops[len(remaining) :])
+        # The stand the run actuated these goals from (the route's own can differ where it
+        # was chosen from another position: the first stop after a pose mid-drive).
+        stops.append(dataclasses.replace(stop, pixel=(pixels[i] // cols, pixels[i] % cols)))
+        if abs((times[i + 1] - times[i]) - float(seconds)) > 1e-6 * max(1.0, float(seconds)):
+            return None
+    if route.finish is not None and pixels[-1] != route.finish[0] * cols + route.finish[1]:
+        return None
     shift = min(at, t_p)
     out_p, out_t = [p], [0.0]
     if t_p > at + _EPS:  # it waits where it stands until the run has it there

@@ -1,6 +1,6 @@
 """replan --at T: the robots whose remaining routes the repair did not change keep their timed
-paths of the run (actmap.replan_timelines, the schedule planner's fixed reservations), those
-whose routes changed after some stops keep that prefix, and only the rest is searched.
+paths of the run (actmap.replan_timelines, the schedule planner's fixed reservations), and only
+the others are timed around them.
 
 Judged from the files: the new folder by the independent schedule checker
 (schedule_check.check_run: no overlap, speeds, stops, navigable paths), and each kept robot's
@@ -43,18 +43,12 @@ def _busiest(schedule: dict, t: float) -> str:
 
 
 def _check_kept(orig: dict, new: dict, robot: str, t: float) -> None:
-    """The kept robot's first stops (all of them, or the prefix it shares with the run) are the
-    run's after T, at the same stands, at the run's times less T plus one delay (0 <= delay <=
-    the stop under way at T, or a diagonal step's time)."""
+    """The kept robot's stops are the run's after T, at the run's times less T plus one delay
+    (0 <= delay <= the stop under way at T, or a diagonal step's time)."""
     before = [s for s in orig["robots"][robot] if s["kind"] == "actuate" and s["t1"] > t]
     after = [s for s in new["robots"][robot] if s["kind"] == "actuate"]
-    same = 0
+    assert [sorted(s["goals"]) for s in after] == [sorted(s["goals"]) for s in before]
     for a, b in zip(after, before):
-        if sorted(a["goals"]) != sorted(b["goals"]):
-            break
-        same += 1
-    assert same >= 1 or not before, f"{robot} kept no stop of the run"
-    for a, b in zip(after[:same], before):
         assert a["path"] == b["path"], f"{robot}: another stand"
     if not before:
         return
@@ -63,7 +57,7 @@ def _check_kept(orig: dict, new: dict, robot: str, t: float) -> None:
     step = math.sqrt(2) * load_scenario(CORRIDOR).load_map().resolution / robot_spec.speed
     under_way = before[0]["t1"] - before[0]["t0"] if before[0]["t0"] < t else 0.0
     assert -step - 1e-6 <= delay <= max(under_way, step) + 1e-6, (robot, delay)
-    for a, b in zip(after[:same], before):
+    for a, b in zip(after, before):
         assert a["t0"] == pytest.approx(b["t0"] - t + delay, abs=1e-6)
         assert a["t1"] == pytest.approx(b["t1"] - t + delay, abs=1e-6)
 
@@ -87,7 +81,7 @@ def test_a_failure_keeps_the_unchanged_robots_timed_paths(corridor, tmp_path):
     assert result.report["makespan_s"] <= 1.1 * full.report["makespan_s"]
 
 
-def test_a_pure_resume_keeps_the_timed_paths(corridor, tmp_path):
+def test_a_pure_resume_keeps_every_timed_path(corridor, tmp_path):
     orig = _schedule(corridor)
     t = 0.4 * orig["makespan_s"]
     result = replan(corridor, tmp_path / "new", at=t)

@@ -140,28 +140,6 @@ def test_a_kept_path_may_wait_and_a_later_robot_waits_for_it() -> None:
     _check(robots, out["timelines"])
 
 
-def test_a_kept_prefix_is_followed_by_the_search() -> None:
-    # A's path covers its first stand only (a prefix): kept, then its second stand searched.
-    prefix = _straight((10, 10), (10, 60))
-    robots = [
-        _robot("A", (10, 10), [(10, 60), (30, 60)], fixed=prefix),
-        _robot("B", (30, 100), [(30, 10)]),
-    ]
-    out = _core.plan_schedule(robots, connectivity=8)
-    assert out["ok"], out["reason"]
-    assert out["kept"] == [True, False]
-    pixels, times, arrivals = out["timelines"][0]
-    n = len(prefix[0])
-    assert np.array_equal(pixels[:n], prefix[0]) and np.array_equal(times[:n], prefix[1])
-    assert arrivals[0] == prefix[2][0] and len(arrivals) == 2
-    _check(robots, out["timelines"])
-    # A prefix must end with the stop of its last arrival.
-    cut = (prefix[0][:2], prefix[1][:2], prefix[2])
-    robots[0]["fixed"] = cut
-    with pytest.raises(ValueError, match="prefix"):
-        _core.plan_schedule(robots, connectivity=8)
-
-
 @pytest.mark.parametrize(
     ("change", "words"),
     [

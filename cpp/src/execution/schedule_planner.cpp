@@ -316,9 +316,8 @@ class Planner {
 
     // True when the robot may follow `tl` as it is among the robots of the index: every wait
     // and every step of it (a knot pair's straight run, split into its equal steps) safe over
-    // its time at both its pixels, as a searched move is, and (`whole`: the path is all of the
-    // robot's, not a prefix the search goes on from) its last knot safe for good.
-    bool keeps(const Timeline& tl, bool whole) {
+    // its time at both its pixels, as a searched move is, and its last knot safe for good.
+    bool keeps(const Timeline& tl) {
         const auto& k = tl.knots;
         for (std::size_t i = 1; i < k.size(); ++i) {
             const Knot a = k[i - 1], b = k[i];
@@ -342,8 +341,7 @@ class Planner {
                 }
             }
         }
-        return safe_over(k.front().pixel, 0.0, 0.0) &&
-               (!whole || safe_from(k.back().pixel, k.back().time));
+        return safe_over(k.front().pixel, 0.0, 0.0) && safe_from(k.back().pixel, k.back().time);
     }
 
     // Earliest arrival at `goal` from `from` (standing there at `t0`) such that the robot can
@@ -878,22 +876,16 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             planned.add(out.timelines[me], robot.radius);
             continue;
         }
-        // A fixed reservation, kept when it stands among the robots before it (the other kept
-        // paths: they come first); else planned below like any other. A fixed prefix (fewer
-        // arrivals than stands) is kept the same way and the search goes on from its end.
-        bool prefix = false;
         if (robot.fixed) {
-            const bool whole = robot.fixed->arrivals.size() == robot.stands.size();
+            // A fixed reservation, kept when it stands among the robots before it (the other
+            // kept paths: they come first); else planned below like any other.
             Planner check(rows, cols, robot, planned, ws, max_expansions, deadline, expansions);
-            if (check.keeps(*robot.fixed, whole)) {
-                if (whole) {
-                    memo.emplace(memo_key, std::make_pair(*robot.fixed, true));
-                    planned.add(*robot.fixed, robot.radius);
-                    out.timelines[me] = *robot.fixed;
-                    out.kept[me] = 1;
-                    continue;
-                }
-                prefix = true;
+            if (check.keeps(*robot.fixed)) {
+                memo.emplace(memo_key, std::make_pair(*robot.fixed, true));
+                planned.add(*robot.fixed, robot.radius);
+                out.timelines[me] = *robot.fixed;
+                out.kept[me] = 1;
+                continue;
             }
         }
         std::optional<ObstacleIndex> with_starts;
@@ -912,19 +904,12 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
         Planner planner(rows, cols, robot, index, ws, max_expansions, deadline, expansions);
         Timeline tl;
         tl.knots.push_back({robot.start, 0.0});
-        if (!prefix && !planner.safe_at(robot.start, 0.0)) {
+        if (!planner.safe_at(robot.start, 0.0)) {
             out.reason = "robot '" + robot.name + "': its start is not clear at time 0";
             return out;
         }
         std::int32_t at = robot.start;
         double now = 0.0;
-        std::size_t first_stand = 0; // the stands before it: the kept prefix's
-        if (prefix) {
-            tl = *robot.fixed;
-            at = tl.knots.back().pixel;
-            now = tl.knots.back().time;
-            first_stand = tl.arrivals.size();
-        }
         // A robot without stops and without a finish stays at its start when nobody planned
         // before it crosses it later; otherwise it gets out of their way at once, to the
         // nearest place (in time) where it can stay for good. Robots without stops come last
@@ -945,7 +930,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
         std::vector<double> now_before(stands, 0.0);
         int backtracks = 0;
         const int max_backtracks = 64;
-        for (std::size_t s = first_stand; s < stands; ++s) {
+        for (std::size_t s = 0; s < stands; ++s) {
             knots_before[s] = tl.knots.size();
             at_before[s] = at;
             now_before[s] = now;
@@ -983,7 +968,7 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
                 // place where it can park for good.
                 leg = planner.leg(at, now, robot.stands[s], robot.dwell[s], 0, 4, after[s]);
             }
-            if (!leg.ok && !leg.out_of_time && out.blockers.empty() && s > first_stand &&
+            if (!leg.ok && !leg.out_of_time && out.blockers.empty() && s > 0 &&
                 backtracks < max_backtracks) {
                 // Trapped where the previous stop ended? Re-plan that stop into a later safe
                 // interval of its stand (none when the stand is safe for good: then the
@@ -1051,9 +1036,8 @@ Attempt plan_in_order(int rows, int cols, const std::vector<ExecutionRobot>& rob
             tl.knots.insert(tl.knots.end(), park.knots.begin(), park.knots.end());
         }
         compress(tl, cols);
-        memo.emplace(memo_key, std::make_pair(tl, prefix));
+        memo.emplace(memo_key, std::make_pair(tl, false));
         planned.add(tl, robot.radius);
-        out.kept[me] = prefix ? 1 : 0;
         out.timelines[me] = std::move(tl);
     }
     out.ok = true;
@@ -1181,14 +1165,10 @@ void check_fixed(const ExecutionRobot& r, const Timeline& tl, int cols, CheckPix
             }
         }
     }
-    const bool whole = tl.arrivals.size() == r.stands.size();
-    if (tl.arrivals.size() > r.stands.size() ||
-        (!whole &&
-         (tl.arrivals.empty() || static_cast<std::size_t>(tl.arrivals.back()) + 2 != k.size()))) {
-        throw InputError(what + ": one arrival per stand expected, or a prefix that ends with "
-                                "the stop of its last arrival");
+    if (tl.arrivals.size() != r.stands.size()) {
+        throw InputError(what + ": one arrival per stand expected");
     }
-    for (std::size_t s = 0; s < tl.arrivals.size(); ++s) {
+    for (std::size_t s = 0; s < r.stands.size(); ++s) {
         const auto a = tl.arrivals[s];
         if (a < 0 || static_cast<std::size_t>(a) + 1 >= k.size() ||
             (s > 0 && a <= tl.arrivals[s - 1]) ||
@@ -1200,7 +1180,7 @@ void check_fixed(const ExecutionRobot& r, const Timeline& tl, int cols, CheckPix
                              " is not a stop of its dwell at its stand");
         }
     }
-    if (whole && r.finish >= 0 && k.back().pixel != r.finish) {
+    if (r.finish >= 0 && k.back().pixel != r.finish) {
         throw InputError(what + " must end on the finish");
     }
 }

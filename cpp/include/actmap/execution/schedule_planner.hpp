@@ -88,8 +88,6 @@ struct ExecutionRobot {
     /// start at time 0, each pair of knots one stop or one straight run of equal steps on
     /// navigable pixels, `arrivals[s]` the knot at stands[s], the next knot there at least
     /// dwell[s] later, the last knot on the finish when there is one (InputError otherwise).
-    /// A prefix has fewer arrivals than stands and ends with the stop of its last arrival: it
-    /// is kept the same way, and the search times the robot's remaining stands from its end.
     /// Robots with a fixed path come first in every priority order (in that order's sequence:
     /// ScheduleOptions::first_order, the earlier schedule's priority, checks them in the order
     /// they were planned in); each
