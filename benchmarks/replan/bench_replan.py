@@ -185,42 +185,57 @@ def verdict(rows: list[dict[str, Any]]) -> str:
 NOTES = """
 **How replan plans** (`continues.mode`): "repair" keeps the continuing robots' remaining
 stops in order, inserts the failed robot's goals where they raise the makespan least (the
-routing's seconds model), relocates stops off the robot that ends last for a bounded time,
-validates the merged plan with the independent validator and times it with the schedule
-planner (the run's own priority order first, one more order polished instead of a run's
-four); cheap lower bounds only. "full" is the whole pipeline (robots added, no plan.txt, a
-plan that would not stand). A run with capabilities is refused by replan (a ReplanError: what
-is done is per (goal, capability), which the schedule does not record): depot-zones' row.
+routing's seconds model), relocates stops off the robot that ends last for a bounded time
+(2e-4 s per goal x robot, 0.05 to 2 s), validates the merged plan with the independent
+validator and times it with the schedule planner (the run's own priority order first, one
+more order polished instead of a run's four); cheap lower bounds only. With `--at T` a robot
+whose route the repair left unchanged keeps its timed path of the run from T on as a fixed
+reservation (`continues.kept_timed_paths`; the planner checks each against the kept ones
+before it and searches any that would not stand), and only the others are searched; when the
+robot that ends last waited over 1 % of the makespan behind them, the team is timed again
+without them and the earlier end is kept. `--at 0` keeps every path (the run's schedule
+exactly). "full" is the whole pipeline (robots added, no plan.txt, a plan that would not
+stand). A run with capabilities is refused by replan (a ReplanError: what is done is per
+(goal, capability), which the schedule does not record): depot-zones' row.
 
-**Where a fresh run of the remaining task spends its wall time** (report.json `times`, one run
-each while the machine was shared): corridor-high 0.19 s: task generation 0.05, write 0.05,
-schedule 0.03, validation 0.02, geometry 0.02, planning 0.01 (the LP bound, 0.09, beside);
-depot-mixed-5 2.1 s: schedule 1.0, LP bound 1.7 beside (0.5 s waited for), write 0.2,
-planning and stop re-ordering 0.2; warehouse-20 20.5 s: schedule 14.5, write 2.3, geometry 1.9,
-planning and stop re-ordering 1.5, validation and parallelisation 0.5. The repair leaves out
-the assignment, the robots' searches, the stop re-ordering and the LP bound, polishes fewer
-schedule orders, and adds reading the run (report, schedule, plan.txt, map: 0.05-0.3 s) and
-the repair itself (0.02-1 s, its relocation at least 0.5 s when a robot failed). What both
-pay is most of the time on the small tasks: geometry (the remaining task's actuation maps and
-grid, twice for a team with line of sight: its report's disk twins), validation and
-parallelisation, the timed schedule, and writing the folder (PDDL, plans, routes, Nav2
-graphs, RMF tasks, map.png, report.html).
+**Where the time goes** (report.json `times`, single runs while the machine was shared).
+warehouse-20 (in this table's run 4.5 s against a fresh 6.9 s; in single runs before it
+6.4-7.1 s against 14 s, the fresh run's schedule varying most): geometry 1.2 s in both, the repair
+1.6 s (the fresh run's assignment, searches and stop re-ordering: 0.9 s), validation 0.6 s
+beside the schedule, the schedule 2.0 s (the fresh run's 9.8 s: five orders against two),
+writing 1.2 s against 1.6 s. Of its 19 robots 3 keep their timed paths (the insertion and
+the relocation touch the others' routes); with or without them the schedule took 2.0-2.4 s,
+the kept paths saving less than the noise. depot-fleet, replan 0.55-0.85 s against a fresh
+0.3 s: both continuing robots' routes change, none is kept, and the repaired routes take the
+schedule planner 0.3-0.4 s against 0.06 s for the fresh routes (two orders each); writing
+0.1 s in both. room-64 and lab-low: the repair alone (0.06-0.2 s of Python: shortest-path
+trees, insertion orders) is about what the fresh run's native LB assignment, searches and
+re-ordering cost together. warehouse-mixed-4: the repair is 2.4 s (a thousand orphans
+inserted into the two robots able to take them, most needing a search of the whole graph),
+writing 1.6 s, geometry 0.7 s. Reading the run (report, schedule, plan.txt, map) costs
+0.05-0.15 s.
 
-**So the 50 % target is met only where the fresh run's own search, LP bound or schedule
-polishing is a large share of its time** (the extremities, depot-mixed-5 close). The runs use
-the default strategy (LB), whose assignment and searches are cheap; on the small tasks the
-shared stages and the writing are most of a fresh run, and the repair's relocation (0.5 s at
-least) can make it slower. On warehouse-20 the first collision-free schedule itself dominates
-(over 10 s of either run). Meeting the target there needs a cheaper schedule for a repair
-(timing only the robots whose routes changed against the others' timed paths as fixed
-reservations), a change to cpp/src/execution/schedule_planner.cpp that is not made.
+**So the 50 % target is met only where the fresh run's own search or schedule polishing is
+most of its time** (extremities-low; extremities-high, depot-mixed-5 and warehouse-20 at
+0.6-0.7 in this run, 0.46-0.56 in earlier runs of the same code: this machine's noise). Both runs pay the geometry, the validation, the writing of the whole
+folder and a schedule search, and on the small tasks those are most of a fresh run, while
+the Python repair costs what the native assignment does. Measured and not kept: fixed
+prefixes (a changed robot keeping its timed path up to its first changed stop: warehouse-20
+kept 14 of 19, no faster, and maze-128's makespan rose to 1.089 x, warehouse-mixed-4's to
+1.025 x, since prefix holders come first in the priority); a single insertion order instead
+of three (0.02-0.06 s less, maze-128 415 s instead of 399 s); no polishing order (the same
+makespans on four rows, the wall time within the noise). Not done: reusing the run's
+geometry (the actuation maps depend only on the map and the robots, but the grid on the done
+goals and the starts; it needs the run to persist the maps and a native entry point that
+builds the grid from given maps), and a faster schedule search for repaired routes.
 
 **Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the
 original plan ends 712 s after T, a fresh plan of the remaining task 620 s after it; keeping
 the 19 routes and moving single stops off the robot that ends last reaches 683 s, where the
-relocation finds no further move among its candidates; a wider search in it, tried, ran into
-its time budget and ended at 706 s), often below it elsewhere (the relocation balances the
-team left by seconds, which LB's goal counts do not).
+relocation finds no further move among its candidates), often below it elsewhere (the
+relocation balances the team left by seconds, which LB's goal counts do not). The relocation
+is bounded by wall time, so a loaded machine can end it earlier: depot's row moves between
+378 s and 396 s from run to run.
 
 Wall times are the medians of 3 interleaved runs (replan, fresh, replan, ...) in one process,
 on a 2-core machine shared with four other sessions building and testing: sub-second figures
