@@ -200,8 +200,8 @@ stand). A run with capabilities is refused by replan (a ReplanError: what is don
 
 **Where the time goes** (report.json `times`, single runs while the machine was shared).
 warehouse-20 (in this table's run 4.5 s against a fresh 6.9 s; in single runs before it
-6.4-7.1 s against 14 s, the fresh run's schedule varying most): geometry 1.2 s in both, the repair
-1.6 s (the fresh run's assignment, searches and stop re-ordering: 0.9 s), validation 0.6 s
+6.4-7.1 s against 14 s, the fresh run's schedule varying most): geometry 1.2 s in both, the
+repair 1.6 s (the fresh run's assignment, searches and stop re-ordering: 0.9 s), validation 0.6 s
 beside the schedule, the schedule 2.0 s (the fresh run's 9.8 s: five orders against two),
 writing 1.2 s against 1.6 s. Of its 19 robots 3 keep their timed paths (the insertion and
 the relocation touch the others' routes); with or without them the schedule took 2.0-2.4 s,
@@ -217,9 +217,10 @@ writing 1.6 s, geometry 0.7 s. Reading the run (report, schedule, plan.txt, map)
 
 **So the 50 % target is met only where the fresh run's own search or schedule polishing is
 most of its time** (extremities-low; extremities-high, depot-mixed-5 and warehouse-20 at
-0.6-0.7 in this run, 0.46-0.56 in earlier runs of the same code: this machine's noise). Both runs pay the geometry, the validation, the writing of the whole
-folder and a schedule search, and on the small tasks those are most of a fresh run, while
-the Python repair costs what the native assignment does. Measured and not kept: fixed
+0.6-0.7 in this run, 0.46-0.56 in earlier runs of the same code: this machine's noise).
+Both runs pay the geometry, the validation, the writing of the whole folder and a schedule
+search, and on the small tasks those are most of a fresh run, while the Python repair costs
+what the native assignment does. Measured and not kept: fixed
 prefixes (a changed robot keeping its timed path up to its first changed stop: warehouse-20
 kept 14 of 19, no faster, and maze-128's makespan rose to 1.089 x, warehouse-mixed-4's to
 1.025 x, since prefix holders come first in the priority); a single insertion order instead
