@@ -23,9 +23,9 @@ of benchmarks/makespan/scenarios) and the 20-robot warehouse of benchmarks/scale
 
 Writes the table into benchmarks/replan/README.md (between ``<!-- replan:begin -->`` and
 ``<!-- replan:end -->``) and results.json beside it; ``--scenarios`` runs a subset without
-writing.
+writing, or with ``--update`` replaces those rows only (the others keep their figures).
 
-Usage: python benchmarks/replan/bench_replan.py [--scenarios NAME ...] [--no-write]
+Usage: python benchmarks/replan/bench_replan.py [--scenarios NAME ... [--update]] [--no-write]
 """
 
 from __future__ import annotations
@@ -61,6 +61,33 @@ def scenarios() -> list[Path]:
 
 def _actuated(schedule: dict[str, Any]) -> set[str]:
     return {g for segs in schedule["robots"].values() for s in segs for g in s["goals"]}
+
+
+def _plan_units(folder: Path) -> set[tuple[str, str, str]]:
+    """(robot, goal, capability) of each typed actuation in the folder's plan.txt."""
+    out = set()
+    for line in (folder / "plan.txt").read_text().splitlines():
+        words = line.strip("()").split()
+        if words and words[0] == "actuate":
+            out.add((words[1], words[3], words[4][4:] if len(words) == 5 else "any"))
+    return out
+
+
+def _missed_units(orig: Path, new: Path, at: float) -> int:
+    """A run with capabilities, checked unit by unit here (not by actmap): the units of the
+    original plan not served by ``at`` (a robot serves its units of a goal at its first stop
+    listing the goal), less those the new plan serves or reports unfeasible."""
+    schedule = json.loads((orig / "schedule.json").read_text())["robots"]
+    first: dict[tuple[str, str], float] = {}
+    for robot, segs in schedule.items():
+        for s in segs:
+            for g in s["goals"] if s["kind"] == "actuate" else []:
+                first.setdefault((robot.lower(), g), s["t1"])
+    units = _plan_units(orig)
+    left = {(g, c) for r, g, c in units if first.get((r, g), at + 1) > at}
+    report = json.loads((new / "report.json").read_text())
+    lost = {(u["goal"], u["capability"]) for u in report.get("unfeasible_units", [])}
+    return len(left - {(g, c) for _, g, c in _plan_units(new)} - lost)
 
 
 def measure(path: Path, work: Path) -> dict[str, Any]:
@@ -110,7 +137,9 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
 
     new_schedule = json.loads((work / "replan0" / "schedule.json").read_text())
     unfeasible = set(again.report["unfeasible_goals"])
-    missed = remaining - unfeasible - _actuated(new_schedule)
+    missed = len(remaining - unfeasible - _actuated(new_schedule))
+    if "unfeasible_units" in first.report:
+        missed += _missed_units(orig, work / "replan0", at)
     replanned = again.report["makespan_s"]
     fresh_s = fresh.report["makespan_s"]
     row |= {
@@ -119,7 +148,7 @@ def measure(path: Path, work: Path) -> dict[str, Any]:
         "failed": failed,
         "remaining": len(remaining),
         "lost": len(remaining & unfeasible),
-        "missed": len(missed),
+        "missed": missed,
         "valid": bool(again.valid and again.report["schedule_ok"]),
         "mode": again.report["continues"]["mode"],
         "at_zero_mode": at_zero.report["continues"]["mode"],
@@ -195,8 +224,10 @@ before it and searches any that would not stand), and only the others are search
 robot that ends last waited over 1 % of the makespan behind them, the team is timed again
 without them and the earlier end is kept. `--at 0` keeps every path (the run's schedule
 exactly). "full" is the whole pipeline (robots added, no plan.txt, a plan that would not
-stand). A run with capabilities is refused by replan (a ReplanError: what is done is per
-(goal, capability), which the schedule does not record): depot-zones' row.
+stand). A run with capabilities (depot-zones) is continued unit by unit by the whole
+pipeline (`continues.done_units`: a goal mopped but not yet dosed stays, for the UV lamp only);
+its row's "missed" also counts the units this script finds neither served nor reported
+unfeasible, from the two plan.txt files.
 
 **Where the time goes** (report.json `times`, single runs while the machine was shared).
 warehouse-20 (in this table's run 4.5 s against a fresh 6.9 s; in single runs before it
@@ -252,6 +283,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenarios", nargs="+", metavar="NAME", help="a subset (by stem)")
     parser.add_argument("--no-write", action="store_true")
     parser.add_argument(
+        "--update",
+        action="store_true",
+        help="with --scenarios: replace those rows of results.json and write the table again "
+        "(the other rows keep their committed figures)",
+    )
+    parser.add_argument(
         "--from-results",
         action="store_true",
         help="write the table again from results.json (its notes changed), measuring nothing",
@@ -269,12 +306,16 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"{path.stem} ...", file=sys.stderr, flush=True)
                 rows.append(measure(path, Path(tmp) / path.stem))
                 print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
+    if args.update and args.scenarios and not args.from_results:
+        measured = {r["scenario"]: r for r in rows}
+        kept = json.loads((HERE / "results.json").read_text())
+        rows = [measured.pop(r["scenario"], r) for r in kept] + list(measured.values())
     body = (
         f"Failure of the robot with the most goals ahead at {FRACTION:.0%} of the makespan; "
         f"{machine()}.\n\n" + table(rows) + "\n" + verdict(rows) + NOTES
     )
     print(body)
-    if not args.no_write and not args.scenarios:
+    if not args.no_write and (args.update or not args.scenarios):
         write_section(HERE / "README.md", "replan", body, heading="# Replan benchmark")
         if not args.from_results:
             (HERE / "results.json").write_text(json.dumps(rows, indent=1) + "\n")
