@@ -1,5 +1,7 @@
 #include "tree_cover.hpp"
 
+#include "rooted_forest.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <limits>
@@ -51,10 +53,10 @@ struct CutRobot {
     std::size_t position = 0;                          ///< where its start meets the tour
 };
 
-} // namespace
-
-std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robots, int n,
-                                                  int goals, const std::atomic<bool>* stop) {
+/// The tour of one spanning tree of all stop cells cut into one segment per robot (see
+/// tree_cover in the header).
+std::vector<std::vector<std::int32_t>> tour_cut(const std::vector<Robot>& robots, int n, int goals,
+                                                const std::atomic<bool>* stop) {
     const std::size_t count = robots.size();
     std::vector<std::vector<std::int32_t>> routes(count);
     const auto stopped = [stop] {
@@ -350,6 +352,25 @@ std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robo
                 routes[r].push_back(at(best_s0 + t));
     }
     return routes;
+}
+
+} // namespace
+
+std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robots, int n,
+                                                  int goals, const std::atomic<bool>* stop) {
+    auto cut = tour_cut(robots, n, goals, stop);
+    auto forest = rooted_forest(robots, n, goals, stop);
+    if (stop != nullptr && stop->load(std::memory_order_relaxed))
+        return std::vector<std::vector<std::int32_t>>(robots.size());
+    // The one with the smaller estimated makespan (a cost of -1: a route that leaves the
+    // robot's graph, never the case with these, counts as the worst).
+    const auto worst = [&](const std::vector<std::vector<std::int32_t>>& routes) {
+        double out = 0.0;
+        for (const double c : estimated_costs(robots, routes, goals))
+            out = std::max(out, c < 0 ? std::numeric_limits<double>::infinity() : c);
+        return out;
+    };
+    return worst(forest) <= worst(cut) ? forest : cut;
 }
 
 } // namespace actmap::coverage::routing

@@ -1,6 +1,7 @@
 // The routing's spanning-tree construction (internal: cpp/src/coverage/tree_cover.hpp), judged
 // by code of this file: every stop cell given once, each robot's cells few connected patches,
 // the robots' shares balanced; and the routing built on it valid on a maze and a floor.
+#include "../../../cpp/src/coverage/rooted_forest.hpp"
 #include "../../../cpp/src/coverage/tree_cover.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,9 @@
 #include "actmap/coverage/makespan_routing.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -235,4 +238,114 @@ TEST(TreeCover, TheRoutingOnAMazeAndAFloorCoversEveryGoalOnce) {
             EXPECT_EQ(given[static_cast<std::size_t>(g)], 1);
         EXPECT_GT(out.stats.tree_makespan, 0);
     }
+}
+
+namespace {
+
+/// Whether `cells` holds `start` or a 4-neighbour of it on `grid`.
+bool at_or_beside(const Grid& grid, const std::vector<std::int32_t>& cells, int start) {
+    for (const std::int32_t c : cells) {
+        const int dr = c / grid.cols - start / grid.cols, dc = c % grid.cols - start % grid.cols;
+        if (std::abs(dr) + std::abs(dc) <= 1)
+            return true;
+    }
+    return false;
+}
+
+/// Starts spread over `grid`'s free cells by farthest-point sampling of breadth-first
+/// distances on the grid (as benchmarks/routing/mcpp_instances.py spreads them).
+std::vector<int> spread_starts(const Grid& grid, int count) {
+    const int n = grid.rows * grid.cols;
+    const CellGraph g = grid.graph(0);
+    const auto adjacency = actmap::coverage::detail::build_csr(n, g.edges, true);
+    std::vector<int> out;
+    for (int v = 0; v < n && out.empty(); ++v)
+        if (grid.free[v])
+            out.push_back(v);
+    std::vector<std::int32_t> nearest(static_cast<std::size_t>(n), 1 << 30), dist, queue;
+    while (static_cast<int>(out.size()) < count) {
+        dist.assign(static_cast<std::size_t>(n), -1);
+        actmap::coverage::detail::bfs(adjacency, out.back(), dist.data(), queue, nullptr);
+        int best = -1;
+        for (int v = 0; v < n; ++v) {
+            if (dist[v] < 0)
+                continue;
+            nearest[v] = std::min(nearest[v], dist[v]);
+            if (best < 0 || nearest[v] > nearest[best])
+                best = v;
+        }
+        out.push_back(best);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(RootedForest, GrowsOneConnectedTerritoryPerRobotFromItsStartOnAMaze) {
+    const Grid m = maze(16, 16);
+    const int n = m.rows * m.cols;
+    for (const int count : {4, 8}) {
+        const auto starts = spread_starts(m, count);
+        const auto robots = robots_on(m, starts, true);
+        const auto routes = actmap::coverage::routing::rooted_forest(
+            robots, n, static_cast<int>(m.goals().size()), nullptr);
+        ASSERT_EQ(routes.size(), starts.size());
+        // One patch each, every cell once, no robot's share above 1.3 x the mean.
+        expect_partition(m, routes, 1, 1.3);
+        // Closed tours on a tree walk every corridor twice: the robots' estimated costs
+        // within 1.75 x 2 (cells - robots) / robots (each robot's lower bound if all shared).
+        const int goals = static_cast<int>(m.goals().size());
+        const auto costs = actmap::coverage::routing::estimated_costs(robots, routes, goals);
+        const double bound = 2.0 * (goals - count) / count;
+        for (const double c : costs)
+            EXPECT_LE(c, 1.75 * bound);
+        for (std::size_t r = 0; r < routes.size(); ++r) {
+            EXPECT_TRUE(at_or_beside(m, routes[r], starts[r])) << "robot " << r;
+            EXPECT_EQ(routes[r].front(), starts[r]) << "robot " << r; // the walk starts there
+        }
+    }
+}
+
+TEST(RootedForest, TheTreeCoverOnAMazeStartsEachRobotAtItsOwnTerritory) {
+    // The tour cut alone put a robot's segment far from its start on a maze (a tree's tour
+    // passes the starts in an order of its own): the rooted forest is the smaller estimate.
+    const Grid m = maze(16, 16);
+    const auto starts = spread_starts(m, 8);
+    const auto robots = robots_on(m, starts, true);
+    const auto routes = actmap::coverage::routing::tree_cover(
+        robots, m.rows * m.cols, static_cast<int>(m.goals().size()), nullptr);
+    for (std::size_t r = 0; r < routes.size(); ++r)
+        EXPECT_TRUE(at_or_beside(m, routes[r], starts[r])) << "robot " << r;
+    expect_partition(m, routes, 1, 1.3);
+}
+
+TEST(RootedForest, ASlowerRobotGetsLessFloorAndTheCostsBalance) {
+    const Grid floor = open_floor(24, 24);
+    const int n = floor.rows * floor.cols;
+    const std::vector<int> starts{1 * 24 + 1, 1 * 24 + 22, 22 * 24 + 1, 22 * 24 + 22};
+    auto robots = robots_on(floor, starts, true);
+    robots[0].weight.assign(robots[0].adjacency.target.size(), 3); // three times as slow
+    for (std::size_t r = 1; r < robots.size(); ++r)
+        robots[r].weight.assign(robots[r].adjacency.target.size(), 1);
+    const int goals = static_cast<int>(floor.goals().size());
+    const auto routes = actmap::coverage::routing::rooted_forest(robots, n, goals, nullptr);
+    for (std::size_t r = 1; r < routes.size(); ++r)
+        EXPECT_LT(2 * routes[0].size(), routes[r].size()) << "robot " << r;
+    const auto costs = actmap::coverage::routing::estimated_costs(robots, routes, goals);
+    const auto [lo, hi] = std::minmax_element(costs.begin(), costs.end());
+    EXPECT_GT(*lo, 0.0);
+    EXPECT_LE(*hi, 1.3 * *lo);
+    for (const auto& route : routes)
+        EXPECT_EQ(patches(floor, route), 1);
+}
+
+TEST(RootedForest, ARaisedStopGivesNoRoutes) {
+    const Grid m = maze(8, 8);
+    const auto robots = robots_on(m, spread_starts(m, 3), true);
+    const std::atomic<bool> stop{true};
+    const auto routes = actmap::coverage::routing::rooted_forest(
+        robots, m.rows * m.cols, static_cast<int>(m.goals().size()), &stop);
+    ASSERT_EQ(routes.size(), 3U);
+    for (const auto& route : routes)
+        EXPECT_TRUE(route.empty());
 }

@@ -1,0 +1,38 @@
+#pragma once
+// Internal to actmap::coverage: the rooted spanning forest of the min-makespan routing's tree
+// cover (tree_cover.cpp), territories grown from the robots' starts. Not installed.
+
+#include "routing_distances.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace actmap::coverage::routing {
+
+/// Stop cells per robot, in visiting order, from a spanning forest of the stop cells with one
+/// tree per robot rooted at its start (the MCPP literature's rooted tree covers, grown
+/// DARP-style): the robots' territories grow together from their starts, breadth-first over
+/// each robot's own graph, the least loaded robot claiming its next cell (a robot's load:
+/// its cells, each at the robot's rate, so a slower or costlier robot gets fewer); a robot
+/// claims only cells it serves, and passes through cells nobody has claimed. Then, while the
+/// most loaded robot borders a less loaded one, cells at its territory's edge that are leaves
+/// of its tree (so the territory stays connected) go over to the neighbour. Each territory's
+/// route is its depth-first preorder from the start, the next cell the one with the fewest
+/// unvisited neighbours (Warnsdorff's rule, as in tree_cover). A few rounds, each growing
+/// with rates measured on the round before (a robot's estimated cost per cell), the best
+/// round's routes kept by estimated_costs. Costs O(cells log robots) per round plus one local
+/// search per consecutive pair of stops. Cells no robot reaches from its territory are left
+/// out (the caller completes the cover). Returns empty routes when `stop` is raised.
+std::vector<std::vector<std::int32_t>> rooted_forest(const std::vector<Robot>& robots, int n,
+                                                     int goals, const std::atomic<bool>* stop);
+
+/// Each robot's estimated cost of visiting `routes[r]` in order: its travel from the start
+/// through the stops to its finish (a local search outward from each stop to the next, in the
+/// robot's own edge costs) plus its stop cost per stop and its goal cost for its share of the
+/// goals (goals / the cells it serves, per stop). -1 for a robot whose route leaves its graph.
+std::vector<double> estimated_costs(const std::vector<Robot>& robots,
+                                    const std::vector<std::vector<std::int32_t>>& routes,
+                                    int goals);
+
+} // namespace actmap::coverage::routing
