@@ -26,7 +26,11 @@ namespace actmap::coverage::routing {
 /// travel only and is not its stop. Costs O(robots x cells) per try (about 40 tries, fewer
 /// rotations on large instances) plus one breadth-first search per robot with a finish.
 /// The segments may leave goals uncovered (a robot's segment holding cells only another robot
-/// serves): the caller completes the cover. Returns empty routes when `stop` is raised.
+/// serves): the caller completes the cover.
+/// Beside that tour cut, the rooted forest of rooted_forest.hpp (territories grown from the
+/// starts: on a maze a tree's tour puts robots' segments far from their starts); the one of
+/// the two with the smaller largest estimated cost (estimated_costs) is returned, the forest
+/// on a tie. Returns empty routes when `stop` is raised.
 std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robots, int n,
                                                   int goals, const std::atomic<bool>* stop);
 
