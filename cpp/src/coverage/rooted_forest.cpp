@@ -234,8 +234,10 @@ class Forest {
     /// nor took in this pass) gives the subtree of its tree that best evens its load with a
     /// neighbour's, the subtree hanging at an ancestor of a cell at their border (so both
     /// territories stay connected: the subtree is re-rooted at that cell, under the
-    /// neighbour's cell beside it) and the neighbour serving all its stops. Leaf moves
-    /// (balance) cannot pass a junction of a maze's corridors; this can. False: no gift.
+    /// neighbour's cell beside it), or any subtree to one of the least loaded robots, which
+    /// reaches it past this robot's start (its way there and back in its load); the taker
+    /// serving all its stops. Leaf moves (balance) cannot pass a junction of a maze's
+    /// corridors, nor reach past a start at a pocket's mouth; this can. False: no gift.
     bool gift(Territories& t, std::vector<std::int32_t>& kids_offset,
               std::vector<std::int32_t>& kids, std::vector<std::int32_t>& size,
               std::vector<std::int32_t>& depth) const {
