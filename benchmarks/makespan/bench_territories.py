@@ -93,48 +93,40 @@ def table(rows: list[dict[str, Any]]) -> str:
 NOTES = """\
 Command: `python benchmarks/makespan/bench_territories.py` (every variant is a whole `actmap
 run SCENARIO --strategy makespan` process, the default seconds objective; the variants set
-`actmap.makespan.TERRITORIES`, `TERRITORY_SLACK`, `TERRITORY_WEIGHT` before the run). The
-machine was shared with other helpers' builds and tests (2 cores, load average about 5), so
-the wall and routing seconds are noisy and about 3 x a quiet machine's (one run each, the
-variants of a scenario back to back). The makespans, interleave and fragments do not depend
-on it only as long as the routing stops on its iterations well inside its wall cap: the
-annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
-machine the search, and with it the plan, changes. "off (before)" gives exactly the makespans
-and interleave of the main branch's build, measured beside it with the same scenarios. The
-table is from a build whose pass kept the split pairs during the search too (2-4 s more
-routing on the warehouse, so it reached the routing's 20 s cap there); the committed code
-keeps them only in the pass (0.3 s on the warehouse, timed apart: 13.9 s routing with it,
-16.6 s without, back to back). A re-run of the whole table at 06:29 UTC with the committed
-code and pytest running beside it (load about 7) shows the load's effect: depot-mixed-3's
-routing reached its 19.6 s cap in every variant, its search changed (off: 1,776 s,
-interleave 0.242) and the pass had no time left (0 moves); TurtleBot3's search changed too
-(pass: 0.192 after 1 move); depot-mixed-5 and the warehouse gave the figures below again
-(warehouse weight 0.5: 0.061, 6,416 s).
+`actmap.makespan.TERRITORIES`, `TERRITORY_SLACK`, `TERRITORY_WEIGHT` before the run; one run
+each, the variants of a scenario back to back). The table above was measured on main with the
+tree cover's rooted forest (`cpp/src/coverage/rooted_forest.cpp`) merged, on an otherwise
+idle machine. The makespans, interleave and fragments do not depend on the load only as long
+as the routing stops on its iterations well inside its wall cap: the annealing cools by the
+larger of the iterations' and the wall clock's share, so on a loaded machine the search, and
+with it the plan, changes (an earlier run beside pytest, load about 7: depot-mixed-3's routing
+reached its 19.6 s cap in every variant and the pass had no time left).
 
 - **off (before)**: the routing without the territory pass, as it was.
 - **pass (default)**: after polishing, goals go one by one to the robot owning most of their
   8-neighbours when that strictly lowers the split pairs and no robot passes the routing's
   makespan (a goal alone when the robot's stops reach it, or swapped against one the other
   way when it has no room; else a stop inserted at its cheapest position). The routing's
-  model makespan does not grow; the schedule's moves by -2.4 % to +0.4 %.
+  model makespan does not grow.
 - **slack 1 %**: robots may grow to 1.01 x the makespan in the pass.
 - **weight 0.5**: the search itself prices a split pair at half a mean edge cost beside the
   makespan (`MakespanOptions::territory_weight`), then the pass.
 
 Issue 23's target is interleave <= 0.06 on the real maps of 1,000+ goals (depot-mixed-3,
-depot-mixed-5, warehouse-mixed-4) while the mixed fleets' makespan targets (the table above)
-still hold. **It is not met.** The default pass takes the warehouse from 0.141 to 0.083 (the
-mop's patches from 61 to 34), depot-mixed-5 from 0.271 to 0.239 and depot-mixed-3 from 0.243
-to 0.222 with the targets met (`bench_makespan.py --scenarios --mixed --no-write` in the same
-session: all four "met", depot-mixed-3 at 1.39 x its dwell bound, 1,763 s against a limit of
-1,774 s). The weight buys more (warehouse 0.064, depot-mixed-5 0.157, depot-mixed-3 0.150,
-TurtleBot3 0.095) with makespan (warehouse +4.6 %; depot-mixed-3 +0.8 %, 1,779 s, which breaks
-its target), so it is off by default. What is left interleaved are strands two or three goals
-wide where a slow robot's route runs through another's area: no single-goal move dissolves
-them, and every robot is at the makespan to within seconds, so handing a strand over needs
-another robot to give back as much elsewhere. Region-level moves (whole fragments exchanged
-between robots, DARP-style balanced regions as a start of the search) are what is left to
-try."""
+depot-mixed-5, warehouse-mixed-4) while the mixed fleets' makespan targets (the `--mixed`
+table above, re-measured in the same session: all four "met") still hold. **It is not met.**
+With the default pass: warehouse-mixed-4 0.141 -> 0.083 (the mop's patches 61 -> 34, makespan
++0.4 %), depot-mixed-3 0.243 -> 0.222, depot-mixed-5 0.115 (0.271 before the rooted forest,
+which is now its start; the pass finds one move there). The weight buys more (warehouse 0.054,
+depot-mixed-3 0.099, depot-mixed-5 0.095, TurtleBot3 0.095) with makespan (warehouse +7.1 %,
+depot-mixed-3 +1.0 %, 1,782 s, over its target of 1.4 x the dwell bound, 1,774 s), so it is
+off by default. What is left interleaved is mostly the UV lamp's: its reach (line of sight,
+metres) actuates goals from stands far from them, so its goals lie in strands through the
+other robots' floors (8-37 fragments); and strands two or three goals wide where a slow
+robot's route runs through another's area: no single-goal move dissolves them, and every
+robot is at the makespan to within seconds, so handing a strand over needs another robot to
+give back as much elsewhere. Region-level moves (whole fragments exchanged between robots,
+the rooted forest as the mixed fleets' start) are what is left to try."""
 
 
 def main() -> None:
