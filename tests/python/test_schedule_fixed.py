@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from actmap import _core
+from timeline_check import check_timelines
 
 ROWS, COLS = 40, 120
 RADIUS = 3.0  # px
@@ -61,28 +62,14 @@ def _straight(start: tuple[int, int], stand: tuple[int, int], wait: float = 0.0)
 
 
 def _check(robots: list[dict], timelines: list) -> None:
-    tracks = []
-    for robot, (pixels, times, arrivals) in zip(robots, timelines):
-        pixels, times = np.asarray(pixels), np.asarray(times, dtype=float)
-        rc = np.stack([pixels // COLS, pixels % COLS], axis=1).astype(float)
-        assert pixels[0] == robot["start"] and times[0] == 0.0
-        steps = np.linalg.norm(np.diff(rc, axis=0), axis=1)
-        assert np.all(steps <= SPEED * np.diff(times) + 1e-9), "faster than its speed"
-        assert all(robot["navigable"][int(r), int(c)] for r, c in rc)
-        for k, stand, dwell in zip(arrivals, robot["stands"], robot["dwell"]):
-            assert pixels[k] == stand and pixels[k + 1] == stand
-            assert times[k + 1] - times[k] >= dwell - 1e-9
-        tracks.append((rc, times))
-    horizon = max(times[-1] for _, times in tracks) + 1.0
-    t = np.arange(0.0, horizon, 0.01)
-    pos = [
-        np.stack([np.interp(t, times, rc[:, 0]), np.interp(t, times, rc[:, 1])], axis=1)
-        for rc, times in tracks
-    ]
-    for i in range(len(pos)):
-        for j in range(i + 1, len(pos)):
-            gap = np.linalg.norm(pos[i] - pos[j], axis=1).min()
-            assert gap >= 2 * RADIUS - 1e-6, f"robots {i} and {j} come {gap:.2f} px close"
+    check_timelines(
+        robots,
+        timelines,
+        [r["navigable"] for r in robots],
+        cols=COLS,
+        speed=SPEED,
+        radius=RADIUS,
+    )
 
 
 def test_paths_that_stand_are_kept_exactly_and_the_others_timed_around_them() -> None:

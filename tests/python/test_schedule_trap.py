@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 from actmap import _core
+from timeline_check import check_timelines
 
 ROWS, COLS = 60, 200
 RADIUS = 3.0  # px, both robots
@@ -61,30 +62,18 @@ def _team() -> tuple[list[dict], np.ndarray]:
 
 
 def _check(robots: list[dict], timelines: list, nav: np.ndarray) -> None:
-    """Independent of the planner: legal motion, every stop kept, and no overlap (positions
-    interpolated every 0.01 s)."""
-    tracks = []
-    for robot, (pixels, times, arrivals) in zip(robots, timelines):
-        pixels, times = np.asarray(pixels), np.asarray(times, dtype=float)
-        rc = np.stack([pixels // COLS, pixels % COLS], axis=1).astype(float)
-        assert pixels[0] == robot["start"] and times[0] == 0.0
-        steps = np.linalg.norm(np.diff(rc, axis=0), axis=1)
-        assert np.all(steps <= SPEED * np.diff(times) + 1e-9), "faster than its speed"
-        assert all(nav[int(r), int(c)] for r, c in rc)
-        assert len(arrivals) == len(robot["stands"])
-        for k, stand, dwell in zip(arrivals, robot["stands"], robot["dwell"]):
-            assert pixels[k] == stand and pixels[k + 1] == stand
-            assert math.isclose(times[k + 1] - times[k], dwell, rel_tol=1e-9)
-        tracks.append((rc, times))
-    horizon = max(times[-1] for _, times in tracks) + 1.0
-    t = np.arange(0.0, horizon, 0.01)
-    pos = [
-        np.stack([np.interp(t, tm, rc[:, 0]), np.interp(t, tm, rc[:, 1])], axis=1)
-        for rc, tm in tracks
-    ]
-    gap = np.linalg.norm(pos[0] - pos[1], axis=1)
-    worst = int(np.argmin(gap))
-    assert gap[worst] >= 2 * RADIUS - 1e-9, f"A and B overlap at t={t[worst]:.2f}"
+    """Independent of the planner (timeline_check): legal motion, every stop kept, and no
+    overlap."""
+    check_timelines(
+        robots,
+        timelines,
+        [nav] * len(robots),
+        cols=COLS,
+        speed=SPEED,
+        radius=RADIUS,
+        exact_dwell=True,
+        tolerance=1e-9,
+    )
 
 
 def test_a_stop_that_ends_in_a_trap_is_timed_later_in_the_same_order() -> None:
