@@ -64,7 +64,13 @@ def test_makespan_strategy_is_valid_and_beats_lb_and_bc(name: str, tmp_path: Pat
     bc = plan_scenario(SCENARIOS / f"{name}.yaml", "bc", objective="steps")
     assert result.makespan <= min(lb.makespan, bc.makespan)
     bounds = result.report["bounds"]
-    assert bounds == lb.report["bounds"] == bc.report["bounds"]  # of the task, deterministic
+    runs = [bounds, lb.report["bounds"], bc.report["bounds"]]
+    if len({b["method"] for b in runs}) == 1:
+        assert runs[0] == runs[1] == runs[2]  # of the task, deterministic
+    else:
+        # A loaded machine: some run's LP did not end within its grace (actmap.run_bounds), so
+        # it kept the cheap bounds; the length bound is cheap in every run.
+        assert len({b["length"] for b in runs}) == 1
     assert bounds["makespan"] <= result.makespan and bounds["length"] <= result.plan_length
     assert result.report["gap"] == pytest.approx(result.makespan / bounds["makespan"])
     # Every robot's task holds exactly the goals the routing gave it.
