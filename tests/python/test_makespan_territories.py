@@ -114,3 +114,56 @@ def test_units_are_neighbours_when_their_goals_are() -> None:
     # Each unordered pair once, in either order.
     assert len(got) == len({frozenset(p) for p in got})
     assert {frozenset(p) for p in got} == {frozenset(p) for p in expected}
+
+
+def _fragments(grid, routes) -> list[int]:
+    """Per robot its connected patches of goals (8-neighbouring waypoint cells), by a plain
+    flood fill over the routes' goals."""
+    owner: dict[tuple[int, int], int] = {}
+    for r, route in enumerate(routes.routes):
+        for _, goals in route.stops:
+            for cell in goals:
+                owner[divmod(cell, grid.cell_cols)] = r
+    seen: set[tuple[int, int]] = set()
+    count = [0] * len(routes.routes)
+    for start, r in owner.items():
+        if start in seen:
+            continue
+        count[r] += 1
+        seen.add(start)
+        todo = [start]
+        while todo:
+            i, j = todo.pop()
+            for di in (-1, 0, 1):
+                for dj in (-1, 0, 1):
+                    cell = (i + di, j + dj)
+                    if cell not in seen and owner.get(cell) == r:
+                        seen.add(cell)
+                        todo.append(cell)
+    return count
+
+
+def test_region_moves_join_patches_on_a_real_map_of_thousands_of_goals() -> None:
+    # The benchmark's depot with five robots (a UV lamp of 2 m reach among mops and scrubbers):
+    # after the search every robot is at the makespan within seconds, where single-goal moves
+    # find next to nothing; the region pass hands patches over with goals given back.
+    scenario = load_scenario(ROOT / "benchmarks" / "makespan" / "scenarios" / "depot-mixed-5.yaml")
+    geo = build_geometry(scenario, silent)
+    timing = routing_timing(geo.robots, geo.occupancy.resolution, grid=geo.grid)
+    assert timing is not None
+    kwargs = {"timing": timing, "max_iterations": 600, "time_limit": 60.0}
+    plain = route_min_makespan(geo.grid, territories=False, **kwargs)
+    kept = route_min_makespan(geo.grid, **kwargs)
+    split_plain, pairs = _split_pairs(geo.grid, plain)
+    split_kept, pairs_kept = _split_pairs(geo.grid, kept)
+    assert pairs_kept == pairs > 5000
+    frag_plain, frag_kept = _fragments(geo.grid, plain), _fragments(geo.grid, kept)
+    assert split_kept < split_plain
+    assert sum(frag_kept) < sum(frag_plain)
+    assert plain.makespan_s is not None and kept.makespan_s is not None
+    assert kept.makespan_s <= plain.makespan_s
+    # Every feasible goal is still given to exactly one robot.
+    feasible = np.flatnonzero(~np.asarray(geo.grid.unfeasible, dtype=bool))
+    assert sorted(np.concatenate([np.asarray(g) for g in kept.assignment.goals_of])) == list(
+        feasible
+    )

@@ -13,6 +13,7 @@ target_sources(actmap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/makespan_insertion.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/makespan_local_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/makespan_territories.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/makespan_regions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tree_cover.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/rooted_forest.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/coverage_task.cpp

@@ -305,6 +305,35 @@ class Search {
     /// off, the search costs what it did without territories).
     bool track_split_ = false;
     double territory_weight_ = 0.0; ///< Key::territory per split pair, in objective units
+
+    // The region pass (makespan_regions.cpp), the territory pass's second half: whole patches
+    // of a robot's goals and single goals its neighbour borders more handed over, the receiver
+    // giving back goals on its own border to robots with room, kept only when the split pairs
+    // fall and no robot passes `limit`; tried until `until` (a move cut short is undone).
+    void regions(MakespanStats& stats, long limit, Clock::time_point until,
+                 std::vector<char>& inserted);
+
+    /// One trial of the region pass: the goals `patch` (all charged to one robot) to robot q,
+    /// then q relieved; returns the goals that changed hands when it was kept, else 0 (the
+    /// routes as they were).
+    long hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, long limit,
+                    std::vector<char>& inserted);
+
+    /// The added cost for robot q to be charged goal g (its goal cost, plus the cheapest
+    /// insertion of a stop reaching g and the stop's cost when none of q's stops reaches it;
+    /// -1: q cannot reach g); the stop's cell, position and added travel in `cell`, `pos`,
+    /// `travel` (cell -1: no stop needed).
+    long take_cost(std::size_t g, std::size_t q, std::int32_t& cell, std::size_t& pos, int& travel);
+
+    /// Charges g to q as take_cost() priced it (inserting the stop when cell >= 0).
+    void take(std::size_t g, std::size_t q, std::int32_t cell, std::size_t pos, int travel);
+
+    /// Drops robot r's stops that no goal charged to r needs (none of its other stops reaches
+    /// it); recounts r's navigations when one went.
+    void drop_unneeded(std::size_t r);
+
+    /// Connected patches (goals neighbours under near_) of goals charged to one robot.
+    std::vector<std::vector<std::int32_t>> patches() const;
 };
 
 } // namespace actmap::coverage::routing

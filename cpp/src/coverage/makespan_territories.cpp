@@ -178,6 +178,12 @@ void Search::territories(MakespanStats& stats) {
         // as they are now are valid and within the limit.
     }
     rows_.unlimit();
+    // Then whole patches (makespan_regions.cpp), for at most as long as the polishing search
+    // took (and within the routing's deadline).
+    if (!out_of_time()) {
+        const auto now = Clock::now();
+        regions(stats, limit, std::min(deadline_, now + (now - started_)), inserted);
+    }
     for (std::size_t r = 0; r < robots_.size(); ++r)
         if (inserted[r])
             reorder(r, 50, true);
