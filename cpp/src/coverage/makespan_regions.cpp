@@ -101,13 +101,68 @@ void Search::drop_unneeded(std::size_t r) {
         recount(r);
 }
 
+bool Search::relieve(std::size_t q, long limit, int depth, std::vector<char>& fixed,
+                     std::vector<char>& took) {
+    if (steps(q) <= limit)
+        return true;
+    const std::size_t count = robots_.size();
+    const auto me = static_cast<std::int32_t>(q);
+    // q's border goals (not fixed), the ones whose move joins most pairs first (moves that join
+    // as many as they split too: they make room), each offered to the robot bordering it most.
+    std::vector<std::tuple<int, std::int32_t, std::size_t>> offers; // -gain, goal, robot
+    for (std::size_t h = 0; h < static_cast<std::size_t>(goals_); ++h) {
+        if (sol_.owner[h] != me || fixed[h])
+            continue;
+        const int mine = agree(h, me);
+        if (mine == near_.offset[h + 1] - near_.offset[h])
+            continue; // inside q's territory
+        std::size_t best = count;
+        int most = mine - 1;
+        for (std::size_t p = 0; p < count; ++p) {
+            const int a = p == q ? -1 : agree(h, static_cast<std::int32_t>(p));
+            if (a > most) {
+                most = a;
+                best = p;
+            }
+        }
+        if (best < count)
+            offers.emplace_back(mine - most, static_cast<std::int32_t>(h), best);
+    }
+    std::sort(offers.begin(), offers.end());
+    std::int32_t cell = -1;
+    std::size_t pos = 0;
+    int travel = 0;
+    // First to robots with room for the goal; then (depth > 0) to robots without, which give
+    // back in turn: a chain over three robots when the two of a pair are both at the limit.
+    for (int round = 0; round < (depth > 0 ? 2 : 1); ++round)
+        for (const auto& [gain, h, p] : offers) {
+            if (steps(q) <= limit)
+                return true;
+            if (stopped())
+                throw OutOfTime{};
+            const auto hi = static_cast<std::size_t>(h);
+            if (sol_.owner[hi] != me || fixed[hi] ||
+                agree(hi, static_cast<std::int32_t>(p)) < agree(hi, me))
+                continue; // an earlier move changed its border
+            const long cost = take_cost(hi, p, cell, pos, travel);
+            if (cost < 0 || (round == 0 && steps(p) + cost > limit))
+                continue;
+            took[p] |= cell >= 0;
+            take(hi, p, cell, pos, travel);
+            fixed[hi] = 1;
+            drop_unneeded(q);
+            if (round == 1 && !relieve(p, limit, depth - 1, fixed, took))
+                return false; // p stays over: the trial fails
+        }
+    return steps(q) <= limit;
+}
+
 long Search::hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, long limit,
                         std::vector<char>& inserted) {
     const auto from = static_cast<std::size_t>(sol_.owner[static_cast<std::size_t>(patch[0])]);
     const std::size_t count = robots_.size();
     const Solution saved = sol_;
     const long before = sol_.split;
-    const auto me = static_cast<std::int32_t>(q);
     std::vector<char> took(count, 0);
     bool kept = false;
     try {
@@ -126,52 +181,10 @@ long Search::hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, l
         }
         if (reached) {
             drop_unneeded(from);
-            if (steps(q) > limit) {
-                // q gives back goals of its border, the ones whose move joins most pairs first
-                // (moves that join as many as they split too: they make room), each to the
-                // robot bordering it most that has room for it; the patch's goals stay.
-                std::vector<char> in_patch(static_cast<std::size_t>(goals_), 0);
-                for (const std::int32_t g : patch)
-                    in_patch[static_cast<std::size_t>(g)] = 1;
-                std::vector<std::tuple<int, std::int32_t, std::size_t>> offers; // -gain, h, p
-                for (std::size_t h = 0; h < static_cast<std::size_t>(goals_); ++h) {
-                    if (sol_.owner[h] != me || in_patch[h])
-                        continue;
-                    const int mine = agree(h, me);
-                    if (mine == near_.offset[h + 1] - near_.offset[h])
-                        continue; // inside q's territory
-                    std::size_t best = count;
-                    int most = mine - 1;
-                    for (std::size_t p = 0; p < count; ++p) {
-                        if (p == q)
-                            continue;
-                        const int a = agree(h, static_cast<std::int32_t>(p));
-                        if (a > most) {
-                            most = a;
-                            best = p;
-                        }
-                    }
-                    if (best < count && most >= mine)
-                        offers.emplace_back(mine - most, static_cast<std::int32_t>(h), best);
-                }
-                std::sort(offers.begin(), offers.end());
-                for (const auto& [gain, h, p] : offers) {
-                    if (steps(q) <= limit)
-                        break;
-                    if (stopped())
-                        throw OutOfTime{};
-                    const auto hi = static_cast<std::size_t>(h);
-                    if (sol_.owner[hi] != me ||
-                        agree(hi, static_cast<std::int32_t>(p)) < agree(hi, me))
-                        continue; // an earlier move changed its border
-                    const long cost = take_cost(hi, p, cell, pos, travel);
-                    if (cost < 0 || steps(p) + cost > limit)
-                        continue;
-                    took[p] |= cell >= 0;
-                    take(hi, p, cell, pos, travel);
-                    drop_unneeded(q);
-                }
-            }
+            std::vector<char> fixed(static_cast<std::size_t>(goals_), 0);
+            for (const std::int32_t g : patch)
+                fixed[static_cast<std::size_t>(g)] = 1;
+            relieve(q, limit, 1, fixed, took);
             kept = sol_.split < before;
             for (std::size_t p = 0; p < count && kept; ++p)
                 kept = steps(p) <= limit;

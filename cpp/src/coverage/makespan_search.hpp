@@ -319,6 +319,13 @@ class Search {
     long hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, long limit,
                     std::vector<char>& inserted);
 
+    /// Robot q, past `limit`, gives goals of its border to the robots bordering them most
+    /// (not `fixed` goals; the goals given become fixed) until it is within the limit: first to
+    /// robots with room, then, while `depth` > 0, to robots without, each relieved in turn
+    /// with depth - 1. Returns whether q (and every robot it gave to) ended within the limit.
+    bool relieve(std::size_t q, long limit, int depth, std::vector<char>& fixed,
+                 std::vector<char>& took);
+
     /// The added cost for robot q to be charged goal g (its goal cost, plus the cheapest
     /// insertion of a stop reaching g and the stop's cost when none of q's stops reaches it;
     /// -1: q cannot reach g); the stop's cell, position and added travel in `cell`, `pos`,
