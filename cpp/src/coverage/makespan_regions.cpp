@@ -4,8 +4,9 @@
 // goals (a fragment cut off from its largest one, or one goal its neighbour borders more)
 // goes to the robot bordering it most even past the limit, and that robot then gives back
 // goals of its own border to robots with room (the patch's old owner has it now). A trial is
-// kept only when the split pairs fall and every robot is within the limit; else the routes
-// are restored. Each kept trial lowers the split pairs, so the pass ends.
+// kept only when the split pairs fall and every robot is within its cap (the limit, and for a
+// robot below it at most 2 % of it above its cost when the pass began); else the routes are
+// restored. Each kept trial lowers the split pairs, so the pass ends.
 
 #include "makespan_search.hpp"
 
@@ -101,9 +102,8 @@ void Search::drop_unneeded(std::size_t r) {
         recount(r);
 }
 
-bool Search::relieve(std::size_t q, long limit, int depth, std::vector<char>& fixed,
-                     std::vector<char>& took) {
-    if (steps(q) <= limit)
+bool Search::relieve(std::size_t q, int depth, std::vector<char>& fixed, std::vector<char>& took) {
+    if (steps(q) <= region_cap_[q])
         return true;
     const std::size_t count = robots_.size();
     const auto me = static_cast<std::int32_t>(q);
@@ -136,7 +136,7 @@ bool Search::relieve(std::size_t q, long limit, int depth, std::vector<char>& fi
     // back in turn: a chain over three robots when the two of a pair are both at the limit.
     for (int round = 0; round < (depth > 0 ? 2 : 1); ++round)
         for (const auto& [gain, h, p] : offers) {
-            if (steps(q) <= limit)
+            if (steps(q) <= region_cap_[q])
                 return true;
             if (stopped())
                 throw OutOfTime{};
@@ -145,19 +145,19 @@ bool Search::relieve(std::size_t q, long limit, int depth, std::vector<char>& fi
                 agree(hi, static_cast<std::int32_t>(p)) < agree(hi, me))
                 continue; // an earlier move changed its border
             const long cost = take_cost(hi, p, cell, pos, travel);
-            if (cost < 0 || (round == 0 && steps(p) + cost > limit))
+            if (cost < 0 || (round == 0 && steps(p) + cost > region_cap_[p]))
                 continue;
             took[p] |= cell >= 0;
             take(hi, p, cell, pos, travel);
             fixed[hi] = 1;
             drop_unneeded(q);
-            if (round == 1 && !relieve(p, limit, depth - 1, fixed, took))
+            if (round == 1 && !relieve(p, depth - 1, fixed, took))
                 return false; // p stays over: the trial fails
         }
-    return steps(q) <= limit;
+    return steps(q) <= region_cap_[q];
 }
 
-long Search::hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, long limit,
+long Search::hand_patch(const std::vector<std::int32_t>& patch, std::size_t q,
                         std::vector<char>& inserted) {
     const auto from = static_cast<std::size_t>(sol_.owner[static_cast<std::size_t>(patch[0])]);
     const std::size_t count = robots_.size();
@@ -184,10 +184,10 @@ long Search::hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, l
             std::vector<char> fixed(static_cast<std::size_t>(goals_), 0);
             for (const std::int32_t g : patch)
                 fixed[static_cast<std::size_t>(g)] = 1;
-            relieve(q, limit, 1, fixed, took);
+            relieve(q, 1, fixed, took);
             kept = sol_.split < before;
             for (std::size_t p = 0; p < count && kept; ++p)
-                kept = steps(p) <= limit;
+                kept = steps(p) <= region_cap_[p];
         }
     } catch (const OutOfTime&) {
         restore(saved);
@@ -209,6 +209,15 @@ void Search::regions(MakespanStats& stats, long limit, Clock::time_point until,
                      std::vector<char>& inserted) {
     const std::size_t count = robots_.size();
     const auto over = [&] { return stopped() || Clock::now() > until; };
+    // A robot below the limit grows here by at most kGrowth of it: the routing's model
+    // underestimates some robots' travel (warehouse-mixed-4's scrubbers: the schedule drives
+    // them 40 % farther than the model), so what looks like room below the makespan is not all
+    // room in the schedule; filled up to the limit, their schedule grew by 10 %.
+    constexpr double kGrowth = 0.02;
+    region_cap_.assign(count, limit);
+    for (std::size_t r = 0; r < count; ++r)
+        region_cap_[r] =
+            std::min(limit, steps(r) + static_cast<long>(kGrowth * static_cast<double>(limit)));
     rows_.limit(until, options_.stop);
     try {
         for (bool kept = true; kept && !over();) {
@@ -285,7 +294,7 @@ void Search::regions(MakespanStats& stats, long limit, Clock::time_point until,
                     whole = whole && sol_.owner[static_cast<std::size_t>(g)] == r;
                 if (!whole)
                     continue;
-                const long moved = hand_patch(patch, to[t], limit, inserted);
+                const long moved = hand_patch(patch, to[t], inserted);
                 kept = kept || moved > 0;
                 stats.territory_moves += moved;
             }

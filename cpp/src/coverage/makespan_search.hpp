@@ -309,22 +309,22 @@ class Search {
     // The region pass (makespan_regions.cpp), the territory pass's second half: whole patches
     // of a robot's goals and single goals its neighbour borders more handed over, the receiver
     // giving back goals on its own border to robots with room, kept only when the split pairs
-    // fall and no robot passes `limit`; tried until `until` (a move cut short is undone).
+    // fall and no robot passes its cap (region_cap_, at most `limit`); tried until `until` (a
+    // move cut short is undone).
     void regions(MakespanStats& stats, long limit, Clock::time_point until,
                  std::vector<char>& inserted);
 
     /// One trial of the region pass: the goals `patch` (all charged to one robot) to robot q,
     /// then q relieved; returns the goals that changed hands when it was kept, else 0 (the
     /// routes as they were).
-    long hand_patch(const std::vector<std::int32_t>& patch, std::size_t q, long limit,
+    long hand_patch(const std::vector<std::int32_t>& patch, std::size_t q,
                     std::vector<char>& inserted);
 
-    /// Robot q, past `limit`, gives goals of its border to the robots bordering them most
-    /// (not `fixed` goals; the goals given become fixed) until it is within the limit: first to
+    /// Robot q, past its cap, gives goals of its border to the robots bordering them most
+    /// (not `fixed` goals; the goals given become fixed) until it is within its cap: first to
     /// robots with room, then, while `depth` > 0, to robots without, each relieved in turn
-    /// with depth - 1. Returns whether q (and every robot it gave to) ended within the limit.
-    bool relieve(std::size_t q, long limit, int depth, std::vector<char>& fixed,
-                 std::vector<char>& took);
+    /// with depth - 1. Returns whether q (and every robot it gave to) ended within its cap.
+    bool relieve(std::size_t q, int depth, std::vector<char>& fixed, std::vector<char>& took);
 
     /// The added cost for robot q to be charged goal g (its goal cost, plus the cheapest
     /// insertion of a stop reaching g and the stop's cost when none of q's stops reaches it;
@@ -341,6 +341,10 @@ class Search {
 
     /// Connected patches (goals neighbours under near_) of goals charged to one robot.
     std::vector<std::vector<std::int32_t>> patches() const;
+
+    /// The region pass's cap per robot (regions(): the limit, and for a robot below it its
+    /// cost when the pass began plus a share of the limit).
+    std::vector<long> region_cap_;
 };
 
 } // namespace actmap::coverage::routing
