@@ -94,39 +94,58 @@ NOTES = """\
 Command: `python benchmarks/makespan/bench_territories.py` (every variant is a whole `actmap
 run SCENARIO --strategy makespan` process, the default seconds objective; the variants set
 `actmap.makespan.TERRITORIES`, `TERRITORY_SLACK`, `TERRITORY_WEIGHT` before the run; one run
-each, the variants of a scenario back to back). The table above was measured on main with the
-tree cover's rooted forest (`cpp/src/coverage/rooted_forest.cpp`) merged, on an otherwise
-idle machine. The makespans, interleave and fragments do not depend on the load only as long
-as the routing stops on its iterations well inside its wall cap: the annealing cools by the
-larger of the iterations' and the wall clock's share, so on a loaded machine the search, and
-with it the plan, changes (an earlier run beside pytest, load about 7: depot-mixed-3's routing
-reached its 19.6 s cap in every variant and the pass had no time left).
+each, the variants of a scenario back to back). The table above was measured on branch
+`regions` (the region pass, `cpp/src/coverage/makespan_regions.cpp`) on a shared machine, load
+about 4-5 (the wall times are about twice an idle machine's; the routing still stopped on its
+iterations, so the plans are those of an idle machine: the same figures came out of runs at
+other loads in the same session). The makespans, interleave and fragments do not depend on the
+load only as long as the routing stops on its iterations well inside its wall cap: the
+annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
+machine the search, and with it the plan, can change.
 
-- **off (before)**: the routing without the territory pass, as it was.
-- **pass (default)**: after polishing, goals go one by one to the robot owning most of their
-  8-neighbours when that strictly lowers the split pairs and no robot passes the routing's
-  makespan (a goal alone when the robot's stops reach it, or swapped against one the other
-  way when it has no room; else a stop inserted at its cheapest position). The routing's
-  model makespan does not grow.
-- **slack 1 %**: robots may grow to 1.01 x the makespan in the pass.
+- **off (before)**: the routing without the territory pass.
+- **pass (default)**: after polishing, (1) goals go one by one to the robot owning most of
+  their 8-neighbours when that strictly lowers the split pairs and no robot passes the
+  routing's makespan (a goal alone when the robot's stops reach it, or swapped against one the
+  other way when it has no room; else a stop inserted at its cheapest position); then (2) the
+  region pass: a whole patch of a robot's goals (every fragment but its largest, smallest
+  first, and single goals a neighbour borders more) goes to the robot bordering it on most
+  pairs even past the makespan, and that robot gives goals of its own border back, the ones
+  whose move joins most pairs first, to robots with room (or, one level deep, to a robot
+  without room that gives back in turn); a trial is kept only when the split pairs fall and
+  every robot is within its cap, else the routes are restored. The cap is the routing's
+  makespan, and for a robot below it at most 2 % of it above its cost when the pass began:
+  the model underestimates some robots' travel (warehouse-mixed-4's scrubbers: model
+  navigation 1,364 s, the schedule's 2,254 s), and filled up to the model's makespan there
+  the schedule grew 10 % (6,036 -> 6,594 s, interleave 0.025) at an unchanged model makespan.
+  The region pass runs for at most as long as the polishing search took. The routing's model
+  makespan does not grow.
+- **slack 1 %**: robots may grow to 1.01 x the makespan in both passes.
 - **weight 0.5**: the search itself prices a split pair at half a mean edge cost beside the
-  makespan (`MakespanOptions::territory_weight`), then the pass.
+  makespan (`MakespanOptions::territory_weight`), then both passes.
 
 Issue 23's target is interleave <= 0.06 on the real maps of 1,000+ goals (depot-mixed-3,
 depot-mixed-5, warehouse-mixed-4) while the mixed fleets' makespan targets (the `--mixed`
-table above, re-measured in the same session: all four "met") still hold. **It is not met.**
-With the default pass: warehouse-mixed-4 0.141 -> 0.083 (the mop's patches 61 -> 34, makespan
-+0.4 %), depot-mixed-3 0.243 -> 0.222, depot-mixed-5 0.115 (0.271 before the rooted forest,
-which is now its start; the pass finds one move there). The weight buys more (warehouse 0.054,
-depot-mixed-3 0.099, depot-mixed-5 0.095, TurtleBot3 0.095) with makespan (warehouse +7.1 %,
-depot-mixed-3 +1.0 %, 1,782 s, over its target of 1.4 x the dwell bound, 1,774 s), so it is
-off by default. What is left interleaved is mostly the UV lamp's: its reach (line of sight,
-metres) actuates goals from stands far from them, so its goals lie in strands through the
-other robots' floors (8-37 fragments); and strands two or three goals wide where a slow
-robot's route runs through another's area: no single-goal move dissolves them, and every
-robot is at the makespan to within seconds, so handing a strand over needs another robot to
-give back as much elsewhere. Region-level moves (whole fragments exchanged between robots,
-the rooted forest as the mixed fleets' start) are what is left to try."""
+table above, re-measured on this branch in the same session: all four "met") still hold.
+**Met on warehouse-mixed-4 only**: 0.083 with the single-goal pass alone (the table on main
+before this branch) -> 0.055 (the mop's patches 34 -> 21, scrubbers 7 / 6 -> 1 / 2; schedule
+makespan 6,036 -> 6,055 s, +0.3 %; x best of LB, BC 0.47, target 0.6). **Not met** on
+depot-mixed-3 (0.222 -> 0.201; makespan 1,763 -> 1,758 s) and depot-mixed-5 (0.114 -> 0.091;
+1,469 -> 1,467 s); TurtleBot3 World (495 goals, outside the target) 0.165 -> 0.143 (418 -> 420
+s). Where it stops (`benchmarks/makespan/territory_diagnosis.py OUT_DIR` reads a run's
+report.json and schedule.json): the interleave is all in the assignment, no goal is actuated
+by two robots and the first robot to actuate a goal is always the one it is assigned to, so
+neither dropping redundant coverage nor re-ordering actuations would change it. On the depots
+every robot is at the model's makespan within 1-3 s after the search (depot-mixed-3: 1,591.9,
+1,591.5, 1,589.5 s), so a patch handed over leaves its receiver 1-2 s over with nobody to
+give back to: of depot-mixed-3's 943 trials 708 failed that way and 200 because the receiver
+cannot reach a goal of the patch (the UV lamp's goals seen from afar, where a mop or scrubber
+does not fit); its routes are already at a 2-opt / Or-opt optimum (re-ordering them first
+freed nothing). The weight in the search gets further (depot-mixed-3 0.086 at 1,769 s, under its 1.4
+x dwell target of 1,774 s by 5 s; depot-mixed-5 0.082), still short of 0.06, and it costs
+warehouse-mixed-4 11 % (6,673 s), so it stays off. What would be left to try: territories
+built first (the rooted forest's region growth, balanced by each robot's seconds) and routed
+inside, rather than repaired after a search that balanced every robot to the second."""
 
 
 def main() -> None:
