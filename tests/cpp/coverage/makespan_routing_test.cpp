@@ -575,3 +575,61 @@ TEST(MakespanRouting, TheTerritoryOptionsAreChecked) {
     const MakespanRouting out = route_min_makespan(graphs, {0, 1}, {options});
     EXPECT_EQ(out.routes.size(), 2U);
 }
+
+namespace {
+
+/// Connected patches (8-neighbours under `pairs`) of the goals given to each robot, counted
+/// from the routes alone by a union-find.
+std::size_t patches(const MakespanRouting& out, const std::vector<std::int32_t>& pairs, int cells) {
+    std::vector<int> robot_of(static_cast<std::size_t>(cells), -1), parent(robot_of.size());
+    for (std::size_t r = 0; r < out.routes.size(); ++r)
+        for (const CoverageStop& stop : out.routes[r].stops)
+            for (const int goal : stop.goals)
+                robot_of[static_cast<std::size_t>(goal)] = static_cast<int>(r);
+    for (std::size_t c = 0; c < parent.size(); ++c)
+        parent[c] = static_cast<int>(c);
+    const auto root = [&](int c) {
+        while (parent[static_cast<std::size_t>(c)] != c)
+            c = parent[static_cast<std::size_t>(c)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(c)])];
+        return c;
+    };
+    for (std::size_t k = 0; k < pairs.size(); k += 2)
+        if (robot_of[static_cast<std::size_t>(pairs[k])] ==
+            robot_of[static_cast<std::size_t>(pairs[k + 1])])
+            parent[static_cast<std::size_t>(root(pairs[k]))] = root(pairs[k + 1]);
+    std::size_t count = 0;
+    for (std::size_t c = 0; c < parent.size(); ++c)
+        count += robot_of[c] >= 0 && root(static_cast<int>(c)) == static_cast<int>(c);
+    return count;
+}
+
+} // namespace
+
+TEST(MakespanRouting, TheRegionPassJoinsPatchesWithoutRaisingTheMakespan) {
+    // The three robots of the test above on a wider floor (28 x 18), where the search leaves
+    // every robot near the makespan and goals of one robot in patches inside another's: the
+    // region pass hands patches over with goals given back, so fewer pairs are split and
+    // fewer patches are left, and no robot passes the makespan the search ended on.
+    const int w = 28, h = 18;
+    const std::vector<CellGraph> graphs{grid_floor(w, h, 0), wide_floor(w, h, w * h - 1, 2),
+                                        grid_floor(w, h, w - 1)};
+    const auto edges = static_cast<std::size_t>(graphs[0].edges.size() / 2);
+    MakespanOptions options;
+    options.max_iterations = 600;
+    options.time_limit = 60.0;
+    options.costs = {{std::vector<std::int32_t>(edges, 1000), 0, 2000, -1},
+                     {std::vector<std::int32_t>(edges, 2000), 0, 5000, -1},
+                     {std::vector<std::int32_t>(edges, 600), 0, 1500, -1}};
+    const std::vector<std::int32_t> pairs = eight_neighbours(w, h);
+    const MakespanRouting plain = route_min_makespan(graphs, all_cells(w * h), options);
+    options.neighbours = pairs;
+    const MakespanRouting out = route_min_makespan(graphs, all_cells(w * h), options);
+    expect_consistent(graphs, all_cells(w * h), out, false);
+    EXPECT_EQ(out.stats.split_pairs_before, split_pairs(plain, pairs));
+    EXPECT_EQ(out.stats.split_pairs, split_pairs(out, pairs));
+    EXPECT_LT(split_pairs(out, pairs), split_pairs(plain, pairs));
+    EXPECT_LT(patches(out, pairs, w * h), patches(plain, pairs, w * h));
+    for (const auto& route : out.routes)
+        EXPECT_LE(route.cost, plain.stats.makespan);
+}
