@@ -135,7 +135,11 @@ depot-mixed-3 (0.222 -> 0.201; makespan 1,763 -> 1,758 s) and depot-mixed-5 (0.1
 s). Where it stops (`benchmarks/makespan/territory_diagnosis.py OUT_DIR` reads a run's
 report.json and schedule.json): the interleave is all in the assignment, no goal is actuated
 by two robots and the first robot to actuate a goal is always the one it is assigned to, so
-neither dropping redundant coverage nor re-ordering actuations would change it. On the depots
+neither dropping redundant coverage nor re-ordering actuations would change it. And it is not
+mostly the UV lamp's: of depot-mixed-3's 1,300 split pairs 702 lie between the mop and the
+scrubber (strands two or three goals wide of each through the other's floor), 326 between the
+scrubber and the lamp, 272 between the mop and the lamp; on warehouse-mixed-4 (1,372) mop-uv
+501, scrubber1-scrubber2 457, the rest under 135 each. On the depots
 every robot is at the model's makespan within 1-3 s after the search (depot-mixed-3: 1,591.9,
 1,591.5, 1,589.5 s), so a patch handed over leaves its receiver 1-2 s over with nobody to
 give back to: of depot-mixed-3's 943 trials 708 failed that way and 200 because the receiver
