@@ -139,14 +139,16 @@ neither dropping redundant coverage nor re-ordering actuations would change it. 
 mostly the UV lamp's: of depot-mixed-3's 1,300 split pairs 702 lie between the mop and the
 scrubber (strands two or three goals wide of each through the other's floor), 326 between the
 scrubber and the lamp, 272 between the mop and the lamp; on warehouse-mixed-4 (1,372) mop-uv
-501, scrubber1-scrubber2 457, the rest under 135 each. On the depots
-every robot is at the model's makespan within 1-3 s after the search (depot-mixed-3: 1,591.9,
-1,591.5, 1,589.5 s), so a patch handed over leaves its receiver 1-2 s over with nobody to
-give back to: of depot-mixed-3's 943 trials 708 failed that way and 200 because the receiver
-cannot reach a goal of the patch (the UV lamp's goals seen from afar, where a mop or scrubber
-does not fit); its routes are already at a 2-opt / Or-opt optimum (re-ordering them first
-freed nothing). The weight in the search gets further (depot-mixed-3 0.086 at 1,769 s, under its 1.4
-x dwell target of 1,774 s by 5 s; depot-mixed-5 0.082), still short of 0.06, and it costs
+501, scrubber1-scrubber2 457, the rest under 135 each. On the depots every robot is at the
+model's makespan within 1-3 s after the search (depot-mixed-3: 1,591.9, 1,591.5, 1,589.5 s),
+so a patch handed over leaves its receiver 1-2 s over with nobody to give back to: of
+depot-mixed-3's 943 trials (the first version of the pass, before the chains and the cap) 708
+failed that way and 200 because the receiver cannot reach a goal of the patch (the UV lamp's
+goals seen from afar, where a mop or scrubber does not fit); its routes are already at a
+2-opt / Or-opt optimum (re-ordering them first freed nothing), and chains two levels deep or
+moves that split one pair more on the way changed nothing either (1,300 -> 1,291 and 1,299
+split pairs). The weight in the search gets further (depot-mixed-3 0.086 at 1,769 s, under its
+1.4 x dwell target of 1,774 s by 5 s; depot-mixed-5 0.082), still short of 0.06, and it costs
 warehouse-mixed-4 11 % (6,673 s), so it stays off. What would be left to try: territories
 built first (the rooted forest's region growth, balanced by each robot's seconds) and routed
 inside, rather than repaired after a search that balanced every robot to the second."""
