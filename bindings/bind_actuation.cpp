@@ -416,7 +416,8 @@ void bind_actuation(py::module_& m) {
         "waypoint_grid_of_robots",
         [](const PyBoolArray& occupied, const PyRobots& robots, const PyInt& spacing_value,
            const PyInt& connectivity, const PyOptionalBoolArray& keepout,
-           const PyOptionalBoolArray& goal_area, const StopTokenPtr& token) {
+           const PyOptionalBoolArray& goal_area, const StopTokenPtr& token,
+           const PyKnownMasks& known_list) {
             const BoolGrid g = checked_bool_grid(occupied, "waypoint_grid_of_robots: occupied");
             const std::vector<RobotModel> models = robot_models(robots, "waypoint_grid_of_robots");
             const int spacing = checked_int<GridError>(spacing_value, "waypoint spacing");
@@ -429,6 +430,39 @@ void bind_actuation(py::module_& m) {
             std::vector<std::uint8_t> goal_cells(area.view.data, area.view.data + area.view.size());
             const bool has_keepout = kept.view.data != nullptr;
             const bool has_goal_area = area.view.data != nullptr;
+            // Known masks (None, or per robot None or (navigable, actuation)): copied, as the
+            // map is; an entry of another shape is a MapError, a wrong count a GridError.
+            std::vector<std::optional<actuation::ActuationMasks>> known;
+            if (!known_list.is_none()) {
+                if (!py::isinstance<py::sequence>(known_list) ||
+                    py::len(known_list) != models.size()) {
+                    throw GridError("waypoint_grid_of_robots: known must be one entry per "
+                                    "robot (None or a (navigable, actuation) pair), got " +
+                                    short_repr(known_list));
+                }
+                for (const py::handle entry : known_list) {
+                    if (entry.is_none()) {
+                        known.emplace_back();
+                        continue;
+                    }
+                    if (!py::isinstance<py::tuple>(entry) || py::len(entry) != 2) {
+                        throw GridError("waypoint_grid_of_robots: a known entry must be a "
+                                        "(navigable, actuation) pair, got " +
+                                        short_repr(entry));
+                    }
+                    const auto pair = entry.cast<py::tuple>();
+                    const BoolGrid nav =
+                        optional_mask(pair[0], "waypoint_grid_of_robots: known navigable", g);
+                    const BoolGrid act =
+                        optional_mask(pair[1], "waypoint_grid_of_robots: known actuation", g);
+                    if (nav.view.data == nullptr || act.view.data == nullptr) {
+                        throw GridError("waypoint_grid_of_robots: a known pair holds None");
+                    }
+                    known.push_back(actuation::ActuationMasks{
+                        std::vector<std::uint8_t>(nav.view.data, nav.view.data + nav.view.size()),
+                        std::vector<std::uint8_t>(act.view.data, act.view.data + act.view.size())});
+                }
+            }
             // Off the calling thread, so that Ctrl-C stops it between robots; the worker owns
             // a copy of the map and the robots, since after a stop it may outlive this call
             // (run_interruptible detaches it past a grace period).
@@ -439,11 +473,11 @@ void bind_actuation(py::module_& m) {
                 std::vector<actuation::ActuationMasks> masks;
                 actuation::WaypointGridTimes times;
             };
-            Built built =
-                run_interruptible(token, [cells = std::move(cells), rows, cols, models, spacing, k,
-                                          keepout_cells = std::move(keepout_cells),
-                                          goal_cells = std::move(goal_cells), has_keepout,
-                                          has_goal_area](const std::atomic<bool>* stop) {
+            Built built = run_interruptible(
+                token, [cells = std::move(cells), rows, cols, models, spacing, k,
+                        keepout_cells = std::move(keepout_cells),
+                        goal_cells = std::move(goal_cells), has_keepout, has_goal_area,
+                        known = std::move(known)](const std::atomic<bool>* stop) {
                     std::vector<actuation::ActuationMasks> masks;
                     actuation::WaypointGridTimes times;
                     actuation::AreaMasks areas;
@@ -453,9 +487,13 @@ void bind_actuation(py::module_& m) {
                     if (has_goal_area) {
                         areas.goal_area = grid::OccupancyView{goal_cells.data(), rows, cols};
                     }
+                    std::vector<const actuation::ActuationMasks*> given;
+                    for (const auto& entry : known) {
+                        given.push_back(entry ? &*entry : nullptr);
+                    }
                     actuation::WaypointGrid grid = actuation::build_waypoint_grid_of_robots(
                         grid::OccupancyView{cells.data(), rows, cols}, models, spacing, k, &masks,
-                        &times, stop, areas);
+                        &times, stop, areas, given);
                     return Built{std::move(grid), std::move(masks), times};
                 });
             std::vector<actuation::ActuationMasks>& masks = built.masks;
@@ -478,14 +516,16 @@ void bind_actuation(py::module_& m) {
         },
         py::arg("occupied"), py::arg("robots"), py::arg("spacing"), py::arg("connectivity") = 8,
         py::arg("keepout") = py::none(), py::arg("goal_area") = py::none(),
-        py::arg("stop") = nullptr,
+        py::arg("stop") = nullptr, py::arg("known") = py::none(),
         "waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity, keepout), "
         "spacing) with goals only inside goal_area (when given), without "
         "every robot's map alive at once (waypoint_grid.hpp): the grid, per robot a tuple "
         "(navigable, actuation) of bool images (all the run keeps of its map), and the "
         "seconds spent on maps and on cells, summed over the robots. Ctrl-C and the StopToken "
         "`stop` end it within milliseconds, even inside one large map (PlanningError for the "
-        "token).");
+        "token). `known`: per robot None or its (navigable, actuation) masks from an earlier "
+        "build on the same map, robot geometry, connectivity and keepout (the caller's to "
+        "guarantee); masks holding the robot's start skip its map (waypoint_grid.hpp).");
 }
 
 } // namespace actmap::bindings

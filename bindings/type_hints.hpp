@@ -55,6 +55,11 @@ struct Names {
 struct Cells {
     static constexpr auto name = py::detail::const_name("numpy.typing.ArrayLike | None");
 };
+struct KnownMasks {
+    static constexpr auto name =
+        py::detail::const_name("collections.abc.Sequence[tuple[numpy.typing.NDArray[numpy.bool_], "
+                               "numpy.typing.NDArray[numpy.bool_]] | None] | None");
+};
 } // namespace hint
 
 using PyInt = Hinted<hint::Int>;
@@ -68,6 +73,7 @@ using PyRobots = Hinted<hint::Robots>;
 using PyMaps = Hinted<hint::Maps>;
 using PyNames = Hinted<hint::Names>;
 using PyCells = Hinted<hint::Cells>;
+using PyKnownMasks = Hinted<hint::KnownMasks>;
 
 } // namespace actmap::bindings
 

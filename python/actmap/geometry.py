@@ -21,6 +21,7 @@ from .capabilities import (
     goal_units,
     uses_capabilities,
 )
+from .geometry_cache import StoredGeometry, geometry_digest, offered
 from .map_areas import MapAreas, map_areas
 from .occupancy import OccupancyMap
 from .remaining_goals import goal_area_without, needs_without, served_goals
@@ -29,7 +30,14 @@ from .run_config import Progress
 from .scenario import Scenario, check_finishes
 from .waypoints import ActuationMasks, WaypointGrid, waypoint_grid_of_robots
 
-__all__ = ["Geometry", "build_geometry", "check_spacing", "done_goals", "naming_errors"]
+__all__ = [
+    "Geometry",
+    "build_geometry",
+    "check_spacing",
+    "done_goals",
+    "geometry_key",
+    "naming_errors",
+]
 
 
 @dataclass(frozen=True)
@@ -55,6 +63,9 @@ class Geometry:
     # budget): the grid then holds the waypoint layout and goals only, no robot's cells, and
     # ``masks`` is empty; the run reports it out of time in stage "geometry".
     complete: bool = True
+    # The robots whose masks came from a stored geometry (actmap.geometry_cache) instead of
+    # being computed: a replan's, read from the run it continues.
+    reused: tuple[str, ...] = ()
 
     @functools.cached_property
     def goal_names(self) -> list[str]:
@@ -75,12 +86,17 @@ def build_geometry(
     progress: Progress,
     timer: StageTimer | None = None,
     budget: RunBudget | None = None,
+    stored: StoredGeometry | None = None,
 ) -> Geometry:
     """Loads the map, converts the robots to pixels and builds each robot's masks and the
     waypoint grid in one native call (``map_load``, ``actuation_maps`` and ``waypoint_grid``
     laps on ``timer``). With ``budget`` (the run's clock) the native call stops at its
     deadline, within milliseconds even inside one large map (its ``clock`` token), and the
-    Geometry returned is not ``complete``: the waypoint layout without robots' cells."""
+    Geometry returned is not ``complete``: the waypoint layout without robots' cells.
+
+    ``stored`` (default: the one ``actmap.geometry_cache.reusing`` offers, if any): masks of an
+    earlier run on the same map; a robot whose stored masks match its key and hold its start
+    skips its map (the same grid), the others' maps are computed (``Geometry.reused``)."""
     progress("loading", str(scenario.map_path))
     with naming_errors(scenario, "key 'map'"):
         occupancy = scenario.load_map()
@@ -106,6 +122,9 @@ def build_geometry(
                 occupancy.occupied, scenario.waypoint_spacing, done, goal_area
             )
         clock = budget.clock if budget is not None else None
+        known = _known_masks(
+            stored if stored is not None else offered(), occupancy, robots, areas, scenario
+        )
         try:
             built = waypoint_grid_of_robots(
                 occupancy.occupied,
@@ -115,6 +134,7 @@ def build_geometry(
                 keepout=areas.keepout if areas else None,
                 goal_area=goal_area,
                 stop=clock,
+                known=known,
             )
         except PlanningError:
             if clock is None or not clock.stopped:
@@ -161,6 +181,37 @@ def build_geometry(
         goal_area,
         _units(scenario, built.grid, areas),
         scenario.default_require,
+        reused=tuple(
+            r.name
+            for r, k in zip(robots, known or ())
+            if k is not None
+            and k.navigable.shape == occupancy.occupied.shape
+            and bool(k.navigable[r.start])
+        ),
+    )
+
+
+def _known_masks(
+    stored: StoredGeometry | None,
+    occupancy: OccupancyMap,
+    robots: list[RobotModel],
+    areas: MapAreas | None,
+    scenario: Scenario,
+) -> list[ActuationMasks | None] | None:
+    """Per robot its stored masks whose key matches (None: computed), None without any."""
+    if stored is None or not robots:
+        return None
+    digest = geometry_digest(
+        occupancy.occupied, areas.keepout if areas else None, scenario.connectivity
+    )
+    known = [stored.masks(robot, digest) for robot in robots]
+    return known if any(k is not None for k in known) else None
+
+
+def geometry_key(geo: Geometry) -> bytes:
+    """The digest ``actmap.geometry_cache`` keys the masks of ``geo``'s robots with."""
+    return geometry_digest(
+        geo.occupancy.occupied, geo.areas.keepout if geo.areas else None, geo.connectivity
     )
 
 

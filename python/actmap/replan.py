@@ -36,6 +36,7 @@ import numpy as np
 from ._errors import ReplanError, ScenarioError
 from .actuation import actuation_maps
 from .geometry import done_goals
+from .geometry_cache import read_geometry, reusing
 from .map_areas import map_areas
 from .mapm import plan_scenario
 from .occupancy import OccupancyMap
@@ -316,7 +317,8 @@ def replan(
     added = read_added_robots(add) if add is not None else []
     scenario = remaining_scenario(state, resume, without, added)
     say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
-    with StagedOutput(target, force=force) as staged:
+    stored = read_geometry(source)
+    with StagedOutput(target, force=force) as staged, reusing(stored):
         result, mode, why = _plan_remaining(
             state, scenario, added, repair, say, t_start, staged.path, resume.at_s
         )
@@ -330,7 +332,12 @@ def replan(
             "full_reason": why or None,
             # The robots that kept their timed paths of the run (actmap.replan_timelines).
             "kept_timed_paths": sorted(result.schedule.kept),
+            # The robots whose actuation masks came from the run's geometry.npz (the others'
+            # maps were computed: robots added, a stale or damaged file; actmap.geometry_cache).
+            "reused_geometry": sorted(result.geometry.reused),
         }
+        if stored.problem:
+            result.report["continues"]["geometry_problem"] = stored.problem
         if scenario.done_units:
             result.report["continues"]["done_units"] = [list(u) for u in scenario.done_units]
         write_run_folder(result, staged.path, t_start)

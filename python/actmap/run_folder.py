@@ -1,4 +1,5 @@
-"""Writing a run's folder: the PDDL files, the plans, the routes and schedule, the pictures
+"""Writing a run's folder: the PDDL files, the plans, the robots' actuation masks
+(geometry.npz: actmap.geometry_cache), the routes and schedule, the pictures
 and the page (map.png, animation.gif, report.html: actmap.drawings, which records what it could
 not draw instead of failing) and report.json (last, so that its times include the writing of
 the others)."""
@@ -12,6 +13,8 @@ from typing import TYPE_CHECKING
 
 from .coverage_plan import NAVIGATE
 from .drawings import draw_run_pictures
+from .geometry import geometry_key
+from .geometry_cache import GEOMETRY_FILE, write_geometry
 from .nav2_route_graph import write_route_graphs
 from .render import RobotLayer
 from .rmf_tasks import write_rmf_tasks
@@ -39,6 +42,10 @@ def write_run_folder(result: MapmResult, folder: Path, started: float) -> None:
         (folder / "parallel_plan.txt").write_text(
             "".join(line + "\n" for line in result.parallel_plan_lines())
         )
+    geo = result.geometry
+    if geo.complete and geo.masks:
+        # The robots' masks, for a run that continues this one (actmap.geometry_cache).
+        write_geometry(folder / GEOMETRY_FILE, geo.robots, geo.masks, geometry_key(geo))
     if result.routes:
         write_routes(folder / "routes", result.routes, result.occupancy)
     schedule = result.schedule.to_json(result.grid) if result.schedule.ok else None

@@ -139,6 +139,7 @@ def waypoint_grid_of_robots(
     keepout: np.ndarray | None = None,
     goal_area: np.ndarray | None = None,
     stop: StopToken | None = None,
+    known: Sequence[ActuationMasks | None] | None = None,
 ) -> GridOfRobots:
     """``waypoint_grid(occupied, actuation_maps(occupied, robots, connectivity=connectivity),
     spacing)``, the same grid, without every robot's actuation map alive at once: each native
@@ -150,7 +151,13 @@ def waypoint_grid_of_robots(
     the goals to the goal area's cells (centre pixel inside); a mask of another shape is a
     MapError. Ctrl-C (main thread) and the StopToken ``stop`` (e.g. raised at a run's
     deadline) end the call within milliseconds, even inside one large map: KeyboardInterrupt,
-    or PlanningError for the token."""
+    or PlanningError for the token.
+
+    ``known`` (one entry per robot, None for none) gives robots' masks from an earlier build on
+    the same map, robot geometry (radius, reach, line of sight), connectivity and keepout, the
+    caller's to guarantee (``actmap.geometry_cache`` keys them by a hash of those): a robot
+    whose known L holds its start skips its map (C++ ``waypoint_grid.hpp``), the grid is the
+    same; any other robot's map is computed."""
     from .actuation import as_robot_model, robot_int
     from .planning import checked_stop
 
@@ -161,6 +168,11 @@ def waypoint_grid_of_robots(
         )
     models = [as_robot_model(i, robot) for i, robot in enumerate(robots)]
     grid = occupied.occupied if isinstance(occupied, OccupancyMap) else occupied
+    given = (
+        None
+        if known is None
+        else [None if k is None else (k.navigable, k.actuation) for k in known]
+    )
     built, masks, seconds = _waypoint_grid_of_robots(
         grid,
         models,
@@ -169,6 +181,7 @@ def waypoint_grid_of_robots(
         keepout,
         goal_area,
         checked_stop(stop),
+        given,
     )
     return GridOfRobots(
         built,

@@ -1,7 +1,7 @@
 """The files of a run stay byte-identical: problem.pddl and every agents/*.pddl of three
 shipped scenarios hash to the SHA-256 recorded in tests/fixtures/outputs/pddl_sha256.json, and
 the files written from the plans (plan.txt, parallel_plan.txt, routes/*.yaml, schedule.json,
-map.png; animation.gif on two) and report.json's plan-derived keys of five runs (three
+map.png, geometry.npz; animation.gif on two) and report.json's plan-derived keys of five runs (three
 scenarios, the makespan strategy, the centralized search) hash to those in
 tests/fixtures/outputs/plan_sha256.json.
 
@@ -154,6 +154,7 @@ def _plan_hashes(name: str, out: Path) -> dict[str, str]:
         out / "parallel_plan.txt",
         out / "schedule.json",
         out / "map.png",
+        out / "geometry.npz",  # the robots' masks for replan (actmap.geometry_cache)
         *sorted((out / "routes").glob("*.yaml")),
     ]
     if kwargs.get("animate"):

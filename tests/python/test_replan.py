@@ -139,6 +139,8 @@ def test_at_zero_reproduces_the_run(corridor, depot, tmp_path):
             "full_reason": None,
             # At 0 nothing changed: every robot keeps its timed path (a reservation).
             "kept_timed_paths": sorted(_schedule(orig)["robots"]),
+            # Every robot's actuation masks read from the run's geometry.npz.
+            "reused_geometry": sorted(_schedule(orig)["robots"]),
         }
 
 

@@ -5,4 +5,5 @@ target_sources(actmap_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/line_of_sight.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/quadrant_min_filter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/actuation_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/known_masks.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/waypoint_grid.cpp)

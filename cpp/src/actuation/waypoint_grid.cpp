@@ -451,12 +451,25 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
                                            const std::vector<RobotModel>& robots, int spacing,
                                            int connectivity, std::vector<ActuationMasks>* masks,
                                            WaypointGridTimes* times, const std::atomic<bool>* stop,
-                                           const AreaMasks& areas) {
+                                           const AreaMasks& areas,
+                                           const std::vector<const ActuationMasks*>& known) {
     Layout g = make_layout(map, spacing, areas.goal_area);
     const std::vector<std::string> names = detail::checked_team_names(robots);
     const std::size_t n = robots.size();
+    if (!known.empty() && known.size() != n) {
+        throw GridError("waypoint grid: " + std::to_string(known.size()) +
+                        " known masks given for " + std::to_string(n) + " robots");
+    }
+    std::vector<std::uint8_t> reuse(n, 0);
+    std::size_t computed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        reuse[i] = !known.empty() && detail::masks_hold_start(known[i], robots[i], map) ? 1 : 0;
+        computed += reuse[i] == 0 ? 1 : 0;
+    }
+    // The squared EDT is shared only by the robots whose maps are computed.
     const std::vector<std::int32_t> squared_distance =
-        detail::shared_squared_distance(map, n, stop);
+        computed > 0 ? detail::shared_squared_distance(map, computed, stop)
+                     : std::vector<std::int32_t>{};
     std::vector<RobotCells> cells(n);
     std::vector<std::array<double, 2>> seconds(n, {0.0, 0.0});
     if (masks != nullptr) {
@@ -472,8 +485,11 @@ WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
         }
         const auto t0 = clock::now();
         // A raised stop ends a running robot's map within milliseconds (GeometryStopped).
-        const ActuationMap amap = detail::compute_actuation_map(
-            map, robots[i], connectivity, squared_distance, areas.keepout, stop);
+        const ActuationMap amap =
+            reuse[i] != 0 ? detail::map_from_masks(map, robots[i], connectivity, *known[i],
+                                                   g.goal_pixels, stop)
+                          : detail::compute_actuation_map(map, robots[i], connectivity,
+                                                          squared_distance, areas.keepout, stop);
         const auto t1 = clock::now();
         cells[i] = robot_cells(g, amap, map.data, names[i], stop);
         if (masks != nullptr) {

@@ -134,12 +134,19 @@ struct WaypointGridTimes {
 /// (a PlanningError, actuation_map.hpp). `areas` (area_masks.hpp) leave keepout out of every
 /// robot's L and limit the goals to the goal area; masks of another shape are a MapError.
 /// The equivalence above holds unchanged: it only involves L and the goals, whatever they are.
-WaypointGrid build_waypoint_grid_of_robots(const grid::OccupancyView& map,
-                                           const std::vector<RobotModel>& robots, int spacing,
-                                           int connectivity = 8,
-                                           std::vector<ActuationMasks>* masks = nullptr,
-                                           WaypointGridTimes* times = nullptr,
-                                           const std::atomic<bool>* stop = nullptr,
-                                           const AreaMasks& areas = {});
+///
+/// `known` (empty, or one entry per robot, null for none) gives robots' masks from an earlier
+/// computation on the same map, robot geometry (radius, reach, line of sight), connectivity
+/// and keepout: the caller's to guarantee (a run's persisted geometry, keyed by a hash of
+/// those). A robot whose known masks are of the map's size and hold its start in L skips its
+/// map (L is the component of its start: the same set from any start inside it; A depends
+/// on L alone): its distances come from a BFS inside L and eq. 8 is evaluated at the goal
+/// centres only, so its cells are those of the map computed afresh. Any other robot's map is
+/// computed. A wrong count of entries is a GridError.
+WaypointGrid build_waypoint_grid_of_robots(
+    const grid::OccupancyView& map, const std::vector<RobotModel>& robots, int spacing,
+    int connectivity = 8, std::vector<ActuationMasks>* masks = nullptr,
+    WaypointGridTimes* times = nullptr, const std::atomic<bool>* stop = nullptr,
+    const AreaMasks& areas = {}, const std::vector<const ActuationMasks*>& known = {});
 
 } // namespace actmap::actuation
