@@ -110,13 +110,16 @@ def route_graph(
 
 def write_route_graphs(
     folder: str | Path, schedule: Mapping[str, Any] | None, robots: Sequence[str]
-) -> None:
+) -> dict[str, dict[str, Any]]:
     """``folder/<robot>.geojson`` for each of ``robots``, from ``schedule`` (schedule.json's
-    content; None when the run has no schedule: each robot's graph is then empty)."""
+    content; None when the run has no schedule: each robot's graph is then empty). Returns
+    the graphs by robot (``actmap.rmf_tasks`` builds its requests from the same ones)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     frame = str(schedule.get("frame", "map")) if schedule is not None else "map"
     timed = schedule.get("robots", {}) if schedule is not None else {}
+    graphs = {}
     for robot in robots:
-        graph = route_graph(robot, timed.get(robot, []), frame)
+        graph = graphs[robot] = route_graph(robot, timed.get(robot, []), frame)
         (folder / f"{robot}.geojson").write_text(json.dumps(graph, indent=1) + "\n")
+    return graphs

@@ -94,16 +94,24 @@ def robot_task_request(
 
 
 def rmf_tasks(
-    schedule: Mapping[str, Any] | None, robots: Sequence[str], fleet: str
+    schedule: Mapping[str, Any] | None,
+    robots: Sequence[str],
+    fleet: str,
+    graphs: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> dict[str, Any]:
     """The content of rmf/tasks.json (module docstring) from schedule.json's content (None:
-    no schedule, no requests)."""
+    no schedule, no requests); ``graphs``: the robots' route graphs of that schedule when
+    already built (``actmap.nav2_route_graph.write_route_graphs`` returns them), else built."""
     frame = str(schedule.get("frame", "map")) if schedule is not None else "map"
     timed = schedule.get("robots", {}) if schedule is not None else {}
     places: dict[str, list[float]] = {}
     requests = []
     for robot in robots:
-        graph = route_graph(robot, timed.get(robot, []), frame)
+        graph = (
+            graphs[robot]
+            if graphs is not None and robot in graphs
+            else route_graph(robot, timed.get(robot, []), frame)
+        )
         for f in graph["features"]:
             if f["geometry"]["type"] == "Point":
                 places[_place(robot, f["properties"]["id"])] = f["geometry"]["coordinates"]
@@ -114,10 +122,14 @@ def rmf_tasks(
 
 
 def write_rmf_tasks(
-    folder: str | Path, schedule: Mapping[str, Any] | None, robots: Sequence[str], fleet: str
+    folder: str | Path,
+    schedule: Mapping[str, Any] | None,
+    robots: Sequence[str],
+    fleet: str,
+    graphs: Mapping[str, Mapping[str, Any]] | None = None,
 ) -> None:
-    """Writes ``folder/tasks.json`` (the folder is made)."""
+    """Writes ``folder/tasks.json`` (the folder is made; ``graphs`` as for ``rmf_tasks``)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    content = rmf_tasks(schedule, robots, fleet)
+    content = rmf_tasks(schedule, robots, fleet, graphs)
     (folder / "tasks.json").write_text(json.dumps(content, indent=1) + "\n")

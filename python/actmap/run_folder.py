@@ -53,8 +53,8 @@ def write_run_folder(result: MapmResult, folder: Path, started: float) -> None:
         (folder / "schedule.json").write_text(json.dumps(schedule) + "\n")
     # The exports for fleet managers, in every folder (empty without a schedule).
     names = [robot.name for robot in result.robots]
-    write_route_graphs(folder / "routes", schedule, names)
-    write_rmf_tasks(folder / "rmf", schedule, names, result.scenario.name)
+    graphs = write_route_graphs(folder / "routes", schedule, names)
+    write_rmf_tasks(folder / "rmf", schedule, names, result.scenario.name, graphs)
     report = result.report
     unfeasible = [tuple(report["waypoints"][name]) for name in report["unfeasible_goals"]]
     # Pictures never lose the run: what could not be drawn is said in report.json.
