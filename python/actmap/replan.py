@@ -36,7 +36,7 @@ import numpy as np
 from ._errors import ReplanError, ScenarioError
 from .actuation import actuation_maps
 from .geometry import done_goals
-from .geometry_cache import read_geometry, reusing
+from .geometry_cache import StoredGeometry, geometry_digest, read_geometry, reusing
 from .map_areas import map_areas
 from .mapm import plan_scenario
 from .occupancy import OccupancyMap
@@ -243,9 +243,12 @@ def remaining_scenario(
     resume: Resume,
     without: Iterable[str] = (),
     added: Sequence[RobotSpec] = (),
+    stored: StoredGeometry | None = None,
 ) -> Scenario:
     """The task that remains: the run's scenario with the robots (less ``without``, plus
-    ``added``) at their resume poses and the done goals out."""
+    ``added``) at their resume poses and the done goals out. ``stored``: the run's
+    geometry.npz, whose navigable sets snap poses from outside (without a keepout, whose
+    snapping keeps to the keepout-free sets as before; robots without stored masks: computed)."""
     scenario = state.scenario
     names = {r.name for r in scenario.robots}
     gone = set(without)
@@ -263,16 +266,25 @@ def remaining_scenario(
     # poses from outside are checked and snapped, on the navigable sets of their robots.
     outside = [] if resume.at_s is not None else [r for r in kept if r.name in resume.poses]
     by_name = {m.name: m for m in scenario.robot_pixels(occupancy)} if outside else {}
+    navigable: dict[str, np.ndarray] = {}
+    areas = map_areas(scenario, occupancy) if outside and stored is not None else None
+    if outside and stored is not None and (areas is None or areas.keepout is None):
+        digest = geometry_digest(occupancy.occupied, None, scenario.connectivity)
+        for r in outside:
+            masks = stored.masks(by_name[r.name], digest)
+            if masks is not None and masks.navigable[by_name[r.name].start]:
+                navigable[r.name] = masks.navigable
+    rest = [r for r in outside if r.name not in navigable]
     maps = (
         actuation_maps(
             occupancy.occupied,
-            [by_name[r.name] for r in outside],
+            [by_name[r.name] for r in rest],
             connectivity=scenario.connectivity,
         )
-        if outside
+        if rest
         else []
     )
-    navigable = {r.name: np.asarray(m.navigable) for r, m in zip(outside, maps)}
+    navigable |= {r.name: np.asarray(m.navigable) for r, m in zip(rest, maps)}
     robots = []
     for spec in kept:
         finish = spec.start if spec.finish == "start" else spec.finish
@@ -315,9 +327,9 @@ def replan(
     state = read_plan_state(source)
     resume = resume_point(state, at=at, done=done, poses=poses)
     added = read_added_robots(add) if add is not None else []
-    scenario = remaining_scenario(state, resume, without, added)
-    say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
     stored = read_geometry(source)
+    scenario = remaining_scenario(state, resume, without, added, stored)
+    say("replan", f"{len(resume.done)} goals done, {len(scenario.robots)} robots continue")
     with StagedOutput(target, force=force) as staged, reusing(stored):
         result, mode, why = _plan_remaining(
             state, scenario, added, repair, say, t_start, staged.path, resume.at_s

@@ -268,3 +268,27 @@ def test_build_geometry_with_stored_masks_is_the_same_geometry(run):
         assert np.array_equal(np.asarray(a.estimated_cost), np.asarray(b.estimated_cost))
         assert np.array_equal(np.asarray(a.reach), np.asarray(b.reach))
     assert StoredGeometry(None).masks(scenario.robot_pixels(fresh.occupancy)[0], b"") is None
+
+
+def test_poses_from_outside_snap_the_same_on_the_stored_masks(run, monkeypatch):
+    import importlib
+
+    from actmap.plan_state import read_plan_state
+    from actmap.replan import remaining_scenario, resume_point
+
+    state = read_plan_state(run)
+    occupancy = state.occupancy
+    poses = {}
+    for robot in state.scenario.robot_pixels(occupancy):
+        row, col = robot.start
+        x, y = occupancy.pixel_to_world(row, col)
+        poses[robot.name] = [float(x) + 0.5 * occupancy.resolution, float(y)]
+    resume = resume_point(state, done=[], poses=poses)
+    stored = read_geometry(run)
+    computed = remaining_scenario(state, resume)
+
+    def no_maps(*args, **kwargs):
+        raise AssertionError("the stored masks were not used")
+
+    monkeypatch.setattr(importlib.import_module("actmap.replan"), "actuation_maps", no_maps)
+    assert remaining_scenario(state, resume, stored=stored) == computed
