@@ -229,37 +229,58 @@ pipeline (`continues.done_units`: a goal mopped but not yet dosed stays, for the
 its row's "missed" also counts the units this script finds neither served nor reported
 unfeasible, from the two plan.txt files.
 
-**Where the time goes** (report.json `times`, single runs while the machine was shared).
-warehouse-20 (in this table's run 4.5 s against a fresh 6.9 s; in single runs before it
-6.4-7.1 s against 14 s, the fresh run's schedule varying most): geometry 1.2 s in both, the
-repair 1.6 s (the fresh run's assignment, searches and stop re-ordering: 0.9 s), validation 0.6 s
-beside the schedule, the schedule 2.0 s (the fresh run's 9.8 s: five orders against two),
-writing 1.2 s against 1.6 s. Of its 19 robots 3 keep their timed paths (the insertion and
-the relocation touch the others' routes); with or without them the schedule took 2.0-2.4 s,
-the kept paths saving less than the noise. depot-fleet, replan 0.55-0.85 s against a fresh
-0.3 s: both continuing robots' routes change, none is kept, and the repaired routes take the
-schedule planner 0.3-0.4 s against 0.06 s for the fresh routes (two orders each); writing
-0.1 s in both. room-64 and lab-low: the repair alone (0.06-0.2 s of Python: shortest-path
-trees, insertion orders) is about what the fresh run's native LB assignment, searches and
-re-ordering cost together. warehouse-mixed-4: the repair is 2.4 s (a thousand orphans
-inserted into the two robots able to take them, most needing a search of the whole graph),
-writing 1.6 s, geometry 0.7 s. Reading the run (report, schedule, plan.txt, map) costs
-0.05-0.15 s.
+**The run's geometry is reused** (`continues.reused_geometry`: every continuing robot on every
+row): each run folder keeps its robots' masks in `geometry.npz`, and the native grid built from
+them skips the squared EDT, the erosion and the whole-image min-filter of each robot's map (a
+BFS inside L from the new pose and eq. 8 at the goal centres only; the same grid). In-process,
+median of 5, build_geometry of the remaining task with and without the stored masks (the
+reading of the file included): warehouse-20 0.79 s against 0.91 s, warehouse-mixed-4 0.17 s
+against 0.19 s, depot-los 0.04 s against 0.12 s, depot-mixed-5 0.025 s against 0.033 s; with
+one native thread on an idle moment, warehouse-20's maps took 0.16-0.22 s against 0.44-0.70 s.
+What is left of the geometry is the cells (`waypoint_grid`): each robot's cell edges and reach
+pairs, computed from L again (0.25-0.35 s of warehouse-20's 0.6 s). They do not depend on the
+pose either, but storing them (reach pairs: about 1.4 MB per warehouse robot) would cost every
+run's write more than it saves a replan; not done. On the other rows the geometry was 0.005-0.03 s
+of the replan already: nothing to gain there.
 
-**So the 50 % target is met only where the fresh run's own search or schedule polishing is
-most of its time** (extremities-low; extremities-high, depot-mixed-5 and warehouse-20 at
-0.6-0.7 in this run, 0.46-0.56 in earlier runs of the same code: this machine's noise).
-Both runs pay the geometry, the validation, the writing of the whole folder and a schedule
-search, and on the small tasks those are most of a fresh run, while the Python repair costs
-what the native assignment does. Measured and not kept: fixed
-prefixes (a changed robot keeping its timed path up to its first changed stop: warehouse-20
-kept 14 of 19, no faster, and maze-128's makespan rose to 1.089 x, warehouse-mixed-4's to
-1.025 x, since prefix holders come first in the priority); a single insertion order instead
-of three (0.02-0.06 s less, maze-128 415 s instead of 399 s); no polishing order (the same
-makespans on four rows, the wall time within the noise). Not done: reusing the run's
-geometry (the actuation maps depend only on the map and the robots, but the grid on the done
-goals and the starts; it needs the run to persist the maps and a native entry point that
-builds the grid from given maps), and a faster schedule search for repaired routes.
+**Where the time goes now** (report.json `times`, medians of 3 interleaved runs in one process,
+the machine shared). warehouse-20 (replan 5.1 s against a fresh 8.1 s in that measurement):
+geometry 0.6 s against 0.75 s, the repair 1.26 s (Python: scipy shortest-path trees, about 3,000
+calls, and the bounded relocation; the fresh run's assignment, searches and re-ordering: 0.63 s),
+validation 0.2 s beside the schedule, the schedule 1.7 s (the fresh run's 5.7 s: five orders
+against two), writing 1.0 s against 0.84 s, reading the run 0.1-0.15 s (schedule.json alone:
+0.1 s of JSON floats). depot-fleet (0.56 s against 0.29 s): the schedule 0.26 s against 0.05 s.
+The repair moves the failed UV lamp's goals into the scrubber's route, whose last stand then
+lies within the two robots' radii of the mop's dock (the mop ends at its finish); the schedule
+planner's variants that park each robot at its last stand fail in both priority orders, and
+only the variant that sends every robot home stands: 8 orders tried instead of 2. (Counting
+later robots' finishes among the stands that a parking robot must not block, in the planner's
+parking_blocks, looks like the fix; untried: the planner is shared with every fresh run and was
+not changed here.) lab-high (0.50 s against 0.37 s): repair 0.10 s, schedule 0.14 s against
+0.08 s. corridor-high (0.18 s against 0.16 s): writing 0.046 s in both, the rest a few
+hundredths each. depot-mixed-5 (0.52 s against 1.04 s): the fresh run's LP bound (0.83 s) and
+schedule polishing (0.37 s) are what the replan leaves out. Writing: `rmf/tasks.json` is now
+built from the route graphs the Nav2 export just built (not built twice: 0.1-0.17 s less on the
+warehouse fleets, in both runs); the rest of the write stage is map.png (0.1-0.2 s on the
+warehouse maps, PNG compression level 6: level 1 saves 0.05 s there and changes the pinned bytes,
+not done), the route graphs and tasks (JSON with an indent: Python's pure encoder; a re-indented
+C encoding of the same bytes measured no faster), report.html, and problem.pddl (51 MB on
+warehouse-20, written natively beside the stages). cProfile overstates the JSON encoder several
+times over: the figures here are from report.json `times`, py-spy and timed calls.
+
+**So the 50 % target is still met only where the fresh run's own search, schedule polishing or
+LP bound is most of its time** (extremities-low 0.40 in this table; warehouse-20, depot-mixed-5,
+extremities-high at 0.50-0.62 from run to run, this machine's noise), and not on the small tasks,
+where a fresh run takes 0.1-0.5 s and the replan's fixed costs alone (reading the run, writing
+the whole folder, validation, report) are about half of that. Both runs pay the writing and a
+schedule search; the repair's Python trees and the repaired routes' schedule are what a replan
+pays more. Measured before and not kept: fixed prefixes (a changed robot keeping its timed path
+up to its first changed stop: warehouse-20 kept 14 of 19, no faster, and maze-128's makespan rose
+to 1.089 x, warehouse-mixed-4's to 1.025 x, since prefix holders come first in the priority); a
+single insertion order instead of three (0.02-0.06 s less, maze-128 415 s instead of 399 s); no
+polishing order (the same makespans on four rows, the wall time within the noise). Not done: the
+cells from stored data (above), native shortest-path trees for the repair, the planner's parking
+rule (above).
 
 **Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the
 original plan ends 712 s after T, a fresh plan of the remaining task 620 s after it; keeping
