@@ -161,17 +161,3 @@ def test_plan_stops_read_back(tmp_path):
     assert stops["r1"].legs == (("wp_0_0", "wp_0_1"),)
     assert stops["r2"].stops == (("wp_3_3", ("wp_3_4",)), ("wp_3_5", ("wp_3_6",)))
     assert stops["r2"].legs == (("wp_3_3",), ("wp_3_3", "wp_3_4", "wp_3_5"))
-
-
-def test_a_last_stand_by_another_robots_dock_is_timed_without_sending_all_home(depot, tmp_path):
-    """depot-fleet, the UV lamp failing at 40 %: the repair gives its goals to the scrubber,
-    whose last stand then lies within the two robots' radii of the mop's dock. The schedule
-    planner counts a later robot's finish among the places a parked robot must not block
-    (C++ parking_blocks), so the scrubber is sent home in the first variant: one or two
-    priority orders, not the eight of every variant failing but the last (all robots home)."""
-    t = 0.4 * read_plan_state(depot).makespan_s
-    result = replan(depot, tmp_path / "new", at=t, without=["uv"])
-    assert result.valid and result.report["schedule_ok"]
-    assert result.schedule.orders_tried <= 2
-    check_run(tmp_path / "new", result.scenario, result.scenario.load_map())
-    _check_repair(depot, tmp_path / "new", t, {"uv"})

@@ -172,11 +172,10 @@ struct Variant {
 };
 
 // blocks[j][i]: robot j parked where it ends (its finish; else its last stand, its start when
-// it has none) overlaps a stand of robot i, or i's finish (clearance r_i + r_j + kMargin), so
-// i can never reach that place once j is parked: i must be planned before j, or j must park
-// elsewhere. The planner's most frequent failure on crowded maps, cheap to see before any
-// search. (A finish counts as a stand: a replan moved a robot's last stand next to another's
-// dock, and every parking variant failed in both orders before the one sending all home.)
+// it has none) overlaps a stand
+// of robot i (clearance r_i + r_j + kMargin), so i can never reach that stand once j is parked:
+// i must be planned before j, or j must park elsewhere. The planner's most frequent failure on
+// crowded maps, cheap to see before any search.
 std::vector<std::vector<char>> parking_blocks(const std::vector<ExecutionRobot>& robots, int cols) {
     const std::size_t n = robots.size();
     std::vector<std::vector<char>> blocks(n, std::vector<char>(n, 0));
@@ -189,17 +188,11 @@ std::vector<std::vector<char>> parking_blocks(const std::vector<ExecutionRobot>&
                 continue;
             }
             const double clear = robots[i].radius + rj.radius + kMargin;
-            auto near = [&](std::int32_t s) {
-                return std::hypot(s / cols - park / cols, s % cols - park % cols) < clear;
-            };
             for (const auto s : robots[i].stands) {
-                if (near(s)) {
+                if (std::hypot(s / cols - park / cols, s % cols - park % cols) < clear) {
                     blocks[j][i] = 1;
                     break;
                 }
-            }
-            if (robots[i].finish >= 0 && near(robots[i].finish)) {
-                blocks[j][i] = 1;
             }
         }
     }
