@@ -249,14 +249,16 @@ geometry 0.6 s against 0.75 s, the repair 1.26 s (Python: scipy shortest-path tr
 calls, and the bounded relocation; the fresh run's assignment, searches and re-ordering: 0.63 s),
 validation 0.2 s beside the schedule, the schedule 1.7 s (the fresh run's 5.7 s: five orders
 against two), writing 1.0 s against 0.84 s, reading the run 0.1-0.15 s (schedule.json alone:
-0.1 s of JSON floats). depot-fleet (0.56 s against 0.29 s): the schedule 0.26 s against 0.05 s.
-The repair moves the failed UV lamp's goals into the scrubber's route, whose last stand then
-lies within the two robots' radii of the mop's dock (the mop ends at its finish); the schedule
-planner's variants that park each robot at its last stand fail in both priority orders, and
-only the variant that sends every robot home stands: 8 orders tried instead of 2. (Counting
-later robots' finishes among the stands that a parking robot must not block, in the planner's
-parking_blocks, looks like the fix; untried: the planner is shared with every fresh run and was
-not changed here.) lab-high (0.50 s against 0.37 s): repair 0.10 s, schedule 0.14 s against
+0.1 s of JSON floats). depot-fleet (0.48-0.56 s against 0.27-0.35 s): the schedule 0.22-0.26 s against 0.05 s. The
+repair moves the failed UV lamp's goals into the scrubber's route, whose last stand then lies
+within the two robots' radii of the mop's dock; the planner's variants that park each robot at
+its last stand fail in both priority orders, and the variant that sends every robot home stands:
+8 orders tried instead of 2. That is not where the time goes: the search of these routes costs
+0.2 s (270,000 expansions) in the one order that stands too. Counting a later robot's finish
+among the places a parked robot must not block (the planner's parking_blocks) was tried: 1-2
+orders, the same 0.22-0.31 s; not kept (a change of the planner every fresh run uses, without a
+gain). The fresh routes of the same task take 0.05 s: why the repaired ones cost the SIPP search
+four times more is not found. lab-high (0.50 s against 0.37 s): repair 0.10 s, schedule 0.14 s against
 0.08 s. corridor-high (0.18 s against 0.16 s): writing 0.046 s in both, the rest a few
 hundredths each. depot-mixed-5 (0.52 s against 1.04 s): the fresh run's LP bound (0.83 s) and
 schedule polishing (0.37 s) are what the replan leaves out. Writing: `rmf/tasks.json` is now
@@ -269,8 +271,9 @@ warehouse-20, written natively beside the stages). cProfile overstates the JSON 
 times over: the figures here are from report.json `times`, py-spy and timed calls.
 
 **So the 50 % target is still met only where the fresh run's own search, schedule polishing or
-LP bound is most of its time** (extremities-low 0.40 in this table; warehouse-20, depot-mixed-5,
-extremities-high at 0.50-0.62 from run to run, this machine's noise), and not on the small tasks,
+LP bound is most of its time** (extremities-low 0.34 and depot-mixed-5 0.42 in this table; over
+the three whole runs of the benchmark this session 1, 2 and 2 rows met it, warehouse-20 at 0.53,
+0.58 and 0.68, extremities-high at 0.58-0.66: this machine's noise), and not on the small tasks,
 where a fresh run takes 0.1-0.5 s and the replan's fixed costs alone (reading the run, writing
 the whole folder, validation, report) are about half of that. Both runs pay the writing and a
 schedule search; the repair's Python trees and the repaired routes' schedule are what a replan
@@ -279,8 +282,7 @@ up to its first changed stop: warehouse-20 kept 14 of 19, no faster, and maze-12
 to 1.089 x, warehouse-mixed-4's to 1.025 x, since prefix holders come first in the priority); a
 single insertion order instead of three (0.02-0.06 s less, maze-128 415 s instead of 399 s); no
 polishing order (the same makespans on four rows, the wall time within the noise). Not done: the
-cells from stored data (above), native shortest-path trees for the repair, the planner's parking
-rule (above).
+cells from stored data (above), native shortest-path trees for the repair.
 
 **Makespan**: within 1.1 x the fresh run's on every row but warehouse-20 (1.1007: the
 original plan ends 712 s after T, a fresh plan of the remaining task 620 s after it; keeping

@@ -207,3 +207,87 @@ TEST(WaypointGrid, FromRobotsErrors) {
                  actmap::RobotError); // the start on the wall
     EXPECT_NO_THROW(build_waypoint_grid_of_robots(room.view(), {}, 3));
 }
+
+TEST(WaypointGrid, KnownMasksGiveTheGridOfMapsComputedAfresh) {
+    // A replan's case: the masks of an earlier build, the robots moved to other pixels of their
+    // navigable sets. With the masks as known, each robot skips its map; the grid (every
+    // robot's cells, edges, reach, costs) and the masks are those computed afresh. Masks that
+    // do not hold the start (another robot's, an empty set) are ignored: computed.
+    std::mt19937 rng(41);
+    int compared = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int rows = 8 + static_cast<int>(rng() % 20);
+        const int cols = 8 + static_cast<int>(rng() % 20);
+        std::vector<std::string> lines(rows, std::string(cols, '.'));
+        for (int k = 0; k < rows * cols / 10; ++k) {
+            lines[rng() % rows][rng() % cols] = '#';
+        }
+        const auto m = actmap::test::text_map(lines);
+        const int connectivity = trial % 2 == 0 ? 8 : 4;
+        const int spacing = 1 + static_cast<int>(rng() % 4);
+        std::vector<RobotModel> team;
+        const std::size_t size = 1 + trial % 4;
+        for (int r = 0; r < rows && team.size() < size; ++r) {
+            for (int c = 0; c < cols && team.size() < size; ++c) {
+                if (m.view().occupied(r, c) || rng() % 7 != 0) {
+                    continue;
+                }
+                RobotModel model = robot("r" + std::to_string(team.size()), trial % 3 == 0 ? 1 : 0,
+                                         r, c, static_cast<int>(rng() % 6));
+                model.line_of_sight = rng() % 2 == 0;
+                team.push_back(model);
+            }
+        }
+        std::vector<ActuationMasks> masks;
+        try {
+            build_waypoint_grid_of_robots(m.view(), team, spacing, connectivity, &masks);
+        } catch (const actmap::InputError&) {
+            continue; // a start outside C_free of a robot with a body: no map to reuse
+        }
+        if (team.empty()) {
+            continue;
+        }
+        std::vector<RobotModel> moved = team;
+        for (std::size_t i = 0; i < moved.size(); ++i) {
+            std::vector<int> pixels;
+            for (int p = 0; p < rows * cols; ++p) {
+                if (masks[i].navigable[static_cast<std::size_t>(p)] != 0) {
+                    pixels.push_back(p);
+                }
+            }
+            const int p = pixels[rng() % pixels.size()];
+            moved[i].start_row = p / cols;
+            moved[i].start_col = p % cols;
+        }
+        std::vector<const ActuationMasks*> known;
+        for (const auto& k : masks) {
+            known.push_back(&k);
+        }
+        const ActuationMasks empty{std::vector<std::uint8_t>(masks[0].navigable.size(), 0),
+                                   std::vector<std::uint8_t>(masks[0].actuation.size(), 0)};
+        std::vector<const ActuationMasks*> partly = known;
+        partly[0] = trial % 2 == 0 ? &empty : nullptr;
+        std::vector<ActuationMasks> afresh_masks;
+        const auto afresh =
+            build_waypoint_grid_of_robots(m.view(), moved, spacing, connectivity, &afresh_masks);
+        for (const auto* given : {&known, &partly}) {
+            std::vector<ActuationMasks> reused_masks;
+            const auto reused =
+                build_waypoint_grid_of_robots(m.view(), moved, spacing, connectivity, &reused_masks,
+                                              nullptr, nullptr, {}, *given);
+            expect_same_grid(reused, afresh);
+            ASSERT_EQ(reused_masks.size(), afresh_masks.size());
+            for (std::size_t i = 0; i < afresh_masks.size(); ++i) {
+                EXPECT_EQ(reused_masks[i].navigable, afresh_masks[i].navigable);
+                EXPECT_EQ(reused_masks[i].actuation, afresh_masks[i].actuation);
+            }
+        }
+        std::vector<const ActuationMasks*> wrong_count = known;
+        wrong_count.push_back(nullptr);
+        EXPECT_THROW(build_waypoint_grid_of_robots(m.view(), moved, spacing, connectivity, nullptr,
+                                                   nullptr, nullptr, {}, wrong_count),
+                     actmap::GridError);
+        ++compared;
+    }
+    EXPECT_GT(compared, 30);
+}
