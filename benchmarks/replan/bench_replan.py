@@ -246,29 +246,30 @@ of the replan already: nothing to gain there.
 **Where the time goes now** (report.json `times`, medians of 3 interleaved runs in one process,
 the machine shared). warehouse-20 (replan 5.1 s against a fresh 8.1 s in that measurement):
 geometry 0.6 s against 0.75 s, the repair 1.26 s (Python: scipy shortest-path trees, about 3,000
-calls, and the bounded relocation; the fresh run's assignment, searches and re-ordering: 0.63 s),
-validation 0.2 s beside the schedule, the schedule 1.7 s (the fresh run's 5.7 s: five orders
-against two), writing 1.0 s against 0.84 s, reading the run 0.1-0.15 s (schedule.json alone:
-0.1 s of JSON floats). depot-fleet (0.48-0.56 s against 0.27-0.35 s): the schedule 0.22-0.26 s against 0.05 s. The
-repair moves the failed UV lamp's goals into the scrubber's route, whose last stand then lies
-within the two robots' radii of the mop's dock; the planner's variants that park each robot at
-its last stand fail in both priority orders, and the variant that sends every robot home stands:
-8 orders tried instead of 2. That is not where the time goes: the search of these routes costs
-0.2 s (270,000 expansions) in the one order that stands too. Counting a later robot's finish
-among the places a parked robot must not block (the planner's parking_blocks) was tried: 1-2
-orders, the same 0.22-0.31 s; not kept (a change of the planner every fresh run uses, without a
-gain). The fresh routes of the same task take 0.05 s: why the repaired ones cost the SIPP search
-four times more is not found. lab-high (0.50 s against 0.37 s): repair 0.10 s, schedule 0.14 s against
-0.08 s. corridor-high (0.18 s against 0.16 s): writing 0.046 s in both, the rest a few
-hundredths each. depot-mixed-5 (0.52 s against 1.04 s): the fresh run's LP bound (0.83 s) and
-schedule polishing (0.37 s) are what the replan leaves out. Writing: `rmf/tasks.json` is now
-built from the route graphs the Nav2 export just built (not built twice: 0.1-0.17 s less on the
-warehouse fleets, in both runs); the rest of the write stage is map.png (0.1-0.2 s on the
-warehouse maps, PNG compression level 6: level 1 saves 0.05 s there and changes the pinned bytes,
-not done), the route graphs and tasks (JSON with an indent: Python's pure encoder; a re-indented
-C encoding of the same bytes measured no faster), report.html, and problem.pddl (51 MB on
-warehouse-20, written natively beside the stages). cProfile overstates the JSON encoder several
-times over: the figures here are from report.json `times`, py-spy and timed calls.
+calls, and the bounded relocation; the fresh run's assignment, searches and re-ordering: 0.63
+s), validation 0.2 s beside the schedule, the schedule 1.7 s (the fresh run's 5.7 s: five orders
+against two), writing 1.0 s against 0.84 s, reading the run 0.1-0.15 s (schedule.json alone: 0.1
+s of JSON floats). depot-fleet (0.48-0.56 s against 0.27-0.35 s): the schedule 0.22-0.26 s
+against 0.05 s. The repair moves the failed UV lamp's goals into the scrubber's route, whose
+last stand then lies within the two robots' radii of the mop's dock; the planner's variants that
+park each robot at its last stand fail in both priority orders, and the variant that sends every
+robot home stands: 8 orders tried instead of 2. That is not where the time goes: the search of
+these routes costs 0.2 s (270,000 expansions) in the one order that stands too. Counting a later
+robot's finish among the places a parked robot must not block (the planner's parking_blocks) was
+tried: 1-2 orders, the same 0.22-0.31 s; not kept (a change of the planner every fresh run uses,
+without a gain). The fresh routes of the same task take 0.05 s: why the repaired ones cost the
+SIPP search four times more is not found. lab-high (0.50 s against 0.37 s): repair 0.10 s,
+schedule 0.14 s against 0.08 s. corridor-high (0.18 s against 0.16 s): writing 0.046 s in both,
+the rest a few hundredths each. depot-mixed-5 (0.52 s against 1.04 s): the fresh run's LP bound
+(0.83 s) and schedule polishing (0.37 s) are what the replan leaves out. Writing:
+`rmf/tasks.json` is now built from the route graphs the Nav2 export just built (not built twice:
+0.1-0.17 s less on the warehouse fleets, in both runs); the rest of the write stage is map.png
+(0.1-0.2 s on the warehouse maps, PNG compression level 6: level 1 saves 0.05 s there and
+changes the pinned bytes, not done), the route graphs and tasks (JSON with an indent: Python's
+pure encoder; a re-indented C encoding of the same bytes measured no faster), report.html, and
+problem.pddl (51 MB on warehouse-20, written natively beside the stages). cProfile overstates
+the JSON encoder several times over: the figures here are from report.json `times`, py-spy and
+timed calls.
 
 **So the 50 % target is still met only where the fresh run's own search, schedule polishing or
 LP bound is most of its time** (extremities-low 0.34 and depot-mixed-5 0.42 in this table; over
