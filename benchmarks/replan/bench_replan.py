@@ -233,15 +233,16 @@ unfeasible, from the two plan.txt files.
 row): each run folder keeps its robots' masks in `geometry.npz`, and the native grid built from
 them skips the squared EDT, the erosion and the whole-image min-filter of each robot's map (a
 BFS inside L from the new pose and eq. 8 at the goal centres only; the same grid). In-process,
-median of 5, build_geometry of the remaining task with and without the stored masks (the
-reading of the file included): warehouse-20 0.79 s against 0.91 s, warehouse-mixed-4 0.17 s
-against 0.19 s, depot-los 0.04 s against 0.12 s, depot-mixed-5 0.025 s against 0.033 s; with
-one native thread on an idle moment, warehouse-20's maps took 0.16-0.22 s against 0.44-0.70 s.
-What is left of the geometry is the cells (`waypoint_grid`): each robot's cell edges and reach
-pairs, computed from L again (0.25-0.35 s of warehouse-20's 0.6 s). They do not depend on the
-pose either, but storing them (reach pairs: about 1.4 MB per warehouse robot) would cost every
-run's write more than it saves a replan; not done. On the other rows the geometry was 0.005-0.03 s
-of the replan already: nothing to gain there.
+median of 5, build_geometry of the remaining task with and without the stored masks (the reading
+of the file included): warehouse-20 0.79 s against 0.91 s, warehouse-mixed-4 0.17 s against 0.19
+s, depot-los 0.04 s against 0.12 s, depot-mixed-5 0.025 s against 0.033 s; with one native
+thread on an idle moment, warehouse-20's maps took 0.16-0.22 s against 0.44-0.70 s. What is left
+of the geometry is the cells (`waypoint_grid`): each robot's cell edges and reach pairs,
+computed from L again (0.25-0.35 s of warehouse-20's 0.6 s). They do not depend on the pose
+either; storing them too (cells, edges and reach pairs: 0.02-0.48 MB per robot, 7.2 MB for
+warehouse-20's 20 as int32, before compression) would add that to every run's folder and write
+stage for at most 0.3 s of one replan; not done, not measured. On the other rows the geometry
+was 0.005-0.03 s of the replan already: nothing to gain there.
 
 **Where the time goes now** (report.json `times`, medians of 3 interleaved runs in one process,
 the machine shared). warehouse-20 (replan 5.1 s against a fresh 8.1 s in that measurement):
