@@ -35,29 +35,52 @@ void Search::reorder(std::size_t r, int passes, bool trim, std::optional<Clock::
     // and a re-ordering the time limit cuts short leaves the route as it was.
     if (trim)
         rows_.trim([](std::size_t, std::int32_t) { return false; });
-    // The rows come from the cache while they fit in it; past that each is a search that
-    // ends once it has settled every node (the same distances, at the cost of the region
-    // spanning the robot's stops rather than of the whole graph, and nothing cached).
-    const bool cached = rows_.room_for(k);
+    // The rows come from the cache when they are all there, or when they fit in it and the
+    // stops spread over much of the graph; otherwise each is a search that ends once it has
+    // settled every node: the same distances, at the cost of the region spanning the robot's
+    // stops rather than of the whole graph, and nothing cached. A tree cover's route lies in
+    // a compact territory: 517 whole rows of 51,615 cells per re-ordering were most of the
+    // routing's time on 100 robots. The first node's search measures the region.
+    node_mark_.resize(static_cast<std::size_t>(n_), 0);
     std::size_t distinct = 0;
-    if (!cached) {
-        node_mark_.resize(static_cast<std::size_t>(n_), 0);
-        for (const std::int32_t c : nodes_)
-            if (!node_mark_[static_cast<std::size_t>(c)]) {
-                node_mark_[static_cast<std::size_t>(c)] = 1;
-                ++distinct;
-            }
+    bool all_cached = true;
+    for (const std::int32_t c : nodes_) {
+        all_cached = all_cached && rows_.has(r, c);
+        if (!node_mark_[static_cast<std::size_t>(c)]) {
+            node_mark_[static_cast<std::size_t>(c)] = 1;
+            ++distinct;
+        }
     }
     auto unmark = [&] {
-        if (!cached)
-            for (const std::int32_t c : nodes_)
-                node_mark_[static_cast<std::size_t>(c)] = 0;
+        for (const std::int32_t c : nodes_)
+            node_mark_[static_cast<std::size_t>(c)] = 0;
+    };
+    // Settles every node from nodes_[i]; returns the cells the search settled.
+    auto local = [&](std::size_t i) {
+        frontier_.start(robots_[r], nodes_[i]);
+        std::size_t found = 0, settled = 0;
+        std::int32_t c = 0;
+        std::int64_t d = 0;
+        while (found < distinct && frontier_.next(c, d)) {
+            found += node_mark_[static_cast<std::size_t>(c)];
+            ++settled;
+        }
+        return settled;
+    };
+    bool cached = all_cached;
+    bool probed = false;
+    if (!cached && rows_.room_for(k) && !late()) {
+        probed = true;
+        cached = local(0) > static_cast<std::size_t>(n_) / 4;
+    }
+    const auto give_up = [&] {
+        unmark();
+        if (start_stop)
+            route.insert(route.begin() + start_index, start);
     };
     for (std::size_t i = 0; i < k; ++i) {
         if (late()) {
-            unmark();
-            if (start_stop)
-                route.insert(route.begin() + start_index, start);
+            give_up();
             return;
         }
         const std::int32_t* row = nullptr;
@@ -66,17 +89,11 @@ void Search::reorder(std::size_t r, int passes, bool trim, std::optional<Clock::
                 row = rows_.row(r, nodes_[i]);
             } catch (const routing::OutOfTime&) {
                 // Past the limit inside a search move: the route as it was, for its undo.
-                if (start_stop)
-                    route.insert(route.begin() + start_index, start);
+                give_up();
                 throw;
             }
-        } else {
-            frontier_.start(robots_[r], nodes_[i]);
-            std::size_t found = 0;
-            std::int32_t c = 0;
-            std::int64_t d = 0;
-            while (found < distinct && frontier_.next(c, d))
-                found += node_mark_[static_cast<std::size_t>(c)];
+        } else if (!(i == 0 && probed)) {
+            local(i);
         }
         for (std::size_t j = 0; j < k; ++j)
             matrix_[i * k + j] =
@@ -94,13 +111,20 @@ void Search::reorder(std::size_t r, int passes, bool trim, std::optional<Clock::
             return matrix_[static_cast<std::size_t>(a) * k + static_cast<std::size_t>(b)];
         },
         passes, limit);
+    const std::vector<std::int32_t> order_index = order;
     for (std::size_t i = 0; i < k; ++i)
         order[i] = nodes_[static_cast<std::size_t>(order[i])];
     route.clear();
     if (start_stop)
         route.push_back(start);
     route.insert(route.end(), order.begin() + 1, order.end() - (closed ? 1 : 0));
-    recount(r);
+    // The navigations from the matrix (recount() would ask for a whole row per stop): the
+    // path's legs, the one to the finish less its penalty.
+    long total = 0;
+    for (std::size_t i = 0; i + 1 < k; ++i)
+        total += matrix_[static_cast<std::size_t>(order_index[i]) * k +
+                         static_cast<std::size_t>(order_index[i + 1])];
+    sol_.navigations[r] = total - (closed ? kFinishPenalty : 0);
 }
 
 } // namespace actmap::coverage::routing

@@ -14,6 +14,8 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
       goals_(static_cast<int>(goal_cells_.size())), options_(options),
       rows_(robots_, n, options.distance_memory), rng_{options.seed} {
     const std::size_t count = robots_.size();
+    for (Robot& robot : robots_)
+        set_uniform(robot); // equal edge costs (the seconds objective on a grid): no heap
     sol_.route.assign(count, {});
     sol_.navigations.assign(count, 0);
     covering_.assign(goal_cells_.size(), 0);
@@ -78,14 +80,32 @@ Solution Search::empty_solution() const {
 }
 
 void Search::recount(std::size_t r) {
+    // A leg from a cached row, else by a search outward from its first end that stops at the
+    // other: rows asked for here were not bounded by the cache's budget (a tree cover's 517
+    // stops per robot on 100 robots filled 1.9 GB), nor were they cheap.
     long total = 0;
     std::int32_t at = robots_[r].start;
+    auto leg = [&](std::int32_t from, std::int32_t to) -> long {
+        if (rows_.has(r, from))
+            return rows_.row(r, from)[to];
+        if (rows_.has(r, to))
+            return rows_.row(r, to)[from]; // symmetric edge costs
+        if (from == to)
+            return 0;
+        frontier_.start(robots_[r], from);
+        std::int32_t c = 0;
+        std::int64_t d = 0;
+        while (frontier_.next(c, d))
+            if (c == to)
+                return static_cast<long>(d);
+        return rows_.d(r, from, to); // not connected: what a row says (-1)
+    };
     for (const std::int32_t c : sol_.route[r]) {
-        total += rows_.d(r, at, c);
+        total += leg(at, c);
         at = c;
     }
     if (robots_[r].finish >= 0)
-        total += rows_.d(r, at, robots_[r].finish);
+        total += leg(at, robots_[r].finish);
     sol_.navigations[r] = total;
 }
 

@@ -96,6 +96,17 @@ class Search {
     /// and goals balanced.
     void finish_construction(Clock::time_point until);
 
+    /// finish_construction() of the greedy start beside a tree cover of makespan `bar`: the
+    /// busiest robots re-ordered first; false (the routes left half re-ordered) once a
+    /// robot's re-ordered cost stays above `bar` and nothing after could lower it.
+    bool finish_greedy(Clock::time_point until, long bar);
+
+    /// Stops traded between routes until `until`: a stop of the busiest robot that borders a
+    /// stop of another (a graph neighbour) moves to that robot's route beside it while that
+    /// lowers the larger of the two costs, the routes re-ordered after each round
+    /// (makespan_relocate.cpp). Runs when goals cost nothing.
+    void relocate(Clock::time_point until);
+
     /// No stops: what restore() takes to clear the routes (navigations recounted after).
     Solution empty_solution() const;
 

@@ -25,14 +25,33 @@ using detail::Csr;
 struct Robot {
     Csr adjacency;
     std::vector<std::int32_t> weight; ///< cost of adjacency.target[k]'s edge; empty: all 1
-    Csr reach_from;                   ///< cell -> goal indices it reaches
-    Csr reach_to; ///< goal index -> cells that reach it (connected to the start only)
+    /// With `weight`: the one cost all its edges have when they are equal (set_uniform), else
+    /// 0 (unequal, or not looked at). Distances are then a breadth-first search's times it,
+    /// with no heap (equal_cost()).
+    std::int32_t uniform = 0;
+    /// The cost of every edge when they are all equal (1 without `weight`), else 0.
+    std::int32_t equal_cost() const { return weight.empty() ? 1 : uniform; }
+    Csr reach_from; ///< cell -> goal indices it reaches
+    Csr reach_to;   ///< goal index -> cells that reach it (connected to the start only)
     std::int32_t start = 0;
     std::vector<std::int32_t> start_dist;
     int stop_cost = 1;
     int goal_cost = 0;
     std::int32_t finish = -1; ///< the cell the route ends on, -1: its last stop
 };
+
+/// Sets robot.uniform from its edge costs (call after filling `weight`).
+inline void set_uniform(Robot& robot) {
+    robot.uniform = 0;
+    if (robot.weight.empty())
+        return;
+    robot.uniform = robot.weight.front();
+    for (const std::int32_t w : robot.weight)
+        if (w != robot.uniform) {
+            robot.uniform = 0;
+            return;
+        }
+}
 
 /// Scratch of dijkstra(), kept between calls: the seconds objective computes a row for every
 /// new stop, and allocating these each time was a good part of its cost.
@@ -77,8 +96,9 @@ inline void dijkstra(const Csr& g, const std::vector<std::int32_t>& weight, std:
     }
 }
 
-/// Thrown by DistanceRows::row() once its limit (limit()) has passed: the search ends its move
-/// there and goes back to the routes before it.
+/// Thrown by DistanceRows::row() once its limit (limit()) has passed, or when a row would take
+/// the cache past twice its budget: the search ends its move there and goes back to the routes
+/// before it.
 struct OutOfTime {};
 
 /// Breadth-first rows d_r(cell, .) on demand, cached up to a byte budget. Rows are only dropped
@@ -94,15 +114,32 @@ class DistanceRows {
         if (slot_[key] < 0) {
             // A row costs up to a whole-graph search: past the limit none is started, so that
             // one move of the search on a large graph cannot overrun the time limit.
-            if (armed_ && ((stop_ != nullptr && stop_->load(std::memory_order_relaxed)) ||
-                           std::chrono::steady_clock::now() > until_))
+            // Nor past twice the budget: rows are freed only between a search's moves, and a
+            // move re-covering goals near 100 robots' routes of 517 stops each asked for
+            // 51,700 rows (gigabytes) before its time ran out.
+            if (armed_ &&
+                ((stop_ != nullptr && stop_->load(std::memory_order_relaxed)) ||
+                 std::chrono::steady_clock::now() > until_ ||
+                 (rows_.size() + 1) * static_cast<std::size_t>(n_) * sizeof(std::int32_t) >
+                     2 * budget_))
                 throw OutOfTime{};
             slot_[key] = static_cast<std::int32_t>(rows_.size());
             keys_.push_back(key);
             rows_.emplace_back(new std::int32_t[static_cast<std::size_t>(n_)]);
-            if (robots_[r].weight.empty())
-                detail::bfs(robots_[r].adjacency, cell, rows_.back().get(), queue_, nullptr);
-            else
+            const Robot& robot = robots_[r];
+            const std::int32_t step = robot.equal_cost();
+            if (step > 0) {
+                // Equal edge costs: breadth-first steps times the cost, saturated as dijkstra's.
+                std::int32_t* out = rows_.back().get();
+                detail::bfs(robot.adjacency, cell, out, queue_, nullptr);
+                if (step != 1) {
+                    const std::int64_t cap = std::numeric_limits<std::int32_t>::max() / 4;
+                    for (std::int32_t i = 0; i < n_; ++i)
+                        if (out[i] > 0)
+                            out[i] = static_cast<std::int32_t>(
+                                std::min<std::int64_t>(std::int64_t{out[i]} * step, cap));
+                }
+            } else
                 dijkstra(robots_[r].adjacency, robots_[r].weight, cell, rows_.back().get(),
                          scratch_);
             ++computed_;
@@ -110,6 +147,10 @@ class DistanceRows {
         return rows_[static_cast<std::size_t>(slot_[key])].get();
     }
     std::int32_t d(std::size_t r, std::int32_t a, std::int32_t b) { return row(r, a)[b]; }
+    /// Whether robot r's row from `cell` is cached.
+    bool has(std::size_t r, std::int32_t cell) const {
+        return slot_[r * static_cast<std::size_t>(n_) + static_cast<std::size_t>(cell)] >= 0;
+    }
 
     /// Frees rows once over the budget: first those `keep(robot, cell)` refuses (the search
     /// keeps the current stops' rows, which the next moves read again: clearing everything
@@ -149,6 +190,11 @@ class DistanceRows {
         armed_ = true;
     }
     void unlimit() { armed_ = false; }
+    /// Whether `rows` rows fit in what row() allows a search (twice the budget).
+    bool bounded_room_for(std::size_t rows) const {
+        const std::size_t row_bytes = static_cast<std::size_t>(n_) * sizeof(std::int32_t);
+        return rows * row_bytes <= 2 * budget_;
+    }
     /// Whether `rows` more rows fit in the budget beside those cached.
     bool room_for(std::size_t rows) const {
         const std::size_t row_bytes = static_cast<std::size_t>(n_) * sizeof(std::int32_t);
@@ -192,7 +238,10 @@ class LocalFrontier {
         }
         touched_.clear();
         heap_.clear();
+        fifo_.clear();
+        head_ = 0;
         robot_ = &robot;
+        step_ = robot.equal_cost();
         push(source, 0);
     }
 
@@ -200,6 +249,26 @@ class LocalFrontier {
     bool next(std::int32_t& cell, std::int64_t& distance) {
         const std::greater<Item> later;
         const Csr& g = robot_->adjacency;
+        if (step_ > 0) {
+            // Equal edge costs: breadth-first, a cell final when first reached (the same
+            // distances as the heap's, cells of equal distance in another order).
+            if (head_ == fifo_.size())
+                return false;
+            const std::int32_t v = fifo_[head_++];
+            const std::int64_t d = best_[static_cast<std::size_t>(v)];
+            done_[static_cast<std::size_t>(v)] = 1;
+            for (std::int32_t k = g.offset[v]; k < g.offset[v + 1]; ++k) {
+                const auto w = static_cast<std::size_t>(g.target[k]);
+                if (best_[w] == kUnseen) {
+                    best_[w] = d + step_;
+                    touched_.push_back(g.target[k]);
+                    fifo_.push_back(g.target[k]);
+                }
+            }
+            cell = v;
+            distance = d;
+            return true;
+        }
         while (!heap_.empty()) {
             std::pop_heap(heap_.begin(), heap_.end(), later);
             const auto [d, v] = heap_.back();
@@ -229,6 +298,12 @@ class LocalFrontier {
 
     void push(std::int32_t c, std::int64_t d) {
         const auto i = static_cast<std::size_t>(c);
+        if (step_ > 0) { // the source of a breadth-first search
+            best_[i] = d;
+            touched_.push_back(c);
+            fifo_.push_back(c);
+            return;
+        }
         if (done_[i] || d >= best_[i])
             return;
         if (best_[i] == kUnseen)
@@ -243,6 +318,9 @@ class LocalFrontier {
     std::vector<char> done_;
     std::vector<std::int32_t> touched_;
     std::vector<Item> heap_;
+    std::vector<std::int32_t> fifo_; ///< the breadth-first queue (step_ > 0)
+    std::size_t head_ = 0;
+    std::int64_t step_ = 0; ///< the robot's equal edge cost, 0: Dijkstra over the heap
 };
 
 } // namespace actmap::coverage::routing

@@ -349,3 +349,123 @@ TEST(RootedForest, ARaisedStopGivesNoRoutes) {
     for (const auto& route : routes)
         EXPECT_TRUE(route.empty());
 }
+
+namespace {
+
+/// A size x size floor of room x room rooms (walls on multiples of `room`; size = k room + 1),
+/// each wall with one
+/// door to every neighbouring room at a fixed offset (as mcpp_instances.rooms, not random).
+Grid rooms(int size, int room) {
+    Grid g{size, size, std::vector<char>(static_cast<std::size_t>(size * size), 1)};
+    for (int v = 0; v < size; ++v)
+        for (int k = 0; k < size; k += room) {
+            g.free[k * size + v] = g.free[v * size + k] = 0;
+        }
+    for (int v = 0; v < size; ++v)
+        g.free[(size - 1) * size + v] = g.free[v * size + size - 1] = 0;
+    for (int r0 = 0; r0 + room < size; r0 += room)
+        for (int c0 = 0; c0 + room < size; c0 += room) {
+            const int doorway = 1 + (r0 / room + 2 * (c0 / room)) % (room - 1);
+            if (c0 + room < size - 1)
+                g.free[(r0 + doorway) * size + c0 + room] = 1;
+            if (r0 + room < size - 1)
+                g.free[(r0 + room) * size + c0 + doorway] = 1;
+        }
+    return g;
+}
+
+} // namespace
+
+TEST(TreeCover, TheRoutingOnRoomsEvensOutClosedToursByRelocatingStops) {
+    // 16 robots on a floor of 64 rooms, closed tours, moves only: the tree cover's routes,
+    // re-ordered and then traded at their borders (relocate), within 1.2 x the cells bound
+    // ceil((cells - robots) / robots); before the relocation the forest's estimates left the
+    // busiest robot far above the others. No search iterations: the routes are the start's.
+    const Grid floor = rooms(65, 8);
+    const auto starts = spread_starts(floor, 16);
+    std::vector<CellGraph> graphs;
+    for (const int s : starts)
+        graphs.push_back(floor.graph(s));
+    actmap::coverage::MakespanOptions options;
+    options.time_limit = 60.0; // not reached: every phase ends on its own
+    options.max_iterations = 0;
+    options.costs.resize(graphs.size());
+    for (std::size_t r = 0; r < graphs.size(); ++r) {
+        options.costs[r].stop_cost = 0;
+        options.costs[r].finish = starts[r];
+    }
+    const auto goals = floor.goals();
+    const auto out = actmap::coverage::route_min_makespan(graphs, goals, options);
+    std::vector<int> given(static_cast<std::size_t>(floor.rows * floor.cols), 0);
+    long makespan = 0;
+    for (std::size_t r = 0; r < out.routes.size(); ++r) {
+        // The route's moves, recounted here: breadth-first legs, back to the start.
+        const auto& stops = out.routes[r].stops;
+        std::vector<std::int32_t> cells;
+        for (const auto& stop : stops) {
+            cells.push_back(stop.cell);
+            for (const std::int32_t g : stop.goals)
+                ++given[static_cast<std::size_t>(g)];
+        }
+        cells.push_back(starts[r]);
+        const auto adjacency =
+            actmap::coverage::detail::build_csr(floor.rows * floor.cols, graphs[r].edges, true);
+        std::vector<std::int32_t> dist(static_cast<std::size_t>(floor.rows * floor.cols)), queue;
+        long moves = 0;
+        std::int32_t at = starts[r];
+        for (const std::int32_t c : cells) {
+            actmap::coverage::detail::bfs(adjacency, at, dist.data(), queue, nullptr);
+            ASSERT_GE(dist[static_cast<std::size_t>(c)], 0);
+            moves += dist[static_cast<std::size_t>(c)];
+            at = c;
+        }
+        EXPECT_EQ(moves, out.routes[r].cost) << "robot " << r;
+        makespan = std::max(makespan, moves);
+    }
+    for (const std::int32_t g : goals)
+        EXPECT_EQ(given[static_cast<std::size_t>(g)], 1) << "cell " << g;
+    EXPECT_EQ(makespan, out.stats.makespan);
+    const long cells_bound = (static_cast<long>(goals.size()) - 16 + 15) / 16;
+    // Measured: 230 moves, 1.14 x the bound of 202; the re-ordered tree cover alone 254 (1.26 x).
+    EXPECT_LE(static_cast<double>(makespan), 1.2 * static_cast<double>(cells_bound));
+    EXPECT_LT(out.stats.makespan, out.stats.tree_makespan); // the relocation's gain
+}
+
+TEST(RoutingDistances, EqualEdgeCostsGiveDijkstrasDistancesBreadthFirst) {
+    // A robot whose edges all cost 7: the rows and the local searches (breadth-first then)
+    // agree with Dijkstra's distances over the same costs.
+    const Grid floor = open_floor(12, 17);
+    const int n = floor.rows * floor.cols;
+    auto robots = robots_on(floor, {0}, false);
+    robots[0].weight.assign(robots[0].adjacency.target.size(), 7);
+    actmap::coverage::routing::set_uniform(robots[0]);
+    EXPECT_EQ(robots[0].equal_cost(), 7);
+    actmap::coverage::routing::DistanceRows rows(robots, n, std::size_t{1} << 20);
+    actmap::coverage::routing::DijkstraScratch scratch;
+    std::vector<std::int32_t> reference(static_cast<std::size_t>(n));
+    actmap::coverage::routing::LocalFrontier frontier;
+    for (const int source : {0, 40, n - 1}) {
+        if (!floor.free[static_cast<std::size_t>(source)])
+            continue;
+        actmap::coverage::routing::dijkstra(robots[0].adjacency, robots[0].weight, source,
+                                            reference.data(), scratch);
+        const std::int32_t* row = rows.row(0, source);
+        frontier.start(robots[0], source);
+        std::int32_t c = 0;
+        std::int64_t d = 0, last = 0;
+        int settled = 0;
+        while (frontier.next(c, d)) {
+            EXPECT_GE(d, last); // in increasing distance
+            last = d;
+            EXPECT_EQ(d, reference[static_cast<std::size_t>(c)]) << "cell " << c;
+            ++settled;
+        }
+        for (int v = 0; v < n; ++v)
+            EXPECT_EQ(row[v], reference[static_cast<std::size_t>(v)]) << "cell " << v;
+        EXPECT_EQ(settled, static_cast<int>(floor.goals().size()));
+    }
+    // Unequal costs: no breadth-first shortcut.
+    robots[0].weight[3] = 2;
+    actmap::coverage::routing::set_uniform(robots[0]);
+    EXPECT_EQ(robots[0].equal_cost(), 0);
+}
