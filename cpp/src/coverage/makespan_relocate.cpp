@@ -275,15 +275,22 @@ void Search::relocate(Clock::time_point until) {
         }
         if (moves == 0 && round > 0)
             break;
-        // The changed routes re-ordered (the moves only looked beside one stop), busiest
-        // first; a re-ordering changes no stop's robot, so who[] holds, pos[] is rebuilt.
+        // The changed routes at or above the mean cost re-ordered (the moves only looked
+        // beside one stop), busiest first: re-ordering all of them took 3.5 s a round on 100
+        // robots, those below the mean were not what the next round's moves needed (630
+        // moves instead of 638 in the same time there). A re-ordering changes no stop's
+        // robot, so who[] holds, pos[] is rebuilt.
         for (std::size_t r = 0; r < count; ++r)
             by_cost[r] = r;
         std::stable_sort(by_cost.begin(), by_cost.end(),
                          [&](std::size_t x, std::size_t y) { return steps(x) > steps(y); });
         bool any = false;
+        long total = 0;
+        for (std::size_t r = 0; r < count; ++r)
+            total += steps(r);
+        const long mean = total / static_cast<long>(count);
         for (const std::size_t r : by_cost) {
-            if (!changed[r] || late())
+            if (!changed[r] || late() || steps(r) < mean)
                 continue;
             const long was = steps(r);
             reorder(r, 50, true, limit);
