@@ -261,7 +261,8 @@ void bind_coverage(py::module_& m) {
         [](int num_cells, const IntArray& edges, const IntArray& reach, std::int32_t start,
            const IntArray& kinds, const IntArray& a, const IntArray& b, double time_limit,
            const py::object& stop_cells, const py::object& stop_goal_offsets,
-           const py::object& stop_goals, const std::string& objective, const StopTokenPtr& token) {
+           const py::object& stop_goals, const std::string& objective, const StopTokenPtr& token,
+           bool keep_candidate) {
             // NaN compares false with everything: as a budget it would mean "no limit".
             if (!std::isfinite(time_limit) || time_limit < 0)
                 throw InputError("improve_coverage_plan: time_limit must be a finite number of "
@@ -279,6 +280,7 @@ void bind_coverage(py::module_& m) {
                            a.data()[i], b.data()[i]};
             coverage::TourOptions options;
             options.time_limit = time_limit;
+            options.keep_candidate = keep_candidate;
             if (objective == "makespan")
                 options.objective = coverage::TourObjective::makespan;
             else if (objective != "length")
@@ -317,12 +319,13 @@ void bind_coverage(py::module_& m) {
         py::arg("kinds"), py::arg("a"), py::arg("b"), py::arg("time_limit") = 5.0,
         py::arg("stop_cells") = py::none(), py::arg("stop_goal_offsets") = py::none(),
         py::arg("stop_goals") = py::none(), py::arg("objective") = "length",
-        py::arg("stop") = nullptr,
+        py::arg("stop") = nullptr, py::arg("keep_candidate") = false,
         "Improves one robot's coverage plan on its cell graph (see tour_improvement.hpp): "
         "kinds 0 = navigate a->b, 1 = actuate goal b standing on a. Optional candidate stops: "
         "stop_cells[i] actuates stop_goals[stop_goal_offsets[i]:stop_goal_offsets[i+1]]. "
         "Ctrl-C and the StopToken `stop` end it within milliseconds (the best plan so far, "
-        "info['stopped'] True).");
+        "info['stopped'] True). `keep_candidate`: the candidate stops as given (goals, order), "
+        "routed along shortest paths.");
 
     m.def(
         "route_min_makespan",

@@ -177,7 +177,8 @@ def _reorder(
 ) -> Improver:
     """The stop re-ordering of each robot's plan on its whole cell graph (its task,
     agents/<robot>.pddl: shortcuts through cells the search's pruned copy left out are allowed
-    again), with the routing's stops as one more candidate, compared by parallel steps. It has
+    again), with the routing's stops as one more candidate, compared by parallel steps; under
+    the seconds objective the routing's stops as they are (``keep_candidate``). It has
     its own 5 s budget per robot and stops at the run's deadline too; ``stop`` (the run's,
     raised on Ctrl-C or an error) ends it within milliseconds."""
     grid, routing = geo.grid, goals.routing
@@ -193,6 +194,9 @@ def _reorder(
             stops=None if routing is None else routing.routes[r].stops,
             objective="length" if routing is None else "makespan",
             stop=stop,
+            # Under the seconds objective the routing's stops are one stand each and ordered by
+            # its seconds (actmap.stand_reach): the steps compared here would misjudge them.
+            keep_candidate=routing is not None and routing.objective == "seconds",
         )
 
     return reorder

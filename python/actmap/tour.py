@@ -55,6 +55,7 @@ def _improve_ids(
     stops: Sequence[tuple[int, Sequence[int]]] | None = None,
     objective: str = "length",
     stop: StopToken | None = None,
+    keep_candidate: bool = False,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """The native pass on integer ids: a plan of steps (kinds[i], a[i], b[i]), kind 0 =
     navigate; ``stops`` an extra candidate (cell, goal cells) in visiting order. Returns the
@@ -82,6 +83,7 @@ def _improve_ids(
             time_limit,
             objective=objective,
             stop=checked_stop(stop),
+            keep_candidate=keep_candidate,
             **candidate,
         )
     except ValueError as err:  # std::invalid_argument: a plan or candidate not of this graph
@@ -108,6 +110,7 @@ def improve_plan(
     stops: Sequence[tuple[int, Sequence[int]]] | None = None,
     objective: str = "length",
     stop: StopToken | None = None,
+    keep_candidate: bool = False,
 ) -> TourImprovement:
     """Improves ``plan``, one robot's plan of ``grid`` (a
     :class:`~actmap.coverage_plan.CoveragePlan`, or its IPC action strings: then read once and
@@ -116,7 +119,10 @@ def improve_plan(
     ``stops``, (standing cell id, goal cell ids) in visiting order, is one more candidate (the
     min-makespan routing's, see ``actmap.makespan``): the result is never worse than it either,
     when it actuates every goal the plan does. ``objective`` "makespan" compares candidates by
-    parallel steps (navigations + stops) before length. Ctrl-C (in the main thread) and the
+    parallel steps (navigations + stops) before length. ``keep_candidate`` returns ``stops`` as
+    they are (their goals and order), routed along shortest paths, when they actuate every goal
+    the plan does: for stops chosen under a cost model this pass does not know (the routing's
+    seconds and stands, ``actmap.stand_reach``). Ctrl-C (in the main thread) and the
     :class:`~actmap.planning.StopToken` ``stop`` (from any thread) end the pass within
     milliseconds; it then returns the best complete plan found so far (``plan`` itself when
     none), still a plan of the same task."""
@@ -143,6 +149,7 @@ def improve_plan(
         stops,
         objective,
         stop,
+        keep_candidate=keep_candidate,
     )
     better = CoveragePlan.of_robot(grid, index[0], kinds, a, b)
     return _improvement(better.lines() if as_text else better, info)

@@ -226,7 +226,8 @@ constexpr std::int32_t kSegment = 24;
 /// from the search's order, 83,322 from nearest neighbour). `seconds` bounds the local search,
 /// `deadline` the whole call: past it no route is returned (the caller keeps what it has).
 std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, bool nearest_first,
-                           bool keep_order, double seconds, Clock::time_point deadline) {
+                           bool keep_order, double seconds, Clock::time_point deadline,
+                           bool local_search = true) {
     std::vector<std::int32_t> node_cell{ctx.start};
     std::vector<const std::vector<std::int32_t>*> node_goals{nullptr};
     for (const Stop& stop : stops) {
@@ -250,7 +251,9 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
     std::vector<std::int32_t> order(nodes);
     for (std::size_t u = 0; u < nodes; ++u)
         order[u] = static_cast<std::int32_t>(u);
-    if (static_cast<double>(nodes) * ctx.reachable <= kMatrixPairs) {
+    if (keep_order && !local_search && !nearest_first) {
+        // The given order as it is: no distances needed before the legs.
+    } else if (static_cast<double>(nodes) * ctx.reachable <= kMatrixPairs) {
         std::vector<std::int32_t> dist(nodes * nodes);
         // Each search stops once it has found every stop's cell (detail::bfs_until: exact).
         std::vector<char> is_node(static_cast<std::size_t>(ctx.n), 0);
@@ -284,7 +287,7 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
                 placed[static_cast<std::size_t>(best)] = 1;
             }
         }
-        if (nodes > 2)
+        if (nodes > 2 && local_search)
             detail::improve_open_path(
                 order,
                 [&](std::int32_t a, std::int32_t b) {
@@ -330,8 +333,9 @@ std::optional<Route> route(const Context& ctx, const std::vector<Stop>& stops, b
                 unplaced[node_cell[best]] = 0;
             }
         }
-        detail::improve_open_path_near(order, near, kSegment, ctx.options.max_passes,
-                                       search_deadline(), ctx.options.stop);
+        if (local_search)
+            detail::improve_open_path_near(order, near, kSegment, ctx.options.max_passes,
+                                           search_deadline(), ctx.options.stop);
     }
     // A stopped local search leaves a valid order, but the caller wants no more work.
     if (stop_raised(ctx))
@@ -477,6 +481,21 @@ std::vector<CoverageStep> improve_coverage_plan(const CellGraph& graph,
     const double share = options.time_limit / (use_candidate ? 3 : 2);
     const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(options.time_limit));
+    if (use_candidate && options.keep_candidate) {
+        std::optional<Route> kept = route(ctx, given, false, true, 0.0, deadline, false);
+        if (kept) {
+            if (stats) {
+                stats->stops_before = stops_before;
+                stats->stops_after = kept->stops;
+                stats->length_before = static_cast<int>(plan.size());
+                stats->length_after = static_cast<int>(kept->plan.size());
+                stats->seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                stats->stopped = stop_raised(ctx);
+            }
+            return kept->plan;
+        }
+    }
     std::vector<Route> routes;
     auto add = [&](std::optional<Route> r) {
         if (r)

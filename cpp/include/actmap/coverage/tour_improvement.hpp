@@ -73,6 +73,11 @@ struct TourOptions {
     /// within milliseconds, with the best complete plan so far (the input when none; still a
     /// plan of the task) and TourStats::stopped set. May be null.
     const std::atomic<bool>* stop = nullptr;
+    /// Return the caller's candidate as it is: its stops, their goals and their order, routed
+    /// along shortest paths (the input plan only checked). For a candidate made under a cost
+    /// model this pass does not know (the min-makespan routing's seconds, its stands), which
+    /// the steps compared here would misjudge. Without a usable candidate: as if false.
+    bool keep_candidate = false;
 };
 
 /// Statistics of one improvement.
