@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import makespan
 from ._errors import BudgetSpent
 from .assignment import Assignment, assign_goals
 from .cost_table import cost_table
@@ -15,6 +16,7 @@ from .makespan import MakespanRoutes, RoutingTiming, route_min_makespan
 from .robot_failure import RobotFailure
 from .run_clock import RunBudget, StageTimer
 from .run_config import MapmConfig, Progress
+from .stand_reach import single_stand_reach
 
 __all__ = ["GoalAssignment", "assign_scenario_goals"]
 
@@ -54,7 +56,15 @@ def assign_scenario_goals(
     what = "goals" if units is None else "(goal, capability) units"
     if config.strategy == "makespan":
         progress("assignment", f"min-makespan routing of {what} and stops")
-        routing = route_min_makespan(grid, timing=timing, units=units, stop=budget.stop)
+        reach = None
+        if timing is not None and units is None and makespan.SINGLE_STAND:
+            reach = [
+                single_stand_reach(grid, r, robot, geo.masks[r].navigable, geo.occupancy.occupied)
+                for r, robot in enumerate(robots)
+            ]
+        routing = route_min_makespan(
+            grid, timing=timing, units=units, stop=budget.stop, reach=reach
+        )
         assignment = routing.assignment
     else:
         progress("assignment", f"{config.strategy.upper()} of {what} over {config.costs} costs")

@@ -24,6 +24,7 @@ the paper's measure, parallel steps, and what the paper's benchmarks use. ``repo
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -189,6 +190,10 @@ class MakespanRoutes:
 TERRITORIES = True
 TERRITORY_SLACK = 0.0
 TERRITORY_WEIGHT = 0.0
+# Under the seconds objective the routing reaches from each cell only the goals one stand
+# serves whole (actmap.stand_reach: its stops are then one stand each in the schedule, as its
+# model prices them); False: every pair of the grid (a stop may be driven as several stands).
+SINGLE_STAND = True
 
 
 def routing_budget(grid: WaypointGrid, seconds_objective: bool = False) -> tuple[float, int]:
@@ -239,6 +244,7 @@ def route_min_makespan(
     territories: bool | None = None,
     territory_slack: float | None = None,
     territory_weight: float | None = None,
+    reach: Sequence[np.ndarray] | None = None,
 ) -> MakespanRoutes:
     """Min-makespan routes over ``grid``'s robots covering every feasible goal; with ``units``
     (``actmap.capabilities``) every feasible (goal, capability) unit instead, each the virtual
@@ -260,6 +266,10 @@ def route_min_makespan(
     the search price a split pair at that many mean edge costs beside the makespan
     (benchmarks/makespan: it trades makespan for contiguity, so the default leaves the search
     as it was).
+
+    ``reach`` (per robot, (cell, goal) pairs of the grid's) replaces the robots' reach for the
+    routing, e.g. the pairs one stand serves whole (``actmap.stand_reach``); the goals each
+    robot can reach must stay the same.
     """
     auto_seconds, auto_iterations = routing_budget(grid, timing is not None)
     seconds = auto_seconds if time_limit is None else float(time_limit)
@@ -271,7 +281,9 @@ def route_min_makespan(
     unfeasible = np.asarray(grid.unfeasible, dtype=bool)
     robots = list(grid.robots)
     num_cells = grid.cell_rows * grid.cell_cols
-    reach = [r.reach for r in robots]
+    if reach is not None and len(reach) != len(robots):
+        raise InputError(f"route_min_makespan: reach for {len(reach)} robots, {len(robots)} given")
+    reach = [r.reach for r in robots] if reach is None else list(reach)
     if units is not None:
         goal_cells, unfeasible, reach = units.virtual, units.unfeasible, list(units.reach)
         num_cells += len(units)
