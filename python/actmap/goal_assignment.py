@@ -57,9 +57,24 @@ def assign_scenario_goals(
     if config.strategy == "makespan":
         progress("assignment", f"min-makespan routing of {what} and stops")
         reach = None
-        if timing is not None and units is None and makespan.SINGLE_STAND:
+        if timing is not None and makespan.SINGLE_STAND:
+            # With capabilities the routing's goals are the units (virtual cells past the
+            # grid's), each at its goal's cell.
+            virtual = None
+            if units is not None:
+                virtual = np.concatenate(
+                    [np.arange(units.num_cells), np.asarray(grid.goals)[units.goal]]
+                )
             reach = [
-                single_stand_reach(grid, r, robot, geo.masks[r].navigable, geo.occupancy.occupied)
+                single_stand_reach(
+                    grid,
+                    r,
+                    robot,
+                    geo.masks[r].navigable,
+                    geo.occupancy.occupied,
+                    pairs=None if units is None else units.reach[r],
+                    goal_cells=virtual,
+                )
                 for r, robot in enumerate(robots)
             ]
         routing = route_min_makespan(

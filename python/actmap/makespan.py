@@ -267,9 +267,9 @@ def route_min_makespan(
     (benchmarks/makespan: it trades makespan for contiguity, so the default leaves the search
     as it was).
 
-    ``reach`` (per robot, (cell, goal) pairs of the grid's) replaces the robots' reach for the
-    routing, e.g. the pairs one stand serves whole (``actmap.stand_reach``); the goals each
-    robot can reach must stay the same.
+    ``reach`` (per robot, (cell, goal) pairs of the grid's, or of the units' virtual goals
+    with ``units``) replaces the robots' reach for the routing, e.g. the pairs one stand serves
+    whole (``actmap.stand_reach``); the goals each robot can reach must stay the same.
     """
     auto_seconds, auto_iterations = routing_budget(grid, timing is not None)
     seconds = auto_seconds if time_limit is None else float(time_limit)
@@ -283,9 +283,11 @@ def route_min_makespan(
     num_cells = grid.cell_rows * grid.cell_cols
     if reach is not None and len(reach) != len(robots):
         raise InputError(f"route_min_makespan: reach for {len(reach)} robots, {len(robots)} given")
-    reach = [r.reach for r in robots] if reach is None else list(reach)
+    given = reach
+    reach = [r.reach for r in robots] if given is None else list(given)
     if units is not None:
-        goal_cells, unfeasible, reach = units.virtual, units.unfeasible, list(units.reach)
+        goal_cells, unfeasible = units.virtual, units.unfeasible
+        reach = list(units.reach) if given is None else reach
         num_cells += len(units)
     territories = TERRITORIES if territories is None else territories
     territory_slack = TERRITORY_SLACK if territory_slack is None else territory_slack

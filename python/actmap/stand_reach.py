@@ -40,15 +40,26 @@ def single_stand_reach(
     robot: Any,
     navigable: np.ndarray,
     occupied: np.ndarray | None = None,
+    *,
+    pairs: np.ndarray | None = None,
+    goal_cells: np.ndarray | None = None,
 ) -> np.ndarray:
     """Robot ``r``'s reach pairs of ``grid`` (k x 2, int32) that its best pixel of each cell
     serves (module docstring). ``robot`` is its :class:`actmap.RobotModel` (actuation radius in
     pixels, line of sight), ``navigable`` its navigable set on the map; ``occupied`` the map's
-    obstacles, needed when the robot's reach stops at walls and goes beyond its body."""
-    pairs = np.asarray(grid.robots[r].reach, dtype=np.int64).reshape(-1, 2)
+    obstacles, needed when the robot's reach stops at walls and goes beyond its body.
+
+    ``pairs`` replaces the robot's pairs of the grid, e.g. its (stand cell, virtual goal) pairs
+    of the capabilities' units (``actmap.capabilities``), with ``goal_cells[v]`` the grid cell
+    of virtual goal v."""
+    if pairs is None:
+        pairs = grid.robots[r].reach
+    pairs = np.asarray(pairs, dtype=np.int64).reshape(-1, 2)
     if len(pairs) == 0:
         return pairs.astype(np.int32)
     pairs = pairs[np.argsort(pairs[:, 0], kind="stable")]
+    # The cell whose centre each pair's goal is.
+    target = pairs[:, 1] if goal_cells is None else np.asarray(goal_cells, np.int64)[pairs[:, 1]]
     s = int(grid.spacing)
     height, width = grid.shape
     cols = int(grid.cell_cols)
@@ -77,8 +88,8 @@ def single_stand_reach(
     blocks = padded.reshape(cell_rows, s, cols, s).transpose(0, 2, 1, 3).reshape(-1, s * s)
     offsets = np.stack(
         [
-            centres[pairs[:, 1], 0] - pairs[:, 0] // cols * s,
-            centres[pairs[:, 1], 1] - pairs[:, 0] % cols * s,
+            centres[target, 0] - pairs[:, 0] // cols * s,
+            centres[target, 1] - pairs[:, 0] % cols * s,
         ],
         axis=1,
     )
@@ -128,9 +139,7 @@ def single_stand_reach(
     if sight and occupied is not None and keep.any():
         kept = np.flatnonzero(keep)
         start = np.stack(np.divmod(best_pixel[kept], width), axis=1)
-        seen = _core.segments_clear(
-            np.asarray(occupied, dtype=bool), start, centres[pairs[kept, 1]]
-        )
+        seen = _core.segments_clear(np.asarray(occupied, dtype=bool), start, centres[target[kept]])
         keep[kept[~np.asarray(seen, dtype=bool)]] = False
     # A goal no best pixel serves keeps every pair it had.
     served = np.zeros(int(pairs[:, 1].max()) + 1, dtype=bool)
