@@ -93,7 +93,13 @@ def single_stand_reach(
         ],
         axis=1,
     )
-    unique, which = np.unique(offsets, axis=0, return_inverse=True)
+    # One key per offset (rows of a 2-D unique sort slowly: 0.26 s for 200,000 pairs).
+    low = offsets.min(axis=0)
+    span = int(offsets[:, 1].max() - low[1]) + 1
+    keys, which = np.unique(
+        (offsets[:, 0] - low[0]) * span + (offsets[:, 1] - low[1]), return_inverse=True
+    )
+    unique = np.stack([keys // span + low[0], keys % span + low[1]], axis=1)
     which = which.reshape(-1)
     within = (dy[None, :] - unique[:, :1]) ** 2 + (dx[None, :] - unique[:, 1:]) ** 2 <= radius**2
     reaches_of = [
