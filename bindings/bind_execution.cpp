@@ -7,6 +7,7 @@
 
 #include "actmap/actuation/waypoint_grid.hpp"
 #include "actmap/errors.hpp"
+#include "actmap/execution/json_indent.hpp"
 #include "actmap/execution/route_stands.hpp"
 #include "actmap/execution/schedule_planner.hpp"
 
@@ -16,6 +17,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -29,6 +31,22 @@ using FloatArray = py::array_t<double, py::array::c_style | py::array::forcecast
 } // namespace
 
 void bind_execution(py::module_& m) {
+    m.def(
+        "write_indented_json",
+        [](const std::string& path, const py::str& compact, int indent) {
+            // The str's own UTF-8 bytes (the compact text is ASCII: no copy), read without
+            // the GIL while the caller holds the str.
+            Py_ssize_t size = 0;
+            const char* data = PyUnicode_AsUTF8AndSize(compact.ptr(), &size);
+            if (data == nullptr)
+                throw py::error_already_set();
+            const std::string_view text(data, static_cast<std::size_t>(size));
+            py::gil_scoped_release release;
+            execution::write_indented_json(path, text, indent);
+        },
+        py::arg("path"), py::arg("compact"), py::arg("indent"),
+        "Writes json.dumps(value, indent=indent) + newline to `path` from `compact`, "
+        "json.dumps(value, separators=(',', ':')) (json_indent.hpp).");
     m.def(
         "route_stands",
         [](const actuation::WaypointGrid& grid, const PyBoolArray& navigable, int radius,

@@ -11,7 +11,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'waypoint_grid_of_robots', 'worker_threads', 'write_coverage_problem']
+__all__: list[str] = ['ActuationMap', 'GoalAgenda', 'OccupancyMap', 'RobotCells', 'RobotFacts', 'SearchResult', 'SearchStats', 'StopToken', 'StripsTask', 'WaypointGrid', 'actuation_map', 'actuation_maps', 'build_task', 'cover_prices', 'coverage_problem_text', 'coverage_task', 'goal_agenda', 'improve_coverage_plan', 'load_map', 'map_format', 'plan_schedule', 'read_task', 'relaxed_costs', 'relaxed_plan_costs', 'robot_facts', 'route_min_makespan', 'route_stands', 'segments_clear', 'solve', 'solve_agendas', 'solve_many', 'start_distances', 'waypoint_grid', 'waypoint_grid_of_robots', 'worker_threads', 'write_coverage_problem', 'write_indented_json']
 class OccupancyMap:
     """
     A boolean obstacle grid with resolution (m/px) and origin (x, y of the lower-left corner); rows are image rows.
@@ -435,5 +435,9 @@ def worker_threads() -> int:
 def write_coverage_problem(path: str, grid: WaypointGrid, name: str, robots: collections.abc.Sequence[RobotFacts], goals: typing.Annotated[numpy.typing.ArrayLike, numpy.int32], stop: StopToken | None = None) -> None:
     """
     Writes coverage_problem_text(...) to `path` in blocks; a StopToken `stop` ends it between two blocks (PlanningError, the file left partial).
+    """
+def write_indented_json(path: str, compact: str, indent: typing.SupportsInt | typing.SupportsIndex) -> None:
+    """
+    Writes json.dumps(value, indent=indent) + newline to `path` from `compact`, json.dumps(value, separators=(',', ':')) (json_indent.hpp).
     """
 __version__: str = '0.1.0'

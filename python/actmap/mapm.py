@@ -45,6 +45,7 @@ from .geometry import build_geometry
 from .goal_assignment import assign_scenario_goals
 from .line_of_sight_report import line_of_sight_report
 from .makespan import routing_timing
+from .memory_release import release_freed_memory
 from .output_dir import StagedOutput
 from .pddl_files import PddlFiles
 from .plan_validation import Validation, validate_plans
@@ -214,6 +215,7 @@ def _run(
         else:
             goals = assign_scenario_goals(config, geo, timing, budget, say, timer)
             budget.lap("assignment")
+            release_freed_memory()  # the routing's freed arrays, before the planning's
             pddl.agents.update(goals.agent_goals)
             if units is not None and goals.assignment is not None:
                 pddl.agent_units.update(

@@ -21,10 +21,11 @@ is the schedule's own plan, and a graph can be rebuilt from a finished folder al
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
+
+from .indented_json import write_indented_json
 
 __all__ = ["route_graph", "write_route_graphs"]
 
@@ -113,13 +114,18 @@ def write_route_graphs(
 ) -> dict[str, dict[str, Any]]:
     """``folder/<robot>.geojson`` for each of ``robots``, from ``schedule`` (schedule.json's
     content; None when the run has no schedule: each robot's graph is then empty). Returns
-    the graphs by robot (``actmap.rmf_tasks`` builds its requests from the same ones)."""
+    the graphs by robot with their node features only (``actmap.rmf_tasks`` builds its
+    requests from those; the edges' polylines, most of a graph, are not kept: at 100 robots
+    they held 130 MB through the rest of the writing). Each file is written by the native
+    indented-JSON writer (``actmap.indented_json``), the bytes of ``json.dumps(indent=1)``."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     frame = str(schedule.get("frame", "map")) if schedule is not None else "map"
     timed = schedule.get("robots", {}) if schedule is not None else {}
     graphs = {}
     for robot in robots:
-        graph = graphs[robot] = route_graph(robot, timed.get(robot, []), frame)
-        (folder / f"{robot}.geojson").write_text(json.dumps(graph, indent=1) + "\n")
+        graph = route_graph(robot, timed.get(robot, []), frame)
+        write_indented_json(folder / f"{robot}.geojson", graph, 1)
+        nodes = [f for f in graph["features"] if f["geometry"]["type"] == "Point"]
+        graphs[robot] = {"type": graph["type"], "name": graph["name"], "features": nodes}
     return graphs

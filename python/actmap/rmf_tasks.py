@@ -20,11 +20,11 @@ names maps them there. The file::
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from .indented_json import write_indented_json
 from .nav2_route_graph import route_graph
 
 __all__ = ["ACTION", "robot_task_request", "rmf_tasks", "write_rmf_tasks"]
@@ -131,5 +131,5 @@ def write_rmf_tasks(
     """Writes ``folder/tasks.json`` (the folder is made; ``graphs`` as for ``rmf_tasks``)."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    content = rmf_tasks(schedule, robots, fleet, graphs)
-    (folder / "tasks.json").write_text(json.dumps(content, indent=1) + "\n")
+    # The bytes of json.dumps(indent=1), written natively (actmap.indented_json).
+    write_indented_json(folder / "tasks.json", rmf_tasks(schedule, robots, fleet, graphs), 1)

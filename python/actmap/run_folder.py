@@ -15,6 +15,8 @@ from .coverage_plan import NAVIGATE
 from .drawings import draw_run_pictures
 from .geometry import geometry_key
 from .geometry_cache import GEOMETRY_FILE, write_geometry
+from .indented_json import write_indented_json
+from .memory_release import cyclic_gc_paused, release_freed_memory
 from .nav2_route_graph import write_route_graphs
 from .render import RobotLayer
 from .rmf_tasks import write_rmf_tasks
@@ -29,8 +31,16 @@ __all__ = ["write_run_folder", "map_layers"]
 
 def write_run_folder(result: MapmResult, folder: Path, started: float) -> None:
     """Writes every file of ``result`` into ``folder``; ``started`` is the perf_counter value
-    the run's total counts from (``times.write`` and ``times.total`` are completed here)."""
+    the run's total counts from (``times.write`` and ``times.total`` are completed here).
+    The memory the stages freed is given back first, and the cyclic collector waits
+    (``actmap.memory_release``): the writing's peak is then far under the routing's."""
     t_write = time.perf_counter()
+    release_freed_memory()
+    with cyclic_gc_paused():
+        _write_files(result, folder, started, t_write)
+
+
+def _write_files(result: MapmResult, folder: Path, started: float, t_write: float) -> None:
     (folder / "domain.pddl").write_text(result.domain)
     result.pddl.write(folder)
     if result.valid:
@@ -69,7 +79,7 @@ def write_run_folder(result: MapmResult, folder: Path, started: float) -> None:
     times["write"] = times.get("write", 0.0) + now - t_write
     times["total"] = now - started
     report["times_include"] = TIMES_INCLUDE
-    (folder / "report.json").write_text(json.dumps(report, indent=2) + "\n")
+    write_indented_json(folder / "report.json", report, 2)  # json.dumps(indent=2)'s bytes
 
 
 def map_layers(result: MapmResult) -> list[RobotLayer]:
