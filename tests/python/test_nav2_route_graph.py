@@ -137,3 +137,20 @@ def test_a_run_without_a_plan_still_has_its_exports(tmp_path):
     for robot in result.robots:
         graph = json.loads((folder / "routes" / f"{robot.name}.geojson").read_text())
         assert check_geojson(graph) == ([], [])
+
+
+def test_the_returned_graphs_are_the_written_nodes_and_give_the_same_rmf_tasks(run, tmp_path):
+    """write_route_graphs keeps only the nodes of each graph it wrote (the edges' polylines are
+    dropped after writing); rmf/tasks.json made from them equals the one made afresh."""
+    from actmap.nav2_route_graph import write_route_graphs
+    from actmap.rmf_tasks import rmf_tasks
+
+    schedule = json.loads((run / "schedule.json").read_text())
+    robots = sorted(schedule["robots"])
+    graphs = write_route_graphs(tmp_path / "routes", schedule, robots)
+    for robot in robots:
+        written = json.loads((tmp_path / "routes" / f"{robot}.geojson").read_text())
+        assert written == json.loads((run / "routes" / f"{robot}.geojson").read_text())
+        nodes = [f for f in written["features"] if f["geometry"]["type"] == "Point"]
+        assert graphs[robot] == {**written, "features": nodes}
+    assert rmf_tasks(schedule, robots, "f", graphs) == rmf_tasks(schedule, robots, "f")
