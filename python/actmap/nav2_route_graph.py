@@ -43,6 +43,7 @@ def _node(node_id: int, xy: Point, frame: str, metadata: dict[str, Any]) -> dict
 def _edge(
     edge_id: int, start: int, end: int, line: list[Point], t0: float, t1: float
 ) -> dict[str, Any]:
+    """The edge feature; ``line`` is used as it is (lists of two floats, not copied)."""
     if len(line) < 2:  # a LineString needs two positions (RFC 7946 3.1.4)
         line = [line[0], line[0]]
     return {
@@ -55,7 +56,7 @@ def _edge(
         },
         "geometry": {
             "type": "MultiLineString",
-            "coordinates": [[[float(x), float(y)] for x, y in line]],
+            "coordinates": [line],  # route_graph's points: already [float, float] lists
         },
     }
 
