@@ -116,8 +116,8 @@ def write_route_graphs(
     """``folder/<robot>.geojson`` for each of ``robots``, from ``schedule`` (schedule.json's
     content; None when the run has no schedule: each robot's graph is then empty). Returns
     the graphs by robot with their node features only (``actmap.rmf_tasks`` builds its
-    requests from those; the edges' polylines, most of a graph, are not kept: at 100 robots
-    they held 130 MB through the rest of the writing). Each file is written by the native
+    requests from those; the edges' polylines, most of a graph, are not kept through the rest
+    of the writing). Each file is written by the native
     indented-JSON writer (``actmap.indented_json``), the bytes of ``json.dumps(indent=1)``."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
