@@ -21,10 +21,11 @@ is the schedule's own plan, and a graph can be rebuilt from a finished folder al
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
+
+from .indented_json import write_indented_json
 
 __all__ = ["route_graph", "write_route_graphs"]
 
@@ -42,6 +43,7 @@ def _node(node_id: int, xy: Point, frame: str, metadata: dict[str, Any]) -> dict
 def _edge(
     edge_id: int, start: int, end: int, line: list[Point], t0: float, t1: float
 ) -> dict[str, Any]:
+    """The edge feature; ``line`` is used as it is (lists of two floats, not copied)."""
     if len(line) < 2:  # a LineString needs two positions (RFC 7946 3.1.4)
         line = [line[0], line[0]]
     return {
@@ -54,7 +56,7 @@ def _edge(
         },
         "geometry": {
             "type": "MultiLineString",
-            "coordinates": [[[float(x), float(y)] for x, y in line]],
+            "coordinates": [line],  # route_graph's points: already [float, float] lists
         },
     }
 
@@ -113,13 +115,18 @@ def write_route_graphs(
 ) -> dict[str, dict[str, Any]]:
     """``folder/<robot>.geojson`` for each of ``robots``, from ``schedule`` (schedule.json's
     content; None when the run has no schedule: each robot's graph is then empty). Returns
-    the graphs by robot (``actmap.rmf_tasks`` builds its requests from the same ones)."""
+    the graphs by robot with their node features only (``actmap.rmf_tasks`` builds its
+    requests from those; the edges' polylines, most of a graph, are not kept through the rest
+    of the writing). Each file is written by the native
+    indented-JSON writer (``actmap.indented_json``), the bytes of ``json.dumps(indent=1)``."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     frame = str(schedule.get("frame", "map")) if schedule is not None else "map"
     timed = schedule.get("robots", {}) if schedule is not None else {}
     graphs = {}
     for robot in robots:
-        graph = graphs[robot] = route_graph(robot, timed.get(robot, []), frame)
-        (folder / f"{robot}.geojson").write_text(json.dumps(graph, indent=1) + "\n")
+        graph = route_graph(robot, timed.get(robot, []), frame)
+        write_indented_json(folder / f"{robot}.geojson", graph, 1)
+        nodes = [f for f in graph["features"] if f["geometry"]["type"] == "Point"]
+        graphs[robot] = {"type": graph["type"], "name": graph["name"], "features": nodes}
     return graphs
