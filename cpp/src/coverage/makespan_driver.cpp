@@ -12,8 +12,10 @@
 namespace actmap::coverage::routing {
 
 MakespanRouting Search::run() {
-    const auto t0 = Clock::now();
+    const auto t0 = called_; // the limit's halves below count from the call's start
     MakespanRouting out;
+    if (stopped())
+        throw PlanningError("route_min_makespan: stopped before the routing (the tree cover)");
     const Random seeded = rng_;
     // 1. The tree cover (routing::tree_cover: a rooted spanning forest or contiguous segments
     // of a spanning tree's tour, balanced by cost; completed by the greedy construction where
@@ -21,7 +23,7 @@ MakespanRouting Search::run() {
     // traded between neighbouring routes while that lowers the busier one (relocate). It
     // comes first: on 100 robots and 51,615 cells it is twice as short as the greedy start,
     // whose re-ordering took half the limit for nothing.
-    const auto cover_routes = routing::tree_cover(robots_, n_, goals_, options_.stop);
+    const auto cover_routes = routing::tree_cover(robots_, n_, goals_, options_.stop, deadline_);
     for (std::size_t r = 0; r < robots_.size(); ++r) {
         for (const std::int32_t c : cover_routes[r]) {
             sol_.route[r].push_back(c);

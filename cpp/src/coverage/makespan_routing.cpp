@@ -7,7 +7,10 @@
 #include "makespan_search.hpp"
 #include "routing_distances.hpp"
 
+#include "actmap/errors.hpp"
+
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -68,6 +71,16 @@ void check_pairs(const std::vector<std::int32_t>& pairs, int n, std::size_t robo
 MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
                                    const std::vector<std::int32_t>& goals,
                                    const MakespanOptions& options) {
+    // The time limit counts from here, and the stop is polled from here on: laying out 100
+    // robots' graphs, reach and start distances on 51,615 cells took about a second before the
+    // search's first check (benchmarks/interrupt, the routing rows).
+    const auto started = std::chrono::steady_clock::now();
+    const auto stopped_at = [&](std::size_t laid_out) {
+        if (options.stop != nullptr && options.stop->load(std::memory_order_relaxed))
+            throw PlanningError("route_min_makespan: stopped before the routing (" +
+                                std::to_string(laid_out) + " of " + std::to_string(graphs.size()) +
+                                " robots laid out)");
+    };
     if (graphs.empty())
         throw std::invalid_argument("route_min_makespan: there are no robots");
     const int n = graphs.front().num_cells;
@@ -104,6 +117,7 @@ MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
     std::vector<char> reachable(goals.size(), 0);
     std::vector<std::int32_t> queue;
     for (std::size_t r = 0; r < graphs.size(); ++r) {
+        stopped_at(r); // a robot's layout is O(its edges and reach): bounded work per poll
         const CellGraph& g = graphs[r];
         if (g.num_cells != n)
             throw std::invalid_argument("route_min_makespan: robot " + std::to_string(r) + " has " +
@@ -154,7 +168,8 @@ MakespanRouting route_min_makespan(const std::vector<CellGraph>& graphs,
         out.routes.resize(graphs.size());
         return out;
     }
-    return Search(std::move(robots), n, goals, options).run();
+    stopped_at(graphs.size());
+    return Search(std::move(robots), n, goals, options, started).run();
 }
 
 std::vector<std::int32_t> start_distances(const std::vector<CellGraph>& graphs) {

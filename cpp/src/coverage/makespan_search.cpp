@@ -2,14 +2,17 @@
 
 #include "makespan_search.hpp"
 
+#include "actmap/errors.hpp"
+
 #include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace actmap::coverage::routing {
 
 Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_cells,
-               const MakespanOptions& options)
+               const MakespanOptions& options, Clock::time_point started)
     : robots_(std::move(robots)), n_(n), goal_cells_(std::move(goal_cells)),
       goals_(static_cast<int>(goal_cells_.size())), options_(options),
       rows_(robots_, n, options.distance_memory), rng_{options.seed} {
@@ -28,8 +31,13 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
         mine_.assign(count, std::vector<std::int32_t>(goal_cells_.size(), 0));
         sol_.owner.assign(goal_cells_.size(), -1);
     }
-    for (std::size_t r = 0; r < count; ++r)
+    for (std::size_t r = 0; r < count; ++r) {
+        if (stopped())
+            throw PlanningError("route_min_makespan: stopped before the routing (the search's "
+                                "state, robot " +
+                                std::to_string(r) + " of " + std::to_string(count) + ")");
         recount(r); // the way from the start to a finish, before any stop
+    }
     // The territories' neighbour relation over goal indices, each pair once.
     if (!options_.neighbours.empty()) {
         std::vector<std::int32_t> index(static_cast<std::size_t>(n), -1);
@@ -66,8 +74,9 @@ Search::Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_
     territorial_ = charge_goals_ && !near_.target.empty();
     territory_weight_ = territorial_ ? options_.territory_weight * unit_ : 0.0;
     track_split_ = territory_weight_ > 0;
-    deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(options.time_limit));
+    called_ = started;
+    deadline_ = started + std::chrono::duration_cast<Clock::duration>(
+                              std::chrono::duration<double>(options.time_limit));
 }
 
 Solution Search::empty_solution() const {

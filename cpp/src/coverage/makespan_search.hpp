@@ -83,8 +83,10 @@ struct Solution {
 /// The search over routes of every robot (one instance per route_min_makespan call).
 class Search {
   public:
+    /// `started`: when the call began (the time limit counts from then). Polls the stop while
+    /// it builds the state (PlanningError when raised).
     Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_cells,
-           const MakespanOptions& options);
+           const MakespanOptions& options, Clock::time_point started);
 
     MakespanRouting run();
 
@@ -299,6 +301,7 @@ class Search {
     std::vector<std::int32_t> covering_;
     std::vector<std::vector<char>> is_stop_;
     Clock::time_point deadline_, started_;
+    Clock::time_point called_; ///< when route_min_makespan began: the time limit counts from it
     /// Starting temperature, in steps: a move one step worse is kept with probability
     /// exp(-1 / 0.3) ~ 4 % at first. Tuned on the paper's problems (benchmarks/makespan).
     static constexpr double annealing_ = 0.3;

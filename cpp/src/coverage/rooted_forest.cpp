@@ -1,6 +1,7 @@
 #include "rooted_forest.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -493,7 +494,8 @@ class Forest {
         return routes;
     }
 
-    std::vector<std::vector<std::int32_t>> run(int goals) {
+    std::vector<std::vector<std::int32_t>> run(int goals,
+                                               std::chrono::steady_clock::time_point deadline) {
         std::vector<std::vector<std::int32_t>> best(count_);
         double best_cost = std::numeric_limits<double>::infinity();
         // Rounds: up to 20, fewer from 10^6 cells.
@@ -502,6 +504,10 @@ class Forest {
         Territories t;
         std::vector<std::int32_t> kids_offset, kids, size, depth;
         for (int round = 0; round < rounds; ++round) {
+            // Past the routing's deadline the best round so far is the answer (the time
+            // limit holds from the call's start; the first round is the cover).
+            if (round > 0 && std::chrono::steady_clock::now() > deadline)
+                break;
             if (!grow(t) || !balance(t))
                 return std::vector<std::vector<std::int32_t>>(count_);
             for (int pass = 0; pass < kGiftPasses && gift(t, kids_offset, kids, size, depth);
@@ -596,12 +602,13 @@ std::vector<double> estimated_costs(const std::vector<Robot>& robots,
     return out;
 }
 
-std::vector<std::vector<std::int32_t>> rooted_forest(const std::vector<Robot>& robots, int n,
-                                                     int goals, const std::atomic<bool>* stop) {
+std::vector<std::vector<std::int32_t>>
+rooted_forest(const std::vector<Robot>& robots, int n, int goals, const std::atomic<bool>* stop,
+              std::chrono::steady_clock::time_point deadline) {
     if (robots.empty() || n <= 0)
         return std::vector<std::vector<std::int32_t>>(robots.size());
     Forest forest(robots, n, goals, stop);
-    return forest.run(goals);
+    return forest.run(goals, deadline);
 }
 
 } // namespace actmap::coverage::routing

@@ -5,6 +5,7 @@
 #include "routing_distances.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -29,9 +30,10 @@ namespace actmap::coverage::routing {
 /// per growth, O(cells) per evening pass (at most 50 gift passes and 100 leaf sweeps) and
 /// one local search per consecutive pair of stops. Cells no robot reaches from its
 /// territory are left out (the caller completes the cover). Returns empty routes when
-/// `stop` is raised.
-std::vector<std::vector<std::int32_t>> rooted_forest(const std::vector<Robot>& robots, int n,
-                                                     int goals, const std::atomic<bool>* stop);
+/// `stop` is raised; past `deadline` no round after the first is begun.
+std::vector<std::vector<std::int32_t>> rooted_forest(
+    const std::vector<Robot>& robots, int n, int goals, const std::atomic<bool>* stop,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 /// Each robot's estimated cost of visiting `routes[r]` in order: its travel from the start
 /// through the stops to its finish (a local search outward from each stop to the next, in the

@@ -3,6 +3,7 @@
 #include "rooted_forest.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <limits>
 #include <utility>
@@ -56,7 +57,8 @@ struct CutRobot {
 /// The tour of one spanning tree of all stop cells cut into one segment per robot (see
 /// tree_cover in the header).
 std::vector<std::vector<std::int32_t>> tour_cut(const std::vector<Robot>& robots, int n, int goals,
-                                                const std::atomic<bool>* stop) {
+                                                const std::atomic<bool>* stop,
+                                                std::chrono::steady_clock::time_point deadline) {
     const std::size_t count = robots.size();
     std::vector<std::vector<std::int32_t>> routes(count);
     const auto stopped = [stop] {
@@ -298,6 +300,8 @@ std::vector<std::vector<std::int32_t>> tour_cut(const std::vector<Robot>& robots
     for (std::size_t t = 0; t < std::min(kRotations, count); ++t) {
         if (stopped())
             return routes;
+        if (!best_turn.empty() && std::chrono::steady_clock::now() > deadline)
+            break; // the best rotation so far: the routing's time limit has passed
         const std::size_t i = t * count / std::min(kRotations, count);
         const std::size_t here = cut[by_position[i]].position;
         const std::size_t prev = cut[by_position[(i + count - 1) % count]].position;
@@ -357,9 +361,15 @@ std::vector<std::vector<std::int32_t>> tour_cut(const std::vector<Robot>& robots
 } // namespace
 
 std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robots, int n,
-                                                  int goals, const std::atomic<bool>* stop) {
-    auto cut = tour_cut(robots, n, goals, stop);
-    auto forest = rooted_forest(robots, n, goals, stop);
+                                                  int goals, const std::atomic<bool>* stop,
+                                                  std::chrono::steady_clock::time_point deadline) {
+    auto cut = tour_cut(robots, n, goals, stop, deadline);
+    bool cut_empty = true;
+    for (const auto& route : cut)
+        cut_empty = cut_empty && route.empty();
+    if (!cut_empty && std::chrono::steady_clock::now() > deadline)
+        return cut;
+    auto forest = rooted_forest(robots, n, goals, stop, deadline);
     if (stop != nullptr && stop->load(std::memory_order_relaxed))
         return std::vector<std::vector<std::int32_t>>(robots.size());
     // The one with the smaller estimated makespan (a cost of -1: a route that leaves the

@@ -5,6 +5,7 @@
 #include "routing_distances.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -30,8 +31,11 @@ namespace actmap::coverage::routing {
 /// Beside that tour cut, the rooted forest of rooted_forest.hpp (territories grown from the
 /// starts: on a maze a tree's tour puts robots' segments far from their starts); the one of
 /// the two with the smaller largest estimated cost (estimated_costs) is returned, the forest
-/// on a tie. Returns empty routes when `stop` is raised.
-std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robots, int n,
-                                                  int goals, const std::atomic<bool>* stop);
+/// on a tie. Returns empty routes when `stop` is raised. Past `deadline` (the routing's time
+/// limit) no further rotation of the cut nor round of the forest is begun, and the forest is
+/// not built once the cut has ended past it: the first complete cover is the answer.
+std::vector<std::vector<std::int32_t>> tree_cover(
+    const std::vector<Robot>& robots, int n, int goals, const std::atomic<bool>* stop,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 } // namespace actmap::coverage::routing
