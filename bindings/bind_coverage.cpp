@@ -333,6 +333,10 @@ void bind_coverage(py::module_& m) {
            const std::vector<std::int32_t>& stop_costs, const std::vector<std::int32_t>& goal_costs,
            const std::vector<std::int32_t>& finishes, const IntArray& neighbours,
            double territory_slack, double territory_weight, const StopTokenPtr& token) {
+            // A stop raised already: no copy of 100 robots' graphs for a call that ends at once.
+            if (token && token->stopped.load())
+                throw PlanningError("route_min_makespan: stopped before the routing (its inputs "
+                                    "not copied)");
             if (edges.size() != reach.size() || edges.size() != starts.size())
                 throw std::invalid_argument(
                     "route_min_makespan: edges, reach and starts need one entry per robot");

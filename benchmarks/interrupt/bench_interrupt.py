@@ -13,6 +13,9 @@ the stage's progress line appears on stderr:
 - ``actuation map``: one robot with line of sight on a synthetic 4800 x 4800 px building
   (benchmarks/actuation's ``building``; one actuation map of several seconds), the signal
   1.0 s after "actuation maps:".
+- ``routing start`` and ``routing``: ``--strategy makespan`` on rooms-256-100 (benchmarks/
+  routing's instance: 51,615 cells, 100 robots), the signal 0.05 s and 1.0 s after
+  "assignment:" (the routing's per-robot setup and its tree cover, which were not polled).
 
 Latency = seconds from the signal to the process's exit, measured here (the parent); the exit
 code (130 for SIGINT, 143 for SIGTERM), a traceback on stderr and a staging folder left beside
@@ -25,8 +28,14 @@ the median is reported. Writes its table into benchmarks/interrupt/README.md bet
 ``<!-- interrupt:begin -->`` and ``<!-- interrupt:end -->`` unless ``--no-write``; ``--label``
 names the build measured (e.g. "before" and "after" tables side by side).
 
+``--routing`` measures instead, in this process, the native routing call on rooms-256-100
+(``actmap.makespan.route_min_makespan``, time limit 20 s) with a StopToken raised before the
+call or a fixed delay into it: the seconds from the stop to the call's return, and what it
+ended with (its own stop, or the binding's 200 ms grace, after which the worker is left to
+finish in the background). Own section ``interrupt-routing``.
+
 Usage: python benchmarks/interrupt/bench_interrupt.py [--repeat N] [--cases NAME ...]
-       [--label TEXT] [--no-write]
+       [--label TEXT] [--no-write] [--routing]
 """
 
 from __future__ import annotations
@@ -48,7 +57,9 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 sys.path.insert(0, str(ROOT / "benchmarks" / "actuation"))
+sys.path.insert(0, str(ROOT / "benchmarks" / "routing"))
 from bench_actuation import building  # noqa: E402
+from mcpp_instances import INSTANCES, write_instance  # noqa: E402
 from report import machine, write_section  # noqa: E402
 
 BUILDING = ROOT / "benchmarks" / "scale" / "scenarios" / "building-20.yaml"
@@ -91,11 +102,78 @@ def big_map_scenario(folder: Path) -> Path:
 def cases(folder: Path) -> dict[str, tuple[list[str], str, float]]:
     """name -> (actmap run arguments after the scenario, progress marker, delay after it)."""
     big = big_map_scenario(folder)
+    rooms = routing_scenario(folder)
     return {
         "improvement": ([str(BUILDING)], "improvement:", 0.2),
         "grounding": ([str(BUILDING), "--centralized"], "planning: centralized", 1.0),
         "actuation map": ([str(big)], "actuation maps:", 1.0),
+        "routing start": ([str(rooms), "--strategy", "makespan"], "assignment:", 0.05),
+        "routing": ([str(rooms), "--strategy", "makespan"], "assignment:", 1.0),
     }
+
+
+ROUTING_INSTANCE = "rooms-256-100"
+
+
+def routing_scenario(folder: Path) -> Path:
+    """benchmarks/routing's rooms-256-100 (51,615 cells, 100 robots) as a scenario."""
+    free, robots = INSTANCES[ROUTING_INSTANCE]()
+    return write_instance(folder, ROUTING_INSTANCE, free, robots)
+
+
+ROUTING_DELAYS = (None, 0.05, 0.3, 0.6, 1.0, 1.5, 2.5, 4.0)
+
+
+def routing_rows(repeat: int) -> list[str]:
+    """The native routing call on rooms-256-100 with a StopToken raised before it (delay "-")
+    or ``delay`` seconds into it: per delay the median seconds from the stop to the call's
+    return over ``repeat`` calls, and how the calls ended."""
+    import threading
+
+    from actmap import PlanningError
+    from actmap.geometry import build_geometry
+    from actmap.makespan import route_min_makespan
+    from actmap.planning import StopToken
+    from actmap.scenario import load_scenario
+
+    with tempfile.TemporaryDirectory(prefix="bench-interrupt-routing-") as tmp:
+        geo = build_geometry(load_scenario(routing_scenario(Path(tmp))), lambda *_: None)
+    results: dict[float | None, list[tuple[float, str]]] = {d: [] for d in ROUTING_DELAYS}
+    for _ in range(repeat):
+        for delay in ROUTING_DELAYS:
+            token = StopToken()
+            timer = None
+            if delay is None:
+                token.stop()
+            else:
+                timer = threading.Timer(delay, token.stop)
+                timer.start()
+            t = time.monotonic()
+            try:
+                route_min_makespan(geo.grid, stop=token, time_limit=20.0)
+                outcome = "routes"
+            except PlanningError as err:
+                text = str(err)
+                outcome = (
+                    "binding's grace (worker left running)"
+                    if "frees its memory" in text
+                    else text.replace("route_min_makespan: ", "").split(" (")[0]
+                )
+            latency = time.monotonic() - t - (delay or 0.0)
+            if timer is not None:
+                timer.cancel()
+            results[delay].append((latency, outcome))
+            print(delay, f"{latency:.3f}", outcome, flush=True)
+            time.sleep(3.0)  # a worker left running must not weigh on the next call
+    rows = []
+    for delay, runs in results.items():
+        lat = sorted(r[0] for r in runs)
+        outcomes = ", ".join(sorted({r[1] for r in runs}))
+        rows.append(
+            f"| {'-' if delay is None else f'{delay:g} s'} | {statistics.median(lat):.2f} s | "
+            f"{lat[0]:.2f}-{lat[-1]:.2f} s | {outcomes} |"
+        )
+    return rows
 
 
 def interrupt_once(args: list[str], marker: str, delay: float, sig: int, out: Path) -> dict:
@@ -203,7 +281,31 @@ def main() -> None:
     parser.add_argument(
         "--from-pddl", action="store_true", help="only Task.from_pddl(time_limit=...) (own section)"
     )
+    parser.add_argument(
+        "--routing", action="store_true", help="only the native routing call's stop (own section)"
+    )
     opts = parser.parse_args()
+    if opts.routing:
+        label = f" ({opts.label})" if opts.label else ""
+        body = "\n".join(
+            [
+                f"## The routing's stop on {ROUTING_INSTANCE}{label}",
+                "",
+                f"Machine: {machine()}, shared with other jobs (median of {opts.repeat} calls). "
+                "Command: `python benchmarks/interrupt/bench_interrupt.py --routing "
+                f"--repeat {opts.repeat}`. Delay: when the StopToken was raised after the "
+                "call began (-: before it); latency: from the stop to the call's return.",
+                "",
+                "| delay | latency (median) | range | ended by |",
+                "|---|---|---|---|",
+                *routing_rows(opts.repeat),
+            ]
+        )
+        print(body)
+        if not opts.no_write:
+            name = "interrupt-routing" + ("-" + opts.label.replace(" ", "-") if opts.label else "")
+            write_section(HERE / "README.md", name, body, heading="# Interrupt latency")
+        return
     if opts.from_pddl:
         label = f" ({opts.label})" if opts.label else ""
         body = "\n".join(

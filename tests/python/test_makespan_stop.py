@@ -25,13 +25,16 @@ def _open_floor(side_cells: int, robots: int):
 
 
 def test_a_stop_raised_before_the_call_lays_out_no_robot() -> None:
-    # 40 robots on 40,000 cells: the per-robot setup (graph, reach, distances from the start)
-    # ran unpolled before, about a second on 100 robots of 51,615 cells.
+    # 40 robots on 40,000 cells: the binding does not even copy the graphs (the native setup's
+    # own polls, per robot, are tests/cpp/coverage/makespan_stop_test.cpp's); before, the setup
+    # ran unpolled, about a second on 100 robots of 51,615 cells.
     grid = _open_floor(200, 40)
     assert grid.cell_rows * grid.cell_cols == 40_000
     token = StopToken()
     token.stop()
-    with pytest.raises(actmap.PlanningError, match=r"0 of 40 robots laid out"):
+    with pytest.raises(
+        actmap.PlanningError, match=r"stopped before the routing \(its inputs not copied\)"
+    ):
         route_min_makespan(grid, stop=token, time_limit=60.0)
 
 

@@ -25,6 +25,8 @@ MakespanRouting Search::run() {
     // whose re-ordering took half the limit for nothing.
     const auto cover_routes = routing::tree_cover(robots_, n_, goals_, options_.stop, deadline_);
     for (std::size_t r = 0; r < robots_.size(); ++r) {
+        if (stopped()) // the cover laid out robot by robot: bounded work per poll
+            throw PlanningError("route_min_makespan: stopped");
         for (const std::int32_t c : cover_routes[r]) {
             sol_.route[r].push_back(c);
             cover(r, c, +1);

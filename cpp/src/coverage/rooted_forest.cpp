@@ -519,7 +519,9 @@ class Forest {
             auto routes = tours(t);
             if (stopped())
                 return std::vector<std::vector<std::int32_t>>(count_);
-            const std::vector<double> costs = estimated_costs(robots_, routes, goals);
+            const std::vector<double> costs = estimated_costs(robots_, routes, goals, stop_);
+            if (stopped())
+                return std::vector<std::vector<std::int32_t>>(count_);
             double worst = 0.0;
             for (const double c : costs)
                 worst = std::max(worst, c < 0 ? std::numeric_limits<double>::infinity() : c);
@@ -557,11 +559,13 @@ class Forest {
 } // namespace
 
 std::vector<double> estimated_costs(const std::vector<Robot>& robots,
-                                    const std::vector<std::vector<std::int32_t>>& routes,
-                                    int goals) {
+                                    const std::vector<std::vector<std::int32_t>>& routes, int goals,
+                                    const std::atomic<bool>* stop) {
     std::vector<double> out(robots.size(), 0.0);
     LocalFrontier frontier;
     for (std::size_t r = 0; r < robots.size(); ++r) {
+        if (stop != nullptr && stop->load(std::memory_order_relaxed))
+            return out;
         const Robot& robot = robots[r];
         const auto leg = [&](std::int32_t from, std::int32_t to) -> std::int64_t {
             if (from == to)

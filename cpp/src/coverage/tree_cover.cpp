@@ -376,11 +376,14 @@ std::vector<std::vector<std::int32_t>> tree_cover(const std::vector<Robot>& robo
     // robot's graph, never the case with these, counts as the worst).
     const auto worst = [&](const std::vector<std::vector<std::int32_t>>& routes) {
         double out = 0.0;
-        for (const double c : estimated_costs(robots, routes, goals))
+        for (const double c : estimated_costs(robots, routes, goals, stop))
             out = std::max(out, c < 0 ? std::numeric_limits<double>::infinity() : c);
         return out;
     };
-    return worst(forest) <= worst(cut) ? forest : cut;
+    const bool forest_kept = worst(forest) <= worst(cut);
+    if (stop != nullptr && stop->load(std::memory_order_relaxed))
+        return std::vector<std::vector<std::int32_t>>(robots.size());
+    return forest_kept ? forest : cut;
 }
 
 } // namespace actmap::coverage::routing
