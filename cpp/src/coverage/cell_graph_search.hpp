@@ -377,11 +377,13 @@ class NodeDistances {
 /// what would still make it improving (NodeDistances::within). Nodes are 0 .. order.size() - 1.
 /// Stops when no node is left to look at, after `max_passes` x nodes looks, at `deadline` or
 /// once `stop` (may be null) is raised, both looked at every 64 looks. Returns whether the
-/// order changed.
+/// order changed. `fixed_last`: the last node stays last too (a route's finish: no move
+/// reverses, moves or inserts after it).
 inline bool improve_open_path_near(std::vector<std::int32_t>& order, NodeDistances& d,
                                    std::int32_t max_segment, int max_passes,
                                    std::chrono::steady_clock::time_point deadline,
-                                   const std::atomic<bool>* stop = nullptr) {
+                                   const std::atomic<bool>* stop = nullptr,
+                                   bool fixed_last = false) {
     const std::size_t m = order.size();
     if (m < 3)
         return false;
@@ -417,7 +419,7 @@ inline bool improve_open_path_near(std::vector<std::int32_t>& order, NodeDistanc
     // first of the added edges. `at_a`: the removed edge at a (the gain criterion).
     auto two_opt = [&](std::int32_t i, std::int32_t j, bool known_first, std::int32_t dac,
                        std::int32_t at_a) {
-        if (i < 1 || i >= j || dac >= at_a)
+        if (i < 1 || i >= j || dac >= at_a || (fixed_last && j >= k))
             return false;
         const bool tail = j < k;
         const std::int32_t removed = e[i - 1] + (tail ? e[j] : 0);
@@ -450,7 +452,7 @@ inline bool improve_open_path_near(std::vector<std::int32_t>& order, NodeDistanc
                       std::int32_t dac) {
         const std::int32_t q = pos[static_cast<std::size_t>(c)];
         const std::int32_t t = end == 0 ? q : q - 1;
-        if (i < 1 || j > k || t < 0 || (t >= i - 1 && t <= j))
+        if (i < 1 || j > k || t < 0 || (t >= i - 1 && t <= j) || (fixed_last && (j >= k || t >= k)))
             return false;
         const std::int32_t len = j - i + 1;
         const bool has_next = j < k, at_end = t == k;

@@ -30,6 +30,47 @@ void Search::reorder(std::size_t r, int passes, bool trim, std::optional<Clock::
     if (closed)
         nodes_.push_back(robots_[r].finish);
     const std::size_t k = nodes_.size();
+    // A long route of a robot whose edges cost the same: first 2-opt / Or-opt on neighbour
+    // lists (each node's nearest nodes by breadth-first distance, don't-look bits: cell_graph
+    // _search.hpp's improve_open_path_near, the finish held last), near-linear, then the
+    // exhaustive passes below from its order. floor-220-25 (routes of 1,900 stops, where the
+    // exhaustive passes alone took 0.5-0.8 s per route from the tree cover's order and few were
+    // done within the cap): 2088 -> 2060 moves; the lists alone gave 2130. Moves only shorten
+    // the path, so the lists' order stands if the passes are cut short.
+    const Robot& robot = robots_[r];
+    const long unit = robot.weight.empty() ? 1 : static_cast<long>(robot.uniform);
+    if (k > kNearReorder && unit > 0) {
+        if (late()) {
+            if (start_stop)
+                route.insert(route.begin() + start_index, start);
+            return;
+        }
+        detail::NodeDistances near(robot.adjacency, nodes_, kReorderNeighbours, options_.stop);
+        std::vector<std::int32_t> order(k);
+        for (std::size_t i = 0; i < k; ++i)
+            order[i] = static_cast<std::int32_t>(i);
+        if (!stopped())
+            detail::improve_open_path_near(order, near, kReorderSegment, passes, limit,
+                                           options_.stop, closed);
+        if (stopped()) { // the lists may be incomplete: the route as it was
+            if (start_stop)
+                route.insert(route.begin() + start_index, start);
+            return;
+        }
+        long total = 0;
+        for (std::size_t i = 0; i + 1 < k; ++i)
+            total += near.exact(order[i], order[i + 1]);
+        route.clear();
+        for (std::size_t i = 1; i + (closed ? 1 : 0) < k; ++i)
+            route.push_back(nodes_[static_cast<std::size_t>(order[i])]);
+        sol_.navigations[r] = total * unit;
+        // Then the exhaustive passes below from this order, within what is left of the limit
+        // (a cut short one keeps this order).
+        nodes_.assign(1, start);
+        nodes_.insert(nodes_.end(), route.begin(), route.end());
+        if (closed)
+            nodes_.push_back(robots_[r].finish);
+    }
     matrix_.resize(k * k);
     // Rows of this robot's stops only while it is re-ordered: the cache is trimmed first,
     // and a re-ordering the time limit cuts short leaves the route as it was.

@@ -258,6 +258,14 @@ class Search {
     /// (saturated path costs are int32 max / 4), below int32 overflow when added to one.
     static constexpr std::int32_t kFinishPenalty = std::numeric_limits<std::int32_t>::max() / 4;
 
+    /// Routes of more nodes (start, stops, finish) are re-ordered on neighbour lists first
+    /// (makespan_reorder.cpp) when the robot's edges cost the same; kReorderNeighbours nearest
+    /// nodes each, Or-opt segments up to kReorderSegment nodes (tour_improvement.cpp's
+    /// measured choice on a building's long plans).
+    static constexpr std::size_t kNearReorder = 1000;
+    static constexpr std::size_t kReorderNeighbours = 16;
+    static constexpr std::int32_t kReorderSegment = 24;
+
     /// Routes up to this many stops are re-ordered after every move that touches them.
     static constexpr std::size_t kReorderEachMove = 300;
 
