@@ -83,8 +83,10 @@ struct Solution {
 /// The search over routes of every robot (one instance per route_min_makespan call).
 class Search {
   public:
+    /// `started`: when the call began (the time limit counts from then). Polls the stop while
+    /// it builds the state (PlanningError when raised).
     Search(std::vector<Robot> robots, int n, std::vector<std::int32_t> goal_cells,
-           const MakespanOptions& options);
+           const MakespanOptions& options, Clock::time_point started);
 
     MakespanRouting run();
 
@@ -256,6 +258,14 @@ class Search {
     /// (saturated path costs are int32 max / 4), below int32 overflow when added to one.
     static constexpr std::int32_t kFinishPenalty = std::numeric_limits<std::int32_t>::max() / 4;
 
+    /// Routes of more nodes (start, stops, finish) are re-ordered on neighbour lists first
+    /// (makespan_reorder.cpp) when the robot's edges cost the same; kReorderNeighbours nearest
+    /// nodes each, Or-opt segments up to kReorderSegment nodes (tour_improvement.cpp's
+    /// measured choice on a building's long plans).
+    static constexpr std::size_t kNearReorder = 1000;
+    static constexpr std::size_t kReorderNeighbours = 16;
+    static constexpr std::int32_t kReorderSegment = 24;
+
     /// Routes up to this many stops are re-ordered after every move that touches them.
     static constexpr std::size_t kReorderEachMove = 300;
 
@@ -299,6 +309,7 @@ class Search {
     std::vector<std::int32_t> covering_;
     std::vector<std::vector<char>> is_stop_;
     Clock::time_point deadline_, started_;
+    Clock::time_point called_; ///< when route_min_makespan began: the time limit counts from it
     /// Starting temperature, in steps: a move one step worse is kept with probability
     /// exp(-1 / 0.3) ~ 4 % at first. Tuned on the paper's problems (benchmarks/makespan).
     static constexpr double annealing_ = 0.3;

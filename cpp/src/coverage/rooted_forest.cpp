@@ -1,6 +1,7 @@
 #include "rooted_forest.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -493,7 +494,8 @@ class Forest {
         return routes;
     }
 
-    std::vector<std::vector<std::int32_t>> run(int goals) {
+    std::vector<std::vector<std::int32_t>> run(int goals,
+                                               std::chrono::steady_clock::time_point deadline) {
         std::vector<std::vector<std::int32_t>> best(count_);
         double best_cost = std::numeric_limits<double>::infinity();
         // Rounds: up to 20, fewer from 10^6 cells.
@@ -502,6 +504,10 @@ class Forest {
         Territories t;
         std::vector<std::int32_t> kids_offset, kids, size, depth;
         for (int round = 0; round < rounds; ++round) {
+            // Past the routing's deadline the best round so far is the answer (the time
+            // limit holds from the call's start; the first round is the cover).
+            if (round > 0 && std::chrono::steady_clock::now() > deadline)
+                break;
             if (!grow(t) || !balance(t))
                 return std::vector<std::vector<std::int32_t>>(count_);
             for (int pass = 0; pass < kGiftPasses && gift(t, kids_offset, kids, size, depth);
@@ -513,7 +519,9 @@ class Forest {
             auto routes = tours(t);
             if (stopped())
                 return std::vector<std::vector<std::int32_t>>(count_);
-            const std::vector<double> costs = estimated_costs(robots_, routes, goals);
+            const std::vector<double> costs = estimated_costs(robots_, routes, goals, stop_);
+            if (stopped())
+                return std::vector<std::vector<std::int32_t>>(count_);
             double worst = 0.0;
             for (const double c : costs)
                 worst = std::max(worst, c < 0 ? std::numeric_limits<double>::infinity() : c);
@@ -551,11 +559,13 @@ class Forest {
 } // namespace
 
 std::vector<double> estimated_costs(const std::vector<Robot>& robots,
-                                    const std::vector<std::vector<std::int32_t>>& routes,
-                                    int goals) {
+                                    const std::vector<std::vector<std::int32_t>>& routes, int goals,
+                                    const std::atomic<bool>* stop) {
     std::vector<double> out(robots.size(), 0.0);
     LocalFrontier frontier;
     for (std::size_t r = 0; r < robots.size(); ++r) {
+        if (stop != nullptr && stop->load(std::memory_order_relaxed))
+            return out;
         const Robot& robot = robots[r];
         const auto leg = [&](std::int32_t from, std::int32_t to) -> std::int64_t {
             if (from == to)
@@ -596,12 +606,13 @@ std::vector<double> estimated_costs(const std::vector<Robot>& robots,
     return out;
 }
 
-std::vector<std::vector<std::int32_t>> rooted_forest(const std::vector<Robot>& robots, int n,
-                                                     int goals, const std::atomic<bool>* stop) {
+std::vector<std::vector<std::int32_t>>
+rooted_forest(const std::vector<Robot>& robots, int n, int goals, const std::atomic<bool>* stop,
+              std::chrono::steady_clock::time_point deadline) {
     if (robots.empty() || n <= 0)
         return std::vector<std::vector<std::int32_t>>(robots.size());
     Forest forest(robots, n, goals, stop);
-    return forest.run(goals);
+    return forest.run(goals, deadline);
 }
 
 } // namespace actmap::coverage::routing

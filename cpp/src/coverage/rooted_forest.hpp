@@ -5,6 +5,7 @@
 #include "routing_distances.hpp"
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -29,16 +30,19 @@ namespace actmap::coverage::routing {
 /// per growth, O(cells) per evening pass (at most 50 gift passes and 100 leaf sweeps) and
 /// one local search per consecutive pair of stops. Cells no robot reaches from its
 /// territory are left out (the caller completes the cover). Returns empty routes when
-/// `stop` is raised.
-std::vector<std::vector<std::int32_t>> rooted_forest(const std::vector<Robot>& robots, int n,
-                                                     int goals, const std::atomic<bool>* stop);
+/// `stop` is raised; past `deadline` no round after the first is begun.
+std::vector<std::vector<std::int32_t>> rooted_forest(
+    const std::vector<Robot>& robots, int n, int goals, const std::atomic<bool>* stop,
+    std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
 
 /// Each robot's estimated cost of visiting `routes[r]` in order: its travel from the start
 /// through the stops to its finish (a local search outward from each stop to the next, in the
 /// robot's own edge costs) plus its stop cost per stop and its goal cost for its share of the
 /// goals (goals / the cells it serves, per stop). -1 for a robot whose route leaves its graph.
+/// `stop` is looked at per robot (0.2 s for 100 robots of 517 stops): raised, the robots not
+/// reached yet are left at 0 (the caller, which stops too, must not use the figures).
 std::vector<double> estimated_costs(const std::vector<Robot>& robots,
-                                    const std::vector<std::vector<std::int32_t>>& routes,
-                                    int goals);
+                                    const std::vector<std::vector<std::int32_t>>& routes, int goals,
+                                    const std::atomic<bool>* stop = nullptr);
 
 } // namespace actmap::coverage::routing
