@@ -5,6 +5,7 @@
 #include "actmap/errors.hpp"
 #include "actuation_map_batch.hpp"
 #include "huge_pages.hpp"
+#include "padded_bfs.hpp"
 #include "parallel_for.hpp"
 #include "stop_flag.hpp"
 
@@ -145,30 +146,10 @@ ActuationMap compute_one(const grid::OccupancyView& map, const RobotModel& robot
             n_free += open;
         }
     }
-    const std::ptrdiff_t p = pcols;
-    const std::ptrdiff_t offsets8[] = {-p - 1, -p, -p + 1, -1, 1, p - 1, p, p + 1};
-    const std::ptrdiff_t offsets4[] = {-p, -1, 1, p};
-    const std::ptrdiff_t* offsets = connectivity == 8 ? offsets8 : offsets4;
-    const int n_offsets = connectivity;
-    std::vector<std::uint32_t> queue = actmap::detail::pixel_queue<std::uint32_t>(n_free);
-    const auto pstart = static_cast<std::uint32_t>((robot.start_row + 1) * p + robot.start_col + 1);
-    state[pstart] = 0;
-    queue.push_back(pstart);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        if ((head & 0xffff) == 0xffff) {
-            detail::check_stop(stop);
-        }
-        const std::uint32_t u = queue[head];
-        const std::int32_t next = state[u] + 1;
-        for (int k = 0; k < n_offsets; ++k) {
-            const auto v = static_cast<std::uint32_t>(u + offsets[k]);
-            if (state[v] == -1) {
-                state[v] = next;
-                queue.push_back(v);
-            }
-        }
-    }
-    std::vector<std::uint32_t>().swap(queue);
+    detail::padded_bfs(
+        state, pcols, connectivity,
+        static_cast<std::uint32_t>((robot.start_row + 1) * pcols + robot.start_col + 1), n_free,
+        stop);
 
     std::vector<std::int32_t> distance = actmap::detail::pixel_buffer<std::int32_t>(size);
     std::vector<std::uint8_t> navigable = actmap::detail::pixel_buffer<std::uint8_t>(size);

@@ -4,6 +4,7 @@
 #include "actmap/actuation/morphology.hpp"
 #include "actuation_map_batch.hpp"
 #include "huge_pages.hpp"
+#include "padded_bfs.hpp"
 #include "stop_flag.hpp"
 #include "visibility_sweep.hpp"
 
@@ -34,30 +35,10 @@ ActuationMap map_from_masks(const grid::OccupancyView& map, const RobotModel& ro
             n_nav += n[c] != 0 ? 1 : 0;
         }
     }
-    const std::ptrdiff_t p = pcols;
-    const std::ptrdiff_t offsets8[] = {-p - 1, -p, -p + 1, -1, 1, p - 1, p, p + 1};
-    const std::ptrdiff_t offsets4[] = {-p, -1, 1, p};
-    const std::ptrdiff_t* offsets = connectivity == 8 ? offsets8 : offsets4;
-    const int n_offsets = connectivity == 8 ? 8 : 4;
-    std::vector<std::uint32_t> queue = actmap::detail::pixel_queue<std::uint32_t>(n_nav);
-    const auto pstart = static_cast<std::uint32_t>((robot.start_row + 1) * p + robot.start_col + 1);
-    state[pstart] = 0;
-    queue.push_back(pstart);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        if ((head & 0xffff) == 0xffff) {
-            detail::check_stop(stop);
-        }
-        const std::uint32_t u = queue[head];
-        const std::int32_t next = state[u] + 1;
-        for (int k = 0; k < n_offsets; ++k) {
-            const auto v = static_cast<std::uint32_t>(u + offsets[k]);
-            if (state[v] == -1) {
-                state[v] = next;
-                queue.push_back(v);
-            }
-        }
-    }
-    std::vector<std::uint32_t>().swap(queue);
+    detail::padded_bfs(
+        state, pcols, connectivity,
+        static_cast<std::uint32_t>((robot.start_row + 1) * pcols + robot.start_col + 1), n_nav,
+        stop);
     std::vector<std::int32_t> distance = actmap::detail::pixel_buffer<std::int32_t>(size);
     for (int r = 0; r < rows; ++r) {
         const std::int32_t* st = state.data() + static_cast<std::size_t>(r + 1) * pcols + 1;
