@@ -182,7 +182,7 @@ void Search::territories(MakespanStats& stats) {
     // took (and within the routing's deadline).
     if (!out_of_time()) {
         const auto now = Clock::now();
-        regions(stats, limit, std::min(deadline_, now + (now - started_)), inserted);
+        regions(stats, limit, std::min(deadline_, now + (now - started_) / 3), inserted);
     }
     for (std::size_t r = 0; r < robots_.size(); ++r)
         if (inserted[r])
