@@ -299,10 +299,18 @@ actuates at most the goals one cell reaches); "bound s" is the report's `bounds.
 (the dwell LP, the farthest goal or a finish, whichever is largest) and `gap_s` the makespan
 over it. "routing model s" is the routing's own estimate (drive between cell centres, no
 waits). Target (issue 20): makespan_s <= 0.6 x the better of LB-EC and BC-EC, or <= 1.4 x the
-dwell bound, with wall time <= 3 x LB-EC's. The schedule drives farther than the routing's model
-(a robot's stands, within its reach of the goals, zigzag around the cells' centres, most for the
-large robots), so robots that the routing balances end at different times in the schedule
-("robots finish"); the model does not know the stands the schedule will choose. The schedule
+dwell bound, with wall time <= 3 x LB-EC's. Since the single-stand routing
+(`actmap.stand_reach`) a stop of the routing is one stand of the schedule and the plan keeps the
+routing's stops, so the schedule drives what the model prices ("robots finish" within 1 % of
+the model; before it, depot-mixed-3 ended at 1,758 s against a model of 1,592 s, now 1,656
+against 1,652, and warehouse-mixed-4 at 6,055 against 5,867, now 5,805 against 5,760). Its cost
+is wall time on the largest fleet: warehouse-mixed-4's routing searches more stop cells (15,000
+distance rows against 11,000) and the run takes 3.9 x LB-EC's wall in this table (18.6-21.0 s
+against 5.4 s in whole CLI runs measured beside it: 3.4-3.9 x), over the 3 x target that it met
+before (2.6-2.9 x). Measured and not applied: the seconds objective's iteration floor at 350
+instead of 500 (`ROUTING_ITERATIONS_SECONDS`) gives it 529 iterations, routing 11 s instead of
+15 s and the same makespan (5,733-5,750 s), but changes the routing of every instance above
+20,000 goals x robots. The schedule
 keeps the earliest-ending of up to five priority orders (the slowest robot in seconds first),
 then the schedule repair (`actmap.wait_repair`, report.json `schedule_repairs`) moves later
 the stops of a robot that ended last after waiting for another: on TurtleBot3 World the

@@ -94,12 +94,15 @@ NOTES = """\
 Command: `python benchmarks/makespan/bench_territories.py` (every variant is a whole `actmap
 run SCENARIO --strategy makespan` process, the default seconds objective; the variants set
 `actmap.makespan.TERRITORIES`, `TERRITORY_SLACK`, `TERRITORY_WEIGHT` before the run; one run
-each, the variants of a scenario back to back). The table above was measured on branch
-`regions` (the region pass, `cpp/src/coverage/makespan_regions.cpp`) on a shared machine, load
-about 4-5 (the wall times are about twice an idle machine's; the routing still stopped on its
-iterations, so the plans are those of an idle machine: the same figures came out of runs at
-other loads in the same session). The makespans, interleave and fragments do not depend on the
-load only as long as the routing stops on its iterations well inside its wall cap: the
+each, the variants of a scenario back to back). The table above was measured on main with the
+single-stand routing (`actmap.stand_reach`: a stop of the routing is one stand of the
+schedule, so its model is what the schedule drives) and the region pass bounded by a third of
+the polishing search's time, on an idle machine. With them the default pass gives
+warehouse-mixed-4 0.058 (target met; makespan 5,805 s, 0.93 x the run without the passes),
+depot-mixed-3 0.138 and depot-mixed-5 0.099 (not met), TurtleBot3 World 0.138; the passes now
+also shorten the schedule (x off 0.93-0.98). The paragraph from "Issue 23's target" on is the
+measurement on branch `regions`, before the single-stand routing. The makespans, interleave
+and fragments do not depend on the load only as long as the routing stops on its iterations well inside its wall cap: the
 annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
 machine the search, and with it the plan, can change.
 
@@ -118,8 +121,8 @@ machine the search, and with it the plan, can change.
   the model underestimates some robots' travel (warehouse-mixed-4's scrubbers: model
   navigation 1,364 s, the schedule's 2,254 s), and filled up to the model's makespan there
   the schedule grew 10 % (6,036 -> 6,594 s, interleave 0.025) at an unchanged model makespan.
-  The region pass runs for at most as long as the polishing search took. The routing's model
-  makespan does not grow.
+  The region pass runs for at most a third of the time the polishing search took. The
+  routing's model makespan does not grow.
 - **slack 1 %**: robots may grow to 1.01 x the makespan in both passes.
 - **weight 0.5**: the search itself prices a split pair at half a mean edge cost beside the
   makespan (`MakespanOptions::territory_weight`), then both passes.
