@@ -102,8 +102,8 @@ warehouse-mixed-4 0.058 (target met; makespan 5,805 s, 0.93 x the run without th
 depot-mixed-3 0.138 and depot-mixed-5 0.099 (not met), TurtleBot3 World 0.138; the passes now
 also shorten the schedule (x off 0.93-0.98). The paragraph from "Issue 23's target" on is the
 measurement on branch `regions`, before the single-stand routing. The makespans, interleave
-and fragments do not depend on the load only as long as the routing stops on its iterations well inside its wall cap: the
-annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
+and fragments do not depend on the load only as long as the routing stops on its iterations
+well inside its wall cap: the annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
 machine the search, and with it the plan, can change.
 
 - **off (before)**: the routing without the territory pass.
