@@ -91,19 +91,19 @@ def table(rows: list[dict[str, Any]]) -> str:
 
 
 NOTES = """\
-Command: `python benchmarks/makespan/bench_territories.py` (every variant is a whole `actmap
-run SCENARIO --strategy makespan` process, the default seconds objective; the variants set
+Command: `python benchmarks/makespan/bench_territories.py` (every variant is a whole `actmap run
+SCENARIO --strategy makespan` process, the default seconds objective; the variants set
 `actmap.makespan.TERRITORIES`, `TERRITORY_SLACK`, `TERRITORY_WEIGHT` before the run; one run
 each, the variants of a scenario back to back). The table above was measured on main with the
-single-stand routing (`actmap.stand_reach`: a stop of the routing is one stand of the
-schedule, so its model is what the schedule drives) and the region pass bounded by a third of
-the polishing search's time, on an idle machine. With them the default pass gives
-warehouse-mixed-4 0.058 (target met; makespan 5,805 s, 0.93 x the run without the passes),
-depot-mixed-3 0.138 and depot-mixed-5 0.099 (not met), TurtleBot3 World 0.138; the passes now
-also shorten the schedule (x off 0.93-0.98). The paragraph from "Issue 23's target" on is the
-measurement on branch `regions`, before the single-stand routing. The makespans, interleave
-and fragments do not depend on the load only as long as the routing stops on its iterations
-well inside its wall cap: the annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
+single-stand routing (`actmap.stand_reach`: a stop of the routing is one stand of the schedule,
+so its model is what the schedule drives) and the region pass bounded by a third of the
+polishing search's time, on an idle machine. With them the default pass gives warehouse-mixed-4
+0.058 (target met; makespan 5,805 s, 0.93 x the run without the passes), depot-mixed-3 0.138 and
+depot-mixed-5 0.099 (not met), TurtleBot3 World 0.138; the passes now also shorten the schedule
+(x off 0.93-0.98). The paragraph from "Issue 23's target" on is the measurement on branch
+`regions`, before the single-stand routing. The makespans, interleave and fragments do not
+depend on the load only as long as the routing stops on its iterations well inside its wall cap:
+the annealing cools by the larger of the iterations' and the wall clock's share, so on a loaded
 machine the search, and with it the plan, can change.
 
 - **off (before)**: the routing without the territory pass.
