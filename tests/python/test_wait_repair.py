@@ -15,6 +15,7 @@ import re
 from pathlib import Path
 
 import actmap
+import actmap.makespan
 import actmap.wait_repair
 import numpy as np
 import pytest
@@ -40,13 +41,18 @@ def _goals_of_plans(folder: Path) -> dict[str, set[str]]:
 def runs(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     base = tmp_path_factory.mktemp("repair")
     plain, repaired = base / "plain", base / "repaired"
-    rounds = actmap.wait_repair.ROUNDS
+    rounds, single = actmap.wait_repair.ROUNDS, actmap.makespan.SINGLE_STAND
+    # The routing on cell-level reach (actmap.makespan.SINGLE_STAND off): its plan is the one
+    # whose scrubber waits beside the UV lamp (the single-stand routing's plan of this fleet
+    # has no such wait), the case the repair is tested on.
+    actmap.makespan.SINGLE_STAND = False
     actmap.wait_repair.ROUNDS = 0  # the run as it was before the repair
     try:
         actmap.plan_scenario(TB3, strategy="makespan", out_dir=plain)
-    finally:
         actmap.wait_repair.ROUNDS = rounds
-    actmap.plan_scenario(TB3, strategy="makespan", out_dir=repaired)
+        actmap.plan_scenario(TB3, strategy="makespan", out_dir=repaired)
+    finally:
+        actmap.wait_repair.ROUNDS, actmap.makespan.SINGLE_STAND = rounds, single
     return {"plain": plain, "repaired": repaired}
 
 
