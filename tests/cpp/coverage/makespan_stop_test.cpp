@@ -97,9 +97,9 @@ TEST(MakespanStop, AStopRaisedDuringTheCallLeavesAWholeCoverOrNone) {
         options.time_limit = 60.0;
         options.stop = &stop;
         std::thread raiser([&stop, spins] {
-            volatile int sink = 0;
+            volatile unsigned sink = 0; // unsigned: the sum wraps (no overflow to report)
             for (int i = 0; i < spins; ++i)
-                sink = sink + i;
+                sink = sink + static_cast<unsigned>(i);
             stop = true;
         });
         try {
